@@ -1,0 +1,142 @@
+//! The one error type of rotkit.
+
+use core::fmt;
+
+/// Which of the lecture's six orthonormality constraints a matrix breaks worst.
+///
+/// The constraints are the entries of `R^T R = I`: unit columns on the diagonal, orthogonal
+/// columns off it (with `det R = +1` they also give `u3 = u1 x u2`).
+///
+/// ```
+/// use rotkit::{Constraint, Error, RotationMatrix};
+/// let err = RotationMatrix::from_rows([[1.0, 0.0, 0.0], [0.0, 1.1, 0.0], [0.0, 0.0, 1.0]])
+///     .unwrap_err();
+/// assert!(matches!(err, Error::NotOrthonormal { constraint: Constraint::UnitColumn { column: 2, .. }, .. }));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Constraint {
+    /// Column `column` (1-based) does not have unit length: `|u_i|` is `norm`.
+    UnitColumn {
+        /// 1-based column index.
+        column: usize,
+        /// The column's length.
+        norm: f64,
+    },
+    /// Columns `first` and `second` (1-based) are not orthogonal: `u_i . u_j` is `dot`.
+    Orthogonal {
+        /// 1-based index of the first column.
+        first: usize,
+        /// 1-based index of the second column.
+        second: usize,
+        /// Their dot product.
+        dot: f64,
+    },
+}
+
+impl fmt::Display for Constraint {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Constraint::UnitColumn { column, norm } => {
+                write!(f, "column {column} has length {norm} instead of 1")
+            }
+            Constraint::Orthogonal { first, second, dot } => {
+                write!(f, "columns {first} and {second} have dot product {dot} instead of 0")
+            }
+        }
+    }
+}
+
+/// Everything that can go wrong in rotkit: what is wrong, and by how much.
+///
+/// Values are reported as `f64` whatever the scalar type, so that one error type serves both.
+///
+/// ```
+/// use rotkit::{Error, UnitVector3};
+/// let err = UnitVector3::new(0.0, 0.0, 0.0).unwrap_err();
+/// assert_eq!(err, Error::ZeroNorm { what: "axis" });
+/// assert_eq!(err.to_string(), "axis has zero length; it has no direction");
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum Error {
+    /// An input number is infinite or NaN.
+    NotFinite {
+        /// What the number was part of.
+        what: &'static str,
+    },
+    /// A vector or quaternion that must be normalised has zero length.
+    ZeroNorm {
+        /// What had zero length.
+        what: &'static str,
+    },
+    /// A matrix is further from orthonormal than the tolerance allows.
+    NotOrthonormal {
+        /// The largest entry of `|R^T R - I|`.
+        deviation: f64,
+        /// The tolerance it was checked against.
+        tolerance: f64,
+        /// The constraint that fails worst.
+        constraint: Constraint,
+        /// The matrix's determinant.
+        determinant: f64,
+    },
+    /// A matrix has a negative determinant: it is a reflection, not a rotation.
+    Reflection {
+        /// The determinant.
+        determinant: f64,
+    },
+    /// A matrix is singular (or numerically so): it has no nearest rotation.
+    Singular {
+        /// The determinant.
+        determinant: f64,
+    },
+    /// A homogeneous matrix's last row is not `(0, 0, 1)` (or `(0, 0, 0, 1)`).
+    NotHomogeneous {
+        /// The largest deviation of the last row from its required value.
+        deviation: f64,
+    },
+    /// A slice or record had the wrong number of elements.
+    WrongLength {
+        /// What was being read.
+        what: &'static str,
+        /// How many were needed.
+        expected: usize,
+        /// How many were given.
+        got: usize,
+    },
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Error::NotFinite { what } => write!(f, "{what} contains a non-finite number"),
+            Error::ZeroNorm { what } => write!(f, "{what} has zero length; it has no direction"),
+            Error::NotOrthonormal { deviation, tolerance, constraint, determinant } => write!(
+                f,
+                "matrix is not a rotation: {constraint}; largest entry of |R^T R - I| is {deviation:.3e} \
+                 (tolerance {tolerance:.1e}), determinant {determinant}"
+            ),
+            Error::Reflection { determinant } => write!(
+                f,
+                "matrix is a reflection, not a rotation: its determinant is {determinant} (a rotation has +1)"
+            ),
+            Error::Singular { determinant } => write!(
+                f,
+                "matrix is singular (determinant {determinant}): it has no nearest rotation"
+            ),
+            Error::NotHomogeneous { deviation } => write!(
+                f,
+                "matrix is not homogeneous: its last row differs from (0, .., 0, 1) by {deviation:.3e}"
+            ),
+            Error::WrongLength { what, expected, got } => {
+                write!(f, "{what} needs {expected} numbers, got {got}")
+            }
+        }
+    }
+}
+
+#[cfg(feature = "std")]
+impl std::error::Error for Error {}
+
+/// `Result` with rotkit's [`Error`].
+pub type Result<T, E = Error> = core::result::Result<T, E>;

@@ -1,0 +1,144 @@
+//! `From` conversions to and from mint, nalgebra and glam types (optional features).
+//!
+//! Conversions *into* rotkit from types that carry no invariant (plain vectors and matrices)
+//! are `TryFrom` where rotkit has one (matrices must be rotations); quaternion types of the
+//! other crates are already unit quaternions, so those are `From` (renormalised).
+
+#[cfg(feature = "mint")]
+mod mint_impl {
+    use crate::{Real, RotationMatrix, UnitQuaternion, Vector3};
+
+    impl<T: Real> From<mint::Vector3<T>> for Vector3<T> {
+        fn from(v: mint::Vector3<T>) -> Self {
+            Vector3::new(v.x, v.y, v.z)
+        }
+    }
+    impl<T: Real> From<Vector3<T>> for mint::Vector3<T> {
+        fn from(v: Vector3<T>) -> Self {
+            mint::Vector3 { x: v.x, y: v.y, z: v.z }
+        }
+    }
+    impl<T: Real> TryFrom<mint::Quaternion<T>> for UnitQuaternion<T> {
+        type Error = crate::Error;
+        fn try_from(q: mint::Quaternion<T>) -> crate::Result<Self> {
+            UnitQuaternion::new_normalize(q.s, q.v.x, q.v.y, q.v.z)
+        }
+    }
+    impl<T: Real> From<UnitQuaternion<T>> for mint::Quaternion<T> {
+        fn from(q: UnitQuaternion<T>) -> Self {
+            mint::Quaternion { s: q.w(), v: q.vector().into() }
+        }
+    }
+    impl<T: Real> From<RotationMatrix<T>> for mint::ColumnMatrix3<T> {
+        fn from(r: RotationMatrix<T>) -> Self {
+            let c = r.to_cols();
+            mint::ColumnMatrix3 { x: c[0].into(), y: c[1].into(), z: c[2].into() }
+        }
+    }
+    impl<T: Real> TryFrom<mint::ColumnMatrix3<T>> for RotationMatrix<T> {
+        type Error = crate::Error;
+        fn try_from(m: mint::ColumnMatrix3<T>) -> crate::Result<Self> {
+            RotationMatrix::from_cols([m.x.into(), m.y.into(), m.z.into()])
+        }
+    }
+}
+
+#[cfg(feature = "nalgebra")]
+mod nalgebra_impl {
+    use crate::{Real, RotationMatrix, UnitQuaternion, Vector3};
+
+    macro_rules! impls {
+        ($t:ty) => {
+            impl From<nalgebra::Vector3<$t>> for Vector3<$t> {
+                fn from(v: nalgebra::Vector3<$t>) -> Self {
+                    Vector3::new(v.x, v.y, v.z)
+                }
+            }
+            impl From<Vector3<$t>> for nalgebra::Vector3<$t> {
+                fn from(v: Vector3<$t>) -> Self {
+                    nalgebra::Vector3::new(v.x, v.y, v.z)
+                }
+            }
+            impl From<nalgebra::UnitQuaternion<$t>> for UnitQuaternion<$t> {
+                fn from(q: nalgebra::UnitQuaternion<$t>) -> Self {
+                    UnitQuaternion::new_normalize(q.w, q.i, q.j, q.k).unwrap_or(UnitQuaternion::IDENTITY)
+                }
+            }
+            impl From<UnitQuaternion<$t>> for nalgebra::UnitQuaternion<$t> {
+                fn from(q: UnitQuaternion<$t>) -> Self {
+                    nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(q.w(), q.x(), q.y(), q.z()))
+                }
+            }
+            impl From<nalgebra::Rotation3<$t>> for RotationMatrix<$t> {
+                fn from(r: nalgebra::Rotation3<$t>) -> Self {
+                    let m = r.matrix();
+                    let rows = [
+                        [m[(0, 0)], m[(0, 1)], m[(0, 2)]],
+                        [m[(1, 0)], m[(1, 1)], m[(1, 2)]],
+                        [m[(2, 0)], m[(2, 1)], m[(2, 2)]],
+                    ];
+                    // nalgebra's rotations are trusted as they are, like its own `from_matrix_unchecked`.
+                    RotationMatrix::from_rows_unchecked(rows)
+                }
+            }
+            impl From<RotationMatrix<$t>> for nalgebra::Rotation3<$t> {
+                fn from(r: RotationMatrix<$t>) -> Self {
+                    let x = r.to_rows();
+                    nalgebra::Rotation3::from_matrix_unchecked(nalgebra::Matrix3::new(
+                        x[0][0], x[0][1], x[0][2], x[1][0], x[1][1], x[1][2], x[2][0], x[2][1], x[2][2],
+                    ))
+                }
+            }
+        };
+    }
+    impls!(f64);
+    impls!(f32);
+    #[allow(dead_code)]
+    fn _real_is_used<T: Real>() {}
+}
+
+#[cfg(feature = "glam")]
+mod glam_impl {
+    use crate::{RotationMatrix, UnitQuaternion, Vector3};
+
+    macro_rules! impls {
+        ($t:ty, $vec:ty, $quat:ty, $mat:ty) => {
+            impl From<$vec> for Vector3<$t> {
+                fn from(v: $vec) -> Self {
+                    Vector3::new(v.x, v.y, v.z)
+                }
+            }
+            impl From<Vector3<$t>> for $vec {
+                fn from(v: Vector3<$t>) -> Self {
+                    <$vec>::new(v.x, v.y, v.z)
+                }
+            }
+            impl TryFrom<$quat> for UnitQuaternion<$t> {
+                type Error = crate::Error;
+                /// glam does not enforce unit length, so this normalises and rejects zero or NaN.
+                fn try_from(q: $quat) -> crate::Result<Self> {
+                    UnitQuaternion::new_normalize(q.w, q.x, q.y, q.z)
+                }
+            }
+            impl From<UnitQuaternion<$t>> for $quat {
+                fn from(q: UnitQuaternion<$t>) -> Self {
+                    <$quat>::from_xyzw(q.x(), q.y(), q.z(), q.w())
+                }
+            }
+            impl TryFrom<$mat> for RotationMatrix<$t> {
+                type Error = crate::Error;
+                /// glam matrices carry no invariant: checked as [`RotationMatrix::from_cols`].
+                fn try_from(m: $mat) -> crate::Result<Self> {
+                    RotationMatrix::from_cols(m.to_cols_array_2d())
+                }
+            }
+            impl From<RotationMatrix<$t>> for $mat {
+                fn from(r: RotationMatrix<$t>) -> Self {
+                    <$mat>::from_cols_array_2d(&r.to_cols())
+                }
+            }
+        };
+    }
+    impls!(f64, glam::DVec3, glam::DQuat, glam::DMat3);
+    impls!(f32, glam::Vec3, glam::Quat, glam::Mat3);
+}

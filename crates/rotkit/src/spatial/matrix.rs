@@ -1,0 +1,438 @@
+//! [`RotationMatrix`]: orthonormal 3x3 matrices with determinant +1.
+
+use crate::{Constraint, Error, Matrix3, Real, Result, UnitQuaternion, Vector3};
+use core::ops::{Mul, MulAssign};
+
+/// A rotation as an orthonormal matrix with determinant +1.
+///
+/// The columns are the images of the frame's axes, the lecture's `A = (u1' | u2' | u3')`, and a
+/// point rotates by ordinary multiplication, `x' = A x`.
+///
+/// Frame notation (the lecture's super/subscripts): `^B_A R` rotates frame B onto frame A and,
+/// read the other way, transforms coordinates from A to B, `^B x = ^B_A R ^A x`. The lecture's
+/// example `^B_A R = [[1,0,0],[0,0,-1],[0,1,0]]` sends y to z:
+///
+/// ```
+/// use rotkit::{RotationMatrix, Vector3};
+/// let b_a = RotationMatrix::from_rows([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])?;
+/// assert_eq!(b_a * Vector3::Y, Vector3::Z);
+/// // Composition {R1; R2} = R2 R1, and the inverse is the transpose.
+/// assert_eq!((b_a.inverse() * b_a).to_rows(), RotationMatrix::<f64>::identity().to_rows());
+/// # Ok::<(), rotkit::Error>(())
+/// ```
+///
+/// The invariant (the lecture's six constraints, `R^T R = I`, plus `det R = +1`) is checked at
+/// construction by [`from_rows`](Self::from_rows) / [`from_cols`](Self::from_cols) with a
+/// tolerance, and the accepted matrix is replaced by its nearest rotation, so later results are
+/// those of an exact rotation. [`from_matrix_nearest`](Self::from_matrix_nearest) takes any
+/// matrix with positive determinant to its nearest rotation; the `_unchecked` constructors trust
+/// the caller.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[repr(transparent)]
+pub struct RotationMatrix<T = f64>(Matrix3<T>);
+
+impl<T: Real> Default for RotationMatrix<T> {
+    fn default() -> Self {
+        Self::identity()
+    }
+}
+
+/// The default tolerance on the largest entry of `|R^T R - I|`: `1e-6`, or `64 eps` where that
+/// is larger (f32).
+#[must_use]
+pub fn default_orthonormality_tolerance<T: Real>() -> T {
+    T::from_f64(1e-6).max(T::EPSILON * T::from_f64(64.0))
+}
+
+impl<T: Real> RotationMatrix<T> {
+    /// The identity.
+    ///
+    /// ```
+    /// assert_eq!(rotkit::RotationMatrix::<f64>::identity().to_rows()[1], [0.0, 1.0, 0.0]);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn identity() -> Self {
+        Self(Matrix3::IDENTITY)
+    }
+
+    /// From rows (`rows[i][j]` = row i, column j), checked with the
+    /// [default tolerance](default_orthonormality_tolerance) and replaced by the nearest rotation.
+    ///
+    /// Errors: a non-finite entry, a reflection (`det < 0`), a singular matrix, or a defect
+    /// larger than the tolerance (the error names the worst constraint and its size).
+    ///
+    /// ```
+    /// use rotkit::{Error, RotationMatrix};
+    /// assert!(RotationMatrix::from_rows([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]).is_ok());
+    /// let e = RotationMatrix::from_rows([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]);
+    /// assert_eq!(e, Err(Error::Reflection { determinant: -1.0 }));
+    /// ```
+    pub fn from_rows(rows: [[T; 3]; 3]) -> Result<Self> {
+        Self::from_matrix(Matrix3::from_rows(rows), default_orthonormality_tolerance())
+    }
+
+    /// From columns (`cols[j]` = the image of axis j), checked and projected as
+    /// [`from_rows`](Self::from_rows).
+    ///
+    /// ```
+    /// let r = rotkit::RotationMatrix::from_cols([[0.0, 1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])?;
+    /// assert_eq!(r.to_rows()[0], [0.0, -1.0, 0.0]);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn from_cols(cols: [[T; 3]; 3]) -> Result<Self> {
+        Self::from_matrix(Matrix3::from_cols(cols), default_orthonormality_tolerance())
+    }
+
+    /// From a general matrix, accepted when the largest entry of `|M^T M - I|` is at most
+    /// `tolerance` and `det M > 0`; returns the nearest rotation to `M`.
+    ///
+    /// ```
+    /// use rotkit::{Matrix3, RotationMatrix};
+    /// let m = Matrix3::from_rows([[1.0, 1e-4, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+    /// assert!(RotationMatrix::from_matrix(m, 1e-6).is_err());
+    /// assert!(RotationMatrix::from_matrix(m, 1e-3).is_ok());
+    /// ```
+    pub fn from_matrix(m: Matrix3<T>, tolerance: T) -> Result<Self> {
+        check_orthonormal(&m, tolerance)?;
+        crate::uses::nearest::nearest_rotation(&m)
+    }
+
+    /// The nearest rotation (in the Frobenius norm: the orthogonal polar factor) to any matrix
+    /// with positive determinant. Errors for non-finite, singular or reflecting matrices.
+    ///
+    /// See [`crate::uses::nearest::nearest_rotation`] for the method.
+    ///
+    /// ```
+    /// use rotkit::{Matrix3, RotationMatrix};
+    /// let m = Matrix3::from_rows([[2.0, 0.1, 0.0], [0.0, 1.0, 0.3], [0.0, 0.0, 0.5]]);
+    /// let r = RotationMatrix::from_matrix_nearest(m)?;
+    /// assert!(r.orthonormality_defect() < 1e-15);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn from_matrix_nearest(m: Matrix3<T>) -> Result<Self> {
+        crate::uses::nearest::nearest_rotation(&m)
+    }
+
+    /// From rows the caller knows to be a rotation; no check, no projection (for hot paths).
+    ///
+    /// ```
+    /// let r = rotkit::RotationMatrix::from_rows_unchecked([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+    /// assert_eq!(r, rotkit::RotationMatrix::identity());
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn from_rows_unchecked(rows: [[T; 3]; 3]) -> Self {
+        Self(Matrix3::from_rows(rows))
+    }
+
+    /// From columns the caller knows to be a rotation; no check, no projection.
+    ///
+    /// ```
+    /// let r = rotkit::RotationMatrix::from_cols_unchecked([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+    /// assert_eq!(r, rotkit::RotationMatrix::identity());
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn from_cols_unchecked(cols: [[T; 3]; 3]) -> Self {
+        Self(Matrix3::from_cols(cols))
+    }
+
+    /// Wraps a general matrix the caller knows to be a rotation; no check.
+    ///
+    /// ```
+    /// let r = rotkit::RotationMatrix::from_matrix_unchecked(rotkit::Matrix3::<f64>::IDENTITY);
+    /// assert_eq!(r, rotkit::RotationMatrix::identity());
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn from_matrix_unchecked(m: Matrix3<T>) -> Self {
+        Self(m)
+    }
+
+    /// The rows.
+    ///
+    /// ```
+    /// assert_eq!(rotkit::RotationMatrix::<f64>::identity().to_rows()[2], [0.0, 0.0, 1.0]);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn to_rows(&self) -> [[T; 3]; 3] {
+        self.0.to_rows()
+    }
+
+    /// The columns: the images of the x, y and z axes.
+    ///
+    /// ```
+    /// assert_eq!(rotkit::RotationMatrix::<f64>::identity().to_cols()[0], [1.0, 0.0, 0.0]);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn to_cols(&self) -> [[T; 3]; 3] {
+        self.0.to_cols()
+    }
+
+    /// The matrix as a general [`Matrix3`].
+    ///
+    /// ```
+    /// assert_eq!(rotkit::RotationMatrix::<f64>::identity().matrix(), rotkit::Matrix3::IDENTITY);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn matrix(&self) -> Matrix3<T> {
+        self.0
+    }
+
+    /// The entry in row `i`, column `j` (0-based); panics out of range.
+    ///
+    /// ```
+    /// assert_eq!(rotkit::RotationMatrix::<f64>::identity().get(1, 1), 1.0);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn get(&self, i: usize, j: usize) -> T {
+        self.0.get(i, j)
+    }
+
+    /// The inverse: the transpose (`^B_A R^-1 = ^A_B R = ^B_A R^T`).
+    ///
+    /// ```
+    /// let r = rotkit::RotationMatrix::from_rows([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])?;
+    /// assert_eq!(r.inverse().to_rows(), r.matrix().transpose().to_rows());
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn inverse(&self) -> Self {
+        Self(self.0.transpose())
+    }
+
+    /// Rotates a point: `R x` (9 multiply-adds).
+    ///
+    /// ```
+    /// use rotkit::{RotationMatrix, Vector3};
+    /// let r = RotationMatrix::from_rows([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])?;
+    /// assert_eq!(r.rotate(Vector3::X), Vector3::Y);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn rotate(&self, p: Vector3<T>) -> Vector3<T> {
+        self.0 * p
+    }
+
+    /// Rotates every point of a slice in place; the loop vectorises.
+    ///
+    /// ```
+    /// use rotkit::{RotationMatrix, Vector3};
+    /// let r = RotationMatrix::from_rows([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])?;
+    /// let mut pts = vec![Vector3::X; 4];
+    /// r.rotate_slice(&mut pts);
+    /// assert!(pts.iter().all(|p| *p == Vector3::Y));
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn rotate_slice(&self, points: &mut [Vector3<T>]) {
+        let m = self.0;
+        for p in points.iter_mut() {
+            *p = m * *p;
+        }
+    }
+
+    /// Rotates `src` into `dst` (equal lengths; an error otherwise).
+    ///
+    /// ```
+    /// use rotkit::{RotationMatrix, Vector3};
+    /// let r = RotationMatrix::<f64>::identity();
+    /// let mut out = [Vector3::ZERO; 2];
+    /// r.rotate_into(&[Vector3::X, Vector3::Y], &mut out)?;
+    /// assert_eq!(out[1], Vector3::Y);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn rotate_into(&self, src: &[Vector3<T>], dst: &mut [Vector3<T>]) -> Result<()> {
+        if src.len() != dst.len() {
+            return Err(Error::WrongLength { what: "output slice", expected: src.len(), got: dst.len() });
+        }
+        let m = self.0;
+        for (d, s) in dst.iter_mut().zip(src) {
+            *d = m * *s;
+        }
+        Ok(())
+    }
+
+    /// `self` first, then `next`: the lecture's `{R1; R2} = R2 R1`.
+    ///
+    /// ```
+    /// use rotkit::RotationMatrix;
+    /// let a = RotationMatrix::from_rows([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])?;
+    /// let b = RotationMatrix::from_rows([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])?;
+    /// assert_eq!(a.then(&b), b * a);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn then(&self, next: &Self) -> Self {
+        *next * *self
+    }
+
+    /// The coordinate transform of a rotation (the lecture's `^A R = ^A_B R ^B R ^B_A R`): with
+    /// `self = ^B R`, a rotation written in frame B, and `a_b = ^A_B R`, the same rotation
+    /// written in frame A.
+    ///
+    /// ```
+    /// use rotkit::{RotationMatrix, Vector3};
+    /// let b_a = RotationMatrix::from_rows([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])?;
+    /// // Quarter turn about B's z axis, written in A: a quarter turn about A's y axis.
+    /// let quarter_z = RotationMatrix::from_rows([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])?;
+    /// let in_a = quarter_z.in_frame(&b_a.inverse());
+    /// assert_eq!(in_a * Vector3::Z, Vector3::X);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[must_use]
+    pub fn in_frame(&self, a_b: &Self) -> Self {
+        *a_b * *self * a_b.inverse()
+    }
+
+    /// The largest entry of `|R^T R - I|`: how far from orthonormal this matrix is.
+    ///
+    /// ```
+    /// assert_eq!(rotkit::RotationMatrix::<f64>::identity().orthonormality_defect(), 0.0);
+    /// ```
+    #[must_use]
+    pub fn orthonormality_defect(&self) -> T {
+        orthonormality(&self.0).0
+    }
+
+    /// The quaternion (Shepperd's method); see [`UnitQuaternion::from_rotation_matrix`].
+    ///
+    /// ```
+    /// let q = rotkit::RotationMatrix::<f64>::identity().to_quaternion();
+    /// assert_eq!(q.to_wxyz(), [1.0, 0.0, 0.0, 0.0]);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn to_quaternion(&self) -> UnitQuaternion<T> {
+        UnitQuaternion::from_rotation_matrix(self)
+    }
+
+    /// The rotation angle in `[0, pi]`, through the quaternion (never `acos((tr - 1) / 2)`,
+    /// which loses half the digits near 0 and pi).
+    ///
+    /// ```
+    /// let r = rotkit::RotationMatrix::from_rows([[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]])?;
+    /// assert_eq!(r.angle(), std::f64::consts::PI);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[must_use]
+    pub fn angle(&self) -> T {
+        self.to_quaternion().angle()
+    }
+
+    /// Converts to another scalar type (re-projected to the nearest rotation if rounding breaks
+    /// the invariant noticeably).
+    ///
+    /// ```
+    /// let r: rotkit::RotationMatrix<f32> = rotkit::RotationMatrix::<f64>::identity().cast();
+    /// assert_eq!(r.get(0, 0), 1.0f32);
+    /// ```
+    #[must_use]
+    pub fn cast<U: Real>(&self) -> RotationMatrix<U> {
+        let m = self.0.cast::<U>();
+        crate::uses::nearest::nearest_rotation(&m).unwrap_or(RotationMatrix(m))
+    }
+}
+
+// (largest |R^T R - I| entry, the constraint it belongs to).
+fn orthonormality<T: Real>(m: &Matrix3<T>) -> (T, Constraint) {
+    let mut worst = (T::ZERO, Constraint::UnitColumn { column: 1, norm: 1.0 });
+    for i in 0..3 {
+        for j in i..3 {
+            let d = m.col(i).dot(m.col(j));
+            let dev = if i == j { (d - T::ONE).abs() } else { d.abs() };
+            if dev > worst.0 || (i == 0 && j == 0) {
+                let c = if i == j {
+                    Constraint::UnitColumn { column: i + 1, norm: d.sqrt().to_f64() }
+                } else {
+                    Constraint::Orthogonal { first: i + 1, second: j + 1, dot: d.to_f64() }
+                };
+                worst = (dev, c);
+            }
+        }
+    }
+    worst
+}
+
+/// Checks the invariant of a rotation matrix: finite, `det > 0`, largest entry of
+/// `|M^T M - I|` at most `tolerance`. Used by the constructors; public for validation of data.
+///
+/// ```
+/// use rotkit::{spatial::matrix::check_orthonormal, Matrix3};
+/// assert!(check_orthonormal(&Matrix3::<f64>::IDENTITY, 1e-12).is_ok());
+/// assert!(check_orthonormal(&Matrix3::<f64>::IDENTITY.scale(1.1), 1e-12).is_err());
+/// ```
+pub fn check_orthonormal<T: Real>(m: &Matrix3<T>, tolerance: T) -> Result<()> {
+    if !m.is_finite() {
+        return Err(Error::NotFinite { what: "matrix" });
+    }
+    let det = m.determinant();
+    if det < T::ZERO {
+        return Err(Error::Reflection { determinant: det.to_f64() });
+    }
+    let (dev, constraint) = orthonormality(m);
+    if dev > tolerance || det == T::ZERO {
+        return Err(Error::NotOrthonormal {
+            deviation: dev.to_f64(),
+            tolerance: tolerance.to_f64(),
+            constraint,
+            determinant: det.to_f64(),
+        });
+    }
+    Ok(())
+}
+
+impl<T: Real> Mul for RotationMatrix<T> {
+    type Output = Self;
+    /// `b * a` applies `a` first (27 multiply-adds).
+    #[inline]
+    fn mul(self, rhs: Self) -> Self {
+        Self(self.0 * rhs.0)
+    }
+}
+
+impl<T: Real> MulAssign for RotationMatrix<T> {
+    #[inline]
+    fn mul_assign(&mut self, rhs: Self) {
+        *self = *self * rhs;
+    }
+}
+
+impl<T: Real> Mul<Vector3<T>> for RotationMatrix<T> {
+    type Output = Vector3<T>;
+    #[inline]
+    fn mul(self, p: Vector3<T>) -> Vector3<T> {
+        self.0 * p
+    }
+}
+
+impl<T: Real> TryFrom<Matrix3<T>> for RotationMatrix<T> {
+    type Error = Error;
+    /// Checked with the default tolerance and projected, as [`RotationMatrix::from_rows`].
+    fn try_from(m: Matrix3<T>) -> Result<Self> {
+        Self::from_matrix(m, default_orthonormality_tolerance())
+    }
+}
+
+impl<T: Real> From<RotationMatrix<T>> for Matrix3<T> {
+    #[inline]
+    fn from(r: RotationMatrix<T>) -> Self {
+        r.0
+    }
+}
+
+#[cfg(feature = "serde")]
+impl<'de, T: Real + serde::Deserialize<'de>> serde::Deserialize<'de> for RotationMatrix<T> {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> core::result::Result<Self, D::Error> {
+        let m = Matrix3::<T>::deserialize(d)?;
+        Self::try_from(m).map_err(serde::de::Error::custom)
+    }
+}

@@ -1,0 +1,619 @@
+//! [`UnitQuaternion`]: Hamilton unit quaternions (Euler parameters).
+
+use crate::{Error, Real, Result, RotationMatrix, Vector3};
+use core::ops::{Mul, MulAssign, Neg};
+
+/// A rotation as a unit quaternion `q = w + x i + y j + z k` (Hamilton: `ij = k`).
+///
+/// Conventions (DESIGN.md):
+/// - Rotations are active: `q` sends a point `p` to `q p q*`.
+/// - `b * a` applies `a` first, then `b`; [`UnitQuaternion::then`] reads in the lecture's order.
+/// - Arrays always name their order: [`from_wxyz`](Self::from_wxyz) (scalar first, as Eigen's
+///   constructor) and [`from_xyzw`](Self::from_xyzw) (scalar last, as scipy and glam).
+/// - `q` and `-q` are the same rotation, and `==` says so. The canonical form has `w > 0`, or
+///   `w = 0` and the first non-zero of `x, y, z` positive; conversions *to* other
+///   representations and printed output use it, while products keep the sign they get (so that
+///   a sequence of quaternions stays continuous).
+///
+/// The lecture's preview: "good for composition, analytical insight, sampling".
+///
+/// ```
+/// use rotkit::{UnitQuaternion, UnitVector3, Vector3};
+/// use std::f64::consts::FRAC_PI_2;
+/// let q = UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), FRAC_PI_2);
+/// let p = q * Vector3::new(0.0, 1.0, 0.0);
+/// assert!((p - Vector3::new(0.0, 0.0, 1.0)).norm() < 1e-15);
+/// ```
+#[derive(Clone, Copy, Debug)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[repr(C)]
+pub struct UnitQuaternion<T = f64> {
+    w: T,
+    x: T,
+    y: T,
+    z: T,
+}
+
+impl<T: Real> Default for UnitQuaternion<T> {
+    fn default() -> Self {
+        Self::IDENTITY
+    }
+}
+
+impl<T: Real> UnitQuaternion<T> {
+    /// The identity rotation, `1 + 0i + 0j + 0k`.
+    pub const IDENTITY: Self = Self { w: T::ONE, x: T::ZERO, y: T::ZERO, z: T::ZERO };
+
+    /// The identity rotation.
+    ///
+    /// ```
+    /// assert_eq!(rotkit::UnitQuaternion::<f64>::identity().to_wxyz(), [1.0, 0.0, 0.0, 0.0]);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn identity() -> Self {
+        Self::IDENTITY
+    }
+
+    /// From `w, x, y, z` (scalar first), normalised; any non-zero finite norm is accepted.
+    ///
+    /// ```
+    /// use rotkit::UnitQuaternion;
+    /// let q = UnitQuaternion::from_wxyz([2.0, 0.0, 0.0, 0.0]).unwrap();
+    /// assert_eq!(q, UnitQuaternion::identity());
+    /// assert!(UnitQuaternion::from_wxyz([0.0; 4]).is_err());
+    /// ```
+    pub fn from_wxyz(q: [T; 4]) -> Result<Self> {
+        Self::new_normalize(q[0], q[1], q[2], q[3])
+    }
+
+    /// From `x, y, z, w` (scalar last, as scipy's `from_quat` and glam), normalised.
+    ///
+    /// ```
+    /// use rotkit::UnitQuaternion;
+    /// let q = UnitQuaternion::from_xyzw([0.0, 0.0, 0.0, 1.0]).unwrap();
+    /// assert_eq!(q.to_wxyz(), [1.0, 0.0, 0.0, 0.0]);
+    /// ```
+    pub fn from_xyzw(q: [T; 4]) -> Result<Self> {
+        Self::new_normalize(q[3], q[0], q[1], q[2])
+    }
+
+    /// From components, normalised; an error for a zero or non-finite quaternion.
+    ///
+    /// ```
+    /// let q = rotkit::UnitQuaternion::new_normalize(0.0, 3.0, 0.0, 4.0).unwrap();
+    /// assert_eq!(q.to_wxyz(), [0.0, 0.6, 0.0, 0.8]);
+    /// ```
+    pub fn new_normalize(w: T, x: T, y: T, z: T) -> Result<Self> {
+        if !(w.is_finite() && x.is_finite() && y.is_finite() && z.is_finite()) {
+            return Err(Error::NotFinite { what: "quaternion" });
+        }
+        let s = w * w + x * x + y * y + z * z;
+        if s.is_finite() && s >= T::MIN_POSITIVE {
+            if s == T::ONE {
+                return Ok(Self { w, x, y, z });
+            }
+            let n = s.sqrt();
+            return Ok(Self { w: w / n, x: x / n, y: y / n, z: z / n });
+        }
+        let m = w.abs().max(x.abs()).max(y.abs()).max(z.abs());
+        if m == T::ZERO {
+            return Err(Error::ZeroNorm { what: "quaternion" });
+        }
+        let p = m.pow2_recip();
+        let (w, x, y, z) = (w * p, x * p, y * p, z * p);
+        let n = (w * w + x * x + y * y + z * z).sqrt();
+        Ok(Self { w: w / n, x: x / n, y: y / n, z: z / n })
+    }
+
+    /// From components the caller knows to be a unit quaternion; no check (for hot paths).
+    ///
+    /// ```
+    /// let q = rotkit::UnitQuaternion::from_wxyz_unchecked([0.0, 1.0, 0.0, 0.0]);
+    /// assert_eq!(q.x(), 1.0);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn from_wxyz_unchecked(q: [T; 4]) -> Self {
+        Self { w: q[0], x: q[1], y: q[2], z: q[3] }
+    }
+
+    /// From `x, y, z, w` the caller knows to be a unit quaternion; no check.
+    ///
+    /// ```
+    /// let q = rotkit::UnitQuaternion::from_xyzw_unchecked([0.0, 1.0, 0.0, 0.0]);
+    /// assert_eq!(q.y(), 1.0);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn from_xyzw_unchecked(q: [T; 4]) -> Self {
+        Self { w: q[3], x: q[0], y: q[1], z: q[2] }
+    }
+
+    /// `[w, x, y, z]`, with the sign as stored.
+    ///
+    /// ```
+    /// assert_eq!(rotkit::UnitQuaternion::<f64>::identity().to_wxyz(), [1.0, 0.0, 0.0, 0.0]);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn to_wxyz(self) -> [T; 4] {
+        [self.w, self.x, self.y, self.z]
+    }
+
+    /// `[x, y, z, w]`, with the sign as stored.
+    ///
+    /// ```
+    /// assert_eq!(rotkit::UnitQuaternion::<f64>::identity().to_xyzw(), [0.0, 0.0, 0.0, 1.0]);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn to_xyzw(self) -> [T; 4] {
+        [self.x, self.y, self.z, self.w]
+    }
+
+    /// The scalar part `w`.
+    ///
+    /// ```
+    /// assert_eq!(rotkit::UnitQuaternion::<f64>::identity().w(), 1.0);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn w(self) -> T {
+        self.w
+    }
+    /// The `i` component.
+    ///
+    /// ```
+    /// assert_eq!(rotkit::UnitQuaternion::<f64>::identity().x(), 0.0);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn x(self) -> T {
+        self.x
+    }
+    /// The `j` component.
+    ///
+    /// ```
+    /// assert_eq!(rotkit::UnitQuaternion::<f64>::identity().y(), 0.0);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn y(self) -> T {
+        self.y
+    }
+    /// The `k` component.
+    ///
+    /// ```
+    /// assert_eq!(rotkit::UnitQuaternion::<f64>::identity().z(), 0.0);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn z(self) -> T {
+        self.z
+    }
+    /// The vector part `(x, y, z)`.
+    ///
+    /// ```
+    /// assert_eq!(rotkit::UnitQuaternion::<f64>::identity().vector(), rotkit::Vector3::ZERO);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn vector(self) -> Vector3<T> {
+        Vector3::new(self.x, self.y, self.z)
+    }
+
+    /// The rotation by `angle` (radians, right-handed) about `axis`:
+    /// `(cos(angle/2), sin(angle/2) n)`.
+    ///
+    /// ```
+    /// use rotkit::{UnitQuaternion, UnitVector3};
+    /// let q = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), std::f64::consts::PI);
+    /// assert_eq!(q.z(), 1.0);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn from_axis_angle(axis: crate::UnitVector3<T>, angle: T) -> Self {
+        let (s, c) = (angle * T::HALF).sin_cos();
+        let n = axis.into_inner();
+        Self { w: c, x: n.x * s, y: n.y * s, z: n.z * s }
+    }
+
+    /// The quaternion negated component-wise: the same rotation, the other sign.
+    ///
+    /// ```
+    /// let q = rotkit::UnitQuaternion::<f64>::identity();
+    /// assert_eq!(q.negated().w(), -1.0);
+    /// assert_eq!(q.negated(), q); // the same rotation
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn negated(self) -> Self {
+        Self { w: -self.w, x: -self.x, y: -self.y, z: -self.z }
+    }
+
+    /// True when this is already in canonical form (`w > 0`, or `w = 0` and the first
+    /// non-zero of `x, y, z` positive).
+    ///
+    /// ```
+    /// use rotkit::UnitQuaternion;
+    /// assert!(UnitQuaternion::<f64>::identity().is_canonical());
+    /// assert!(!UnitQuaternion::<f64>::identity().negated().is_canonical());
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn is_canonical(self) -> bool {
+        if self.w != T::ZERO {
+            return self.w > T::ZERO;
+        }
+        if self.x != T::ZERO {
+            return self.x > T::ZERO;
+        }
+        if self.y != T::ZERO {
+            return self.y > T::ZERO;
+        }
+        self.z > T::ZERO
+    }
+
+    /// The canonical representative of this rotation (`w > 0`, or `w = 0` and the first
+    /// non-zero of `x, y, z` positive). Negative zeros become positive zeros.
+    ///
+    /// ```
+    /// use rotkit::UnitQuaternion;
+    /// let q = UnitQuaternion::from_wxyz([-0.6, 0.0, 0.8, 0.0]).unwrap();
+    /// assert_eq!(q.canonical().to_wxyz(), [0.6, 0.0, -0.8, 0.0]);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn canonical(self) -> Self {
+        let q = if self.is_canonical() { self } else { self.negated() };
+        // `+ 0` turns -0 into +0 so printed output never shows "-0".
+        Self { w: q.w + T::ZERO, x: q.x + T::ZERO, y: q.y + T::ZERO, z: q.z + T::ZERO }
+    }
+
+    /// The inverse rotation, the conjugate `w - x i - y j - z k`.
+    ///
+    /// ```
+    /// use rotkit::{UnitQuaternion, UnitVector3};
+    /// let q = UnitQuaternion::from_axis_angle(UnitVector3::y_axis(), 0.3);
+    /// assert!((q.inverse() * q).angle() < 1e-16);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn inverse(self) -> Self {
+        Self { w: self.w, x: -self.x, y: -self.y, z: -self.z }
+    }
+
+    /// The Hamilton product `self * rhs`: apply `rhs` first, then `self`.
+    ///
+    /// ```
+    /// use rotkit::UnitQuaternion;
+    /// let i = UnitQuaternion::from_wxyz([0.0, 1.0, 0.0, 0.0]).unwrap();
+    /// let j = UnitQuaternion::from_wxyz([0.0, 0.0, 1.0, 0.0]).unwrap();
+    /// assert_eq!(i.mul_quat(j).to_wxyz(), [0.0, 0.0, 0.0, 1.0]); // ij = k
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn mul_quat(self, r: Self) -> Self {
+        let q = self;
+        Self {
+            w: q.w * r.w - q.x * r.x - q.y * r.y - q.z * r.z,
+            x: q.w * r.x + q.x * r.w + q.y * r.z - q.z * r.y,
+            y: q.w * r.y - q.x * r.z + q.y * r.w + q.z * r.x,
+            z: q.w * r.z + q.x * r.y - q.y * r.x + q.z * r.w,
+        }
+    }
+
+    /// `self` first, then `next`: the lecture's `{self; next}`, equal to `next * self`.
+    ///
+    /// ```
+    /// use rotkit::{UnitQuaternion, UnitVector3};
+    /// let a = UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), 0.5);
+    /// let b = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 1.0);
+    /// assert_eq!(a.then(b).to_wxyz(), (b * a).to_wxyz());
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn then(self, next: Self) -> Self {
+        next.mul_quat(self)
+    }
+
+    /// Rotates a point (or free vector): `q p q*`, by `t = 2 v x p`, `p + w t + v x t`
+    /// (15 multiply-adds).
+    ///
+    /// ```
+    /// use rotkit::{UnitQuaternion, UnitVector3, Vector3};
+    /// let q = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), std::f64::consts::FRAC_PI_2);
+    /// let p = q.rotate(Vector3::X);
+    /// assert!((p - Vector3::Y).norm() < 1e-15);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn rotate(self, p: Vector3<T>) -> Vector3<T> {
+        let v = self.vector();
+        let t = v.cross(p);
+        let t = t + t;
+        p + t * self.w + v.cross(t)
+    }
+
+    /// Rotates every point of a slice in place (a batch kernel).
+    ///
+    /// ```
+    /// use rotkit::{UnitQuaternion, UnitVector3, Vector3};
+    /// let q = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), std::f64::consts::PI);
+    /// let mut pts = [Vector3::X, Vector3::Y];
+    /// q.rotate_slice(&mut pts);
+    /// assert!((pts[0] + Vector3::X).norm() < 1e-15);
+    /// ```
+    pub fn rotate_slice(self, points: &mut [Vector3<T>]) {
+        // Through the matrix: 9 multiply-adds a point instead of 15, once 27 are paid.
+        self.to_rotation_matrix().rotate_slice(points);
+    }
+
+    /// The dot product of the two quaternions as 4-vectors (`cos` of half the angle between
+    /// the rotations, up to sign).
+    ///
+    /// ```
+    /// let q = rotkit::UnitQuaternion::<f64>::identity();
+    /// assert_eq!(q.dot(q.negated()), -1.0);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn dot(self, o: Self) -> T {
+        self.w * o.w + self.x * o.x + self.y * o.y + self.z * o.z
+    }
+
+    /// The rotation angle in `[0, pi]`, as `2 atan2(|v|, |w|)` (accurate at every angle, unlike
+    /// `2 acos(w)`).
+    ///
+    /// ```
+    /// use rotkit::{UnitQuaternion, UnitVector3};
+    /// let q: UnitQuaternion = UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), 1e-10);
+    /// assert!((q.angle() - 1e-10).abs() < 1e-25);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn angle(self) -> T {
+        T::TWO * self.vector().norm().atan2(self.w.abs())
+    }
+
+    /// The angle of the rotation that takes `self` to `other`, in `[0, pi]`.
+    ///
+    /// Computed as `4 atan2(|q1 - q2|, |q1 + q2|)` after aligning signs, which keeps full
+    /// relative accuracy for nearly equal rotations (an `acos` of the dot product loses about
+    /// 1e-8 rad there).
+    ///
+    /// ```
+    /// use rotkit::{UnitQuaternion, UnitVector3};
+    /// let a: UnitQuaternion = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 0.25);
+    /// let b = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 0.25 + 1e-12);
+    /// let exact = (0.25 + 1e-12) - 0.25; // the angles as stored differ by this
+    /// assert!((a.angle_to(b) - exact).abs() < 1e-16);
+    /// ```
+    #[must_use]
+    pub fn angle_to(self, other: Self) -> T {
+        let o = if self.dot(other) < T::ZERO { other.negated() } else { other };
+        let d = [self.w - o.w, self.x - o.x, self.y - o.y, self.z - o.z];
+        let s = [self.w + o.w, self.x + o.x, self.y + o.y, self.z + o.z];
+        let n = |a: [T; 4]| (a[0] * a[0] + a[1] * a[1] + a[2] * a[2] + a[3] * a[3]).sqrt();
+        T::TWO * T::TWO * n(d).atan2(n(s))
+    }
+
+    /// The same rotation expressed in another frame: with `self` the rotation `^B R` written in
+    /// frame B and `a_b` the rotation `^A_B R`, returns `^A R = ^A_B R ^B R ^B_A R`.
+    ///
+    /// ```
+    /// use rotkit::{UnitQuaternion, UnitVector3, Vector3};
+    /// // A rotation about B's z axis, with B's z axis along A's y axis.
+    /// let rot_b = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 0.4);
+    /// let a_b = UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), -std::f64::consts::FRAC_PI_2);
+    /// let rot_a = rot_b.in_frame(a_b);
+    /// let expected = UnitQuaternion::from_axis_angle(UnitVector3::y_axis(), 0.4);
+    /// assert!(rot_a.angle_to(expected) < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn in_frame(self, a_b: Self) -> Self {
+        a_b * self * a_b.inverse()
+    }
+
+    /// Component-wise conversion to another scalar type, renormalised.
+    ///
+    /// ```
+    /// let q: rotkit::UnitQuaternion<f32> = rotkit::UnitQuaternion::<f64>::identity().cast();
+    /// assert_eq!(q.w(), 1.0f32);
+    /// ```
+    #[must_use]
+    pub fn cast<U: Real>(self) -> UnitQuaternion<U> {
+        let c = |t: T| U::from_f64(t.to_f64());
+        UnitQuaternion::new_normalize(c(self.w), c(self.x), c(self.y), c(self.z))
+            .unwrap_or(UnitQuaternion::IDENTITY)
+    }
+
+    /// The rotation matrix, `R = I + 2 w [v]x + 2 [v]x^2` expanded
+    /// (`r11 = 1 - 2(y^2 + z^2)`, `r12 = 2(xy - wz)`, ...).
+    ///
+    /// ```
+    /// use rotkit::{UnitQuaternion, UnitVector3};
+    /// let q = UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), std::f64::consts::FRAC_PI_2);
+    /// let r = q.to_rotation_matrix().to_rows();
+    /// assert!((r[2][1] - 1.0).abs() < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn to_rotation_matrix(self) -> RotationMatrix<T> {
+        let Self { w, x, y, z } = self;
+        let (x2, y2, z2) = (x + x, y + y, z + z);
+        let (xx, yy, zz) = (x * x2, y * y2, z * z2);
+        let (xy, xz, yz) = (x * y2, x * z2, y * z2);
+        let (wx, wy, wz) = (w * x2, w * y2, w * z2);
+        let one = T::ONE;
+        RotationMatrix::from_rows_unchecked([
+            [one - (yy + zz), xy - wz, xz + wy],
+            [xy + wz, one - (xx + zz), yz - wx],
+            [xz - wy, yz + wx, one - (xx + yy)],
+        ])
+    }
+
+    /// The quaternion of a rotation matrix: Shepperd's method (1978), which branches on the
+    /// largest of `tr R, r11, r22, r33` so that the square root is always of a number at
+    /// least 1 and the divisions are well conditioned; renormalised, canonical.
+    ///
+    /// ```
+    /// use rotkit::{RotationMatrix, UnitQuaternion};
+    /// let r = RotationMatrix::from_rows([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]]).unwrap();
+    /// let q = UnitQuaternion::from_rotation_matrix(&r);
+    /// let h = std::f64::consts::FRAC_1_SQRT_2;
+    /// assert!((q.w() - h).abs() < 1e-15 && (q.x() - h).abs() < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn from_rotation_matrix(r: &RotationMatrix<T>) -> Self {
+        let m = r.to_rows();
+        let (m11, m22, m33) = (m[0][0], m[1][1], m[2][2]);
+        let one = T::ONE;
+        let (w, x, y, z);
+        // 4 * (the chosen component)^2, then the other three times 4 * that component.
+        if m11 + m22 + m33 >= m11.max(m22).max(m33) {
+            let t = one + m11 + m22 + m33;
+            let s = t.sqrt();
+            let k = T::HALF / s;
+            w = s * T::HALF;
+            x = (m[2][1] - m[1][2]) * k;
+            y = (m[0][2] - m[2][0]) * k;
+            z = (m[1][0] - m[0][1]) * k;
+        } else if m11 >= m22 && m11 >= m33 {
+            let t = one + m11 - m22 - m33;
+            let s = t.sqrt();
+            let k = T::HALF / s;
+            x = s * T::HALF;
+            w = (m[2][1] - m[1][2]) * k;
+            y = (m[0][1] + m[1][0]) * k;
+            z = (m[0][2] + m[2][0]) * k;
+        } else if m22 >= m33 {
+            let t = one - m11 + m22 - m33;
+            let s = t.sqrt();
+            let k = T::HALF / s;
+            y = s * T::HALF;
+            w = (m[0][2] - m[2][0]) * k;
+            x = (m[0][1] + m[1][0]) * k;
+            z = (m[1][2] + m[2][1]) * k;
+        } else {
+            let t = one - m11 - m22 + m33;
+            let s = t.sqrt();
+            let k = T::HALF / s;
+            z = s * T::HALF;
+            w = (m[1][0] - m[0][1]) * k;
+            x = (m[0][2] + m[2][0]) * k;
+            y = (m[1][2] + m[2][1]) * k;
+        }
+        // The matrix is orthonormal to rounding, so the norm is 1 to rounding: renormalise.
+        let n = (w * w + x * x + y * y + z * z).sqrt();
+        Self { w: w / n, x: x / n, y: y / n, z: z / n }.canonical()
+    }
+}
+
+impl<T: Real> Mul for UnitQuaternion<T> {
+    type Output = Self;
+    /// The Hamilton product: `b * a` applies `a` first.
+    #[inline]
+    fn mul(self, rhs: Self) -> Self {
+        self.mul_quat(rhs)
+    }
+}
+
+impl<T: Real> MulAssign for UnitQuaternion<T> {
+    #[inline]
+    fn mul_assign(&mut self, rhs: Self) {
+        *self = self.mul_quat(rhs);
+    }
+}
+
+impl<T: Real> Mul<Vector3<T>> for UnitQuaternion<T> {
+    type Output = Vector3<T>;
+    #[inline]
+    fn mul(self, p: Vector3<T>) -> Vector3<T> {
+        self.rotate(p)
+    }
+}
+
+impl<T: Real> Neg for UnitQuaternion<T> {
+    type Output = Self;
+    /// The other sign of the same rotation.
+    #[inline]
+    fn neg(self) -> Self {
+        self.negated()
+    }
+}
+
+/// Equality of rotations: `q == r` when they are equal component-wise or `q == -r`.
+impl<T: Real> PartialEq for UnitQuaternion<T> {
+    fn eq(&self, o: &Self) -> bool {
+        (self.w == o.w && self.x == o.x && self.y == o.y && self.z == o.z)
+            || (self.w == -o.w && self.x == -o.x && self.y == -o.y && self.z == -o.z)
+    }
+}
+
+impl<T: Real> TryFrom<[T; 4]> for UnitQuaternion<T> {
+    type Error = Error;
+    /// Interprets the array as `[w, x, y, z]` (scalar first); see also `from_xyzw`.
+    fn try_from(a: [T; 4]) -> Result<Self> {
+        Self::from_wxyz(a)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl<'de, T: Real + serde::Deserialize<'de>> serde::Deserialize<'de> for UnitQuaternion<T> {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> core::result::Result<Self, D::Error> {
+        #[derive(serde::Deserialize)]
+        struct Raw<T> {
+            w: T,
+            x: T,
+            y: T,
+            z: T,
+        }
+        let r = Raw::<T>::deserialize(d)?;
+        Self::new_normalize(r.w, r.x, r.y, r.z).map_err(serde::de::Error::custom)
+    }
+}
+
+#[cfg(feature = "approx")]
+mod approx_impl {
+    use super::UnitQuaternion;
+    use crate::Real;
+    use approx::{AbsDiffEq, RelativeEq, UlpsEq};
+
+    // The smaller of the comparisons against `o` and `-o`: q and -q are one rotation.
+    fn either_sign<T: Real>(a: &UnitQuaternion<T>, o: &UnitQuaternion<T>, f: impl Fn(&[T; 4], &[T; 4]) -> bool) -> bool {
+        f(&a.to_wxyz(), &o.to_wxyz()) || f(&a.to_wxyz(), &o.negated().to_wxyz())
+    }
+
+    macro_rules! impl_approx {
+        ($t:ty) => {
+            impl AbsDiffEq for UnitQuaternion<$t> {
+                type Epsilon = $t;
+                fn default_epsilon() -> $t {
+                    <$t>::EPSILON
+                }
+                fn abs_diff_eq(&self, o: &Self, eps: $t) -> bool {
+                    either_sign(self, o, |a, b| a.abs_diff_eq(b, eps))
+                }
+            }
+            impl RelativeEq for UnitQuaternion<$t> {
+                fn default_max_relative() -> $t {
+                    <$t>::EPSILON
+                }
+                fn relative_eq(&self, o: &Self, eps: $t, rel: $t) -> bool {
+                    either_sign(self, o, |a, b| a.relative_eq(b, eps, rel))
+                }
+            }
+            impl UlpsEq for UnitQuaternion<$t> {
+                fn default_max_ulps() -> u32 {
+                    4
+                }
+                fn ulps_eq(&self, o: &Self, eps: $t, ulps: u32) -> bool {
+                    either_sign(self, o, |a, b| a.ulps_eq(b, eps, ulps))
+                }
+            }
+        };
+    }
+    impl_approx!(f64);
+    impl_approx!(f32);
+}

@@ -1,0 +1,168 @@
+//! [`RotationVector`]: `v = theta n`, the exponential coordinates of a rotation.
+
+use crate::{AxisAngle, Error, Real, Result, UnitQuaternion, UnitVector3, Vector3};
+
+/// A rotation as the vector `v = theta n` (exponential coordinates, scipy's "rotvec").
+///
+/// Any finite vector is a rotation (lengths above pi wrap); conversions *to* a rotation vector
+/// give `|v| <= pi`. At `v = 0` it is the identity, with no special case.
+///
+/// ```
+/// use rotkit::{RotationVector, Vector3};
+/// let v: RotationVector = RotationVector::new(Vector3::new(0.0, 0.0, 0.5))?;
+/// let q = v.to_quaternion();
+/// assert!((q.angle() - 0.5).abs() < 1e-16);
+/// # Ok::<(), rotkit::Error>(())
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[repr(transparent)]
+pub struct RotationVector<T = f64>(Vector3<T>);
+
+impl<T: Real> RotationVector<T> {
+    /// From a vector; an error if it is not finite.
+    ///
+    /// ```
+    /// use rotkit::{RotationVector, Vector3};
+    /// assert!(RotationVector::new(Vector3::new(f64::INFINITY, 0.0, 0.0)).is_err());
+    /// ```
+    pub fn new(v: Vector3<T>) -> Result<Self> {
+        if v.is_finite() {
+            Ok(Self(v))
+        } else {
+            Err(Error::NotFinite { what: "rotation vector" })
+        }
+    }
+
+    /// From a vector the caller knows to be finite.
+    ///
+    /// ```
+    /// let v = rotkit::RotationVector::new_unchecked(rotkit::Vector3::new(0.1, 0.0, 0.0));
+    /// assert_eq!(v.vector().x, 0.1);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn new_unchecked(v: Vector3<T>) -> Self {
+        Self(v)
+    }
+
+    /// The identity, `v = 0`.
+    ///
+    /// ```
+    /// assert_eq!(rotkit::RotationVector::<f64>::identity().angle(), 0.0);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn identity() -> Self {
+        Self(Vector3::ZERO)
+    }
+
+    /// The vector `theta n`.
+    ///
+    /// ```
+    /// assert_eq!(rotkit::RotationVector::<f64>::identity().vector(), rotkit::Vector3::ZERO);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn vector(&self) -> Vector3<T> {
+        self.0
+    }
+
+    /// The angle `|v|`.
+    ///
+    /// ```
+    /// let v = rotkit::RotationVector::new(rotkit::Vector3::new(0.0, 3.0, 4.0))?;
+    /// assert_eq!(v.angle(), 5.0);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn angle(&self) -> T {
+        self.0.norm()
+    }
+
+    /// The quaternion `(cos(t/2), (sin(t/2) / t) v)` with `t = |v|` (the limit `1/2` at `t = 0`);
+    /// the exponential map.
+    ///
+    /// ```
+    /// let v = rotkit::RotationVector::new(rotkit::Vector3::new(1e-20, 0.0, 0.0))?;
+    /// assert_eq!(v.to_quaternion().x(), 5e-21);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[must_use]
+    pub fn to_quaternion(&self) -> UnitQuaternion<T> {
+        let t = self.0.norm();
+        let half = t * T::HALF;
+        let (s, c) = half.sin_cos();
+        let k = if t == T::ZERO { T::HALF } else { s / t };
+        let v = self.0 * k;
+        UnitQuaternion::from_wxyz_unchecked([c, v.x, v.y, v.z])
+    }
+
+    /// The rotation vector of a quaternion (the logarithm), `|v| <= pi`: with the canonical sign
+    /// (`w >= 0`), `t = 2 atan2(|u|, w)` and `v = (t / |u|) u`, or `(2 / w) u` when `|u| = 0`: no
+    /// Taylor branch, about 1.3 eps everywhere.
+    ///
+    /// ```
+    /// use rotkit::{RotationVector, UnitQuaternion, UnitVector3};
+    /// let q: UnitQuaternion = UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), 3.0);
+    /// assert!((RotationVector::from_quaternion(q).vector().x - 3.0).abs() < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn from_quaternion(q: UnitQuaternion<T>) -> Self {
+        let q = q.canonical();
+        let u = q.vector();
+        let n = u.norm();
+        let k = if n == T::ZERO { T::TWO / q.w() } else { T::TWO * n.atan2(q.w()) / n };
+        Self(u * k)
+    }
+
+    /// The axis-angle form: `(v / |v|, |v|)`, no axis at `v = 0`.
+    ///
+    /// ```
+    /// let v = rotkit::RotationVector::new(rotkit::Vector3::new(0.0, 0.0, -2.0))?;
+    /// let aa = v.to_axis_angle();
+    /// assert_eq!((aa.axis().unwrap().z(), aa.angle()), (-1.0, 2.0));
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[must_use]
+    pub fn to_axis_angle(&self) -> AxisAngle<T> {
+        match UnitVector3::from_vector(self.0) {
+            Ok(n) => AxisAngle::new(n, self.0.norm()),
+            Err(_) => AxisAngle::identity(),
+        }
+    }
+
+    /// The inverse, `-v`.
+    ///
+    /// ```
+    /// let v = rotkit::RotationVector::new(rotkit::Vector3::new(0.1, 0.0, 0.0))?;
+    /// assert_eq!(v.inverse().vector().x, -0.1);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn inverse(&self) -> Self {
+        Self(-self.0)
+    }
+}
+
+impl<T: Real> TryFrom<Vector3<T>> for RotationVector<T> {
+    type Error = Error;
+    fn try_from(v: Vector3<T>) -> Result<Self> {
+        Self::new(v)
+    }
+}
+
+impl<T: Real> From<RotationVector<T>> for Vector3<T> {
+    fn from(v: RotationVector<T>) -> Self {
+        v.0
+    }
+}
+
+#[cfg(feature = "serde")]
+impl<'de, T: Real + serde::Deserialize<'de>> serde::Deserialize<'de> for RotationVector<T> {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> core::result::Result<Self, D::Error> {
+        Self::new(Vector3::<T>::deserialize(d)?).map_err(serde::de::Error::custom)
+    }
+}
