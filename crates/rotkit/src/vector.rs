@@ -126,7 +126,7 @@ impl<T: Real> Vector3<T> {
     /// ```
     /// use rotkit::Vector3;
     /// assert_eq!(Vector3::new(1.0, 2.0, 2.0).norm(), 3.0);
-    /// assert!((Vector3::new(3e200, 4e200, 0.0).norm() / 5e200 - 1.0).abs() < 1e-15);
+    /// assert!((Vector3::new(3e200_f64, 4e200, 0.0).norm() / 5e200 - 1.0).abs() < 1e-15);
     /// ```
     #[inline]
     #[must_use]
