@@ -1,1 +1,257 @@
-fn main() {}
+//! `rot`: the rotkit command-line tool.
+
+mod output;
+mod records;
+mod repr;
+mod tour;
+
+use clap::{Args, Parser, Subcommand};
+use output::Format;
+use records::{RecordError, parse_record, tokens};
+use repr::{ReadOptions, Repr};
+use std::io::{self, BufRead, BufWriter, Write};
+use std::process::ExitCode;
+
+/// How many bad records are described in full before the rest are only counted.
+const MAX_REPORTED: usize = 20;
+
+#[derive(Parser)]
+#[command(
+    name = "rot",
+    version,
+    about = "Represent rotations: convert between axis-angle, rotation vectors, MRPs, matrices and quaternions.",
+    long_about = "Represent rotations: convert between axis-angle, rotation vectors, MRPs, matrices and \
+                  quaternions, exactly (every printed number parses back to the same f64).\n\n\
+                  Run `rot` with no arguments for a short tour, `rot convert --help` for the converter."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Convert rotations from one representation to others.
+    Convert(ConvertArgs),
+    /// Print the tour: the lecture's example in every representation (also the default).
+    Tour,
+}
+
+#[derive(Args)]
+#[command(after_long_help = CONVERT_HELP)]
+struct ConvertArgs {
+    /// Input representation: quat (w x y z), quat-xyzw (x y z w), matrix (9 numbers,
+    /// row-major), axis-angle (nx ny nz angle), rotvec (3), mrp (3).
+    #[arg(long, value_name = "REPR")]
+    from: Repr,
+    /// Output representations, comma-separated, printed in this order; `all` for every one.
+    #[arg(long, value_name = "REPR[,REPR...]", value_delimiter = ',', required = true, value_parser = parse_to)]
+    to: Vec<ToRepr>,
+    /// Angles in degrees (the axis-angle angle, the rotation vector's length), in and out.
+    #[arg(long)]
+    degrees: bool,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    format: Format,
+    /// Accept any matrix with positive determinant and use its nearest rotation (by default a
+    /// matrix must be orthonormal to 1e-6).
+    #[arg(long)]
+    orthonormalize: bool,
+    /// One rotation's numbers; without them, rotations are read from stdin, one per line.
+    #[arg(value_name = "NUMBERS", allow_negative_numbers = true)]
+    numbers: Vec<String>,
+}
+
+const CONVERT_HELP: &str = "\
+Input: numbers on the command line are one rotation. Without them, stdin holds one rotation per
+line, numbers separated by spaces and/or commas; blank lines and lines starting with '#' are
+skipped.
+
+Checks: a quaternion of any non-zero finite norm is normalised; a zero quaternion or axis is an
+error (the identity may be written `0 0 0 0` in axis-angle form, as rot prints it). A matrix must
+be orthonormal with determinant +1 to within 1e-6 (largest entry of |R^T R - I|) and is then
+replaced by its nearest rotation; --orthonormalize accepts any matrix with positive determinant.
+Non-finite numbers and wrong counts are errors.
+
+Output: one line per input record, in input order; canonical forms (quaternion w > 0, axis-angle
+angle in [0, pi], |rotvec| <= pi, |mrp| <= 1). Every number parses back to the same f64.
+
+Errors: a bad record is reported on stderr with its line and field, and the exit status is 2.
+Output stops at the first bad record, so that line i of the output is always record i of the
+input and nothing is ever dropped or reordered; the rest of the input is still checked and
+every bad record is reported (the first 20 in full), so one run finds them all.
+
+Examples:
+  rot convert --from axis-angle --to quat,matrix 1 0 0 90 --degrees
+  rot convert --from quat --to rotvec --format json < quats.txt";
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum ToRepr {
+    One(Repr),
+    All,
+}
+
+fn parse_to(s: &str) -> Result<ToRepr, String> {
+    if s == "all" {
+        Ok(ToRepr::All)
+    } else {
+        s.parse().map(ToRepr::One)
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        None | Some(Command::Tour) => tour::print().map(|()| ExitCode::SUCCESS),
+        Some(Command::Convert(args)) => convert(args),
+    };
+    match result {
+        Ok(code) => code,
+        // A closed pipe (`rot ... | head`) is a normal way to stop.
+        Err(e) if e.kind() == io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("rot: {e}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+fn convert(args: ConvertArgs) -> io::Result<ExitCode> {
+    let mut reprs = Vec::new();
+    for t in &args.to {
+        match t {
+            ToRepr::One(r) => reprs.push(*r),
+            ToRepr::All => reprs.extend(repr::ALL),
+        }
+    }
+    let opts = ReadOptions {
+        degrees: args.degrees,
+        orthonormalize: args.orthonormalize,
+    };
+    let stdout = io::stdout();
+    let mut out = BufWriter::with_capacity(1 << 16, stdout.lock());
+    let mut conv = Converter::new(args.from, reprs, opts, args.format, args.degrees);
+    if args.format == Format::Csv {
+        writeln!(out, "{}", output::csv_header(&conv.to, args.degrees))?;
+    }
+
+    if !args.numbers.is_empty() {
+        let joined = args.numbers.join(" ");
+        let toks = tokens(&joined).into_iter().flatten();
+        let r = conv.record(0, toks, &mut out);
+        out.flush()?;
+        return Ok(match r? {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("rot: {e}");
+                ExitCode::from(2)
+            }
+        });
+    }
+
+    let stdin = io::stdin();
+    let mut input = stdin.lock();
+    let mut line = String::new();
+    let mut n = 0;
+    let mut bad = 0usize;
+    loop {
+        line.clear();
+        match input.read_line(&mut line) {
+            Ok(0) => break,
+            Ok(_) => {}
+            Err(e) if e.kind() == io::ErrorKind::InvalidData => {
+                n += 1;
+                report(
+                    &mut bad,
+                    &RecordError {
+                        line: n,
+                        field: None,
+                        message: "not valid UTF-8".into(),
+                    },
+                );
+                // Skip the rest of the bad line.
+                let mut skip = Vec::new();
+                input.read_until(b'\n', &mut skip)?;
+                continue;
+            }
+            Err(e) => return Err(e),
+        }
+        n += 1;
+        let Some(toks) = tokens(&line) else { continue };
+        if bad > 0 {
+            // Past a bad record nothing more is written; keep checking to report every error.
+            if let Err(e) = parse_record(conv.from, n, toks, conv.opts, &mut conv.numbers) {
+                report(&mut bad, &e);
+            }
+            continue;
+        }
+        if let Err(e) = conv.record(n, toks, &mut out)? {
+            report(&mut bad, &e);
+        }
+    }
+    out.flush()?;
+    if bad > MAX_REPORTED {
+        eprintln!(
+            "rot: {} more bad records not shown ({bad} in all)",
+            bad - MAX_REPORTED
+        );
+    }
+    if bad > 0 {
+        eprintln!("rot: output stops before the first bad record; {bad} bad record(s)");
+        return Ok(ExitCode::from(2));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn report(bad: &mut usize, e: &RecordError) {
+    *bad += 1;
+    if *bad <= MAX_REPORTED {
+        eprintln!("rot: {e}");
+    }
+}
+
+/// The per-record work of `rot convert`, with its reusable buffers.
+struct Converter {
+    from: Repr,
+    to: Vec<Repr>,
+    opts: ReadOptions,
+    format: Format,
+    degrees: bool,
+    numbers: Vec<f64>,
+    values: Vec<f64>,
+    ryu: ryu::Buffer,
+}
+
+impl Converter {
+    fn new(from: Repr, to: Vec<Repr>, opts: ReadOptions, format: Format, degrees: bool) -> Self {
+        Self {
+            from,
+            to,
+            opts,
+            format,
+            degrees,
+            numbers: Vec::new(),
+            values: Vec::new(),
+            ryu: ryu::Buffer::new(),
+        }
+    }
+
+    /// Converts and writes one record; the outer error is I/O, the inner a bad record.
+    fn record<'a>(
+        &mut self,
+        line: usize,
+        toks: impl Iterator<Item = &'a str>,
+        out: &mut impl Write,
+    ) -> io::Result<Result<(), RecordError>> {
+        let rot = match parse_record(self.from, line, toks, self.opts, &mut self.numbers) {
+            Ok(r) => r,
+            Err(e) => return Ok(Err(e)),
+        };
+        self.values.clear();
+        for &r in &self.to {
+            rot.write_numbers(r, self.degrees, &mut self.values);
+        }
+        output::write_record(out, self.format, &self.to, &self.values, &mut self.ryu)?;
+        Ok(Ok(()))
+    }
+}
