@@ -40,7 +40,10 @@ impl fmt::Display for Constraint {
                 write!(f, "column {column} has length {norm} instead of 1")
             }
             Constraint::Orthogonal { first, second, dot } => {
-                write!(f, "columns {first} and {second} have dot product {dot} instead of 0")
+                write!(
+                    f,
+                    "columns {first} and {second} have dot product {dot} instead of 0"
+                )
             }
         }
     }
@@ -95,6 +98,16 @@ pub enum Error {
         /// The largest deviation of the last row from its required value.
         deviation: f64,
     },
+    /// An Euler-angle sequence is not one of the 12 (or 24 with the frame).
+    InvalidSequence {
+        /// What is wrong with it.
+        reason: &'static str,
+    },
+    /// Euler angle rates are not defined at gimbal lock (or overflow next to it).
+    GimbalLock {
+        /// The middle angle, radians.
+        middle: f64,
+    },
     /// A slice or record had the wrong number of elements.
     WrongLength {
         /// What was being read.
@@ -111,7 +124,12 @@ impl fmt::Display for Error {
         match *self {
             Error::NotFinite { what } => write!(f, "{what} contains a non-finite number"),
             Error::ZeroNorm { what } => write!(f, "{what} has zero length; it has no direction"),
-            Error::NotOrthonormal { deviation, tolerance, constraint, determinant } => write!(
+            Error::NotOrthonormal {
+                deviation,
+                tolerance,
+                constraint,
+                determinant,
+            } => write!(
                 f,
                 "matrix is not a rotation: {constraint}; largest entry of |R^T R - I| is {deviation:.3e} \
                  (tolerance {tolerance:.1e}), determinant {determinant}"
@@ -128,7 +146,20 @@ impl fmt::Display for Error {
                 f,
                 "matrix is not homogeneous: its last row differs from (0, .., 0, 1) by {deviation:.3e}"
             ),
-            Error::WrongLength { what, expected, got } => {
+            Error::InvalidSequence { reason } => write!(
+                f,
+                "invalid Euler sequence: {reason} (for example \"ZYZ\" intrinsic or \"zyz\" extrinsic)"
+            ),
+            Error::GimbalLock { middle } => write!(
+                f,
+                "Euler angle rates are not defined at gimbal lock (middle angle {middle} rad): \
+                 the angular velocity does not determine the outer rates there"
+            ),
+            Error::WrongLength {
+                what,
+                expected,
+                got,
+            } => {
                 write!(f, "{what} needs {expected} numbers, got {got}")
             }
         }

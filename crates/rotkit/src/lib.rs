@@ -60,7 +60,9 @@
 #![warn(missing_docs)]
 
 #[cfg(not(any(feature = "std", feature = "libm")))]
-compile_error!("rotkit needs either the `std` feature (default) or the `libm` feature for its maths");
+compile_error!(
+    "rotkit needs either the `std` feature (default) or the `libm` feature for its maths"
+);
 
 pub mod error;
 mod interop;
@@ -74,7 +76,10 @@ pub use error::{Constraint, Error, Result};
 pub use matrix3::Matrix3;
 pub use scalar::Real;
 pub use spatial::differential::AngularVelocity;
-pub use spatial::{AxisAngle, Mrp, Rotation, RotationMatrix, RotationVector, UnitQuaternion};
+pub use spatial::{
+    Axis, AxisAngle, EulerAngles, EulerConvention, Frame, GimbalLock, Mrp, Rotation,
+    RotationMatrix, RotationVector, Sequence, UnitQuaternion, VelocityFrame,
+};
 pub use vector::{UnitVector3, Vector3};
 
 /// Everything a typical user needs, in one `use rotkit::prelude::*`.

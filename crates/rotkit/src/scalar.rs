@@ -51,6 +51,9 @@ pub trait Real:
     const HALF: Self;
     /// The double (or single) nearest pi.
     const PI: Self;
+    /// `pi - PI` rounded: with [`Real::PI`] it gives pi to twice the working precision
+    /// (for exact range reduction of angles).
+    const PI_LO: Self;
     /// The unit roundoff times two: `2^-52` for f64, `2^-23` for f32 (DESIGN.md's `eps`).
     const EPSILON: Self;
     /// The largest finite value.
@@ -114,13 +117,14 @@ pub trait Real:
 }
 
 macro_rules! impl_real {
-    ($t:ident, $bits:ty, $mant:expr, $emask:expr, $libm_sqrt:ident, $libm_sin:ident, $libm_cos:ident, $libm_atan2:ident, $libm_hypot:ident) => {
+    ($t:ident, $pilo:expr, $bits:ty, $mant:expr, $emask:expr, $libm_sqrt:ident, $libm_sin:ident, $libm_cos:ident, $libm_atan2:ident, $libm_hypot:ident) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
             const TWO: Self = 2.0;
             const HALF: Self = 0.5;
             const PI: Self = core::$t::consts::PI;
+            const PI_LO: Self = $pilo;
             const EPSILON: Self = $t::EPSILON;
             const MAX: Self = $t::MAX;
             const MIN_POSITIVE: Self = $t::MIN_POSITIVE;
@@ -225,5 +229,27 @@ macro_rules! impl_real {
     };
 }
 
-impl_real!(f64, u64, 52, 0x7ff, sqrt, sin, cos, atan2, hypot);
-impl_real!(f32, u32, 23, 0xff, sqrtf, sinf, cosf, atan2f, hypotf);
+impl_real!(
+    f64,
+    1.224_646_799_147_353_2e-16,
+    u64,
+    52,
+    0x7ff,
+    sqrt,
+    sin,
+    cos,
+    atan2,
+    hypot
+);
+impl_real!(
+    f32,
+    -8.742_278e-8,
+    u32,
+    23,
+    0xff,
+    sqrtf,
+    sinf,
+    cosf,
+    atan2f,
+    hypotf
+);

@@ -11,6 +11,7 @@
 
 pub mod axis_angle;
 pub mod differential;
+pub mod euler;
 pub mod matrix;
 pub mod mrp;
 pub mod quaternion;
@@ -18,6 +19,7 @@ pub mod rotation_vector;
 
 use crate::{Real, Vector3};
 pub use axis_angle::AxisAngle;
+pub use euler::{Axis, EulerAngles, EulerConvention, Frame, GimbalLock, Sequence, VelocityFrame};
 pub use matrix::RotationMatrix;
 pub use mrp::Mrp;
 pub use quaternion::UnitQuaternion;

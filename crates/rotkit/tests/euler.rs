@@ -1,0 +1,380 @@
+//! Euler angles: every convention, the lecture's ZYZ forms, gimbal lock, rates.
+
+use rotkit::{
+    EulerAngles, EulerConvention, Frame, GimbalLock, Rotation, RotationMatrix, RotationVector,
+    Sequence, UnitQuaternion, Vector3, VelocityFrame,
+};
+use std::f64::consts::{FRAC_PI_2, PI};
+
+const EPS: f64 = f64::EPSILON;
+
+// splitmix64: deterministic inputs without a dependency.
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.next()
+    }
+    fn quaternion(&mut self) -> UnitQuaternion {
+        loop {
+            let v = [
+                self.range(-1.0, 1.0),
+                self.range(-1.0, 1.0),
+                self.range(-1.0, 1.0),
+                self.range(-1.0, 1.0),
+            ];
+            let n: f64 = v.iter().map(|x| x * x).sum();
+            if n > 0.01 && n <= 1.0 {
+                return UnitQuaternion::from_wxyz(v).unwrap();
+            }
+        }
+    }
+}
+
+fn middle_range(c: EulerConvention) -> (f64, f64) {
+    if c.sequence.is_proper() {
+        (0.0, PI)
+    } else {
+        (-FRAC_PI_2, FRAC_PI_2)
+    }
+}
+
+/// The lecture's closed form of intrinsic ZYZ.
+fn lecture_zyz(a: f64, b: f64, c: f64) -> [[f64; 3]; 3] {
+    let (sa, ca) = a.sin_cos();
+    let (sb, cb) = b.sin_cos();
+    let (sc, cc) = c.sin_cos();
+    [
+        [ca * cb * cc - sa * sc, -ca * cb * sc - sa * cc, ca * sb],
+        [sa * cb * cc + ca * sc, -sa * cb * sc + ca * cc, sa * sb],
+        [-sb * cc, sb * sc, cb],
+    ]
+}
+
+/// The lecture's "ugly way" for ZYZ: its two special cases and the generic case
+/// (beta from the third column, alpha from the third column, gamma from the third row).
+fn ugly_zyz(r: &[[f64; 3]; 3]) -> [f64; 3] {
+    if r[2][2] >= 1.0 {
+        // Case 1: beta = 0, only alpha + gamma is determined; take gamma = 0.
+        [r[1][0].atan2(r[0][0]), 0.0, 0.0]
+    } else if r[2][2] <= -1.0 {
+        // Case 2: beta = pi, only alpha - gamma is determined; take gamma = 0.
+        [(-r[0][1]).atan2(-r[1][1]), PI, 0.0]
+    } else {
+        let beta = r[2][2].acos();
+        let alpha = r[1][2].atan2(r[0][2]);
+        let gamma = r[2][1].atan2(-r[2][0]);
+        [alpha, beta, gamma]
+    }
+}
+
+#[test]
+fn lecture_closed_form_matches_the_general_code() {
+    let mut rng = Rng(1);
+    for _ in 0..1000 {
+        let (a, b, c) = (rng.range(-PI, PI), rng.range(0.0, PI), rng.range(-PI, PI));
+        let r = EulerAngles::new([a, b, c], "ZYZ".parse().unwrap())
+            .to_rotation_matrix()
+            .to_rows();
+        let l = lecture_zyz(a, b, c);
+        for i in 0..3 {
+            for j in 0..3 {
+                assert!(
+                    (r[i][j] - l[i][j]).abs() <= 4.0 * EPS,
+                    "{i}{j}: {} vs {}",
+                    r[i][j],
+                    l[i][j]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn parse_all_24_and_reject_the_rest() {
+    let mut names: Vec<String> = EulerConvention::all().map(|c| c.to_string()).collect();
+    names.sort();
+    names.dedup();
+    assert_eq!(names.len(), 24);
+    for n in &names {
+        assert_eq!(n.parse::<EulerConvention>().unwrap().to_string(), *n);
+    }
+    for bad in ["", "ZY", "ZZY", "zYz", "ABC", "ZYZX", "xxy"] {
+        let e = bad.parse::<EulerConvention>().unwrap_err();
+        assert!(
+            e.to_string().contains("invalid Euler sequence"),
+            "{bad}: {e}"
+        );
+    }
+}
+
+#[test]
+fn intrinsic_is_extrinsic_reversed() {
+    // The lecture: switch between moving and fixed frame by switching the order.
+    let mut rng = Rng(2);
+    for seq in Sequence::ALL {
+        let ax = seq.axes();
+        let rev = Sequence::from_axes([ax[2], ax[1], ax[0]]).unwrap();
+        for _ in 0..50 {
+            let a = [
+                rng.range(-3.0, 3.0),
+                rng.range(-3.0, 3.0),
+                rng.range(-3.0, 3.0),
+            ];
+            let q1 =
+                EulerAngles::new(a, EulerConvention::new(seq, Frame::Intrinsic)).to_quaternion();
+            let q2 = EulerAngles::new(
+                [a[2], a[1], a[0]],
+                EulerConvention::new(rev, Frame::Extrinsic),
+            )
+            .to_quaternion();
+            assert!(q1.angle_to(q2) <= 4.0 * EPS);
+        }
+    }
+}
+
+#[test]
+fn round_trip_every_convention_in_range() {
+    let mut rng = Rng(3);
+    for conv in EulerConvention::all() {
+        let (lo, hi) = middle_range(conv);
+        for _ in 0..300 {
+            let a = [rng.range(-PI, PI), rng.range(lo, hi), rng.range(-PI, PI)];
+            let e = EulerAngles::new(a, conv);
+            let back = EulerAngles::from_quaternion(e.to_quaternion(), conv);
+            let m = back.angles();
+            assert!(
+                m[1] >= lo && m[1] <= hi,
+                "{conv}: middle {} out of range",
+                m[1]
+            );
+            for x in [m[0], m[2]] {
+                assert!(x > -PI && x <= PI, "{conv}: outer {x} out of range");
+            }
+            // The rotation is reproduced (this holds at and near the lock too).
+            assert!(
+                back.to_quaternion().angle_to(e.to_quaternion()) <= 8.0 * EPS,
+                "{conv} {a:?}"
+            );
+            // Away from the lock the angles themselves come back.
+            let dist = if conv.sequence.is_proper() {
+                a[1].min(PI - a[1])
+            } else {
+                FRAC_PI_2 - a[1].abs()
+            };
+            if dist > 1e-3 {
+                for k in 0..3 {
+                    assert!((m[k] - a[k]).abs() < 1e-12, "{conv} {a:?} -> {m:?}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn random_rotations_every_convention_from_quaternion_and_matrix() {
+    let mut rng = Rng(4);
+    for conv in EulerConvention::all() {
+        for _ in 0..300 {
+            let q = rng.quaternion();
+            let e = EulerAngles::from_quaternion(q, conv);
+            assert!(e.to_quaternion().angle_to(q) <= 8.0 * EPS, "{conv}");
+            let r = q.to_rotation_matrix();
+            let f = EulerAngles::from_rotation_matrix(&r, conv);
+            assert!(f.to_quaternion().angle_to(q) <= 12.0 * EPS, "{conv}");
+            // Matrix path agrees with the direct matrix product too.
+            let rr = f.to_rotation_matrix().to_rows();
+            let rows = r.to_rows();
+            for i in 0..3 {
+                for j in 0..3 {
+                    assert!((rr[i][j] - rows[i][j]).abs() <= 16.0 * EPS);
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn exact_lock_is_reported_and_the_outer_angles_share() {
+    for conv in EulerConvention::all() {
+        let locks: Vec<f64> = if conv.sequence.is_proper() {
+            vec![0.0, PI]
+        } else {
+            vec![FRAC_PI_2, -FRAC_PI_2]
+        };
+        for mid in locks {
+            // Build the locked rotation exactly from quaternions: axis angles (0.7, mid, 0.2).
+            let e = EulerAngles::new([0.7, mid, 0.2], conv);
+            let q = e.to_quaternion();
+            let back = EulerAngles::from_quaternion(q, conv);
+            assert!(
+                back.to_quaternion().angle_to(q) <= 8.0 * EPS,
+                "{conv} {mid}"
+            );
+            // The rotation is only exactly locked if the f64 middle angle makes it so; when
+            // reported, the split is equal.
+            if let Some(lock) = back.gimbal_lock() {
+                let [a, _, c] = back.angles();
+                match lock {
+                    GimbalLock::Sum => assert!((a - c).abs() < 1e-15, "{conv}: {a} {c}"),
+                    GimbalLock::Difference => assert!((a + c).abs() < 1e-15, "{conv}: {a} {c}"),
+                }
+            }
+        }
+    }
+    // Exactly locked inputs, made from the matrices (no rounding in the middle angle).
+    let ident = UnitQuaternion::<f64>::identity();
+    for conv in EulerConvention::all().filter(|c| c.sequence.is_proper()) {
+        let e = EulerAngles::from_quaternion(ident, conv);
+        assert_eq!(e.gimbal_lock(), Some(GimbalLock::Sum));
+        assert_eq!(e.angles(), [0.0, 0.0, 0.0]);
+    }
+    // A quarter turn about z: ZYZ locked, alpha = gamma = pi/4.
+    let q = UnitQuaternion::from_wxyz([1.0, 0.0, 0.0, 1.0]).unwrap();
+    let e = EulerAngles::from_quaternion(q, "ZYZ".parse().unwrap());
+    assert_eq!(e.gimbal_lock(), Some(GimbalLock::Sum));
+    assert!((e.angles()[0] - PI / 4.0).abs() <= EPS && (e.angles()[2] - PI / 4.0).abs() <= EPS);
+    // Tait-Bryan ZYX at pitch exactly +pi/2 (quaternion of a quarter turn about y): locked.
+    let q = UnitQuaternion::from_wxyz([1.0, 0.0, 1.0, 0.0]).unwrap();
+    let e = EulerAngles::from_quaternion(q, "ZYX".parse().unwrap());
+    assert!(e.gimbal_lock().is_some());
+    assert!((e.angles()[1] - FRAC_PI_2).abs() <= EPS);
+    assert!(e.to_quaternion().angle_to(q) <= 4.0 * EPS);
+}
+
+#[test]
+fn clean_way_beats_the_ugly_way_near_the_lock() {
+    let conv: EulerConvention = "ZYZ".parse().unwrap();
+    // Away from the lock the two agree.
+    let mut rng = Rng(5);
+    for _ in 0..500 {
+        let a = [
+            rng.range(-3.0, 3.0),
+            rng.range(0.1, 3.0),
+            rng.range(-3.0, 3.0),
+        ];
+        let r = EulerAngles::new(a, conv).to_rotation_matrix();
+        let ugly = ugly_zyz(&r.to_rows());
+        let clean = EulerAngles::from_rotation_matrix(&r, conv).angles();
+        for k in 0..3 {
+            assert!(
+                (ugly[k] - clean[k]).abs() < 1e-12,
+                "{a:?}: {ugly:?} vs {clean:?}"
+            );
+        }
+    }
+    // Near it the ugly way loses (acos of r33 near 1), the clean way does not.
+    let mut worst_ugly: f64 = 0.0;
+    let mut worst_clean: f64 = 0.0;
+    for k in 4..=16 {
+        let b = 10f64.powi(-k);
+        let e = EulerAngles::new([0.3, b, 0.5], conv);
+        let q = e.to_quaternion();
+        let r = e.to_rotation_matrix();
+        let ugly = EulerAngles::new(ugly_zyz(&r.to_rows()), conv);
+        let clean = EulerAngles::from_quaternion(q, conv);
+        worst_ugly = worst_ugly.max(ugly.to_quaternion().angle_to(q));
+        worst_clean = worst_clean.max(clean.to_quaternion().angle_to(q));
+        // The middle angle itself, relative.
+        assert!(
+            (clean.angles()[1] - b).abs() <= 4.0 * EPS * b,
+            "beta {b}: {}",
+            clean.angles()[1]
+        );
+    }
+    assert!(worst_clean <= 4.0 * EPS, "clean {worst_clean}");
+    assert!(
+        worst_ugly > 1e3 * worst_clean.max(EPS),
+        "ugly {worst_ugly} vs clean {worst_clean}"
+    );
+}
+
+/// The space-frame angular velocity of `t -> e(t)` by central differences.
+fn numeric_velocity(
+    conv: EulerConvention,
+    a: [f64; 3],
+    rates: [f64; 3],
+    frame: VelocityFrame,
+) -> Vector3 {
+    let h = 1e-6;
+    let at = |s: f64| {
+        EulerAngles::new(
+            [
+                a[0] + rates[0] * s,
+                a[1] + rates[1] * s,
+                a[2] + rates[2] * s,
+            ],
+            conv,
+        )
+        .to_quaternion()
+    };
+    let (qp, qm) = (at(h), at(-h));
+    let d = match frame {
+        VelocityFrame::Space => qp * qm.inverse(),
+        VelocityFrame::Body => qm.inverse() * qp,
+    };
+    RotationVector::from_quaternion(d).vector() / (2.0 * h)
+}
+
+#[test]
+fn rates_and_angular_velocity_both_ways_every_convention() {
+    let mut rng = Rng(6);
+    for conv in EulerConvention::all() {
+        let (lo, hi) = middle_range(conv);
+        for _ in 0..40 {
+            let a = [
+                rng.range(-3.0, 3.0),
+                rng.range(lo + 0.1, hi - 0.1),
+                rng.range(-3.0, 3.0),
+            ];
+            let rates = [
+                rng.range(-2.0, 2.0),
+                rng.range(-2.0, 2.0),
+                rng.range(-2.0, 2.0),
+            ];
+            let e = EulerAngles::new(a, conv);
+            for frame in [VelocityFrame::Body, VelocityFrame::Space] {
+                let w = e.angular_velocity(rates, frame);
+                let n = numeric_velocity(conv, a, rates, frame);
+                assert!((w - n).norm() < 1e-8, "{conv} {frame:?}: {w:?} vs {n:?}");
+                let back = e.rates_from_angular_velocity(w, frame).unwrap();
+                for k in 0..3 {
+                    assert!((back[k] - rates[k]).abs() < 1e-12, "{conv} {frame:?}");
+                }
+            }
+            // Body and space velocities are related by the rotation.
+            let ws = e.angular_velocity(rates, VelocityFrame::Space);
+            let wb = e.angular_velocity(rates, VelocityFrame::Body);
+            assert!((e.to_quaternion().rotate(wb) - ws).norm() < 1e-14);
+        }
+        // At the lock: a clear error, not a division by zero.
+        let locked = EulerAngles::from_quaternion(UnitQuaternion::identity(), conv);
+        if locked.gimbal_lock().is_some() {
+            let r = locked
+                .rates_from_angular_velocity(Vector3::new(0.1, 0.2, 0.3), VelocityFrame::Body);
+            assert!(r.is_err(), "{conv}");
+        }
+    }
+    let e = EulerAngles::new([0.1, FRAC_PI_2, 0.2], "ZYX".parse().unwrap());
+    let r = e.rates_from_angular_velocity(Vector3::new(0.0, 0.0, 1.0), VelocityFrame::Space);
+    // pi/2 in f64 is not exactly pi/2: the rates are huge but finite, or an error; never NaN.
+    if let Ok(r) = r {
+        assert!(r.iter().all(|x| x.is_finite()));
+    }
+}
+
+#[test]
+fn matrix_input_is_taken_through_the_quaternion() {
+    let r =
+        RotationMatrix::from_rows([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]]).unwrap();
+    let e = EulerAngles::from_rotation_matrix(&r, "xyz".parse().unwrap());
+    assert!((e.angles()[0] - FRAC_PI_2).abs() <= EPS);
+    assert!(e.angles()[1].abs() <= EPS && e.angles()[2].abs() <= EPS);
+    assert!(Rotation::angle_to(&e.to_quaternion(), &r.to_quaternion()) <= 4.0 * EPS);
+}
