@@ -41,7 +41,9 @@ enum Command {
 #[command(after_long_help = CONVERT_HELP)]
 struct ConvertArgs {
     /// Input representation: quat (w x y z), quat-xyzw (x y z w), matrix (9 numbers,
-    /// row-major), axis-angle (nx ny nz angle), rotvec (3), mrp (3).
+    /// row-major), axis-angle (nx ny nz angle), rotvec (3), mrp (3), euler:SEQ (3 angles in
+    /// the order applied; SEQ upper case is intrinsic, e.g. euler:ZYZ, lower case extrinsic,
+    /// e.g. euler:zyx).
     #[arg(long, value_name = "REPR")]
     from: Repr,
     /// Output representations, comma-separated, printed in this order; `all` for every one.
@@ -74,7 +76,15 @@ replaced by its nearest rotation; --orthonormalize accepts any matrix with posit
 Non-finite numbers and wrong counts are errors.
 
 Output: one line per input record, in input order; canonical forms (quaternion w > 0, axis-angle
-angle in [0, pi], |rotvec| <= pi, |mrp| <= 1). Every number parses back to the same f64.
+angle in [0, pi], |rotvec| <= pi, |mrp| <= 1; Euler angles: first and third in (-pi, pi], middle
+in [0, pi] for proper sequences such as ZYZ and [-pi/2, pi/2] for Tait-Bryan ones such as ZYX).
+At gimbal lock only the sum (or difference) of the outer Euler angles is determined, and it is
+split equally between them. Every number parses back to the same f64.
+
+Euler sequences: the 12 of ZYZ ZXZ YZY YXY XZX XYX XYZ XZY YXZ YZX ZXY ZYX, upper case for
+intrinsic (moving frame: z, then the new y', then z''), lower case for extrinsic (fixed frame),
+as scipy writes them. Intrinsic ZYZ (a, b, c) is Rz(a) Ry(b) Rz(c); extrinsic zyz (a, b, c) is
+Rz(c) Ry(b) Rz(a).
 
 Errors: a bad record is reported on stderr with its line and field, and the exit status is 2.
 Output stops at the first bad record, so that line i of the output is always record i of the
@@ -83,6 +93,7 @@ every bad record is reported (the first 20 in full), so one run finds them all.
 
 Examples:
   rot convert --from axis-angle --to quat,matrix 1 0 0 90 --degrees
+  rot convert --from euler:ZYZ --degrees --to quat,matrix 30 45 60
   rot convert --from quat --to rotvec --format json < quats.txt";
 
 #[derive(Clone, Copy, Debug, PartialEq)]

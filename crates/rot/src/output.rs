@@ -28,13 +28,9 @@ pub fn write_number(w: &mut impl Write, buf: &mut ryu::Buffer, x: f64) -> io::Re
 pub fn csv_header(reprs: &[Repr], degrees: bool) -> String {
     let mut cols = Vec::new();
     for r in reprs {
-        for f in r.fields() {
-            let unit = if degrees && matches!((r, *f), (Repr::AxisAngle, "angle")) {
-                "_deg"
-            } else {
-                ""
-            };
-            cols.push(format!("{}_{f}{unit}", r.name().replace('-', "_")));
+        for (i, f) in r.fields().iter().enumerate() {
+            let unit = if degrees && r.is_angle(i) { "_deg" } else { "" };
+            cols.push(format!("{}_{f}{unit}", r.name().replace(['-', ':'], "_")));
         }
     }
     cols.join(",")

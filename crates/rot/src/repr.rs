@@ -1,9 +1,10 @@
 //! The representations `rot` reads and writes, and their number layouts.
 
 use rotkit::{
-    AxisAngle, Error, Matrix3, Mrp, Rotation, RotationMatrix, RotationVector, UnitQuaternion,
-    UnitVector3, Vector3,
+    AxisAngle, Error, EulerAngles, EulerConvention, Matrix3, Mrp, Rotation, RotationMatrix,
+    RotationVector, UnitQuaternion, UnitVector3, Vector3,
 };
+use std::borrow::Cow;
 use std::fmt;
 use std::str::FromStr;
 
@@ -22,9 +23,11 @@ pub enum Repr {
     Rotvec,
     /// `mrp`: modified Rodrigues parameters.
     Mrp,
+    /// `euler:SEQ`: three Euler angles in the order applied; `ZYZ` intrinsic, `zyz` extrinsic.
+    Euler(EulerConvention),
 }
 
-/// Every representation, in the order `--to all` prints them.
+/// Every representation without a parameter, in the order `--to all` prints them.
 pub const ALL: [Repr; 6] = [
     Repr::Quat,
     Repr::QuatXyzw,
@@ -35,19 +38,20 @@ pub const ALL: [Repr; 6] = [
 ];
 
 /// The list shown in help and error messages.
-pub const NAMES: &str = "quat, quat-xyzw, matrix, axis-angle, rotvec, mrp";
+pub const NAMES: &str = "quat, quat-xyzw, matrix, axis-angle, rotvec, mrp, euler:SEQ";
 
 impl Repr {
     /// The name as written on the command line (and as the JSON key).
-    pub fn name(self) -> &'static str {
-        match self {
+    pub fn name(self) -> Cow<'static, str> {
+        Cow::Borrowed(match self {
             Repr::Quat => "quat",
             Repr::QuatXyzw => "quat-xyzw",
             Repr::Matrix => "matrix",
             Repr::AxisAngle => "axis-angle",
             Repr::Rotvec => "rotvec",
             Repr::Mrp => "mrp",
-        }
+            Repr::Euler(c) => return Cow::Owned(format!("euler:{c}")),
+        })
     }
 
     /// The field names, in order (CSV headers and error messages).
@@ -61,6 +65,16 @@ impl Repr {
             Repr::AxisAngle => &["nx", "ny", "nz", "angle"],
             Repr::Rotvec => &["x", "y", "z"],
             Repr::Mrp => &["x", "y", "z"],
+            Repr::Euler(_) => &["angle1", "angle2", "angle3"],
+        }
+    }
+
+    /// True for the fields that are angles (converted by `--degrees`).
+    pub fn is_angle(self, field: usize) -> bool {
+        match self {
+            Repr::AxisAngle => field == 3,
+            Repr::Euler(_) => true,
+            _ => false,
         }
     }
 
@@ -72,13 +86,22 @@ impl Repr {
 
 impl fmt::Display for Repr {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
+        f.write_str(&self.name())
     }
 }
 
 impl FromStr for Repr {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {
+        if let Some(seq) = s.strip_prefix("euler:") {
+            return seq
+                .parse()
+                .map(Repr::Euler)
+                .map_err(|e| format!("'{s}': {e}"));
+        }
+        if s == "euler" {
+            return Err("'euler' needs a sequence: euler:ZYZ (intrinsic, upper case) or euler:zyz (extrinsic, lower case)".into());
+        }
         ALL.iter()
             .copied()
             .find(|r| r.name() == s)
@@ -95,6 +118,7 @@ pub enum Rot {
     AxisAngle(AxisAngle),
     Rotvec(RotationVector),
     Mrp(Mrp),
+    Euler(EulerAngles),
 }
 
 /// What went wrong with one record, before the line number is attached.
@@ -179,6 +203,7 @@ impl Rot {
                 };
                 Rot::Rotvec(RotationVector::new(v).map_err(|e| whole(e.to_string()))?)
             }
+            Repr::Euler(c) => Rot::Euler(EulerAngles::new([deg(x[0]), deg(x[1]), deg(x[2])], c)),
             Repr::Mrp => Rot::Mrp(
                 Mrp::new(Vector3::new(x[0], x[1], x[2])).map_err(|e| whole(e.to_string()))?,
             ),
@@ -192,6 +217,7 @@ impl Rot {
             Rot::AxisAngle(a) => a.to_quaternion(),
             Rot::Rotvec(v) => v.to_quaternion(),
             Rot::Mrp(p) => p.to_quaternion(),
+            Rot::Euler(e) => e.to_quaternion(),
         }
     }
 
@@ -202,6 +228,7 @@ impl Rot {
             Rot::AxisAngle(a) => a.to_rotation_matrix(),
             Rot::Rotvec(v) => Rotation::to_rotation_matrix(v),
             Rot::Mrp(p) => Rotation::to_rotation_matrix(p),
+            Rot::Euler(e) => e.to_rotation_matrix(),
         }
     }
 
@@ -225,6 +252,13 @@ impl Rot {
                 out.extend(v.to_array());
             }
             Repr::Mrp => out.extend(Mrp::from_quaternion(self.quaternion()).vector().to_array()),
+            Repr::Euler(c) => {
+                out.extend(
+                    EulerAngles::from_quaternion(self.quaternion(), c)
+                        .angles()
+                        .map(deg),
+                );
+            }
         }
         // Never print "-0": it parses back equal but reads as a sign error.
         for v in &mut out[start..] {
