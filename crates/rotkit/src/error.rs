@@ -108,6 +108,17 @@ pub enum Error {
         /// The middle angle, radians.
         middle: f64,
     },
+    /// Davenport axes that must be orthogonal are not.
+    AxesNotOrthogonal {
+        /// 1-based index of the first axis of the pair.
+        first: usize,
+        /// 1-based index of the second axis of the pair.
+        second: usize,
+        /// Their dot product.
+        dot: f64,
+        /// The tolerance on it.
+        tolerance: f64,
+    },
     /// A slice or record had the wrong number of elements.
     WrongLength {
         /// What was being read.
@@ -154,6 +165,16 @@ impl fmt::Display for Error {
                 f,
                 "Euler angle rates are not defined at gimbal lock (middle angle {middle} rad): \
                  the angular velocity does not determine the outer rates there"
+            ),
+            Error::AxesNotOrthogonal {
+                first,
+                second,
+                dot,
+                tolerance,
+            } => write!(
+                f,
+                "Davenport axes {first} and {second} must be orthogonal: their dot product is {dot:.3e} \
+                 (tolerance {tolerance:.1e})"
             ),
             Error::WrongLength {
                 what,

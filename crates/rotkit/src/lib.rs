@@ -77,7 +77,7 @@ pub use matrix3::Matrix3;
 pub use scalar::Real;
 pub use spatial::differential::AngularVelocity;
 pub use spatial::{
-    Axis, AxisAngle, EulerAngles, EulerConvention, Frame, GimbalLock, Mrp, Rotation,
+    Axis, AxisAngle, DavenportAxes, EulerAngles, EulerConvention, Frame, GimbalLock, Mrp, Rotation,
     RotationMatrix, RotationVector, Sequence, UnitQuaternion, VelocityFrame,
 };
 pub use vector::{UnitVector3, Vector3};

@@ -378,3 +378,83 @@ fn matrix_input_is_taken_through_the_quaternion() {
     assert!(e.angles()[1].abs() <= EPS && e.angles()[2].abs() <= EPS);
     assert!(Rotation::angle_to(&e.to_quaternion(), &r.to_quaternion()) <= 4.0 * EPS);
 }
+
+mod davenport {
+    use super::*;
+    use rotkit::{Axis, DavenportAxes, Error, UnitVector3};
+
+    fn unit(a: Axis) -> UnitVector3 {
+        match a {
+            Axis::X => UnitVector3::x_axis(),
+            Axis::Y => UnitVector3::y_axis(),
+            Axis::Z => UnitVector3::z_axis(),
+        }
+    }
+
+    #[test]
+    fn coordinate_axes_give_the_euler_angles() {
+        let mut rng = Rng(7);
+        for conv in EulerConvention::all() {
+            let axes = DavenportAxes::new(conv.sequence.axes().map(unit), conv.frame).unwrap();
+            for _ in 0..100 {
+                let q = rng.quaternion();
+                let e = EulerAngles::from_quaternion(q, conv).angles();
+                let (d, _) = axes.from_quaternion(q);
+                for k in 0..3 {
+                    let diff = (d[k] - e[k]).abs();
+                    // Equal up to the representation of +-pi.
+                    assert!(
+                        diff < 1e-13 || (diff - 2.0 * PI).abs() < 1e-13,
+                        "{conv}: {d:?} vs {e:?}"
+                    );
+                }
+                assert!(axes.to_quaternion(d).angle_to(q) <= 8.0 * EPS);
+            }
+        }
+    }
+
+    #[test]
+    fn arbitrary_axes_round_trip() {
+        let mut rng = Rng(8);
+        for _ in 0..200 {
+            let r = |rng: &mut Rng| {
+                Vector3::new(
+                    rng.range(-1.0, 1.0),
+                    rng.range(-1.0, 1.0),
+                    rng.range(-1.0, 1.0),
+                )
+            };
+            let n1 = UnitVector3::from_vector(r(&mut rng)).unwrap();
+            let n2 = UnitVector3::from_vector(n1.into_inner().cross(r(&mut rng))).unwrap();
+            let n3 = UnitVector3::from_vector(n2.into_inner().cross(r(&mut rng))).unwrap();
+            for frame in [Frame::Intrinsic, Frame::Extrinsic] {
+                let axes = DavenportAxes::new([n1, n2, n3], frame).unwrap();
+                let q = rng.quaternion();
+                let (a, _) = axes.from_quaternion(q);
+                assert!(axes.to_quaternion(a).angle_to(q) <= 16.0 * EPS, "{a:?}");
+                // Angles in range come back.
+                let (b, _) = axes.from_quaternion(axes.to_quaternion(a));
+                for k in 0..3 {
+                    let d = (a[k] - b[k]).abs();
+                    assert!(d < 1e-9 || (d - 2.0 * PI).abs() < 1e-9, "{a:?} vs {b:?}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn non_orthogonal_axes_are_an_error_that_says_by_how_much() {
+        let x = UnitVector3::x_axis();
+        let tilted = UnitVector3::new(0.1, 1.0, 0.0).unwrap();
+        let e = DavenportAxes::new([x, tilted, x], Frame::Extrinsic).unwrap_err();
+        assert!(matches!(
+            e,
+            Error::AxesNotOrthogonal {
+                first: 1,
+                second: 2,
+                ..
+            }
+        ));
+        assert!(e.to_string().contains("9.950e-2"), "{e}");
+    }
+}

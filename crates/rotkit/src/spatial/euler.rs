@@ -657,7 +657,7 @@ impl<T: Real> EulerAngles<T> {
 
 /// `angle` reduced to `(-pi, pi]`, subtracting `2 pi` in two parts so the reduction adds no error
 /// of its own beyond one rounding.
-fn wrap_angle<T: Real>(angle: T) -> T {
+pub(crate) fn wrap_angle<T: Real>(angle: T) -> T {
     let (hi, lo) = (T::PI + T::PI, T::PI_LO + T::PI_LO);
     if angle > T::PI {
         (angle - hi) - lo

@@ -10,6 +10,7 @@
 //! | unit quaternion | [`UnitQuaternion`] | composition, analytical insight, sampling |
 
 pub mod axis_angle;
+pub mod davenport;
 pub mod differential;
 pub mod euler;
 pub mod matrix;
@@ -19,6 +20,7 @@ pub mod rotation_vector;
 
 use crate::{Real, Vector3};
 pub use axis_angle::AxisAngle;
+pub use davenport::DavenportAxes;
 pub use euler::{Axis, EulerAngles, EulerConvention, Frame, GimbalLock, Sequence, VelocityFrame};
 pub use matrix::RotationMatrix;
 pub use mrp::Mrp;

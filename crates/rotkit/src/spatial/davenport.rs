@@ -1,0 +1,151 @@
+//! Davenport angles: rotations about three arbitrary axes, the first and second and the second
+//! and third orthogonal (scipy's `from_davenport` / `as_davenport`).
+
+use crate::spatial::euler::{
+    EulerAngles, EulerConvention, Frame, GimbalLock, Sequence, wrap_angle,
+};
+use crate::{Error, Real, Result, UnitQuaternion, UnitVector3};
+
+/// Three rotation axes for Davenport angles, with `n1 . n2 = 0` and `n2 . n3 = 0`, and a frame:
+/// extrinsic `R = R(n3, c) R(n2, b) R(n1, a)`, intrinsic `R = R(n1, a) R(n2, b) R(n3, c)`.
+///
+/// Euler angles are the special case of coordinate axes. Extraction follows Shuster and
+/// Markley, "Generalization of Euler angles", J. Astronaut. Sci. 51(2), 2003: with `lambda` the
+/// angle from `n1` to `n3` about `n2`, `R(n2, -lambda) R` is a proper Euler sequence about `n1`,
+/// `n2`, `n1`, solved by the same half-angle method as [`EulerAngles::from_quaternion`].
+///
+/// ```
+/// use rotkit::{DavenportAxes, Frame, UnitQuaternion, UnitVector3};
+/// let n1: UnitVector3 = UnitVector3::new(1.0, 1.0, 0.0)?;
+/// let n2 = UnitVector3::z_axis();
+/// let n3 = UnitVector3::new(1.0, -1.0, 0.0)?;
+/// let axes = DavenportAxes::new([n1, n2, n3], Frame::Extrinsic)?;
+/// let q = axes.to_quaternion([0.3, 1.0, -0.2]);
+/// let (angles, _lock) = axes.from_quaternion(q);
+/// assert!((angles[0] - 0.3).abs() < 1e-14 && (angles[1] - 1.0).abs() < 1e-14);
+/// # Ok::<(), rotkit::Error>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub struct DavenportAxes<T = f64> {
+    axes: [UnitVector3<T>; 3],
+    frame: Frame,
+}
+
+impl<T: Real> DavenportAxes<T> {
+    /// Checks that `n1 . n2` and `n2 . n3` are zero to within `sqrt(eps)`; an
+    /// [`Error::AxesNotOrthogonal`] says which pair fails and by how much.
+    ///
+    /// ```
+    /// use rotkit::{DavenportAxes, Frame, UnitVector3};
+    /// let x = UnitVector3::x_axis();
+    /// let bad = DavenportAxes::new([x, UnitVector3::new(1.0, 1.0, 0.0)?, x], Frame::Intrinsic);
+    /// assert!(bad.is_err());
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn new(axes: [UnitVector3<T>; 3], frame: Frame) -> Result<Self> {
+        let tol = T::EPSILON.sqrt();
+        for (i, j) in [(0, 1), (1, 2)] {
+            let dot = axes[i].into_inner().dot(axes[j].into_inner());
+            if dot.abs() > tol {
+                return Err(Error::AxesNotOrthogonal {
+                    first: i + 1,
+                    second: j + 1,
+                    dot: dot.to_f64(),
+                    tolerance: tol.to_f64(),
+                });
+            }
+        }
+        Ok(Self { axes, frame })
+    }
+
+    /// The axes `[n1, n2, n3]`.
+    ///
+    /// ```
+    /// use rotkit::{DavenportAxes, Frame, UnitVector3};
+    /// let a: [UnitVector3; 3] = [UnitVector3::z_axis(), UnitVector3::y_axis(), UnitVector3::z_axis()];
+    /// assert_eq!(DavenportAxes::new(a, Frame::Intrinsic)?.axes(), a);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[must_use]
+    pub const fn axes(&self) -> [UnitVector3<T>; 3] {
+        self.axes
+    }
+
+    /// The frame (intrinsic or extrinsic).
+    ///
+    /// ```
+    /// use rotkit::{DavenportAxes, Frame, UnitVector3};
+    /// let a: [UnitVector3; 3] = [UnitVector3::z_axis(), UnitVector3::y_axis(), UnitVector3::z_axis()];
+    /// assert_eq!(DavenportAxes::new(a, Frame::Extrinsic)?.frame(), Frame::Extrinsic);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[must_use]
+    pub const fn frame(&self) -> Frame {
+        self.frame
+    }
+
+    /// The rotation of the angles `[a, b, c]` (applied in that order).
+    ///
+    /// ```
+    /// use rotkit::{DavenportAxes, EulerAngles, Frame, UnitVector3};
+    /// let zyz = [UnitVector3::z_axis(), UnitVector3::y_axis(), UnitVector3::z_axis()];
+    /// let q = DavenportAxes::new(zyz, Frame::Intrinsic)?.to_quaternion([0.1, 0.2, 0.3]);
+    /// let e: EulerAngles = EulerAngles::new([0.1, 0.2, 0.3], "ZYZ".parse()?);
+    /// assert!(q.angle_to(e.to_quaternion()) < 1e-16);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[must_use]
+    pub fn to_quaternion(&self, angles: [T; 3]) -> UnitQuaternion<T> {
+        let e = |i: usize| UnitQuaternion::from_axis_angle(self.axes[i], angles[i]);
+        match self.frame {
+            Frame::Intrinsic => e(0) * e(1) * e(2),
+            Frame::Extrinsic => e(2) * e(1) * e(0),
+        }
+    }
+
+    /// The angles of a rotation, first and third in `(-pi, pi]`, the middle in
+    /// `[lambda, lambda + pi]` for `lambda <= 0` and `[lambda - pi, lambda]` for `lambda > 0`
+    /// (`lambda` the angle from `n1` to `n3` about `n2`), so that Euler axes give Euler ranges
+    /// (`[0, pi]` proper, `[-pi/2, pi/2]` Tait-Bryan); and the gimbal lock if the rotation is
+    /// exactly at one.
+    ///
+    /// ```
+    /// use rotkit::{DavenportAxes, Frame, UnitQuaternion, UnitVector3};
+    /// let a = [UnitVector3::x_axis(), UnitVector3::y_axis(), UnitVector3::x_axis()];
+    /// let (angles, lock) = DavenportAxes::new(a, Frame::Extrinsic)?.from_quaternion(UnitQuaternion::identity());
+    /// assert_eq!((angles, lock.is_some()), ([0.0, 0.0, 0.0], true));
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[must_use]
+    pub fn from_quaternion(&self, q: UnitQuaternion<T>) -> ([T; 3], Option<GimbalLock>) {
+        // Work extrinsically: intrinsic (n1, n2, n3; a, b, c) is extrinsic (n3, n2, n1; c, b, a).
+        let [n1, n2, n3] = match self.frame {
+            Frame::Extrinsic => self.axes,
+            Frame::Intrinsic => [self.axes[2], self.axes[1], self.axes[0]],
+        };
+        let (u1, u2, u3) = (n1.into_inner(), n2.into_inner(), n3.into_inner());
+        let lambda = u1.cross(u3).dot(u2).atan2(u1.dot(u3));
+        // R(n2, -lambda) R, written in the frame whose x, y axes are n1, n2.
+        let q1 = UnitQuaternion::from_axis_angle(n2, -lambda) * q;
+        let v = q1.vector();
+        let u12 = u1.cross(u2);
+        let qc = UnitQuaternion::from_wxyz_unchecked([q1.w(), u1.dot(v), u2.dot(v), u12.dot(v)]);
+        let xyx = EulerConvention::new(Sequence::XYX, Frame::Extrinsic);
+        let e = EulerAngles::from_quaternion(qc, xyx);
+        let [mut a, mut beta, mut c] = e.angles();
+        if lambda > T::ZERO {
+            // The other solution, (a + pi, -beta, c + pi), puts the middle angle in
+            // [lambda - pi, lambda]: for Euler axes that is [-pi/2, pi/2] as for Tait-Bryan.
+            // pi added in two parts, so the shift itself is exact to a rounding.
+            let plus_pi = |x: T| wrap_angle((x + T::PI) + T::PI_LO);
+            (a, beta, c) = (plus_pi(a), -beta, plus_pi(c));
+        }
+        let middle = wrap_angle(beta + lambda);
+        let angles = match self.frame {
+            Frame::Extrinsic => [a, middle, c],
+            Frame::Intrinsic => [c, middle, a],
+        };
+        (angles, e.gimbal_lock())
+    }
+}
