@@ -82,6 +82,11 @@ pub use spatial::{
 };
 pub use vector::{UnitVector3, Vector3};
 
+// The README's example runs as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+struct ReadmeDoctests;
+
 /// Everything a typical user needs, in one `use rotkit::prelude::*`.
 pub mod prelude {
     pub use crate::{
