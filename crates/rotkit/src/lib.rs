@@ -67,6 +67,7 @@ compile_error!(
 pub mod error;
 mod interop;
 mod matrix3;
+pub mod planar;
 pub mod scalar;
 pub mod spatial;
 pub mod uses;

@@ -1,0 +1,1 @@
+//! Planar rotations and displacements (the lecture's opening example).
