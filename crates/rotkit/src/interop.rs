@@ -15,7 +15,11 @@ mod mint_impl {
     }
     impl<T: Real> From<Vector3<T>> for mint::Vector3<T> {
         fn from(v: Vector3<T>) -> Self {
-            mint::Vector3 { x: v.x, y: v.y, z: v.z }
+            mint::Vector3 {
+                x: v.x,
+                y: v.y,
+                z: v.z,
+            }
         }
     }
     impl<T: Real> TryFrom<mint::Quaternion<T>> for UnitQuaternion<T> {
@@ -26,13 +30,20 @@ mod mint_impl {
     }
     impl<T: Real> From<UnitQuaternion<T>> for mint::Quaternion<T> {
         fn from(q: UnitQuaternion<T>) -> Self {
-            mint::Quaternion { s: q.w(), v: q.vector().into() }
+            mint::Quaternion {
+                s: q.w(),
+                v: q.vector().into(),
+            }
         }
     }
     impl<T: Real> From<RotationMatrix<T>> for mint::ColumnMatrix3<T> {
         fn from(r: RotationMatrix<T>) -> Self {
             let c = r.to_cols();
-            mint::ColumnMatrix3 { x: c[0].into(), y: c[1].into(), z: c[2].into() }
+            mint::ColumnMatrix3 {
+                x: c[0].into(),
+                y: c[1].into(),
+                z: c[2].into(),
+            }
         }
     }
     impl<T: Real> TryFrom<mint::ColumnMatrix3<T>> for RotationMatrix<T> {
@@ -61,12 +72,18 @@ mod nalgebra_impl {
             }
             impl From<nalgebra::UnitQuaternion<$t>> for UnitQuaternion<$t> {
                 fn from(q: nalgebra::UnitQuaternion<$t>) -> Self {
-                    UnitQuaternion::new_normalize(q.w, q.i, q.j, q.k).unwrap_or(UnitQuaternion::IDENTITY)
+                    UnitQuaternion::new_normalize(q.w, q.i, q.j, q.k)
+                        .unwrap_or(UnitQuaternion::IDENTITY)
                 }
             }
             impl From<UnitQuaternion<$t>> for nalgebra::UnitQuaternion<$t> {
                 fn from(q: UnitQuaternion<$t>) -> Self {
-                    nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(q.w(), q.x(), q.y(), q.z()))
+                    nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(
+                        q.w(),
+                        q.x(),
+                        q.y(),
+                        q.z(),
+                    ))
                 }
             }
             impl From<nalgebra::Rotation3<$t>> for RotationMatrix<$t> {
@@ -85,7 +102,8 @@ mod nalgebra_impl {
                 fn from(r: RotationMatrix<$t>) -> Self {
                     let x = r.to_rows();
                     nalgebra::Rotation3::from_matrix_unchecked(nalgebra::Matrix3::new(
-                        x[0][0], x[0][1], x[0][2], x[1][0], x[1][1], x[1][2], x[2][0], x[2][1], x[2][2],
+                        x[0][0], x[0][1], x[0][2], x[1][0], x[1][1], x[1][2], x[2][0], x[2][1],
+                        x[2][2],
                     ))
                 }
             }

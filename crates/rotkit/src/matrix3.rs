@@ -29,9 +29,13 @@ impl<T: Real> Default for Matrix3<T> {
 
 impl<T: Real> Matrix3<T> {
     /// The identity matrix.
-    pub const IDENTITY: Self = Self { cols: [Vector3::X, Vector3::Y, Vector3::Z] };
+    pub const IDENTITY: Self = Self {
+        cols: [Vector3::X, Vector3::Y, Vector3::Z],
+    };
     /// The zero matrix.
-    pub const ZERO: Self = Self { cols: [Vector3::ZERO; 3] };
+    pub const ZERO: Self = Self {
+        cols: [Vector3::ZERO; 3],
+    };
 
     /// A matrix from its rows: `rows[i][j]` is the entry in row `i`, column `j`.
     ///
@@ -61,7 +65,11 @@ impl<T: Real> Matrix3<T> {
     #[must_use]
     pub const fn from_cols(c: [[T; 3]; 3]) -> Self {
         Self {
-            cols: [Vector3::from_array(c[0]), Vector3::from_array(c[1]), Vector3::from_array(c[2])],
+            cols: [
+                Vector3::from_array(c[0]),
+                Vector3::from_array(c[1]),
+                Vector3::from_array(c[2]),
+            ],
         }
     }
 
@@ -99,7 +107,11 @@ impl<T: Real> Matrix3<T> {
     #[inline]
     #[must_use]
     pub fn to_cols(&self) -> [[T; 3]; 3] {
-        [self.cols[0].to_array(), self.cols[1].to_array(), self.cols[2].to_array()]
+        [
+            self.cols[0].to_array(),
+            self.cols[1].to_array(),
+            self.cols[2].to_array(),
+        ]
     }
 
     /// Column `j` (0-based) as a vector; panics for `j > 2`.
@@ -170,7 +182,9 @@ impl<T: Real> Matrix3<T> {
     #[must_use]
     pub fn cofactor(&self) -> Self {
         let [a, b, c] = self.cols;
-        Self { cols: [b.cross(c), c.cross(a), a.cross(b)] }
+        Self {
+            cols: [b.cross(c), c.cross(a), a.cross(b)],
+        }
     }
 
     /// The Frobenius norm, `sqrt(sum of squared entries)`.
@@ -194,7 +208,10 @@ impl<T: Real> Matrix3<T> {
     #[inline]
     #[must_use]
     pub fn max_abs(&self) -> T {
-        self.cols[0].max_abs().max(self.cols[1].max_abs()).max(self.cols[2].max_abs())
+        self.cols[0]
+            .max_abs()
+            .max(self.cols[1].max_abs())
+            .max(self.cols[2].max_abs())
     }
 
     /// True when every entry is finite.
@@ -216,7 +233,9 @@ impl<T: Real> Matrix3<T> {
     #[inline]
     #[must_use]
     pub fn scale(&self, s: T) -> Self {
-        Self { cols: [self.cols[0] * s, self.cols[1] * s, self.cols[2] * s] }
+        Self {
+            cols: [self.cols[0] * s, self.cols[1] * s, self.cols[2] * s],
+        }
     }
 
     /// The inverse of the "cross-product matrix" map: the vector `n` of a skew matrix `N`
@@ -245,7 +264,13 @@ impl<T: Real> Matrix3<T> {
     /// ```
     #[must_use]
     pub fn cast<U: Real>(&self) -> Matrix3<U> {
-        Matrix3 { cols: [self.cols[0].cast(), self.cols[1].cast(), self.cols[2].cast()] }
+        Matrix3 {
+            cols: [
+                self.cols[0].cast(),
+                self.cols[1].cast(),
+                self.cols[2].cast(),
+            ],
+        }
     }
 }
 
@@ -261,7 +286,9 @@ impl<T: Real> Mul for Matrix3<T> {
     type Output = Self;
     #[inline]
     fn mul(self, o: Self) -> Self {
-        Self { cols: [self * o.cols[0], self * o.cols[1], self * o.cols[2]] }
+        Self {
+            cols: [self * o.cols[0], self * o.cols[1], self * o.cols[2]],
+        }
     }
 }
 
@@ -269,7 +296,13 @@ impl<T: Real> Add for Matrix3<T> {
     type Output = Self;
     #[inline]
     fn add(self, o: Self) -> Self {
-        Self { cols: [self.cols[0] + o.cols[0], self.cols[1] + o.cols[1], self.cols[2] + o.cols[2]] }
+        Self {
+            cols: [
+                self.cols[0] + o.cols[0],
+                self.cols[1] + o.cols[1],
+                self.cols[2] + o.cols[2],
+            ],
+        }
     }
 }
 
@@ -277,7 +310,13 @@ impl<T: Real> Sub for Matrix3<T> {
     type Output = Self;
     #[inline]
     fn sub(self, o: Self) -> Self {
-        Self { cols: [self.cols[0] - o.cols[0], self.cols[1] - o.cols[1], self.cols[2] - o.cols[2]] }
+        Self {
+            cols: [
+                self.cols[0] - o.cols[0],
+                self.cols[1] - o.cols[1],
+                self.cols[2] - o.cols[2],
+            ],
+        }
     }
 }
 
@@ -285,6 +324,8 @@ impl<T: Real> Neg for Matrix3<T> {
     type Output = Self;
     #[inline]
     fn neg(self) -> Self {
-        Self { cols: [-self.cols[0], -self.cols[1], -self.cols[2]] }
+        Self {
+            cols: [-self.cols[0], -self.cols[1], -self.cols[2]],
+        }
     }
 }

@@ -26,13 +26,29 @@ pub struct Vector3<T = f64> {
 
 impl<T: Real> Vector3<T> {
     /// The zero vector.
-    pub const ZERO: Self = Self { x: T::ZERO, y: T::ZERO, z: T::ZERO };
+    pub const ZERO: Self = Self {
+        x: T::ZERO,
+        y: T::ZERO,
+        z: T::ZERO,
+    };
     /// The first coordinate axis.
-    pub const X: Self = Self { x: T::ONE, y: T::ZERO, z: T::ZERO };
+    pub const X: Self = Self {
+        x: T::ONE,
+        y: T::ZERO,
+        z: T::ZERO,
+    };
     /// The second coordinate axis.
-    pub const Y: Self = Self { x: T::ZERO, y: T::ONE, z: T::ZERO };
+    pub const Y: Self = Self {
+        x: T::ZERO,
+        y: T::ONE,
+        z: T::ZERO,
+    };
     /// The third coordinate axis.
-    pub const Z: Self = Self { x: T::ZERO, y: T::ZERO, z: T::ONE };
+    pub const Z: Self = Self {
+        x: T::ZERO,
+        y: T::ZERO,
+        z: T::ONE,
+    };
 
     /// A vector from its coordinates.
     ///
@@ -54,7 +70,11 @@ impl<T: Real> Vector3<T> {
     #[inline]
     #[must_use]
     pub const fn from_array(a: [T; 3]) -> Self {
-        Self { x: a[0], y: a[1], z: a[2] }
+        Self {
+            x: a[0],
+            y: a[1],
+            z: a[2],
+        }
     }
 
     /// `[x, y, z]`.
@@ -78,7 +98,11 @@ impl<T: Real> Vector3<T> {
     pub fn try_from_slice(s: &[T]) -> Result<Self> {
         match *s {
             [x, y, z] => Ok(Self { x, y, z }),
-            _ => Err(Error::WrongLength { what: "vector", expected: 3, got: s.len() }),
+            _ => Err(Error::WrongLength {
+                what: "vector",
+                expected: 3,
+                got: s.len(),
+            }),
         }
     }
 
@@ -197,7 +221,11 @@ impl<T: Real> Vector3<T> {
     #[must_use]
     pub fn hat(self) -> Matrix3<T> {
         let z = T::ZERO;
-        Matrix3::from_rows([[z, -self.z, self.y], [self.z, z, -self.x], [-self.y, self.x, z]])
+        Matrix3::from_rows([
+            [z, -self.z, self.y],
+            [self.z, z, -self.x],
+            [-self.y, self.x, z],
+        ])
     }
 
     /// The lecture's decomposition of a point about an axis: `(x_par, x_perp)` with
@@ -225,7 +253,11 @@ impl<T: Real> Vector3<T> {
     /// ```
     #[must_use]
     pub fn cast<U: Real>(self) -> Vector3<U> {
-        Vector3::new(U::from_f64(self.x.to_f64()), U::from_f64(self.y.to_f64()), U::from_f64(self.z.to_f64()))
+        Vector3::new(
+            U::from_f64(self.x.to_f64()),
+            U::from_f64(self.y.to_f64()),
+            U::from_f64(self.z.to_f64()),
+        )
     }
 }
 
@@ -341,7 +373,11 @@ impl<T: Real> UnitVector3<T> {
         }
         let s = v.norm_squared();
         if s.is_finite() && s >= T::MIN_POSITIVE {
-            return Ok(if s == T::ONE { Self(v) } else { Self(v / s.sqrt()) });
+            return Ok(if s == T::ONE {
+                Self(v)
+            } else {
+                Self(v / s.sqrt())
+            });
         }
         // Squares overflow or underflow: rescale first.
         let m = v.max_abs();

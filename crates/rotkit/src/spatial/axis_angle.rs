@@ -34,7 +34,10 @@ impl<T: Real> AxisAngle<T> {
     #[inline]
     #[must_use]
     pub const fn new(axis: UnitVector3<T>, angle: T) -> Self {
-        Self { axis: Some(axis), angle }
+        Self {
+            axis: Some(axis),
+            angle,
+        }
     }
 
     /// The identity: angle 0, no axis.
@@ -45,7 +48,10 @@ impl<T: Real> AxisAngle<T> {
     #[inline]
     #[must_use]
     pub fn identity() -> Self {
-        Self { axis: None, angle: T::ZERO }
+        Self {
+            axis: None,
+            angle: T::ZERO,
+        }
     }
 
     /// The axis; `None` for a rotation by 0 that came from another representation.
@@ -199,7 +205,10 @@ impl<T: Real> AxisAngle<T> {
     #[inline]
     #[must_use]
     pub fn inverse(&self) -> Self {
-        Self { axis: self.axis, angle: -self.angle }
+        Self {
+            axis: self.axis,
+            angle: -self.angle,
+        }
     }
 
     /// The rotation vector `t n`.
@@ -212,7 +221,8 @@ impl<T: Real> AxisAngle<T> {
     #[must_use]
     pub fn to_rotation_vector(&self) -> crate::RotationVector<T> {
         crate::RotationVector::new_unchecked(
-            self.axis.map_or(Vector3::ZERO, |n| n.into_inner() * self.angle),
+            self.axis
+                .map_or(Vector3::ZERO, |n| n.into_inner() * self.angle),
         )
     }
 }

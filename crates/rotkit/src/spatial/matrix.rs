@@ -251,7 +251,11 @@ impl<T: Real> RotationMatrix<T> {
     /// ```
     pub fn rotate_into(&self, src: &[Vector3<T>], dst: &mut [Vector3<T>]) -> Result<()> {
         if src.len() != dst.len() {
-            return Err(Error::WrongLength { what: "output slice", expected: src.len(), got: dst.len() });
+            return Err(Error::WrongLength {
+                what: "output slice",
+                expected: src.len(),
+                got: dst.len(),
+            });
         }
         let m = self.0;
         for (d, s) in dst.iter_mut().zip(src) {
@@ -344,16 +348,29 @@ impl<T: Real> RotationMatrix<T> {
 
 // (largest |R^T R - I| entry, the constraint it belongs to).
 fn orthonormality<T: Real>(m: &Matrix3<T>) -> (T, Constraint) {
-    let mut worst = (T::ZERO, Constraint::UnitColumn { column: 1, norm: 1.0 });
+    let mut worst = (
+        T::ZERO,
+        Constraint::UnitColumn {
+            column: 1,
+            norm: 1.0,
+        },
+    );
     for i in 0..3 {
         for j in i..3 {
             let d = m.col(i).dot(m.col(j));
             let dev = if i == j { (d - T::ONE).abs() } else { d.abs() };
             if dev > worst.0 || (i == 0 && j == 0) {
                 let c = if i == j {
-                    Constraint::UnitColumn { column: i + 1, norm: d.sqrt().to_f64() }
+                    Constraint::UnitColumn {
+                        column: i + 1,
+                        norm: d.sqrt().to_f64(),
+                    }
                 } else {
-                    Constraint::Orthogonal { first: i + 1, second: j + 1, dot: d.to_f64() }
+                    Constraint::Orthogonal {
+                        first: i + 1,
+                        second: j + 1,
+                        dot: d.to_f64(),
+                    }
                 };
                 worst = (dev, c);
             }
@@ -376,7 +393,9 @@ pub fn check_orthonormal<T: Real>(m: &Matrix3<T>, tolerance: T) -> Result<()> {
     }
     let det = m.determinant();
     if det < T::ZERO {
-        return Err(Error::Reflection { determinant: det.to_f64() });
+        return Err(Error::Reflection {
+            determinant: det.to_f64(),
+        });
     }
     let (dev, constraint) = orthonormality(m);
     if dev > tolerance || det == T::ZERO {

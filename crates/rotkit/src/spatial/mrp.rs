@@ -92,7 +92,11 @@ impl<T: Real> Mrp<T> {
     /// ```
     #[must_use]
     pub fn to_quaternion(&self) -> UnitQuaternion<T> {
-        let p = if self.0.norm_squared() > T::ONE { self.shadow().0 } else { self.0 };
+        let p = if self.0.norm_squared() > T::ONE {
+            self.shadow().0
+        } else {
+            self.0
+        };
         let n2 = p.norm_squared();
         let d = T::ONE / (T::ONE + n2);
         let u = p * (T::TWO * d);

@@ -42,7 +42,12 @@ impl<T: Real> Default for UnitQuaternion<T> {
 
 impl<T: Real> UnitQuaternion<T> {
     /// The identity rotation, `1 + 0i + 0j + 0k`.
-    pub const IDENTITY: Self = Self { w: T::ONE, x: T::ZERO, y: T::ZERO, z: T::ZERO };
+    pub const IDENTITY: Self = Self {
+        w: T::ONE,
+        x: T::ZERO,
+        y: T::ZERO,
+        z: T::ZERO,
+    };
 
     /// The identity rotation.
     ///
@@ -94,7 +99,12 @@ impl<T: Real> UnitQuaternion<T> {
                 return Ok(Self { w, x, y, z });
             }
             let n = s.sqrt();
-            return Ok(Self { w: w / n, x: x / n, y: y / n, z: z / n });
+            return Ok(Self {
+                w: w / n,
+                x: x / n,
+                y: y / n,
+                z: z / n,
+            });
         }
         let m = w.abs().max(x.abs()).max(y.abs()).max(z.abs());
         if m == T::ZERO {
@@ -103,7 +113,12 @@ impl<T: Real> UnitQuaternion<T> {
         let p = m.pow2_recip();
         let (w, x, y, z) = (w * p, x * p, y * p, z * p);
         let n = (w * w + x * x + y * y + z * z).sqrt();
-        Ok(Self { w: w / n, x: x / n, y: y / n, z: z / n })
+        Ok(Self {
+            w: w / n,
+            x: x / n,
+            y: y / n,
+            z: z / n,
+        })
     }
 
     /// From components the caller knows to be a unit quaternion; no check (for hot paths).
@@ -115,7 +130,12 @@ impl<T: Real> UnitQuaternion<T> {
     #[inline]
     #[must_use]
     pub const fn from_wxyz_unchecked(q: [T; 4]) -> Self {
-        Self { w: q[0], x: q[1], y: q[2], z: q[3] }
+        Self {
+            w: q[0],
+            x: q[1],
+            y: q[2],
+            z: q[3],
+        }
     }
 
     /// From `x, y, z, w` the caller knows to be a unit quaternion; no check.
@@ -127,7 +147,12 @@ impl<T: Real> UnitQuaternion<T> {
     #[inline]
     #[must_use]
     pub const fn from_xyzw_unchecked(q: [T; 4]) -> Self {
-        Self { w: q[3], x: q[0], y: q[1], z: q[2] }
+        Self {
+            w: q[3],
+            x: q[0],
+            y: q[1],
+            z: q[2],
+        }
     }
 
     /// `[w, x, y, z]`, with the sign as stored.
@@ -216,7 +241,12 @@ impl<T: Real> UnitQuaternion<T> {
     pub fn from_axis_angle(axis: crate::UnitVector3<T>, angle: T) -> Self {
         let (s, c) = (angle * T::HALF).sin_cos();
         let n = axis.into_inner();
-        Self { w: c, x: n.x * s, y: n.y * s, z: n.z * s }
+        Self {
+            w: c,
+            x: n.x * s,
+            y: n.y * s,
+            z: n.z * s,
+        }
     }
 
     /// The quaternion negated component-wise: the same rotation, the other sign.
@@ -229,7 +259,12 @@ impl<T: Real> UnitQuaternion<T> {
     #[inline]
     #[must_use]
     pub fn negated(self) -> Self {
-        Self { w: -self.w, x: -self.x, y: -self.y, z: -self.z }
+        Self {
+            w: -self.w,
+            x: -self.x,
+            y: -self.y,
+            z: -self.z,
+        }
     }
 
     /// True when this is already in canonical form (`w > 0`, or `w = 0` and the first
@@ -266,9 +301,18 @@ impl<T: Real> UnitQuaternion<T> {
     #[inline]
     #[must_use]
     pub fn canonical(self) -> Self {
-        let q = if self.is_canonical() { self } else { self.negated() };
+        let q = if self.is_canonical() {
+            self
+        } else {
+            self.negated()
+        };
         // `+ 0` turns -0 into +0 so printed output never shows "-0".
-        Self { w: q.w + T::ZERO, x: q.x + T::ZERO, y: q.y + T::ZERO, z: q.z + T::ZERO }
+        Self {
+            w: q.w + T::ZERO,
+            x: q.x + T::ZERO,
+            y: q.y + T::ZERO,
+            z: q.z + T::ZERO,
+        }
     }
 
     /// The inverse rotation, the conjugate `w - x i - y j - z k`.
@@ -281,7 +325,12 @@ impl<T: Real> UnitQuaternion<T> {
     #[inline]
     #[must_use]
     pub fn inverse(self) -> Self {
-        Self { w: self.w, x: -self.x, y: -self.y, z: -self.z }
+        Self {
+            w: self.w,
+            x: -self.x,
+            y: -self.y,
+            z: -self.z,
+        }
     }
 
     /// The Hamilton product `self * rhs`: apply `rhs` first, then `self`.
@@ -392,7 +441,11 @@ impl<T: Real> UnitQuaternion<T> {
     /// ```
     #[must_use]
     pub fn angle_to(self, other: Self) -> T {
-        let o = if self.dot(other) < T::ZERO { other.negated() } else { other };
+        let o = if self.dot(other) < T::ZERO {
+            other.negated()
+        } else {
+            other
+        };
         let d = [self.w - o.w, self.x - o.x, self.y - o.y, self.z - o.z];
         let s = [self.w + o.w, self.x + o.x, self.y + o.y, self.z + o.z];
         let n = |a: [T; 4]| (a[0] * a[0] + a[1] * a[1] + a[2] * a[2] + a[3] * a[3]).sqrt();
@@ -506,7 +559,13 @@ impl<T: Real> UnitQuaternion<T> {
         }
         // The matrix is orthonormal to rounding, so the norm is 1 to rounding: renormalise.
         let n = (w * w + x * x + y * y + z * z).sqrt();
-        Self { w: w / n, x: x / n, y: y / n, z: z / n }.canonical()
+        Self {
+            w: w / n,
+            x: x / n,
+            y: y / n,
+            z: z / n,
+        }
+        .canonical()
     }
 }
 
@@ -581,7 +640,11 @@ mod approx_impl {
     use approx::{AbsDiffEq, RelativeEq, UlpsEq};
 
     // The smaller of the comparisons against `o` and `-o`: q and -q are one rotation.
-    fn either_sign<T: Real>(a: &UnitQuaternion<T>, o: &UnitQuaternion<T>, f: impl Fn(&[T; 4], &[T; 4]) -> bool) -> bool {
+    fn either_sign<T: Real>(
+        a: &UnitQuaternion<T>,
+        o: &UnitQuaternion<T>,
+        f: impl Fn(&[T; 4], &[T; 4]) -> bool,
+    ) -> bool {
         f(&a.to_wxyz(), &o.to_wxyz()) || f(&a.to_wxyz(), &o.negated().to_wxyz())
     }
 

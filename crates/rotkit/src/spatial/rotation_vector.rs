@@ -30,7 +30,9 @@ impl<T: Real> RotationVector<T> {
         if v.is_finite() {
             Ok(Self(v))
         } else {
-            Err(Error::NotFinite { what: "rotation vector" })
+            Err(Error::NotFinite {
+                what: "rotation vector",
+            })
         }
     }
 
@@ -113,7 +115,11 @@ impl<T: Real> RotationVector<T> {
         let q = q.canonical();
         let u = q.vector();
         let n = u.norm();
-        let k = if n == T::ZERO { T::TWO / q.w() } else { T::TWO * n.atan2(q.w()) / n };
+        let k = if n == T::ZERO {
+            T::TWO / q.w()
+        } else {
+            T::TWO * n.atan2(q.w()) / n
+        };
         Self(u * k)
     }
 

@@ -36,23 +36,33 @@ pub fn nearest_rotation<T: Real>(m: &Matrix3<T>) -> Result<RotationMatrix<T>> {
     let det0 = x.determinant();
     let singular_below = T::EPSILON * T::from_f64(16.0);
     if det0 < T::ZERO {
-        return Err(Error::Reflection { determinant: m.determinant().to_f64() });
+        return Err(Error::Reflection {
+            determinant: m.determinant().to_f64(),
+        });
     }
     if det0 <= singular_below {
-        return Err(Error::Singular { determinant: m.determinant().to_f64() });
+        return Err(Error::Singular {
+            determinant: m.determinant().to_f64(),
+        });
     }
     let converged = T::EPSILON * T::from_f64(8.0);
     let mut last = T::MAX;
     for _ in 0..100 {
         let det = x.determinant();
         if det <= T::ZERO {
-            return Err(Error::Singular { determinant: m.determinant().to_f64() });
+            return Err(Error::Singular {
+                determinant: m.determinant().to_f64(),
+            });
         }
         let inv_t = x.cofactor().scale(T::ONE / det);
         let fx = x.frobenius_norm();
         let fy = inv_t.frobenius_norm();
         // Scaling helps only far from convergence; near it, plain Newton is quadratic.
-        let g = if last > T::from_f64(1e-2) { (fy / fx).sqrt() } else { T::ONE };
+        let g = if last > T::from_f64(1e-2) {
+            (fy / fx).sqrt()
+        } else {
+            T::ONE
+        };
         let next = (x.scale(g) + inv_t.scale(T::ONE / g)).scale(T::HALF);
         let step = (next - x).max_abs();
         x = next;
