@@ -119,6 +119,20 @@ pub enum Error {
         /// The tolerance on it.
         tolerance: f64,
     },
+    /// Interpolation needs at least two keyframes.
+    TooFewKeyframes {
+        /// How many were given.
+        got: usize,
+    },
+    /// Keyframe times must be strictly increasing.
+    UnsortedKeyframes {
+        /// 0-based index of the offending keyframe.
+        index: usize,
+        /// The time before it.
+        previous: f64,
+        /// Its time.
+        time: f64,
+    },
     /// A slice or record had the wrong number of elements.
     WrongLength {
         /// What was being read.
@@ -175,6 +189,14 @@ impl fmt::Display for Error {
                 f,
                 "Davenport axes {first} and {second} must be orthogonal: their dot product is {dot:.3e} \
                  (tolerance {tolerance:.1e})"
+            ),
+            Error::TooFewKeyframes { got } => {
+                write!(f, "interpolation needs at least 2 keyframes, got {got}")
+            }
+            Error::UnsortedKeyframes { index, previous, time } => write!(
+                f,
+                "keyframe times must be strictly increasing: keyframe {index} has time {time}, \
+                 not after {previous}"
             ),
             Error::WrongLength {
                 what,

@@ -59,6 +59,9 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+#[cfg(feature = "alloc")]
+extern crate alloc;
+
 #[cfg(not(any(feature = "std", feature = "libm")))]
 compile_error!(
     "rotkit needs either the `std` feature (default) or the `libm` feature for its maths"

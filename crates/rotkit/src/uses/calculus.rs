@@ -1,0 +1,205 @@
+//! Differentiating on the rotation group: the right and left Jacobians of the exponential map
+//! and their inverses (Sola, Deray, Atchuthan, "A micro Lie theory for state estimation in
+//! robotics", 2018, eqs. 143-146).
+//!
+//! With `V = hat(v)` and `t = |v|`:
+//! `J_r(v) = I - a(t) V + b(t) V^2`, `J_r(v)^-1 = I + V / 2 + g(t) V^2`, `J_l(v) = J_r(-v)`, with
+//! `a = (1 - cos t) / t^2`, `b = (t - sin t) / t^3`, `g = (1 - (t/2) cot(t/2)) / t^2`. Each
+//! coefficient is evaluated by its Taylor series below `t = 1` (where the closed forms cancel)
+//! and in closed form above.
+
+use crate::{Matrix3, Real, Vector3};
+
+// sum c_k x^k by Horner, coefficients from the highest power down.
+fn horner<T: Real>(x: T, coeffs: &[f64]) -> T {
+    coeffs
+        .iter()
+        .fold(T::ZERO, |acc, &c| acc * x + T::from_f64(c))
+}
+
+// Below this angle the series are used: their ten terms are exact to 1e-17 there, while the
+// closed forms lose up to a factor 50 to cancellation.
+const SERIES_BELOW: f64 = 1.0;
+
+// Taylor coefficients in powers of t^2, highest first (computed exactly, rounded once).
+// (t - sin t) / t^3 = sum (-1)^k t^2k / (2k+3)!
+const B: [f64; 10] = [
+    -1.957_294_106_339_126_3e-20,
+    8.220_635_246_624_33e-18,
+    -2.811_457_254_345_520_6e-15,
+    7.647_163_731_819_816e-13,
+    -1.605_904_383_682_161_3e-10,
+    2.505_210_838_544_172e-8,
+    -2.755_731_922_398_589_3e-6,
+    1.984_126_984_126_984e-4,
+    -8.333_333_333_333_333e-3,
+    1.666_666_666_666_666_6e-1,
+];
+// a'(t) / t = sum_{k>=1} (-1)^k 2k t^(2k-2) / (2k+2)!
+const AP: [f64; 10] = [
+    1.779_358_278_490_114_6e-20,
+    -7.398_571_721_961_897e-18,
+    2.499_073_114_973_796e-15,
+    -6.691_268_265_342_339e-13,
+    1.376_489_471_727_567e-10,
+    -2.087_675_698_786_81e-8,
+    2.204_585_537_918_871e-6,
+    -1.488_095_238_095_238_2e-4,
+    5.555_555_555_555_556e-3,
+    -8.333_333_333_333_333e-2,
+];
+// b'(t) / t = sum_{k>=1} (-1)^k 2k t^(2k-2) / (2k+3)!
+const BP: [f64; 10] = [
+    7.736_340_341_261_368e-22,
+    -3.523_129_391_410_427e-19,
+    1.315_301_639_459_892_7e-16,
+    -3.936_040_156_083_729e-14,
+    9.176_596_478_183_78e-12,
+    -1.605_904_383_682_161_5e-9,
+    2.004_168_670_835_337_6e-7,
+    -1.653_439_153_439_153_6e-5,
+    7.936_507_936_507_937e-4,
+    -1.666_666_666_666_666_6e-2,
+];
+// (1 - (t/2) cot(t/2)) / t^2 = sum_{k>=1} |B_2k| t^(2k-2) / (2k)!  (Bernoulli numbers)
+const G: [f64; 10] = [
+    2.174_868_698_558_062e-16,
+    8.586_062_056_277_845e-15,
+    3.389_680_296_322_582_7e-13,
+    1.338_253_653_068_467_9e-11,
+    5.284_190_138_687_493e-10,
+    2.087_675_698_786_81e-8,
+    8.267_195_767_195_768e-7,
+    3.306_878_306_878_307e-5,
+    1.388_888_888_888_889e-3,
+    8.333_333_333_333_333e-2,
+];
+
+fn small<T: Real>(t: T) -> bool {
+    t.abs() < T::from_f64(SERIES_BELOW)
+}
+
+/// `a(t) = (1 - cos t) / t^2`, computed as `(1/2) sinc^2(t/2)` (no cancellation anywhere).
+///
+/// ```
+/// assert_eq!(rotkit::uses::calculus::coef_a(0.0_f64), 0.5);
+/// ```
+#[must_use]
+pub fn coef_a<T: Real>(t: T) -> T {
+    let h = t * T::HALF;
+    if h == T::ZERO {
+        return T::HALF;
+    }
+    let s = h.sin() / h;
+    T::HALF * s * s
+}
+
+/// `b(t) = (t - sin t) / t^3` (`1/6` at 0).
+///
+/// ```
+/// assert_eq!(rotkit::uses::calculus::coef_b(0.0_f64), 1.0 / 6.0);
+/// ```
+#[must_use]
+pub fn coef_b<T: Real>(t: T) -> T {
+    if small(t) {
+        return horner(t * t, &B);
+    }
+    (t - t.sin()) / (t * t * t)
+}
+
+/// `g(t) = (1 - (t/2) cot(t/2)) / t^2` (`1/12` at 0), the coefficient of the inverse Jacobian;
+/// valid for `|t| < 2 pi`.
+///
+/// ```
+/// assert_eq!(rotkit::uses::calculus::coef_g(0.0_f64), 1.0 / 12.0);
+/// ```
+#[must_use]
+pub fn coef_g<T: Real>(t: T) -> T {
+    if small(t) {
+        return horner(t * t, &G);
+    }
+    let h = t * T::HALF;
+    let (s, c) = h.sin_cos();
+    (T::ONE - h * c / s) / (t * t)
+}
+
+/// `a'(t) / t` (`-1/12` at 0), for derivatives of the Jacobians.
+///
+/// ```
+/// assert_eq!(rotkit::uses::calculus::coef_a_prime_over_t(0.0_f64), -1.0 / 12.0);
+/// ```
+#[must_use]
+pub fn coef_a_prime_over_t<T: Real>(t: T) -> T {
+    if small(t) {
+        return horner(t * t, &AP);
+    }
+    let (s, c) = t.sin_cos();
+    let t2 = t * t;
+    (t * s - T::TWO * (T::ONE - c)) / (t2 * t2)
+}
+
+/// `b'(t) / t` (`-1/60` at 0), for derivatives of the Jacobians.
+///
+/// ```
+/// assert_eq!(rotkit::uses::calculus::coef_b_prime_over_t(0.0_f64), -1.0 / 60.0);
+/// ```
+#[must_use]
+pub fn coef_b_prime_over_t<T: Real>(t: T) -> T {
+    if small(t) {
+        return horner(t * t, &BP);
+    }
+    let (s, c) = t.sin_cos();
+    let t2 = t * t;
+    ((T::ONE - c) - T::from_f64(3.0) * (t - s) / t) / (t2 * t2)
+}
+
+/// `(d/dt J_r(v(t))) v'`: the term of the body angular acceleration
+/// `w' = J_r(v) v'' + (d/dt J_r(v)) v'` that is quadratic in `v'`.
+///
+/// ```
+/// use rotkit::{uses::calculus::right_jacobian_rate_term, Vector3};
+/// // Zero when v' is parallel to v (a rotation about a fixed axis).
+/// let v = Vector3::new(0.0, 0.0, 1.0);
+/// assert_eq!(right_jacobian_rate_term(v, v * 2.0), Vector3::ZERO);
+/// ```
+#[must_use]
+pub fn right_jacobian_rate_term<T: Real>(v: Vector3<T>, dv: Vector3<T>) -> Vector3<T> {
+    let t = v.norm();
+    let vd = v.dot(dv);
+    let c1 = v.cross(dv);
+    let c2 = v.cross(c1);
+    // J_r = I - a V + b V^2; d/dt gives -a' t' V - a V' + b' t' V^2 + b (V' V + V V'), with
+    // t' = (v . v') / t; applied to v', V' v' = 0.
+    c1 * (-coef_a_prime_over_t(t) * vd)
+        + c2 * (coef_b_prime_over_t(t) * vd)
+        + dv.cross(c1) * coef_b(t)
+}
+
+/// The right Jacobian of the exponential map, `J_r(v)`: for `R(t) = R0 exp(v(t))` the body
+/// angular velocity is `J_r(v) v'`.
+///
+/// ```
+/// use rotkit::{uses::calculus::right_jacobian, Matrix3, Vector3};
+/// assert_eq!(right_jacobian(Vector3::<f64>::ZERO), Matrix3::IDENTITY);
+/// ```
+#[must_use]
+pub fn right_jacobian<T: Real>(v: Vector3<T>) -> Matrix3<T> {
+    let t = v.norm();
+    let h = v.hat();
+    Matrix3::IDENTITY - h.scale(coef_a(t)) + (h * h).scale(coef_b(t))
+}
+
+/// The inverse of the right Jacobian, `J_r(v)^-1 = I + V/2 + g(t) V^2` (for `|v| < 2 pi`).
+///
+/// ```
+/// use rotkit::{uses::calculus::{right_jacobian, right_jacobian_inverse}, Vector3};
+/// let v = Vector3::new(0.3_f64, -0.2, 0.9);
+/// let p = right_jacobian(v) * right_jacobian_inverse(v);
+/// assert!((p.get(0, 0) - 1.0).abs() < 1e-15 && p.get(0, 1).abs() < 1e-15);
+/// ```
+#[must_use]
+pub fn right_jacobian_inverse<T: Real>(v: Vector3<T>) -> Matrix3<T> {
+    let t = v.norm();
+    let h = v.hat();
+    Matrix3::IDENTITY + h.scale(T::HALF) + (h * h).scale(coef_g(t))
+}
