@@ -133,6 +133,27 @@ pub enum Error {
         /// Its time.
         time: f64,
     },
+    /// An operation that needs data was given none.
+    EmptyInput {
+        /// What was empty.
+        what: &'static str,
+    },
+    /// A weight is negative or not finite.
+    BadWeight {
+        /// 0-based index of the weight.
+        index: usize,
+        /// Its value.
+        weight: f64,
+    },
+    /// The weights sum to zero.
+    ZeroTotalWeight,
+    /// The mean is not unique: the two largest eigenvalues of the quaternion scatter matrix tie.
+    MeanNotUnique {
+        /// The gap between them (relative to the largest).
+        gap: f64,
+    },
+    /// An iterative mean or median did not converge (the data are spread too widely).
+    MeanDidNotConverge,
     /// A slice or record had the wrong number of elements.
     WrongLength {
         /// What was being read.
@@ -197,6 +218,22 @@ impl fmt::Display for Error {
                 f,
                 "keyframe times must be strictly increasing: keyframe {index} has time {time}, \
                  not after {previous}"
+            ),
+            Error::EmptyInput { what } => write!(f, "no {what}: at least one is needed"),
+            Error::BadWeight { index, weight } => {
+                write!(f, "weight {index} is {weight}: weights must be finite and non-negative")
+            }
+            Error::ZeroTotalWeight => write!(f, "the weights sum to zero: no mean is defined"),
+            Error::MeanNotUnique { gap } => write!(
+                f,
+                "the mean is not unique (the top two eigenvalues of the quaternion scatter differ by \
+                 {gap:.3e}): the data are symmetric, e.g. two rotations pi apart; add data or weights \
+                 that break the tie"
+            ),
+            Error::MeanDidNotConverge => write!(
+                f,
+                "the iterative mean did not converge: the rotations are spread too widely for a \
+                 unique geodesic mean (within pi/2 of one another); use the chordal mean instead"
             ),
             Error::WrongLength {
                 what,
