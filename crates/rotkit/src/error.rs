@@ -154,6 +154,26 @@ pub enum Error {
     },
     /// An iterative mean or median did not converge (the data are spread too widely).
     MeanDidNotConverge,
+    /// A size parameter is larger than supported.
+    TooLarge {
+        /// What it is.
+        what: &'static str,
+        /// Its value.
+        value: f64,
+        /// The largest accepted.
+        limit: f64,
+    },
+    /// A parameter is outside its range.
+    OutOfRange {
+        /// What it is.
+        what: &'static str,
+        /// Its value.
+        value: f64,
+        /// The smallest accepted (exclusive for angles that must be positive).
+        low: f64,
+        /// The largest accepted.
+        high: f64,
+    },
     /// A slice or record had the wrong number of elements.
     WrongLength {
         /// What was being read.
@@ -235,6 +255,12 @@ impl fmt::Display for Error {
                 "the iterative mean did not converge: the rotations are spread too widely for a \
                  unique geodesic mean (within pi/2 of one another); use the chordal mean instead"
             ),
+            Error::TooLarge { what, value, limit } => {
+                write!(f, "{what} {value} is too large (at most {limit})")
+            }
+            Error::OutOfRange { what, value, low, high } => {
+                write!(f, "{what} {value} is outside ({low}, {high}]")
+            }
             Error::WrongLength {
                 what,
                 expected,

@@ -156,7 +156,7 @@ fn random_keyframes(rng: &mut Rng, n: usize) -> (Vec<f64>, Vec<UnitQuaternion>) 
         times.push(t);
         rots.push(q);
         t += rng.range(0.3, 1.5);
-        q = q * UnitQuaternion::from_axis_angle(rng.unit(), rng.range(0.1, 1.5));
+        q *= UnitQuaternion::from_axis_angle(rng.unit(), rng.range(0.1, 1.5));
     }
     (times, rots)
 }

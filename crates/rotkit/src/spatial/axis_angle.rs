@@ -19,6 +19,7 @@ use crate::{Real, RotationMatrix, UnitQuaternion, UnitVector3, Vector3};
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(bound(deserialize = "T: Real + serde::Deserialize<'de>")))]
 pub struct AxisAngle<T = f64> {
     axis: Option<UnitVector3<T>>,
     angle: T,

@@ -40,7 +40,7 @@ fn weights<T: Real>(n: usize, w: Option<&[T]>) -> Result<(Vec<T>, T)> {
         }
         total += x;
     }
-    if !(total > T::ZERO) || !total.is_finite() {
+    if total <= T::ZERO || !total.is_finite() {
         return Err(Error::ZeroTotalWeight);
     }
     Ok((w, total))
@@ -76,15 +76,15 @@ fn symmetric_eigen4<T: Real>(mut a: [[T; 4]; 4]) -> ([T; 4], [[T; 4]; 4]) {
                 };
                 let c = T::ONE / (t * t + T::ONE).sqrt();
                 let s = t * c;
-                for k in 0..4 {
-                    let (akp, akq) = (a[k][p], a[k][q]);
-                    a[k][p] = c * akp - s * akq;
-                    a[k][q] = s * akp + c * akq;
+                for row in a.iter_mut() {
+                    let (akp, akq) = (row[p], row[q]);
+                    row[p] = c * akp - s * akq;
+                    row[q] = s * akp + c * akq;
                 }
+                let (rp, rq) = (a[p], a[q]);
                 for k in 0..4 {
-                    let (apk, aqk) = (a[p][k], a[q][k]);
-                    a[p][k] = c * apk - s * aqk;
-                    a[q][k] = s * apk + c * aqk;
+                    a[p][k] = c * rp[k] - s * rq[k];
+                    a[q][k] = s * rp[k] + c * rq[k];
                 }
                 for row in v.iter_mut() {
                     let (vp, vq) = (row[p], row[q]);
@@ -178,7 +178,7 @@ fn tangent_iteration<T: Real>(
             return Ok(m.canonical());
         }
         let step = num / den;
-        m = m * exp(step);
+        m *= exp(step);
         if step.norm() <= tol {
             return Ok(m.canonical());
         }

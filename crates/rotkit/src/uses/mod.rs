@@ -1,5 +1,6 @@
-//! The uses of a representation (the lecture's list): so far, bringing a measured matrix back to
-//! a rotation ([`nearest`]). Interpolation, sampling, averaging, smoothing and calculus follow.
+//! The uses of a representation (the lecture's list): interpolate ([`interpolate`]), sample
+//! ([`sample`]), average ([`average`]), differentiate ([`calculus`]) and bring a measured matrix
+//! back to a rotation ([`nearest`]).
 
 #[cfg(feature = "alloc")]
 pub mod average;
@@ -7,3 +8,5 @@ pub mod calculus;
 #[cfg(feature = "alloc")]
 pub mod interpolate;
 pub mod nearest;
+#[cfg(feature = "alloc")]
+pub mod sample;
