@@ -143,7 +143,7 @@ fn convert(args: ConvertArgs) -> io::Result<ExitCode> {
     let mut out = BufWriter::with_capacity(1 << 16, stdout.lock());
     let mut conv = Converter::new(args.from, reprs, opts, args.format, args.degrees);
     if args.format == Format::Csv {
-        writeln!(out, "{}", output::csv_header(&conv.to, args.degrees))?;
+        writeln!(out, "{}", output::csv_header(&conv.groups))?;
     }
 
     if !args.numbers.is_empty() {
@@ -225,6 +225,7 @@ fn report(bad: &mut usize, e: &RecordError) {
 struct Converter {
     from: Repr,
     to: Vec<Repr>,
+    groups: Vec<output::Group>,
     opts: ReadOptions,
     format: Format,
     degrees: bool,
@@ -235,9 +236,14 @@ struct Converter {
 
 impl Converter {
     fn new(from: Repr, to: Vec<Repr>, opts: ReadOptions, format: Format, degrees: bool) -> Self {
+        let groups = to
+            .iter()
+            .map(|&r| output::Group::of_repr(r, degrees))
+            .collect();
         Self {
             from,
             to,
+            groups,
             opts,
             format,
             degrees,
@@ -262,7 +268,7 @@ impl Converter {
         for &r in &self.to {
             rot.write_numbers(r, self.degrees, &mut self.values);
         }
-        output::write_record(out, self.format, &self.to, &self.values, &mut self.ryu)?;
+        output::write_record(out, self.format, &self.groups, &self.values, &mut self.ryu)?;
         Ok(Ok(()))
     }
 }

@@ -24,23 +24,72 @@ pub fn write_number(w: &mut impl Write, buf: &mut ryu::Buffer, x: f64) -> io::Re
     w.write_all(s.as_bytes())
 }
 
-/// The CSV header for the requested representations, e.g. `quat_w,quat_x,...`.
-pub fn csv_header(reprs: &[Repr], degrees: bool) -> String {
+/// A named group of output columns: a representation (`quat`: w x y z) or a single value (`t`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Group {
+    /// The JSON key, and the CSV column prefix.
+    pub name: String,
+    /// The column names within the group.
+    pub fields: Vec<String>,
+}
+
+impl Group {
+    /// A group of the given name and fields.
+    pub fn new(name: impl Into<String>, fields: &[&str]) -> Self {
+        Self {
+            name: name.into(),
+            fields: fields.iter().map(|f| (*f).to_string()).collect(),
+        }
+    }
+
+    /// The columns of a representation; angle fields get a `_deg` suffix under `--degrees`.
+    pub fn of_repr(r: Repr, degrees: bool) -> Self {
+        let fields = r
+            .fields()
+            .iter()
+            .enumerate()
+            .map(|(i, f)| {
+                if degrees && r.is_angle(i) {
+                    format!("{f}_deg")
+                } else {
+                    (*f).to_string()
+                }
+            })
+            .collect();
+        Self {
+            name: r.name().into_owned(),
+            fields,
+        }
+    }
+
+    /// How many numbers the group holds.
+    pub fn len(&self) -> usize {
+        self.fields.len()
+    }
+}
+
+/// The CSV header, e.g. `quat_w,quat_x,...`; a single-field group is named by itself (`t`).
+pub fn csv_header(groups: &[Group]) -> String {
     let mut cols = Vec::new();
-    for r in reprs {
-        for (i, f) in r.fields().iter().enumerate() {
-            let unit = if degrees && r.is_angle(i) { "_deg" } else { "" };
-            cols.push(format!("{}_{f}{unit}", r.name().replace(['-', ':'], "_")));
+    for g in groups {
+        let prefix = g.name.replace(['-', ':'], "_");
+        if g.fields.len() == 1 && g.fields[0] == g.name {
+            cols.push(prefix);
+            continue;
+        }
+        for f in &g.fields {
+            cols.push(format!("{prefix}_{f}"));
         }
     }
     cols.join(",")
 }
 
-/// Writes one record: `values` holds the numbers of `reprs` concatenated.
+/// Writes one record: `values` holds the numbers of `groups` concatenated. In JSON a group
+/// with one field is a number, any other an array.
 pub fn write_record(
     w: &mut impl Write,
     format: Format,
-    reprs: &[Repr],
+    groups: &[Group],
     values: &[f64],
     buf: &mut ryu::Buffer,
 ) -> io::Result<()> {
@@ -57,19 +106,25 @@ pub fn write_record(
         Format::Json => {
             w.write_all(b"{")?;
             let mut at = 0;
-            for (k, r) in reprs.iter().enumerate() {
+            for (k, g) in groups.iter().enumerate() {
                 if k > 0 {
                     w.write_all(b",")?;
                 }
-                write!(w, "\"{}\":[", r.name())?;
-                for (i, &x) in values[at..at + r.len()].iter().enumerate() {
-                    if i > 0 {
-                        w.write_all(b",")?;
+                write!(w, "\"{}\":", g.name)?;
+                let vals = &values[at..at + g.len()];
+                if g.fields.len() == 1 && g.fields[0] == g.name {
+                    write_number(w, buf, vals[0])?;
+                } else {
+                    w.write_all(b"[")?;
+                    for (i, &x) in vals.iter().enumerate() {
+                        if i > 0 {
+                            w.write_all(b",")?;
+                        }
+                        write_number(w, buf, x)?;
                     }
-                    write_number(w, buf, x)?;
+                    w.write_all(b"]")?;
                 }
-                w.write_all(b"]")?;
-                at += r.len();
+                at += g.len();
             }
             w.write_all(b"}")?;
         }
