@@ -4,6 +4,7 @@ mod output;
 mod records;
 mod repr;
 mod tour;
+mod uses_cmd;
 
 use clap::{Args, Parser, Subcommand};
 use output::Format;
@@ -33,6 +34,12 @@ struct Cli {
 enum Command {
     /// Convert rotations from one representation to others.
     Convert(ConvertArgs),
+    /// Interpolate through timed keyframes (slerp or a C2 spline), with rates.
+    Interpolate(uses_cmd::InterpolateArgs),
+    /// Sample rotations: uniform random, super-Fibonacci spiral or Hopf grid.
+    Sample(uses_cmd::SampleArgs),
+    /// Average rotations read from stdin: chordal mean, geodesic mean or L1 median.
+    Mean(uses_cmd::MeanArgs),
     /// Print the tour: the lecture's example in every representation (also the default).
     Tour,
 }
@@ -115,6 +122,9 @@ fn main() -> ExitCode {
     let result = match cli.command {
         None | Some(Command::Tour) => tour::print().map(|()| ExitCode::SUCCESS),
         Some(Command::Convert(args)) => convert(args),
+        Some(Command::Interpolate(args)) => uses_cmd::interpolate(args),
+        Some(Command::Sample(args)) => uses_cmd::sample(args),
+        Some(Command::Mean(args)) => uses_cmd::mean(args),
     };
     match result {
         Ok(code) => code,

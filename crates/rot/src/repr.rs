@@ -210,7 +210,8 @@ impl Rot {
         })
     }
 
-    fn quaternion(&self) -> UnitQuaternion {
+    /// The rotation as a unit quaternion.
+    pub fn quaternion(&self) -> UnitQuaternion {
         match self {
             Rot::Quat(q) => *q,
             Rot::Matrix(r) => r.to_quaternion(),

@@ -1,0 +1,325 @@
+//! End-to-end tests of `rot interpolate`, `rot sample` and `rot mean`.
+
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
+
+fn rot(args: &[&str], stdin: &str) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_rot"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("rot runs");
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(stdin.as_bytes())
+        .unwrap();
+    child.wait_with_output().unwrap()
+}
+
+fn out(o: &Output) -> String {
+    String::from_utf8(o.stdout.clone()).unwrap()
+}
+fn err(o: &Output) -> String {
+    String::from_utf8(o.stderr.clone()).unwrap()
+}
+fn rows(s: &str) -> Vec<Vec<f64>> {
+    s.lines()
+        .map(|l| l.split([' ', ',']).map(|t| t.parse().unwrap()).collect())
+        .collect()
+}
+
+const KEYS: &str =
+    "# t w x y z\n0 1 0 0 0\n1 0.7071067811865476 0 0 0.7071067811865476\n3 0 0 0 1\n";
+
+#[test]
+fn interpolate_slerp_and_spline_pass_through_keyframes_with_rates() {
+    for method in ["slerp", "spline"] {
+        let o = rot(
+            &[
+                "interpolate",
+                "--from",
+                "quat",
+                "--method",
+                method,
+                "--at",
+                "0,1,3",
+                "--to",
+                "rotvec",
+            ],
+            KEYS,
+        );
+        assert!(o.status.success(), "{}", err(&o));
+        let r = rows(&out(&o));
+        assert_eq!(r.len(), 3);
+        assert_eq!(r[0], vec![0.0, 0.0, 0.0, 0.0]);
+        assert!(
+            (r[1][3] - std::f64::consts::FRAC_PI_2).abs() < 1e-14,
+            "{method}: {:?}",
+            r[1]
+        );
+        assert!(
+            (r[2][3].abs() - std::f64::consts::PI).abs() < 1e-14,
+            "{method}: {:?}",
+            r[2]
+        );
+    }
+    // A rotation about one axis at a constant rate: slerp and spline agree, rate pi/2 per unit.
+    let keys = "0 0 0 0\n1 0 0 0.5\n2 0 0 1\n3 0 0 1.5\n";
+    let o = rot(
+        &[
+            "interpolate",
+            "--from",
+            "rotvec",
+            "--at",
+            "0.25,2.5",
+            "--rate",
+            "space",
+            "--acceleration",
+        ],
+        keys,
+    );
+    assert!(o.status.success(), "{}", err(&o));
+    for r in rows(&out(&o)) {
+        assert_eq!(r.len(), 1 + 4 + 3 + 3);
+        assert!((r[7] - 0.5).abs() < 1e-13, "rate {:?}", r);
+        assert!(
+            r[8..].iter().all(|a| a.abs() < 1e-12),
+            "acceleration {:?}",
+            r
+        );
+    }
+}
+
+#[test]
+fn interpolate_formats_and_degrees() {
+    let o = rot(
+        &[
+            "interpolate",
+            "--from",
+            "quat",
+            "--at",
+            "0.5",
+            "--format",
+            "csv",
+            "--rate",
+            "body",
+            "--to",
+            "axis-angle",
+            "--degrees",
+        ],
+        KEYS,
+    );
+    let s = out(&o);
+    let mut l = s.lines();
+    assert_eq!(
+        l.next().unwrap(),
+        "t,axis_angle_nx,axis_angle_ny,axis_angle_nz,axis_angle_angle_deg,rate_x,rate_y,rate_z"
+    );
+    let r = rows(l.next().unwrap());
+    assert!(r[0][4] > 0.0 && r[0][4] < 90.0);
+    let o = rot(
+        &[
+            "interpolate",
+            "--from",
+            "quat",
+            "--at",
+            "0.5",
+            "--format",
+            "json",
+            "--rate",
+            "space",
+        ],
+        KEYS,
+    );
+    let v: serde_json::Value = serde_json::from_str(out(&o).trim()).unwrap();
+    assert_eq!(v["t"], 0.5);
+    assert_eq!(v["quat"].as_array().unwrap().len(), 4);
+    assert_eq!(v["rate"].as_array().unwrap().len(), 3);
+}
+
+#[test]
+fn interpolate_errors_name_the_line_and_field() {
+    let o = rot(
+        &["interpolate", "--from", "quat", "--at", "0.5"],
+        "0 1 0 0 0\n1 1 0 zz 0\nx 1 0 0 0\n",
+    );
+    assert_eq!(o.status.code(), Some(2));
+    let e = err(&o);
+    assert!(
+        e.contains("line 2, field 4 (y): 'zz' is not a number"),
+        "{e}"
+    );
+    assert!(
+        e.contains("line 3, field 1 (time): 'x' is not a number"),
+        "{e}"
+    );
+    assert_eq!(out(&o), "");
+    let o = rot(
+        &["interpolate", "--from", "quat", "--at", "0.5"],
+        "1 1 0 0 0\n0 1 0 0 0\n",
+    );
+    assert!(err(&o).contains("strictly increasing"), "{}", err(&o));
+    let o = rot(&["interpolate", "--from", "quat"], KEYS);
+    assert!(err(&o).contains("no query times"), "{}", err(&o));
+    let o = rot(
+        &["interpolate", "--from", "quat", "--at", "0.5"],
+        "0 1 0 0 0\n",
+    );
+    assert!(err(&o).contains("at least 2 keyframes"), "{}", err(&o));
+    let o = rot(
+        &[
+            "interpolate",
+            "--from",
+            "quat",
+            "--method",
+            "slerp",
+            "--acceleration",
+            "--at",
+            "1",
+        ],
+        KEYS,
+    );
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn sample_methods() {
+    let o = rot(
+        &["sample", "--count", "100", "--method", "super-fibonacci"],
+        "",
+    );
+    assert!(o.status.success());
+    let r = rows(&out(&o));
+    assert_eq!(r.len(), 100);
+    for q in &r {
+        let n: f64 = q.iter().map(|x| x * x).sum();
+        assert!((n - 1.0).abs() < 1e-15 && q[0] >= 0.0);
+    }
+    let o = rot(
+        &[
+            "sample", "--method", "hopf", "--level", "1", "--to", "matrix",
+        ],
+        "",
+    );
+    assert_eq!(rows(&out(&o)).len(), 576);
+    // Random: reproducible by seed, different across seeds.
+    let a = out(&rot(
+        &[
+            "sample", "--count", "5", "--method", "random", "--seed", "42",
+        ],
+        "",
+    ));
+    let b = out(&rot(
+        &[
+            "sample", "--count", "5", "--method", "random", "--seed", "42",
+        ],
+        "",
+    ));
+    let c = out(&rot(
+        &[
+            "sample", "--count", "5", "--method", "random", "--seed", "43",
+        ],
+        "",
+    ));
+    assert_eq!(a, b);
+    assert_ne!(a, c);
+    for (args, needle) in [
+        (vec!["sample", "--method", "hopf"], "needs --level"),
+        (
+            vec!["sample", "--method", "hopf", "--level", "9"],
+            "too large",
+        ),
+        (vec!["sample", "--method", "random"], "--count"),
+        (
+            vec!["sample", "--count", "3", "--level", "1"],
+            "only for --method hopf",
+        ),
+        (
+            vec!["sample", "--count", "3", "--to", "quaternion"],
+            "unknown representation",
+        ),
+    ] {
+        let o = rot(&args, "");
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(err(&o).contains(needle), "{args:?}: {}", err(&o));
+    }
+}
+
+#[test]
+fn mean_methods_weights_and_errors() {
+    let input = "0 0 0.1\n0 0 0.3\n0 0 0.2\n";
+    for method in ["chordal", "geodesic", "median"] {
+        let o = rot(
+            &[
+                "mean", "--from", "rotvec", "--method", method, "--to", "rotvec",
+            ],
+            input,
+        );
+        assert!(o.status.success(), "{}", err(&o));
+        let r = rows(&out(&o));
+        assert!((r[0][2] - 0.2).abs() < 1e-12, "{method}: {:?}", r);
+    }
+    let dir = std::env::temp_dir().join(format!("rot-mean-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let wfile = dir.join("w.txt");
+    std::fs::write(&wfile, "1\n0\n3\n").unwrap();
+    let o = rot(
+        &[
+            "mean",
+            "--from",
+            "rotvec",
+            "--method",
+            "geodesic",
+            "--weights",
+            wfile.to_str().unwrap(),
+            "--to",
+            "rotvec",
+        ],
+        input,
+    );
+    let r = rows(&out(&o));
+    assert!((r[0][2] - 0.175).abs() < 1e-12, "{r:?}");
+    std::fs::write(&wfile, "1\n-2\n3\n").unwrap();
+    let o = rot(
+        &[
+            "mean",
+            "--from",
+            "rotvec",
+            "--weights",
+            wfile.to_str().unwrap(),
+        ],
+        input,
+    );
+    assert!(err(&o).contains("weight 1 is -2"), "{}", err(&o));
+    std::fs::write(&wfile, "1\n2\n").unwrap();
+    let o = rot(
+        &[
+            "mean",
+            "--from",
+            "rotvec",
+            "--weights",
+            wfile.to_str().unwrap(),
+        ],
+        input,
+    );
+    assert!(
+        err(&o).contains("weights needs 3 numbers, got 2"),
+        "{}",
+        err(&o)
+    );
+    let o = rot(&["mean", "--from", "quat"], "1 0 0 0\n0 1 0 0\n");
+    assert!(err(&o).contains("not unique"), "{}", err(&o));
+    let o = rot(&["mean", "--from", "quat"], "");
+    assert!(err(&o).contains("no rotations"), "{}", err(&o));
+    let o = rot(&["mean", "--from", "quat"], "1 0 0 0\n1 0 0\n");
+    assert!(
+        err(&o).contains("line 2: quat needs 4 numbers"),
+        "{}",
+        err(&o)
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
