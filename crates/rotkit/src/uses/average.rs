@@ -1,6 +1,7 @@
 //! Averaging rotations (the lecture's list of uses): the chordal L2 mean, the geodesic
 //! (Karcher) mean and the robust L1 (Weiszfeld) median, all weighted.
 
+use crate::uses::eigen::top_eigenvector4;
 use crate::{Error, Real, Result, RotationVector, UnitQuaternion, Vector3};
 use alloc::vec::Vec;
 
@@ -46,57 +47,6 @@ fn weights<T: Real>(n: usize, w: Option<&[T]>) -> Result<(Vec<T>, T)> {
     Ok((w, total))
 }
 
-// Eigen-decomposition of a symmetric 4x4 matrix by cyclic Jacobi rotations (Golub and Van
-// Loan, Matrix Computations, 8.5): accurate to working precision, unconditionally convergent.
-// Returns (eigenvalues, eigenvectors as columns).
-fn symmetric_eigen4<T: Real>(mut a: [[T; 4]; 4]) -> ([T; 4], [[T; 4]; 4]) {
-    let mut v = [[T::ZERO; 4]; 4];
-    for (i, row) in v.iter_mut().enumerate() {
-        row[i] = T::ONE;
-    }
-    for _sweep in 0..50 {
-        let off: T = (0..4)
-            .flat_map(|i| (0..4).map(move |j| (i, j)))
-            .filter(|(i, j)| i != j)
-            .fold(T::ZERO, |s, (i, j)| s + a[i][j] * a[i][j]);
-        let diag: T = (0..4).fold(T::ZERO, |s, i| s + a[i][i] * a[i][i]);
-        if off <= T::EPSILON * T::EPSILON * diag || off == T::ZERO {
-            break;
-        }
-        for p in 0..3 {
-            for q in p + 1..4 {
-                if a[p][q] == T::ZERO {
-                    continue;
-                }
-                // The rotation that zeroes a[p][q]: t = tan(angle), chosen |angle| <= pi/4.
-                let theta = (a[q][q] - a[p][p]) / (T::TWO * a[p][q]);
-                let t = {
-                    let s = if theta >= T::ZERO { T::ONE } else { -T::ONE };
-                    s / (theta.abs() + (theta * theta + T::ONE).sqrt())
-                };
-                let c = T::ONE / (t * t + T::ONE).sqrt();
-                let s = t * c;
-                for row in a.iter_mut() {
-                    let (akp, akq) = (row[p], row[q]);
-                    row[p] = c * akp - s * akq;
-                    row[q] = s * akp + c * akq;
-                }
-                let (rp, rq) = (a[p], a[q]);
-                for k in 0..4 {
-                    a[p][k] = c * rp[k] - s * rq[k];
-                    a[q][k] = s * rp[k] + c * rq[k];
-                }
-                for row in v.iter_mut() {
-                    let (vp, vq) = (row[p], row[q]);
-                    row[p] = c * vp - s * vq;
-                    row[q] = s * vp + c * vq;
-                }
-            }
-        }
-    }
-    ([a[0][0], a[1][1], a[2][2], a[3][3]], v)
-}
-
 /// The chordal L2 mean: the rotation minimising the weighted sum of squared chordal distances
 /// `|R - R_i|_F^2`, which is the eigenvector of the largest eigenvalue of `sum w_i q_i q_i^T`
 /// (Markley, Cheng, Crassidis, Oshman, "Averaging quaternions", J. Guidance 30(4), 2007).
@@ -128,20 +78,11 @@ pub fn chordal_mean<T: Real>(
             }
         }
     }
-    let (vals, vecs) = symmetric_eigen4(m);
-    let mut order = [0usize, 1, 2, 3];
-    order.sort_by(|&i, &j| {
-        vals[j]
-            .partial_cmp(&vals[i])
-            .unwrap_or(core::cmp::Ordering::Equal)
-    });
-    let (top, second) = (vals[order[0]], vals[order[1]]);
-    let gap = top - second;
-    if gap <= T::from_f64(1e-12) * top.abs().max(T::MIN_POSITIVE) {
+    let (v, gap) = top_eigenvector4(m);
+    if gap <= T::from_f64(1e-12) {
         return Err(Error::MeanNotUnique { gap: gap.to_f64() });
     }
-    let k = order[0];
-    let q = UnitQuaternion::new_normalize(vecs[0][k], vecs[1][k], vecs[2][k], vecs[3][k])?;
+    let q = UnitQuaternion::new_normalize(v[0], v[1], v[2], v[3])?;
     Ok(q.canonical())
 }
 

@@ -1,10 +1,12 @@
 //! The uses of a representation (the lecture's list): interpolate ([`interpolate`]), sample
-//! ([`sample`]), average ([`average`]), differentiate ([`calculus`]) and bring a measured matrix
-//! back to a rotation ([`nearest`]).
+//! ([`sample`]), average ([`average`]), differentiate ([`calculus`]), fit to vector data ([`align`]) and bring
+//! a measured matrix back to a rotation ([`nearest`]).
 
+pub mod align;
 #[cfg(feature = "alloc")]
 pub mod average;
 pub mod calculus;
+mod eigen;
 #[cfg(feature = "alloc")]
 pub mod interpolate;
 pub mod nearest;
