@@ -17,13 +17,26 @@ fn horner<T: Real>(x: T, coeffs: &[f64]) -> T {
         .fold(T::ZERO, |acc, &c| acc * x + T::from_f64(c))
 }
 
-// Below this angle the series are used: their ten terms are exact to 1e-17 there, while the
-// closed forms lose up to a factor 50 to cancellation.
+// Below these angles the series are used (truncated below 1e-20 relative there), because the
+// closed forms cancel: `t - sin t` and `1 - (t/2) cot(t/2)` lose a factor 6 and 12 at t = 1.
+// Above them the closed forms lose less than a factor 2. The derivative terms serve the spline,
+// which needs no more than 1e-15.
 const SERIES_BELOW: f64 = 1.0;
+const LONG_SERIES_BELOW: f64 = 2.5;
 
 // Taylor coefficients in powers of t^2, highest first (computed exactly, rounded once).
 // (t - sin t) / t^3 = sum (-1)^k t^2k / (2k+3)!
-const B: [f64; 10] = [
+const B: [f64; 20] = [
+    -2.989_310_827_142_404_6e-50,
+    4.902_469_756_513_544e-47,
+    -7.265_460_179_153_071e-44,
+    9.677_592_958_631_89e-41,
+    -1.151_633_562_077_195e-37,
+    1.216_125_041_553_518e-34,
+    -1.130_996_288_644_771_6e-31,
+    9.183_689_863_795_546e-29,
+    -6.446_950_284_384_474e-26,
+    3.868_170_170_630_684e-23,
     -1.957_294_106_339_126_3e-20,
     8.220_635_246_624_33e-18,
     -2.811_457_254_345_520_6e-15,
@@ -62,7 +75,23 @@ const BP: [f64; 10] = [
     -1.666_666_666_666_666_6e-2,
 ];
 // (1 - (t/2) cot(t/2)) / t^2 = sum_{k>=1} |B_2k| t^(2k-2) / (2k)!  (Bernoulli numbers)
-const G: [f64; 10] = [
+const G: [f64; 26] = [
+    6.247_076_741_820_743e-42,
+    2.466_247_044_200_681e-40,
+    9.736_353_072_646_691e-39,
+    3.843_758_125_454_189e-37,
+    1.517_454_884_468_290_3e-35,
+    5.990_671_762_482_134e-34,
+    2.365_022_415_700_63e-32,
+    9.336_734_257_095_045e-31,
+    3.685_994_940_665_310_3e-29,
+    1.455_172_475_614_865e-27,
+    5.744_790_668_872_202e-26,
+    2.267_952_452_337_683e-24,
+    8.953_517_427_037_546e-23,
+    3.534_707_039_629_467e-21,
+    1.395_446_468_581_252_2e-19,
+    5.509_002_828_360_229_5e-18,
     2.174_868_698_558_062e-16,
     8.586_062_056_277_845e-15,
     3.389_680_296_322_582_7e-13,
@@ -101,7 +130,7 @@ pub fn coef_a<T: Real>(t: T) -> T {
 /// ```
 #[must_use]
 pub fn coef_b<T: Real>(t: T) -> T {
-    if small(t) {
+    if t.abs() < T::from_f64(LONG_SERIES_BELOW) {
         return horner(t * t, &B);
     }
     (t - t.sin()) / (t * t * t)
@@ -115,7 +144,7 @@ pub fn coef_b<T: Real>(t: T) -> T {
 /// ```
 #[must_use]
 pub fn coef_g<T: Real>(t: T) -> T {
-    if small(t) {
+    if t.abs() < T::from_f64(LONG_SERIES_BELOW) {
         return horner(t * t, &G);
     }
     let h = t * T::HALF;
@@ -175,8 +204,32 @@ pub fn right_jacobian_rate_term<T: Real>(v: Vector3<T>, dv: Vector3<T>) -> Vecto
         + dv.cross(c1) * coef_b(t)
 }
 
-/// The right Jacobian of the exponential map, `J_r(v)`: for `R(t) = R0 exp(v(t))` the body
-/// angular velocity is `J_r(v) v'`.
+/// `sin(t) / t` (1 at 0).
+fn sinc<T: Real>(t: T) -> T {
+    if t == T::ZERO { T::ONE } else { t.sin() / t }
+}
+
+/// `(t/2) cot(t/2)` (1 at 0).
+fn half_cot<T: Real>(t: T) -> T {
+    let h = t * T::HALF;
+    if h == T::ZERO {
+        return T::ONE;
+    }
+    let (s, c) = h.sin_cos();
+    h * c / s
+}
+
+// I + c1 V + c2 V^2 with V = hat(v), where `diag` is 1 - c2 |v|^2 computed without
+// cancellation by the caller: V^2 = v v^T - |v|^2 I.
+fn jacobian_form<T: Real>(v: Vector3<T>, c1: T, c2: T, diag: T) -> Matrix3<T> {
+    let outer = Matrix3::from_col_vectors(v * (v.x * c2), v * (v.y * c2), v * (v.z * c2));
+    Matrix3::IDENTITY.scale(diag) + v.hat().scale(c1) + outer
+}
+
+/// The right Jacobian of the exponential map, `J_r(v) = I - a V + b V^2`: for
+/// `R(t) = R0 exp(v(t))` the body angular velocity is `J_r(v) v'`, and
+/// `exp(v + dv) = exp(v) exp(J_r(v) dv)` to first order. The diagonal is formed as
+/// `sin(t)/t + b v_i^2` (not `1 - b t^2 + ...`, which cancels at `t = pi`).
 ///
 /// ```
 /// use rotkit::{uses::calculus::right_jacobian, Matrix3, Vector3};
@@ -185,11 +238,24 @@ pub fn right_jacobian_rate_term<T: Real>(v: Vector3<T>, dv: Vector3<T>) -> Vecto
 #[must_use]
 pub fn right_jacobian<T: Real>(v: Vector3<T>) -> Matrix3<T> {
     let t = v.norm();
-    let h = v.hat();
-    Matrix3::IDENTITY - h.scale(coef_a(t)) + (h * h).scale(coef_b(t))
+    jacobian_form(v, -coef_a(t), coef_b(t), sinc(t))
 }
 
-/// The inverse of the right Jacobian, `J_r(v)^-1 = I + V/2 + g(t) V^2` (for `|v| < 2 pi`).
+/// The left Jacobian, `J_l(v) = J_r(-v) = I + a V + b V^2 = R(v) J_r(v)`:
+/// `exp(v + dv) = exp(J_l(v) dv) exp(v)` to first order.
+///
+/// ```
+/// use rotkit::{uses::calculus::{left_jacobian, right_jacobian}, Vector3};
+/// let v = Vector3::new(0.1_f64, 0.2, 0.3);
+/// assert_eq!(left_jacobian(v), right_jacobian(-v));
+/// ```
+#[must_use]
+pub fn left_jacobian<T: Real>(v: Vector3<T>) -> Matrix3<T> {
+    right_jacobian(-v)
+}
+
+/// The inverse of the right Jacobian, `J_r(v)^-1 = I + V/2 + g(t) V^2` (for `|v| < 2 pi`), with
+/// the diagonal formed as `(t/2) cot(t/2) + g v_i^2`.
 ///
 /// ```
 /// use rotkit::{uses::calculus::{right_jacobian, right_jacobian_inverse}, Vector3};
@@ -200,6 +266,89 @@ pub fn right_jacobian<T: Real>(v: Vector3<T>) -> Matrix3<T> {
 #[must_use]
 pub fn right_jacobian_inverse<T: Real>(v: Vector3<T>) -> Matrix3<T> {
     let t = v.norm();
-    let h = v.hat();
-    Matrix3::IDENTITY + h.scale(T::HALF) + (h * h).scale(coef_g(t))
+    jacobian_form(v, T::HALF, coef_g(t), half_cot(t))
+}
+
+/// The inverse of the left Jacobian, `J_l(v)^-1 = J_r(-v)^-1 = I - V/2 + g(t) V^2`.
+///
+/// ```
+/// use rotkit::{uses::calculus::{left_jacobian, left_jacobian_inverse}, Vector3};
+/// let v = Vector3::new(-1.0_f64, 2.0, 0.5);
+/// let p = left_jacobian_inverse(v) * left_jacobian(v);
+/// assert!((p.get(2, 2) - 1.0).abs() < 1e-15 && p.get(1, 0).abs() < 1e-15);
+/// ```
+#[must_use]
+pub fn left_jacobian_inverse<T: Real>(v: Vector3<T>) -> Matrix3<T> {
+    right_jacobian_inverse(-v)
+}
+
+impl<T: Real> crate::UnitQuaternion<T> {
+    /// The exponential map: the rotation of the rotation vector `v` (the same as
+    /// [`crate::RotationVector::to_quaternion`]).
+    ///
+    /// ```
+    /// use rotkit::{UnitQuaternion, Vector3};
+    /// let q = UnitQuaternion::exp(Vector3::new(0.0, 0.0, 0.5_f64));
+    /// assert!((q.log().z - 0.5).abs() < 1e-16);
+    /// ```
+    #[must_use]
+    pub fn exp(v: Vector3<T>) -> Self {
+        crate::RotationVector::new_unchecked(v).to_quaternion()
+    }
+
+    /// The logarithm: the rotation vector, `|v| <= pi` (the same as
+    /// [`crate::RotationVector::from_quaternion`]).
+    ///
+    /// ```
+    /// let q = rotkit::UnitQuaternion::<f64>::identity();
+    /// assert_eq!(q.log(), rotkit::Vector3::ZERO);
+    /// ```
+    #[must_use]
+    pub fn log(self) -> Vector3<T> {
+        crate::RotationVector::from_quaternion(self).vector()
+    }
+
+    /// `self * exp(v)`: a step `v` in the body frame (Sola et al.'s right plus, `R (+) v`).
+    ///
+    /// ```
+    /// use rotkit::{UnitQuaternion, Vector3};
+    /// let a: UnitQuaternion = UnitQuaternion::from_wxyz([0.9, 0.1, -0.3, 0.2])?;
+    /// let v = Vector3::new(0.01, 0.02, -0.03);
+    /// assert!((a.boxplus(v).boxminus(a) - v).norm() < 1e-15);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[must_use]
+    pub fn boxplus(self, v: Vector3<T>) -> Self {
+        self * Self::exp(v)
+    }
+
+    /// `log(other^-1 self)`: the body-frame step from `other` to `self` (`self (-) other`), so
+    /// that `other.boxplus(self.boxminus(other)) == self`.
+    ///
+    /// ```
+    /// use rotkit::{UnitQuaternion, UnitVector3};
+    /// let a: UnitQuaternion = UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), 0.2);
+    /// let b = UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), 0.5);
+    /// assert!((b.boxminus(a).x - 0.3).abs() < 1e-16);
+    /// ```
+    #[must_use]
+    pub fn boxminus(self, other: Self) -> Vector3<T> {
+        (other.inverse() * self).log()
+    }
+
+    /// The adjoint of the rotation group, `Ad(R) = R`: it maps body-frame tangent vectors to
+    /// space-frame ones, `R exp(v) = exp(Ad(R) v) R`.
+    ///
+    /// ```
+    /// use rotkit::{UnitQuaternion, UnitVector3, Vector3};
+    /// let r: UnitQuaternion = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 1.0);
+    /// let v = Vector3::new(0.1, 0.0, 0.0);
+    /// let lhs = r * UnitQuaternion::exp(v);
+    /// let rhs = UnitQuaternion::exp(r.adjoint() * v) * r;
+    /// assert!(lhs.angle_to(rhs) < 1e-16);
+    /// ```
+    #[must_use]
+    pub fn adjoint(self) -> Matrix3<T> {
+        self.to_rotation_matrix().matrix()
+    }
 }
