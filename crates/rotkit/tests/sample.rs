@@ -23,7 +23,6 @@ fn angle_cdf(t: f64) -> f64 {
 fn axes(set: &[UnitQuaternion]) -> (Vec<f64>, Vec<f64>) {
     set.iter()
         .filter_map(|q| q.to_axis_angle_parts())
-        .map(|(z, phi)| (z, phi))
         .unzip()
 }
 
