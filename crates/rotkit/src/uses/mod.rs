@@ -9,6 +9,10 @@ pub mod calculus;
 mod eigen;
 #[cfg(feature = "alloc")]
 pub mod interpolate;
+#[cfg(feature = "alloc")]
+pub mod motion;
 pub mod nearest;
 #[cfg(feature = "alloc")]
 pub mod sample;
+#[cfg(feature = "alloc")]
+pub mod smooth;

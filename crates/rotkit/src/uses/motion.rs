@@ -1,0 +1,266 @@
+//! Differentiating and integrating rotational motion (the lecture: "differential rotations are
+//! vectors"): angular velocity from sampled rotations, quaternion rates, and integration of
+//! angular velocity by the exact exponential or a fourth-order Magnus method.
+
+use crate::spatial::euler::VelocityFrame;
+use crate::{Error, Real, Result, UnitQuaternion, Vector3};
+use alloc::vec::Vec;
+
+/// The quaternion derivative `q' = (1/2) q (0, w_b) = (1/2) (0, w_s) q`, as `[w, x, y, z]`
+/// (not a unit quaternion).
+///
+/// ```
+/// use rotkit::{uses::motion::quaternion_rate, UnitQuaternion, Vector3, VelocityFrame};
+/// let q: UnitQuaternion = UnitQuaternion::identity();
+/// assert_eq!(quaternion_rate(q, Vector3::new(0.0, 0.0, 2.0), VelocityFrame::Body), [0.0, 0.0, 0.0, 1.0]);
+/// ```
+#[must_use]
+pub fn quaternion_rate<T: Real>(
+    q: UnitQuaternion<T>,
+    w: Vector3<T>,
+    frame: VelocityFrame,
+) -> [T; 4] {
+    let p = UnitQuaternion::from_wxyz_unchecked([T::ZERO, w.x, w.y, w.z]);
+    let d = match frame {
+        VelocityFrame::Body => q * p,
+        VelocityFrame::Space => p * q,
+    };
+    d.to_wxyz().map(|c| c * T::HALF)
+}
+
+/// The angular velocity of a quaternion rate: `w_b = 2 vec(q* q')`, `w_s = 2 vec(q' q*)`.
+///
+/// ```
+/// use rotkit::{uses::motion::{angular_velocity_from_rate, quaternion_rate}, UnitQuaternion, Vector3, VelocityFrame};
+/// let q: UnitQuaternion = UnitQuaternion::from_wxyz([0.8, 0.0, 0.6, 0.0])?;
+/// let w = Vector3::new(0.1, -0.2, 0.3);
+/// let dq = quaternion_rate(q, w, VelocityFrame::Space);
+/// assert!((angular_velocity_from_rate(q, dq, VelocityFrame::Space) - w).norm() < 1e-16);
+/// # Ok::<(), rotkit::Error>(())
+/// ```
+#[must_use]
+pub fn angular_velocity_from_rate<T: Real>(
+    q: UnitQuaternion<T>,
+    dq: [T; 4],
+    frame: VelocityFrame,
+) -> Vector3<T> {
+    let d = UnitQuaternion::from_wxyz_unchecked(dq);
+    let p = match frame {
+        VelocityFrame::Body => q.inverse() * d,
+        VelocityFrame::Space => d * q.inverse(),
+    };
+    p.vector() * T::TWO
+}
+
+// Fornberg's weights for the first derivative at x0 from values at xs ("Generation of finite
+// difference formulas on arbitrarily spaced grids", Math. Comp. 51, 1988).
+fn first_derivative_weights<T: Real>(x0: T, xs: &[T]) -> Vec<T> {
+    let n = xs.len();
+    // c[j][k]: weight of point j for derivative k (k = 0, 1).
+    let mut c = alloc::vec![[T::ZERO; 2]; n];
+    c[0][0] = T::ONE;
+    let mut c1 = T::ONE;
+    let mut c4 = xs[0] - x0;
+    for i in 1..n {
+        let mn = i.min(1);
+        let mut c2 = T::ONE;
+        let c5 = c4;
+        c4 = xs[i] - x0;
+        for j in 0..i {
+            let c3 = xs[i] - xs[j];
+            c2 *= c3;
+            if j == i - 1 {
+                for k in (1..=mn).rev() {
+                    c[i][k] =
+                        c1 * (T::from_f64(k as f64) * c[i - 1][k - 1] - c5 * c[i - 1][k]) / c2;
+                }
+                c[i][0] = -c1 * c5 * c[i - 1][0] / c2;
+            }
+            for k in (1..=mn).rev() {
+                c[j][k] = (c4 * c[j][k] - T::from_f64(k as f64) * c[j][k - 1]) / c3;
+            }
+            c[j][0] = c4 * c[j][0] / c3;
+        }
+        c1 = c2;
+    }
+    c.into_iter().map(|w| w[1]).collect()
+}
+
+fn check_series<T: Real>(times: &[T], n: usize, min: usize) -> Result<()> {
+    if times.len() != n {
+        return Err(Error::WrongLength {
+            what: "sample times",
+            expected: n,
+            got: times.len(),
+        });
+    }
+    if n < min {
+        return Err(Error::TooFewKeyframes { got: n });
+    }
+    for (i, w) in times.windows(2).enumerate() {
+        if !(w[0].is_finite() && w[1].is_finite()) {
+            return Err(Error::NotFinite {
+                what: "sample times",
+            });
+        }
+        if w[1] <= w[0] {
+            return Err(Error::UnsortedKeyframes {
+                index: i + 1,
+                previous: w[0].to_f64(),
+                time: w[1].to_f64(),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// The angular velocity at every sample of a timed sequence of rotations, by finite
+/// differences on the group: at sample `i` the neighbours are mapped to the tangent space,
+/// `u_j = log(q_i^-1 q_j)` (a curve through 0 whose derivative is the body angular velocity),
+/// and differentiated with Fornberg's weights on the actual (possibly uneven) times. `order` 2
+/// uses 3 samples, `order` 4 uses 5 (one-sided at the ends). Consecutive samples must be less
+/// than pi apart (closer is better: the sampling must resolve the motion).
+///
+/// ```
+/// use rotkit::{uses::motion::angular_velocity_from_samples, UnitQuaternion, Vector3, VelocityFrame};
+/// let times: Vec<f64> = (0..10).map(|i| 0.1 * i as f64).collect();
+/// let w = Vector3::new(0.3, -0.1, 0.5);
+/// let qs: Vec<UnitQuaternion> = times.iter().map(|&t| UnitQuaternion::exp(w * t)).collect();
+/// let rates = angular_velocity_from_samples(&times, &qs, 4, VelocityFrame::Body)?;
+/// assert!((rates[3] - w).norm() < 1e-14);
+/// # Ok::<(), rotkit::Error>(())
+/// ```
+pub fn angular_velocity_from_samples<T: Real>(
+    times: &[T],
+    rotations: &[UnitQuaternion<T>],
+    order: usize,
+    frame: VelocityFrame,
+) -> Result<Vec<Vector3<T>>> {
+    let width = match order {
+        2 => 3,
+        4 => 5,
+        _ => {
+            return Err(Error::OutOfRange {
+                what: "finite-difference order (2 or 4)",
+                value: order as f64,
+                low: 2.0,
+                high: 4.0,
+            });
+        }
+    };
+    let n = rotations.len();
+    check_series(times, n, width)?;
+    let mut out = Vec::with_capacity(n);
+    for i in 0..n {
+        let start = i.saturating_sub(width / 2).min(n - width);
+        let idx = start..start + width;
+        let xs: Vec<T> = times[idx.clone()].to_vec();
+        let w = first_derivative_weights(times[i], &xs);
+        let qi = rotations[i];
+        let mut body = Vector3::ZERO;
+        for (k, j) in idx.enumerate() {
+            body += (qi.inverse() * rotations[j]).log() * w[k];
+        }
+        out.push(match frame {
+            VelocityFrame::Body => body,
+            VelocityFrame::Space => qi * body,
+        });
+    }
+    Ok(out)
+}
+
+/// Integrates a constant angular velocity over `dt` exactly: `q exp(w dt)` (body frame) or
+/// `exp(w dt) q` (space frame). For long chains of steps, renormalise now and then (as
+/// [`integrate_magnus`] does at every step).
+///
+/// ```
+/// use rotkit::{uses::motion::integrate_constant, UnitQuaternion, Vector3, VelocityFrame};
+/// let q = integrate_constant(UnitQuaternion::identity(), Vector3::new(0.0, 0.0, 1.0_f64), 0.5, VelocityFrame::Body);
+/// assert!((q.angle() - 0.5).abs() < 1e-16);
+/// ```
+#[must_use]
+pub fn integrate_constant<T: Real>(
+    q: UnitQuaternion<T>,
+    w: Vector3<T>,
+    dt: T,
+    frame: VelocityFrame,
+) -> UnitQuaternion<T> {
+    let step = UnitQuaternion::exp(w * dt);
+    match frame {
+        VelocityFrame::Body => q * step,
+        VelocityFrame::Space => step * q,
+    }
+}
+
+/// Integrates sampled angular velocities `w(t_k)` from the rotation `q0` at `t_0`, returning the
+/// rotation at every sample time, by the fourth-order Magnus method with two Gauss-Legendre
+/// points per step (Blanes, Casas, Oteo, Ros, "The Magnus expansion and some of its
+/// applications", Phys. Rep. 470, 2009, eq. 253): `W = h/2 (w1 + w2) + (sqrt 3 / 12) h^2 w1 x w2`
+/// in the body frame (`q <- q exp(W)`), with the cross product reversed in the space frame
+/// (`q <- exp(W) q`). The rates at the Gauss points come from the cubic through the four nearest
+/// samples, so the whole is fourth order in the step; each step is an exact rotation, so there
+/// is no drift off the group. At least four samples.
+///
+/// ```
+/// use rotkit::{uses::motion::integrate_magnus, UnitQuaternion, Vector3, VelocityFrame};
+/// let times: Vec<f64> = (0..=20).map(|i| 0.05 * i as f64).collect();
+/// let w = Vector3::new(0.0, 0.0, 2.0);
+/// let rates = vec![w; times.len()];
+/// let qs = integrate_magnus(UnitQuaternion::identity(), &times, &rates, VelocityFrame::Body)?;
+/// assert!((qs[20].angle() - 2.0).abs() < 1e-14);
+/// # Ok::<(), rotkit::Error>(())
+/// ```
+pub fn integrate_magnus<T: Real>(
+    q0: UnitQuaternion<T>,
+    times: &[T],
+    rates: &[Vector3<T>],
+    frame: VelocityFrame,
+) -> Result<Vec<UnitQuaternion<T>>> {
+    let n = rates.len();
+    check_series(times, n, 4)?;
+    if rates.iter().any(|w| !w.is_finite()) {
+        return Err(Error::NotFinite {
+            what: "angular velocities",
+        });
+    }
+    let three = T::from_f64(3.0);
+    let g = three.sqrt() / (T::TWO * three); // sqrt(3) / 6
+    let mut out = Vec::with_capacity(n);
+    let mut q = q0;
+    out.push(q);
+    for k in 0..n - 1 {
+        let (t0, t1) = (times[k], times[k + 1]);
+        let h = t1 - t0;
+        // The cubic through the four samples nearest the step (Lagrange form).
+        let s = k.saturating_sub(1).min(n - 4);
+        let at = |t: T| {
+            let mut acc = Vector3::ZERO;
+            for a in s..s + 4 {
+                let mut l = T::ONE;
+                for b in s..s + 4 {
+                    if a != b {
+                        l *= (t - times[b]) / (times[a] - times[b]);
+                    }
+                }
+                acc += rates[a] * l;
+            }
+            acc
+        };
+        let mid = t0 + h * T::HALF;
+        let (w1, w2) = (at(mid - h * g), at(mid + h * g));
+        let c = three.sqrt() / T::from_f64(12.0) * h * h;
+        q = match frame {
+            VelocityFrame::Body => {
+                q * UnitQuaternion::exp((w1 + w2) * (h * T::HALF) + w1.cross(w2) * c)
+            }
+            VelocityFrame::Space => {
+                UnitQuaternion::exp((w1 + w2) * (h * T::HALF) + w2.cross(w1) * c) * q
+            }
+        };
+        // Renormalise so that rounding cannot accumulate off the group over many steps.
+        let c = q.to_wxyz();
+        q = UnitQuaternion::new_normalize(c[0], c[1], c[2], c[3])?;
+        out.push(q);
+    }
+    Ok(out)
+}

@@ -1,0 +1,144 @@
+//! Smoothing a noisy sequence of rotations (the lecture's list of uses).
+
+use crate::{Error, Real, Result, UnitQuaternion, Vector3};
+use alloc::vec::Vec;
+
+/// Smooths a timed sequence of rotations with a local polynomial filter on the tangent space:
+/// at each sample `q_i`, the samples within `half_window` places are mapped to
+/// `u_j = log(q_i^-1 q_j)`, a polynomial of `degree` in `t_j - t_i` is fitted to them by least
+/// squares, and its value at `t_i` moves the estimate, `q_i exp(p(0))`; a second pass re-centres
+/// the fit at the estimate. This is Savitzky and Golay's filter (Anal. Chem. 36, 1964) carried to
+/// the rotation group through its exponential map, on the actual (uneven) times.
+///
+/// Strength: a wider window (`half_window`) averages more noise away (the error of white noise
+/// falls roughly as `1 / sqrt(2 half_window + 1)`), a higher `degree` follows faster motion with
+/// less bias. Motion that is polynomial in the tangent space up to `degree` (for example a
+/// constant angular velocity, degree 1) passes unchanged. Errors: mismatched or unsorted input,
+/// fewer samples than `2 half_window + 1`, or `degree >= 2 half_window + 1`.
+///
+/// ```
+/// use rotkit::{uses::smooth::smooth, UnitQuaternion, Vector3};
+/// let times: Vec<f64> = (0..50).map(|i| 0.02 * i as f64).collect();
+/// let w = Vector3::new(0.5, 0.2, -0.3);
+/// let qs: Vec<UnitQuaternion> = times.iter().map(|&t| UnitQuaternion::exp(w * t)).collect();
+/// let s = smooth(&times, &qs, 5, 2)?;
+/// assert!(s.iter().zip(&qs).all(|(a, b)| a.angle_to(*b) < 1e-13));
+/// # Ok::<(), rotkit::Error>(())
+/// ```
+pub fn smooth<T: Real>(
+    times: &[T],
+    rotations: &[UnitQuaternion<T>],
+    half_window: usize,
+    degree: usize,
+) -> Result<Vec<UnitQuaternion<T>>> {
+    let n = rotations.len();
+    let width = 2 * half_window + 1;
+    if times.len() != n {
+        return Err(Error::WrongLength {
+            what: "sample times",
+            expected: n,
+            got: times.len(),
+        });
+    }
+    if degree >= width {
+        return Err(Error::OutOfRange {
+            what: "polynomial degree (below the window size 2 half_window + 1)",
+            value: degree as f64,
+            low: 0.0,
+            high: (width - 1) as f64,
+        });
+    }
+    if n < width {
+        return Err(Error::TooFewKeyframes { got: n });
+    }
+    for (i, w) in times.windows(2).enumerate() {
+        if !(w[0].is_finite() && w[1].is_finite()) {
+            return Err(Error::NotFinite {
+                what: "sample times",
+            });
+        }
+        if w[1] <= w[0] {
+            return Err(Error::UnsortedKeyframes {
+                index: i + 1,
+                previous: w[0].to_f64(),
+                time: w[1].to_f64(),
+            });
+        }
+    }
+    let mut out = Vec::with_capacity(n);
+    for i in 0..n {
+        let start = i.saturating_sub(half_window).min(n - width);
+        let mut centre = rotations[i];
+        for _pass in 0..2 {
+            let inv = centre.inverse();
+            let u: Vec<Vector3<T>> = (start..start + width)
+                .map(|j| (inv * rotations[j]).log())
+                .collect();
+            let tau: Vec<T> = (start..start + width)
+                .map(|j| times[j] - times[i])
+                .collect();
+            centre *= UnitQuaternion::exp(fit_at_zero(&tau, &u, degree));
+        }
+        out.push(centre);
+    }
+    Ok(out)
+}
+
+// The least-squares polynomial of `degree` through (tau_j, u_j), evaluated at 0, for each of the
+// three components. Times are scaled to [-1, 1] and the normal equations solved by Gaussian
+// elimination with partial pivoting (at most 5 unknowns, well conditioned after scaling).
+fn fit_at_zero<T: Real>(tau: &[T], u: &[Vector3<T>], degree: usize) -> Vector3<T> {
+    let m = degree + 1;
+    let scale = tau
+        .iter()
+        .fold(T::ZERO, |a, t| a.max(t.abs()))
+        .max(T::MIN_POSITIVE);
+    let mut a = alloc::vec![alloc::vec![T::ZERO; m + 3]; m];
+    for (t, v) in tau.iter().zip(u) {
+        let x = *t / scale;
+        let mut pow = alloc::vec![T::ONE; 2 * m];
+        for k in 1..2 * m {
+            pow[k] = pow[k - 1] * x;
+        }
+        for r in 0..m {
+            for c in 0..m {
+                a[r][c] += pow[r + c];
+            }
+            a[r][m] += pow[r] * v.x;
+            a[r][m + 1] += pow[r] * v.y;
+            a[r][m + 2] += pow[r] * v.z;
+        }
+    }
+    for col in 0..m {
+        let piv = (col..m)
+            .max_by(|&p, &q| {
+                a[p][col]
+                    .abs()
+                    .partial_cmp(&a[q][col].abs())
+                    .unwrap_or(core::cmp::Ordering::Equal)
+            })
+            .unwrap_or(col);
+        a.swap(col, piv);
+        let d = a[col][col];
+        if d == T::ZERO {
+            continue;
+        }
+        for r in 0..m {
+            if r != col {
+                let f = a[r][col] / d;
+                if f != T::ZERO {
+                    for c in col..m + 3 {
+                        let v = a[col][c];
+                        a[r][c] -= f * v;
+                    }
+                }
+            }
+        }
+    }
+    // The constant coefficient is the value at 0.
+    let d = a[0][0];
+    if d == T::ZERO {
+        return Vector3::ZERO;
+    }
+    Vector3::new(a[0][m] / d, a[0][m + 1] / d, a[0][m + 2] / d)
+}
