@@ -40,6 +40,14 @@ enum Command {
     Sample(uses_cmd::SampleArgs),
     /// Average rotations read from stdin: chordal mean, geodesic mean or L1 median.
     Mean(uses_cmd::MeanArgs),
+    /// Angular velocity of timed rotations read from stdin (finite differences of order 2 or 4).
+    Differentiate(uses_cmd::DifferentiateArgs),
+    /// Rotations reached by integrating timed angular velocities (4th-order Magnus or exact steps).
+    Integrate(uses_cmd::IntegrateArgs),
+    /// Smooth a noisy sequence of timed rotations (tangent-space Savitzky-Golay).
+    Smooth(uses_cmd::SmoothArgs),
+    /// Best rotation between two vector sets (Wahba's problem), with residual and sensitivity.
+    Align(uses_cmd::AlignArgs),
     /// Print the tour: the lecture's example in every representation (also the default).
     Tour,
 }
@@ -125,6 +133,10 @@ fn main() -> ExitCode {
         Some(Command::Interpolate(args)) => uses_cmd::interpolate(args),
         Some(Command::Sample(args)) => uses_cmd::sample(args),
         Some(Command::Mean(args)) => uses_cmd::mean(args),
+        Some(Command::Differentiate(args)) => uses_cmd::differentiate(args),
+        Some(Command::Integrate(args)) => uses_cmd::integrate(args),
+        Some(Command::Smooth(args)) => uses_cmd::smooth(args),
+        Some(Command::Align(args)) => uses_cmd::align(args),
     };
     match result {
         Ok(code) => code,

@@ -475,3 +475,365 @@ pub fn mean(a: MeanArgs) -> io::Result<ExitCode> {
     w.out.flush()?;
     Ok(ExitCode::SUCCESS)
 }
+
+/// Timed rotations, or every bad record.
+type Timed = Result<(Vec<f64>, Vec<UnitQuaternion>), Vec<RecordError>>;
+
+/// Reads `time` + rotation records.
+fn read_timed(
+    path: Option<&PathBuf>,
+    from: Repr,
+    opts: ReadOptions,
+) -> io::Result<Timed> {
+    let mut buf = Vec::new();
+    let r = read_all(path, |line, toks| {
+        let t = number(line, 1, "time", toks.first().copied())?;
+        let rot = parse_record(from, line, toks.iter().skip(1).copied(), opts, &mut buf).map_err(
+            |mut e| {
+                e.field = e.field.map(|(i, n)| (i + 1, n));
+                e
+            },
+        )?;
+        Ok((t, rot.quaternion()))
+    })?;
+    Ok(r.map(|v| v.into_iter().unzip()))
+}
+
+fn velocity_frame(f: RateFrame) -> VelocityFrame {
+    match f {
+        RateFrame::Body => VelocityFrame::Body,
+        RateFrame::Space => VelocityFrame::Space,
+    }
+}
+
+#[derive(Args)]
+#[command(after_long_help = "\
+Input: one sample per line on stdin, the time and then the rotation in the --from
+representation; times strictly increasing. Output: one line per sample, the time and the
+angular velocity (x y z; degrees per unit time with --degrees).")]
+pub struct DifferentiateArgs {
+    /// Representation of the rotations.
+    #[arg(long, value_name = "REPR")]
+    from: Repr,
+    /// Order of the finite differences: 2 (3 samples) or 4 (5 samples).
+    #[arg(long, default_value_t = 4)]
+    order: usize,
+    /// Frame of the printed angular velocity.
+    #[arg(long, value_enum, default_value_t = RateFrame::Body)]
+    frame: RateFrame,
+    /// Angles in degrees (input rotations and output rates).
+    #[arg(long)]
+    degrees: bool,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    format: Format,
+}
+
+fn write_rows(
+    format: Format,
+    groups: &[Group],
+    rows: impl Iterator<Item = Vec<f64>>,
+) -> io::Result<()> {
+    let mut out = BufWriter::new(io::stdout().lock());
+    if format == Format::Csv {
+        writeln!(out, "{}", output::csv_header(groups))?;
+    }
+    let mut ryu = ryu::Buffer::new();
+    for r in rows {
+        output::write_record(&mut out, format, groups, &r, &mut ryu)?;
+    }
+    out.flush()
+}
+
+/// `rot differentiate`.
+pub fn differentiate(a: DifferentiateArgs) -> io::Result<ExitCode> {
+    let opts = ReadOptions {
+        degrees: a.degrees,
+        orthonormalize: false,
+    };
+    let (times, qs) = match read_timed(None, a.from, opts)? {
+        Ok(x) => x,
+        Err(bad) => return Ok(report(&bad, "samples")),
+    };
+    let w = match rotkit::uses::motion::angular_velocity_from_samples(
+        &times,
+        &qs,
+        a.order,
+        velocity_frame(a.frame),
+    ) {
+        Ok(w) => w,
+        Err(e) => return Ok(fail(e)),
+    };
+    let scale = if a.degrees { 1f64.to_degrees() } else { 1.0 };
+    let groups = [
+        Group::new("t", &["t"]),
+        Group::new("rate", &["x", "y", "z"]),
+    ];
+    write_rows(
+        a.format,
+        &groups,
+        times.iter().zip(&w).map(|(t, w)| {
+            let mut r = vec![*t];
+            r.extend((*w * scale).to_array());
+            r
+        }),
+    )?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Integration method.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum IntegrateMethod {
+    /// Fourth-order Magnus with rates interpolated at Gauss points (needs 4 or more samples).
+    Magnus,
+    /// Exact exponential per step, the rate held at its value at the start of the step.
+    Exact,
+}
+
+#[derive(Args)]
+#[command(after_long_help = "\
+Input: one sample per line on stdin, the time and the angular velocity (x y z; degrees per unit
+time with --degrees); times strictly increasing. Output: one line per sample, the time and the
+rotation reached, starting from --initial (the identity by default) at the first time.")]
+pub struct IntegrateArgs {
+    /// Representation of --initial.
+    #[arg(long, value_name = "REPR", default_value = "quat")]
+    from: Repr,
+    /// The rotation at the first time, in the --from representation (comma- or space-separated).
+    #[arg(long, value_name = "NUMBERS", allow_hyphen_values = true)]
+    initial: Option<String>,
+    /// Frame of the angular velocities.
+    #[arg(long, value_enum, default_value_t = RateFrame::Body)]
+    frame: RateFrame,
+    /// Integration method.
+    #[arg(long, value_enum, default_value_t = IntegrateMethod::Magnus)]
+    method: IntegrateMethod,
+    #[command(flatten)]
+    output: OutputArgs,
+}
+
+/// `rot integrate`.
+pub fn integrate(a: IntegrateArgs) -> io::Result<ExitCode> {
+    let opts = ReadOptions {
+        degrees: a.output.degrees,
+        orthonormalize: false,
+    };
+    let q0 = match &a.initial {
+        None => UnitQuaternion::identity(),
+        Some(s) => {
+            let mut buf = Vec::new();
+            match parse_record(a.from, 0, tokens(s).into_iter().flatten(), opts, &mut buf) {
+                Ok(r) => r.quaternion(),
+                Err(e) => return Ok(fail(format!("--initial: {e}"))),
+            }
+        }
+    };
+    let scale = if a.output.degrees {
+        1f64.to_radians()
+    } else {
+        1.0
+    };
+    let rows = read_all(None, |line, toks| {
+        let t = number(line, 1, "time", toks.first().copied())?;
+        if toks.len() != 4 {
+            return Err(RecordError {
+                line,
+                field: None,
+                message: format!(
+                    "a sample is the time and 3 rate components, got {} numbers",
+                    toks.len()
+                ),
+            });
+        }
+        let names = ["x", "y", "z"];
+        let mut w = [0.0; 3];
+        for k in 0..3 {
+            w[k] = number(line, k + 2, names[k], toks.get(k + 1).copied())? * scale;
+        }
+        Ok((t, Vector3::from_array(w)))
+    })?;
+    let (times, rates): (Vec<f64>, Vec<Vector3>) = match rows {
+        Ok(r) => r.into_iter().unzip(),
+        Err(bad) => return Ok(report(&bad, "samples")),
+    };
+    if let Some(i) = (1..times.len()).find(|&i| times[i] <= times[i - 1]) {
+        return Ok(fail(format!(
+            "sample times must be strictly increasing: sample {} has time {}, not after {}",
+            i + 1,
+            times[i],
+            times[i - 1]
+        )));
+    }
+    let frame = velocity_frame(a.frame);
+    let qs = match a.method {
+        IntegrateMethod::Magnus => {
+            match rotkit::uses::motion::integrate_magnus(q0, &times, &rates, frame) {
+                Ok(q) => q,
+                Err(e) => return Ok(fail(e)),
+            }
+        }
+        IntegrateMethod::Exact => {
+            let mut q = q0;
+            let mut out = Vec::with_capacity(times.len());
+            for k in 0..times.len() {
+                if k > 0 {
+                    q = rotkit::uses::motion::integrate_constant(
+                        q,
+                        rates[k - 1],
+                        times[k] - times[k - 1],
+                        frame,
+                    );
+                }
+                out.push(q);
+            }
+            out
+        }
+    };
+    let mut w = match Writer::new(&a.output, vec![Group::new("t", &["t"])], Vec::new()) {
+        Ok(w) => w,
+        Err(e) => return Ok(fail(e)),
+    };
+    for (t, q) in times.iter().zip(qs) {
+        w.row(&[*t], q, &[])?;
+    }
+    w.out.flush()?;
+    Ok(ExitCode::SUCCESS)
+}
+
+#[derive(Args)]
+#[command(after_long_help = "\
+Input: one sample per line on stdin, the time and the rotation in the --from representation;
+times strictly increasing. Output: the smoothed sequence, one line per sample (time and
+rotation). The filter is a local polynomial fit on the tangent space (Savitzky-Golay on the
+rotation group): a wider --half-window removes more noise, a higher --degree follows faster
+motion.")]
+pub struct SmoothArgs {
+    /// Representation of the input rotations.
+    #[arg(long, value_name = "REPR")]
+    from: Repr,
+    /// Samples on each side of the one being smoothed (the strength).
+    #[arg(long, default_value_t = 5)]
+    half_window: usize,
+    /// Degree of the local polynomial (below 2 half-window + 1).
+    #[arg(long, default_value_t = 2)]
+    degree: usize,
+    #[command(flatten)]
+    output: OutputArgs,
+}
+
+/// `rot smooth`.
+pub fn smooth(a: SmoothArgs) -> io::Result<ExitCode> {
+    let opts = ReadOptions {
+        degrees: a.output.degrees,
+        orthonormalize: false,
+    };
+    let (times, qs) = match read_timed(None, a.from, opts)? {
+        Ok(x) => x,
+        Err(bad) => return Ok(report(&bad, "samples")),
+    };
+    let s = match rotkit::uses::smooth::smooth(&times, &qs, a.half_window, a.degree) {
+        Ok(s) => s,
+        Err(e) => return Ok(fail(e)),
+    };
+    let mut w = match Writer::new(&a.output, vec![Group::new("t", &["t"])], Vec::new()) {
+        Ok(w) => w,
+        Err(e) => return Ok(fail(e)),
+    };
+    for (t, q) in times.iter().zip(s) {
+        w.row(&[*t], q, &[])?;
+    }
+    w.out.flush()?;
+    Ok(ExitCode::SUCCESS)
+}
+
+#[derive(Args)]
+#[command(after_long_help = "\
+Finds the rotation R that best maps the vectors of B onto those of A (a_i ~ R b_i, Wahba's
+problem, as scipy's align_vectors): files with one vector (x y z) per line, the same count.
+Prints the rotation, then its root-sum-square residual (rssd), then with --sensitivity the 3x3
+sensitivity matrix (row-major; all NaN-free: absent when the rotation is not determined, e.g.
+all vectors parallel, in which case the smallest aligning rotation is printed).")]
+pub struct AlignArgs {
+    /// File of the target vectors A.
+    #[arg(long, value_name = "FILE")]
+    a: PathBuf,
+    /// File of the vectors B to be rotated onto A.
+    #[arg(long, value_name = "FILE")]
+    b: PathBuf,
+    /// File of weights, one per line.
+    #[arg(long, value_name = "FILE")]
+    weights: Option<PathBuf>,
+    /// Also print the sensitivity matrix.
+    #[arg(long)]
+    sensitivity: bool,
+    #[command(flatten)]
+    output: OutputArgs,
+}
+
+fn read_vectors(p: &PathBuf) -> io::Result<Result<Vec<Vector3>, Vec<RecordError>>> {
+    read_all(Some(p), |line, toks| {
+        if toks.len() != 3 {
+            return Err(RecordError {
+                line,
+                field: None,
+                message: format!("a vector is 3 numbers, got {}", toks.len()),
+            });
+        }
+        let n = ["x", "y", "z"];
+        let mut v = [0.0; 3];
+        for k in 0..3 {
+            v[k] = number(line, k + 1, n[k], toks.get(k).copied())?;
+        }
+        Ok(Vector3::from_array(v))
+    })
+}
+
+/// `rot align`.
+pub fn align(a: AlignArgs) -> io::Result<ExitCode> {
+    let va = match read_vectors(&a.a)? {
+        Ok(v) => v,
+        Err(bad) => return Ok(report(&bad, "vectors A")),
+    };
+    let vb = match read_vectors(&a.b)? {
+        Ok(v) => v,
+        Err(bad) => return Ok(report(&bad, "vectors B")),
+    };
+    let weights = match &a.weights {
+        None => None,
+        Some(p) => match read_all(Some(p), |line, toks| {
+            number(line, 1, "weight", toks.first().copied())
+        })? {
+            Ok(w) => Some(w),
+            Err(bad) => return Ok(report(&bad, "weights")),
+        },
+    };
+    let fit = match rotkit::uses::align::align_vectors(&va, &vb, weights.as_deref()) {
+        Ok(f) => f,
+        Err(e) => return Ok(fail(e)),
+    };
+    let mut trail = vec![Group::new("rssd", &["rssd"])];
+    let mut extra = vec![fit.rssd];
+    if a.sensitivity {
+        match fit.sensitivity {
+            Some(s) => {
+                trail.push(Group::new(
+                    "sensitivity",
+                    &[
+                        "s11", "s12", "s13", "s21", "s22", "s23", "s31", "s32", "s33",
+                    ],
+                ));
+                extra.extend(s.to_rows().into_iter().flatten());
+            }
+            None => eprintln!(
+                "rot: the rotation is not determined by the data (all vectors parallel): no sensitivity"
+            ),
+        }
+    }
+    let mut w = match Writer::new(&a.output, Vec::new(), trail) {
+        Ok(w) => w,
+        Err(e) => return Ok(fail(e)),
+    };
+    w.row(&[], fit.rotation, &extra)?;
+    w.out.flush()?;
+    Ok(ExitCode::SUCCESS)
+}

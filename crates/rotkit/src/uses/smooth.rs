@@ -123,13 +123,13 @@ fn fit_at_zero<T: Real>(tau: &[T], u: &[Vector3<T>], degree: usize) -> Vector3<T
         if d == T::ZERO {
             continue;
         }
-        for r in 0..m {
+        let pivot_row = a[col].clone();
+        for (r, row) in a.iter_mut().enumerate() {
             if r != col {
-                let f = a[r][col] / d;
+                let f = row[col] / d;
                 if f != T::ZERO {
-                    for c in col..m + 3 {
-                        let v = a[col][c];
-                        a[r][c] -= f * v;
+                    for (x, p) in row.iter_mut().zip(&pivot_row).skip(col) {
+                        *x -= f * *p;
                     }
                 }
             }
