@@ -2,6 +2,21 @@
 
 use core::fmt;
 
+/// Formats a number readably at any magnitude: plain between 1e-4 and 1e6, scientific outside
+/// (a determinant of 1e-300 should not print 300 zeros).
+struct Num(f64);
+
+impl fmt::Display for Num {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let a = self.0.abs();
+        if a == 0.0 || (1e-4..1e6).contains(&a) || !a.is_finite() {
+            write!(f, "{}", self.0)
+        } else {
+            write!(f, "{:e}", self.0)
+        }
+    }
+}
+
 /// Which of the lecture's six orthonormality constraints a matrix breaks worst.
 ///
 /// The constraints are the entries of `R^T R = I`: unit columns on the diagonal, orthogonal
@@ -37,12 +52,13 @@ impl fmt::Display for Constraint {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
             Constraint::UnitColumn { column, norm } => {
-                write!(f, "column {column} has length {norm} instead of 1")
+                write!(f, "column {column} has length {} instead of 1", Num(norm))
             }
             Constraint::Orthogonal { first, second, dot } => {
                 write!(
                     f,
-                    "columns {first} and {second} have dot product {dot} instead of 0"
+                    "columns {first} and {second} have dot product {} instead of 0",
+                    Num(dot)
                 )
             }
         }
@@ -83,7 +99,9 @@ pub enum Error {
         /// The matrix's determinant.
         determinant: f64,
     },
-    /// A matrix has a negative determinant: it is a reflection, not a rotation.
+    /// A matrix has a negative determinant: it is a reflection, not a rotation. (When the
+    /// matrix's own determinant over- or underflows, that of the matrix scaled to a largest entry
+    /// in `[1, 2)` is reported.)
     Reflection {
         /// The determinant.
         determinant: f64,
@@ -183,6 +201,36 @@ pub enum Error {
         /// How many were given.
         got: usize,
     },
+    /// The fixed center (pole) of a planar displacement lies beyond the largest finite number:
+    /// a tiny angle with a large translation.
+    PoleOverflow {
+        /// The rotation angle, radians.
+        angle: f64,
+        /// The length of the translation.
+        translation: f64,
+    },
+    /// A circular mean of angles is undefined: their unit vectors `(cos, sin)` cancel.
+    MeanUndefined {
+        /// The length of the weighted resultant over the total weight (0 to rounding).
+        resultant: f64,
+    },
+    /// An iteration did not converge.
+    NotConverged {
+        /// What was being computed, and the likely reason.
+        what: &'static str,
+        /// How many iterations were made.
+        iterations: usize,
+        /// The size of the last step.
+        residual: f64,
+    },
+    /// A time step is not positive and finite (sample times must increase strictly; step
+    /// durations must be non-negative).
+    BadTimeStep {
+        /// 0-based index of the sample or step at fault.
+        index: usize,
+        /// The time step.
+        step: f64,
+    },
 }
 
 impl fmt::Display for Error {
@@ -198,15 +246,18 @@ impl fmt::Display for Error {
             } => write!(
                 f,
                 "matrix is not a rotation: {constraint}; largest entry of |R^T R - I| is {deviation:.3e} \
-                 (tolerance {tolerance:.1e}), determinant {determinant}"
+                 (tolerance {tolerance:.1e}), determinant {}",
+                Num(determinant)
             ),
             Error::Reflection { determinant } => write!(
                 f,
-                "matrix is a reflection, not a rotation: its determinant is {determinant} (a rotation has +1)"
+                "matrix is a reflection, not a rotation: its determinant is {} (a rotation has +1)",
+                Num(determinant)
             ),
             Error::Singular { determinant } => write!(
                 f,
-                "matrix is singular (determinant {determinant}): it has no nearest rotation"
+                "matrix is singular (determinant {}): it has no nearest rotation",
+                Num(determinant)
             ),
             Error::NotHomogeneous { deviation } => write!(
                 f,
@@ -234,14 +285,21 @@ impl fmt::Display for Error {
             Error::TooFewKeyframes { got } => {
                 write!(f, "interpolation needs at least 2 keyframes, got {got}")
             }
-            Error::UnsortedKeyframes { index, previous, time } => write!(
+            Error::UnsortedKeyframes {
+                index,
+                previous,
+                time,
+            } => write!(
                 f,
                 "keyframe times must be strictly increasing: keyframe {index} has time {time}, \
                  not after {previous}"
             ),
             Error::EmptyInput { what } => write!(f, "no {what}: at least one is needed"),
             Error::BadWeight { index, weight } => {
-                write!(f, "weight {index} is {weight}: weights must be finite and non-negative")
+                write!(
+                    f,
+                    "weight {index} is {weight}: weights must be finite and non-negative"
+                )
             }
             Error::ZeroTotalWeight => write!(f, "the weights sum to zero: no mean is defined"),
             Error::MeanNotUnique { gap } => write!(
@@ -258,7 +316,12 @@ impl fmt::Display for Error {
             Error::TooLarge { what, value, limit } => {
                 write!(f, "{what} {value} is too large (at most {limit})")
             }
-            Error::OutOfRange { what, value, low, high } => {
+            Error::OutOfRange {
+                what,
+                value,
+                low,
+                high,
+            } => {
                 write!(f, "{what} {value} is outside ({low}, {high}]")
             }
             Error::WrongLength {
@@ -268,6 +331,30 @@ impl fmt::Display for Error {
             } => {
                 write!(f, "{what} needs {expected} numbers, got {got}")
             }
+            Error::PoleOverflow { angle, translation } => write!(
+                f,
+                "the fixed center (pole) of a rotation by {angle:e} rad with a translation of length \
+                 {translation:e} lies beyond the largest finite number (its distance from the origin \
+                 is |t| / (2 |sin(angle/2)|)); treat the displacement as a translation"
+            ),
+            Error::MeanUndefined { resultant } => write!(
+                f,
+                "the mean angle is undefined: the unit vectors (cos, sin) of the angles cancel \
+                 (resultant {resultant:.3e} of the total weight), e.g. two angles pi apart"
+            ),
+            Error::NotConverged {
+                what,
+                iterations,
+                residual,
+            } => write!(
+                f,
+                "{what}: no convergence in {iterations} iterations (last step {residual:.3e})"
+            ),
+            Error::BadTimeStep { index, step } => write!(
+                f,
+                "time step {index} is {step}: sample times must be finite and strictly increasing, \
+                 step durations finite and non-negative"
+            ),
         }
     }
 }

@@ -248,11 +248,12 @@ impl<T: Real> Matrix3<T> {
     /// ```
     #[must_use]
     pub fn vee(&self) -> Vector3<T> {
-        let h = T::HALF;
+        // Halve before subtracting: no overflow for entries up to MAX.
+        let d = |a: T, b: T| a * T::HALF - b * T::HALF;
         Vector3::new(
-            (self.get(2, 1) - self.get(1, 2)) * h,
-            (self.get(0, 2) - self.get(2, 0)) * h,
-            (self.get(1, 0) - self.get(0, 1)) * h,
+            d(self.get(2, 1), self.get(1, 2)),
+            d(self.get(0, 2), self.get(2, 0)),
+            d(self.get(1, 0), self.get(0, 1)),
         )
     }
 

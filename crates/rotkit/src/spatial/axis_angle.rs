@@ -18,15 +18,15 @@ use crate::{Real, RotationMatrix, UnitQuaternion, UnitVector3, Vector3};
 /// assert_eq!((identity.axis(), identity.angle()), (None, 0.0));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(bound(deserialize = "T: Real + serde::Deserialize<'de>")))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct AxisAngle<T = f64> {
     axis: Option<UnitVector3<T>>,
     angle: T,
 }
 
 impl<T: Real> AxisAngle<T> {
-    /// The rotation by `angle` radians about `axis`.
+    /// The rotation by `angle` radians about `axis` (the angle is not checked: see
+    /// [`try_new`](Self::try_new)).
     ///
     /// ```
     /// let aa = rotkit::AxisAngle::new(rotkit::UnitVector3::x_axis(), 1.0);
@@ -38,6 +38,22 @@ impl<T: Real> AxisAngle<T> {
         Self {
             axis: Some(axis),
             angle,
+        }
+    }
+
+    /// The rotation by `angle` radians about `axis`; an error if the angle is not finite
+    /// ([`new`](Self::new) does not check it).
+    ///
+    /// ```
+    /// use rotkit::{AxisAngle, UnitVector3};
+    /// assert!(AxisAngle::try_new(UnitVector3::x_axis(), f64::NAN).is_err());
+    /// assert!(AxisAngle::try_new(UnitVector3::x_axis(), 1.0).is_ok());
+    /// ```
+    pub fn try_new(axis: UnitVector3<T>, angle: T) -> crate::Result<Self> {
+        if angle.is_finite() {
+            Ok(Self::new(axis, angle))
+        } else {
+            Err(crate::Error::NotFinite { what: "angle" })
         }
     }
 
@@ -221,9 +237,34 @@ impl<T: Real> AxisAngle<T> {
     #[inline]
     #[must_use]
     pub fn to_rotation_vector(&self) -> crate::RotationVector<T> {
-        crate::RotationVector::new_unchecked(
-            self.axis
-                .map_or(Vector3::ZERO, |n| n.into_inner() * self.angle),
-        )
+        // Through the quaternion, so that the result is wrapped to |v| <= pi like every other
+        // conversion (and the `Rotation` trait's method, which this one shadows).
+        crate::RotationVector::from_quaternion(self.to_quaternion())
+    }
+}
+
+#[cfg(feature = "serde")]
+impl<'de, T: Real + serde::Deserialize<'de>> serde::Deserialize<'de> for AxisAngle<T> {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> core::result::Result<Self, D::Error> {
+        use serde::de::Error as _;
+        #[derive(serde::Deserialize)]
+        #[serde(bound(deserialize = "T: Real + serde::Deserialize<'de>"))]
+        struct Raw<T> {
+            axis: Option<UnitVector3<T>>,
+            angle: T,
+        }
+        let r = Raw::<T>::deserialize(d)?;
+        if !r.angle.is_finite() {
+            return Err(D::Error::custom("axis-angle: the angle is not finite"));
+        }
+        if r.axis.is_none() && r.angle != T::ZERO {
+            return Err(D::Error::custom(
+                "axis-angle: a non-zero angle needs an axis",
+            ));
+        }
+        Ok(Self {
+            axis: r.axis,
+            angle: r.angle,
+        })
     }
 }

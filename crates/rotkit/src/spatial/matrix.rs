@@ -398,7 +398,10 @@ pub fn check_orthonormal<T: Real>(m: &Matrix3<T>, tolerance: T) -> Result<()> {
         });
     }
     let (dev, constraint) = orthonormality(m);
-    if dev > tolerance || det == T::ZERO {
+    // NaN-safe: a NaN tolerance or deviation rejects.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+    let out_of_tolerance = !(dev <= tolerance);
+    if out_of_tolerance || det == T::ZERO {
         return Err(Error::NotOrthonormal {
             deviation: dev.to_f64(),
             tolerance: tolerance.to_f64(),

@@ -65,21 +65,24 @@ impl<T: Real> Mrp<T> {
         self.0
     }
 
-    /// The shadow parameters `-p / |p|^2`, the same rotation (the zero vector has none and is
-    /// returned unchanged).
+    /// The shadow parameters `-p / |p|^2`, the same rotation; `None` when they are not
+    /// representable (the zero vector has no shadow, and one shorter than `1 / sqrt(MAX)` has
+    /// an infinite one).
     ///
     /// ```
     /// let p = rotkit::Mrp::new(rotkit::Vector3::new(2.0, 0.0, 0.0))?;
-    /// assert_eq!(p.shadow().vector().x, -0.5);
+    /// assert_eq!(p.shadow().unwrap().vector().x, -0.5);
+    /// assert!(rotkit::Mrp::<f64>::identity().shadow().is_none());
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
-    pub fn shadow(&self) -> Self {
+    pub fn shadow(&self) -> Option<Self> {
         let n = self.0.norm();
         if n == T::ZERO {
-            return *self;
+            return None;
         }
-        Self(-(self.0 / n) / n)
+        let s = -(self.0 / n) / n;
+        s.is_finite().then_some(Self(s))
     }
 
     /// The quaternion `((1 - |p|^2), 2 p) / (1 + |p|^2)`, computed from the short member of
@@ -92,10 +95,10 @@ impl<T: Real> Mrp<T> {
     /// ```
     #[must_use]
     pub fn to_quaternion(&self) -> UnitQuaternion<T> {
-        let p = if self.0.norm_squared() > T::ONE {
-            self.shadow().0
-        } else {
-            self.0
+        // Any |p| > 1 has a finite shadow, shorter than 1.
+        let p = match self.shadow() {
+            Some(s) if self.0.norm() > T::ONE => s.0,
+            _ => self.0,
         };
         let n2 = p.norm_squared();
         let d = T::ONE / (T::ONE + n2);

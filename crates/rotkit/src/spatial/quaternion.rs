@@ -229,7 +229,8 @@ impl<T: Real> UnitQuaternion<T> {
     }
 
     /// The rotation by `angle` (radians, right-handed) about `axis`:
-    /// `(cos(angle/2), sin(angle/2) n)`.
+    /// `(cos(angle/2), sin(angle/2) n)`. The angle is not checked (a hot-path constructor);
+    /// [`AxisAngle::try_new`](crate::AxisAngle::try_new) rejects a non-finite one.
     ///
     /// ```
     /// use rotkit::{UnitQuaternion, UnitVector3};
@@ -449,7 +450,8 @@ impl<T: Real> UnitQuaternion<T> {
         let d = [self.w - o.w, self.x - o.x, self.y - o.y, self.z - o.z];
         let s = [self.w + o.w, self.x + o.x, self.y + o.y, self.z + o.z];
         let n = |a: [T; 4]| (a[0] * a[0] + a[1] * a[1] + a[2] * a[2] + a[3] * a[3]).sqrt();
-        T::TWO * T::TWO * n(d).atan2(n(s))
+        // Rounding can put the result a hair above pi for rotations pi apart.
+        (T::TWO * T::TWO * n(d).atan2(n(s))).min(T::PI)
     }
 
     /// The same rotation expressed in another frame: with `self` the rotation `^B R` written in

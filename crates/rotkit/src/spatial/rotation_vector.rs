@@ -20,20 +20,25 @@ use crate::{AxisAngle, Error, Real, Result, UnitQuaternion, UnitVector3, Vector3
 pub struct RotationVector<T = f64>(Vector3<T>);
 
 impl<T: Real> RotationVector<T> {
-    /// From a vector; an error if it is not finite.
+    /// From a vector; an error if it or its length is not finite.
     ///
     /// ```
     /// use rotkit::{RotationVector, Vector3};
     /// assert!(RotationVector::new(Vector3::new(f64::INFINITY, 0.0, 0.0)).is_err());
     /// ```
     pub fn new(v: Vector3<T>) -> Result<Self> {
-        if v.is_finite() {
-            Ok(Self(v))
-        } else {
-            Err(Error::NotFinite {
+        if !v.is_finite() {
+            return Err(Error::NotFinite {
                 what: "rotation vector",
-            })
+            });
         }
+        // Finite components can still have an infinite length, whose angle is undefined.
+        if !v.norm().is_finite() {
+            return Err(Error::NotFinite {
+                what: "rotation vector length",
+            });
+        }
+        Ok(Self(v))
     }
 
     /// From a vector the caller knows to be finite.

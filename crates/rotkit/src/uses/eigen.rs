@@ -58,7 +58,7 @@ pub(crate) fn symmetric_eigen4<T: Real>(mut a: [[T; 4]; 4]) -> ([T; 4], [[T; 4];
 pub(crate) fn top_eigenvector4<T: Real>(a: [[T; 4]; 4]) -> ([T; 4], T) {
     let (vals, vecs) = symmetric_eigen4(a);
     let mut order = [0usize, 1, 2, 3];
-    order.sort_by(|&i, &j| {
+    order.sort_unstable_by(|&i, &j| {
         vals[j]
             .partial_cmp(&vals[i])
             .unwrap_or(core::cmp::Ordering::Equal)

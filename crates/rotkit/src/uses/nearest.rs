@@ -13,7 +13,8 @@ use crate::{Error, Matrix3, Real, Result, RotationMatrix};
 /// cofactor matrix over the determinant (three cross products).
 ///
 /// Errors: a non-finite entry, a negative determinant ([`Error::Reflection`]), or a matrix
-/// singular to working precision ([`Error::Singular`]).
+/// singular to working precision, with a condition number above `1 / eps`
+/// ([`Error::Singular`]).
 ///
 /// ```
 /// use rotkit::{uses::nearest::nearest_rotation, Matrix3};
@@ -31,27 +32,43 @@ pub fn nearest_rotation<T: Real>(m: &Matrix3<T>) -> Result<RotationMatrix<T>> {
     if scale == T::ZERO {
         return Err(Error::Singular { determinant: 0.0 });
     }
-    // Work on m / max|m_ij| so that neither the determinant nor the cofactors over- or underflow.
-    let mut x = m.scale(T::ONE / scale);
+    // Work on m times a power of two (exact) that brings its largest entry into [1, 2), so that
+    // neither the determinant nor the cofactors over- or underflow at any input scale.
+    let mut x = m.scale(scale.pow2_recip());
     let det0 = x.determinant();
-    let singular_below = T::EPSILON * T::from_f64(16.0);
+    // Report the matrix's own determinant unless it over- or underflows; then the scaled one's.
+    let reported = |d: T| {
+        let own = m.determinant();
+        if own.is_finite() && own != T::ZERO {
+            own.to_f64()
+        } else {
+            d.to_f64()
+        }
+    };
     if det0 < T::ZERO {
         return Err(Error::Reflection {
-            determinant: m.determinant().to_f64(),
+            determinant: reported(det0),
         });
     }
-    if det0 <= singular_below {
+    // Singular to working precision when cond_F = |X|_F |X^-1|_F = |X|_F |cof X|_F / det
+    // exceeds 1 / eps (NaN-safe: a failed comparison counts as singular).
+    let cond = x.frobenius_norm() * x.cofactor().frobenius_norm() / det0;
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+    let singular = !(det0 > T::ZERO && cond < T::ONE / T::EPSILON);
+    if singular {
         return Err(Error::Singular {
-            determinant: m.determinant().to_f64(),
+            determinant: reported(det0),
         });
     }
     let converged = T::EPSILON * T::from_f64(8.0);
     let mut last = T::MAX;
     for _ in 0..100 {
         let det = x.determinant();
-        if det <= T::ZERO {
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
+        let lost = !(det > T::ZERO);
+        if lost {
             return Err(Error::Singular {
-                determinant: m.determinant().to_f64(),
+                determinant: reported(det0),
             });
         }
         let inv_t = x.cofactor().scale(T::ONE / det);
