@@ -323,3 +323,193 @@ fn mean_methods_weights_and_errors() {
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn differentiate_integrate_round_trip() {
+    // A constant rate of 0.5 rad per unit time about z, sampled as rotation vectors.
+    let mut input = String::new();
+    for i in 0..=20 {
+        let t = i as f64 * 0.1;
+        input.push_str(&format!("{t} 0 0 {}\n", 0.5 * t));
+    }
+    for order in ["2", "4"] {
+        let o = rot(
+            &[
+                "differentiate",
+                "--from",
+                "rotvec",
+                "--order",
+                order,
+                "--frame",
+                "space",
+            ],
+            &input,
+        );
+        assert!(o.status.success(), "{}", err(&o));
+        let r = rows(&out(&o));
+        assert_eq!(r.len(), 21);
+        assert!(
+            r.iter()
+                .all(|w| w[1].abs() < 1e-12 && w[2].abs() < 1e-12 && (w[3] - 0.5).abs() < 1e-12),
+            "{r:?}"
+        );
+    }
+    let o = rot(
+        &[
+            "differentiate",
+            "--from",
+            "rotvec",
+            "--degrees",
+            "--format",
+            "csv",
+        ],
+        "0 0 0 0\n1 0 0 10\n2 0 0 20\n3 0 0 30\n4 0 0 40\n",
+    );
+    let s = out(&o);
+    assert!(s.starts_with("t,rate_x,rate_y,rate_z\n"), "{s}");
+    assert!((rows(s.lines().nth(1).unwrap())[0][3] - 10.0).abs() < 1e-9);
+
+    let rates: String = (0..=20)
+        .map(|i| format!("{} 0 0 0.5\n", i as f64 * 0.1))
+        .collect();
+    for method in ["magnus", "exact"] {
+        let o = rot(&["integrate", "--method", method, "--to", "rotvec"], &rates);
+        assert!(o.status.success(), "{}", err(&o));
+        let r = rows(&out(&o));
+        assert_eq!(r.len(), 21);
+        assert!((r[20][3] - 1.0).abs() < 1e-14, "{method}: {:?}", r[20]);
+    }
+    // A starting rotation, in any representation.
+    let o = rot(
+        &[
+            "integrate",
+            "--from",
+            "axis-angle",
+            "--initial",
+            "1,0,0,-0.5",
+            "--frame",
+            "space",
+            "--to",
+            "axis-angle",
+        ],
+        "0 0 0 0\n1 0 0 0\n2 0 0 0\n3 0 0 0\n",
+    );
+    let r = rows(&out(&o));
+    assert!(
+        (r[3][1] + 1.0).abs() < 1e-15 && (r[3][4] - 0.5).abs() < 1e-15,
+        "{r:?}"
+    );
+}
+
+#[test]
+fn integrate_and_differentiate_errors() {
+    let o = rot(&["integrate"], "0 0 0 1\n1 0 0\n");
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        err(&o).contains("line 2: a sample is the time and 3 rate components, got 3"),
+        "{}",
+        err(&o)
+    );
+    let o = rot(&["integrate"], "0 0 0 1\n0 0 0 1\n1 0 0 1\n2 0 0 1\n");
+    assert!(err(&o).contains("strictly increasing"), "{}", err(&o));
+    let o = rot(&["integrate", "--initial", "0,0,0,0"], "0 0 0 1\n");
+    assert!(err(&o).contains("--initial"), "{}", err(&o));
+    let o = rot(
+        &["differentiate", "--from", "quat"],
+        "0 1 0 0 0\n1 1 0 0 0\n",
+    );
+    assert_eq!(o.status.code(), Some(2));
+    let o = rot(
+        &["differentiate", "--from", "quat", "--order", "3"],
+        "0 1 0 0 0\n1 1 0 0 0\n2 1 0 0 0\n",
+    );
+    assert!(err(&o).contains("order"), "{}", err(&o));
+}
+
+#[test]
+fn smooth_and_align() {
+    // Smoothing leaves uniform rotation unchanged.
+    let input: String = (0..30)
+        .map(|i| format!("{} 0 0 {}\n", i as f64 * 0.1, 0.02 * i as f64))
+        .collect();
+    let o = rot(
+        &[
+            "smooth",
+            "--from",
+            "rotvec",
+            "--half-window",
+            "3",
+            "--degree",
+            "1",
+            "--to",
+            "rotvec",
+        ],
+        &input,
+    );
+    assert!(o.status.success(), "{}", err(&o));
+    for (i, r) in rows(&out(&o)).iter().enumerate() {
+        assert!((r[3] - 0.02 * i as f64).abs() < 1e-14, "{r:?}");
+    }
+    let o = rot(
+        &["smooth", "--from", "rotvec", "--half-window", "20"],
+        &input,
+    );
+    assert!(err(&o).contains("at least"), "{}", err(&o));
+
+    let dir = std::env::temp_dir().join(format!("rot-align-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (a, b) = (dir.join("a.txt"), dir.join("b.txt"));
+    // B rotated a quarter turn about z gives A.
+    std::fs::write(&b, "1 0 0\n0 1 0\n0 0 1\n").unwrap();
+    std::fs::write(&a, "0 1 0\n-1 0 0\n0 0 1\n").unwrap();
+    let o = rot(
+        &[
+            "align",
+            "--a",
+            a.to_str().unwrap(),
+            "--b",
+            b.to_str().unwrap(),
+            "--to",
+            "axis-angle",
+            "--sensitivity",
+            "--degrees",
+        ],
+        "",
+    );
+    assert!(o.status.success(), "{}", err(&o));
+    let r = rows(&out(&o));
+    assert_eq!(r[0].len(), 4 + 1 + 9);
+    assert!(
+        (r[0][2] - 1.0).abs() < 1e-15 && (r[0][3] - 90.0).abs() < 1e-12 && r[0][4] < 1e-15,
+        "{r:?}"
+    );
+    std::fs::write(&a, "0 1 0\n-1 0 x\n").unwrap();
+    let o = rot(
+        &[
+            "align",
+            "--a",
+            a.to_str().unwrap(),
+            "--b",
+            b.to_str().unwrap(),
+        ],
+        "",
+    );
+    assert!(
+        err(&o).contains("line 2, field 3 (z): 'x' is not a number"),
+        "{}",
+        err(&o)
+    );
+    let o = rot(
+        &[
+            "align",
+            "--a",
+            "/nonexistent/file",
+            "--b",
+            b.to_str().unwrap(),
+        ],
+        "",
+    );
+    assert_ne!(o.status.code(), Some(0));
+    assert!(err(&o).contains("cannot open"), "{}", err(&o));
+    std::fs::remove_dir_all(&dir).ok();
+}
