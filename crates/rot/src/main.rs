@@ -1,6 +1,7 @@
 //! `rot`: the rotkit command-line tool.
 
 mod output;
+mod planar;
 mod records;
 mod repr;
 mod tour;
@@ -48,6 +49,8 @@ enum Command {
     Smooth(uses_cmd::SmoothArgs),
     /// Best rotation between two vector sets (Wahba's problem), with residual and sensitivity.
     Align(uses_cmd::AlignArgs),
+    /// Planar displacements: convert between forms, displace points, compose.
+    Planar(planar::PlanarArgs),
     /// Print the tour: the lecture's example in every representation (also the default).
     Tour,
 }
@@ -96,6 +99,9 @@ in [0, pi] for proper sequences such as ZYZ and [-pi/2, pi/2] for Tait-Bryan one
 At gimbal lock only the sum (or difference) of the outer Euler angles is determined, and it is
 split equally between them. Every number parses back to the same f64.
 
+Exponential coordinates: `--from rotvec` is the exponential map and `--to rotvec` the logarithm
+(|v| <= pi), so `rot convert` is also `rot exp` and `rot log`.
+
 Euler sequences: the 12 of ZYZ ZXZ YZY YXY XZX XYX XYZ XZY YXZ YZX ZXY ZYX, upper case for
 intrinsic (moving frame: z, then the new y', then z''), lower case for extrinsic (fixed frame),
 as scipy writes them. Intrinsic ZYZ (a, b, c) is Rz(a) Ry(b) Rz(c); extrinsic zyz (a, b, c) is
@@ -130,6 +136,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         None | Some(Command::Tour) => tour::print().map(|()| ExitCode::SUCCESS),
         Some(Command::Convert(args)) => convert(args),
+        Some(Command::Planar(args)) => planar::run(args),
         Some(Command::Interpolate(args)) => uses_cmd::interpolate(args),
         Some(Command::Sample(args)) => uses_cmd::sample(args),
         Some(Command::Mean(args)) => uses_cmd::mean(args),

@@ -48,11 +48,35 @@ pub fn parse_record<'a>(
     buf: &mut Vec<f64>,
 ) -> Result<Rot, RecordError> {
     let fields = repr.fields();
-    let err = |field: Option<usize>, message: String| RecordError {
+    read_numbers(&repr, fields, line, toks, buf)?;
+    Rot::from_numbers(repr, buf, opts)
+        .map_err(|FieldError { field, message }| record_error(line, fields, field, message))
+}
+
+/// The error of a record with the given fields, naming field `field` (1-based) if given.
+pub fn record_error(
+    line: usize,
+    fields: &'static [&'static str],
+    field: Option<usize>,
+    message: String,
+) -> RecordError {
+    RecordError {
         line,
         field: field.map(|i| (i, fields.get(i - 1).copied().unwrap_or("extra"))),
         message,
-    };
+    }
+}
+
+/// Reads exactly `fields.len()` finite numbers from the tokens into `buf`; `name` (the record's
+/// kind) and `line` are only for messages.
+pub fn read_numbers<'a>(
+    name: &dyn fmt::Display,
+    fields: &'static [&'static str],
+    line: usize,
+    toks: impl Iterator<Item = &'a str>,
+    buf: &mut Vec<f64>,
+) -> Result<(), RecordError> {
+    let err = |field: Option<usize>, message: String| record_error(line, fields, field, message);
     buf.clear();
     for (i, tok) in toks.enumerate() {
         if i >= fields.len() {
@@ -60,7 +84,7 @@ pub fn parse_record<'a>(
             return Err(err(
                 None,
                 format!(
-                    "{repr} needs {} numbers, got more ({} or more)",
+                    "{name} needs {} numbers, got more ({} or more)",
                     fields.len(),
                     i + 1
                 ),
@@ -78,12 +102,12 @@ pub fn parse_record<'a>(
         return Err(err(
             None,
             format!(
-                "{repr} needs {} numbers ({}), got {}",
+                "{name} needs {} numbers ({}), got {}",
                 fields.len(),
                 fields.join(" "),
                 buf.len()
             ),
         ));
     }
-    Rot::from_numbers(repr, buf, opts).map_err(|FieldError { field, message }| err(field, message))
+    Ok(())
 }

@@ -480,11 +480,7 @@ pub fn mean(a: MeanArgs) -> io::Result<ExitCode> {
 type Timed = Result<(Vec<f64>, Vec<UnitQuaternion>), Vec<RecordError>>;
 
 /// Reads `time` + rotation records.
-fn read_timed(
-    path: Option<&PathBuf>,
-    from: Repr,
-    opts: ReadOptions,
-) -> io::Result<Timed> {
+fn read_timed(path: Option<&PathBuf>, from: Repr, opts: ReadOptions) -> io::Result<Timed> {
     let mut buf = Vec::new();
     let r = read_all(path, |line, toks| {
         let t = number(line, 1, "time", toks.first().copied())?;

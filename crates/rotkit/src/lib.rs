@@ -78,6 +78,7 @@ mod vector;
 
 pub use error::{Constraint, Error, Result};
 pub use matrix3::Matrix3;
+pub use planar::{Displacement2, Pole, Rotation2, Twist2, Vector2};
 pub use scalar::Real;
 pub use spatial::differential::AngularVelocity;
 pub use spatial::{
@@ -97,4 +98,5 @@ pub mod prelude {
         AngularVelocity, AxisAngle, Error, Matrix3, Mrp, Real, Rotation, RotationMatrix,
         RotationVector, UnitQuaternion, UnitVector3, Vector3,
     };
+    pub use crate::{Displacement2, Pole, Rotation2, Twist2, Vector2};
 }
