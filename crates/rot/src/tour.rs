@@ -124,9 +124,49 @@ pub fn print() -> io::Result<()> {
         fmt_numbers(&[r.angle()])
     )?;
     writeln!(o)?;
+    // The same example as Euler angles, in the lecture's ZYZ and as yaw-pitch-roll.
+    let zyz = rotkit::EulerAngles::from_rotation_matrix(&r, "ZYZ".parse().expect("a sequence"));
+    let zyx = rotkit::EulerAngles::from_rotation_matrix(&r, "ZYX".parse().expect("a sequence"));
     writeln!(
         o,
-        "More: `rot --help`, `rot convert --help`; the library: `cargo doc -p rotkit --open`."
+        "As Euler angles (`--to euler:ZYZ`, moving frame): {} ({}), and ZYX (yaw pitch roll): {}",
+        fmt_numbers(&zyz.angles()),
+        match zyz.gimbal_lock() {
+            Some(_) => "at gimbal lock",
+            None => "not at gimbal lock",
+        },
+        fmt_numbers(&zyx.angles())
+    )?;
+    writeln!(o)?;
+    writeln!(o, "The uses of a representation, one command each:")?;
+    writeln!(
+        o,
+        "  convert      between representations (rotvec is exp/log; --orthonormalize for measured matrices)"
+    )?;
+    writeln!(
+        o,
+        "  interpolate  slerp or a C2 spline through timed keyframes, with angular rates"
+    )?;
+    writeln!(
+        o,
+        "  sample       uniform random, super-Fibonacci or Hopf-grid rotations"
+    )?;
+    writeln!(
+        o,
+        "  mean         chordal mean, geodesic mean or robust L1 median"
+    )?;
+    writeln!(
+        o,
+        "  differentiate / integrate / smooth   angular velocity from samples and back; denoising"
+    )?;
+    writeln!(
+        o,
+        "  align        the best rotation between two sets of vectors (Wahba's problem)"
+    )?;
+    writeln!(o)?;
+    writeln!(
+        o,
+        "More: `rot --help`, `rot <command> --help`; the library: `cargo doc -p rotkit --open`."
     )?;
     Ok(())
 }
