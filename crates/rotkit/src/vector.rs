@@ -163,6 +163,39 @@ impl<T: Real> Vector3<T> {
         }
     }
 
+    /// `|v|^2` as an unevaluated sum `hi + lo`, exact to about `eps^2` relative: Dekker's exact
+    /// products with Veltkamp's splitting and Knuth's two-sum (T. J. Dekker, "A floating-point
+    /// technique for extending the available precision", Numer. Math. 18, 1971). No `mul_add`,
+    /// which is a slow libm call without the `fma` target feature. `None` where the squares or
+    /// their error terms would over- or underflow.
+    pub(crate) fn norm_squared_dd(self) -> Option<(T, T)> {
+        let (px, ex) = two_square(self.x);
+        let (py, ey) = two_square(self.y);
+        let (pz, ez) = two_square(self.z);
+        let (s1, e1) = two_sum(px, py);
+        let (s, e2) = two_sum(s1, pz);
+        let tiny = T::MIN_POSITIVE / (T::EPSILON * T::EPSILON);
+        if !(s < T::MAX * T::EPSILON && s > tiny) {
+            return None;
+        }
+        Some((s, e1 + e2 + ex + ey + ez))
+    }
+
+    /// `|v|` as `hi + lo`: `hi` the length rounded to nearest (or within a hair of it), `lo` its
+    /// rounding error, together exact to about `eps^2`; `(norm, 0)` at extreme scales.
+    pub(crate) fn norm_dd(self) -> (T, T) {
+        let Some((s, s_lo)) = self.norm_squared_dd() else {
+            return (self.norm(), T::ZERO);
+        };
+        // One Newton step on the square root with an exact residual.
+        let t = s.sqrt();
+        let (tt, et) = two_square(t);
+        let r = ((s - tt) - et) + s_lo;
+        let lo = r / (t + t);
+        let hi = t + lo;
+        (hi, lo - (hi - t))
+    }
+
     // Rescaled so the squares neither overflow nor underflow.
     #[cold]
     fn norm_scaled(self) -> T {
@@ -259,6 +292,30 @@ impl<T: Real> Vector3<T> {
             U::from_f64(self.z.to_f64()),
         )
     }
+}
+
+// `a^2` exactly as `p + e` (Dekker; Veltkamp's split into halves of the mantissa).
+#[inline]
+fn two_square<T: Real>(a: T) -> (T, T) {
+    // 2^27 + 1 for f64, 2^12 + 1 for f32.
+    let split = if T::EPSILON < T::from_f64(1e-10) {
+        T::from_f64(134_217_729.0)
+    } else {
+        T::from_f64(4097.0)
+    };
+    let p = a * a;
+    let c = split * a;
+    let hi = c - (c - a);
+    let lo = a - hi;
+    (p, ((hi * hi - p) + T::TWO * hi * lo) + lo * lo)
+}
+
+// `a + b` exactly as `s + e` (Knuth's two-sum).
+#[inline]
+fn two_sum<T: Real>(a: T, b: T) -> (T, T) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
 }
 
 impl<T: Real> Add for Vector3<T> {

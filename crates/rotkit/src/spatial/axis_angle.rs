@@ -93,19 +93,19 @@ impl<T: Real> AxisAngle<T> {
         self.angle
     }
 
-    // (axis or zero, sin t, 2 sin^2(t/2) = 1 - cos t): the stable coefficients.
+    // (axis or zero, sin(t/2), cos(t/2)): what the Rodrigues kernels take.
     #[inline]
-    fn parts(&self) -> (Vector3<T>, T, T) {
+    fn half_angle(&self) -> (Vector3<T>, T, T) {
         let n = self.axis.map_or(Vector3::ZERO, UnitVector3::into_inner);
         let (sh, ch) = (self.angle * T::HALF).sin_cos();
-        let s = T::TWO * sh * ch;
-        let h = T::TWO * sh * sh;
-        (n, s, h)
+        (n, sh, ch)
     }
 
     /// Rotates a point by Rodrigues's formula in the lecture's common variation,
     /// `x' = x + sin(t) n x x + (1 - cos t) n x (n x x)`, with `1 - cos t` computed as
-    /// `2 sin^2(t/2)` (no cancellation for small angles).
+    /// `2 sin^2(t/2)` (no cancellation for small angles); beyond `|t| = pi/2` in the geometric
+    /// form (see [`rotate_decomposed`](Self::rotate_decomposed)), which does not double the
+    /// rounding error of `n x (n x x)`. About 3 eps.
     ///
     /// ```
     /// use rotkit::{AxisAngle, UnitVector3, Vector3};
@@ -114,9 +114,8 @@ impl<T: Real> AxisAngle<T> {
     /// ```
     #[must_use]
     pub fn rotate(&self, x: Vector3<T>) -> Vector3<T> {
-        let (n, s, h) = self.parts();
-        let nx = n.cross(x);
-        x + nx * s + n.cross(nx) * h
+        let (n, sh, ch) = self.half_angle();
+        rodrigues_rotate(n, sh, ch, x)
     }
 
     /// Rotates a point by Rodrigues's formula in its first, geometric form: only the part of `x`
@@ -139,9 +138,10 @@ impl<T: Real> AxisAngle<T> {
     }
 
     /// The rotation matrix by Rodrigues's formula in matrix form, `R = I + sin(t) N + (1 - cos t) N^2`
-    /// with `N` the cross-product matrix of the axis, arranged stably: `1 - cos t = 2 sin^2(t/2)`
-    /// and the diagonal `1 - h (1 - n_i^2)` with `1 - n_i^2` written as the sum of the other two
-    /// squares.
+    /// with `N` the cross-product matrix of the axis, arranged stably: up to `|t| = pi/2`,
+    /// `1 - cos t = 2 sin^2(t/2)` and the diagonal `1 - h (1 - n_i^2)` with `1 - n_i^2` written as
+    /// the sum of the other two squares; beyond, `1 - cos t = 2 - 2 cos^2(t/2)` and the diagonal
+    /// `cos t + h n_i^2`. About 3.7 eps.
     ///
     /// ```
     /// use rotkit::{AxisAngle, UnitVector3};
@@ -151,16 +151,8 @@ impl<T: Real> AxisAngle<T> {
     /// ```
     #[must_use]
     pub fn to_rotation_matrix(&self) -> RotationMatrix<T> {
-        let (n, s, h) = self.parts();
-        let one = T::ONE;
-        let (xx, yy, zz) = (n.x * n.x, n.y * n.y, n.z * n.z);
-        let (xy, xz, yz) = (n.x * n.y * h, n.x * n.z * h, n.y * n.z * h);
-        let (sx, sy, sz) = (n.x * s, n.y * s, n.z * s);
-        RotationMatrix::from_rows_unchecked([
-            [one - h * (yy + zz), xy - sz, xz + sy],
-            [xy + sz, one - h * (xx + zz), yz - sx],
-            [xz - sy, yz + sx, one - h * (xx + yy)],
-        ])
+        let (n, sh, ch) = self.half_angle();
+        rodrigues_matrix(n, sh, ch)
     }
 
     /// The quaternion `(cos(t/2), sin(t/2) n)` (not canonicalised: an angle above pi gives
@@ -267,4 +259,55 @@ impl<'de, T: Real + serde::Deserialize<'de>> serde::Deserialize<'de> for AxisAng
             angle: r.angle,
         })
     }
+}
+
+/// Rodrigues's formula for a point, from the unit axis `n` (or zero) and `sin(t/2)`, `cos(t/2)`.
+///
+/// Up to `|t| = pi/2` the common form `x + sin t n x x + (1 - cos t) n x (n x x)`, whose last term
+/// is small; beyond, the geometric form `n (n . x) + sin t n x x - cos t n x (n x x)`, in which
+/// the error of the double cross product is not doubled by `1 - cos t ~ 2`, with
+/// `cos t = 2 cos^2(t/2) - 1`, accurate near pi. Shared by every representation that has its
+/// half-angle to hand (axis-angle, rotation vectors, MRPs).
+#[inline]
+pub(crate) fn rodrigues_rotate<T: Real>(n: Vector3<T>, sh: T, ch: T, x: Vector3<T>) -> Vector3<T> {
+    let s = T::TWO * sh * ch;
+    let nx = n.cross(x);
+    if sh.abs() <= ch.abs() {
+        let h = T::TWO * sh * sh;
+        x + nx * s + n.cross(nx) * h
+    } else {
+        let c = T::TWO * ch * ch - T::ONE;
+        n * n.dot(x) + nx * s - n.cross(nx) * c
+    }
+}
+
+/// Rodrigues's formula in matrix form, `I + sin t N + (1 - cos t) N^2`, from the unit axis `n` (or
+/// zero) and `sin(t/2)`, `cos(t/2)`: with `h = 1 - cos t`, off the diagonal `h n_i n_j -+ sin t n_k`;
+/// on it `1 - h (n_j^2 + n_k^2)` up to `|t| = pi/2`, and beyond `cos t + h n_i^2` with
+/// `h = 2 - 2 cos^2(t/2)` (each form where its terms are small or exact).
+#[inline]
+pub(crate) fn rodrigues_matrix<T: Real>(n: Vector3<T>, sh: T, ch: T) -> RotationMatrix<T> {
+    let s = T::TWO * sh * ch;
+    let (xx, yy, zz) = (n.x * n.x, n.y * n.y, n.z * n.z);
+    let (h, d);
+    if sh.abs() <= ch.abs() {
+        h = T::TWO * sh * sh;
+        d = [
+            T::ONE - h * (yy + zz),
+            T::ONE - h * (xx + zz),
+            T::ONE - h * (xx + yy),
+        ];
+    } else {
+        let g = T::TWO * ch * ch;
+        h = T::TWO - g;
+        let c = g - T::ONE;
+        d = [c + h * xx, c + h * yy, c + h * zz];
+    }
+    let (xy, xz, yz) = (n.x * n.y * h, n.x * n.z * h, n.y * n.z * h);
+    let (sx, sy, sz) = (n.x * s, n.y * s, n.z * s);
+    RotationMatrix::from_rows_unchecked([
+        [d[0], xy - sz, xz + sy],
+        [xy + sz, d[1], yz - sx],
+        [xz - sy, yz + sx, d[2]],
+    ])
 }

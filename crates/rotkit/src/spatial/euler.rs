@@ -492,10 +492,24 @@ impl<T: Real> EulerAngles<T> {
             // 2 atan2(r_cd, r_ab) - pi/2, written without the cancellation.
             T::TWO * (r_cd - r_ab).atan2(r_cd + r_ab)
         };
-        let half_sum = b.atan2(a);
-        let half_diff = d.atan2(c);
-        let mut first = half_sum - half_diff;
-        let mut third = half_sum + half_diff;
+        // The outer angles are half_sum -+ half_diff with half_sum = atan2(b, a) and
+        // half_diff = atan2(d, c). Each is taken as one atan2 of the product
+        // (a + ib)(c -+ id), which lands in (-pi, pi] directly: adding two rounded half-angles
+        // and wrapping would round three times. At an exact lock one factor is 0 and the
+        // product says nothing, so the determined half-angle is used alone (atan2(0, 0) = 0
+        // for the other, as the lecture says).
+        let (mut first, mut third) = if r_cd == T::ZERO {
+            let hs = b.atan2(a);
+            (hs, hs)
+        } else if r_ab == T::ZERO {
+            let hd = d.atan2(c);
+            (-hd, hd)
+        } else {
+            (
+                (b * c - a * d).atan2(a * c + b * d),
+                (b * c + a * d).atan2(a * c - b * d),
+            )
+        };
         let mut lock = if r_cd == T::ZERO {
             Some(GimbalLock::Sum)
         } else if r_ab == T::ZERO {
@@ -513,6 +527,7 @@ impl<T: Real> EulerAngles<T> {
         if convention.frame == Frame::Intrinsic {
             core::mem::swap(&mut first, &mut third);
         }
+        // Only an exact lock's doubled half-angle (or a negated pi) can leave (-pi, pi].
         Self {
             angles: [wrap_angle(first), middle, wrap_angle(third)],
             convention,
@@ -520,8 +535,10 @@ impl<T: Real> EulerAngles<T> {
         }
     }
 
-    /// Through the quaternion (Shepperd's method): the sigma/delta formulas on the matrix entries
-    /// lose about `eps / sin(middle)` near the lock; the quaternion's half-angle forms do not.
+    /// The outer angles through the quaternion (Shepperd's method): the lecture's sigma/delta
+    /// formulas on the matrix entries lose about `eps / sin(middle)` near the lock; the
+    /// quaternion's half-angle forms do not. The middle angle from the matrix entries directly
+    /// (an `atan2` of a sine and a cosine, accurate everywhere).
     ///
     /// ```
     /// use rotkit::{EulerAngles, RotationMatrix};
@@ -532,7 +549,29 @@ impl<T: Real> EulerAngles<T> {
     /// ```
     #[must_use]
     pub fn from_rotation_matrix(r: &RotationMatrix<T>, convention: EulerConvention) -> Self {
-        Self::from_quaternion(r.to_quaternion(), convention)
+        // A matrix is orthonormal only to rounding; one Newton-Schulz step, X = M (3I - M^T M) / 2,
+        // takes it to its nearest rotation to second order (the defect is ~eps, so the
+        // correction is computed almost exactly), and the angles below are those of that rotation.
+        let m0 = r.matrix();
+        let defect = m0.transpose() * m0 - crate::Matrix3::IDENTITY;
+        let x = m0 - (m0 * defect).scale(T::HALF);
+        let xr = RotationMatrix::from_matrix_unchecked(x);
+        let mut e = Self::from_quaternion(xr.to_quaternion(), convention);
+        // The middle angle straight from the matrix: it is an atan2 of entries (row f of
+        // E_f E_s E_t holds its cosine and sine), while through the quaternion the conversion's
+        // rounding would be doubled by the half-angle. The outer angles stay with the
+        // quaternion, whose half-angle forms are what keeps them accurate near the lock.
+        let ext = convention.extrinsic_axes();
+        let (f, s, t) = (ext[2], ext[1], ext[0]);
+        let m = |i: usize, j: usize| x.get(i, j);
+        e.angles[1] = if f == t {
+            let o = 3 - f - s;
+            m(f, s).hypot(m(f, o)).atan2(m(f, f))
+        } else {
+            let sign = if (f + 1) % 3 == s { T::ONE } else { -T::ONE };
+            (sign * m(f, t)).atan2(m(f, f).hypot(m(f, s)))
+        };
+        e
     }
 
     /// The same rotation in another convention.

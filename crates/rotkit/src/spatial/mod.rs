@@ -187,8 +187,15 @@ impl<T: Real> Rotation<T> for RotationVector<T> {
     fn inverse(&self) -> Self {
         RotationVector::inverse(self)
     }
+    // Straight from the half-angle (|v| to twice the working precision): through a rounded
+    // quaternion or a rounded angle the errors would add up past 4 eps.
     fn to_rotation_matrix(&self) -> RotationMatrix<T> {
-        RotationVector::to_axis_angle(self).to_rotation_matrix()
+        let (n, sh, ch) = self.half_angle();
+        axis_angle::rodrigues_matrix(n, sh, ch)
+    }
+    fn rotate(&self, p: Vector3<T>) -> Vector3<T> {
+        let (n, sh, ch) = self.half_angle();
+        axis_angle::rodrigues_rotate(n, sh, ch, p)
     }
 }
 
@@ -204,6 +211,15 @@ impl<T: Real> Rotation<T> for Mrp<T> {
     }
     fn inverse(&self) -> Self {
         Mrp::inverse(self)
+    }
+    // Directly (through a rounded quaternion the errors add up past 4 eps).
+    fn to_rotation_matrix(&self) -> RotationMatrix<T> {
+        self.rotation_matrix_direct()
+            .unwrap_or_else(|| Mrp::to_quaternion(self).to_rotation_matrix())
+    }
+    fn rotate(&self, p: Vector3<T>) -> Vector3<T> {
+        let (n, sh, ch) = self.half_angle();
+        axis_angle::rodrigues_rotate(n, sh, ch, p)
     }
 }
 

@@ -1,6 +1,6 @@
 //! [`Mrp`]: modified Rodrigues parameters, `p = n tan(theta / 4)`.
 
-use crate::{Error, Real, Result, UnitQuaternion, Vector3};
+use crate::{Error, Real, Result, RotationMatrix, UnitQuaternion, Vector3};
 
 /// A rotation as modified Rodrigues parameters `p = n tan(theta / 4) = u / (1 + w)`.
 ///
@@ -85,8 +85,10 @@ impl<T: Real> Mrp<T> {
         s.is_finite().then_some(Self(s))
     }
 
-    /// The quaternion `((1 - |p|^2), 2 p) / (1 + |p|^2)`, computed from the short member of
-    /// `{p, shadow}` so that nothing overflows.
+    /// The quaternion `((1 - |p|^2), 2 p) / (1 + |p|^2)`; for `|p| > 1` that of the shadow
+    /// (`w >= 0`), `((|p|^2 - 1), -2 p) / (1 + |p|^2)`, without rounding the shadow. `|p|^2` is
+    /// carried to twice the working precision (about 1 eps); huge or tiny `p` go through the
+    /// short member of `{p, shadow}` so that nothing overflows.
     ///
     /// ```
     /// let p = rotkit::Mrp::new(rotkit::Vector3::new(0.0, 0.0, 1.0))?;
@@ -95,15 +97,97 @@ impl<T: Real> Mrp<T> {
     /// ```
     #[must_use]
     pub fn to_quaternion(&self) -> UnitQuaternion<T> {
+        let Some((n2, n2_lo)) = self.0.norm_squared_dd() else {
+            return self.quaternion_scaled();
+        };
+        // |p|^2 to twice the working precision, so that 1 - |p|^2 keeps its digits near
+        // |p| = 1, and one rounding per division. For |p| > 1 the shadow's quaternion (w >= 0),
+        // without rounding the shadow: ((|p|^2 - 1), -2p) / (1 + |p|^2).
+        let d = T::ONE + n2;
+        let w = ((T::ONE - n2) - n2_lo) / d;
+        let two_p = self.0 + self.0;
+        if w < T::ZERO {
+            return UnitQuaternion::from_wxyz_unchecked([
+                -w,
+                -two_p.x / d,
+                -two_p.y / d,
+                -two_p.z / d,
+            ]);
+        }
+        UnitQuaternion::from_wxyz_unchecked([w, two_p.x / d, two_p.y / d, two_p.z / d])
+    }
+
+    // (axis p / |p| or zero, sin(t/2), cos(t/2)) with t = 4 atan |p|: what the Rodrigues kernels
+    // take, from |p|^2 to twice the working precision as in `to_quaternion`.
+    pub(crate) fn half_angle(&self) -> (Vector3<T>, T, T) {
+        let Some((n2, n2_lo)) = self.0.norm_squared_dd() else {
+            let q = self.quaternion_scaled();
+            let n = q.vector().norm();
+            if n == T::ZERO {
+                return (Vector3::ZERO, T::ZERO, T::ONE);
+            }
+            return (q.vector() / n, n, q.w());
+        };
+        let d = T::ONE + n2;
+        let len = n2.sqrt();
+        (self.0 / len, (len + len) / d, ((T::ONE - n2) - n2_lo) / d)
+    }
+
+    // The rotation matrix `I + (4 (1 - |p|^2) P + 8 P^2) / (1 + |p|^2)^2`, `P` the cross-product
+    // matrix of p (Schaub and Junkins, "Analytical Mechanics of Space Systems", 2003, for the
+    // active form): with `a = 4 w / d` (`w = cos(t/2)`, `d = 1 + |p|^2`) and `b = 8 / d^2`, off
+    // the diagonal `b p_i p_j -+ a p_k`. On the diagonal, up to |t| = pi/2, `1 - b (p_j^2 +
+    // p_k^2)`; beyond, `cos t + b p_i^2` with `b = (2 - 2 w^2) / |p|^2`, exact near pi where the
+    // other forms lose the digits of `1 - cos t ~ 2`. No division by |p| (its rounding would
+    // enter squared).
+    pub(crate) fn rotation_matrix_direct(&self) -> Option<RotationMatrix<T>> {
+        let (n2, n2_lo) = self.0.norm_squared_dd()?;
+        let p = self.0;
+        let d = T::ONE + n2;
+        let w = ((T::ONE - n2) - n2_lo) / d;
+        let a = (w + w + w + w) / d;
+        let (xx, yy, zz) = (p.x * p.x, p.y * p.y, p.z * p.z);
+        let (b, diag);
+        let w2 = w * w;
+        if w2 + w2 >= T::ONE {
+            b = T::from_f64(8.0) / (d * d);
+            diag = [
+                T::ONE - b * (yy + zz),
+                T::ONE - b * (xx + zz),
+                T::ONE - b * (xx + yy),
+            ];
+        } else {
+            let c = w2 + w2 - T::ONE;
+            b = (T::TWO - (w2 + w2)) / (n2 + n2_lo);
+            diag = [c + b * xx, c + b * yy, c + b * zz];
+        }
+        let (xy, xz, yz) = (p.x * p.y * b, p.x * p.z * b, p.y * p.z * b);
+        let (ax, ay, az) = (p.x * a, p.y * a, p.z * a);
+        Some(RotationMatrix::from_rows_unchecked([
+            [diag[0], xy - az, xz + ay],
+            [xy + az, diag[1], yz - ax],
+            [xz - ay, yz + ax, diag[2]],
+        ]))
+    }
+
+    // Huge or tiny p, where |p|^2 or its error term over- or underflows: through the short
+    // member of {p, shadow}.
+    #[cold]
+    fn quaternion_scaled(&self) -> UnitQuaternion<T> {
         // Any |p| > 1 has a finite shadow, shorter than 1.
         let p = match self.shadow() {
             Some(s) if self.0.norm() > T::ONE => s.0,
             _ => self.0,
         };
         let n2 = p.norm_squared();
-        let d = T::ONE / (T::ONE + n2);
-        let u = p * (T::TWO * d);
-        UnitQuaternion::from_wxyz_unchecked([(T::ONE - n2) * d, u.x, u.y, u.z])
+        let d = T::ONE + n2;
+        let two_p = p + p;
+        UnitQuaternion::from_wxyz_unchecked([
+            (T::ONE - n2) / d,
+            two_p.x / d,
+            two_p.y / d,
+            two_p.z / d,
+        ])
     }
 
     /// The MRPs of a quaternion, `u / (1 + w)` with the canonical sign `w >= 0` (so `|p| <= 1`).

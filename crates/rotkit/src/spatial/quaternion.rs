@@ -431,7 +431,8 @@ impl<T: Real> UnitQuaternion<T> {
     ///
     /// Computed as `4 atan2(|q1 - q2|, |q1 + q2|)` after aligning signs, which keeps full
     /// relative accuracy for nearly equal rotations (an `acos` of the dot product loses about
-    /// 1e-8 rad there).
+    /// 1e-8 rad there); beyond about 106 degrees as `2 atan2(|v|, |w|)` of `q1* q2`, which is
+    /// more accurate there. About 2.5 eps.
     ///
     /// ```
     /// use rotkit::{UnitQuaternion, UnitVector3};
@@ -450,8 +451,15 @@ impl<T: Real> UnitQuaternion<T> {
         let d = [self.w - o.w, self.x - o.x, self.y - o.y, self.z - o.z];
         let s = [self.w + o.w, self.x + o.x, self.y + o.y, self.z + o.z];
         let n = |a: [T; 4]| (a[0] * a[0] + a[1] * a[1] + a[2] * a[2] + a[3] * a[3]).sqrt();
-        // Rounding can put the result a hair above pi for rotations pi apart.
-        (T::TWO * T::TWO * n(d).atan2(n(s))).min(T::PI)
+        let (nd, ns) = (n(d), n(s));
+        if nd <= ns * T::HALF {
+            return T::TWO * T::TWO * nd.atan2(ns);
+        }
+        // Beyond about 106 degrees the relative errors of both norms reach the angle (up to
+        // ~4 eps): there 2 atan2(|v|, |w|) of self* other is better (about 2.5 eps). `w >= 0`
+        // after the sign alignment, so the result stays within [0, pi].
+        let v = o.vector() * self.w - self.vector() * o.w - self.vector().cross(o.vector());
+        T::TWO * v.norm().atan2(self.dot(o))
     }
 
     /// The same rotation expressed in another frame: with `self` the rotation `^B R` written in

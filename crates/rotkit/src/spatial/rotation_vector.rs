@@ -85,11 +85,13 @@ impl<T: Real> RotationVector<T> {
     #[inline]
     #[must_use]
     pub fn angle(&self) -> T {
-        self.0.norm()
+        // Rounded to nearest (a plain sqrt of the rounded sum of squares is up to 0.75 eps off).
+        self.0.norm_dd().0
     }
 
     /// The quaternion `(cos(t/2), (sin(t/2) / t) v)` with `t = |v|` (the limit `1/2` at `t = 0`);
-    /// the exponential map.
+    /// the exponential map. `t` is carried to twice the working precision (Dekker's exact
+    /// products), so the result is accurate to about 1 eps for any `|v|`, including `|v| > pi`.
     ///
     /// ```
     /// let v = rotkit::RotationVector::new(rotkit::Vector3::new(1e-20, 0.0, 0.0))?;
@@ -98,12 +100,41 @@ impl<T: Real> RotationVector<T> {
     /// ```
     #[must_use]
     pub fn to_quaternion(&self) -> UnitQuaternion<T> {
-        let t = self.0.norm();
-        let half = t * T::HALF;
-        let (s, c) = half.sin_cos();
-        let k = if t == T::ZERO { T::HALF } else { s / t };
+        let (t, t_lo, s, c) = self.half_angle_dd();
+        if t == T::ZERO {
+            return UnitQuaternion::IDENTITY;
+        }
+        // sin(t/2) / t, with t = hi + lo.
+        let k = s / t;
+        let k = k - k * (t_lo / t);
         let v = self.0 * k;
         UnitQuaternion::from_wxyz_unchecked([c, v.x, v.y, v.z])
+    }
+
+    // (|v| as hi + lo, sin(|v|/2), cos(|v|/2)). Even a correctly rounded |v| is 1 eps off near
+    // pi and the rotation would inherit that: sin and cos of (hi + lo) / 2, to first order in lo,
+    // recover it (and stay accurate for |v| beyond pi, where the rotation wraps).
+    fn half_angle_dd(&self) -> (T, T, T, T) {
+        let (t, t_lo) = self.0.norm_dd();
+        let h = t_lo * T::HALF;
+        let (s, c) = (t * T::HALF).sin_cos();
+        // Rotate (c, s) by the small angle h, to second order. For astronomically long vectors
+        // lo is no small angle (nor is the input's angle known to it): no correction.
+        let h2 = h * h;
+        if h2 < T::EPSILON {
+            let g = T::ONE - h2 * T::HALF;
+            return (t, t_lo, s * g + c * h, c * g - s * h);
+        }
+        (t, t_lo, s, c)
+    }
+
+    // (axis v / |v| or zero, sin(|v|/2), cos(|v|/2)): what the Rodrigues kernels take.
+    pub(crate) fn half_angle(&self) -> (Vector3<T>, T, T) {
+        let (t, _, s, c) = self.half_angle_dd();
+        if t == T::ZERO {
+            return (Vector3::ZERO, T::ZERO, T::ONE);
+        }
+        (self.0 / t, s, c)
     }
 
     /// The rotation vector of a quaternion (the logarithm), `|v| <= pi`: with the canonical sign
@@ -139,7 +170,7 @@ impl<T: Real> RotationVector<T> {
     #[must_use]
     pub fn to_axis_angle(&self) -> AxisAngle<T> {
         match UnitVector3::from_vector(self.0) {
-            Ok(n) => AxisAngle::new(n, self.0.norm()),
+            Ok(n) => AxisAngle::new(n, self.angle()),
             Err(_) => AxisAngle::identity(),
         }
     }
