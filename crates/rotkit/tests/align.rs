@@ -1,44 +1,17 @@
 //! Wahba's problem and the rotation between two vectors.
 
+mod common;
+use common::Rng;
+
 use rotkit::uses::align::align_vectors;
 use rotkit::uses::nearest::nearest_rotation;
 use rotkit::{Error, Matrix3, UnitQuaternion, UnitVector3, Vector3};
-
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-    fn vector(&mut self) -> Vector3 {
-        Vector3::new(
-            self.range(-1.0, 1.0),
-            self.range(-1.0, 1.0),
-            self.range(-1.0, 1.0),
-        )
-    }
-    fn quaternion(&mut self) -> UnitQuaternion {
-        UnitQuaternion::from_wxyz([
-            self.range(-1.0, 1.0),
-            self.range(-1.0, 1.0),
-            self.range(-1.0, 1.0),
-            self.range(-1.0, 1.0),
-        ])
-        .unwrap()
-    }
-}
 
 #[test]
 fn exact_data_is_recovered() {
     let mut rng = Rng(1);
     for _ in 0..200 {
-        let r = rng.quaternion();
+        let r = rng.box_quaternion();
         let b: Vec<Vector3> = (0..5).map(|_| rng.vector()).collect();
         let a: Vec<Vector3> = b.iter().map(|v| r * *v).collect();
         let fit = align_vectors(&a, &b, None).unwrap();
@@ -57,7 +30,7 @@ fn noisy_data_matches_the_polar_factor_of_b() {
     // For det B > 0 the optimum is the orthogonal polar factor of B = sum w a b^T (Kabsch).
     let mut rng = Rng(2);
     for _ in 0..200 {
-        let r = rng.quaternion();
+        let r = rng.box_quaternion();
         let n = 8;
         let b: Vec<Vector3> = (0..n).map(|_| rng.vector()).collect();
         let a: Vec<Vector3> = b.iter().map(|v| r * *v + rng.vector() * 0.05).collect();

@@ -1,7 +1,10 @@
 //! Averaging: chordal mean, geodesic mean, L1 median.
 
+mod common;
+use common::Rng;
+
 use rotkit::uses::average::{chordal_mean, geodesic_mean, median};
-use rotkit::{Error, UnitQuaternion, UnitVector3, Vector3};
+use rotkit::{Error, UnitQuaternion, UnitVector3};
 
 type Mean = fn(&[UnitQuaternion], Option<&[f64]>) -> rotkit::Result<UnitQuaternion>;
 const METHODS: [(&str, Mean); 3] = [
@@ -9,40 +12,6 @@ const METHODS: [(&str, Mean); 3] = [
     ("geodesic", geodesic_mean),
     ("median", median),
 ];
-
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-    fn unit(&mut self) -> UnitVector3 {
-        loop {
-            let v = Vector3::new(
-                self.range(-1.0, 1.0),
-                self.range(-1.0, 1.0),
-                self.range(-1.0, 1.0),
-            );
-            if v.norm() > 0.1 && v.norm() < 1.0 {
-                return UnitVector3::from_vector(v).unwrap();
-            }
-        }
-    }
-    fn quaternion(&mut self) -> UnitQuaternion {
-        let n = self.unit();
-        UnitQuaternion::from_axis_angle(n, self.range(0.0, std::f64::consts::PI))
-    }
-    fn small(&mut self, size: f64) -> UnitQuaternion {
-        let n = self.unit();
-        UnitQuaternion::from_axis_angle(n, self.range(0.0, size))
-    }
-}
 
 #[test]
 fn symmetric_sets_have_the_known_mean() {

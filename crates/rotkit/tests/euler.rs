@@ -1,5 +1,8 @@
 //! Euler angles: every convention, the lecture's ZYZ forms, gimbal lock, rates.
 
+mod common;
+use common::Rng;
+
 use rotkit::{
     EulerAngles, EulerConvention, Frame, GimbalLock, Rotation, RotationMatrix, RotationVector,
     Sequence, UnitQuaternion, Vector3, VelocityFrame,
@@ -7,35 +10,6 @@ use rotkit::{
 use std::f64::consts::{FRAC_PI_2, PI};
 
 const EPS: f64 = f64::EPSILON;
-
-// splitmix64: deterministic inputs without a dependency.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-    fn quaternion(&mut self) -> UnitQuaternion {
-        loop {
-            let v = [
-                self.range(-1.0, 1.0),
-                self.range(-1.0, 1.0),
-                self.range(-1.0, 1.0),
-                self.range(-1.0, 1.0),
-            ];
-            let n: f64 = v.iter().map(|x| x * x).sum();
-            if n > 0.01 && n <= 1.0 {
-                return UnitQuaternion::from_wxyz(v).unwrap();
-            }
-        }
-    }
-}
 
 fn middle_range(c: EulerConvention) -> (f64, f64) {
     if c.sequence.is_proper() {
@@ -182,7 +156,7 @@ fn random_rotations_every_convention_from_quaternion_and_matrix() {
     let mut rng = Rng(4);
     for conv in EulerConvention::all() {
         for _ in 0..300 {
-            let q = rng.quaternion();
+            let q = rng.uniform_quaternion();
             let e = EulerAngles::from_quaternion(q, conv);
             assert!(e.to_quaternion().angle_to(q) <= 8.0 * EPS, "{conv}");
             let r = q.to_rotation_matrix();
@@ -397,7 +371,7 @@ mod davenport {
         for conv in EulerConvention::all() {
             let axes = DavenportAxes::new(conv.sequence.axes().map(unit), conv.frame).unwrap();
             for _ in 0..100 {
-                let q = rng.quaternion();
+                let q = rng.uniform_quaternion();
                 let e = EulerAngles::from_quaternion(q, conv).angles();
                 let (d, _) = axes.from_quaternion(q);
                 for k in 0..3 {
@@ -429,7 +403,7 @@ mod davenport {
             let n3 = UnitVector3::from_vector(n2.into_inner().cross(r(&mut rng))).unwrap();
             for frame in [Frame::Intrinsic, Frame::Extrinsic] {
                 let axes = DavenportAxes::new([n1, n2, n3], frame).unwrap();
-                let q = rng.quaternion();
+                let q = rng.uniform_quaternion();
                 let (a, _) = axes.from_quaternion(q);
                 assert!(axes.to_quaternion(a).angle_to(q) <= 16.0 * EPS, "{a:?}");
                 // Angles in range come back.

@@ -7,25 +7,14 @@
 //! most 4 eps; the middle angle against its exact value, at most 2 eps or 1 ulp of the angle.
 //! The exact middle angle comes from the exact rotation matrix (an independent formula).
 
+mod common;
+use common::Rng;
+
 mod reference;
 use reference::*;
 use rotkit::{EulerAngles, EulerConvention, Frame, UnitQuaternion};
 
 const EPS: f64 = f64::EPSILON;
-
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-}
 
 /// The exact rotation of the angles, in the order the convention states.
 fn exact_rotation(angles: [f64; 3], c: EulerConvention) -> Q {

@@ -1,5 +1,7 @@
 //! Differentiating and integrating rotational motion against a closed-form coning motion.
 
+mod common;
+
 use rotkit::uses::interpolate::RotationSpline;
 use rotkit::uses::motion::{
     angular_velocity_from_rate, angular_velocity_from_samples, integrate_constant,
@@ -210,23 +212,8 @@ fn bad_input_is_an_error() {
 
 mod smoothing {
     use super::*;
+    use crate::common::Rng;
     use rotkit::uses::smooth::smooth;
-
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> f64 {
-            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-            let mut z = self.0;
-            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-            ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-        }
-        // A standard normal (Box-Muller).
-        fn normal(&mut self) -> f64 {
-            let (u, v) = (self.next().max(1e-300), self.next());
-            (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
-        }
-    }
 
     fn rms(a: &[UnitQuaternion], b: &[UnitQuaternion]) -> f64 {
         (a.iter()
