@@ -38,6 +38,7 @@
 
 pub mod calculus;
 pub mod displacement2;
+mod interop;
 mod interpolate;
 pub mod mean;
 pub mod rotation2;
