@@ -14,7 +14,15 @@
 //! | modified Rodrigues parameters | [`Mrp`] | three numbers, singular only at `2 pi` |
 //! | rotation matrix | [`RotationMatrix`] | operating on points, composition, analytical insight |
 //! | unit quaternion (Euler parameters) | [`UnitQuaternion`] | composition, analytical insight, sampling |
+//! | Euler angles (24 conventions) | [`EulerAngles`], [`EulerConvention`] | communication, geometrical insight |
+//! | Davenport angles | [`DavenportAxes`] | Euler angles about any suitable axes |
 //! | angular velocity | [`AngularVelocity`] | differential rotations: `dx = w x x dt` |
+//! | planar rotation, displacement | [`Rotation2`], [`Displacement2`] | the lecture's opening: `(dx, dy, theta)`, poles, homogeneous matrices |
+//!
+//! The lecture's uses of a representation live in [`uses`]: interpolate
+//! ([`uses::interpolate`]), sample ([`uses::sample`]), average ([`uses::average`]), smooth
+//! ([`uses::smooth`]), differentiate and integrate ([`uses::calculus`], [`uses::motion`]), fit
+//! ([`uses::align`], [`uses::nearest`]); the planar ones in [`planar`].
 //!
 //! Every spatial representation implements [`Rotation`]: the same operations under the same
 //! names (identity, inverse, compose, then, rotate, angle, `to_*` for every other type), and
