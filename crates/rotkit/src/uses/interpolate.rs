@@ -96,34 +96,6 @@ impl<T: Real> UnitQuaternion<T> {
     }
 }
 
-fn check_keyframes<T: Real>(times: &[T], n_rot: usize) -> Result<()> {
-    if times.len() != n_rot {
-        return Err(Error::WrongLength {
-            what: "keyframe times",
-            expected: n_rot,
-            got: times.len(),
-        });
-    }
-    if times.len() < 2 {
-        return Err(Error::TooFewKeyframes { got: times.len() });
-    }
-    for (i, w) in times.windows(2).enumerate() {
-        if !w[0].is_finite() || !w[1].is_finite() {
-            return Err(Error::NotFinite {
-                what: "keyframe times",
-            });
-        }
-        if w[1] <= w[0] {
-            return Err(Error::UnsortedKeyframes {
-                index: i + 1,
-                previous: w[0].to_f64(),
-                time: w[1].to_f64(),
-            });
-        }
-    }
-    Ok(())
-}
-
 // The segment holding `t`: the last keyframe index i with times[i] <= t, clamped to 0..n-2.
 fn segment<T: Real>(times: &[T], t: T) -> usize {
     let n = times.len();
@@ -156,7 +128,7 @@ impl<T: Real> Slerp<T> {
     /// assert!(Slerp::new(&[0.0, 0.0], &[q, q]).is_err()); // repeated time
     /// ```
     pub fn new(times: &[T], rotations: &[UnitQuaternion<T>]) -> Result<Self> {
-        check_keyframes(times, rotations.len())?;
+        super::check_times(times, rotations.len(), 2)?;
         // Align signs along the sequence so every segment takes the short way.
         let mut r: Vec<UnitQuaternion<T>> = rotations.to_vec();
         for i in 1..r.len() {
@@ -280,7 +252,7 @@ impl<T: Real> RotationSpline<T> {
     /// assert!(matches!(RotationSpline::new(&[1.0], &[q]), Err(Error::TooFewKeyframes { .. })));
     /// ```
     pub fn new(times: &[T], rotations: &[UnitQuaternion<T>]) -> Result<Self> {
-        check_keyframes(times, rotations.len())?;
+        super::check_times(times, rotations.len(), 2)?;
         let n = times.len();
         let rot: Vec<UnitQuaternion<T>> = rotations.to_vec();
         let dt: Vec<T> = times.windows(2).map(|w| w[1] - w[0]).collect();

@@ -86,34 +86,6 @@ fn first_derivative_weights<T: Real>(x0: T, xs: &[T]) -> Vec<T> {
     c.into_iter().map(|w| w[1]).collect()
 }
 
-fn check_series<T: Real>(times: &[T], n: usize, min: usize) -> Result<()> {
-    if times.len() != n {
-        return Err(Error::WrongLength {
-            what: "sample times",
-            expected: n,
-            got: times.len(),
-        });
-    }
-    if n < min {
-        return Err(Error::TooFewKeyframes { got: n });
-    }
-    for (i, w) in times.windows(2).enumerate() {
-        if !(w[0].is_finite() && w[1].is_finite()) {
-            return Err(Error::NotFinite {
-                what: "sample times",
-            });
-        }
-        if w[1] <= w[0] {
-            return Err(Error::UnsortedKeyframes {
-                index: i + 1,
-                previous: w[0].to_f64(),
-                time: w[1].to_f64(),
-            });
-        }
-    }
-    Ok(())
-}
-
 /// The angular velocity at every sample of a timed sequence of rotations, by finite
 /// differences on the group: at sample `i` the neighbours are mapped to the tangent space,
 /// `u_j = log(q_i^-1 q_j)` (a curve through 0 whose derivative is the body angular velocity),
@@ -149,7 +121,7 @@ pub fn angular_velocity_from_samples<T: Real>(
         }
     };
     let n = rotations.len();
-    check_series(times, n, width)?;
+    super::check_times(times, n, width)?;
     let mut out = Vec::with_capacity(n);
     for i in 0..n {
         let start = i.saturating_sub(width / 2).min(n - width);
@@ -217,7 +189,7 @@ pub fn integrate_magnus<T: Real>(
     frame: VelocityFrame,
 ) -> Result<Vec<UnitQuaternion<T>>> {
     let n = rates.len();
-    check_series(times, n, 4)?;
+    super::check_times(times, n, 4)?;
     if rates.iter().any(|w| !w.is_finite()) {
         return Err(Error::NotFinite {
             what: "angular velocities",

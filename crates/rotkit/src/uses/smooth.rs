@@ -33,13 +33,6 @@ pub fn smooth<T: Real>(
 ) -> Result<Vec<UnitQuaternion<T>>> {
     let n = rotations.len();
     let width = 2 * half_window + 1;
-    if times.len() != n {
-        return Err(Error::WrongLength {
-            what: "sample times",
-            expected: n,
-            got: times.len(),
-        });
-    }
     if degree >= width {
         return Err(Error::OutOfRange {
             what: "polynomial degree (below the window size 2 half_window + 1)",
@@ -48,23 +41,7 @@ pub fn smooth<T: Real>(
             high: (width - 1) as f64,
         });
     }
-    if n < width {
-        return Err(Error::TooFewKeyframes { got: n });
-    }
-    for (i, w) in times.windows(2).enumerate() {
-        if !(w[0].is_finite() && w[1].is_finite()) {
-            return Err(Error::NotFinite {
-                what: "sample times",
-            });
-        }
-        if w[1] <= w[0] {
-            return Err(Error::UnsortedKeyframes {
-                index: i + 1,
-                previous: w[0].to_f64(),
-                time: w[1].to_f64(),
-            });
-        }
-    }
+    super::check_times(times, n, width)?;
     let mut out = Vec::with_capacity(n);
     for i in 0..n {
         let start = i.saturating_sub(half_window).min(n - width);
