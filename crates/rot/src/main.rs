@@ -2,6 +2,7 @@
 
 mod output;
 mod planar;
+mod plot;
 mod records;
 mod repr;
 mod tour;
@@ -51,6 +52,8 @@ enum Command {
     Align(uses_cmd::AlignArgs),
     /// Planar displacements: convert between forms, displace points, compose.
     Planar(planar::PlanarArgs),
+    /// Draw rotations, Euler decompositions, paths, sample sets and planar displacements as SVG.
+    Plot(plot::PlotArgs),
     /// Print the tour: the lecture's example in every representation (also the default).
     Tour,
 }
@@ -137,6 +140,7 @@ fn main() -> ExitCode {
         None | Some(Command::Tour) => tour::print().map(|()| ExitCode::SUCCESS),
         Some(Command::Convert(args)) => convert(args),
         Some(Command::Planar(args)) => planar::run(args),
+        Some(Command::Plot(args)) => plot::run(args),
         Some(Command::Interpolate(args)) => uses_cmd::interpolate(args),
         Some(Command::Sample(args)) => uses_cmd::sample(args),
         Some(Command::Mean(args)) => uses_cmd::mean(args),

@@ -2,6 +2,10 @@
 
 use crate::repr::{FieldError, ReadOptions, Repr, Rot};
 use std::fmt;
+use std::fs::File;
+use std::io::{self, BufRead, BufReader};
+use std::path::PathBuf;
+use std::process::ExitCode;
 
 /// A bad record: where it is and what is wrong.
 #[derive(Debug, PartialEq)]
@@ -110,4 +114,87 @@ pub fn read_numbers<'a>(
         ));
     }
     Ok(())
+}
+
+/// Good records with their line numbers, or every bad record.
+pub type Records<R> = Result<Vec<(usize, R)>, Vec<RecordError>>;
+
+/// Every record of a file (or stdin), one per line, through `parse`; all bad records are
+/// collected so that one run reports them all (the rule of the commands that read everything
+/// before writing anything).
+pub fn read_records<R>(
+    path: Option<&PathBuf>,
+    mut parse: impl FnMut(usize, Vec<&str>) -> Result<R, RecordError>,
+) -> io::Result<Records<R>> {
+    let reader: Box<dyn BufRead> = match path {
+        Some(p) => Box::new(BufReader::new(File::open(p).map_err(|e| {
+            io::Error::new(e.kind(), format!("cannot open {}: {e}", p.display()))
+        })?)),
+        None => Box::new(io::stdin().lock()),
+    };
+    let mut good = Vec::new();
+    let mut bad = Vec::new();
+    for (i, line) in reader.lines().enumerate() {
+        let line = match line {
+            Ok(l) => l,
+            Err(e) if e.kind() == io::ErrorKind::InvalidData => {
+                bad.push(RecordError {
+                    line: i + 1,
+                    field: None,
+                    message: "not valid UTF-8".into(),
+                });
+                continue;
+            }
+            Err(e) => return Err(e),
+        };
+        let Some(toks) = tokens(&line) else { continue };
+        match parse(i + 1, toks.collect()) {
+            Ok(r) => good.push((i + 1, r)),
+            Err(e) => bad.push(e),
+        }
+    }
+    Ok(if bad.is_empty() { Ok(good) } else { Err(bad) })
+}
+
+/// One plain number field (a time, a weight, a rate component): present, a number, finite.
+pub fn number(
+    line: usize,
+    field: usize,
+    name: &'static str,
+    tok: Option<&str>,
+) -> Result<f64, RecordError> {
+    let err = |message: String| RecordError {
+        line,
+        field: Some((field, name)),
+        message,
+    };
+    let tok = tok.ok_or_else(|| err(format!("missing {name}")))?;
+    let x: f64 = tok
+        .parse()
+        .map_err(|_| err(format!("'{tok}' is not a number")))?;
+    if !x.is_finite() {
+        return Err(err(format!("'{tok}' is not finite")));
+    }
+    Ok(x)
+}
+
+/// Reports bad records on stderr (the first 20 in full) and gives exit status 2.
+pub fn report(bad: &[RecordError], what: &str, consequence: &str) -> ExitCode {
+    for e in bad.iter().take(20) {
+        eprintln!("rot: {e}");
+    }
+    if bad.len() > 20 {
+        eprintln!("rot: {} more bad records not shown", bad.len() - 20);
+    }
+    eprintln!(
+        "rot: {} bad record(s) in the {what}; {consequence}",
+        bad.len()
+    );
+    ExitCode::from(2)
+}
+
+/// A usage or data error that is not one record's: message on stderr, exit status 2.
+pub fn fail(message: impl fmt::Display) -> ExitCode {
+    eprintln!("rot: {message}");
+    ExitCode::from(2)
 }

@@ -163,6 +163,10 @@ pub fn print() -> io::Result<()> {
         o,
         "  align        the best rotation between two sets of vectors (Wahba's problem)"
     )?;
+    writeln!(
+        o,
+        "  plot         SVG pictures: a rotation, Euler steps, paths, sample sets, planar poles"
+    )?;
     writeln!(o)?;
     writeln!(
         o,

@@ -1,7 +1,7 @@
 //! `rot interpolate`, `rot sample`, `rot mean`: the lecture's uses, from the command line.
 
 use crate::output::{self, Format, Group};
-use crate::records::{RecordError, parse_record, tokens};
+use crate::records::{RecordError, fail, number, parse_record, read_records, tokens};
 use crate::repr::{ReadOptions, Repr, Rot};
 use clap::{Args, ValueEnum};
 use rand::SeedableRng;
@@ -10,10 +10,22 @@ use rotkit::uses::average::{chordal_mean, geodesic_mean, median};
 use rotkit::uses::interpolate::{RotationSpline, Slerp};
 use rotkit::uses::sample::{UniformRotation, hopf_grid, super_fibonacci};
 use rotkit::{UnitQuaternion, Vector3, VelocityFrame};
-use std::fs::File;
-use std::io::{self, BufRead, BufReader, BufWriter, Write};
+
+use std::io::{self, BufWriter, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
+
+/// Every record's value, without line numbers (see [`read_records`]).
+fn read_all<R>(
+    path: Option<&PathBuf>,
+    parse: impl FnMut(usize, Vec<&str>) -> Result<R, RecordError>,
+) -> io::Result<Result<Vec<R>, Vec<RecordError>>> {
+    Ok(read_records(path, parse)?.map(|v| v.into_iter().map(|(_, r)| r).collect()))
+}
+
+fn report(bad: &[RecordError], what: &str) -> ExitCode {
+    crate::records::report(bad, what, "nothing was written")
+}
 
 /// Representations to print: a list, or `all`.
 fn expand(to: &[String]) -> Result<Vec<Repr>, String> {
@@ -26,83 +38,6 @@ fn expand(to: &[String]) -> Result<Vec<Repr>, String> {
         }
     }
     Ok(out)
-}
-
-/// Reads every record of a file (or stdin), one per line, through `parse`; all bad records are
-/// collected so one run reports them all.
-fn read_all<R>(
-    path: Option<&PathBuf>,
-    mut parse: impl FnMut(usize, Vec<&str>) -> Result<R, RecordError>,
-) -> io::Result<Result<Vec<R>, Vec<RecordError>>> {
-    let reader: Box<dyn BufRead> = match path {
-        Some(p) => Box::new(BufReader::new(File::open(p).map_err(|e| {
-            io::Error::new(e.kind(), format!("cannot open {}: {e}", p.display()))
-        })?)),
-        None => Box::new(io::stdin().lock()),
-    };
-    let mut good = Vec::new();
-    let mut bad = Vec::new();
-    for (i, line) in reader.lines().enumerate() {
-        let line = match line {
-            Ok(l) => l,
-            Err(e) if e.kind() == io::ErrorKind::InvalidData => {
-                bad.push(RecordError {
-                    line: i + 1,
-                    field: None,
-                    message: "not valid UTF-8".into(),
-                });
-                continue;
-            }
-            Err(e) => return Err(e),
-        };
-        let Some(toks) = tokens(&line) else { continue };
-        match parse(i + 1, toks.collect()) {
-            Ok(r) => good.push(r),
-            Err(e) => bad.push(e),
-        }
-    }
-    Ok(if bad.is_empty() { Ok(good) } else { Err(bad) })
-}
-
-fn report(bad: &[RecordError], what: &str) -> ExitCode {
-    for e in bad.iter().take(20) {
-        eprintln!("rot: {e}");
-    }
-    if bad.len() > 20 {
-        eprintln!("rot: {} more bad records not shown", bad.len() - 20);
-    }
-    eprintln!(
-        "rot: {} bad record(s) in the {what}; nothing was written",
-        bad.len()
-    );
-    ExitCode::from(2)
-}
-
-fn fail(message: impl std::fmt::Display) -> ExitCode {
-    eprintln!("rot: {message}");
-    ExitCode::from(2)
-}
-
-/// Parses a plain number field (a time or a weight).
-fn number(
-    line: usize,
-    field: usize,
-    name: &'static str,
-    tok: Option<&str>,
-) -> Result<f64, RecordError> {
-    let err = |message: String| RecordError {
-        line,
-        field: Some((field, name)),
-        message,
-    };
-    let tok = tok.ok_or_else(|| err(format!("missing {name}")))?;
-    let x: f64 = tok
-        .parse()
-        .map_err(|_| err(format!("'{tok}' is not a number")))?;
-    if !x.is_finite() {
-        return Err(err(format!("'{tok}' is not finite")));
-    }
-    Ok(x)
 }
 
 /// The shared output options.

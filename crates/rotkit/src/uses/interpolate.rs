@@ -3,7 +3,7 @@
 
 use crate::spatial::euler::VelocityFrame;
 use crate::uses::calculus::{right_jacobian, right_jacobian_inverse, right_jacobian_rate_term};
-use crate::{Error, Matrix3, Real, Result, RotationVector, UnitQuaternion, Vector3};
+use crate::{Matrix3, Real, Result, RotationVector, UnitQuaternion, Vector3};
 
 use alloc::{vec, vec::Vec};
 
