@@ -165,6 +165,10 @@ pub fn print() -> io::Result<()> {
     )?;
     writeln!(
         o,
+        "  planar       planar displacements: (dx, dy, theta), pole, homogeneous matrix, twist"
+    )?;
+    writeln!(
+        o,
         "  plot         SVG pictures: a rotation, Euler steps, paths, sample sets, planar poles"
     )?;
     writeln!(o)?;
