@@ -18,8 +18,9 @@ pub enum Format {
 /// Writes `x` so that parsing it gives back exactly the same f64 (ryu: shortest round trip).
 #[inline]
 pub fn write_number(w: &mut impl Write, buf: &mut ryu::Buffer, x: f64) -> io::Result<()> {
-    // ryu prints integers as "1.0"; trim to "1" for readability (still exact).
-    let s = buf.format_finite(x);
+    // ryu prints integers as "1.0"; trim to "1" for readability (still exact). Adding 0
+    // turns -0 into 0, which reads as what it is.
+    let s = buf.format_finite(x + 0.0);
     let s = s.strip_suffix(".0").unwrap_or(s);
     w.write_all(s.as_bytes())
 }
