@@ -532,48 +532,37 @@ impl<T: Real> UnitQuaternion<T> {
         let m = r.to_rows();
         let (m11, m22, m33) = (m[0][0], m[1][1], m[2][2]);
         let one = T::ONE;
-        let (w, x, y, z);
-        // 4 * (the chosen component)^2, then the other three times 4 * that component.
-        if m11 + m22 + m33 >= m11.max(m22).max(m33) {
-            let t = one + m11 + m22 + m33;
-            let s = t.sqrt();
-            let k = T::HALF / s;
-            w = s * T::HALF;
-            x = (m[2][1] - m[1][2]) * k;
-            y = (m[0][2] - m[2][0]) * k;
-            z = (m[1][0] - m[0][1]) * k;
+        // Branch on the largest of 4w^2 = 1 + tr, 4x^2 = 1 + r11 - r22 - r33, ...: that
+        // component is sqrt(t) / 2, and each other one is a sum or difference of two
+        // off-diagonal entries over 4 times it, written as (entries) * big / t so that all four
+        // share the rounding of the square root (their ratios, which fix every angle, are then
+        // free of it: the lecture's example gives exactly equal w and x).
+        let (t, largest) = if m11 + m22 + m33 >= m11.max(m22).max(m33) {
+            (one + m11 + m22 + m33, 0)
         } else if m11 >= m22 && m11 >= m33 {
-            let t = one + m11 - m22 - m33;
-            let s = t.sqrt();
-            let k = T::HALF / s;
-            x = s * T::HALF;
-            w = (m[2][1] - m[1][2]) * k;
-            y = (m[0][1] + m[1][0]) * k;
-            z = (m[0][2] + m[2][0]) * k;
+            (one + m11 - m22 - m33, 1)
         } else if m22 >= m33 {
-            let t = one - m11 + m22 - m33;
-            let s = t.sqrt();
-            let k = T::HALF / s;
-            y = s * T::HALF;
-            w = (m[0][2] - m[2][0]) * k;
-            x = (m[0][1] + m[1][0]) * k;
-            z = (m[1][2] + m[2][1]) * k;
+            (one - m11 + m22 - m33, 2)
         } else {
-            let t = one - m11 - m22 + m33;
-            let s = t.sqrt();
-            let k = T::HALF / s;
-            z = s * T::HALF;
-            w = (m[1][0] - m[0][1]) * k;
-            x = (m[0][2] + m[2][0]) * k;
-            y = (m[1][2] + m[2][1]) * k;
-        }
+            (one - m11 - m22 + m33, 3)
+        };
+        let big = t.sqrt() * T::HALF;
+        let f = big / t;
+        let (d32, d13, d21) = (m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1]);
+        let (s12, s13, s23) = (m[0][1] + m[1][0], m[0][2] + m[2][0], m[1][2] + m[2][1]);
+        let q = match largest {
+            0 => [big, d32 * f, d13 * f, d21 * f],
+            1 => [d32 * f, big, s12 * f, s13 * f],
+            2 => [d13 * f, s12 * f, big, s23 * f],
+            _ => [d21 * f, s13 * f, s23 * f, big],
+        };
         // The matrix is orthonormal to rounding, so the norm is 1 to rounding: renormalise.
-        let n = (w * w + x * x + y * y + z * z).sqrt();
+        let inv = T::ONE / (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
         Self {
-            w: w / n,
-            x: x / n,
-            y: y / n,
-            z: z / n,
+            w: q[0] * inv,
+            x: q[1] * inv,
+            y: q[2] * inv,
+            z: q[3] * inv,
         }
         .canonical()
     }
