@@ -532,39 +532,62 @@ impl<T: Real> UnitQuaternion<T> {
         let m = r.to_rows();
         let (m11, m22, m33) = (m[0][0], m[1][1], m[2][2]);
         let one = T::ONE;
-        // Branch on the largest of 4w^2 = 1 + tr, 4x^2 = 1 + r11 - r22 - r33, ...: that
-        // component is sqrt(t) / 2, and each other one is a sum or difference of two
-        // off-diagonal entries over 4 times it, written as (entries) * big / t so that all four
-        // share the rounding of the square root (their ratios, which fix every angle, are then
-        // free of it: the lecture's example gives exactly equal w and x).
-        let (t, largest) = if m11 + m22 + m33 >= m11.max(m22).max(m33) {
-            (one + m11 + m22 + m33, 0)
+        // Branch on the largest of 4w^2 = 1 + tr, 4x^2 = 1 + r11 - r22 - r33, ...: for that
+        // component q_k the vector a = 4 q_k q is a sum or difference of entries in every
+        // component (its chosen one is 4 q_k^2 >= 1), and q = a / |a|. Shepperd's square root
+        // and the renormalisation are one, and all four components share its rounding, so
+        // their ratios (which fix every angle) are free of it: the lecture's example gives
+        // exactly equal w and x.
+        let a: [T; 4] = if m11 + m22 + m33 >= m11.max(m22).max(m33) {
+            [
+                one + m11 + m22 + m33,
+                m[2][1] - m[1][2],
+                m[0][2] - m[2][0],
+                m[1][0] - m[0][1],
+            ]
         } else if m11 >= m22 && m11 >= m33 {
-            (one + m11 - m22 - m33, 1)
+            [
+                m[2][1] - m[1][2],
+                one + m11 - m22 - m33,
+                m[0][1] + m[1][0],
+                m[0][2] + m[2][0],
+            ]
         } else if m22 >= m33 {
-            (one - m11 + m22 - m33, 2)
+            [
+                m[0][2] - m[2][0],
+                m[0][1] + m[1][0],
+                one - m11 + m22 - m33,
+                m[1][2] + m[2][1],
+            ]
         } else {
-            (one - m11 - m22 + m33, 3)
+            [
+                m[1][0] - m[0][1],
+                m[0][2] + m[2][0],
+                m[1][2] + m[2][1],
+                one - m11 - m22 + m33,
+            ]
         };
-        let big = t.sqrt() * T::HALF;
-        let f = big / t;
-        let (d32, d13, d21) = (m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1]);
-        let (s12, s13, s23) = (m[0][1] + m[1][0], m[0][2] + m[2][0], m[1][2] + m[2][1]);
-        let q = match largest {
-            0 => [big, d32 * f, d13 * f, d21 * f],
-            1 => [d32 * f, big, s12 * f, s13 * f],
-            2 => [d13 * f, s12 * f, big, s23 * f],
-            _ => [d21 * f, s13 * f, s23 * f, big],
-        };
-        // The matrix is orthonormal to rounding, so the norm is 1 to rounding: renormalise.
-        let inv = T::ONE / (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
-        Self {
-            w: q[0] * inv,
-            x: q[1] * inv,
-            y: q[2] * inv,
-            z: q[3] * inv,
+        let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2] + a[3] * a[3]).sqrt();
+        if a[0] == T::ZERO {
+            // w = 0 exactly: the canonical sign is that of the first non-zero of x, y, z.
+            return Self {
+                w: T::ZERO,
+                x: a[1] / n,
+                y: a[2] / n,
+                z: a[3] / n,
+            }
+            .canonical();
         }
-        .canonical()
+        // The canonical sign (w > 0) folded into the divisor, not a branch on the result;
+        // `+ 0` turns -0 into +0.
+        let n = if a[0] < T::ZERO { -n } else { n };
+        let z = T::ZERO;
+        Self {
+            w: a[0] / n + z,
+            x: a[1] / n + z,
+            y: a[2] / n + z,
+            z: a[3] / n + z,
+        }
     }
 }
 
