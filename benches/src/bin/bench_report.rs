@@ -1,0 +1,864 @@
+//! Writes docs/BENCHMARKS.md from criterion's results (and times the `rot` CLI if it is built).
+//!
+//! ```text
+//! cargo bench -p rotkit-benches --bench spatial
+//! cargo build --release -p rot
+//! cargo run -p rotkit-benches --release --bin bench_report
+//! ```
+//!
+//! Criterion's results are read from `$CRITERION_HOME`, else `$CARGO_TARGET_DIR/criterion`, else
+//! `target/criterion` of the workspace (the same places criterion writes them): for each
+//! benchmark `<group>/<function>/new/estimates.json` (the median), `sample.json` (the fastest
+//! sample) and `benchmark.json` (the throughput, for per-element times). Options: `--out PATH`
+//! (default docs/BENCHMARKS.md), `--rot PATH` (the CLI binary; default `<target>/release/rot` if
+//! it exists), `--no-cli` (skip the CLI measurement), and `--parse-print-baseline` (internal: the
+//! baseline process of the CLI measurement, which reads quaternions on stdin and prints their
+//! matrices on stdout, with no validation).
+
+use rotkit_benches::quaternions;
+use serde_json::Value;
+use std::fmt::Write as _;
+use std::fs;
+use std::io::{self, BufRead, BufWriter, Write};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::Instant;
+
+/// The workspace root (the bench crate's parent).
+fn workspace() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("benches/ has a parent")
+        .to_path_buf()
+}
+
+fn target_dir() -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| workspace().join("target"), PathBuf::from)
+}
+
+fn criterion_dir() -> PathBuf {
+    std::env::var_os("CRITERION_HOME").map_or_else(|| target_dir().join("criterion"), PathBuf::from)
+}
+
+/// One criterion measurement, in nanoseconds per iteration.
+#[derive(Clone, Copy, Debug)]
+struct Measure {
+    /// Criterion's median estimate.
+    median: f64,
+    /// The fastest sample (time / iterations): load from other processes only ever adds time,
+    /// so on a shared machine this is the steadier figure.
+    fastest: f64,
+    /// Elements per iteration (small operations).
+    elements: Option<u64>,
+    /// Bytes per iteration (batch groups).
+    bytes: Option<u64>,
+}
+
+fn read_json(p: &Path) -> Result<Value, String> {
+    let s = fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?;
+    serde_json::from_str(&s).map_err(|e| format!("{}: {e}", p.display()))
+}
+
+/// The faster of the two passes of a benchmark (`<function>` and `<function>_pass2`, see
+/// benches/spatial.rs), by their fastest samples.
+fn measure(group: &str, function: &str) -> Result<Measure, String> {
+    let first = measure_one(group, function)?;
+    Ok(match measure_one(group, &format!("{function}_pass2")) {
+        Ok(second) if second.fastest < first.fastest => second,
+        _ => first,
+    })
+}
+
+fn measure_one(group: &str, function: &str) -> Result<Measure, String> {
+    let dir = criterion_dir().join(group).join(function).join("new");
+    let est = read_json(&dir.join("estimates.json"))?;
+    let median = est["median"]["point_estimate"]
+        .as_f64()
+        .ok_or_else(|| format!("{}: no median estimate", dir.display()))?;
+    let sample = read_json(&dir.join("sample.json"))?;
+    let fastest = match (sample["iters"].as_array(), sample["times"].as_array()) {
+        (Some(i), Some(t)) => i
+            .iter()
+            .zip(t)
+            .filter_map(|(i, t)| Some(t.as_f64()? / i.as_f64()?))
+            .fold(f64::INFINITY, f64::min),
+        _ => median,
+    };
+    let bench = read_json(&dir.join("benchmark.json"))?;
+    let tp = &bench["throughput"];
+    Ok(Measure {
+        median,
+        fastest,
+        elements: tp["Elements"].as_u64(),
+        bytes: tp["Bytes"].as_u64(),
+    })
+}
+
+/// An operation benchmarked in all three libraries (functions `rotkit`, `glam`, `nalgebra` of
+/// its group), and possibly proposed rotkit arrangements beside them.
+struct Op {
+    group: &'static str,
+    title: &'static str,
+    /// What rotkit, glam and nalgebra call, in that order.
+    calls: [&'static str; 3],
+    /// Proposed arrangements benchmarked in the same group: (function, description).
+    candidates: &'static [(&'static str, &'static str)],
+    /// Why rotkit is slower, shown when it is.
+    over_note: &'static str,
+}
+
+const NOISE: &str = "the generated loops do the same floating-point operations as glam's (checked \
+                     with `--emit asm`), so a ratio this close to 1 is measurement noise.";
+
+const MAT_TO_QUAT_CANDIDATES: &[(&str, &str)] = &[
+    (
+        "candidate",
+        "`candidates::mat_to_quat`: Shepperd's branch, one normalisation, the canonical sign by a select (recommendation 1)",
+    ),
+    (
+        "candidate_branchless",
+        "`candidates::mat_to_quat_branchless`: the same with selects instead of branches; the loop vectorises",
+    ),
+];
+
+/// The accuracy harness on `candidates::mat_to_quat` in place of the library's body (measured
+/// once, on a patched copy of the library at commit 6715e27; not regenerated by this report).
+const MAT_TO_QUAT_ACCURACY: &str = "the library's accuracy harness (`cargo test -p rotkit --all-features \
+     --test accuracy`) passes with this body in place. This was run once, on a copy of the library \
+     at commit 6715e27 patched with it, and is not regenerated by this report. Against the body of \
+     that commit, the largest f64 errors of RotationMatrix → UnitQuaternion go from 1.43 to 0.93 \
+     eps, → RotationVector from 2.23 to 2.17, → Mrp from 2.11 to 1.92, and `RotationMatrix::angle_to` \
+     from 2.54 to 2.42. `RotationMatrix::angle` (and the axis-angle angle) goes the other way, from \
+     2.04 to 2.21. In f32, → UnitQuaternion goes from 1.22 to 1.03, → RotationVector from 2.23 to \
+     1.91, and the angle from 1.82 to 2.27. Every figure stays within the bound of 4.";
+
+const MAT_TO_QUAT_NOTE: &str = "rotkit does more work than the others, and its sign test comes last. It \
+     takes two square roots and two divisions in one dependent chain: Shepperd's `sqrt(t)` and \
+     `big / t`, then the renormalisation's `sqrt` and `1 / n`. glam and nalgebra take one `sqrt` \
+     and do not renormalise. Then `canonical()` branches on the sign of the result, which \
+     mispredicts on mixed-sign data, and the branch resolves only at the end of that chain, so \
+     each miss throws the whole chain away. The function is not inlined either (one call per \
+     matrix). The renormalisation and the canonical sign are required (DESIGN.md); the second \
+     square root and the late branch are not. See recommendation 1 and the `candidate` rows.";
+
+const ROTVEC_NOTE: &str = "the three are dominated by one `atan2` (a libm call), and glibc's `atan2` is \
+     slower on the first-quadrant arguments that rotkit's canonical form (`|v| <= pi`) always passes \
+     than on the mixed ones glam passes. On mixed-sign data, rotkit's branch on the sign of `w` also \
+     mispredicts. See recommendation 2 and the `candidate` row.";
+
+const OPS: &[Op] = &[
+    Op {
+        group: "quat_mul_vec",
+        title: "quaternion times vector",
+        calls: [
+            "`q * p` (`UnitQuaternion::rotate`)",
+            "`DQuat * DVec3`",
+            "`UnitQuaternion * Vector3`",
+        ],
+        candidates: &[],
+        over_note: "rotkit's and nalgebra's loops are the same instructions (`t = 2 v x p`, then \
+                    `p + w t + v x t`), and glam's formula takes more; a ratio this close to 1 is \
+                    measurement noise.",
+    },
+    Op {
+        group: "mat_mul_vec",
+        title: "matrix times vector",
+        calls: [
+            "`RotationMatrix * Vector3`",
+            "`DMat3 * DVec3`",
+            "`Rotation3 * Vector3`",
+        ],
+        candidates: &[],
+        over_note: NOISE,
+    },
+    Op {
+        group: "quat_mul_quat",
+        title: "quaternion product",
+        calls: [
+            "`UnitQuaternion * UnitQuaternion`",
+            "`DQuat * DQuat`",
+            "`UnitQuaternion * UnitQuaternion`",
+        ],
+        candidates: &[],
+        over_note: NOISE,
+    },
+    Op {
+        group: "mat_mul_mat",
+        title: "matrix product",
+        calls: [
+            "`RotationMatrix * RotationMatrix`",
+            "`DMat3 * DMat3`",
+            "`Rotation3 * Rotation3`",
+        ],
+        candidates: &[],
+        over_note: NOISE,
+    },
+    Op {
+        group: "quat_to_mat",
+        title: "quaternion to matrix",
+        calls: [
+            "`UnitQuaternion::to_rotation_matrix`",
+            "`DMat3::from_quat`",
+            "`UnitQuaternion::to_rotation_matrix`",
+        ],
+        candidates: &[],
+        over_note: NOISE,
+    },
+    Op {
+        group: "mat_to_quat",
+        title: "matrix to quaternion, 1024 inputs",
+        calls: [
+            "`RotationMatrix::to_quaternion` (Shepperd, renormalised, canonical)",
+            "`DQuat::from_mat3`",
+            "`UnitQuaternion::from_rotation_matrix`",
+        ],
+        candidates: MAT_TO_QUAT_CANDIDATES,
+        over_note: MAT_TO_QUAT_NOTE,
+    },
+    Op {
+        group: "mat_to_quat_64k",
+        title: "matrix to quaternion, 65536 random inputs",
+        calls: [
+            "`RotationMatrix::to_quaternion`",
+            "`DQuat::from_mat3`",
+            "`UnitQuaternion::from_rotation_matrix`",
+        ],
+        candidates: MAT_TO_QUAT_CANDIDATES,
+        over_note: MAT_TO_QUAT_NOTE,
+    },
+    Op {
+        group: "axis_angle_to_quat",
+        title: "axis-angle to quaternion",
+        calls: [
+            "`AxisAngle::to_quaternion`",
+            "`DQuat::from_axis_angle`",
+            "`UnitQuaternion::from_axis_angle`",
+        ],
+        candidates: &[],
+        over_note: "all three are one `sin_cos` (a libm call) and three multiplications; rotkit's \
+                    extra `match` on the axis is predicted. A ratio this close to 1 is noise.",
+    },
+    Op {
+        group: "quat_to_rotvec",
+        title: "quaternion to rotation vector, 1024 inputs",
+        calls: [
+            "`RotationVector::from_quaternion` (canonical, `|v| <= pi`)",
+            "`DQuat::to_scaled_axis`",
+            "`UnitQuaternion::scaled_axis`",
+        ],
+        candidates: &[(
+            "candidate",
+            "`candidates::quat_to_rotvec`: the canonical sign folded into the scale (recommendation 2)",
+        )],
+        over_note: ROTVEC_NOTE,
+    },
+    Op {
+        group: "quat_to_rotvec_64k",
+        title: "quaternion to rotation vector, 65536 random inputs",
+        calls: [
+            "`RotationVector::from_quaternion`",
+            "`DQuat::to_scaled_axis`",
+            "`UnitQuaternion::scaled_axis`",
+        ],
+        candidates: &[(
+            "candidate",
+            "`candidates::quat_to_rotvec` (recommendation 2)",
+        )],
+        over_note: ROTVEC_NOTE,
+    },
+];
+
+/// The batch groups: (group, title).
+const BATCHES: &[(&str, &str)] = &[
+    (
+        "batch_rotate_into_1e6",
+        "10^6 points into another slice (`rotate_into`), 48 MB moved",
+    ),
+    (
+        "batch_rotate_in_place_1e6",
+        "10^6 points in place (`rotate_slice`), 48 MB moved",
+    ),
+    (
+        "batch_rotate_into_1e7",
+        "10^7 points into another slice, 480 MB moved (past the caches)",
+    ),
+];
+
+/// Above this, a ratio is counted as over the bar (not noise).
+const NOISE_LIMIT: f64 = 1.05;
+
+fn status(r: f64) -> &'static str {
+    if r <= 1.0 {
+        "ok"
+    } else if r <= NOISE_LIMIT {
+        "ok within noise"
+    } else {
+        "**over**"
+    }
+}
+
+fn command_output(cmd: &str, args: &[&str]) -> Option<String> {
+    let o = Command::new(cmd)
+        .args(args)
+        .current_dir(workspace())
+        .output()
+        .ok()?;
+    o.status
+        .success()
+        .then(|| String::from_utf8_lossy(&o.stdout).trim().to_string())
+}
+
+fn machine() -> String {
+    let cpu = fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("model name"))
+                .and_then(|l| l.split(':').nth(1))
+                .map(|s| s.trim().to_string())
+        })
+        .unwrap_or_else(|| "unknown CPU".into());
+    let cores = std::thread::available_parallelism().map_or(0, std::num::NonZero::get);
+    let rustc = command_output("rustc", &["-V"]).unwrap_or_else(|| "rustc ?".into());
+    let fma = if cfg!(target_feature = "fma") {
+        "with FMA"
+    } else {
+        "the default x86-64 target (SSE2, no FMA, so `f64::mul_add` would be a libm call and none of \
+         the three uses it)"
+    };
+    let commit =
+        command_output("git", &["describe", "--always", "--dirty"]).unwrap_or_else(|| "?".into());
+    format!(
+        "{cpu}, {cores} cores, shared with other jobs; {rustc}; {fma}; rotkit at commit `{commit}`"
+    )
+}
+
+/// The time of one function of a group, per element, and its ratios to glam, nalgebra and the
+/// faster of the two (from the fastest samples, and from the medians).
+struct Ratios {
+    ns: f64,
+    gl: f64,
+    na: f64,
+    faster: f64,
+    faster_median: f64,
+}
+
+fn ratios(m: Measure, gl: Measure, na: Measure) -> Ratios {
+    let per = m.elements.unwrap_or(1) as f64;
+    Ratios {
+        ns: m.fastest / per,
+        gl: m.fastest / gl.fastest,
+        na: m.fastest / na.fastest,
+        faster: m.fastest / gl.fastest.min(na.fastest),
+        faster_median: m.median / gl.median.min(na.median),
+    }
+}
+
+struct Measured<'a> {
+    op: &'a Op,
+    rotkit: Ratios,
+    /// (function, description, ratios, time / rotkit's).
+    candidates: Vec<(&'static str, &'static str, Ratios, f64)>,
+}
+
+fn measure_op(op: &Op) -> Result<Measured<'_>, String> {
+    let (rk, gl, na) = (
+        measure(op.group, "rotkit")?,
+        measure(op.group, "glam")?,
+        measure(op.group, "nalgebra")?,
+    );
+    let candidates = op
+        .candidates
+        .iter()
+        .filter_map(|&(f, d)| {
+            let c = measure(op.group, f).ok()?;
+            Some((f, d, ratios(c, gl, na), c.fastest / rk.fastest))
+        })
+        .collect();
+    Ok(Measured {
+        op,
+        rotkit: ratios(rk, gl, na),
+        candidates,
+    })
+}
+
+fn write_report(out: &Path, rot: Option<PathBuf>) -> Result<(), String> {
+    let mut missing = Vec::new();
+    let measured: Vec<Measured> = OPS
+        .iter()
+        .filter_map(|op| measure_op(op).map_err(|e| missing.push(e)).ok())
+        .collect();
+    if measured.is_empty() {
+        return Err(format!(
+            "no criterion results under {} (run `cargo bench -p rotkit-benches --bench spatial` first): {}",
+            criterion_dir().display(),
+            missing.join("; ")
+        ));
+    }
+
+    let mut doc = String::new();
+    let _ = writeln!(
+        doc,
+        "# Benchmarks\n\n\
+         Generated; do not edit by hand. To regenerate (about five minutes):\n\n\
+         ```sh\n\
+         cargo bench -p rotkit-benches --bench spatial\n\
+         cargo build --release -p rot        # for the CLI section\n\
+         cargo run -p rotkit-benches --release --bin bench_report\n\
+         ```\n\n\
+         With `CARGO_TARGET_DIR` set, set it the same for all three: criterion writes its results\n\
+         there and the report reads them from there.\n\n\
+         rotkit beside glam 0.32 (`DQuat`, `DMat3`, `DVec3`) and nalgebra 0.34 (`UnitQuaternion<f64>`,\n\
+         `Rotation3<f64>`), all f64, in one criterion run on the same inputs\n\
+         (benches/benches/spatial.rs). Each small operation runs over 1024 varied inputs per\n\
+         iteration (random rotations with both signs of `w`, axes on the sphere, angles in\n\
+         `[-2 pi, 2 pi)`, points in `[-10, 10)^3`), read through `black_box`, with every result\n\
+         stored to an output slice. Each library's loop is its own non-inlined function, so that\n\
+         all three are compiled and placed alike. The conversions with data-dependent branches run\n\
+         a second time over 65536 random inputs: a branch predictor can learn the outcomes of a\n\
+         1024-long sequence that repeats, which flatters branchy code.\n\n\
+         The numbers are **time ratios**: rotkit's time divided by the other library's, so below 1\n\
+         means rotkit is faster. Every benchmark runs twice, the second pass in the reverse order,\n\
+         and each time is the fastest sample of the faster pass, because load from other processes\n\
+         only ever adds time. The ratio of criterion's medians (of the same pass) is shown beside\n\
+         it, as a check. The bar (DESIGN.md) is no ratio above 1.0 against the faster of the two\n\
+         libraries. On a shared machine, ratios within {:.0}% of 1.0 cannot be told apart from 1.0.\n\n\
+         Machine: {}.\n",
+        (NOISE_LIMIT - 1.0) * 100.0,
+        machine()
+    );
+
+    let mut order: Vec<&Measured> = measured.iter().collect();
+    order.sort_by(|a, b| b.rotkit.faster.total_cmp(&a.rotkit.faster));
+    let _ = writeln!(doc, "## Summary, worst ratio first\n");
+    let _ = writeln!(
+        doc,
+        "| operation | rotkit ns/op | rotkit / glam | rotkit / nalgebra | rotkit / faster | (medians) | status |\n\
+         |---|---:|---:|---:|---:|---:|---|"
+    );
+    for m in &order {
+        let r = &m.rotkit;
+        let _ = writeln!(
+            doc,
+            "| {} | {:.2} | {:.2} | {:.2} | {:.2} | ({:.2}) | {} |",
+            m.op.title,
+            r.ns,
+            r.gl,
+            r.na,
+            r.faster,
+            r.faster_median,
+            status(r.faster)
+        );
+    }
+    let over: Vec<&str> = order
+        .iter()
+        .filter(|m| m.rotkit.faster > NOISE_LIMIT)
+        .map(|m| m.op.title)
+        .collect();
+    let worst = order[0];
+    let _ = writeln!(
+        doc,
+        "\nWorst ratio: **{:.2}** ({}). Over the bar: {}.\n",
+        worst.rotkit.faster,
+        worst.op.title,
+        if over.is_empty() {
+            "none".to_string()
+        } else {
+            over.join("; ")
+        }
+    );
+
+    let _ = writeln!(doc, "## Per operation\n");
+    for m in &measured {
+        let op = m.op;
+        let _ = writeln!(
+            doc,
+            "### {} (`{}`)\n\nrotkit {}; glam {}; nalgebra {}.\n\n\
+             | function | ns/op | / glam | / nalgebra | / faster | (medians) | / rotkit now |\n\
+             |---|---:|---:|---:|---:|---:|---:|",
+            op.title, op.group, op.calls[0], op.calls[1], op.calls[2]
+        );
+        let r = &m.rotkit;
+        let _ = writeln!(
+            doc,
+            "| rotkit | {:.2} | {:.2} | {:.2} | {:.2} | ({:.2}) | 1.00 |",
+            r.ns, r.gl, r.na, r.faster, r.faster_median
+        );
+        for (f, _, c, vs) in &m.candidates {
+            let _ = writeln!(
+                doc,
+                "| {f} | {:.2} | {:.2} | {:.2} | {:.2} | ({:.2}) | {vs:.2} |",
+                c.ns, c.gl, c.na, c.faster, c.faster_median
+            );
+        }
+        let _ = writeln!(doc);
+        for (f, d, _, _) in &m.candidates {
+            let _ = writeln!(doc, "- `{f}`: {d}.");
+        }
+        if !m.candidates.is_empty() {
+            let _ = writeln!(doc);
+        }
+        if r.faster > 1.0 {
+            let _ = writeln!(doc, "Over 1.0: {}\n", op.over_note);
+        }
+    }
+
+    batch_section(&mut doc);
+    cli_section(&mut doc, rot);
+    recommendations(&mut doc, &measured);
+
+    if let Some(dir) = out.parent() {
+        fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    }
+    fs::write(out, doc).map_err(|e| format!("{}: {e}", out.display()))?;
+    eprintln!("wrote {}", out.display());
+    if !missing.is_empty() {
+        eprintln!("left out (no results): {}", missing.join("; "));
+    }
+    Ok(())
+}
+
+fn batch_section(doc: &mut String) {
+    let _ = writeln!(
+        doc,
+        "## Batch rotation against the bandwidth bound\n\n\
+         One matrix applied to every point of a slice of 24-byte points (the same layout in all\n\
+         three libraries), beside `copy_from_slice` of the same bytes. \"of copy\" is the copy's\n\
+         time divided by the rotation's: 1.00 means the rotation runs as fast as a plain copy. In\n\
+         place, the points are rotated by `R` and by `R^T` on alternate iterations, so they stay\n\
+         bounded. Times are from the fastest samples, as above; these kernels share the memory\n\
+         system with whatever else runs on the machine, so their ratios are the noisiest here.\n\n\
+         | batch | copy GB/s | rotkit of copy | glam of copy | nalgebra of copy | rotkit / glam | rotkit / nalgebra |\n\
+         |---|---:|---:|---:|---:|---:|---:|"
+    );
+    for (group, title) in BATCHES {
+        let m = |f| measure(group, f);
+        if let (Ok(c), Ok(rk), Ok(gl), Ok(na)) = (m("copy"), m("rotkit"), m("glam"), m("nalgebra"))
+        {
+            let gbs = c.bytes.unwrap_or(0) as f64 / c.fastest;
+            let _ = writeln!(
+                doc,
+                "| {title} | {gbs:.1} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} |",
+                c.fastest / rk.fastest,
+                c.fastest / gl.fastest,
+                c.fastest / na.fastest,
+                rk.fastest / gl.fastest,
+                rk.fastest / na.fastest
+            );
+        }
+    }
+    let _ = writeln!(
+        doc,
+        "\nAll three compile the loop to the same 2-wide SSE2 code, about 40 instructions for two\n\
+         points. Up to 10^6 points (24 MB each way) the data stay in this machine's last-level\n\
+         cache, and the rotation into another slice keeps up with the copy. In place it beats the\n\
+         copy, because it touches one 24 MB buffer, whose lines are already in the cache when they\n\
+         are written, where the copy touches two. Past the caches, a rotation's stores go through\n\
+         the cache, so each destination line is read before it is written. glibc's `memcpy`\n\
+         switches to non-temporal stores (`vmovntdq`, seen in a profile of this benchmark) for\n\
+         large copies, and those skip that read. So the rotation moves at least 3 bytes for every\n\
+         2 that the copy moves, and it runs at about half the copy's speed, the same in all three\n\
+         libraries. Closing the gap would take streaming stores (`_mm_stream_pd`), which need\n\
+         `unsafe`, and rotkit forbids `unsafe`.\n"
+    );
+}
+
+const CLI_LINES: usize = 1_000_000;
+
+/// The CLI's throughput on a million quaternions, against `cat` and a parse-and-print baseline.
+fn cli_section(doc: &mut String, rot: Option<PathBuf>) {
+    let _ = writeln!(doc, "## CLI throughput\n");
+    let cmd = "rot convert --from quat --to matrix < quats.txt > /dev/null";
+    let Some(rot) = rot else {
+        let _ = writeln!(
+            doc,
+            "**Not measured in this run**: no `rot` binary was found. Build it and rerun the report:\n\n\
+             ```sh\ncargo build --release -p rot\ncargo run -p rotkit-benches --release --bin bench_report\n```\n\n\
+             The report then writes a file of {CLI_LINES} random quaternions (`w x y z`, shortest round-trip\n\
+             form) and times `{cmd}` against `cat` of the same file and against a parse-and-print\n\
+             baseline.\n"
+        );
+        return;
+    };
+    match measure_cli(&rot) {
+        Ok(c) => {
+            let lps = |s: f64| CLI_LINES as f64 / s;
+            let _ = writeln!(
+                doc,
+                "A file of {CLI_LINES} random quaternions (`w x y z`, shortest round-trip form, {:.1} MB),\n\
+                 converted to matrices (9 numbers a line). Each command is run 3 times; the fastest run counts.\n\n\
+                 | command | seconds | lines / s | time / rot's |\n|---|---:|---:|---:|\n\
+                 | `{cmd}` | {:.3} | {:.2e} | 1.00 |\n\
+                 | baseline: parse 4 numbers with `str::parse::<f64>`, compute the matrix, print 9 numbers with `ryu`, buffered (no validation, no normalisation) | {:.3} | {:.2e} | {:.2} |\n\
+                 | `cat quats.txt > /dev/null` | {:.3} | {:.2e} | {:.3} |\n\n\
+                 rot takes **{:.2}x** the baseline's time, {:.0} ns a line: {:.0}% of its time goes\n\
+                 beyond parsing and printing (the checks, normalisation, canonical form, error\n\
+                 bookkeeping and the rotkit conversion). Reading the file (`cat`) is {:.1}% of rot's time.\n",
+                c.bytes as f64 / 1e6,
+                c.rot,
+                lps(c.rot),
+                c.baseline,
+                lps(c.baseline),
+                c.baseline / c.rot,
+                c.cat,
+                lps(c.cat),
+                c.cat / c.rot,
+                c.rot / c.baseline,
+                c.rot * 1e9 / CLI_LINES as f64,
+                (1.0 - c.baseline / c.rot).max(0.0) * 100.0,
+                c.cat / c.rot * 100.0,
+            );
+        }
+        Err(e) => {
+            let _ = writeln!(
+                doc,
+                "**Not measured in this run**: {e}. Command: `{cmd}`.\n"
+            );
+        }
+    }
+}
+
+struct Cli {
+    rot: f64,
+    baseline: f64,
+    cat: f64,
+    bytes: usize,
+}
+
+fn best_of_3(mut run: impl FnMut() -> Result<(), String>) -> Result<f64, String> {
+    let mut best = f64::INFINITY;
+    for _ in 0..3 {
+        let t = Instant::now();
+        run()?;
+        best = best.min(t.elapsed().as_secs_f64());
+    }
+    Ok(best)
+}
+
+fn run_with_file(cmd: &mut Command, input: &Path) -> Result<(), String> {
+    let f = fs::File::open(input).map_err(|e| e.to_string())?;
+    let status = cmd
+        .stdin(f)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .output()
+        .map_err(|e| format!("{cmd:?}: {e}"))?;
+    if status.status.success() {
+        Ok(())
+    } else {
+        Err(format!(
+            "{cmd:?} failed: {}",
+            String::from_utf8_lossy(&status.stderr)
+                .lines()
+                .next()
+                .unwrap_or("")
+        ))
+    }
+}
+
+fn measure_cli(rot: &Path) -> Result<Cli, String> {
+    let dir = std::env::temp_dir().join(format!("rotkit-cli-bench-{}", std::process::id()));
+    fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
+    let input = dir.join("quats.txt");
+    let mut text = String::with_capacity(CLI_LINES * 80);
+    for q in quaternions(CLI_LINES, 0x5eed_0007) {
+        let _ = writeln!(text, "{} {} {} {}", q[0], q[1], q[2], q[3]);
+    }
+    fs::write(&input, &text).map_err(|e| e.to_string())?;
+    let me = std::env::current_exe().map_err(|e| e.to_string())?;
+    let result = (|| {
+        // Check the output once (that rot accepts the file and writes one line per record).
+        let out = Command::new(rot)
+            .args(["convert", "--from", "quat", "--to", "matrix"])
+            .stdin(fs::File::open(&input).map_err(|e| e.to_string())?)
+            .output()
+            .map_err(|e| format!("{}: {e}", rot.display()))?;
+        if !out.status.success() {
+            return Err(format!(
+                "rot failed: {}",
+                String::from_utf8_lossy(&out.stderr)
+                    .lines()
+                    .next()
+                    .unwrap_or("")
+            ));
+        }
+        let lines = out
+            .stdout
+            .split(|&b| b == b'\n')
+            .filter(|l| !l.is_empty())
+            .count();
+        if lines != CLI_LINES {
+            return Err(format!("rot printed {lines} lines for {CLI_LINES} records"));
+        }
+        let rot_t = best_of_3(|| {
+            run_with_file(
+                Command::new(rot).args(["convert", "--from", "quat", "--to", "matrix"]),
+                &input,
+            )
+        })?;
+        let base_t =
+            best_of_3(|| run_with_file(Command::new(&me).arg("--parse-print-baseline"), &input))?;
+        let cat_t = best_of_3(|| run_with_file(&mut Command::new("cat"), &input))?;
+        Ok(Cli {
+            rot: rot_t,
+            baseline: base_t,
+            cat: cat_t,
+            bytes: text.len(),
+        })
+    })();
+    let _ = fs::remove_dir_all(&dir);
+    result
+}
+
+/// The baseline process: quaternions on stdin, matrices on stdout, nothing else.
+fn parse_print_baseline() -> io::Result<()> {
+    let stdin = io::stdin().lock();
+    let mut out = BufWriter::with_capacity(1 << 16, io::stdout().lock());
+    let mut buf = ryu::Buffer::new();
+    for line in stdin.lines() {
+        let line = line?;
+        let mut q = [0.0f64; 4];
+        let toks = line
+            .split(|c: char| c == ',' || c.is_ascii_whitespace())
+            .filter(|s| !s.is_empty());
+        for (slot, tok) in q.iter_mut().zip(toks) {
+            *slot = tok
+                .parse()
+                .map_err(|e| io::Error::new(io::ErrorKind::InvalidData, format!("{e}")))?;
+        }
+        let m = rotkit_benches::matrix_rows(q);
+        for (i, x) in m.iter().flatten().enumerate() {
+            if i > 0 {
+                out.write_all(b" ")?;
+            }
+            out.write_all(buf.format(*x).as_bytes())?;
+        }
+        out.write_all(b"\n")?;
+    }
+    out.flush()
+}
+
+fn candidate(measured: &[Measured], group: &str, function: &str) -> Option<(f64, f64)> {
+    let m = measured.iter().find(|m| m.op.group == group)?;
+    let (_, _, r, vs) = m.candidates.iter().find(|c| c.0 == function)?;
+    Some((*vs, r.faster))
+}
+
+fn recommendations(doc: &mut String, measured: &[Measured]) {
+    // "candidate / rotkit now = x, candidate / faster = y" for a group, or "not measured".
+    let fig = |group: &str, f: &str| {
+        candidate(measured, group, f).map_or_else(
+            || "not measured in this run".to_string(),
+            |(vs, faster)| {
+                format!("{vs:.2}x rotkit's current time and {faster:.2}x the faster library's")
+            },
+        )
+    };
+    let _ = writeln!(
+        doc,
+        "## What would close the gaps\n\n\
+         These findings come from the generated code (`cargo rustc --release -- --emit asm` on small\n\
+         `#[inline(never)]` wrappers of each kernel, and `perf` on the bench binary) and from the\n\
+         `candidate` rows above. Those rows are proposed arrangements of the same arithmetic, in\n\
+         `benches/src/candidates.rs`, that use only rotkit's public API. The bench crate's tests\n\
+         check them against the library on 20000 random inputs and on the 180-degree, signed-zero\n\
+         and permutation cases: the matrix conversions agree to 2 ulp with the same canonical sign,\n\
+         and the rotation vector is bit for bit the same. They cover those\n\
+         cases only; the library's own accuracy harness is the judge (see below).\n\n\
+         1. **Matrix to quaternion (`UnitQuaternion::from_rotation_matrix`): replace the body by\n   \
+            that of `candidates::mat_to_quat`.** It keeps Shepperd's choice of the largest of\n   \
+            `tr, r11, r22, r33`, but normalises once. In the chosen branch it forms the unnormalised\n   \
+            `a = 4 q_k q` directly, with no square root: for the trace branch\n   \
+            `a = [1 + tr, r32 - r23, r13 - r31, r21 - r12]`, for the `r11` branch\n   \
+            `[r32 - r23, 1 + r11 - r22 - r33, r12 + r21, r13 + r31]`, and likewise for the others. It\n   \
+            then takes `n = sqrt(a . a)` (the chosen entry is at least 1, so `n` is in `[1, 4]` and\n   \
+            nothing over- or underflows), negates `n` when `a[0] < 0`, and returns `a[i] / n + 0`,\n   \
+            where the `+ 0` is the -0 rule of `canonical()`. The sign is known as soon as `a` is, and\n   \
+            it is applied by a select, not a branch. It falls back to `canonical()` only when\n   \
+            `a[0] == 0` exactly, which is a predictable branch. The value is the same, because\n   \
+            Shepperd's square root and the renormalisation cancel. It takes one `sqrt` instead of\n   \
+            two, and no branch on the result. All four components share the rounding of `n`, so\n   \
+            their ratios, which fix every derived angle, carry only the rounding of `a` and of the\n   \
+            four divisions: the lecture's example still gives `w = x` exactly. Measured: {} on 1024\n   \
+            inputs; {} on 65536 random ones.\n\n   \
+            Accuracy: {}\n\n   \
+            What is left is the renormalisation itself (a sum of squares and four correctly rounded\n   \
+            divisions, which DESIGN.md requires) and the four-way branch. A variant without branches\n   \
+            (`candidate_branchless`: all ten sums formed, the chosen four taken by selects) lets a\n   \
+            loop over a slice vectorise, and its speed does not depend on the data: {} on random\n   \
+            matrices, but {} on learnable ones. It suits a batch function\n   \
+            (`from_rotation_matrices(&[RotationMatrix], &mut [UnitQuaternion])`) rather than the\n   \
+            scalar conversion.\n\
+         2. **Quaternion to rotation vector (`RotationVector::from_quaternion`): no change\n   \
+            recommended.** The gap is glibc's `atan2`, which all three libraries call. Its speed\n   \
+            depends on its arguments. The canonical form (`|v| <= pi`, which DESIGN.md requires)\n   \
+            always asks for the first quadrant, while glam, which does not canonicalise, asks for\n   \
+            both. In a separate loop that calls only `atan2` on the same kind of data, the\n   \
+            first-quadrant calls were about 10% slower when the branch outcomes could be learned,\n   \
+            which is the whole gap on 1024 inputs. Computing `pi - atan2(|u|, w)` for `w < 0` instead\n   \
+            would lose relative accuracy at small angles. On random signs, the branch on the sign of\n   \
+            `w` in `canonical()` also mispredicts. The `candidate` row (`candidates::quat_to_rotvec`)\n   \
+            folds the sign into the scale instead: it negates `k = 2 atan2(|u|, |w|) / |u|` when\n   \
+            `w < 0`, which gives the bit-for-bit same value. Measured: {} on 1024 inputs; {} on\n   \
+            65536 random ones. It trades about 10% on data whose sign is predictable (the usual\n   \
+            case: a stream of canonical quaternions, or a continuous trajectory) for about 13% on\n   \
+            random signs. Several branch-free arrangements were timed in the scratch harness, with\n   \
+            the sign taken by a select, by `w / |w|`, or applied before or after the call. None\n   \
+            wins both cases, and LLVM turns a plain select back into the branch. So the scalar\n   \
+            function should stay as it is; a batch function for mixed-sign data could use the\n   \
+            candidate.\n\
+         3. **Batches past the caches** are limited by the write-allocate traffic, not by the\n   \
+            arithmetic (see the batch section). There is nothing to change in safe Rust.\n\n\
+         The other operations compute the same formulas as glam does (the products and the rotations\n\
+         of points compile to the same instructions, checked in the assembly), so their ratios are\n\
+         1.0 up to noise.\n",
+        fig("mat_to_quat", "candidate"),
+        fig("mat_to_quat_64k", "candidate"),
+        MAT_TO_QUAT_ACCURACY,
+        fig("mat_to_quat_64k", "candidate_branchless"),
+        fig("mat_to_quat", "candidate_branchless"),
+        fig("quat_to_rotvec", "candidate"),
+        fig("quat_to_rotvec_64k", "candidate"),
+    );
+}
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let mut out = workspace().join("docs").join("BENCHMARKS.md");
+    let mut rot: Option<PathBuf> = None;
+    let mut cli = true;
+    while let Some(a) = args.next() {
+        match a.as_str() {
+            "--parse-print-baseline" => {
+                if let Err(e) = parse_print_baseline() {
+                    eprintln!("baseline: {e}");
+                    std::process::exit(1);
+                }
+                return;
+            }
+            "--out" => out = PathBuf::from(args.next().expect("--out PATH")),
+            "--rot" => rot = Some(PathBuf::from(args.next().expect("--rot PATH"))),
+            "--no-cli" => cli = false,
+            other => {
+                eprintln!("unknown argument {other:?}; options: --out PATH, --rot PATH, --no-cli");
+                std::process::exit(2);
+            }
+        }
+    }
+    let rot = if cli {
+        rot.or_else(|| {
+            [
+                target_dir().join("release").join("rot"),
+                workspace().join("target").join("release").join("rot"),
+            ]
+            .into_iter()
+            .find(|p| p.is_file())
+        })
+    } else {
+        None
+    };
+    if let Err(e) = write_report(&out, rot) {
+        eprintln!("bench_report: {e}");
+        std::process::exit(1);
+    }
+}
