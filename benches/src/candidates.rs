@@ -1,5 +1,6 @@
 //! Other arrangements of the same arithmetic, benchmarked beside the library (the `candidate`
-//! rows of docs/BENCHMARKS.md); [`mat_to_quat`] is proposed for the library. Each computes the
+//! rows of docs/BENCHMARKS.md). (The first of them, a one-normalisation matrix-to-quaternion,
+//! is now the library's `UnitQuaternion::from_rotation_matrix`.) Each computes the
 //! same value as the library function it shadows (the tests below check agreement to a few ulp
 //! and the exact canonical sign); the library's accuracy harness is the judge before one lands.
 //!
@@ -7,71 +8,13 @@
 
 use rotkit::{Real, RotationMatrix, RotationVector, UnitQuaternion, Vector3};
 
-/// Matrix to quaternion: Shepperd's choice of the largest of `tr, r11, r22, r33` (as the
-/// library), but normalised once.
-///
-/// In the chosen branch `a = 4 q_k q` is formed directly (for the trace branch
-/// `a = [1 + tr, r32 - r23, r13 - r31, r21 - r12]`), with no square root and no `1 / (2 s)`, and
-/// `q = a / |a|`: Shepperd's `s` and the renormalisation cancel, so this is the library's value
-/// with one `sqrt` and four divisions instead of two and five. The canonical sign comes from
-/// giving `|a|` the sign of `a_w` (a select, no branch); `canonical()` is kept for the exact
-/// `a_w == 0` case (a predictable branch), and `+ 0` turns -0 into +0 as `canonical()` does.
-/// Written against rotkit's public API so that the body can replace
-/// `UnitQuaternion::from_rotation_matrix` as it stands.
-#[inline]
-#[must_use]
-pub fn mat_to_quat<T: Real>(r: &RotationMatrix<T>) -> UnitQuaternion<T> {
-    let m = r.to_rows();
-    let (m11, m22, m33) = (m[0][0], m[1][1], m[2][2]);
-    let one = T::ONE;
-    // a = 4 q_k q for the largest component q_k (Shepperd): its chosen entry is 4 q_k^2 >= 1.
-    let a: [T; 4] = if m11 + m22 + m33 >= m11.max(m22).max(m33) {
-        [
-            one + m11 + m22 + m33,
-            m[2][1] - m[1][2],
-            m[0][2] - m[2][0],
-            m[1][0] - m[0][1],
-        ]
-    } else if m11 >= m22 && m11 >= m33 {
-        [
-            m[2][1] - m[1][2],
-            one + m11 - m22 - m33,
-            m[0][1] + m[1][0],
-            m[0][2] + m[2][0],
-        ]
-    } else if m22 >= m33 {
-        [
-            m[0][2] - m[2][0],
-            m[0][1] + m[1][0],
-            one - m11 + m22 - m33,
-            m[1][2] + m[2][1],
-        ]
-    } else {
-        [
-            m[1][0] - m[0][1],
-            m[0][2] + m[2][0],
-            m[1][2] + m[2][1],
-            one - m11 - m22 + m33,
-        ]
-    };
-    // q = a / |a|: Shepperd's square root and the renormalisation in one (|a| is in [1, 4]).
-    let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2] + a[3] * a[3]).sqrt();
-    if a[0] == T::ZERO {
-        return UnitQuaternion::from_wxyz_unchecked([a[0] / n, a[1] / n, a[2] / n, a[3] / n])
-            .canonical();
-    }
-    // The canonical sign (w > 0) without a branch; `+ 0` turns -0 into +0.
-    let n = if a[0] < T::ZERO { -n } else { n };
-    let z = T::ZERO;
-    UnitQuaternion::from_wxyz_unchecked([a[0] / n + z, a[1] / n + z, a[2] / n + z, a[3] / n + z])
-}
-
 #[inline(always)]
 fn select<T>(c: bool, a: T, b: T) -> T {
     if c { a } else { b }
 }
 
-/// Matrix to quaternion without a branch, for batch kernels: as [`mat_to_quat`], with all ten
+/// Matrix to quaternion without a branch, for batch kernels: as the library's
+/// `UnitQuaternion::from_rotation_matrix` (`a = 4 q_k q`, `q = a / |a|`), with all ten
 /// sums formed and the chosen four taken by selects, and the canonical sign that of the first
 /// non-zero component. A loop over a slice of these vectorises; its speed does not depend on the
 /// data.
@@ -212,12 +155,6 @@ mod tests {
     fn mat_to_quat_candidates_agree_with_the_library() {
         for m in special_matrices() {
             let lib = m.to_quaternion().to_wxyz();
-            assert!(
-                agrees(lib, mat_to_quat(&m).to_wxyz()),
-                "{:?}: {lib:?} vs {:?}",
-                m.to_rows(),
-                mat_to_quat(&m)
-            );
             let b = mat_to_quat_branchless(&m).to_wxyz();
             assert!(agrees(lib, b), "{:?}: {lib:?} vs {b:?}", m.to_rows());
         }

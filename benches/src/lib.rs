@@ -122,6 +122,91 @@ pub fn matrix_rows(q: [f64; 4]) -> [[f64; 3]; 3] {
     ]
 }
 
+// ---- the timing harness shared by the bench files ----
+
+use criterion::{Bencher, BenchmarkGroup, Criterion, Throughput, measurement::WallTime};
+use std::hint::black_box;
+use std::time::Duration;
+
+/// `out[i] = f(a[i])`: the timed kernel, one function per library and operation (never inlined
+/// into criterion's closure, so every library's loop is compiled and placed the same way).
+#[inline(never)]
+pub fn map1<A: Copy, O>(out: &mut [O], a: &[A], f: &impl Fn(A) -> O) {
+    for (o, &x) in out.iter_mut().zip(a) {
+        *o = f(x);
+    }
+}
+
+/// `out[i] = f(a[i], b[i])`, as [`map1`].
+#[inline(never)]
+pub fn map2<A: Copy, B: Copy, O>(out: &mut [O], a: &[A], b: &[B], f: &impl Fn(A, B) -> O) {
+    for ((o, &x), &y) in out.iter_mut().zip(a).zip(b) {
+        *o = f(x, y);
+    }
+}
+
+/// A benchmark to register: its function name and its body.
+pub type Job<'a> = (
+    &'static str,
+    Box<dyn FnMut(&mut Bencher<'_, WallTime>) + 'a>,
+);
+
+/// Registers every job twice, the second pass in the reverse order and named `<name>_pass2`, so
+/// that a slow spell of this shared machine does not land on one library only; the report takes
+/// the faster pass of each.
+pub fn run_passes(mut g: BenchmarkGroup<'_, WallTime>, mut jobs: Vec<Job<'_>>) {
+    let n = jobs.len();
+    for pass in [1, 2] {
+        for i in 0..n {
+            let k = if pass == 1 { i } else { n - 1 - i };
+            let (name, f) = &mut jobs[k];
+            let id = if pass == 1 {
+                (*name).to_string()
+            } else {
+                format!("{name}_pass2")
+            };
+            g.bench_function(id, |b| f(b));
+        }
+    }
+    g.finish();
+}
+
+/// Times `out[i] = f(a[i])` over the whole slice.
+pub fn unary<'a, A: Copy, O: Copy + Default + 'a>(
+    name: &'static str,
+    a: &'a [A],
+    f: impl Fn(A) -> O + 'a,
+) -> Job<'a> {
+    let mut out = vec![O::default(); a.len()];
+    (
+        name,
+        Box::new(move |b| b.iter(|| map1(black_box(&mut out), black_box(a), &f))),
+    )
+}
+
+/// Times `out[i] = f(a[i], b[i])` over the whole slices.
+pub fn binary<'a, A: Copy, B: Copy, O: Copy + Default + 'a>(
+    name: &'static str,
+    a: &'a [A],
+    b: &'a [B],
+    f: impl Fn(A, B) -> O + 'a,
+) -> Job<'a> {
+    let mut out = vec![O::default(); a.len()];
+    let body = move |bench: &mut Bencher<'_, WallTime>| {
+        bench.iter(|| map2(black_box(&mut out), black_box(a), black_box(b), &f));
+    };
+    (name, Box::new(body))
+}
+
+pub fn small_group<'a>(c: &'a mut Criterion, name: &str, n: usize) -> BenchmarkGroup<'a, WallTime> {
+    let mut g = c.benchmark_group(name);
+    g.throughput(Throughput::Elements(n as u64));
+    g.warm_up_time(Duration::from_millis(300));
+    g.measurement_time(Duration::from_secs(1));
+    g.sample_size(40);
+    g
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

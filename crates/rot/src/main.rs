@@ -108,7 +108,9 @@ Exponential coordinates: `--from rotvec` is the exponential map and `--to rotvec
 Euler sequences: the 12 of ZYZ ZXZ YZY YXY XZX XYX XYZ XZY YXZ YZX ZXY ZYX, upper case for
 intrinsic (moving frame: z, then the new y', then z''), lower case for extrinsic (fixed frame),
 as scipy writes them. Intrinsic ZYZ (a, b, c) is Rz(a) Ry(b) Rz(c); extrinsic zyz (a, b, c) is
-Rz(c) Ry(b) Rz(a).
+Rz(c) Ry(b) Rz(a). Davenport angles (about three arbitrary axes, the library's DavenportAxes)
+have no form here: a record would need nine axis numbers besides its three angles, which is a
+different table rather than a representation.
 
 Errors: a bad record is reported on stderr with its line and field, and the exit status is 2.
 Output stops at the first bad record, so that line i of the output is always record i of the

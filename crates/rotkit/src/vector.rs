@@ -168,6 +168,7 @@ impl<T: Real> Vector3<T> {
     /// technique for extending the available precision", Numer. Math. 18, 1971). No `mul_add`,
     /// which is a slow libm call without the `fma` target feature. `None` where the squares or
     /// their error terms would over- or underflow.
+    #[inline]
     pub(crate) fn norm_squared_dd(self) -> Option<(T, T)> {
         let (px, ex) = two_square(self.x);
         let (py, ey) = two_square(self.y);
@@ -183,6 +184,7 @@ impl<T: Real> Vector3<T> {
 
     /// `|v|` as `hi + lo`: `hi` the length rounded to nearest (or within a hair of it), `lo` its
     /// rounding error, together exact to about `eps^2`; `(norm, 0)` at extreme scales.
+    #[inline]
     pub(crate) fn norm_dd(self) -> (T, T) {
         let Some((s, s_lo)) = self.norm_squared_dd() else {
             return (self.norm(), T::ZERO);
@@ -236,6 +238,7 @@ impl<T: Real> Vector3<T> {
     /// let n = Vector3::new(0.0, 3.0, 4.0).normalize().unwrap();
     /// assert_eq!(n.into_inner(), Vector3::new(0.0, 0.6, 0.8));
     /// ```
+    #[inline]
     pub fn normalize(self) -> Result<UnitVector3<T>> {
         UnitVector3::from_vector(self)
     }
@@ -424,6 +427,7 @@ impl<T: Real> UnitVector3<T> {
     /// use rotkit::{UnitVector3, Vector3};
     /// assert!(UnitVector3::from_vector(Vector3::new(1e-300, 0.0, 0.0)).is_ok());
     /// ```
+    #[inline]
     pub fn from_vector(v: Vector3<T>) -> Result<Self> {
         if !v.is_finite() {
             return Err(Error::NotFinite { what: "axis" });

@@ -1,6 +1,7 @@
 //! Wahba's problem and the rotation between two vectors.
 
 mod common;
+mod reference;
 use common::Rng;
 
 use rotkit::uses::align::align_vectors;
@@ -152,4 +153,36 @@ fn bad_input_is_an_error() {
         align_vectors(&[Vector3::<f64>::ZERO], &[Vector3::ZERO], None),
         Err(Error::ZeroNorm { .. })
     ));
+}
+
+mod nearest {
+    //! The nearest rotation to a noisy matrix against the arbitrary-precision polar factor
+    //! (the SVD optimum), for noise from 1e-12 to 1e-1.
+    use crate::Rng;
+    use crate::reference::{M3, mat_err};
+    use rotkit::Matrix3;
+    use rotkit::uses::nearest::nearest_rotation;
+
+    #[test]
+    fn within_1e_14_of_the_optimum_for_noise_up_to_1e_1() {
+        let mut rng = Rng(77);
+        for k in [12, 9, 6, 3, 2, 1] {
+            let noise = 10f64.powi(-k);
+            let mut worst = 0.0f64;
+            for _ in 0..40 {
+                let r = rng.box_quaternion().to_rotation_matrix().to_rows();
+                let mut m = r;
+                for row in &mut m {
+                    for x in row.iter_mut() {
+                        *x += noise * rng.range(-1.0, 1.0);
+                    }
+                }
+                let got = nearest_rotation(&Matrix3::from_rows(m)).unwrap().to_rows();
+                let exact = M3::from_rows_f64(m).polar();
+                worst = worst.max(mat_err(got, &exact, 1.0));
+            }
+            println!("noise 1e-{k}: largest entry error {worst:.2e}");
+            assert!(worst < 1e-14, "noise 1e-{k}: {worst:e}");
+        }
+    }
 }

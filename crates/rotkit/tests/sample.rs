@@ -21,9 +21,7 @@ fn angle_cdf(t: f64) -> f64 {
 
 /// The axis of each rotation (its z component and azimuth), for axis uniformity.
 fn axes(set: &[UnitQuaternion]) -> (Vec<f64>, Vec<f64>) {
-    set.iter()
-        .filter_map(|q| q.to_axis_angle_parts())
-        .unzip()
+    set.iter().filter_map(|q| q.to_axis_angle_parts()).unzip()
 }
 
 trait AxisParts {

@@ -113,6 +113,7 @@ impl<T: Real> AxisAngle<T> {
     /// assert!((aa.rotate(Vector3::Y) - Vector3::Z).norm() < 1e-15);
     /// ```
     #[must_use]
+    #[inline]
     pub fn rotate(&self, x: Vector3<T>) -> Vector3<T> {
         let (n, sh, ch) = self.half_angle();
         rodrigues_rotate(n, sh, ch, x)
@@ -150,6 +151,7 @@ impl<T: Real> AxisAngle<T> {
     /// for i in 0..3 { for j in 0..3 { assert!((r.get(i, j) - e[i][j]).abs() < 1e-15); } }
     /// ```
     #[must_use]
+    #[inline]
     pub fn to_rotation_matrix(&self) -> RotationMatrix<T> {
         let (n, sh, ch) = self.half_angle();
         rodrigues_matrix(n, sh, ch)
@@ -182,6 +184,7 @@ impl<T: Real> AxisAngle<T> {
     /// assert_eq!(aa.axis().unwrap().y(), -1.0);
     /// ```
     #[must_use]
+    #[inline]
     pub fn from_quaternion(q: UnitQuaternion<T>) -> Self {
         let q = q.canonical();
         let v = q.vector();

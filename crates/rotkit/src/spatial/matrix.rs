@@ -328,6 +328,7 @@ impl<T: Real> RotationMatrix<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
+    #[inline]
     pub fn angle(&self) -> T {
         self.to_quaternion().angle()
     }

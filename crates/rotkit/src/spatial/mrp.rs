@@ -96,6 +96,7 @@ impl<T: Real> Mrp<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
+    #[inline]
     pub fn to_quaternion(&self) -> UnitQuaternion<T> {
         let Some((n2, n2_lo)) = self.0.norm_squared_dd() else {
             return self.quaternion_scaled();
@@ -197,6 +198,7 @@ impl<T: Real> Mrp<T> {
     /// assert_eq!(Mrp::from_quaternion(UnitQuaternion::<f64>::identity()).vector().norm(), 0.0);
     /// ```
     #[must_use]
+    #[inline]
     pub fn from_quaternion(q: UnitQuaternion<T>) -> Self {
         let q = q.canonical();
         Self(q.vector() / (T::ONE + q.w()))

@@ -89,6 +89,7 @@ impl<T: Real> UnitQuaternion<T> {
     /// let q = rotkit::UnitQuaternion::new_normalize(0.0, 3.0, 0.0, 4.0).unwrap();
     /// assert_eq!(q.to_wxyz(), [0.0, 0.6, 0.0, 0.8]);
     /// ```
+    #[inline]
     pub fn new_normalize(w: T, x: T, y: T, z: T) -> Result<Self> {
         if !(w.is_finite() && x.is_finite() && y.is_finite() && z.is_finite()) {
             return Err(Error::NotFinite { what: "quaternion" });
@@ -442,6 +443,7 @@ impl<T: Real> UnitQuaternion<T> {
     /// assert!((a.angle_to(b) - exact).abs() < 1e-16);
     /// ```
     #[must_use]
+    #[inline]
     pub fn angle_to(self, other: Self) -> T {
         let o = if self.dot(other) < T::ZERO {
             other.negated()
@@ -502,6 +504,7 @@ impl<T: Real> UnitQuaternion<T> {
     /// assert!((r[2][1] - 1.0).abs() < 1e-15);
     /// ```
     #[must_use]
+    #[inline]
     pub fn to_rotation_matrix(self) -> RotationMatrix<T> {
         let Self { w, x, y, z } = self;
         let (x2, y2, z2) = (x + x, y + y, z + z);
@@ -527,6 +530,7 @@ impl<T: Real> UnitQuaternion<T> {
     /// let h = std::f64::consts::FRAC_1_SQRT_2;
     /// assert!((q.w() - h).abs() < 1e-15 && (q.x() - h).abs() < 1e-15);
     /// ```
+    #[inline]
     #[must_use]
     pub fn from_rotation_matrix(r: &RotationMatrix<T>) -> Self {
         let m = r.to_rows();

@@ -99,7 +99,18 @@ impl<T: Real> RotationVector<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
+    #[inline]
     pub fn to_quaternion(&self) -> UnitQuaternion<T> {
+        // Below |v| = 2 the plain length is accurate enough (its rounding moves the rotation by
+        // well under an eps there) and twice as fast; near pi and beyond, where a rounded length
+        // is visibly off, the double-length one.
+        let s2 = self.0.norm_squared();
+        if s2 < T::from_f64(4.0) && s2 >= T::MIN_POSITIVE {
+            let t = s2.sqrt();
+            let (s, c) = (t * T::HALF).sin_cos();
+            let v = self.0 * (s / t);
+            return UnitQuaternion::from_wxyz_unchecked([c, v.x, v.y, v.z]);
+        }
         let (t, t_lo, s, c) = self.half_angle_dd();
         if t == T::ZERO {
             return UnitQuaternion::IDENTITY;
@@ -147,6 +158,7 @@ impl<T: Real> RotationVector<T> {
     /// assert!((RotationVector::from_quaternion(q).vector().x - 3.0).abs() < 1e-15);
     /// ```
     #[must_use]
+    #[inline]
     pub fn from_quaternion(q: UnitQuaternion<T>) -> Self {
         let q = q.canonical();
         let u = q.vector();
@@ -168,6 +180,7 @@ impl<T: Real> RotationVector<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
+    #[inline]
     pub fn to_axis_angle(&self) -> AxisAngle<T> {
         match UnitVector3::from_vector(self.0) {
             Ok(n) => AxisAngle::new(n, self.angle()),

@@ -114,6 +114,7 @@ fn small<T: Real>(t: T) -> bool {
 /// assert_eq!(rotkit::uses::calculus::coef_a(0.0_f64), 0.5);
 /// ```
 #[must_use]
+#[inline]
 pub fn coef_a<T: Real>(t: T) -> T {
     let h = t * T::HALF;
     if h == T::ZERO {
@@ -129,6 +130,7 @@ pub fn coef_a<T: Real>(t: T) -> T {
 /// assert_eq!(rotkit::uses::calculus::coef_b(0.0_f64), 1.0 / 6.0);
 /// ```
 #[must_use]
+#[inline]
 pub fn coef_b<T: Real>(t: T) -> T {
     if t.abs() < T::from_f64(LONG_SERIES_BELOW) {
         return horner(t * t, &B);
@@ -143,6 +145,7 @@ pub fn coef_b<T: Real>(t: T) -> T {
 /// assert_eq!(rotkit::uses::calculus::coef_g(0.0_f64), 1.0 / 12.0);
 /// ```
 #[must_use]
+#[inline]
 pub fn coef_g<T: Real>(t: T) -> T {
     if t.abs() < T::from_f64(LONG_SERIES_BELOW) {
         return horner(t * t, &G);
@@ -236,6 +239,7 @@ fn jacobian_form<T: Real>(v: Vector3<T>, c1: T, c2: T, diag: T) -> Matrix3<T> {
 /// assert_eq!(right_jacobian(Vector3::<f64>::ZERO), Matrix3::IDENTITY);
 /// ```
 #[must_use]
+#[inline]
 pub fn right_jacobian<T: Real>(v: Vector3<T>) -> Matrix3<T> {
     let t = v.norm();
     jacobian_form(v, -coef_a(t), coef_b(t), sinc(t))
@@ -250,6 +254,7 @@ pub fn right_jacobian<T: Real>(v: Vector3<T>) -> Matrix3<T> {
 /// assert_eq!(left_jacobian(v), right_jacobian(-v));
 /// ```
 #[must_use]
+#[inline]
 pub fn left_jacobian<T: Real>(v: Vector3<T>) -> Matrix3<T> {
     right_jacobian(-v)
 }
@@ -264,6 +269,7 @@ pub fn left_jacobian<T: Real>(v: Vector3<T>) -> Matrix3<T> {
 /// assert!((p.get(0, 0) - 1.0).abs() < 1e-15 && p.get(0, 1).abs() < 1e-15);
 /// ```
 #[must_use]
+#[inline]
 pub fn right_jacobian_inverse<T: Real>(v: Vector3<T>) -> Matrix3<T> {
     let t = v.norm();
     jacobian_form(v, T::HALF, coef_g(t), half_cot(t))
@@ -278,6 +284,7 @@ pub fn right_jacobian_inverse<T: Real>(v: Vector3<T>) -> Matrix3<T> {
 /// assert!((p.get(2, 2) - 1.0).abs() < 1e-15 && p.get(1, 0).abs() < 1e-15);
 /// ```
 #[must_use]
+#[inline]
 pub fn left_jacobian_inverse<T: Real>(v: Vector3<T>) -> Matrix3<T> {
     right_jacobian_inverse(-v)
 }
@@ -292,6 +299,7 @@ impl<T: Real> crate::UnitQuaternion<T> {
     /// assert!((q.log().z - 0.5).abs() < 1e-16);
     /// ```
     #[must_use]
+    #[inline]
     pub fn exp(v: Vector3<T>) -> Self {
         crate::RotationVector::new_unchecked(v).to_quaternion()
     }
@@ -304,6 +312,7 @@ impl<T: Real> crate::UnitQuaternion<T> {
     /// assert_eq!(q.log(), rotkit::Vector3::ZERO);
     /// ```
     #[must_use]
+    #[inline]
     pub fn log(self) -> Vector3<T> {
         crate::RotationVector::from_quaternion(self).vector()
     }
@@ -318,6 +327,7 @@ impl<T: Real> crate::UnitQuaternion<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
+    #[inline]
     pub fn boxplus(self, v: Vector3<T>) -> Self {
         self * Self::exp(v)
     }
@@ -332,6 +342,7 @@ impl<T: Real> crate::UnitQuaternion<T> {
     /// assert!((b.boxminus(a).x - 0.3).abs() < 1e-16);
     /// ```
     #[must_use]
+    #[inline]
     pub fn boxminus(self, other: Self) -> Vector3<T> {
         (other.inverse() * self).log()
     }
