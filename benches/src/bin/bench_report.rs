@@ -257,9 +257,12 @@ const OPS: &[Op] = &[
             "`UnitQuaternion::from_scaled_axis`",
         ],
         candidates: &[],
-        over_note: "rotkit takes the rotation vector's length to twice the working precision (so that \
-             the rotation of a vector near pi is exact to the last bit, docs/ACCURACY.md) and corrects \
-             sin and cos of t/2 for it; glam and nalgebra take a plain square root.",
+        over_note: "the inputs' lengths are uniform in [0, pi]. Below |v| = 2 rotkit does what glam \
+             does (and the integration step below, whose vectors are short, runs at 0.99 of glam); \
+             above it rotkit takes the length to twice the working precision (Dekker products) and \
+             corrects sin and cos of t/2 for it, because a rounded length is visibly off near pi and \
+             beyond (the rotation's error would reach 10 eps there, docs/ACCURACY.md). That half of \
+             the inputs is the whole gap.",
     },
     Op {
         group: "log",
@@ -306,7 +309,11 @@ const OPS: &[Op] = &[
             "Kabsch with `Matrix3::svd`",
         ],
         candidates: &[],
-        over_note: "rotkit also returns the residual and the sensitivity matrix.",
+        over_note: "rotkit solves the q-method's 4x4 eigenproblem by cyclic Jacobi rotations (exact to \
+             working precision, no special cases) where nalgebra's SVD is tuned, and it also \
+             returns the residual and the 3x3 sensitivity matrix (the nalgebra row computes only the \
+             rotation). A closed-form quartic for the largest eigenvalue (Markley's QUEST/ESOQ) \
+             would be faster but loses digits when the two largest eigenvalues are close.",
     },
     Op {
         group: "planar_compose",
