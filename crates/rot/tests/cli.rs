@@ -1,34 +1,7 @@
 //! End-to-end tests: run the `rot` binary as a user would.
 
-use std::io::Write;
-use std::process::{Command, Output, Stdio};
-
-fn rot(args: &[&str], stdin: &str) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_rot"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("rot runs");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(stdin.as_bytes())
-        .unwrap();
-    child.wait_with_output().unwrap()
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8(o.stdout.clone()).unwrap()
-}
-fn stderr(o: &Output) -> String {
-    String::from_utf8(o.stderr.clone()).unwrap()
-}
-fn numbers(line: &str) -> Vec<f64> {
-    line.split([' ', ',']).map(|t| t.parse().unwrap()).collect()
-}
+mod common;
+use common::{numbers, rot, stderr, stdout};
 
 #[test]
 fn no_arguments_prints_the_tour() {

@@ -1,41 +1,16 @@
 //! End-to-end tests of `rot planar`: run the binary as a user would.
 
+mod common;
+use common::{numbers, rot, stderr, stdout};
+
 use rotkit::{Displacement2, Pole, Twist2, Vector2};
 use std::f64::consts::{FRAC_PI_2, PI};
-use std::io::Write;
-use std::process::{Command, Output, Stdio};
-
-fn rot(args: &[&str], stdin: &str) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_rot"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("rot runs");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(stdin.as_bytes())
-        .unwrap();
-    child.wait_with_output().unwrap()
-}
+use std::process::Output;
 
 fn planar(args: &[&str], stdin: &str) -> Output {
     let mut a = vec!["planar"];
     a.extend_from_slice(args);
     rot(&a, stdin)
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8(o.stdout.clone()).unwrap()
-}
-fn stderr(o: &Output) -> String {
-    String::from_utf8(o.stderr.clone()).unwrap()
-}
-fn numbers(line: &str) -> Vec<f64> {
-    line.split([' ', ',']).map(|t| t.parse().unwrap()).collect()
 }
 
 fn bits(a: &[f64], b: &[f64]) {

@@ -2,36 +2,15 @@
 //! geometry is where the maths says: the drawn tips of the axes, the keyframes, the samples and
 //! the pole are compared with rotkit's answers under the projection the help documents.
 
+mod common;
+use common::{rot, rot_in, stderr};
+
 use resvg::tiny_skia::{Pixmap, Point, Transform};
 use resvg::usvg::{self, Node, Tree};
 use rotkit::uses::sample::super_fibonacci;
 use rotkit::{Displacement2, EulerAngles, Pole, UnitQuaternion, UnitVector3, Vector2, Vector3};
-use std::io::Write;
 use std::path::PathBuf;
-use std::process::{Command, Output, Stdio};
 use std::sync::OnceLock;
-
-fn rot(args: &[&str], stdin: &str) -> Output {
-    rot_in(&std::env::current_dir().unwrap(), args, stdin)
-}
-
-fn rot_in(dir: &std::path::Path, args: &[&str], stdin: &str) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_rot"))
-        .current_dir(dir)
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("rot runs");
-    // A run that fails before reading stdin closes it: that broken pipe is not a failure.
-    let _ = child.stdin.take().unwrap().write_all(stdin.as_bytes());
-    child.wait_with_output().unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8(o.stderr.clone()).unwrap()
-}
 
 /// Runs `rot plot ARGS` and returns the SVG, which must parse and rasterise.
 fn plot(args: &[&str], stdin: &str) -> (String, Tree) {

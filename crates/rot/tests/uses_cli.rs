@@ -1,36 +1,7 @@
 //! End-to-end tests of `rot interpolate`, `rot sample` and `rot mean`.
 
-use std::io::Write;
-use std::process::{Command, Output, Stdio};
-
-fn rot(args: &[&str], stdin: &str) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_rot"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("rot runs");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(stdin.as_bytes())
-        .unwrap();
-    child.wait_with_output().unwrap()
-}
-
-fn out(o: &Output) -> String {
-    String::from_utf8(o.stdout.clone()).unwrap()
-}
-fn err(o: &Output) -> String {
-    String::from_utf8(o.stderr.clone()).unwrap()
-}
-fn rows(s: &str) -> Vec<Vec<f64>> {
-    s.lines()
-        .map(|l| l.split([' ', ',']).map(|t| t.parse().unwrap()).collect())
-        .collect()
-}
+mod common;
+use common::{rot, rows, stderr, stdout};
 
 const KEYS: &str =
     "# t w x y z\n0 1 0 0 0\n1 0.7071067811865476 0 0 0.7071067811865476\n3 0 0 0 1\n";
@@ -52,8 +23,8 @@ fn interpolate_slerp_and_spline_pass_through_keyframes_with_rates() {
             ],
             KEYS,
         );
-        assert!(o.status.success(), "{}", err(&o));
-        let r = rows(&out(&o));
+        assert!(o.status.success(), "{}", stderr(&o));
+        let r = rows(&stdout(&o));
         assert_eq!(r.len(), 3);
         assert_eq!(r[0], vec![0.0, 0.0, 0.0, 0.0]);
         assert!(
@@ -82,8 +53,8 @@ fn interpolate_slerp_and_spline_pass_through_keyframes_with_rates() {
         ],
         keys,
     );
-    assert!(o.status.success(), "{}", err(&o));
-    for r in rows(&out(&o)) {
+    assert!(o.status.success(), "{}", stderr(&o));
+    for r in rows(&stdout(&o)) {
         assert_eq!(r.len(), 1 + 4 + 3 + 3);
         assert!((r[7] - 0.5).abs() < 1e-13, "rate {:?}", r);
         assert!(
@@ -113,7 +84,7 @@ fn interpolate_formats_and_degrees() {
         ],
         KEYS,
     );
-    let s = out(&o);
+    let s = stdout(&o);
     let mut l = s.lines();
     assert_eq!(
         l.next().unwrap(),
@@ -135,7 +106,7 @@ fn interpolate_formats_and_degrees() {
         ],
         KEYS,
     );
-    let v: serde_json::Value = serde_json::from_str(out(&o).trim()).unwrap();
+    let v: serde_json::Value = serde_json::from_str(stdout(&o).trim()).unwrap();
     assert_eq!(v["t"], 0.5);
     assert_eq!(v["quat"].as_array().unwrap().len(), 4);
     assert_eq!(v["rate"].as_array().unwrap().len(), 3);
@@ -148,7 +119,7 @@ fn interpolate_errors_name_the_line_and_field() {
         "0 1 0 0 0\n1 1 0 zz 0\nx 1 0 0 0\n",
     );
     assert_eq!(o.status.code(), Some(2));
-    let e = err(&o);
+    let e = stderr(&o);
     assert!(
         e.contains("line 2, field 4 (y): 'zz' is not a number"),
         "{e}"
@@ -157,19 +128,23 @@ fn interpolate_errors_name_the_line_and_field() {
         e.contains("line 3, field 1 (time): 'x' is not a number"),
         "{e}"
     );
-    assert_eq!(out(&o), "");
+    assert_eq!(stdout(&o), "");
     let o = rot(
         &["interpolate", "--from", "quat", "--at", "0.5"],
         "1 1 0 0 0\n0 1 0 0 0\n",
     );
-    assert!(err(&o).contains("strictly increasing"), "{}", err(&o));
+    assert!(stderr(&o).contains("strictly increasing"), "{}", stderr(&o));
     let o = rot(&["interpolate", "--from", "quat"], KEYS);
-    assert!(err(&o).contains("no query times"), "{}", err(&o));
+    assert!(stderr(&o).contains("no query times"), "{}", stderr(&o));
     let o = rot(
         &["interpolate", "--from", "quat", "--at", "0.5"],
         "0 1 0 0 0\n",
     );
-    assert!(err(&o).contains("at least 2 keyframes"), "{}", err(&o));
+    assert!(
+        stderr(&o).contains("at least 2 keyframes"),
+        "{}",
+        stderr(&o)
+    );
     let o = rot(
         &[
             "interpolate",
@@ -193,7 +168,7 @@ fn sample_methods() {
         "",
     );
     assert!(o.status.success());
-    let r = rows(&out(&o));
+    let r = rows(&stdout(&o));
     assert_eq!(r.len(), 100);
     for q in &r {
         let n: f64 = q.iter().map(|x| x * x).sum();
@@ -205,21 +180,21 @@ fn sample_methods() {
         ],
         "",
     );
-    assert_eq!(rows(&out(&o)).len(), 576);
+    assert_eq!(rows(&stdout(&o)).len(), 576);
     // Random: reproducible by seed, different across seeds.
-    let a = out(&rot(
+    let a = stdout(&rot(
         &[
             "sample", "--count", "5", "--method", "random", "--seed", "42",
         ],
         "",
     ));
-    let b = out(&rot(
+    let b = stdout(&rot(
         &[
             "sample", "--count", "5", "--method", "random", "--seed", "42",
         ],
         "",
     ));
-    let c = out(&rot(
+    let c = stdout(&rot(
         &[
             "sample", "--count", "5", "--method", "random", "--seed", "43",
         ],
@@ -245,7 +220,7 @@ fn sample_methods() {
     ] {
         let o = rot(&args, "");
         assert_eq!(o.status.code(), Some(2), "{args:?}");
-        assert!(err(&o).contains(needle), "{args:?}: {}", err(&o));
+        assert!(stderr(&o).contains(needle), "{args:?}: {}", stderr(&o));
     }
 }
 
@@ -259,8 +234,8 @@ fn mean_methods_weights_and_errors() {
             ],
             input,
         );
-        assert!(o.status.success(), "{}", err(&o));
-        let r = rows(&out(&o));
+        assert!(o.status.success(), "{}", stderr(&o));
+        let r = rows(&stdout(&o));
         assert!((r[0][2] - 0.2).abs() < 1e-12, "{method}: {:?}", r);
     }
     let dir = std::env::temp_dir().join(format!("rot-mean-{}", std::process::id()));
@@ -281,7 +256,7 @@ fn mean_methods_weights_and_errors() {
         ],
         input,
     );
-    let r = rows(&out(&o));
+    let r = rows(&stdout(&o));
     assert!((r[0][2] - 0.175).abs() < 1e-12, "{r:?}");
     std::fs::write(&wfile, "1\n-2\n3\n").unwrap();
     let o = rot(
@@ -294,7 +269,7 @@ fn mean_methods_weights_and_errors() {
         ],
         input,
     );
-    assert!(err(&o).contains("weight 1 is -2"), "{}", err(&o));
+    assert!(stderr(&o).contains("weight 1 is -2"), "{}", stderr(&o));
     std::fs::write(&wfile, "1\n2\n").unwrap();
     let o = rot(
         &[
@@ -307,19 +282,19 @@ fn mean_methods_weights_and_errors() {
         input,
     );
     assert!(
-        err(&o).contains("weights needs 3 numbers, got 2"),
+        stderr(&o).contains("weights needs 3 numbers, got 2"),
         "{}",
-        err(&o)
+        stderr(&o)
     );
     let o = rot(&["mean", "--from", "quat"], "1 0 0 0\n0 1 0 0\n");
-    assert!(err(&o).contains("not unique"), "{}", err(&o));
+    assert!(stderr(&o).contains("not unique"), "{}", stderr(&o));
     let o = rot(&["mean", "--from", "quat"], "");
-    assert!(err(&o).contains("no rotations"), "{}", err(&o));
+    assert!(stderr(&o).contains("no rotations"), "{}", stderr(&o));
     let o = rot(&["mean", "--from", "quat"], "1 0 0 0\n1 0 0\n");
     assert!(
-        err(&o).contains("line 2: quat needs 4 numbers"),
+        stderr(&o).contains("line 2: quat needs 4 numbers"),
         "{}",
-        err(&o)
+        stderr(&o)
     );
     std::fs::remove_dir_all(&dir).ok();
 }
@@ -345,8 +320,8 @@ fn differentiate_integrate_round_trip() {
             ],
             &input,
         );
-        assert!(o.status.success(), "{}", err(&o));
-        let r = rows(&out(&o));
+        assert!(o.status.success(), "{}", stderr(&o));
+        let r = rows(&stdout(&o));
         assert_eq!(r.len(), 21);
         assert!(
             r.iter()
@@ -365,7 +340,7 @@ fn differentiate_integrate_round_trip() {
         ],
         "0 0 0 0\n1 0 0 10\n2 0 0 20\n3 0 0 30\n4 0 0 40\n",
     );
-    let s = out(&o);
+    let s = stdout(&o);
     assert!(s.starts_with("t,rate_x,rate_y,rate_z\n"), "{s}");
     assert!((rows(s.lines().nth(1).unwrap())[0][3] - 10.0).abs() < 1e-9);
 
@@ -374,8 +349,8 @@ fn differentiate_integrate_round_trip() {
         .collect();
     for method in ["magnus", "exact"] {
         let o = rot(&["integrate", "--method", method, "--to", "rotvec"], &rates);
-        assert!(o.status.success(), "{}", err(&o));
-        let r = rows(&out(&o));
+        assert!(o.status.success(), "{}", stderr(&o));
+        let r = rows(&stdout(&o));
         assert_eq!(r.len(), 21);
         assert!((r[20][3] - 1.0).abs() < 1e-14, "{method}: {:?}", r[20]);
     }
@@ -394,7 +369,7 @@ fn differentiate_integrate_round_trip() {
         ],
         "0 0 0 0\n1 0 0 0\n2 0 0 0\n3 0 0 0\n",
     );
-    let r = rows(&out(&o));
+    let r = rows(&stdout(&o));
     assert!(
         (r[3][1] + 1.0).abs() < 1e-15 && (r[3][4] - 0.5).abs() < 1e-15,
         "{r:?}"
@@ -406,14 +381,14 @@ fn integrate_and_differentiate_errors() {
     let o = rot(&["integrate"], "0 0 0 1\n1 0 0\n");
     assert_eq!(o.status.code(), Some(2));
     assert!(
-        err(&o).contains("line 2: a sample is the time and 3 rate components, got 3"),
+        stderr(&o).contains("line 2: a sample is the time and 3 rate components, got 3"),
         "{}",
-        err(&o)
+        stderr(&o)
     );
     let o = rot(&["integrate"], "0 0 0 1\n0 0 0 1\n1 0 0 1\n2 0 0 1\n");
-    assert!(err(&o).contains("strictly increasing"), "{}", err(&o));
+    assert!(stderr(&o).contains("strictly increasing"), "{}", stderr(&o));
     let o = rot(&["integrate", "--initial", "0,0,0,0"], "0 0 0 1\n");
-    assert!(err(&o).contains("--initial"), "{}", err(&o));
+    assert!(stderr(&o).contains("--initial"), "{}", stderr(&o));
     let o = rot(
         &["differentiate", "--from", "quat"],
         "0 1 0 0 0\n1 1 0 0 0\n",
@@ -423,7 +398,7 @@ fn integrate_and_differentiate_errors() {
         &["differentiate", "--from", "quat", "--order", "3"],
         "0 1 0 0 0\n1 1 0 0 0\n2 1 0 0 0\n",
     );
-    assert!(err(&o).contains("order"), "{}", err(&o));
+    assert!(stderr(&o).contains("order"), "{}", stderr(&o));
 }
 
 #[test]
@@ -446,15 +421,15 @@ fn smooth_and_align() {
         ],
         &input,
     );
-    assert!(o.status.success(), "{}", err(&o));
-    for (i, r) in rows(&out(&o)).iter().enumerate() {
+    assert!(o.status.success(), "{}", stderr(&o));
+    for (i, r) in rows(&stdout(&o)).iter().enumerate() {
         assert!((r[3] - 0.02 * i as f64).abs() < 1e-14, "{r:?}");
     }
     let o = rot(
         &["smooth", "--from", "rotvec", "--half-window", "20"],
         &input,
     );
-    assert!(err(&o).contains("at least"), "{}", err(&o));
+    assert!(stderr(&o).contains("at least"), "{}", stderr(&o));
 
     let dir = std::env::temp_dir().join(format!("rot-align-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -476,8 +451,8 @@ fn smooth_and_align() {
         ],
         "",
     );
-    assert!(o.status.success(), "{}", err(&o));
-    let r = rows(&out(&o));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let r = rows(&stdout(&o));
     assert_eq!(r[0].len(), 4 + 1 + 9);
     assert!(
         (r[0][2] - 1.0).abs() < 1e-15 && (r[0][3] - 90.0).abs() < 1e-12 && r[0][4] < 1e-15,
@@ -495,9 +470,9 @@ fn smooth_and_align() {
         "",
     );
     assert!(
-        err(&o).contains("line 2, field 3 (z): 'x' is not a number"),
+        stderr(&o).contains("line 2, field 3 (z): 'x' is not a number"),
         "{}",
-        err(&o)
+        stderr(&o)
     );
     let o = rot(
         &[
@@ -510,6 +485,6 @@ fn smooth_and_align() {
         "",
     );
     assert_ne!(o.status.code(), Some(0));
-    assert!(err(&o).contains("cannot open"), "{}", err(&o));
+    assert!(stderr(&o).contains("cannot open"), "{}", stderr(&o));
     std::fs::remove_dir_all(&dir).ok();
 }
