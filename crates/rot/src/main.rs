@@ -12,11 +12,8 @@ use clap::{Args, Parser, Subcommand};
 use output::Format;
 use records::{RecordError, parse_record, tokens};
 use repr::{ReadOptions, Repr};
-use std::io::{self, BufRead, BufWriter, Write};
+use std::io::{self, BufWriter, Write};
 use std::process::ExitCode;
-
-/// How many bad records are described in full before the rest are only counted.
-const MAX_REPORTED: usize = 20;
 
 #[derive(Parser)]
 #[command(
@@ -195,65 +192,18 @@ fn convert(args: ConvertArgs) -> io::Result<ExitCode> {
         });
     }
 
-    let stdin = io::stdin();
-    let mut input = stdin.lock();
-    let mut line = String::new();
-    let mut n = 0;
-    let mut bad = 0usize;
-    loop {
-        line.clear();
-        match input.read_line(&mut line) {
-            Ok(0) => break,
-            Ok(_) => {}
-            Err(e) if e.kind() == io::ErrorKind::InvalidData => {
-                n += 1;
-                report(
-                    &mut bad,
-                    &RecordError {
-                        line: n,
-                        field: None,
-                        message: "not valid UTF-8".into(),
-                    },
-                );
-                // Skip the rest of the bad line.
-                let mut skip = Vec::new();
-                input.read_until(b'\n', &mut skip)?;
-                continue;
-            }
-            Err(e) => return Err(e),
+    let bad = records::each_stdin_record(|line, toks, writing| {
+        if writing {
+            return conv.record(line, toks, &mut out);
         }
-        n += 1;
-        let Some(toks) = tokens(&line) else { continue };
-        if bad > 0 {
-            // Past a bad record nothing more is written; keep checking to report every error.
-            if let Err(e) = parse_record(conv.from, n, toks, conv.opts, &mut conv.numbers) {
-                report(&mut bad, &e);
-            }
-            continue;
-        }
-        if let Err(e) = conv.record(n, toks, &mut out)? {
-            report(&mut bad, &e);
-        }
-    }
+        // Past a bad record nothing more is written; keep checking to report every error.
+        Ok(parse_record(conv.from, line, toks, conv.opts, &mut conv.numbers).map(|_| ()))
+    })?;
     out.flush()?;
-    if bad > MAX_REPORTED {
-        eprintln!(
-            "rot: {} more bad records not shown ({bad} in all)",
-            bad - MAX_REPORTED
-        );
-    }
-    if bad > 0 {
-        eprintln!("rot: output stops before the first bad record; {bad} bad record(s)");
-        return Ok(ExitCode::from(2));
-    }
-    Ok(ExitCode::SUCCESS)
-}
-
-fn report(bad: &mut usize, e: &RecordError) {
-    *bad += 1;
-    if *bad <= MAX_REPORTED {
-        eprintln!("rot: {e}");
-    }
+    Ok(records::finish(
+        bad,
+        "output stops before the first bad record",
+    ))
 }
 
 /// The per-record work of `rot convert`, with its reusable buffers.

@@ -7,7 +7,7 @@ use crate::repr::{FieldError, MATRIX_TOLERANCE};
 use clap::{Args, Subcommand};
 use rotkit::{Displacement2, Error, Pole, Twist2, Vector2};
 use std::fmt;
-use std::io::{self, BufRead, BufWriter, Write};
+use std::io::{self, BufWriter, Write};
 use std::process::ExitCode;
 use std::str::FromStr;
 
@@ -345,67 +345,6 @@ fn parse_displacement<'a>(
         .map_err(|FieldError { field, message }| record_error(line, fields, field, message))
 }
 
-/// Runs `f(line, tokens, writing)` on every record of stdin, reporting bad records on stderr
-/// (`writing` is false once one was bad: check only). Returns the number of bad records.
-fn each_stdin_record(
-    mut f: impl FnMut(
-        usize,
-        &mut dyn Iterator<Item = &str>,
-        bool,
-    ) -> io::Result<Result<(), RecordError>>,
-) -> io::Result<usize> {
-    let stdin = io::stdin();
-    let mut input = stdin.lock();
-    let mut line = String::new();
-    let mut n = 0;
-    let mut bad = 0usize;
-    loop {
-        line.clear();
-        match input.read_line(&mut line) {
-            Ok(0) => break,
-            Ok(_) => {}
-            Err(e) if e.kind() == io::ErrorKind::InvalidData => {
-                n += 1;
-                crate::report(
-                    &mut bad,
-                    &RecordError {
-                        line: n,
-                        field: None,
-                        message: "not valid UTF-8".into(),
-                    },
-                );
-                let mut skip = Vec::new();
-                input.read_until(b'\n', &mut skip)?;
-                continue;
-            }
-            Err(e) => return Err(e),
-        }
-        n += 1;
-        let Some(mut toks) = tokens(&line) else {
-            continue;
-        };
-        if let Err(e) = f(n, &mut toks, bad == 0)? {
-            crate::report(&mut bad, &e);
-        }
-    }
-    Ok(bad)
-}
-
-/// The exit status and closing messages after `bad` bad records.
-fn finish(bad: usize, stopped: &str) -> ExitCode {
-    if bad > crate::MAX_REPORTED {
-        eprintln!(
-            "rot: {} more bad records not shown ({bad} in all)",
-            bad - crate::MAX_REPORTED
-        );
-    }
-    if bad > 0 {
-        eprintln!("rot: {stopped}; {bad} bad record(s)");
-        return ExitCode::from(2);
-    }
-    ExitCode::SUCCESS
-}
-
 // ---- writing ----------------------------------------------------------------------------
 
 /// Appends the numbers of `repr` for `d`; an error (for the record) when the form does not
@@ -557,9 +496,14 @@ fn convert(a: ConvertArgs) -> io::Result<ExitCode> {
         out.flush()?;
         return Ok(single(r));
     }
-    let bad = each_stdin_record(|line, toks, writing| one(line, toks, writing, &mut out))?;
+    let bad = crate::records::each_stdin_record(|line, toks, writing| {
+        one(line, toks, writing, &mut out)
+    })?;
     out.flush()?;
-    Ok(finish(bad, "output stops before the first bad record"))
+    Ok(crate::records::finish(
+        bad,
+        "output stops before the first bad record",
+    ))
 }
 
 fn apply(a: ApplyArgs) -> io::Result<ExitCode> {
@@ -582,7 +526,7 @@ fn apply(a: ApplyArgs) -> io::Result<ExitCode> {
         writeln!(out, "{}", output::csv_header(&groups))?;
     }
     let mut ryu = ryu::Buffer::new();
-    let bad = each_stdin_record(|line, toks, writing| {
+    let bad = crate::records::each_stdin_record(|line, toks, writing| {
         if let Err(e) = read_numbers(&name, POINT, line, toks, &mut buf) {
             return Ok(Err(e));
         }
@@ -606,7 +550,10 @@ fn apply(a: ApplyArgs) -> io::Result<ExitCode> {
         Ok(Ok(()))
     })?;
     out.flush()?;
-    Ok(finish(bad, "output stops before the first bad record"))
+    Ok(crate::records::finish(
+        bad,
+        "output stops before the first bad record",
+    ))
 }
 
 fn compose(a: ComposeArgs) -> io::Result<ExitCode> {
@@ -649,11 +596,13 @@ fn compose(a: ComposeArgs) -> io::Result<ExitCode> {
             let mut toks = tokens(&joined).into_iter().flatten();
             if let Err(mut e) = one(0, &mut toks, bad == 0, &mut out)? {
                 e.message = format!("displacement {}: {}", k + 1, e.message);
-                crate::report(&mut bad, &e);
+                crate::records::report_one(&mut bad, &e);
             }
         }
     } else {
-        bad = each_stdin_record(|line, toks, writing| one(line, toks, writing, &mut out))?;
+        bad = crate::records::each_stdin_record(|line, toks, writing| {
+            one(line, toks, writing, &mut out)
+        })?;
     }
     if bad == 0 && !running {
         match w.prepare(&total) {
@@ -671,5 +620,5 @@ fn compose(a: ComposeArgs) -> io::Result<ExitCode> {
     } else {
         "no composition printed"
     };
-    Ok(finish(bad, stopped))
+    Ok(crate::records::finish(bad, stopped))
 }

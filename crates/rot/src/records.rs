@@ -180,11 +180,14 @@ pub fn number(
 
 /// Reports bad records on stderr (the first 20 in full) and gives exit status 2.
 pub fn report(bad: &[RecordError], what: &str, consequence: &str) -> ExitCode {
-    for e in bad.iter().take(20) {
+    for e in bad.iter().take(MAX_REPORTED) {
         eprintln!("rot: {e}");
     }
-    if bad.len() > 20 {
-        eprintln!("rot: {} more bad records not shown", bad.len() - 20);
+    if bad.len() > MAX_REPORTED {
+        eprintln!(
+            "rot: {} more bad records not shown",
+            bad.len() - MAX_REPORTED
+        );
     }
     eprintln!(
         "rot: {} bad record(s) in the {what}; {consequence}",
@@ -197,4 +200,76 @@ pub fn report(bad: &[RecordError], what: &str, consequence: &str) -> ExitCode {
 pub fn fail(message: impl fmt::Display) -> ExitCode {
     eprintln!("rot: {message}");
     ExitCode::from(2)
+}
+
+/// How many bad records a streaming command describes in full before it only counts them.
+pub const MAX_REPORTED: usize = 20;
+
+/// Counts one bad record and describes it on stderr (the first [`MAX_REPORTED`] in full).
+pub fn report_one(bad: &mut usize, e: &RecordError) {
+    *bad += 1;
+    if *bad <= MAX_REPORTED {
+        eprintln!("rot: {e}");
+    }
+}
+
+/// Runs `f(line, tokens, writing)` on every record of stdin, reporting bad records on stderr
+/// (`writing` is false once one was bad: check only). Returns the number of bad records.
+pub fn each_stdin_record(
+    mut f: impl FnMut(
+        usize,
+        &mut dyn Iterator<Item = &str>,
+        bool,
+    ) -> io::Result<Result<(), RecordError>>,
+) -> io::Result<usize> {
+    let stdin = io::stdin();
+    let mut input = stdin.lock();
+    let mut line = String::new();
+    let mut n = 0;
+    let mut bad = 0usize;
+    loop {
+        line.clear();
+        match input.read_line(&mut line) {
+            Ok(0) => break,
+            Ok(_) => {}
+            Err(e) if e.kind() == io::ErrorKind::InvalidData => {
+                n += 1;
+                report_one(
+                    &mut bad,
+                    &RecordError {
+                        line: n,
+                        field: None,
+                        message: "not valid UTF-8".into(),
+                    },
+                );
+                let mut skip = Vec::new();
+                input.read_until(b'\n', &mut skip)?;
+                continue;
+            }
+            Err(e) => return Err(e),
+        }
+        n += 1;
+        let Some(mut toks) = tokens(&line) else {
+            continue;
+        };
+        if let Err(e) = f(n, &mut toks, bad == 0)? {
+            report_one(&mut bad, &e);
+        }
+    }
+    Ok(bad)
+}
+
+/// The exit status and closing messages after `bad` bad records.
+pub fn finish(bad: usize, stopped: &str) -> ExitCode {
+    if bad > MAX_REPORTED {
+        eprintln!(
+            "rot: {} more bad records not shown ({bad} in all)",
+            bad - MAX_REPORTED
+        );
+    }
+    if bad > 0 {
+        eprintln!("rot: {stopped}; {bad} bad record(s)");
+        return ExitCode::from(2);
+    }
+    ExitCode::SUCCESS
 }
