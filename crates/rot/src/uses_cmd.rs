@@ -300,6 +300,13 @@ pub struct SampleArgs {
 
 /// `rot sample`.
 pub fn sample(a: SampleArgs) -> io::Result<ExitCode> {
+    // Sets are built in memory (32 bytes a rotation): refuse sizes that cannot fit.
+    const MAX_COUNT: usize = 50_000_000;
+    if let Some(n) = a.count.filter(|&n| n > MAX_COUNT) {
+        return Ok(fail(format!(
+            "--count {n} is too large (at most {MAX_COUNT})"
+        )));
+    }
     let set: Vec<UnitQuaternion> = match (a.method, a.count, a.level) {
         (SampleMethod::Hopf, None, Some(level)) => match hopf_grid(level) {
             Ok(s) => s,
