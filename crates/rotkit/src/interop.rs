@@ -70,10 +70,12 @@ mod nalgebra_impl {
                     nalgebra::Vector3::new(v.x, v.y, v.z)
                 }
             }
-            impl From<nalgebra::UnitQuaternion<$t>> for UnitQuaternion<$t> {
-                fn from(q: nalgebra::UnitQuaternion<$t>) -> Self {
+            impl TryFrom<nalgebra::UnitQuaternion<$t>> for UnitQuaternion<$t> {
+                type Error = crate::Error;
+                /// nalgebra's `new_unchecked` lets any four numbers through (NaN included), so
+                /// this renormalises and rejects zero or non-finite components, never guessing.
+                fn try_from(q: nalgebra::UnitQuaternion<$t>) -> crate::Result<Self> {
                     UnitQuaternion::new_normalize(q.w, q.i, q.j, q.k)
-                        .unwrap_or(UnitQuaternion::IDENTITY)
                 }
             }
             impl From<UnitQuaternion<$t>> for nalgebra::UnitQuaternion<$t> {
@@ -86,16 +88,18 @@ mod nalgebra_impl {
                     ))
                 }
             }
-            impl From<nalgebra::Rotation3<$t>> for RotationMatrix<$t> {
-                fn from(r: nalgebra::Rotation3<$t>) -> Self {
+            impl TryFrom<nalgebra::Rotation3<$t>> for RotationMatrix<$t> {
+                type Error = crate::Error;
+                /// nalgebra's `from_matrix_unchecked` lets any matrix through, so this checks it
+                /// as [`RotationMatrix::from_rows`] does.
+                fn try_from(r: nalgebra::Rotation3<$t>) -> crate::Result<Self> {
                     let m = r.matrix();
                     let rows = [
                         [m[(0, 0)], m[(0, 1)], m[(0, 2)]],
                         [m[(1, 0)], m[(1, 1)], m[(1, 2)]],
                         [m[(2, 0)], m[(2, 1)], m[(2, 2)]],
                     ];
-                    // nalgebra's rotations are trusted as they are, like its own `from_matrix_unchecked`.
-                    RotationMatrix::from_rows_unchecked(rows)
+                    RotationMatrix::from_rows(rows)
                 }
             }
             impl From<RotationMatrix<$t>> for nalgebra::Rotation3<$t> {

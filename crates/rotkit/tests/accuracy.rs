@@ -1005,7 +1005,9 @@ fn pairs_suite<T: Real>(t: &mut Tally, n_random: usize, seed: u64) {
         t.add(
             "UnitQuaternion::angle_to",
             class,
-            abs_err(qa.angle_to(qb).to_f64(), &ea.angle_between(&eb), eps),
+            // Relative: an absolute measure would let any output in [0, 2 theta] pass for tiny
+            // angles.
+            scalar_rel_err(qa.angle_to(qb).to_f64(), &ea.angle_between(&eb), eps),
             &input,
         );
         t.add(

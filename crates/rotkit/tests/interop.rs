@@ -395,7 +395,7 @@ mod nalgebra_conversions {
                 let d = (Vector3::from(theirs) - ours).norm() / p.norm();
                 assert!(d <= 8.0 * EPS, "{q:?} on {p:?}: {d:e}");
             }
-            let back: UnitQuaternion = nq.into();
+            let back = UnitQuaternion::try_from(nq).unwrap();
             assert!((0..4).all(|i| (back.to_wxyz()[i] - q.to_wxyz()[i]).abs() <= EPS));
             // The matrices agree, entry by entry (nalgebra indexes (row, column)).
             let nr: na::Rotation3<f64> = q.to_rotation_matrix().into();
@@ -406,7 +406,7 @@ mod nalgebra_conversions {
                     assert!((theirs.matrix()[(i, j)] - nr.matrix()[(i, j)]).abs() <= 4.0 * EPS);
                 }
             }
-            let r: RotationMatrix = theirs.into();
+            let r = RotationMatrix::try_from(theirs).unwrap();
             assert!(mdist(&r, &q.to_rotation_matrix()) <= 4.0 * EPS);
             for p in points() {
                 let d = (Vector3::from(nr * na_vec(p)) - r * p).norm() / p.norm();
@@ -420,19 +420,23 @@ mod nalgebra_conversions {
         let axis: UnitVector3 = UnitVector3::new(1.0, -2.0, 0.5).unwrap();
         let na_axis = na::Unit::new_normalize(na_vec(axis.into_inner()));
         for t in [0.0, 1e-9, 0.7, PI - 1e-9, PI, 5.0] {
-            let theirs: UnitQuaternion = na::UnitQuaternion::from_axis_angle(&na_axis, t).into();
+            let theirs =
+                UnitQuaternion::try_from(na::UnitQuaternion::from_axis_angle(&na_axis, t)).unwrap();
             let ours = UnitQuaternion::from_axis_angle(axis, t);
             assert!(qdist(theirs, ours) <= 4.0 * EPS, "{t}");
         }
         // Quaternion::new takes w first: (0, 1, 0, 0) is the half turn about x.
         let half_x = na::UnitQuaternion::from_quaternion(na::Quaternion::new(0.0, 1.0, 0.0, 0.0));
-        assert_eq!(UnitQuaternion::from(half_x).to_wxyz(), [0.0, 1.0, 0.0, 0.0]);
+        assert_eq!(
+            UnitQuaternion::try_from(half_x).unwrap().to_wxyz(),
+            [0.0, 1.0, 0.0, 0.0]
+        );
         // Both libraries compose `a * b` as "b first".
         let rs = rotations();
         for (a, b) in rs.iter().zip(rs.iter().rev()) {
             let (na_a, na_b): (na::UnitQuaternion<f64>, na::UnitQuaternion<f64>) =
                 ((*a).into(), (*b).into());
-            let theirs: UnitQuaternion = (na_a * na_b).into();
+            let theirs = UnitQuaternion::try_from(na_a * na_b).unwrap();
             assert!(qdist(theirs, *a * *b) <= 4.0 * EPS);
         }
         let v = Vector3::new(1.0, 2.0, 3.0);
@@ -450,9 +454,45 @@ mod nalgebra_conversions {
             let d = (Vector3::from(theirs) - q * p).norm() / p.norm();
             assert!(d <= 8.0 * EPS32);
             let nr: na::Rotation3<f32> = q.to_rotation_matrix().into();
-            let back: RotationMatrix<f32> = nr.into();
-            assert_eq!(back, q.to_rotation_matrix());
+            // Checked and projected onto the nearest rotation, as `from_rows` does.
+            let (back, orig) = (
+                RotationMatrix::<f32>::try_from(nr).unwrap().to_rows(),
+                q.to_rotation_matrix().to_rows(),
+            );
+            assert!((0..9).all(|k| (back[k / 3][k % 3] - orig[k / 3][k % 3]).abs() <= 2.0 * EPS32));
         }
+    }
+
+    // A NaN quaternion used to come back as the identity (a plausible wrong rotation).
+    #[test]
+    fn non_finite_or_non_rotation_values_are_errors_not_guesses() {
+        let nan = na::UnitQuaternion::new_unchecked(na::Quaternion::new(f64::NAN, 0.0, 0.0, 0.0));
+        assert_eq!(
+            UnitQuaternion::try_from(nan),
+            Err(Error::NotFinite { what: "quaternion" })
+        );
+        let zero = na::UnitQuaternion::new_unchecked(na::Quaternion::new(0.0, 0.0, 0.0, 0.0));
+        assert!(matches!(
+            UnitQuaternion::try_from(zero),
+            Err(Error::ZeroNorm { .. })
+        ));
+        // A slightly long quaternion is renormalised (nalgebra's own arithmetic drifts).
+        let long =
+            na::UnitQuaternion::new_unchecked(na::Quaternion::new(1.0 + 1e-9, 0.0, 0.0, 0.0));
+        assert_eq!(
+            UnitQuaternion::try_from(long).unwrap(),
+            UnitQuaternion::IDENTITY
+        );
+        let scaled = na::Rotation3::from_matrix_unchecked(na::Matrix3::identity() * 2.0);
+        assert!(matches!(
+            RotationMatrix::try_from(scaled),
+            Err(Error::NotOrthonormal { .. })
+        ));
+        let nan_r = na::Rotation3::from_matrix_unchecked(na::Matrix3::from_element(f64::NAN));
+        assert!(matches!(
+            RotationMatrix::try_from(nan_r),
+            Err(Error::NotFinite { .. })
+        ));
     }
 }
 

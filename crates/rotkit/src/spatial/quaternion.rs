@@ -430,38 +430,32 @@ impl<T: Real> UnitQuaternion<T> {
 
     /// The angle of the rotation that takes `self` to `other`, in `[0, pi]`.
     ///
-    /// Computed as `4 atan2(|q1 - q2|, |q1 + q2|)` after aligning signs, which keeps full
-    /// relative accuracy for nearly equal rotations (an `acos` of the dot product loses about
-    /// 1e-8 rad there); beyond about 106 degrees as `2 atan2(|v|, |w|)` of `q1* q2`, which is
-    /// more accurate there. About 2.5 eps.
+    /// Computed as `2 atan2(|v|, |w|)` of the relative rotation `self* other = (w, v)`, with
+    /// `v` formed as the vector part of `self* (other - self)` (the vector part of `self* self`
+    /// is zero): for nearby rotations `other - self` is exact, so `v` keeps full relative
+    /// accuracy however small the angle. A chord `|q1 - q2|` (or an `acos` of the dot product)
+    /// would count the inputs' rounding off the unit sphere as angle. Within 2 eps of the angle
+    /// of the normalised relative rotation, relatively, at every angle.
     ///
     /// ```
     /// use rotkit::{UnitQuaternion, UnitVector3};
     /// let a: UnitQuaternion = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 0.25);
     /// let b = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 0.25 + 1e-12);
     /// let exact = (0.25 + 1e-12) - 0.25; // the angles as stored differ by this
-    /// assert!((a.angle_to(b) - exact).abs() < 1e-16);
+    /// assert!((a.angle_to(b) - exact).abs() < 1e-16 * exact);
     /// ```
     #[must_use]
     #[inline]
     pub fn angle_to(self, other: Self) -> T {
-        let o = if self.dot(other) < T::ZERO {
-            other.negated()
+        let dot = self.dot(other);
+        let (o, w) = if dot < T::ZERO {
+            (other.negated(), -dot)
         } else {
-            other
+            (other, dot)
         };
-        let d = [self.w - o.w, self.x - o.x, self.y - o.y, self.z - o.z];
-        let s = [self.w + o.w, self.x + o.x, self.y + o.y, self.z + o.z];
-        let n = |a: [T; 4]| (a[0] * a[0] + a[1] * a[1] + a[2] * a[2] + a[3] * a[3]).sqrt();
-        let (nd, ns) = (n(d), n(s));
-        if nd <= ns * T::HALF {
-            return T::TWO * T::TWO * nd.atan2(ns);
-        }
-        // Beyond about 106 degrees the relative errors of both norms reach the angle (up to
-        // ~4 eps): there 2 atan2(|v|, |w|) of self* other is better (about 2.5 eps). `w >= 0`
-        // after the sign alignment, so the result stays within [0, pi].
-        let v = o.vector() * self.w - self.vector() * o.w - self.vector().cross(o.vector());
-        T::TWO * v.norm().atan2(self.dot(o))
+        let (dw, dv) = (o.w - self.w, o.vector() - self.vector());
+        let v = dv * self.w - self.vector() * dw - self.vector().cross(dv);
+        T::TWO * v.norm().atan2(w)
     }
 
     /// The same rotation expressed in another frame: with `self` the rotation `^B R` written in
@@ -494,28 +488,36 @@ impl<T: Real> UnitQuaternion<T> {
             .unwrap_or(UnitQuaternion::IDENTITY)
     }
 
-    /// The rotation matrix, `R = I + 2 w [v]x + 2 [v]x^2` expanded
-    /// (`r11 = 1 - 2(y^2 + z^2)`, `r12 = 2(xy - wz)`, ...).
+    /// The rotation matrix, in the homogeneous form divided by `|q|^2`:
+    /// `r11 = (w^2 + x^2) - (y^2 + z^2)`, `r12 = 2(xy - wz)`, ..., each times `1 / |q|^2`.
+    ///
+    /// The homogeneous diagonal is exact where it should be (`(1, 0, 0, 1)/sqrt 2` gives an
+    /// exact 0 where `1 - 2(y^2 + z^2)` gives 2.2e-16), and the division removes the input's
+    /// rounding off the unit sphere (an exact 1 where the homogeneous form alone gives
+    /// 1.0000000000000002). Within 1.6 eps of the exact matrix of the normalised input. For a
+    /// unit quaternion `|q|^2 = 1 + d` with `|d|` a few eps, so `1 / |q|^2 = 2 - |q|^2` to
+    /// `d^2`: no division.
     ///
     /// ```
     /// use rotkit::{UnitQuaternion, UnitVector3};
     /// let q = UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), std::f64::consts::FRAC_PI_2);
     /// let r = q.to_rotation_matrix().to_rows();
-    /// assert!((r[2][1] - 1.0).abs() < 1e-15);
+    /// assert_eq!(r[2][1], 1.0);
+    /// assert_eq!(r[1][1], 0.0);
     /// ```
     #[must_use]
     #[inline]
     pub fn to_rotation_matrix(self) -> RotationMatrix<T> {
         let Self { w, x, y, z } = self;
+        let (ww, xx, yy, zz) = (w * w, x * x, y * y, z * z);
+        let r = T::TWO - ((ww + xx) + (yy + zz));
         let (x2, y2, z2) = (x + x, y + y, z + z);
-        let (xx, yy, zz) = (x * x2, y * y2, z * z2);
         let (xy, xz, yz) = (x * y2, x * z2, y * z2);
         let (wx, wy, wz) = (w * x2, w * y2, w * z2);
-        let one = T::ONE;
         RotationMatrix::from_rows_unchecked([
-            [one - (yy + zz), xy - wz, xz + wy],
-            [xy + wz, one - (xx + zz), yz - wx],
-            [xz - wy, yz + wx, one - (xx + yy)],
+            [((ww + xx) - (yy + zz)) * r, (xy - wz) * r, (xz + wy) * r],
+            [(xy + wz) * r, ((ww + yy) - (xx + zz)) * r, (yz - wx) * r],
+            [(xz - wy) * r, (yz + wx) * r, ((ww + zz) - (xx + yy)) * r],
         ])
     }
 
