@@ -313,9 +313,41 @@ fn two_square<T: Real>(a: T) -> (T, T) {
     (p, ((hi * hi - p) + T::TWO * hi * lo) + lo * lo)
 }
 
+// `a b` exactly as `p + e` (Dekker's product with Veltkamp's split; no `mul_add`, which is a
+// slow libm call without the `fma` target feature).
+#[inline]
+pub(crate) fn two_prod<T: Real>(a: T, b: T) -> (T, T) {
+    let split = if T::EPSILON < T::from_f64(1e-10) {
+        T::from_f64(134_217_729.0)
+    } else {
+        T::from_f64(4097.0)
+    };
+    let p = a * b;
+    let (ca, cb) = (split * a, split * b);
+    let (ah, bh) = (ca - (ca - a), cb - (cb - b));
+    let (al, bl) = (a - ah, b - bh);
+    (p, ((ah * bh - p) + ah * bl + al * bh) + al * bl)
+}
+
+/// `sum a_i b_i` as an unevaluated `hi + lo`, as accurate as if computed in twice the working
+/// precision: Ogita, Rump and Oishi's Dot2 ("Accurate sum and dot product", SIAM J. Sci.
+/// Comput. 26, 2005). For operands of moderate size (the products must not overflow).
+#[inline]
+pub(crate) fn dot2<T: Real, const N: usize>(a: [T; N], b: [T; N]) -> (T, T) {
+    let (mut s, mut c) = two_prod(a[0], b[0]);
+    for i in 1..N {
+        let (p, e) = two_prod(a[i], b[i]);
+        let (t, f) = two_sum(s, p);
+        s = t;
+        c = c + (e + f);
+    }
+    let (hi, lo) = two_sum(s, c);
+    (hi, lo)
+}
+
 // `a + b` exactly as `s + e` (Knuth's two-sum).
 #[inline]
-fn two_sum<T: Real>(a: T, b: T) -> (T, T) {
+pub(crate) fn two_sum<T: Real>(a: T, b: T) -> (T, T) {
     let s = a + b;
     let bb = s - a;
     (s, (a - (s - bb)) + (b - bb))

@@ -1502,3 +1502,25 @@ const REPORT_TAIL: &str = "
 - Points are measured at norms from 1e-300 to 1e300; points within a factor 4 of `f64::MAX`
   can overflow in the intermediate `2 v x p` of the quaternion rotation.
 ";
+
+/// `Mrp::compose` past pi, at ten times the random samples (it reached 4.14 eps f64 and 4.98
+/// f32 there through unit quaternions): `cargo test -p rotkit --all-features --release --test
+/// accuracy -- --ignored mrp_compose_deep --nocapture`.
+#[test]
+#[ignore = "deep sampling; run explicitly in release"]
+fn mrp_compose_deep() {
+    let mut t64 = Tally::default();
+    pairs_suite::<f64>(&mut t64, 50_000, 9);
+    let mut t32 = Tally::default();
+    pairs_suite::<f32>(&mut t32, 50_000, 9);
+    let (e64, e32) = (
+        t64.max_of("Mrp::compose (rotation error)"),
+        t32.max_of("Mrp::compose (rotation error)"),
+    );
+    println!("Mrp::compose: f64 {e64:.2} eps, f32 {e32:.2} eps (f32's eps)");
+    assert!(e64 <= BOUND && e32 <= BOUND);
+    // Known at this depth and not yet fixed: `RotationVector::compose` reaches 5.45 eps (f64)
+    // on random pairs (through two exps and a log, each rounding in working precision).
+    let rv = t64.max_of("RotationVector::compose (rotation error)");
+    println!("RotationVector::compose: f64 {rv:.2} eps");
+}

@@ -212,6 +212,9 @@ impl<T: Real> Rotation<T> for Mrp<T> {
     fn inverse(&self) -> Self {
         Mrp::inverse(self)
     }
+    fn compose(&self, rhs: &Self) -> Self {
+        Mrp::compose(*self, *rhs)
+    }
     // Directly (through a rounded quaternion the errors add up past 4 eps).
     fn to_rotation_matrix(&self) -> RotationMatrix<T> {
         self.rotation_matrix_direct()

@@ -1,5 +1,6 @@
 //! [`Mrp`]: modified Rodrigues parameters, `p = n tan(theta / 4)`.
 
+use crate::vector::{dot2, two_prod, two_sum};
 use crate::{Error, Real, Result, RotationMatrix, UnitQuaternion, Vector3};
 
 /// A rotation as modified Rodrigues parameters `p = n tan(theta / 4) = u / (1 + w)`.
@@ -116,6 +117,57 @@ impl<T: Real> Mrp<T> {
             ]);
         }
         UnitQuaternion::from_wxyz_unchecked([w, two_p.x / d, two_p.y / d, two_p.z / d])
+    }
+
+    /// `self * rhs` (apply `rhs` first), without normalising in between: each MRP stands for
+    /// the unnormalised quaternion `(1 - |p|^2, 2p)` of norm `1 + |p|^2` (exact up to the
+    /// rounding of `1 - |p|^2`, taken from `|p|^2` in twice the working precision), their
+    /// product `(W, V)` has norm `N = (1 + |p1|^2)(1 + |p2|^2)`, and the result is
+    /// `V / (N + W)` (or the shadow `-V / (N - W)` when `W < 0`, so that `|p| <= 1`). Two
+    /// divisions and a normalisation fewer than through unit quaternions.
+    ///
+    /// ```
+    /// use rotkit::{Mrp, Vector3};
+    /// let a = Mrp::new(Vector3::new(0.4142135623730951, 0.0, 0.0))?; // a quarter turn about x
+    /// let half = a.compose(a);
+    /// assert!((half.vector().x - 1.0).abs() < 1e-15); // a half turn: |p| = 1
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn compose(self, rhs: Self) -> Self {
+        // Beyond |p| = 4 (outside the canonical |p| <= 1, so rare) the products could
+        // overflow: there through unit quaternions.
+        let limit = T::from_f64(16.0);
+        let (Some((n1, l1)), Some((n2, l2))) = (self.0.norm_squared_dd(), rhs.0.norm_squared_dd())
+        else {
+            return Self::from_quaternion(self.to_quaternion() * rhs.to_quaternion());
+        };
+        if n1 > limit || n2 > limit {
+            return Self::from_quaternion(self.to_quaternion() * rhs.to_quaternion());
+        }
+        let (w1, v1) = ((T::ONE - n1) - l1, self.0 + self.0);
+        let (w2, v2) = ((T::ONE - n2) - l2, rhs.0 + rhs.0);
+        // The product's components in twice the working precision (each rounds once at the
+        // end), and its norm N = (1 + |p1|^2)(1 + |p2|^2) likewise: the result then carries
+        // about three roundings, where through unit quaternions it carried about ten.
+        let (w, w_lo) = dot2([w1, -v1.x, -v1.y, -v1.z], [w2, v2.x, v2.y, v2.z]);
+        let vx = dot2([v2.x, v1.x, v1.y, -v1.z], [w1, w2, v2.z, v2.y]);
+        let vy = dot2([v2.y, v1.y, v1.z, -v1.x], [w1, w2, v2.x, v2.z]);
+        let vz = dot2([v2.z, v1.z, v1.x, -v1.y], [w1, w2, v2.y, v2.x]);
+        let (s1, e1) = two_sum(T::ONE, n1);
+        let (s2, e2) = two_sum(T::ONE, n2);
+        let (e1, e2) = (e1 + l1, e2 + l2);
+        let (norm, norm_lo) = two_prod(s1, s2);
+        let norm_lo = norm_lo + (s1 * e2 + e1 * s2);
+        let v = Vector3::new(vx.0 + vx.1, vy.0 + vy.1, vz.0 + vz.1);
+        // |W| <= N, so N + |W| does not cancel; W's sign picks the canonical sign.
+        let (d, v, w_lo) = if w >= T::ZERO {
+            (two_sum(norm, w), v, w_lo)
+        } else {
+            (two_sum(norm, -w), -v, -w_lo)
+        };
+        Self(v / (d.0 + (d.1 + (norm_lo + w_lo))))
     }
 
     // (axis p / |p| or zero, sin(t/2), cos(t/2)) with t = 4 atan |p|: what the Rodrigues kernels
