@@ -339,7 +339,7 @@ pub(crate) fn dot2<T: Real, const N: usize>(a: [T; N], b: [T; N]) -> (T, T) {
         let (p, e) = two_prod(a[i], b[i]);
         let (t, f) = two_sum(s, p);
         s = t;
-        c = c + (e + f);
+        c += e + f;
     }
     let (hi, lo) = two_sum(s, c);
     (hi, lo)
