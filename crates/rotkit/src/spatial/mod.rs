@@ -187,6 +187,9 @@ impl<T: Real> Rotation<T> for RotationVector<T> {
     fn inverse(&self) -> Self {
         RotationVector::inverse(self)
     }
+    fn compose(&self, rhs: &Self) -> Self {
+        RotationVector::compose(*self, *rhs)
+    }
     // Straight from the half-angle (|v| to twice the working precision): through a rounded
     // quaternion or a rounded angle the errors would add up past 4 eps.
     fn to_rotation_matrix(&self) -> RotationMatrix<T> {

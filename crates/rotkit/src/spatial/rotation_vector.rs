@@ -1,5 +1,6 @@
 //! [`RotationVector`]: `v = theta n`, the exponential coordinates of a rotation.
 
+use crate::vector::dot2;
 use crate::{AxisAngle, Error, Real, Result, UnitQuaternion, UnitVector3, Vector3};
 
 /// A rotation as the vector `v = theta n` (exponential coordinates, scipy's "rotvec").
@@ -169,6 +170,37 @@ impl<T: Real> RotationVector<T> {
             T::TWO * n.atan2(q.w()) / n
         };
         Self(u * k)
+    }
+
+    /// `self * rhs` (apply `rhs` first): the product of the two exponentials with each
+    /// component in twice the working precision (Ogita, Rump and Oishi's Dot2), and its
+    /// logarithm, with `|v| <= pi`.
+    ///
+    /// ```
+    /// use rotkit::{RotationVector, Vector3};
+    /// let a = RotationVector::new(Vector3::new(0.0, 0.0, 1.0))?;
+    /// assert!((a.compose(a).vector().z - 2.0).abs() < 1e-15);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn compose(self, rhs: Self) -> Self {
+        let (a, b) = (
+            self.to_quaternion().to_wxyz(),
+            rhs.to_quaternion().to_wxyz(),
+        );
+        let w = dot2([a[0], -a[1], -a[2], -a[3]], [b[0], b[1], b[2], b[3]]);
+        let x = dot2([a[0], a[1], a[2], -a[3]], [b[1], b[0], b[3], b[2]]);
+        let y = dot2([a[0], a[2], a[3], -a[1]], [b[2], b[0], b[1], b[3]]);
+        let z = dot2([a[0], a[3], a[1], -a[2]], [b[3], b[0], b[2], b[1]]);
+        let (w, u) = (w.0 + w.1, Vector3::new(x.0 + x.1, y.0 + y.1, z.0 + z.1));
+        // The logarithm of the (unit to rounding) product, canonical sign: as `from_quaternion`.
+        let (w, u) = if w < T::ZERO { (-w, -u) } else { (w, u) };
+        let n = u.norm();
+        if n == T::ZERO {
+            return Self::identity();
+        }
+        Self(u * (T::TWO * n.atan2(w) / n))
     }
 
     /// The axis-angle form: `(v / |v|, |v|)`, no axis at `v = 0`.
