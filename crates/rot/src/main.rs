@@ -152,6 +152,11 @@ fn main() -> ExitCode {
         Ok(code) => code,
         // A closed pipe (`rot ... | head`) is a normal way to stop.
         Err(e) if e.kind() == io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        // A result that cannot be printed (NaN or infinite) is a bad-input error, not I/O.
+        Err(e) if output::NotFinite::of(&e).is_some() => {
+            eprintln!("rot: {e}");
+            ExitCode::from(2)
+        }
         Err(e) => {
             eprintln!("rot: {e}");
             ExitCode::from(1)
@@ -252,6 +257,13 @@ impl Converter {
         self.values.clear();
         for &r in &self.to {
             rot.write_numbers(r, self.degrees, &mut self.values);
+        }
+        if let Err(e) = output::check_finite(&self.groups, &self.values) {
+            return Ok(Err(RecordError {
+                line,
+                field: None,
+                message: e.to_string(),
+            }));
         }
         output::write_record(out, self.format, &self.groups, &self.values, &mut self.ryu)?;
         Ok(Ok(()))

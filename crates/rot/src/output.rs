@@ -16,13 +16,96 @@ pub enum Format {
 }
 
 /// Writes `x` so that parsing it gives back exactly the same f64 (ryu: shortest round trip).
+/// A NaN or infinity is refused (an [`io::ErrorKind::InvalidData`] error holding a
+/// [`NotFinite`]): it is never printed as a number.
 #[inline]
 pub fn write_number(w: &mut impl Write, buf: &mut ryu::Buffer, x: f64) -> io::Result<()> {
+    if !x.is_finite() {
+        return Err(NotFinite {
+            field: "number".into(),
+            value: x,
+            context: String::new(),
+        }
+        .into());
+    }
     // ryu prints integers as "1.0"; trim to "1" for readability (still exact). Adding 0
     // turns -0 into 0, which reads as what it is.
     let s = buf.format_finite(x + 0.0);
     let s = s.strip_suffix(".0").unwrap_or(s);
     w.write_all(s.as_bytes())
+}
+
+/// A result that cannot be printed because one of its numbers is NaN or infinite: the output
+/// stops before the record that holds it, and `rot` exits with status 2 (bad input).
+#[derive(Debug, Clone, PartialEq)]
+pub struct NotFinite {
+    /// The output field, e.g. `quat w` or `acceleration x`.
+    pub field: String,
+    /// The value (NaN or an infinity).
+    pub value: f64,
+    /// Which record, e.g. `output record 3 (t = 0.5)`; empty when the caller names it.
+    pub context: String,
+}
+
+impl std::fmt::Display for NotFinite {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if !self.context.is_empty() {
+            write!(f, "{}: ", self.context)?;
+        }
+        let what = if self.value.is_nan() {
+            "NaN (not a number)"
+        } else {
+            "infinite"
+        };
+        write!(
+            f,
+            "the result's {} is {what}: the computation broke down for this input (an \
+             overflow, underflow or numerical failure), so the record is not printed",
+            self.field
+        )
+    }
+}
+
+impl std::error::Error for NotFinite {}
+
+impl From<NotFinite> for io::Error {
+    fn from(e: NotFinite) -> Self {
+        io::Error::new(io::ErrorKind::InvalidData, e)
+    }
+}
+
+impl NotFinite {
+    /// The [`NotFinite`] an I/O error carries, if it is one.
+    pub fn of(e: &io::Error) -> Option<&NotFinite> {
+        e.get_ref().and_then(|inner| inner.downcast_ref::<NotFinite>())
+    }
+}
+
+/// The first non-finite number of a record (`values` holds the numbers of `groups`
+/// concatenated), named by its group and field.
+pub fn check_finite(groups: &[Group], values: &[f64]) -> Result<(), NotFinite> {
+    let Some(i) = values.iter().position(|v| !v.is_finite()) else {
+        return Ok(());
+    };
+    let mut at = 0;
+    let mut field = format!("number {}", i + 1);
+    for g in groups {
+        if i < at + g.len() {
+            let f = &g.fields[i - at];
+            field = if g.fields.len() == 1 && *f == g.name {
+                g.name.clone()
+            } else {
+                format!("{} {f}", g.name)
+            };
+            break;
+        }
+        at += g.len();
+    }
+    Err(NotFinite {
+        field,
+        value: values[i],
+        context: String::new(),
+    })
 }
 
 /// A named group of output columns: a representation (`quat`: w x y z) or a single value (`t`).
@@ -86,7 +169,8 @@ pub fn csv_header(groups: &[Group]) -> String {
 }
 
 /// Writes one record: `values` holds the numbers of `groups` concatenated. In JSON a group
-/// with one field is a number, any other an array.
+/// with one field is a number, any other an array. A record with a NaN or infinity is not
+/// written at all (not even in part): the error holds a [`NotFinite`] naming the field.
 pub fn write_record(
     w: &mut impl Write,
     format: Format,
@@ -94,6 +178,7 @@ pub fn write_record(
     values: &[f64],
     buf: &mut ryu::Buffer,
 ) -> io::Result<()> {
+    check_finite(groups, values)?;
     match format {
         Format::Text | Format::Csv => {
             let sep = if format == Format::Text { b" " } else { b"," };

@@ -216,6 +216,13 @@ fn time(line: usize, tok: Option<&str>) -> Result<f64, RecordError> {
 
 fn write_svg(doc: &Document, output: &Option<PathBuf>) -> io::Result<ExitCode> {
     let text = format!("{doc}\n");
+    if let Some(word) = non_finite_word(&text) {
+        // The last line of defence: a picture with a non-finite number is not written.
+        return Ok(fail(format!(
+            "the picture would contain the non-finite number '{word}' (a result over- or \
+             underflowed for this input); nothing was written"
+        )));
+    }
     match output {
         Some(p) => {
             let mut f = File::create(p).map_err(|e| {
@@ -232,6 +239,12 @@ fn write_svg(doc: &Document, output: &Option<PathBuf>) -> io::Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
+/// The first word of `svg` that is a non-finite number as Rust prints it (`NaN`, `inf`).
+fn non_finite_word(svg: &str) -> Option<&str> {
+    svg.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+        .find(|w| *w == "NaN" || *w == "inf")
+}
+
 // ---- numbers in labels -------------------------------------------------------------------
 
 /// A number for a label: at most 3 decimals, no trailing zeros, never "-0".
@@ -242,6 +255,10 @@ fn num(x: f64) -> String {
 /// An angle for a label, in degrees with at most one decimal.
 fn deg(a: f64) -> String {
     let d = a.to_degrees() + 0.0;
+    if !d.is_finite() {
+        // Beyond 1e306 rad the degrees overflow: say it in radians.
+        return format!("{a:.3e} rad");
+    }
     if d != 0.0 && d.abs() < 0.05 {
         // A tiny turn is not "0°".
         return format!("{d:.2e}°");
@@ -678,6 +695,13 @@ impl Scene {
         stroke: Stroke,
         name: &str,
     ) -> Vec<Vector3> {
+        // Whole turns add nothing to the picture: an angle beyond one turn is drawn as its
+        // remainder (same sign; fmod is exact), so a huge angle costs no more than 2 pi.
+        let angle = if angle.abs() > 2.0 * PI {
+            angle % (2.0 * PI)
+        } else {
+            angle
+        };
         let n = 48.max((angle.abs() / PI * 96.0) as usize);
         let q = |t: f64| match UnitVector3::from_vector(axis) {
             Ok(u) => UnitQuaternion::from_axis_angle(u, t) * start,
@@ -1298,22 +1322,42 @@ fn path(a: PathArgs) -> io::Result<ExitCode> {
             "no records: give the keyframes on stdin or with --keyframes FILE",
         ));
     }
-    let (times, keys): (Vec<f64>, Vec<UnitQuaternion>) = recs.into_iter().map(|(_, r)| r).unzip();
+    let (lines, (times, keys)): (Vec<usize>, (Vec<f64>, Vec<UnitQuaternion>)) =
+        recs.into_iter().unzip();
+    if a.method != PathMethod::None {
+        if let Err(e) = crate::records::check_increasing(&lines, &times) {
+            return Ok(report(&[e]));
+        }
+    }
     let curve: Vec<UnitQuaternion> = match a.method {
         PathMethod::None => keys.clone(),
         m => {
             let (t0, t1) = (times[0], times[times.len() - 1]);
-            let at = |k: usize| t0 + (t1 - t0) * k as f64 / (a.steps - 1) as f64;
+            // Weighted, not t0 + (t1 - t0) s: the span overflows for times near +-f64::MAX.
+            let at = |k: usize| {
+                let s = k as f64 / (a.steps - 1) as f64;
+                (t0 * (1.0 - s) + t1 * s).clamp(t0, t1)
+            };
             let r = if m == PathMethod::Slerp {
                 Slerp::new(&times, &keys).map(|s| (0..a.steps).map(|k| s.rotation(at(k))).collect())
             } else {
                 RotationSpline::new(&times, &keys)
                     .map(|s| (0..a.steps).map(|k| s.rotation(at(k))).collect())
             };
-            match r {
+            let c: Vec<UnitQuaternion> = match r {
                 Ok(c) => c,
                 Err(e) => return Ok(fail(format!("keyframes: {e}"))),
+            };
+            // A curve that is not finite somewhere is not drawn (SVG never gets a NaN).
+            if let Some(k) = c.iter().position(|q| !q.to_wxyz().iter().all(|x| x.is_finite())) {
+                return Ok(fail(format!(
+                    "the {} through these keyframes is not finite at t = {} (a numerical failure \
+                     for this spacing of the keyframes); nothing was drawn",
+                    if m == PathMethod::Slerp { "slerp" } else { "spline" },
+                    at(k)
+                )));
             }
+            c
         }
     };
     let view = a.view.view;

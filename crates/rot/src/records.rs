@@ -96,9 +96,9 @@ pub fn read_numbers<'a>(
         }
         let x: f64 = tok
             .parse()
-            .map_err(|_| err(Some(i + 1), format!("'{tok}' is not a number")))?;
+            .map_err(|_| err(Some(i + 1), format!("'{}' is not a number", shown(tok))))?;
         if !x.is_finite() {
-            return Err(err(Some(i + 1), format!("'{tok}' is not finite")));
+            return Err(err(Some(i + 1), format!("'{}' is not finite", shown(tok))));
         }
         buf.push(x);
     }
@@ -171,9 +171,9 @@ pub fn number(
     let tok = tok.ok_or_else(|| err(format!("missing {name}")))?;
     let x: f64 = tok
         .parse()
-        .map_err(|_| err(format!("'{tok}' is not a number")))?;
+        .map_err(|_| err(format!("'{}' is not a number", shown(tok))))?;
     if !x.is_finite() {
-        return Err(err(format!("'{tok}' is not finite")));
+        return Err(err(format!("'{}' is not finite", shown(tok))));
     }
     Ok(x)
 }
@@ -224,32 +224,29 @@ pub fn each_stdin_record(
 ) -> io::Result<usize> {
     let stdin = io::stdin();
     let mut input = stdin.lock();
-    let mut line = String::new();
+    let mut bytes = Vec::new();
     let mut n = 0;
     let mut bad = 0usize;
     loop {
-        line.clear();
-        match input.read_line(&mut line) {
-            Ok(0) => break,
-            Ok(_) => {}
-            Err(e) if e.kind() == io::ErrorKind::InvalidData => {
-                n += 1;
-                report_one(
-                    &mut bad,
-                    &RecordError {
-                        line: n,
-                        field: None,
-                        message: "not valid UTF-8".into(),
-                    },
-                );
-                let mut skip = Vec::new();
-                input.read_until(b'\n', &mut skip)?;
-                continue;
-            }
-            Err(e) => return Err(e),
+        // One line as bytes, then checked: an invalid line is reported and consumed alone, so
+        // the next line is read and the line numbers stay true.
+        bytes.clear();
+        if input.read_until(b'\n', &mut bytes)? == 0 {
+            break;
         }
         n += 1;
-        let Some(mut toks) = tokens(&line) else {
+        let Ok(line) = std::str::from_utf8(&bytes) else {
+            report_one(
+                &mut bad,
+                &RecordError {
+                    line: n,
+                    field: None,
+                    message: "not valid UTF-8".into(),
+                },
+            );
+            continue;
+        };
+        let Some(mut toks) = tokens(line) else {
             continue;
         };
         if let Err(e) = f(n, &mut toks, bad == 0)? {
@@ -272,4 +269,42 @@ pub fn finish(bad: usize, stopped: &str) -> ExitCode {
         return ExitCode::from(2);
     }
     ExitCode::SUCCESS
+}
+
+/// Checks that the times of timed records increase strictly. `lines` are the records' input
+/// lines (comments and blank lines counted), `times` their times (field 1); the error names the
+/// line of the first time that is not after the one before it.
+pub fn check_increasing(lines: &[usize], times: &[f64]) -> Result<(), RecordError> {
+    for k in 1..times.len().min(lines.len()) {
+        if times[k] <= times[k - 1] {
+            let how = if times[k] == times[k - 1] {
+                "repeats"
+            } else {
+                "comes before"
+            };
+            return Err(RecordError {
+                line: lines[k],
+                field: Some((1, "time")),
+                message: format!(
+                    "time {} {how} the time {} of line {}: times must increase strictly",
+                    times[k],
+                    times[k - 1],
+                    lines[k - 1]
+                ),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// A token as shown in a message: long tokens are cut (a megabyte of garbage is not echoed) and
+/// control characters escaped.
+pub fn shown(tok: &str) -> String {
+    const MAX: usize = 40;
+    let mut s: String = tok.chars().take(MAX).flat_map(char::escape_debug).collect();
+    let n = tok.chars().count();
+    if n > MAX {
+        s.push_str(&format!("... ({n} characters)"));
+    }
+    s
 }

@@ -1,7 +1,9 @@
 //! `rot interpolate`, `rot sample`, `rot mean`: the lecture's uses, from the command line.
 
 use crate::output::{self, Format, Group};
-use crate::records::{RecordError, fail, number, parse_record, read_records, tokens};
+use crate::records::{
+    RecordError, check_increasing, fail, number, parse_record, read_records, tokens,
+};
 use crate::repr::{ReadOptions, Repr, Rot};
 use clap::{Args, ValueEnum};
 use rand::SeedableRng;
@@ -68,6 +70,8 @@ struct Writer {
     out: BufWriter<io::StdoutLock<'static>>,
     values: Vec<f64>,
     ryu: ryu::Buffer,
+    /// Records written so far (for the message of one that cannot be).
+    written: usize,
 }
 
 impl Writer {
@@ -88,6 +92,7 @@ impl Writer {
             out,
             values: Vec::new(),
             ryu: ryu::Buffer::new(),
+            written: 0,
         })
     }
 
@@ -99,6 +104,17 @@ impl Writer {
             rot.write_numbers(r, self.degrees, &mut self.values);
         }
         self.values.extend_from_slice(trail);
+        self.written += 1;
+        if let Err(mut e) = output::check_finite(&self.groups, &self.values) {
+            // Name the record: its number and, for a timed one, its time.
+            e.context = match (self.groups.first(), lead.first()) {
+                (Some(g), Some(t)) if g.name == "t" => {
+                    format!("output record {} (t = {t})", self.written)
+                }
+                _ => format!("output record {}", self.written),
+            };
+            return Err(e.into());
+        }
         output::write_record(
             &mut self.out,
             self.format,
@@ -400,6 +416,16 @@ pub fn mean(a: MeanArgs) -> io::Result<ExitCode> {
             Err(bad) => return Ok(report(&bad, "weights")),
         },
     };
+    if let Some(w) = &weights {
+        if w.len() != rots.len() {
+            // Counted here: the library's count error speaks of numbers.
+            return Ok(fail(format!(
+                "--weights: {} weight(s) for {} rotation(s): give one weight per rotation",
+                w.len(),
+                rots.len()
+            )));
+        }
+    }
     let f = match a.method {
         MeanMethod::Chordal => chordal_mean,
         MeanMethod::Geodesic => geodesic_mean,
@@ -418,13 +444,14 @@ pub fn mean(a: MeanArgs) -> io::Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-/// Timed rotations, or every bad record.
-type Timed = Result<(Vec<f64>, Vec<UnitQuaternion>), Vec<RecordError>>;
+/// Timed rotations with their input lines, or every bad record.
+type Timed = Result<(Vec<usize>, Vec<f64>, Vec<UnitQuaternion>), Vec<RecordError>>;
 
-/// Reads `time` + rotation records.
+/// Reads `time` + rotation records, checking that the times increase strictly (an error names
+/// the line and field).
 fn read_timed(path: Option<&PathBuf>, from: Repr, opts: ReadOptions) -> io::Result<Timed> {
     let mut buf = Vec::new();
-    let r = read_all(path, |line, toks| {
+    let r = read_records(path, |line, toks| {
         let t = number(line, 1, "time", toks.first().copied())?;
         let rot = parse_record(from, line, toks.iter().skip(1).copied(), opts, &mut buf).map_err(
             |mut e| {
@@ -434,7 +461,28 @@ fn read_timed(path: Option<&PathBuf>, from: Repr, opts: ReadOptions) -> io::Resu
         )?;
         Ok((t, rot.quaternion()))
     })?;
-    Ok(r.map(|v| v.into_iter().unzip()))
+    Ok(r.and_then(|v| {
+        let mut lines = Vec::with_capacity(v.len());
+        let mut times = Vec::with_capacity(v.len());
+        let mut qs = Vec::with_capacity(v.len());
+        for (line, (t, q)) in v {
+            lines.push(line);
+            times.push(t);
+            qs.push(q);
+        }
+        check_increasing(&lines, &times).map_err(|e| vec![e])?;
+        Ok((lines, times, qs))
+    }))
+}
+
+/// The smallest number of samples a window of `width` needs, as a message naming the option,
+/// when there are fewer: the library's count error speaks of keyframes.
+fn too_few(n: usize, width: usize, why: &str) -> Option<ExitCode> {
+    (n < width).then(|| {
+        fail(format!(
+            "{why} needs at least {width} samples, got {n}"
+        ))
+    })
 }
 
 fn velocity_frame(f: RateFrame) -> VelocityFrame {
@@ -477,7 +525,12 @@ fn write_rows(
         writeln!(out, "{}", output::csv_header(groups))?;
     }
     let mut ryu = ryu::Buffer::new();
-    for r in rows {
+    for (k, r) in rows.enumerate() {
+        if let Err(mut e) = output::check_finite(groups, &r) {
+            e.context = format!("output record {} (t = {})", k + 1, r[0]);
+            out.flush()?;
+            return Err(e.into());
+        }
         output::write_record(&mut out, format, groups, &r, &mut ryu)?;
     }
     out.flush()
@@ -489,10 +542,19 @@ pub fn differentiate(a: DifferentiateArgs) -> io::Result<ExitCode> {
         degrees: a.degrees,
         orthonormalize: false,
     };
-    let (times, qs) = match read_timed(None, a.from, opts)? {
+    let (_, times, qs) = match read_timed(None, a.from, opts)? {
         Ok(x) => x,
         Err(bad) => return Ok(report(&bad, "samples")),
     };
+    let width = match a.order {
+        2 => 3,
+        4 => 5,
+        k => return Ok(fail(format!("--order {k}: the order is 2 or 4"))),
+    };
+    let why = format!("--order {} (a stencil of {width} samples)", a.order);
+    if let Some(code) = too_few(times.len(), width, &why) {
+        return Ok(code);
+    }
     let w = match rotkit::uses::motion::angular_velocity_from_samples(
         &times,
         &qs,
@@ -571,7 +633,7 @@ pub fn integrate(a: IntegrateArgs) -> io::Result<ExitCode> {
     } else {
         1.0
     };
-    let rows = read_all(None, |line, toks| {
+    let rows = read_records(None, |line, toks| {
         let t = number(line, 1, "time", toks.first().copied())?;
         if toks.len() != 4 {
             return Err(RecordError {
@@ -590,17 +652,18 @@ pub fn integrate(a: IntegrateArgs) -> io::Result<ExitCode> {
         }
         Ok((t, Vector3::from_array(w)))
     })?;
-    let (times, rates): (Vec<f64>, Vec<Vector3>) = match rows {
+    let (lines, (times, rates)): (Vec<usize>, (Vec<f64>, Vec<Vector3>)) = match rows {
         Ok(r) => r.into_iter().unzip(),
         Err(bad) => return Ok(report(&bad, "samples")),
     };
-    if let Some(i) = (1..times.len()).find(|&i| times[i] <= times[i - 1]) {
-        return Ok(fail(format!(
-            "sample times must be strictly increasing: sample {} has time {}, not after {}",
-            i + 1,
-            times[i],
-            times[i - 1]
-        )));
+    if let Err(e) = check_increasing(&lines, &times) {
+        return Ok(report(&[e], "samples"));
+    }
+    if a.method == IntegrateMethod::Magnus {
+        let why = "--method magnus (rates interpolated through 4 samples)";
+        if let Some(code) = too_few(times.len(), 4, why) {
+            return Ok(code);
+        }
     }
     let frame = velocity_frame(a.frame);
     let qs = match a.method {
@@ -665,10 +728,30 @@ pub fn smooth(a: SmoothArgs) -> io::Result<ExitCode> {
         degrees: a.output.degrees,
         orthonormalize: false,
     };
-    let (times, qs) = match read_timed(None, a.from, opts)? {
+    let (_, times, qs) = match read_timed(None, a.from, opts)? {
         Ok(x) => x,
         Err(bad) => return Ok(report(&bad, "samples")),
     };
+    // The window is 2 half-window + 1 samples: a half-window that large cannot fit any input
+    // (and 2 h + 1 would wrap).
+    let Some(width) = a.half_window.checked_mul(2).and_then(|w| w.checked_add(1)) else {
+        return Ok(fail(format!(
+            "--half-window {} is too large: the window of 2 half-window + 1 samples overflows \
+             (the input has {} sample(s))",
+            a.half_window,
+            times.len()
+        )));
+    };
+    if a.degree >= width {
+        return Ok(fail(format!(
+            "--degree {} must be below the window size 2 half-window + 1 = {width}",
+            a.degree
+        )));
+    }
+    let why = format!("--half-window {} (a window of {width})", a.half_window);
+    if let Some(code) = too_few(times.len(), width, &why) {
+        return Ok(code);
+    }
     let s = match rotkit::uses::smooth::smooth(&times, &qs, a.half_window, a.degree) {
         Ok(s) => s,
         Err(e) => return Ok(fail(e)),
@@ -724,6 +807,22 @@ fn read_vectors(p: &PathBuf) -> io::Result<Result<Vec<Vector3>, Vec<RecordError>
         }
         Ok(Vector3::from_array(v))
     })
+}
+
+/// The counts of `rot align`'s files must match: a message that counts vectors (the library's
+/// count error speaks of numbers).
+fn align_counts(a: usize, b: usize, weights: Option<usize>) -> Option<ExitCode> {
+    if a != b {
+        return Some(fail(format!(
+            "--b holds {b} vector(s) but --a holds {a}: give one vector of B per vector of A"
+        )));
+    }
+    match weights {
+        Some(w) if w != a => Some(fail(format!(
+            "--weights holds {w} weight(s) for {a} vector pair(s): give one weight per pair"
+        ))),
+        _ => None,
+    }
 }
 
 /// `rot align`.
