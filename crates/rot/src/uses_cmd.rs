@@ -844,6 +844,9 @@ pub fn align(a: AlignArgs) -> io::Result<ExitCode> {
             Err(bad) => return Ok(report(&bad, "weights")),
         },
     };
+    if let Some(code) = align_counts(va.len(), vb.len(), weights.as_ref().map(Vec::len)) {
+        return Ok(code);
+    }
     let fit = match rotkit::uses::align::align_vectors(&va, &vb, weights.as_deref()) {
         Ok(f) => f,
         Err(e) => return Ok(fail(e)),
