@@ -22,12 +22,22 @@ use std::process::ExitCode;
     about = "Represent rotations: convert between axis-angle, rotation vectors, MRPs, matrices and quaternions.",
     long_about = "Represent rotations: convert between axis-angle, rotation vectors, MRPs, matrices and \
                   quaternions, exactly (every printed number parses back to the same f64).\n\n\
-                  Run `rot` with no arguments for a short tour, `rot convert --help` for the converter."
+                  Run `rot` with no arguments for a short tour, `rot convert --help` for the converter.",
+    after_help = EXIT_HELP
 )]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
 }
+
+/// The exit statuses, shown by `rot --help` (the README has the same table).
+const EXIT_HELP: &str = "\
+Exit status:
+  0  success (also when the reader of the output stops early, as `rot sample ... | head` does)
+  1  a file cannot be read or written: a missing input file, an output in a missing directory,
+     a full disk
+  2  bad input or usage: a bad record (named by line and field), a bad option or argument, data
+     the method rejects, or a result that is not finite (never printed as a number)";
 
 #[derive(Subcommand)]
 enum Command {

@@ -77,7 +77,8 @@ impl From<NotFinite> for io::Error {
 impl NotFinite {
     /// The [`NotFinite`] an I/O error carries, if it is one.
     pub fn of(e: &io::Error) -> Option<&NotFinite> {
-        e.get_ref().and_then(|inner| inner.downcast_ref::<NotFinite>())
+        e.get_ref()
+            .and_then(|inner| inner.downcast_ref::<NotFinite>())
     }
 }
 
@@ -216,4 +217,38 @@ pub fn write_record(
         }
     }
     w.write_all(b"\n")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn non_finite_numbers_are_refused_and_named() {
+        let groups = [
+            Group::new("t", &["t"]),
+            Group::new("quat", &["w", "x", "y", "z"]),
+            Group::new("rate", &["x", "y", "z"]),
+        ];
+        let mut buf = ryu::Buffer::new();
+        for (i, bad) in [(0, f64::NAN), (2, f64::INFINITY), (7, f64::NEG_INFINITY)] {
+            let mut v = vec![0.5, 1.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0];
+            v[i] = bad;
+            for format in [Format::Text, Format::Csv, Format::Json] {
+                let mut out = Vec::new();
+                let e = write_record(&mut out, format, &groups, &v, &mut buf).unwrap_err();
+                assert!(out.is_empty(), "nothing of the record is written");
+                let nf = NotFinite::of(&e).expect("a NotFinite");
+                let field = ["t", "", "quat x", "", "", "", "", "rate z"][i];
+                assert_eq!(nf.field, field);
+                assert!(nf.value.is_nan() == bad.is_nan());
+            }
+        }
+        let mut out = Vec::new();
+        assert!(write_number(&mut out, &mut buf, f64::NAN).is_err());
+        assert!(write_number(&mut out, &mut buf, f64::INFINITY).is_err());
+        assert!(out.is_empty());
+        write_number(&mut out, &mut buf, f64::MAX).unwrap();
+        assert_eq!(String::from_utf8(out).unwrap(), "1.7976931348623157e308");
+    }
 }

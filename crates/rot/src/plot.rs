@@ -1349,12 +1349,19 @@ fn path(a: PathArgs) -> io::Result<ExitCode> {
                 Err(e) => return Ok(fail(format!("keyframes: {e}"))),
             };
             // A curve that is not finite somewhere is not drawn (SVG never gets a NaN).
-            if let Some(k) = c.iter().position(|q| !q.to_wxyz().iter().all(|x| x.is_finite())) {
+            if let Some(k) = c
+                .iter()
+                .position(|q| !q.to_wxyz().iter().all(|x| x.is_finite()))
+            {
                 return Ok(fail(format!(
                     "the {} through these keyframes is not finite at t = {} (a numerical failure \
                      for this spacing of the keyframes); nothing was drawn",
-                    if m == PathMethod::Slerp { "slerp" } else { "spline" },
-                    at(k)
+                    if m == PathMethod::Slerp {
+                        "slerp"
+                    } else {
+                        "spline"
+                    },
+                    crate::records::num_text(at(k))
                 )));
             }
             c
@@ -2231,4 +2238,22 @@ fn planar_grid(
 
 fn report(bad: &[RecordError]) -> ExitCode {
     crate::records::report(bad, "input", "no picture was written")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn non_finite_words_are_found() {
+        assert_eq!(non_finite_word("<path d=\"M1,2 L NaN,3\"/>"), Some("NaN"));
+        assert_eq!(non_finite_word("<circle cx=\"-inf\"/>"), Some("inf"));
+        assert_eq!(non_finite_word("<text>infinite info</text> 1e308"), None);
+    }
+
+    #[test]
+    fn huge_angle_labels_are_finite() {
+        assert_eq!(deg(1e308), "1.000e308 rad");
+        assert_eq!(deg(PI), "180°");
+    }
 }

@@ -287,8 +287,8 @@ pub fn check_increasing(lines: &[usize], times: &[f64]) -> Result<(), RecordErro
                 field: Some((1, "time")),
                 message: format!(
                     "time {} {how} the time {} of line {}: times must increase strictly",
-                    times[k],
-                    times[k - 1],
+                    num_text(times[k]),
+                    num_text(times[k - 1]),
                     lines[k - 1]
                 ),
             });
@@ -307,4 +307,15 @@ pub fn shown(tok: &str) -> String {
         s.push_str(&format!("... ({n} characters)"));
     }
     s
+}
+
+/// A number for a message: plain between 1e-4 and 1e6, scientific outside (a time of 1e300
+/// should not print 300 zeros). Exact either way (shortest round trip).
+pub fn num_text(x: f64) -> String {
+    let a = x.abs();
+    if a == 0.0 || (1e-4..1e6).contains(&a) || !a.is_finite() {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
 }

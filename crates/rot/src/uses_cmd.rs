@@ -109,7 +109,11 @@ impl Writer {
             // Name the record: its number and, for a timed one, its time.
             e.context = match (self.groups.first(), lead.first()) {
                 (Some(g), Some(t)) if g.name == "t" => {
-                    format!("output record {} (t = {t})", self.written)
+                    format!(
+                        "output record {} (t = {})",
+                        self.written,
+                        crate::records::num_text(*t)
+                    )
                 }
                 _ => format!("output record {}", self.written),
             };
@@ -478,11 +482,7 @@ fn read_timed(path: Option<&PathBuf>, from: Repr, opts: ReadOptions) -> io::Resu
 /// The smallest number of samples a window of `width` needs, as a message naming the option,
 /// when there are fewer: the library's count error speaks of keyframes.
 fn too_few(n: usize, width: usize, why: &str) -> Option<ExitCode> {
-    (n < width).then(|| {
-        fail(format!(
-            "{why} needs at least {width} samples, got {n}"
-        ))
-    })
+    (n < width).then(|| fail(format!("{why} needs at least {width} samples, got {n}")))
 }
 
 fn velocity_frame(f: RateFrame) -> VelocityFrame {
@@ -527,7 +527,11 @@ fn write_rows(
     let mut ryu = ryu::Buffer::new();
     for (k, r) in rows.enumerate() {
         if let Err(mut e) = output::check_finite(groups, &r) {
-            e.context = format!("output record {} (t = {})", k + 1, r[0]);
+            e.context = format!(
+                "output record {} (t = {})",
+                k + 1,
+                crate::records::num_text(r[0])
+            );
             out.flush()?;
             return Err(e.into());
         }

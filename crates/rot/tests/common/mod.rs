@@ -10,6 +10,19 @@ pub fn rot(args: &[&str], stdin: &str) -> Output {
     rot_in(&std::env::current_dir().unwrap(), args, stdin)
 }
 
+/// Runs `rot ARGS` with raw bytes (perhaps not UTF-8) as its standard input.
+pub fn rot_bytes(args: &[&str], stdin: &[u8]) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_rot"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("rot runs");
+    let _ = child.stdin.take().unwrap().write_all(stdin);
+    child.wait_with_output().unwrap()
+}
+
 /// Runs `rot ARGS` in `dir`.
 pub fn rot_in(dir: &Path, args: &[&str], stdin: &str) -> Output {
     let mut child = Command::new(env!("CARGO_BIN_EXE_rot"))
