@@ -861,7 +861,7 @@ fn bad_input_is_named_by_line_and_field() {
     fails(
         &["path", "--from", "quat"],
         "1 1 0 0 0\n0 0 1 0 0\n",
-        "keyframes:",
+        "line 2, field 1 (time): time 0 comes before the time 1 of line 1",
     );
     fails(
         &["path", "--untimed"],
