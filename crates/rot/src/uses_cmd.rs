@@ -479,8 +479,8 @@ fn read_timed(path: Option<&PathBuf>, from: Repr, opts: ReadOptions) -> io::Resu
     }))
 }
 
-/// The smallest number of samples a window of `width` needs, as a message naming the option,
-/// when there are fewer: the library's count error speaks of keyframes.
+/// The error (exit status 2) when `n` samples are fewer than the `width` that the option
+/// described by `why` needs; counted here because the library's count error speaks of keyframes.
 fn too_few(n: usize, width: usize, why: &str) -> Option<ExitCode> {
     (n < width).then(|| fail(format!("{why} needs at least {width} samples, got {n}")))
 }

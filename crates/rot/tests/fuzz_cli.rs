@@ -269,6 +269,8 @@ struct Case {
     out: Out,
     /// For `convert --from quat --to quat` in text: the input quaternions, to check order.
     quats: bool,
+    /// The picture goes to `out.svg`, not stdout.
+    svg_file: bool,
 }
 
 fn s(xs: &[&str]) -> Vec<String> {
@@ -364,11 +366,24 @@ fn case(g: &mut Gen) -> Case {
             if g.chance(0.4) {
                 args.push("--acceleration".into());
             }
+            let mut rows = k;
+            if g.chance(0.3) {
+                let t = g.lines(lines, |g| vec![g.number()]);
+                rows += record_lines(&t).len();
+                files.push(("t.txt", t));
+                args.push("--at-file=t.txt".into());
+            }
             args.extend(s(&["--to", &to_list(g)]));
             output_format(g, &mut args);
-            stdin = g.timed(repr, n, lines);
+            let keys = g.timed(repr, n, lines);
+            if g.chance(0.3) {
+                files.push(("k.txt", keys));
+                args.push("--keyframes=k.txt".into());
+            } else {
+                stdin = keys;
+            }
             out = Out::Records {
-                rows: Some(k),
+                rows: Some(rows),
                 streaming: false,
             };
         }
@@ -405,6 +420,9 @@ fn case(g: &mut Gen) -> Case {
         4 => {
             args = s(&["mean", "--from", repr, "--method"]);
             args.push(g.pick(&["chordal", "geodesic", "median"]).into());
+            if g.chance(0.2) {
+                args.push("--orthonormalize".into());
+            }
             stdin = g.lines(lines, |g| g.record(repr, n));
             if g.chance(0.5) {
                 let w = g.lines(lines, |g| vec![g.number()]);
@@ -586,6 +604,9 @@ fn case(g: &mut Gen) -> Case {
             if method == "none" && g.chance(0.4) {
                 args.push("--untimed".into());
                 stdin = g.lines(lines, |g| g.record(repr, n));
+            } else if g.chance(0.3) {
+                files.push(("k.txt", g.timed(repr, n, lines)));
+                args.push("--keyframes=k.txt".into());
             } else {
                 stdin = g.timed(repr, n, lines);
             }
@@ -595,7 +616,13 @@ fn case(g: &mut Gen) -> Case {
             args = s(&["plot", "samples"]);
             if g.chance(0.3) {
                 args.extend(s(&["--from", repr]));
-                stdin = g.lines(lines, |g| g.record(repr, n));
+                let recs = g.lines(lines, |g| g.record(repr, n));
+                if g.chance(0.5) {
+                    files.push(("s.txt", recs));
+                    args.push("--file=s.txt".into());
+                } else {
+                    stdin = recs;
+                }
             } else {
                 let m = g.pick(&["random", "super-fibonacci", "hopf", "random,hopf"]);
                 args.push(format!("--method={m}"));
@@ -642,6 +669,16 @@ fn case(g: &mut Gen) -> Case {
             out = Out::Prose;
         }
     }
+    let mut svg_file = false;
+    if out == Out::Svg {
+        if degrees && !args.contains(&"--degrees".to_string()) {
+            args.insert(2, "--degrees".into());
+        }
+        if g.chance(0.2) {
+            args.insert(2, "--output=out.svg".into());
+            svg_file = true;
+        }
+    }
     if degrees
         && matches!(
             args.first().map(String::as_str),
@@ -656,6 +693,7 @@ fn case(g: &mut Gen) -> Case {
         files,
         out,
         quats,
+        svg_file,
     }
 }
 
@@ -901,7 +939,16 @@ fn rot_survives_random_command_lines_and_inputs() {
     let mut statuses = [0usize; 3];
     for i in 0..runs {
         let c = case(&mut g);
-        for f in ["a.txt", "b.txt", "w.txt", "shape.txt"] {
+        for f in [
+            "a.txt",
+            "b.txt",
+            "w.txt",
+            "shape.txt",
+            "t.txt",
+            "k.txt",
+            "s.txt",
+            "out.svg",
+        ] {
             let _ = std::fs::remove_file(dir.join(f));
         }
         for (name, bytes) in &c.files {
@@ -909,7 +956,13 @@ fn rot_survives_random_command_lines_and_inputs() {
         }
         let verdict = match run(&dir, &c.args, &c.stdin) {
             None => Err(format!("no exit within {TIMEOUT:?} (a hang)")),
-            Some((code, out, err)) => {
+            Some((code, mut out, err)) => {
+                if c.svg_file {
+                    if !out.is_empty() {
+                        failures.push(format!("run {i}: --output given, yet stdout written"));
+                    }
+                    out = std::fs::read(dir.join("out.svg")).unwrap_or_default();
+                }
                 if let Some(k) = code.filter(|k| (0..3).contains(k)) {
                     statuses[k as usize] += 1;
                 }
