@@ -4,7 +4,7 @@
 //! SVG), exits with a documented status, and never loses or reorders a record: a streaming
 //! command's output is exactly the records before the first bad one, in order.
 //!
-//! The default is a few hundred runs (fast enough for CI). More, or another seed:
+//! The default is 500 runs (about 2 s; fast enough for CI). More, or another seed:
 //!
 //! ```text
 //! ROT_FUZZ_RUNS=20000 ROT_FUZZ_SEED=7 cargo test -p rot --test fuzz_cli -- --nocapture
@@ -840,10 +840,15 @@ fn check(c: &Case, code: Option<i32>, out: &[u8], err: &[u8]) -> Result<(), Stri
         }
         Out::Records { rows, streaming } => {
             let mut lines: Vec<&str> = text.lines().collect();
-            // A CSV header (words, not numbers) comes first.
-            if lines
-                .first()
-                .is_some_and(|l| l.starts_with(|ch: char| ch.is_ascii_alphabetic()))
+            // A CSV header (words, not numbers) comes first; only there is a word allowed.
+            let csv = c
+                .args
+                .windows(2)
+                .any(|w| w[0] == "--format" && w[1] == "csv");
+            if csv
+                && lines
+                    .first()
+                    .is_some_and(|l| l.starts_with(|ch: char| ch.is_ascii_alphabetic()))
             {
                 lines.remove(0);
             }
@@ -922,7 +927,7 @@ fn rot_survives_random_command_lines_and_inputs() {
     let runs: usize = std::env::var("ROT_FUZZ_RUNS")
         .ok()
         .and_then(|s| s.parse().ok())
-        .unwrap_or(300);
+        .unwrap_or(500);
     let seed: u64 = std::env::var("ROT_FUZZ_SEED")
         .ok()
         .and_then(|s| s.parse().ok())
