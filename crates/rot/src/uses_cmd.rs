@@ -414,7 +414,16 @@ pub fn mean(a: MeanArgs) -> io::Result<ExitCode> {
                     message: format!("a weight is one number, got {}", toks.len()),
                 });
             }
-            number(line, 1, "weight", toks.first().copied())
+            let w = number(line, 1, "weight", toks.first().copied())?;
+            // Checked here so that the message names the line (the library's, an index).
+            if w < 0.0 {
+                return Err(RecordError {
+                    line,
+                    field: Some((1, "weight")),
+                    message: format!("weight {w} is negative: weights must be non-negative"),
+                });
+            }
+            Ok(w)
         })? {
             Ok(w) => Some(w),
             Err(bad) => return Ok(report(&bad, "weights")),

@@ -254,6 +254,18 @@ fn count_messages_count_what_was_given() {
     let e = stderr(&o);
     assert_eq!(o.status.code(), Some(2), "{e}");
     assert!(e.contains("2 weight(s) for 1 rotation(s)"), "{e}");
+    write(&d, "neg.txt", "# weights\n1\n-2\n");
+    let o = rot_in(
+        &d,
+        &["mean", "--from", "quat", "--weights", "neg.txt"],
+        "1 0 0 0\n0 1 0 0\n",
+    );
+    let e = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{e}");
+    assert!(
+        e.contains("line 3, field 1 (weight): weight -2 is negative"),
+        "{e}"
+    );
     let o = rot(
         &["smooth", "--from", "quat"],
         "0 1 0 0 0\n1 1 0 0 0\n2 1 0 0 0\n3 1 0 0 0\n",
