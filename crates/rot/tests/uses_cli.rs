@@ -269,7 +269,11 @@ fn mean_methods_weights_and_errors() {
         ],
         input,
     );
-    assert!(stderr(&o).contains("weight 1 is -2"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("line 2, field 1 (weight): weight -2 is negative"),
+        "{}",
+        stderr(&o)
+    );
     std::fs::write(&wfile, "1\n2\n").unwrap();
     let o = rot(
         &[
@@ -282,7 +286,7 @@ fn mean_methods_weights_and_errors() {
         input,
     );
     assert!(
-        stderr(&o).contains("weights needs 3 numbers, got 2"),
+        stderr(&o).contains("2 weight(s) for 3 rotation(s)"),
         "{}",
         stderr(&o)
     );
@@ -386,7 +390,11 @@ fn integrate_and_differentiate_errors() {
         stderr(&o)
     );
     let o = rot(&["integrate"], "0 0 0 1\n0 0 0 1\n1 0 0 1\n2 0 0 1\n");
-    assert!(stderr(&o).contains("strictly increasing"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("line 2, field 1 (time): time 0 repeats the time 0 of line 1"),
+        "{}",
+        stderr(&o)
+    );
     let o = rot(&["integrate", "--initial", "0,0,0,0"], "0 0 0 1\n");
     assert!(stderr(&o).contains("--initial"), "{}", stderr(&o));
     let o = rot(
