@@ -22,12 +22,22 @@ use std::process::ExitCode;
     about = "Represent rotations: convert between axis-angle, rotation vectors, MRPs, matrices and quaternions.",
     long_about = "Represent rotations: convert between axis-angle, rotation vectors, MRPs, matrices and \
                   quaternions, exactly (every printed number parses back to the same f64).\n\n\
-                  Run `rot` with no arguments for a short tour, `rot convert --help` for the converter."
+                  Run `rot` with no arguments for a short tour, `rot convert --help` for the converter.",
+    after_help = EXIT_HELP
 )]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
 }
+
+/// The exit statuses, shown by `rot --help` (the README has the same table).
+const EXIT_HELP: &str = "\
+Exit status:
+  0  success (also when the reader of the output stops early, as `rot sample ... | head` does)
+  1  a file cannot be read or written: a missing input file, an output in a missing directory,
+     a full disk
+  2  bad input or usage: a bad record (named by line and field), a bad option or argument, data
+     the method rejects, or a result that is not finite (never printed as a number)";
 
 #[derive(Subcommand)]
 enum Command {
@@ -152,6 +162,11 @@ fn main() -> ExitCode {
         Ok(code) => code,
         // A closed pipe (`rot ... | head`) is a normal way to stop.
         Err(e) if e.kind() == io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        // A result that cannot be printed (NaN or infinite) is a bad-input error, not I/O.
+        Err(e) if output::NotFinite::of(&e).is_some() => {
+            eprintln!("rot: {e}");
+            ExitCode::from(2)
+        }
         Err(e) => {
             eprintln!("rot: {e}");
             ExitCode::from(1)
@@ -252,6 +267,13 @@ impl Converter {
         self.values.clear();
         for &r in &self.to {
             rot.write_numbers(r, self.degrees, &mut self.values);
+        }
+        if let Err(e) = output::check_finite(&self.groups, &self.values) {
+            return Ok(Err(RecordError {
+                line,
+                field: None,
+                message: e.to_string(),
+            }));
         }
         output::write_record(out, self.format, &self.groups, &self.values, &mut self.ryu)?;
         Ok(Ok(()))
