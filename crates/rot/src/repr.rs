@@ -227,8 +227,8 @@ impl Rot {
             Rot::Quat(q) => q.to_rotation_matrix(),
             Rot::Matrix(r) => *r,
             Rot::AxisAngle(a) => a.to_rotation_matrix(),
-            Rot::Rotvec(v) => Rotation::to_rotation_matrix(v),
-            Rot::Mrp(p) => Rotation::to_rotation_matrix(p),
+            Rot::Rotvec(v) => Rotation::to_rotation_matrix(*v),
+            Rot::Mrp(p) => Rotation::to_rotation_matrix(*p),
             Rot::Euler(e) => e.to_rotation_matrix(),
         }
     }

@@ -93,7 +93,7 @@ impl<T: Real> Matrix3<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn to_rows(&self) -> [[T; 3]; 3] {
+    pub fn to_rows(self) -> [[T; 3]; 3] {
         let [a, b, c] = self.cols;
         [[a.x, b.x, c.x], [a.y, b.y, c.y], [a.z, b.z, c.z]]
     }
@@ -106,7 +106,7 @@ impl<T: Real> Matrix3<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn to_cols(&self) -> [[T; 3]; 3] {
+    pub fn to_cols(self) -> [[T; 3]; 3] {
         [
             self.cols[0].to_array(),
             self.cols[1].to_array(),
@@ -121,7 +121,7 @@ impl<T: Real> Matrix3<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn col(&self, j: usize) -> Vector3<T> {
+    pub fn col(self, j: usize) -> Vector3<T> {
         self.cols[j]
     }
 
@@ -132,7 +132,7 @@ impl<T: Real> Matrix3<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn row(&self, i: usize) -> Vector3<T> {
+    pub fn row(self, i: usize) -> Vector3<T> {
         Vector3::new(self.cols[0][i], self.cols[1][i], self.cols[2][i])
     }
 
@@ -144,7 +144,7 @@ impl<T: Real> Matrix3<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn get(&self, i: usize, j: usize) -> T {
+    pub fn get(self, i: usize, j: usize) -> T {
         self.cols[j][i]
     }
 
@@ -156,7 +156,7 @@ impl<T: Real> Matrix3<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn transpose(&self) -> Self {
+    pub fn transpose(self) -> Self {
         Self::from_cols(self.to_rows())
     }
 
@@ -167,7 +167,7 @@ impl<T: Real> Matrix3<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn determinant(&self) -> T {
+    pub fn determinant(self) -> T {
         self.cols[0].dot(self.cols[1].cross(self.cols[2]))
     }
 
@@ -180,7 +180,7 @@ impl<T: Real> Matrix3<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn cofactor(&self) -> Self {
+    pub fn cofactor(self) -> Self {
         let [a, b, c] = self.cols;
         Self {
             cols: [b.cross(c), c.cross(a), a.cross(b)],
@@ -194,7 +194,7 @@ impl<T: Real> Matrix3<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn frobenius_norm(&self) -> T {
+    pub fn frobenius_norm(self) -> T {
         (self.cols[0].norm_squared() + self.cols[1].norm_squared() + self.cols[2].norm_squared())
             .sqrt()
     }
@@ -207,7 +207,7 @@ impl<T: Real> Matrix3<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn max_abs(&self) -> T {
+    pub fn max_abs(self) -> T {
         self.cols[0]
             .max_abs()
             .max(self.cols[1].max_abs())
@@ -221,7 +221,7 @@ impl<T: Real> Matrix3<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn is_finite(&self) -> bool {
+    pub fn is_finite(self) -> bool {
         self.cols.iter().all(|c| c.is_finite())
     }
 
@@ -232,7 +232,7 @@ impl<T: Real> Matrix3<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn scale(&self, s: T) -> Self {
+    pub fn scale(self, s: T) -> Self {
         Self {
             cols: [self.cols[0] * s, self.cols[1] * s, self.cols[2] * s],
         }
@@ -247,7 +247,7 @@ impl<T: Real> Matrix3<T> {
     /// assert_eq!(n.hat().vee(), n);
     /// ```
     #[must_use]
-    pub fn vee(&self) -> Vector3<T> {
+    pub fn vee(self) -> Vector3<T> {
         // Halve before subtracting: no overflow for entries up to MAX.
         let d = |a: T, b: T| a * T::HALF - b * T::HALF;
         Vector3::new(
@@ -264,7 +264,7 @@ impl<T: Real> Matrix3<T> {
     /// assert_eq!(m.get(0, 0), 1.0f32);
     /// ```
     #[must_use]
-    pub fn cast<U: Real>(&self) -> Matrix3<U> {
+    pub fn cast<U: Real>(self) -> Matrix3<U> {
         Matrix3 {
             cols: [
                 self.cols[0].cast(),

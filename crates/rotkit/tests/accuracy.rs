@@ -580,10 +580,10 @@ impl<T: Real> Source<T> for RotationVector<T> {
         t.add(
             "RotationVector::angle (length, unwrapped; relative)",
             class,
-            scalar_rel_err(RotationVector::angle(self).to_f64(), &norm, eps),
+            scalar_rel_err(RotationVector::angle(*self).to_f64(), &norm, eps),
             self,
         );
-        let direct = RotationVector::to_axis_angle(self);
+        let direct = RotationVector::to_axis_angle(*self);
         if norm.is_zero() {
             t.add(
                 "RotationVector::to_axis_angle (unwrapped; axis, relative angle)",
@@ -875,16 +875,16 @@ impl<T: Real> Rotation<T> for NoisyMatrix<T> {
     fn from_quaternion(_: UnitQuaternion<T>) -> Self {
         unreachable!("only used as an input")
     }
-    fn to_quaternion(&self) -> UnitQuaternion<T> {
+    fn to_quaternion(self) -> UnitQuaternion<T> {
         self.r.to_quaternion()
     }
-    fn inverse(&self) -> Self {
+    fn inverse(self) -> Self {
         unreachable!("only used as an input")
     }
-    fn to_rotation_matrix(&self) -> RotationMatrix<T> {
+    fn to_rotation_matrix(self) -> RotationMatrix<T> {
         self.r
     }
-    fn rotate(&self, p: Vector3<T>) -> Vector3<T> {
+    fn rotate(self, p: Vector3<T>) -> Vector3<T> {
         self.r.rotate(p)
     }
 }
@@ -1040,7 +1040,7 @@ fn pairs_suite<T: Real>(t: &mut Tally, n_random: usize, seed: u64) {
             "RotationMatrix::in_frame",
             class,
             mat_err(
-                f33(&ma.in_frame(&mb)),
+                f33(&ma.in_frame(mb)),
                 &pb.mul(&pa).mul(&pb.transpose()),
                 eps,
             ),
@@ -1050,7 +1050,7 @@ fn pairs_suite<T: Real>(t: &mut Tally, n_random: usize, seed: u64) {
         t.add(
             "RotationMatrix::angle_to",
             class,
-            abs_err(ma.angle_to(&mb).to_f64(), &angle, eps),
+            abs_err(ma.angle_to(mb).to_f64(), &angle, eps),
             &input,
         );
         // The other representations, through the common trait.
@@ -1068,13 +1068,13 @@ fn pair_generic<T: Real, S: Source<T>>(t: &mut Tally, class: Class, a: &Q, b: &Q
     t.add(
         &format!("{}::angle_to", S::NAME),
         class,
-        abs_err(sa.angle_to(&sb).to_f64(), &ea.angle_between(&eb), eps),
+        abs_err(sa.angle_to(sb).to_f64(), &ea.angle_between(&eb), eps),
         &input,
     );
     // The product comes back in S; its coordinates are ill-conditioned relative to the inputs
     // (a small product of two large rotations), so measure the rotation it stands for: the
     // angle between it and the exact product.
-    let err = sa.compose(&sb).exact().angle_between(&ea.mul(&eb)).to_f64() / eps;
+    let err = sa.compose(sb).exact().angle_between(&ea.mul(&eb)).to_f64() / eps;
     t.add(
         &format!("{}::compose (rotation error)", S::NAME),
         class,

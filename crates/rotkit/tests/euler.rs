@@ -350,7 +350,7 @@ fn matrix_input_is_taken_through_the_quaternion() {
     let e = EulerAngles::from_rotation_matrix(&r, "xyz".parse().unwrap());
     assert!((e.angles()[0] - FRAC_PI_2).abs() <= EPS);
     assert!(e.angles()[1].abs() <= EPS && e.angles()[2].abs() <= EPS);
-    assert!(Rotation::angle_to(&e.to_quaternion(), &r.to_quaternion()) <= 4.0 * EPS);
+    assert!(Rotation::angle_to(e.to_quaternion(), r.to_quaternion()) <= 4.0 * EPS);
 }
 
 mod davenport {

@@ -351,7 +351,7 @@ fn check_chain<T: Real>(q: [f64; 4]) -> Result<(), TestCaseError> {
     let e = eps::<T>();
     let q = quat::<T>(q);
     let r = q.to_rotation_matrix();
-    let q_r = UnitQuaternion::from_rotation_matrix(&r);
+    let q_r = UnitQuaternion::from_rotation_matrix(r);
     prop_assert!(
         qdist(q, q_r) <= 8.0 * e,
         "q -> R -> q: {} eps",
@@ -442,7 +442,7 @@ fn check_produced_matrices<T: Real>(
     )?;
     let rv = RotationVector::new(cast3::<T>(rv)).unwrap();
     assert_rotation_matrix(
-        &Rotation::to_rotation_matrix(&rv),
+        &Rotation::to_rotation_matrix(rv),
         16.0,
         "rotation vector to matrix",
     )?;
@@ -451,7 +451,7 @@ fn check_produced_matrices<T: Real>(
     assert_rotation_matrix(&RotationMatrix::from(m), 12.0, "From<Mrp>")?;
     assert_rotation_matrix(&(ra * rb), 20.0, "product")?;
     assert_rotation_matrix(&ra.inverse(), 10.0, "inverse")?;
-    assert_rotation_matrix(&ra.in_frame(&rb), 32.0, "in_frame")?;
+    assert_rotation_matrix(&ra.in_frame(rb), 32.0, "in_frame")?;
     assert_rotation_matrix(&(a * b).to_rotation_matrix(), 20.0, "matrix of a product")?;
     let checked = RotationMatrix::from_rows(ra.to_rows()).unwrap();
     assert_rotation_matrix(&checked, 4.0, "from_rows")?;
@@ -587,9 +587,9 @@ fn check_point_forms<T: Real>((ax, t): ([f64; 3], f64), p: [f64; 3]) -> Result<(
     prop_assert!(d <= 8.0 * e, "length changed by {} eps", d / e);
     // The Rotation trait's rotate is the same for every representation.
     // (Through two conversions and the quaternion: four operations.)
-    let d = vdist(Rotation::rotate(&aa, p), RotationVector::from(aa).rotate(p)) / np;
+    let d = vdist(Rotation::rotate(aa, p), RotationVector::from(aa).rotate(p)) / np;
     prop_assert!(d <= 16.0 * e, "rotation vector: {} eps", d / e);
-    let d = vdist(Rotation::rotate(&aa, p), Mrp::from(aa).rotate(p)) / np;
+    let d = vdist(Rotation::rotate(aa, p), Mrp::from(aa).rotate(p)) / np;
     prop_assert!(d <= 16.0 * e, "MRP: {} eps", d / e);
     // The matrix is the rotation's: its columns are the images of the axes.
     for (j, ej) in [Vector3::X, Vector3::Y, Vector3::Z].into_iter().enumerate() {
@@ -668,8 +668,8 @@ proptest! {
     fn trait_composition_is_associative(a in quat_raw(), b in quat_raw(), c in quat_raw()) {
         fn check<R: Rotation<f64> + From<UnitQuaternion<f64>>>(a: UnitQuaternion<f64>, b: UnitQuaternion<f64>, c: UnitQuaternion<f64>) -> Result<(), TestCaseError> {
             let (ra, rb, rc) = (R::from(a), R::from(b), R::from(c));
-            let left = ra.compose(&rb).compose(&rc);
-            let right = ra.compose(&rb.compose(&rc));
+            let left = ra.compose(rb).compose(rc);
+            let right = ra.compose(rb.compose(rc));
             let d = qdist(left.to_quaternion(), right.to_quaternion());
             prop_assert!(d <= 32.0 * f64::EPSILON, "{} eps", d / f64::EPSILON);
             let d = qdist(left.to_quaternion(), a * b * c);
@@ -697,7 +697,7 @@ proptest! {
         prop_assert_eq!(q.inverse().to_rotation_matrix().matrix(), q.to_rotation_matrix().matrix().transpose());
         fn check<R: Rotation<f64> + core::fmt::Debug>(a: R, p: Vector3<f64>) -> Result<(), TestCaseError> {
             let e = f64::EPSILON;
-            for x in [a.compose(&a.inverse()), a.inverse().compose(&a), a.then(&a.inverse())] {
+            for x in [a.compose(a.inverse()), a.inverse().compose(a), a.then(a.inverse())] {
                 let d = qdist(x.to_quaternion(), UnitQuaternion::identity());
                 prop_assert!(d <= 16.0 * e, "{a:?}: {} eps", d / e);
                 prop_assert!(x.angle() <= 32.0 * e);
@@ -721,10 +721,10 @@ proptest! {
     fn then_is_reversed_product(a in quat_raw(), b in quat_raw(), p in point()) {
         let (a, b) = (quat::<f64>(a), quat::<f64>(b));
         prop_assert_eq!(a.then(b).to_wxyz(), (b * a).to_wxyz());
-        prop_assert_eq!(Rotation::then(&a, &b).to_wxyz(), (b * a).to_wxyz());
+        prop_assert_eq!(Rotation::then(a, b).to_wxyz(), (b * a).to_wxyz());
         let (ra, rb) = (a.to_rotation_matrix(), b.to_rotation_matrix());
-        prop_assert_eq!(ra.then(&rb), rb * ra);
-        prop_assert_eq!(Rotation::then(&ra, &rb), rb * ra);
+        prop_assert_eq!(ra.then(rb), rb * ra);
+        prop_assert_eq!(Rotation::then(ra, rb), rb * ra);
         let mut m = rb;
         m *= ra;
         prop_assert_eq!(m, rb * ra);
@@ -737,7 +737,7 @@ proptest! {
         prop_assert!(d <= 12.0 * f64::EPSILON);
         let aa = AxisAngle::from(a);
         let bb = AxisAngle::from(b);
-        let d = qdist(aa.then(&bb).to_quaternion(), b * a);
+        let d = qdist(aa.then(bb).to_quaternion(), b * a);
         prop_assert!(d <= 24.0 * f64::EPSILON, "axis-angle then: {} eps", d / f64::EPSILON);
     }
 }
@@ -852,7 +852,7 @@ proptest! {
             let r = t.abs() % (2.0 * PI);
             if r > PI { 2.0 * PI - r } else { r }
         };
-        let got = Rotation::angle(&aa);
+        let got = Rotation::angle(aa);
         prop_assert!((got - reduced).abs() <= 8.0 * e * t.abs().max(1e-300), "angle {got} for {t} (expected {reduced})");
     }
 
@@ -870,7 +870,7 @@ proptest! {
         prop_assert!(a.angle_to(a) == 0.0 && a.angle_to(a.negated()) == 0.0);
         let ra = a.to_rotation_matrix();
         let rb = b.to_rotation_matrix();
-        prop_assert!((Rotation::angle_to(&ra, &rb) - t).abs() <= 16.0 * e);
+        prop_assert!((Rotation::angle_to(ra, rb) - t).abs() <= 16.0 * e);
     }
 
     #[test]
@@ -904,7 +904,7 @@ proptest! {
         prop_assert!(d <= 24.0 * e, "quaternion in_frame: {} eps", d / e);
         // The same with matrices, and the two agree.
         let (mb, mab) = (rot_b.to_rotation_matrix(), a_b.to_rotation_matrix());
-        let ma = mb.in_frame(&mab);
+        let ma = mb.in_frame(mab);
         let d = vdist(ma * p, mab * (mb * (mab.inverse() * p))) / vnorm(p);
         prop_assert!(d <= 24.0 * e, "matrix in_frame: {} eps", d / e);
         let d = mdist(&ma, &rot_a.to_rotation_matrix());
@@ -1173,7 +1173,7 @@ proptest! {
 fn axis_angle_to_rotation_vector_is_in_range() {
     let aa = AxisAngle::new(UnitVector3::z_axis(), 5.0);
     let inherent = aa.to_rotation_vector();
-    let via_trait = Rotation::to_rotation_vector(&aa);
+    let via_trait = Rotation::to_rotation_vector(aa);
     assert!(via_trait.vector().norm() <= PI);
     assert!(
         inherent.vector().norm() <= PI,
@@ -1200,5 +1200,5 @@ fn angle_to_never_exceeds_pi() {
     ]);
     let t = a.angle_to(b);
     assert!(t <= PI, "angle_to = {t:?} > pi = {PI:?}");
-    assert!(Rotation::angle_to(&a.to_rotation_matrix(), &b.to_rotation_matrix()) <= PI);
+    assert!(Rotation::angle_to(a.to_rotation_matrix(), b.to_rotation_matrix()) <= PI);
 }

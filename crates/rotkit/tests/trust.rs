@@ -40,7 +40,7 @@ fn quaternion_to_matrix_gives_exact_zeros_and_ones() {
         let r: RotationMatrix = UnitQuaternion::from_wxyz(q).unwrap().into();
         assert_eq!(r.to_rows(), want);
         assert_eq!(
-            Rotation::to_rotation_matrix(&UnitQuaternion::from_wxyz(q).unwrap()).to_rows(),
+            Rotation::to_rotation_matrix(UnitQuaternion::from_wxyz(q).unwrap()).to_rows(),
             want
         );
     }

@@ -28,8 +28,8 @@ impl<T: Real> Displacement2<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
-    pub fn interpolate(&self, other: Self, s: T) -> Self {
-        (other * self.inverse()).powf(s) * *self
+    pub fn interpolate(self, other: Self, s: T) -> Self {
+        (other * self.inverse()).powf(s) * self
     }
 
     /// Interpolation with a chosen origin `O` (the lecture's "obvious idea 2"): the relative
@@ -54,13 +54,13 @@ impl<T: Real> Displacement2<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
-    pub fn interpolate_about(&self, other: Self, s: T, origin: Vector2<T>) -> Self {
+    pub fn interpolate_about(self, other: Self, s: T, origin: Vector2<T>) -> Self {
         let rel = other * self.inverse();
         let [dx, dy, theta] = rel.to_pose_about(origin);
         let r = crate::Rotation2::from_angle(theta * s);
         // Rotate about O by s theta, then translate by s d: t = s d + (I - R) O.
         let step = Self::new(r, Vector2::new(dx, dy) * s + r.one_minus_apply(origin));
-        step * *self
+        step * self
     }
 
     /// Linear interpolation of `(dx, dy, theta)`: the translation moves on a straight line and
@@ -78,7 +78,7 @@ impl<T: Real> Displacement2<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
-    pub fn lerp(&self, other: Self, s: T) -> Self {
+    pub fn lerp(self, other: Self, s: T) -> Self {
         let r = self.rotation().slerp(other.rotation(), s);
         Self::new(r, self.translation().lerp(other.translation(), s))
     }

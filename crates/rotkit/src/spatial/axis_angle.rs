@@ -78,7 +78,7 @@ impl<T: Real> AxisAngle<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub const fn axis(&self) -> Option<UnitVector3<T>> {
+    pub const fn axis(self) -> Option<UnitVector3<T>> {
         self.axis
     }
 
@@ -89,13 +89,13 @@ impl<T: Real> AxisAngle<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub const fn angle(&self) -> T {
+    pub const fn angle(self) -> T {
         self.angle
     }
 
     // (axis or zero, sin(t/2), cos(t/2)): what the Rodrigues kernels take.
     #[inline]
-    fn half_angle(&self) -> (Vector3<T>, T, T) {
+    fn half_angle(self) -> (Vector3<T>, T, T) {
         let n = self.axis.map_or(Vector3::ZERO, UnitVector3::into_inner);
         let (sh, ch) = (self.angle * T::HALF).sin_cos();
         (n, sh, ch)
@@ -114,7 +114,7 @@ impl<T: Real> AxisAngle<T> {
     /// ```
     #[must_use]
     #[inline]
-    pub fn rotate(&self, x: Vector3<T>) -> Vector3<T> {
+    pub fn rotate(self, x: Vector3<T>) -> Vector3<T> {
         let (n, sh, ch) = self.half_angle();
         rodrigues_rotate(n, sh, ch, x)
     }
@@ -131,7 +131,7 @@ impl<T: Real> AxisAngle<T> {
     /// assert!((aa.rotate_decomposed(p) - aa.rotate(p)).norm() < 1e-15);
     /// ```
     #[must_use]
-    pub fn rotate_decomposed(&self, x: Vector3<T>) -> Vector3<T> {
+    pub fn rotate_decomposed(self, x: Vector3<T>) -> Vector3<T> {
         let Some(axis) = self.axis else { return x };
         let (par, perp) = x.decompose(axis);
         let (s, c) = self.angle.sin_cos();
@@ -152,7 +152,7 @@ impl<T: Real> AxisAngle<T> {
     /// ```
     #[must_use]
     #[inline]
-    pub fn to_rotation_matrix(&self) -> RotationMatrix<T> {
+    pub fn to_rotation_matrix(self) -> RotationMatrix<T> {
         let (n, sh, ch) = self.half_angle();
         rodrigues_matrix(n, sh, ch)
     }
@@ -166,7 +166,7 @@ impl<T: Real> AxisAngle<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn to_quaternion(&self) -> UnitQuaternion<T> {
+    pub fn to_quaternion(self) -> UnitQuaternion<T> {
         match self.axis {
             Some(n) => UnitQuaternion::from_axis_angle(n, self.angle),
             None => UnitQuaternion::IDENTITY,
@@ -216,7 +216,7 @@ impl<T: Real> AxisAngle<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn inverse(&self) -> Self {
+    pub fn inverse(self) -> Self {
         Self {
             axis: self.axis,
             angle: -self.angle,
@@ -231,7 +231,7 @@ impl<T: Real> AxisAngle<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn to_rotation_vector(&self) -> crate::RotationVector<T> {
+    pub fn to_rotation_vector(self) -> crate::RotationVector<T> {
         // Through the quaternion, so that the result is wrapped to |v| <= pi like every other
         // conversion (and the `Rotation` trait's method, which this one shadows).
         crate::RotationVector::from_quaternion(self.to_quaternion())

@@ -38,7 +38,7 @@ impl<T: Real> AngularVelocity<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub const fn vector(&self) -> Vector3<T> {
+    pub const fn vector(self) -> Vector3<T> {
         self.0
     }
 
@@ -51,7 +51,7 @@ impl<T: Real> AngularVelocity<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn point_velocity(&self, x: Vector3<T>) -> Vector3<T> {
+    pub fn point_velocity(self, x: Vector3<T>) -> Vector3<T> {
         self.0.cross(x)
     }
 
@@ -64,7 +64,7 @@ impl<T: Real> AngularVelocity<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn displacement(&self, x: Vector3<T>, dt: T) -> Vector3<T> {
+    pub fn displacement(self, x: Vector3<T>, dt: T) -> Vector3<T> {
         self.0.cross(x) * dt
     }
 
@@ -77,7 +77,7 @@ impl<T: Real> AngularVelocity<T> {
     /// assert_eq!(m.get(1, 0), 1e-3);
     /// ```
     #[must_use]
-    pub fn first_order_matrix(&self, dt: T) -> Matrix3<T> {
+    pub fn first_order_matrix(self, dt: T) -> Matrix3<T> {
         Matrix3::IDENTITY + (self.0 * dt).hat()
     }
 
@@ -90,7 +90,7 @@ impl<T: Real> AngularVelocity<T> {
     /// assert!((q.angle() - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
     /// ```
     #[must_use]
-    pub fn rotation_after(&self, dt: T) -> UnitQuaternion<T> {
+    pub fn rotation_after(self, dt: T) -> UnitQuaternion<T> {
         RotationVector::new_unchecked(self.0 * dt).to_quaternion()
     }
 }

@@ -158,7 +158,7 @@ impl<T: Real> RotationMatrix<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn to_rows(&self) -> [[T; 3]; 3] {
+    pub fn to_rows(self) -> [[T; 3]; 3] {
         self.0.to_rows()
     }
 
@@ -169,7 +169,7 @@ impl<T: Real> RotationMatrix<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn to_cols(&self) -> [[T; 3]; 3] {
+    pub fn to_cols(self) -> [[T; 3]; 3] {
         self.0.to_cols()
     }
 
@@ -180,7 +180,7 @@ impl<T: Real> RotationMatrix<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub const fn matrix(&self) -> Matrix3<T> {
+    pub const fn matrix(self) -> Matrix3<T> {
         self.0
     }
 
@@ -191,7 +191,7 @@ impl<T: Real> RotationMatrix<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn get(&self, i: usize, j: usize) -> T {
+    pub fn get(self, i: usize, j: usize) -> T {
         self.0.get(i, j)
     }
 
@@ -204,7 +204,7 @@ impl<T: Real> RotationMatrix<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn inverse(&self) -> Self {
+    pub fn inverse(self) -> Self {
         Self(self.0.transpose())
     }
 
@@ -218,7 +218,7 @@ impl<T: Real> RotationMatrix<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn rotate(&self, p: Vector3<T>) -> Vector3<T> {
+    pub fn rotate(self, p: Vector3<T>) -> Vector3<T> {
         self.0 * p
     }
 
@@ -232,7 +232,7 @@ impl<T: Real> RotationMatrix<T> {
     /// assert!(pts.iter().all(|p| *p == Vector3::Y));
     /// # Ok::<(), rotkit::Error>(())
     /// ```
-    pub fn rotate_slice(&self, points: &mut [Vector3<T>]) {
+    pub fn rotate_slice(self, points: &mut [Vector3<T>]) {
         let m = self.0;
         for p in points.iter_mut() {
             *p = m * *p;
@@ -249,7 +249,7 @@ impl<T: Real> RotationMatrix<T> {
     /// assert_eq!(out[1], Vector3::Y);
     /// # Ok::<(), rotkit::Error>(())
     /// ```
-    pub fn rotate_into(&self, src: &[Vector3<T>], dst: &mut [Vector3<T>]) -> Result<()> {
+    pub fn rotate_into(self, src: &[Vector3<T>], dst: &mut [Vector3<T>]) -> Result<()> {
         if src.len() != dst.len() {
             return Err(Error::WrongLength {
                 what: "output slice",
@@ -275,8 +275,8 @@ impl<T: Real> RotationMatrix<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn then(&self, next: &Self) -> Self {
-        *next * *self
+    pub fn then(self, next: Self) -> Self {
+        next * self
     }
 
     /// The coordinate transform of a rotation (the lecture's `^A R = ^A_B R ^B R ^B_A R`): with
@@ -293,8 +293,8 @@ impl<T: Real> RotationMatrix<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
-    pub fn in_frame(&self, a_b: &Self) -> Self {
-        *a_b * *self * a_b.inverse()
+    pub fn in_frame(self, a_b: Self) -> Self {
+        a_b * self * a_b.inverse()
     }
 
     /// The largest entry of `|R^T R - I|`: how far from orthonormal this matrix is.
@@ -303,7 +303,7 @@ impl<T: Real> RotationMatrix<T> {
     /// assert_eq!(rotkit::RotationMatrix::<f64>::identity().orthonormality_defect(), 0.0);
     /// ```
     #[must_use]
-    pub fn orthonormality_defect(&self) -> T {
+    pub fn orthonormality_defect(self) -> T {
         orthonormality(&self.0).0
     }
 
@@ -315,7 +315,7 @@ impl<T: Real> RotationMatrix<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn to_quaternion(&self) -> UnitQuaternion<T> {
+    pub fn to_quaternion(self) -> UnitQuaternion<T> {
         UnitQuaternion::from_rotation_matrix(self)
     }
 
@@ -329,7 +329,7 @@ impl<T: Real> RotationMatrix<T> {
     /// ```
     #[must_use]
     #[inline]
-    pub fn angle(&self) -> T {
+    pub fn angle(self) -> T {
         self.to_quaternion().angle()
     }
 
@@ -341,7 +341,7 @@ impl<T: Real> RotationMatrix<T> {
     /// assert_eq!(r.get(0, 0), 1.0f32);
     /// ```
     #[must_use]
-    pub fn cast<U: Real>(&self) -> RotationMatrix<U> {
+    pub fn cast<U: Real>(self) -> RotationMatrix<U> {
         let m = self.0.cast::<U>();
         crate::uses::nearest::nearest_rotation(&m).unwrap_or(RotationMatrix(m))
     }

@@ -52,54 +52,54 @@ pub trait Rotation<T: Real>: Copy + Sized {
     fn from_quaternion(q: UnitQuaternion<T>) -> Self;
     /// The unit quaternion of this rotation (not necessarily canonical).
     #[must_use]
-    fn to_quaternion(&self) -> UnitQuaternion<T>;
+    fn to_quaternion(self) -> UnitQuaternion<T>;
     /// The inverse rotation.
     #[must_use]
-    fn inverse(&self) -> Self;
+    fn inverse(self) -> Self;
 
     /// The rotation matrix.
     #[must_use]
-    fn to_rotation_matrix(&self) -> RotationMatrix<T> {
+    fn to_rotation_matrix(self) -> RotationMatrix<T> {
         self.to_quaternion().to_rotation_matrix()
     }
     /// Axis and angle (angle in `[0, pi]`, no axis at angle 0).
     #[must_use]
-    fn to_axis_angle(&self) -> AxisAngle<T> {
+    fn to_axis_angle(self) -> AxisAngle<T> {
         AxisAngle::from_quaternion(self.to_quaternion())
     }
     /// The rotation vector (`|v| <= pi`).
     #[must_use]
-    fn to_rotation_vector(&self) -> RotationVector<T> {
+    fn to_rotation_vector(self) -> RotationVector<T> {
         RotationVector::from_quaternion(self.to_quaternion())
     }
     /// The modified Rodrigues parameters (`|p| <= 1`).
     #[must_use]
-    fn to_mrp(&self) -> Mrp<T> {
+    fn to_mrp(self) -> Mrp<T> {
         Mrp::from_quaternion(self.to_quaternion())
     }
     /// `self * rhs`: apply `rhs` first, then `self`.
     #[must_use]
-    fn compose(&self, rhs: &Self) -> Self {
+    fn compose(self, rhs: Self) -> Self {
         Self::from_quaternion(self.to_quaternion() * rhs.to_quaternion())
     }
     /// `self` first, then `next`: `next * self`.
     #[must_use]
-    fn then(&self, next: &Self) -> Self {
+    fn then(self, next: Self) -> Self {
         next.compose(self)
     }
     /// Rotates a point (or free vector).
     #[must_use]
-    fn rotate(&self, p: Vector3<T>) -> Vector3<T> {
+    fn rotate(self, p: Vector3<T>) -> Vector3<T> {
         self.to_quaternion().rotate(p)
     }
     /// The rotation angle, in `[0, pi]`.
     #[must_use]
-    fn angle(&self) -> T {
+    fn angle(self) -> T {
         self.to_quaternion().angle()
     }
     /// The angle of the rotation taking `self` to `other`, in `[0, pi]`.
     #[must_use]
-    fn angle_to(&self, other: &Self) -> T {
+    fn angle_to(self, other: Self) -> T {
         self.to_quaternion().angle_to(other.to_quaternion())
     }
 }
@@ -111,17 +111,17 @@ impl<T: Real> Rotation<T> for UnitQuaternion<T> {
     fn from_quaternion(q: UnitQuaternion<T>) -> Self {
         q
     }
-    fn to_quaternion(&self) -> UnitQuaternion<T> {
-        *self
+    fn to_quaternion(self) -> UnitQuaternion<T> {
+        self
     }
-    fn inverse(&self) -> Self {
-        UnitQuaternion::inverse(*self)
+    fn inverse(self) -> Self {
+        UnitQuaternion::inverse(self)
     }
-    fn to_rotation_matrix(&self) -> RotationMatrix<T> {
-        UnitQuaternion::to_rotation_matrix(*self)
+    fn to_rotation_matrix(self) -> RotationMatrix<T> {
+        UnitQuaternion::to_rotation_matrix(self)
     }
-    fn compose(&self, rhs: &Self) -> Self {
-        *self * *rhs
+    fn compose(self, rhs: Self) -> Self {
+        self * rhs
     }
 }
 
@@ -132,19 +132,19 @@ impl<T: Real> Rotation<T> for RotationMatrix<T> {
     fn from_quaternion(q: UnitQuaternion<T>) -> Self {
         q.to_rotation_matrix()
     }
-    fn to_quaternion(&self) -> UnitQuaternion<T> {
+    fn to_quaternion(self) -> UnitQuaternion<T> {
         UnitQuaternion::from_rotation_matrix(self)
     }
-    fn inverse(&self) -> Self {
+    fn inverse(self) -> Self {
         RotationMatrix::inverse(self)
     }
-    fn to_rotation_matrix(&self) -> RotationMatrix<T> {
-        *self
+    fn to_rotation_matrix(self) -> RotationMatrix<T> {
+        self
     }
-    fn compose(&self, rhs: &Self) -> Self {
-        *self * *rhs
+    fn compose(self, rhs: Self) -> Self {
+        self * rhs
     }
-    fn rotate(&self, p: Vector3<T>) -> Vector3<T> {
+    fn rotate(self, p: Vector3<T>) -> Vector3<T> {
         RotationMatrix::rotate(self, p)
     }
 }
@@ -156,20 +156,20 @@ impl<T: Real> Rotation<T> for AxisAngle<T> {
     fn from_quaternion(q: UnitQuaternion<T>) -> Self {
         AxisAngle::from_quaternion(q)
     }
-    fn to_quaternion(&self) -> UnitQuaternion<T> {
+    fn to_quaternion(self) -> UnitQuaternion<T> {
         AxisAngle::to_quaternion(self)
     }
-    fn inverse(&self) -> Self {
+    fn inverse(self) -> Self {
         AxisAngle::inverse(self)
     }
-    fn to_rotation_matrix(&self) -> RotationMatrix<T> {
+    fn to_rotation_matrix(self) -> RotationMatrix<T> {
         AxisAngle::to_rotation_matrix(self)
     }
-    fn to_rotation_vector(&self) -> RotationVector<T> {
+    fn to_rotation_vector(self) -> RotationVector<T> {
         // Direct, but wrapped into |v| <= pi like every other conversion.
         RotationVector::from_quaternion(AxisAngle::to_quaternion(self))
     }
-    fn rotate(&self, p: Vector3<T>) -> Vector3<T> {
+    fn rotate(self, p: Vector3<T>) -> Vector3<T> {
         AxisAngle::rotate(self, p)
     }
 }
@@ -181,22 +181,22 @@ impl<T: Real> Rotation<T> for RotationVector<T> {
     fn from_quaternion(q: UnitQuaternion<T>) -> Self {
         RotationVector::from_quaternion(q)
     }
-    fn to_quaternion(&self) -> UnitQuaternion<T> {
+    fn to_quaternion(self) -> UnitQuaternion<T> {
         RotationVector::to_quaternion(self)
     }
-    fn inverse(&self) -> Self {
+    fn inverse(self) -> Self {
         RotationVector::inverse(self)
     }
-    fn compose(&self, rhs: &Self) -> Self {
-        RotationVector::compose(*self, *rhs)
+    fn compose(self, rhs: Self) -> Self {
+        RotationVector::compose(self, rhs)
     }
     // Straight from the half-angle (|v| to twice the working precision): through a rounded
     // quaternion or a rounded angle the errors would add up past 4 eps.
-    fn to_rotation_matrix(&self) -> RotationMatrix<T> {
+    fn to_rotation_matrix(self) -> RotationMatrix<T> {
         let (n, sh, ch) = self.half_angle();
         axis_angle::rodrigues_matrix(n, sh, ch)
     }
-    fn rotate(&self, p: Vector3<T>) -> Vector3<T> {
+    fn rotate(self, p: Vector3<T>) -> Vector3<T> {
         let (n, sh, ch) = self.half_angle();
         axis_angle::rodrigues_rotate(n, sh, ch, p)
     }
@@ -209,21 +209,21 @@ impl<T: Real> Rotation<T> for Mrp<T> {
     fn from_quaternion(q: UnitQuaternion<T>) -> Self {
         Mrp::from_quaternion(q)
     }
-    fn to_quaternion(&self) -> UnitQuaternion<T> {
+    fn to_quaternion(self) -> UnitQuaternion<T> {
         Mrp::to_quaternion(self)
     }
-    fn inverse(&self) -> Self {
+    fn inverse(self) -> Self {
         Mrp::inverse(self)
     }
-    fn compose(&self, rhs: &Self) -> Self {
-        Mrp::compose(*self, *rhs)
+    fn compose(self, rhs: Self) -> Self {
+        Mrp::compose(self, rhs)
     }
     // Directly (through a rounded quaternion the errors add up past 4 eps).
-    fn to_rotation_matrix(&self) -> RotationMatrix<T> {
+    fn to_rotation_matrix(self) -> RotationMatrix<T> {
         self.rotation_matrix_direct()
             .unwrap_or_else(|| Mrp::to_quaternion(self).to_rotation_matrix())
     }
-    fn rotate(&self, p: Vector3<T>) -> Vector3<T> {
+    fn rotate(self, p: Vector3<T>) -> Vector3<T> {
         let (n, sh, ch) = self.half_angle();
         axis_angle::rodrigues_rotate(n, sh, ch, p)
     }
@@ -239,11 +239,11 @@ macro_rules! convert {
             }
         }
     )+};
-    (@one $r:ident, RotationMatrix) => { Rotation::to_rotation_matrix(&$r) };
-    (@one $r:ident, UnitQuaternion) => { Rotation::to_quaternion(&$r) };
-    (@one $r:ident, AxisAngle) => { Rotation::to_axis_angle(&$r) };
-    (@one $r:ident, RotationVector) => { Rotation::to_rotation_vector(&$r) };
-    (@one $r:ident, Mrp) => { Rotation::to_mrp(&$r) };
+    (@one $r:ident, RotationMatrix) => { Rotation::to_rotation_matrix($r) };
+    (@one $r:ident, UnitQuaternion) => { Rotation::to_quaternion($r) };
+    (@one $r:ident, AxisAngle) => { Rotation::to_axis_angle($r) };
+    (@one $r:ident, RotationVector) => { Rotation::to_rotation_vector($r) };
+    (@one $r:ident, Mrp) => { Rotation::to_mrp($r) };
 }
 convert!(UnitQuaternion => RotationMatrix, AxisAngle, RotationVector, Mrp);
 convert!(RotationMatrix => UnitQuaternion, AxisAngle, RotationVector, Mrp);

@@ -62,7 +62,7 @@ impl<T: Real> Mrp<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub const fn vector(&self) -> Vector3<T> {
+    pub const fn vector(self) -> Vector3<T> {
         self.0
     }
 
@@ -77,7 +77,7 @@ impl<T: Real> Mrp<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
-    pub fn shadow(&self) -> Option<Self> {
+    pub fn shadow(self) -> Option<Self> {
         let n = self.0.norm();
         if n == T::ZERO {
             return None;
@@ -98,7 +98,7 @@ impl<T: Real> Mrp<T> {
     /// ```
     #[must_use]
     #[inline]
-    pub fn to_quaternion(&self) -> UnitQuaternion<T> {
+    pub fn to_quaternion(self) -> UnitQuaternion<T> {
         let Some((n2, n2_lo)) = self.0.norm_squared_dd() else {
             return self.quaternion_scaled();
         };
@@ -172,7 +172,7 @@ impl<T: Real> Mrp<T> {
 
     // (axis p / |p| or zero, sin(t/2), cos(t/2)) with t = 4 atan |p|: what the Rodrigues kernels
     // take, from |p|^2 to twice the working precision as in `to_quaternion`.
-    pub(crate) fn half_angle(&self) -> (Vector3<T>, T, T) {
+    pub(crate) fn half_angle(self) -> (Vector3<T>, T, T) {
         let Some((n2, n2_lo)) = self.0.norm_squared_dd() else {
             let q = self.quaternion_scaled();
             let n = q.vector().norm();
@@ -193,7 +193,7 @@ impl<T: Real> Mrp<T> {
     // p_k^2)`; beyond, `cos t + b p_i^2` with `b = (2 - 2 w^2) / |p|^2`, exact near pi where the
     // other forms lose the digits of `1 - cos t ~ 2`. No division by |p| (its rounding would
     // enter squared).
-    pub(crate) fn rotation_matrix_direct(&self) -> Option<RotationMatrix<T>> {
+    pub(crate) fn rotation_matrix_direct(self) -> Option<RotationMatrix<T>> {
         let (n2, n2_lo) = self.0.norm_squared_dd()?;
         let p = self.0;
         let d = T::ONE + n2;
@@ -226,7 +226,7 @@ impl<T: Real> Mrp<T> {
     // Huge or tiny p, where |p|^2 or its error term over- or underflows: through the short
     // member of {p, shadow}.
     #[cold]
-    fn quaternion_scaled(&self) -> UnitQuaternion<T> {
+    fn quaternion_scaled(self) -> UnitQuaternion<T> {
         // Any |p| > 1 has a finite shadow, shorter than 1.
         let p = match self.shadow() {
             Some(s) if self.0.norm() > T::ONE => s.0,
@@ -265,7 +265,7 @@ impl<T: Real> Mrp<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn inverse(&self) -> Self {
+    pub fn inverse(self) -> Self {
         Self(-self.0)
     }
 }

@@ -534,7 +534,7 @@ impl<T: Real> UnitQuaternion<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn from_rotation_matrix(r: &RotationMatrix<T>) -> Self {
+    pub fn from_rotation_matrix(r: RotationMatrix<T>) -> Self {
         let m = r.to_rows();
         let (m11, m22, m33) = (m[0][0], m[1][1], m[2][2]);
         let one = T::ONE;

@@ -72,7 +72,7 @@ impl<T: Real> RotationVector<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub const fn vector(&self) -> Vector3<T> {
+    pub const fn vector(self) -> Vector3<T> {
         self.0
     }
 
@@ -85,7 +85,7 @@ impl<T: Real> RotationVector<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn angle(&self) -> T {
+    pub fn angle(self) -> T {
         // Rounded to nearest (a plain sqrt of the rounded sum of squares is up to 0.75 eps off).
         self.0.norm_dd().0
     }
@@ -101,7 +101,7 @@ impl<T: Real> RotationVector<T> {
     /// ```
     #[must_use]
     #[inline]
-    pub fn to_quaternion(&self) -> UnitQuaternion<T> {
+    pub fn to_quaternion(self) -> UnitQuaternion<T> {
         // Below |v| = 2 the plain length is accurate enough (its rounding moves the rotation by
         // well under an eps there) and twice as fast; near pi and beyond, where a rounded length
         // is visibly off, the double-length one.
@@ -126,7 +126,7 @@ impl<T: Real> RotationVector<T> {
     // (|v| as hi + lo, sin(|v|/2), cos(|v|/2)). Even a correctly rounded |v| is 1 eps off near
     // pi and the rotation would inherit that: sin and cos of (hi + lo) / 2, to first order in lo,
     // recover it (and stay accurate for |v| beyond pi, where the rotation wraps).
-    fn half_angle_dd(&self) -> (T, T, T, T) {
+    fn half_angle_dd(self) -> (T, T, T, T) {
         let (t, t_lo) = self.0.norm_dd();
         let h = t_lo * T::HALF;
         let (s, c) = (t * T::HALF).sin_cos();
@@ -141,7 +141,7 @@ impl<T: Real> RotationVector<T> {
     }
 
     // (axis v / |v| or zero, sin(|v|/2), cos(|v|/2)): what the Rodrigues kernels take.
-    pub(crate) fn half_angle(&self) -> (Vector3<T>, T, T) {
+    pub(crate) fn half_angle(self) -> (Vector3<T>, T, T) {
         let (t, _, s, c) = self.half_angle_dd();
         if t == T::ZERO {
             return (Vector3::ZERO, T::ZERO, T::ONE);
@@ -213,7 +213,7 @@ impl<T: Real> RotationVector<T> {
     /// ```
     #[must_use]
     #[inline]
-    pub fn to_axis_angle(&self) -> AxisAngle<T> {
+    pub fn to_axis_angle(self) -> AxisAngle<T> {
         match UnitVector3::from_vector(self.0) {
             Ok(n) => AxisAngle::new(n, self.angle()),
             Err(_) => AxisAngle::identity(),
@@ -229,7 +229,7 @@ impl<T: Real> RotationVector<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn inverse(&self) -> Self {
+    pub fn inverse(self) -> Self {
         Self(-self.0)
     }
 }
