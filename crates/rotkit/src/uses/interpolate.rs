@@ -3,7 +3,7 @@
 
 use crate::spatial::euler::VelocityFrame;
 use crate::uses::calculus::{right_jacobian, right_jacobian_inverse, right_jacobian_rate_term};
-use crate::{Matrix3, Real, Result, RotationVector, UnitQuaternion, Vector3};
+use crate::{Error, Matrix3, Real, Result, RotationVector, UnitQuaternion, Vector3};
 
 use alloc::{vec, vec::Vec};
 
@@ -15,6 +15,40 @@ fn log<T: Real>(q: UnitQuaternion<T>) -> Vector3<T> {
     RotationVector::from_quaternion(q).vector()
 }
 
+// `exp(v s 2^k)` for finite `v` and `s`, never NaN. When the angle `|v| |s| 2^k` is finite it is
+// the plain exp. Beyond the float range the half angle `b = |v| s / 2` is formed at `s 2^-j` (the
+// smallest `j` that keeps it finite) and brought back by `j + k` double-angle steps,
+// `sin 2b = 2 sin b cos b`, `cos 2b = (cos b - sin b)(cos b + sin b)`: for one step (all that
+// `powf` and `slerp` need, since there `|v| <= pi`) that is the rotation by the rounded angle as
+// if the exponent range were wider, each step doubling the earlier rounding of the angle.
+fn exp_scaled<T: Real>(v: Vector3<T>, s: T, k: u32) -> UnitQuaternion<T> {
+    if k == 0 {
+        let p = v * s;
+        if p.x.is_finite() && p.y.is_finite() && p.z.is_finite() && p.norm().is_finite() {
+            return exp(p);
+        }
+    }
+    let theta = v.norm();
+    if theta == T::ZERO || !theta.is_finite() || !s.is_finite() {
+        return UnitQuaternion::IDENTITY;
+    }
+    let n = v / theta;
+    let (mut s, mut j) = (s, k);
+    let mut b = theta * T::HALF * s;
+    // Terminates: each pass halves `s`, and `b` is finite once `|s| <= 1`.
+    while !b.is_finite() {
+        s *= T::HALF;
+        j += 1;
+        b = theta * T::HALF * s;
+    }
+    let (mut sn, mut c) = b.sin_cos();
+    for _ in 0..j {
+        (sn, c) = (T::TWO * sn * c, (c - sn) * (c + sn));
+    }
+    UnitQuaternion::new_normalize(c, sn * n.x, sn * n.y, sn * n.z)
+        .unwrap_or(UnitQuaternion::IDENTITY)
+}
+
 impl<T: Real> UnitQuaternion<T> {
     /// Spherical linear interpolation from `self` (`t = 0`) to `other` (`t = 1`) the short way,
     /// at constant angular speed; any `t` (outside `[0, 1]` it extrapolates along the same
@@ -22,7 +56,12 @@ impl<T: Real> UnitQuaternion<T> {
     ///
     /// Computed as `q0 exp(t log(q0^-1 q1))` from the nearer end, with the accurate log and exp
     /// of this crate: no division by `sin` of the angle, so it is as accurate for rotations
-    /// 1e-15 apart as for rotations nearly pi apart, and both endpoints are exact.
+    /// 1e-15 apart as for rotations nearly pi apart, and both endpoints are exact. For any
+    /// finite `t` the result is a finite unit quaternion: when `t` times the angle passes the
+    /// largest float, the half angle is formed at `t / 2` and doubled back (`sin 2b = 2 sin b
+    /// cos b`), which gives the rotation by the rounded angle as if the exponent range were
+    /// wider (an angle rounded to a multiple of a power of two far above 2 pi: a valid rotation,
+    /// not a meaningful one).
     ///
     /// ```
     /// use rotkit::{UnitQuaternion, UnitVector3};
@@ -31,6 +70,7 @@ impl<T: Real> UnitQuaternion<T> {
     /// let m = a.slerp(b, 0.25);
     /// assert!((m.angle() - 0.25).abs() < 1e-16);
     /// assert_eq!(a.slerp(b, 1.0), b);
+    /// assert!(a.slerp(b, 1e308).to_wxyz().iter().all(|x| x.is_finite()));
     /// ```
     #[must_use]
     pub fn slerp(self, other: Self, t: T) -> Self {
@@ -46,14 +86,14 @@ impl<T: Real> UnitQuaternion<T> {
             return other;
         }
         if t <= T::HALF {
-            self * exp(log(self.inverse() * other) * t)
+            self * exp_scaled(log(self.inverse() * other), t, 0)
         } else {
-            other * exp(log(other.inverse() * self) * (T::ONE - t))
+            other * exp_scaled(log(other.inverse() * self), T::ONE - t, 0)
         }
     }
 
     /// Normalised linear interpolation, the short way: cheaper than [`slerp`](Self::slerp),
-    /// the same path, but not at constant speed.
+    /// the same path, but not at constant speed. Finite for every finite `t`.
     ///
     /// ```
     /// use rotkit::{UnitQuaternion, UnitVector3};
@@ -68,7 +108,10 @@ impl<T: Real> UnitQuaternion<T> {
         } else {
             other
         };
-        let s = T::ONE - t;
+        // (1 - t) a + t b, divided by max(1, |t|) (normalisation removes it) so that huge `t`
+        // cannot overflow.
+        let m = T::ONE.max(t.abs());
+        let (s, t) = ((T::ONE - t) / m, t / m);
         let (a, b) = (self.to_wxyz(), other.to_wxyz());
         // With aligned signs the combination has length >= 1/sqrt 2 for t in [0, 1]; outside
         // it cannot vanish either (it is a multiple of q0 only if q1 = q0).
@@ -82,7 +125,9 @@ impl<T: Real> UnitQuaternion<T> {
     }
 
     /// The rotation scaled by `t`: the same axis, `t` times the angle (`q^t = exp(t log q)`,
-    /// with the angle taken in `[0, pi]`).
+    /// with the angle taken in `[0, pi]`, so `q` and `-q` give the same power). For every
+    /// finite `t` the result is a finite unit quaternion (see [`slerp`](Self::slerp) for
+    /// angles beyond the float range).
     ///
     /// ```
     /// use rotkit::{UnitQuaternion, UnitVector3};
@@ -92,7 +137,7 @@ impl<T: Real> UnitQuaternion<T> {
     /// ```
     #[must_use]
     pub fn powf(self, t: T) -> Self {
-        exp(log(self) * t)
+        exp_scaled(log(self), t, 0)
     }
 }
 
@@ -101,6 +146,43 @@ fn segment<T: Real>(times: &[T], t: T) -> usize {
     let n = times.len();
     let i = times.partition_point(|&x| x <= t);
     i.saturating_sub(1).min(n - 2)
+}
+
+// `(b - a) / 2`, finite for any finite `a`, `b` (the full difference overflows for times such as
+// -1e308 and 1e308).
+fn half_diff<T: Real>(a: T, b: T) -> T {
+    let d = b - a;
+    if d.is_finite() {
+        d * T::HALF
+    } else {
+        b * T::HALF - a * T::HALF
+    }
+}
+
+// `(t - a) / (b - a)` without overflow of either difference; infinite only when the true
+// quotient is beyond the float range.
+fn fraction<T: Real>(a: T, b: T, t: T) -> T {
+    let (num, den) = (t - a, b - a);
+    if num.is_finite() && den.is_finite() {
+        num / den
+    } else {
+        half_diff(a, t) / half_diff(a, b)
+    }
+}
+
+// The angular rate `v / (b - a)` of a segment, checked to be finite: the speed needed to turn
+// by `v` in the time step must be a float.
+fn segment_rate<T: Real>(v: Vector3<T>, a: T, b: T) -> Result<Vector3<T>> {
+    let w = (v * T::HALF) / half_diff(a, b);
+    if w.x.is_finite() && w.y.is_finite() && w.z.is_finite() && w.norm().is_finite() {
+        Ok(w)
+    } else {
+        Err(Error::TooLarge {
+            what: "angular rate between keyframes (rad per time unit; the time step is too short for the turn)",
+            value: v.norm().to_f64() / (b.to_f64() - a.to_f64()),
+            limit: T::MAX.to_f64(),
+        })
+    }
 }
 
 /// Piecewise slerp through timed keyframes: constant angular velocity on each segment,
@@ -117,15 +199,21 @@ fn segment<T: Real>(times: &[T], t: T) -> usize {
 pub struct Slerp<T = f64> {
     times: Vec<T>,
     rotations: Vec<UnitQuaternion<T>>,
+    // Body angular rate of each segment.
+    rates: Vec<Vector3<T>>,
 }
 
 impl<T: Real> Slerp<T> {
-    /// Keyframes `(times[i], rotations[i])`; times strictly increasing, at least two.
+    /// Keyframes `(times[i], rotations[i])`; times strictly increasing, at least two. An error
+    /// ([`Error::TooLarge`]) also when a time step is too short for its turn: the angular rate
+    /// would not be a float (a turn of 1 rad in 1e-310 s).
     ///
     /// ```
-    /// use rotkit::{uses::interpolate::Slerp, UnitQuaternion};
+    /// use rotkit::{uses::interpolate::Slerp, UnitQuaternion, UnitVector3};
     /// let q = UnitQuaternion::<f64>::identity();
     /// assert!(Slerp::new(&[0.0, 0.0], &[q, q]).is_err()); // repeated time
+    /// let r = UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), 1.0);
+    /// assert!(Slerp::new(&[0.0, 1e-310], &[q, r]).is_err()); // the rate overflows
     /// ```
     pub fn new(times: &[T], rotations: &[UnitQuaternion<T>]) -> Result<Self> {
         super::check_times(times, rotations.len(), 2)?;
@@ -136,26 +224,37 @@ impl<T: Real> Slerp<T> {
                 r[i] = r[i].negated();
             }
         }
+        let rates = (0..r.len() - 1)
+            .map(|i| segment_rate(log(r[i].inverse() * r[i + 1]), times[i], times[i + 1]))
+            .collect::<Result<Vec<_>>>()?;
         Ok(Self {
             times: times.to_vec(),
             rotations: r,
+            rates,
         })
     }
 
-    /// The rotation at time `t` (beyond the ends, the end segments are extended).
+    /// The rotation at time `t` (beyond the ends, the end segments are extended). Finite for
+    /// every finite `t`, also for times near the float range's ends.
     ///
     /// ```
-    /// use rotkit::{uses::interpolate::Slerp, UnitQuaternion};
-    /// let q = UnitQuaternion::<f64>::identity();
-    /// let s = Slerp::new(&[0.0, 1.0], &[q, q])?;
-    /// assert_eq!(s.rotation(0.3), q);
+    /// use rotkit::{uses::interpolate::Slerp, UnitQuaternion, UnitVector3};
+    /// let keys: [UnitQuaternion; 2] = [UnitQuaternion::identity(), UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 1.0)];
+    /// let s = Slerp::new(&[-1e308, 1e308], &keys)?;
+    /// assert!((s.rotation(0.0).angle() - 0.5).abs() < 1e-15); // the midpoint
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
     pub fn rotation(&self, t: T) -> UnitQuaternion<T> {
         let i = segment(&self.times, t);
-        let u = (t - self.times[i]) / (self.times[i + 1] - self.times[i]);
-        self.rotations[i].slerp(self.rotations[i + 1], u)
+        let (a, b) = (self.times[i], self.times[i + 1]);
+        let u = fraction(a, b, t);
+        if u.is_finite() {
+            self.rotations[i].slerp(self.rotations[i + 1], u)
+        } else {
+            // Far beyond an end: the end segment's rate for the elapsed time (twice its half).
+            self.rotations[i] * exp_scaled(self.rates[i], half_diff(a, t), 1)
+        }
     }
 
     /// The angular velocity at time `t` (constant on each segment; at a keyframe, the one of
@@ -171,26 +270,55 @@ impl<T: Real> Slerp<T> {
     #[must_use]
     pub fn angular_velocity(&self, t: T, frame: VelocityFrame) -> Vector3<T> {
         let i = segment(&self.times, t);
-        let (q0, q1) = (self.rotations[i], self.rotations[i + 1]);
-        let body = log(q0.inverse() * q1) / (self.times[i + 1] - self.times[i]);
+        let body = self.rates[i];
         match frame {
             // The body rate is constant along the segment, and so is R w_b (w_b is the axis).
             VelocityFrame::Body => body,
-            VelocityFrame::Space => q0 * body,
+            VelocityFrame::Space => self.rotations[i] * body,
         }
     }
 }
 
+/// The end conditions of a [`RotationSpline`].
+///
+/// ```
+/// use rotkit::uses::interpolate::{RotationSpline, SplineEnds};
+/// use rotkit::{UnitQuaternion, UnitVector3, VelocityFrame};
+/// let x = UnitVector3::x_axis();
+/// let keys: Vec<UnitQuaternion> = [0.0, 0.5, 1.5].iter().map(|&a| UnitQuaternion::from_axis_angle(x, a)).collect();
+/// let s = RotationSpline::with_ends(&[0.0, 1.0, 2.0], &keys, SplineEnds::Scipy)?;
+/// // scipy's ends: the first rate is that of slerp over the first segment.
+/// assert!((s.angular_velocity(0.0, VelocityFrame::Body).x - 0.5).abs() < 1e-15);
+/// # Ok::<(), rotkit::Error>(())
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum SplineEnds {
+    /// Zero angular acceleration at the first and the last keyframe (the natural cubic
+    /// spline's ends); beyond them the curve continues at constant angular velocity and stays
+    /// C2.
+    #[default]
+    Natural,
+    /// The angular velocity at the first (last) keyframe is that of slerp over the first (last)
+    /// segment, as in scipy's `RotationSpline`: the same curve between the first and the last
+    /// keyframe. Beyond them this spline continues at constant angular velocity (scipy extends
+    /// the end cubics), so it is C1 there.
+    Scipy,
+}
+
 /// A C2 interpolating spline through timed keyframes: continuous rotation, angular rate and
-/// angular acceleration (as scipy's `RotationSpline`).
+/// angular acceleration (the construction of scipy's `RotationSpline`).
 ///
 /// On segment `i`, `R(t) = R_i exp(v_i(t - t_i))` with `v_i` a cubic, `v_i(0) = 0`,
-/// `v_i(dt_i) = log(R_i^-1 R_i+1)`. The body angular velocity is `w = J_r(v) v'`, so given the
-/// rates `w_k` at the keyframes each cubic is a Hermite cubic, and continuity of the angular
-/// acceleration `w' = J_r(v) v'' + (d/dt J_r(v)) v'` at the interior keyframes is a block
-/// tridiagonal system in the rates, solved by a few fixed-point passes on its one nonlinear
-/// term. The ends are natural (zero angular acceleration); beyond them the spline continues at
-/// constant angular velocity, which keeps it C2. Two keyframes give exactly slerp.
+/// `v_i(dt_i) = log(R_i^-1 R_i+1)` (N. Mayorov, "Smooth Attitude Interpolation", 2019, the
+/// note behind scipy's `RotationSpline`:
+/// <https://github.com/scipy/scipy/files/2932755/attitude_interpolation.pdf>). The body
+/// angular velocity is `w = J_r(v) v'`, so given the rates `w_k` at the keyframes each cubic is
+/// a Hermite cubic, and continuity of the angular acceleration `w' = J_r(v) v'' + (d/dt J_r(v))
+/// v'` at the interior keyframes is a block tridiagonal system in the rates, nonlinear through
+/// its last term. It is solved by Newton's method to rounding level (an error if it does not
+/// get there), with each row scaled by its shorter neighbouring time step so that uneven steps
+/// (1 and 1e6, or 1e-300) and any time unit give the same curve. The ends are chosen by
+/// [`SplineEnds`]: natural by default. Two keyframes give exactly slerp.
 ///
 /// ```
 /// use rotkit::{uses::interpolate::RotationSpline, UnitQuaternion, UnitVector3, VelocityFrame};
@@ -205,33 +333,44 @@ impl<T: Real> Slerp<T> {
 #[derive(Clone, Debug)]
 pub struct RotationSpline<T = f64> {
     times: Vec<T>,
+    // The times times `scale` (1, or 1/2 when a time step overflows), and their steps.
+    scale: T,
+    knots: Vec<T>,
+    steps: Vec<T>,
     rotations: Vec<UnitQuaternion<T>>,
-    // Per segment: v(s) = a s^3 + b s^2 + c s.
-    coeffs: Vec<[Vector3<T>; 3]>,
-    // Body rates at the two ends (for extension beyond them).
+    // Per segment, in s = (t - t_i) / dt_i in [0, 1], the Hermite data [d, c, u]:
+    // v(s) = d (3 - 2 s) s^2 + c s (1 - s)^2 - u s^2 (1 - s), with d = v(1), c = v_s(0),
+    // u = v_s(1). The form makes v(1) = d exactly.
+    segments: Vec<[Vector3<T>; 3]>,
+    // Body rates at the two ends (scaled time units) for the extension beyond them.
     rate_first: Vector3<T>,
     rate_last: Vector3<T>,
 }
 
 // 3x3 block tridiagonal solve (block Thomas): lower[k] x[k-1] + diag[k] x[k] + upper[k] x[k+1]
-// = rhs[k]. The system is block diagonally dominant (diagonal 4/dt + 4/dt', off-diagonal
-// 2/dt times near-orthogonal matrices), so no pivoting is needed.
+// = rhs[k]. The scaled C2 system is block diagonally dominant (diagonal 4 (a + b), a, b <= 1
+// and one of them 1; off-diagonal 2 a |J_r| + 2 b |J_r^-1| <= 2 a + pi b), so no pivoting is
+// needed. `None` if a pivot block is singular or anything overflows.
 fn solve_block_tridiagonal<T: Real>(
     lower: &[Matrix3<T>],
     diag: &[Matrix3<T>],
     upper: &[Matrix3<T>],
     rhs: &[Vector3<T>],
-) -> Vec<Vector3<T>> {
+) -> Option<Vec<Vector3<T>>> {
     let n = diag.len();
-    let inv = |m: &Matrix3<T>| m.cofactor().transpose().scale(T::ONE / m.determinant());
+    let inv = |m: &Matrix3<T>| {
+        let det = m.determinant();
+        let i = m.cofactor().transpose().scale(T::ONE / det);
+        (det != T::ZERO && i.max_abs().is_finite()).then_some(i)
+    };
     let mut c = Vec::with_capacity(n);
     let mut d = Vec::with_capacity(n);
-    let mut m_inv = inv(&diag[0]);
+    let mut m_inv = inv(&diag[0])?;
     c.push(m_inv * upper[0]);
     d.push(m_inv * rhs[0]);
     for k in 1..n {
         let m = diag[k] - lower[k] * c[k - 1];
-        m_inv = inv(&m);
+        m_inv = inv(&m)?;
         c.push(m_inv * upper[k]);
         d.push(m_inv * (rhs[k] - lower[k] * d[k - 1]));
     }
@@ -239,11 +378,41 @@ fn solve_block_tridiagonal<T: Real>(
     for k in (0..n - 1).rev() {
         x[k] = x[k] - c[k] * x[k + 1];
     }
-    x
+    x.iter().all(|v| v.max_abs().is_finite()).then_some(x)
 }
 
+// The derivative in `x` of `right_jacobian_rate_term(v, x)`, a quadratic form Q in `x`:
+// by polarisation, D Q(x) e = (Q(x + e) - Q(x - e)) / 2 exactly, taken at |e| = |x|.
+fn rate_term_jacobian<T: Real>(v: Vector3<T>, x: Vector3<T>) -> Matrix3<T> {
+    let s = x.max_abs();
+    if s == T::ZERO {
+        return Matrix3::ZERO;
+    }
+    let col = |e: Vector3<T>| {
+        let e = e * s;
+        (right_jacobian_rate_term(v, x + e) - right_jacobian_rate_term(v, x - e)) * (T::HALF / s)
+    };
+    Matrix3::from_col_vectors(col(Vector3::X), col(Vector3::Y), col(Vector3::Z))
+}
+
+// The Hermite cubic's s^3 and s^2 coefficients, (c - d) + (u - d) and 2 (d - c) + (d - u):
+// differences first, so that a slerp segment (c = u = d) has exactly zero ones.
+fn power_form<T: Real>(d: Vector3<T>, c: Vector3<T>, u: Vector3<T>) -> (Vector3<T>, Vector3<T>) {
+    let (dc, du) = (d - c, d - u);
+    (-(dc + du), dc * T::TWO + du)
+}
+
+fn finite3<T: Real>(v: Vector3<T>) -> bool {
+    v.max_abs().is_finite()
+}
+
+// The Newton iteration cap: from the linear solution it converges quadratically in a handful
+// of steps; 50 without reaching rounding level means it is not converging.
+const NEWTON_CAP: usize = 50;
+
 impl<T: Real> RotationSpline<T> {
-    /// Fits the spline; times strictly increasing, at least two keyframes, all finite.
+    /// Fits the spline with natural ends ([`SplineEnds::Natural`]); times strictly increasing,
+    /// at least two keyframes, all finite. See [`with_ends`](Self::with_ends) for the errors.
     ///
     /// ```
     /// use rotkit::{uses::interpolate::RotationSpline, Error, UnitQuaternion};
@@ -252,119 +421,193 @@ impl<T: Real> RotationSpline<T> {
     /// assert!(matches!(RotationSpline::new(&[1.0], &[q]), Err(Error::TooFewKeyframes { .. })));
     /// ```
     pub fn new(times: &[T], rotations: &[UnitQuaternion<T>]) -> Result<Self> {
+        Self::with_ends(times, rotations, SplineEnds::Natural)
+    }
+
+    /// Fits the spline with the given end conditions. Errors: the keyframe checks of
+    /// [`new`](Self::new); [`Error::TooLarge`] when the curve's angular rate or acceleration
+    /// would not be a float (keyframes too close in time for the turn between them, such as a
+    /// turn of 1 rad in 1e-300 s, whose acceleration is near 1e600); [`Error::NotConverged`] if
+    /// Newton's method on the C2 conditions does not reach rounding level in 50 steps.
+    ///
+    /// ```
+    /// use rotkit::uses::interpolate::{RotationSpline, SplineEnds};
+    /// use rotkit::{Error, UnitQuaternion, UnitVector3};
+    /// let q = UnitQuaternion::<f64>::identity();
+    /// let r = UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), 1.0);
+    /// assert!(RotationSpline::with_ends(&[0.0, 1.0, 900.0], &[q, r, q], SplineEnds::Scipy).is_ok());
+    /// let e = RotationSpline::with_ends(&[0.0, 1e-300, 2e-300], &[q, r, q], SplineEnds::Natural);
+    /// assert!(matches!(e, Err(Error::TooLarge { .. })));
+    /// ```
+    pub fn with_ends(
+        times: &[T],
+        rotations: &[UnitQuaternion<T>],
+        ends: SplineEnds,
+    ) -> Result<Self> {
         super::check_times(times, rotations.len(), 2)?;
         let n = times.len();
+        // A power-of-two time unit in which every step is finite.
+        let all_finite = times.windows(2).all(|w| (w[1] - w[0]).is_finite());
+        let scale = if all_finite { T::ONE } else { T::HALF };
+        let knots: Vec<T> = times.iter().map(|&t| t * scale).collect();
+        let steps: Vec<T> = knots.windows(2).map(|w| w[1] - w[0]).collect();
+        if steps.iter().any(|&h| h <= T::ZERO) {
+            // Halving lost a subnormal step next to a time span beyond the float range.
+            return Err(Error::TooLarge {
+                what: "ratio of the keyframe time span to its shortest step",
+                value: f64::INFINITY,
+                limit: (T::MAX / T::MIN_POSITIVE).to_f64(),
+            });
+        }
         let rot: Vec<UnitQuaternion<T>> = rotations.to_vec();
-        let dt: Vec<T> = times.windows(2).map(|w| w[1] - w[0]).collect();
-        let dth: Vec<Vector3<T>> = (0..n - 1)
+        let d: Vec<Vector3<T>> = (0..n - 1)
             .map(|i| log(rot[i].inverse() * rot[i + 1]))
             .collect();
-        let jr: Vec<Matrix3<T>> = dth.iter().map(|&v| right_jacobian(v)).collect();
-        let jr_inv: Vec<Matrix3<T>> = dth.iter().map(|&v| right_jacobian_inverse(v)).collect();
-        let two = T::TWO;
-        let four = two + two;
-        let six = four + two;
+        // Chord (slerp) rates, checked to be floats.
+        for i in 0..n - 1 {
+            segment_rate(d[i], times[i], times[i + 1])?;
+        }
+        let chord: Vec<Vector3<T>> = (0..n - 1).map(|i| d[i] / steps[i]).collect();
 
-        // Rows: k = 0 (start, natural), 1..n-2 (C2), n-1 (end, natural).
-        let zero = Matrix3::ZERO;
-        let mut lower = vec![zero; n];
-        let mut diag = vec![zero; n];
-        let mut upper = vec![zero; n];
-        let mut base = vec![Vector3::ZERO; n];
-        diag[0] = Matrix3::IDENTITY.scale(four / dt[0]);
-        upper[0] = jr_inv[0].scale(two / dt[0]);
-        base[0] = dth[0] * (six / (dt[0] * dt[0]));
-        for k in 1..n {
-            let (p, dp) = (k - 1, dt[k - 1]);
-            lower[k] = jr[p].scale(two / dp);
-            diag[k] = Matrix3::IDENTITY.scale(four / dp);
-            base[k] = dth[p] * (six / (dp * dp));
-            if k < n - 1 {
-                diag[k] = diag[k] + Matrix3::IDENTITY.scale(four / dt[k]);
-                upper[k] = jr_inv[k].scale(two / dt[k]);
-                base[k] += dth[k] * (six / (dt[k] * dt[k]));
-            }
+        let (w, mut seg) = if n == 2 {
+            // Slerp: v(s) = d s.
+            (vec![chord[0], chord[0]], vec![[d[0], d[0], d[0]]])
+        } else {
+            let w = solve_rates(&steps, &d, &chord, ends)?;
+            let seg = (0..n - 1)
+                .map(|i| {
+                    let c = w[i] * steps[i];
+                    let u = right_jacobian_inverse(d[i]) * w[i + 1] * steps[i];
+                    [d[i], c, u]
+                })
+                .collect::<Vec<_>>();
+            (w, seg)
+        };
+        if ends == SplineEnds::Scipy {
+            // The end rates are the chord rates: the end derivatives are d exactly.
+            seg[0][1] = d[0];
+            seg[n - 2][2] = d[n - 2];
         }
-        // Fixed point on the nonlinear term (d/dt J_r) v' at the end of each segment.
-        let mut rates = solve_block_tridiagonal(&lower, &diag, &upper, &base);
-        let tol = T::EPSILON * T::from_f64(16.0);
-        for _ in 0..50 {
-            let mut rhs = base.clone();
-            for k in 1..n {
-                let u = jr_inv[k - 1] * rates[k];
-                rhs[k] -= right_jacobian_rate_term(dth[k - 1], u);
-            }
-            let next = solve_block_tridiagonal(&lower, &diag, &upper, &rhs);
-            let scale = next
-                .iter()
-                .fold(T::ZERO, |m, r| m.max(r.max_abs()))
-                .max(T::MIN_POSITIVE);
-            let change = next
-                .iter()
-                .zip(&rates)
-                .fold(T::ZERO, |m, (a, b)| m.max((*a - *b).max_abs()));
-            rates = next;
-            if change <= tol * scale {
-                break;
-            }
-        }
-        let coeffs = (0..n - 1)
-            .map(|i| {
-                let (h, c, u, d) = (dt[i], rates[i], jr_inv[i] * rates[i + 1], dth[i]);
-                let three = T::from_f64(3.0);
-                let b = (d * three - c * (two * h) - u * h) / (h * h);
-                let a = (c * h + u * h - d * two) / (h * h * h);
-                [a, b, c]
-            })
-            .collect();
-        Ok(Self {
+        let spline = Self {
             times: times.to_vec(),
+            scale,
+            knots,
+            steps,
             rotations: rot,
-            coeffs,
-            rate_first: rates[0],
-            rate_last: rates[n - 1],
-        })
+            segments: seg,
+            rate_first: w[0],
+            rate_last: w[n - 1],
+        };
+        spline.check_bounds()?;
+        Ok(spline)
     }
 
-    // (R(t), v, v', v'') at time t; beyond the ends a constant-rate extension.
+    // Every rate and acceleration the curve can return is a float. On a segment, in
+    // s = (t - t_i) / dt: |w| <= |v_s| / dt (|J_r| <= 1) and |w'| <= (|v_ss| + |rate term|) /
+    // dt^2, where |rate term| <= f(|v|) |v_s| |v x v_s| with f = |a'| + t |b'| + b < 0.34 at
+    // every angle (J_r = I - a V + b V^2), and |v x v_s| <= 3 (|d x c| + |d x u| + |c x u|) (the
+    // Hermite basis and its derivative are below 1 and 3/2 on [0, 1]). Slerp segments have
+    // v x v_s = 0.
+    fn check_bounds(&self) -> Result<()> {
+        let three = T::from_f64(3.0);
+        let six = three + three;
+        let limit = T::MAX / T::from_f64(64.0);
+        for (i, &[d, c, u]) in self.segments.iter().enumerate() {
+            let h = self.steps[i];
+            let (a3, a2) = power_form(d, c, u);
+            let vs = (a3 * three).max_abs() + (a2 * T::TWO).max_abs() + c.max_abs();
+            let vss = (a3 * six).max_abs() + (a2 * T::TWO).max_abs();
+            let cross = three * (d.cross(c).norm() + d.cross(u).norm() + c.cross(u).norm());
+            let rate = T::TWO * vs / h;
+            let acc = T::TWO * ((vss + vs * cross) / h) / h;
+            let ok = [d, c, u]
+                .iter()
+                .all(|&x| finite3(x) && x.max_abs() <= limit);
+            if !(ok && rate <= limit && acc <= limit) {
+                let s = self.scale.to_f64();
+                return Err(Error::TooLarge {
+                    what: "spline angular acceleration (rad per time unit squared; keyframes too close in time for the turn between them)",
+                    value: ((vss + vs * cross).to_f64() / h.to_f64()) / h.to_f64() * s * s,
+                    limit: limit.to_f64(),
+                });
+            }
+        }
+        if !(finite3(self.rate_first) && finite3(self.rate_last)) {
+            return Err(Error::TooLarge {
+                what: "spline angular rate at an end (rad per time unit)",
+                value: f64::INFINITY,
+                limit: limit.to_f64(),
+            });
+        }
+        Ok(())
+    }
+
+    // (R(t), v, v', v'') at time t (derivatives per unit of the caller's time); beyond the ends
+    // a constant-rate extension.
     fn eval(&self, t: T) -> (UnitQuaternion<T>, Vector3<T>, Vector3<T>, Vector3<T>) {
         let n = self.times.len();
-        let (r0, v, dv, ddv) = if t < self.times[0] {
-            let s = t - self.times[0];
-            (
-                self.rotations[0],
-                self.rate_first * s,
-                self.rate_first,
-                Vector3::ZERO,
-            )
-        } else if t > self.times[n - 1] {
-            let s = t - self.times[n - 1];
-            (
-                self.rotations[n - 1],
-                self.rate_last * s,
-                self.rate_last,
-                Vector3::ZERO,
-            )
+        let p = self.scale;
+        let tp = t * p;
+        if t < self.times[0] || t > self.times[n - 1] {
+            let (k, i, r) = if t < self.times[0] {
+                (0, 0, self.rate_first)
+            } else {
+                (n - 1, n - 2, self.rate_last)
+            };
+            // v = r (t - t_k): as a fraction of the end step first (so that two keyframes give
+            // slerp's extension), else at twice the half elapsed time.
+            let s = fraction(self.knots[k], self.knots[k] + self.steps[i], tp);
+            let e = r * self.steps[i];
+            let v = e * s;
+            let q = if s.is_finite() && finite3(v) && v.norm().is_finite() {
+                self.rotations[k] * exp(v)
+            } else {
+                self.rotations[k] * exp_scaled(r * p, half_diff(self.times[k], t), 1)
+            };
+            // v is parallel to the rate, so J_r(v) r = r: report v = 0 for the Jacobians.
+            return (q, Vector3::ZERO, r * p, Vector3::ZERO);
+        }
+        let i = segment(&self.knots, tp);
+        let h = self.steps[i];
+        // s and r = 1 - s, each from its own time difference: near either end of a long
+        // segment the nearer one is exact, so the curve there moves with the time itself.
+        let (s, r) = if t == self.times[n - 1] {
+            (T::ONE, T::ZERO)
         } else {
-            let i = segment(&self.times, t);
-            let s = t - self.times[i];
-            let [a, b, c] = self.coeffs[i];
-            let three = T::from_f64(3.0);
-            let v = ((a * s + b) * s + c) * s;
-            let dv = (a * (three * s) + b * T::TWO) * s + c;
-            let ddv = a * (three * T::TWO * s) + b * T::TWO;
-            (self.rotations[i], v, dv, ddv)
+            ((tp - self.knots[i]) / h, (self.knots[i + 1] - tp) / h)
         };
-        (r0 * exp(v), v, dv, ddv)
+        let [d, c, u] = self.segments[i];
+        let (two, three, four, six) =
+            (T::TWO, T::from_f64(3.0), T::from_f64(4.0), T::from_f64(6.0));
+        // The Hermite basis and its derivatives in s and r (1 - 3s = r - 2s, 2 - 3s = 2r - s,
+        // 6 - 12s = 6 (r - s), ...).
+        let (v, vs, vss) = if c == d && u == d {
+            (d * s, d, Vector3::ZERO)
+        } else {
+            (
+                d * ((s + three * r) * s * s) + c * (s * r * r) - u * (s * s * r),
+                d * (six * s * r) + c * (r * (r - two * s)) - u * (s * (two * r - s)),
+                d * (six * (r - s)) + c * (two * s - four * r) - u * (two * r - four * s),
+            )
+        };
+        let dv = vs * (p / h);
+        let ddv = (vss * (p / h)) * (p / h);
+        let q = if t == self.times[n - 1] {
+            self.rotations[n - 1]
+        } else {
+            self.rotations[i] * exp(v)
+        };
+        (q, v, dv, ddv)
     }
 
-    /// The rotation at time `t`.
+    /// The rotation at time `t`: each keyframe exactly at its time, and a finite unit
+    /// quaternion for every finite `t`.
     ///
     /// ```
     /// use rotkit::{uses::interpolate::RotationSpline, UnitQuaternion, UnitVector3};
     /// let keys: [UnitQuaternion; 2] = [UnitQuaternion::identity(), UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), 1.0)];
     /// let s = RotationSpline::new(&[0.0, 1.0], &keys)?;
-    /// assert!(s.rotation(1.0).angle_to(keys[1]) < 1e-15);
+    /// assert_eq!(s.rotation(1.0), keys[1]);
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
@@ -423,4 +666,127 @@ impl<T: Real> RotationSpline<T> {
     pub fn times(&self) -> &[T] {
         &self.times
     }
+}
+
+// The body rates at the keyframes (scaled time units): Newton's method on the C2 conditions.
+// Row k, scaled by m = min(dt_k-1, dt_k) with a = m / dt_k-1, b = m / dt_k (a term is absent
+// at an end):
+//   2 a J_r(d_k-1) w_k-1 + 4 (a + b) w_k + 2 b J_r^-1(d_k) w_k+1 - 6 a d_k-1 / dt_k-1
+//     - 6 b d_k / dt_k + rate_term(d_k-1, m J_r^-1(d_k-1) w_k) / m = 0
+// (the acceleration at the end of segment k-1 minus that at the start of segment k, times m;
+// the rate term is quadratic, so m^2 of it is taken inside). Natural ends use rows 0 and n-1
+// as written (zero acceleration); scipy's fix w_0 and w_n-1 at the chord rates.
+fn solve_rates<T: Real>(
+    steps: &[T],
+    d: &[Vector3<T>],
+    chord: &[Vector3<T>],
+    ends: SplineEnds,
+) -> Result<Vec<Vector3<T>>> {
+    let n = steps.len() + 1;
+    let jr: Vec<Matrix3<T>> = d.iter().map(|&v| right_jacobian(v)).collect();
+    let ji: Vec<Matrix3<T>> = d.iter().map(|&v| right_jacobian_inverse(v)).collect();
+    let (first, last) = match ends {
+        SplineEnds::Natural => (0, n - 1),
+        SplineEnds::Scipy => (1, n - 2),
+    };
+    let mut w = vec![Vector3::ZERO; n];
+    if ends == SplineEnds::Scipy {
+        w[0] = chord[0];
+        w[n - 1] = chord[n - 2];
+    }
+    let (two, four, six) = (T::TWO, T::from_f64(4.0), T::from_f64(6.0));
+    // Row weights (a, b, m) of knot k.
+    let weights = |k: usize| -> (T, T, T) {
+        let m = match (k > 0, k < n - 1) {
+            (true, true) => steps[k - 1].min(steps[k]),
+            (true, false) => steps[k - 1],
+            _ => steps[k],
+        };
+        let a = if k > 0 { m / steps[k - 1] } else { T::ZERO };
+        let b = if k < n - 1 { m / steps[k] } else { T::ZERO };
+        (a, b, m)
+    };
+    // The natural size of the rate at knot k, for the convergence test.
+    let size = |k: usize, w: &[Vector3<T>]| -> T {
+        let mut s = w[k].max_abs();
+        if k > 0 {
+            s = s.max(chord[k - 1].max_abs());
+        }
+        if k < n - 1 {
+            s = s.max(chord[k].max_abs());
+        }
+        s
+    };
+    let residual = |k: usize, w: &[Vector3<T>]| -> Vector3<T> {
+        let (a, b, m) = weights(k);
+        let mut f = Vector3::ZERO;
+        if k > 0 {
+            let x = ji[k - 1] * w[k] * m;
+            f += jr[k - 1] * w[k - 1] * (two * a) + w[k] * (four * a) - chord[k - 1] * (six * a)
+                + right_jacobian_rate_term(d[k - 1], x) / m;
+        }
+        if k < n - 1 {
+            f += w[k] * (four * b) + ji[k] * w[k + 1] * (two * b) - chord[k] * (six * b);
+        }
+        f
+    };
+    let rows = last + 1 - first;
+    // Rounding in a residual is a few eps of its largest term, and the diagonally dominant
+    // system amplifies it by at most about 10: a step below 64 eps of the rates' size is at
+    // rounding level. The rate term's rounding grows with the turn on a segment, |x| (in
+    // radians), relative to the rates: up to 64 eps max(1, |x|), where a step that no longer
+    // halves (Newton's steps shrink quadratically) is at rounding level too.
+    let base_tol = T::EPSILON * T::from_f64(64.0);
+    let mut rel = T::MAX;
+    let mut prev = T::MAX;
+    for iteration in 0..NEWTON_CAP {
+        let mut lower = vec![Matrix3::ZERO; rows];
+        let mut diag = vec![Matrix3::ZERO; rows];
+        let mut upper = vec![Matrix3::ZERO; rows];
+        let mut rhs = vec![Vector3::ZERO; rows];
+        for (r, k) in (first..=last).enumerate() {
+            let (a, b, m) = weights(k);
+            diag[r] = Matrix3::IDENTITY.scale(four * (a + b));
+            if k > 0 {
+                lower[r] = jr[k - 1].scale(two * a);
+                let x = ji[k - 1] * w[k] * m;
+                diag[r] = diag[r] + rate_term_jacobian(d[k - 1], x) * ji[k - 1];
+            }
+            if k < n - 1 {
+                upper[r] = ji[k].scale(two * b);
+            }
+            rhs[r] = -residual(k, &w);
+        }
+        let step = solve_block_tridiagonal(&lower, &diag, &upper, &rhs).ok_or(
+            Error::NotConverged {
+                what: "spline angular rates (Newton on the C2 conditions: a singular or overflowing step; the keyframes turn too fast for their time steps)",
+                iterations: iteration + 1,
+                residual: rel.to_f64(),
+            },
+        )?;
+        rel = T::ZERO;
+        let mut turn = T::ONE;
+        for (r, k) in (first..=last).enumerate() {
+            w[k] += step[r];
+            let sz = size(k, &w);
+            let e = step[r].max_abs();
+            rel = rel.max(if e == T::ZERO { T::ZERO } else { e / sz });
+            if k > 0 {
+                turn = turn.max((ji[k - 1] * w[k] * weights(k).2).max_abs());
+            }
+        }
+        if !(w.iter().all(|&x| finite3(x))) {
+            break;
+        }
+        if rel <= T::EPSILON * T::from_f64(4.0) || (rel <= base_tol * turn && rel > prev * T::HALF)
+        {
+            return Ok(w);
+        }
+        prev = rel;
+    }
+    Err(Error::NotConverged {
+        what: "spline angular rates (Newton on the C2 conditions; the keyframes turn too fast for their time steps)",
+        iterations: NEWTON_CAP,
+        residual: rel.to_f64(),
+    })
 }
