@@ -7,7 +7,7 @@ use clap::{Args, ValueEnum};
 use rand::SeedableRng;
 use rand::distr::Distribution;
 use rotkit::uses::average::{chordal_mean, geodesic_mean, median};
-use rotkit::uses::interpolate::{RotationSpline, Slerp};
+use rotkit::uses::interpolate::{RotationSpline, Slerp, SplineEnds};
 use rotkit::uses::sample::{UniformRotation, hopf_grid, super_fibonacci};
 use rotkit::{UnitQuaternion, Vector3, VelocityFrame};
 
@@ -114,8 +114,19 @@ impl Writer {
 pub enum InterpMethod {
     /// Piecewise slerp: constant angular velocity between keyframes.
     Slerp,
-    /// C2 spline: continuous angular rate and acceleration (natural ends).
+    /// C2 spline: continuous angular rate and acceleration (end conditions from --ends).
     Spline,
+}
+
+/// End conditions of the spline.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Ends {
+    /// Zero angular acceleration at the first and last keyframes; C2 also into the
+    /// constant-rate continuation beyond them.
+    Natural,
+    /// scipy's RotationSpline: the end rates are those of slerp over the end segments (the
+    /// same curve as scipy between the first and last keyframes).
+    Scipy,
 }
 
 /// The frame for printed angular rates.
@@ -165,6 +176,10 @@ pub struct InterpolateArgs {
     /// Also print the angular acceleration (spline only), in the --rate frame (body by default).
     #[arg(long)]
     acceleration: bool,
+    /// Spline end conditions (spline only): natural (the default: zero angular acceleration at
+    /// the ends, as before) or scipy (scipy's RotationSpline).
+    #[arg(long, value_enum, value_name = "ENDS")]
+    ends: Option<Ends>,
     #[command(flatten)]
     output: OutputArgs,
 }
@@ -218,10 +233,19 @@ pub fn interpolate(a: InterpolateArgs) -> io::Result<ExitCode> {
             "--acceleration needs --method spline (slerp's is zero inside segments and undefined at keyframes)",
         ));
     }
+    if a.ends.is_some() && a.method != InterpMethod::Spline {
+        return Ok(fail(
+            "--ends needs --method spline (slerp has no end conditions)",
+        ));
+    }
+    let ends = match a.ends {
+        Some(Ends::Scipy) => SplineEnds::Scipy,
+        _ => SplineEnds::Natural,
+    };
     let (kt, kq): (Vec<f64>, Vec<UnitQuaternion>) = keys.into_iter().unzip();
     let curve = match a.method {
         InterpMethod::Slerp => Slerp::new(&kt, &kq).map(Curve::Slerp),
-        InterpMethod::Spline => RotationSpline::new(&kt, &kq).map(Curve::Spline),
+        InterpMethod::Spline => RotationSpline::with_ends(&kt, &kq, ends).map(Curve::Spline),
     };
     let curve = match curve {
         Ok(c) => c,

@@ -488,3 +488,73 @@ fn smooth_and_align() {
     assert!(stderr(&o).contains("cannot open"), "{}", stderr(&o));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn interpolate_spline_uneven_times_and_scipy_ends() {
+    // Issue 10: keyframes at 0, 1, 900 gave NaN at t = 0.5 with the default method.
+    let keys = "0 1 0 0 0\n1 .9 .1 0 0\n900 .8 .2 .1 0\n";
+    let at = [
+        "--at",
+        "0,0.5,1,450,900",
+        "--rate",
+        "body",
+        "--acceleration",
+    ];
+    let mut outs = Vec::new();
+    for ends in [None, Some("natural"), Some("scipy")] {
+        let mut args = vec!["interpolate", "--from", "quat"];
+        args.extend(at);
+        if let Some(e) = ends {
+            args.extend(["--ends", e]);
+        }
+        let o = rot(&args, keys);
+        assert!(o.status.success(), "{ends:?}: {}", stderr(&o));
+        let r = rows(&stdout(&o));
+        assert_eq!(r.len(), 5);
+        // (rot once printed NaN as -2.7e308, so also: a unit quaternion and sane rates.)
+        assert!(r.iter().flatten().all(|x| x.is_finite()), "{ends:?}: {r:?}");
+        assert!(
+            r.iter().all(|row| row[1..5].iter().all(|x| x.abs() <= 1.0)),
+            "{r:?}"
+        );
+        assert!(
+            r.iter().all(|row| row[5..].iter().all(|x| x.abs() < 1e3)),
+            "{r:?}"
+        );
+        outs.push(r);
+    }
+    // Natural is the default; natural ends have zero acceleration at the first keyframe.
+    assert_eq!(outs[0], outs[1]);
+    assert!(
+        outs[1][0][8..11].iter().all(|a| a.abs() < 1e-15),
+        "{:?}",
+        outs[1][0]
+    );
+    // scipy's ends: the first rate is slerp's over the first segment, 2 atan(1/9) about x.
+    let r = &outs[2][0];
+    assert!((r[5] - 2.0 * (1.0f64 / 9.0).atan()).abs() < 1e-15, "{r:?}");
+    assert!(r[6].abs() < 1e-15 && r[7].abs() < 1e-15, "{r:?}");
+    // --ends is a spline option.
+    let o = rot(
+        &[
+            "interpolate",
+            "--from",
+            "quat",
+            "--method",
+            "slerp",
+            "--at",
+            "0.5",
+            "--ends",
+            "scipy",
+        ],
+        keys,
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("--ends needs --method spline"),
+        "{}",
+        stderr(&o)
+    );
+    let o = rot(&["interpolate", "--help"], "");
+    assert!(stdout(&o).contains("--ends"), "{}", stdout(&o));
+}
