@@ -411,8 +411,9 @@ fn segment_size(s: &RotationSpline, k: usize) -> (f64, f64, f64) {
 }
 
 /// Asserts C2 at every interior knot and returns the worst relative jump: relative to the
-/// curve's size on the two segments that meet there, its largest rate `w` and acceleration
-/// (at least `w / dt`, the scale of the terms of the C2 equations).
+/// curve's size on the two segments that meet there, its largest rate `w` and acceleration,
+/// at least the sizes of the acceleration's terms, `w / dt` and `w^2` (a fast spin's body
+/// acceleration is a small difference of the two terms of `J_r v'' + (d/dt J_r) v'`).
 fn assert_c2(s: &RotationSpline, rots: &[UnitQuaternion], rel: f64) -> f64 {
     let times = s.times();
     let mut worst: f64 = 0.0;
@@ -424,7 +425,13 @@ fn assert_c2(s: &RotationSpline, rots: &[UnitQuaternion], rel: f64) -> f64 {
         let (w0, a0, _) = segment_size(s, k - 1);
         let (w1, a1, _) = segment_size(s, k);
         let w_scale = w0.max(w1).max(d0 / h0).max(d1 / h1).max(1e-300);
-        let a_scale = a0.max(a1).max(w0 / h0).max(w1 / h1).max(1e-300);
+        let a_scale = a0
+            .max(a1)
+            .max(w0 / h0)
+            .max(w1 / h1)
+            .max(w0 * w0)
+            .max(w1 * w1)
+            .max(1e-300);
         let (rw, ra) = (dw / w_scale, da / a_scale);
         worst = worst.max(rw).max(ra);
         assert!(
@@ -790,4 +797,41 @@ fn spline_f32_is_c2_to_its_own_precision() {
     for (t, q) in times.iter().zip([q0, q1, q2, q3]) {
         assert!(s.rotation(*t).angle_to(q) <= 4.0 * f32::EPSILON);
     }
+}
+
+#[test]
+fn spline_on_hard_keyframes_is_c2_or_says_it_did_not_converge() {
+    // Steps of 2.5 to pi rad at time steps spread over 1e-4..1e4: every Ok is C2 to 1e-12 and
+    // hits its keyframes; the rest are NotConverged (never NaN, never a silent result).
+    let mut rng = Rng(17);
+    let (mut ok, mut not_converged) = (0, 0);
+    for trial in 0..300 {
+        let n = 3 + trial % 6;
+        let steps: Vec<f64> = (0..n - 1)
+            .map(|_| 10f64.powf(rng.range(-4.0, 4.0)))
+            .collect();
+        let angles: Vec<f64> = (0..n - 1)
+            .map(|_| rng.range(2.5, std::f64::consts::PI))
+            .collect();
+        let (times, rots) = keyframes_with(&mut rng, &steps, &angles);
+        for ends in [SplineEnds::Natural, SplineEnds::Scipy] {
+            match RotationSpline::with_ends(&times, &rots, ends) {
+                Ok(s) => {
+                    ok += 1;
+                    assert_c2(&s, &rots, 1e-12);
+                    for (t, q) in times.iter().zip(&rots) {
+                        assert!(s.rotation(*t).angle_to(*q) <= 4.0 * EPS);
+                    }
+                }
+                Err(Error::NotConverged { .. }) => not_converged += 1,
+                Err(e) => panic!("{times:?}: {e}"),
+            }
+        }
+    }
+    println!("hard keyframes: {ok} C2, {not_converged} not converged");
+    assert!(
+        not_converged * 50 < ok,
+        "{not_converged} of {}",
+        ok + not_converged
+    );
 }

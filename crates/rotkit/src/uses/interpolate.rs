@@ -717,76 +717,118 @@ fn solve_rates<T: Real>(
         }
         s
     };
-    let residual = |k: usize, w: &[Vector3<T>]| -> Vector3<T> {
+    // `mu` scales the nonlinear term (1 for the spline; below 1 on a continuation path).
+    let residual = |k: usize, w: &[Vector3<T>], mu: T| -> Vector3<T> {
         let (a, b, m) = weights(k);
         let mut f = Vector3::ZERO;
         if k > 0 {
             let x = ji[k - 1] * w[k] * m;
             f += jr[k - 1] * w[k - 1] * (two * a) + w[k] * (four * a) - chord[k - 1] * (six * a)
-                + right_jacobian_rate_term(d[k - 1], x) / m;
+                + right_jacobian_rate_term(d[k - 1], x) * (mu / m);
         }
         if k < n - 1 {
             f += w[k] * (four * b) + ji[k] * w[k + 1] * (two * b) - chord[k] * (six * b);
         }
         f
     };
+    // The sum of the sizes of the terms of row k: a residual below a few eps of it is at
+    // rounding level (a backward error).
+    let row_size = |k: usize, w: &[Vector3<T>], mu: T| -> T {
+        let (a, b, m) = weights(k);
+        let mut t = T::ZERO;
+        if k > 0 {
+            let x = ji[k - 1] * w[k] * m;
+            t += (jr[k - 1] * w[k - 1]).max_abs() * (two * a)
+                + w[k].max_abs() * (four * a)
+                + chord[k - 1].max_abs() * (six * a)
+                + right_jacobian_rate_term(d[k - 1], x).max_abs() * (mu / m);
+        }
+        if k < n - 1 {
+            t += w[k].max_abs() * (four * b)
+                + (ji[k] * w[k + 1]).max_abs() * (two * b)
+                + chord[k].max_abs() * (six * b);
+        }
+        t
+    };
     let rows = last + 1 - first;
-    // Rounding in a residual is a few eps of its largest term, and the diagonally dominant
-    // system amplifies it by at most about 10: a step below 64 eps of the rates' size is at
-    // rounding level. The rate term's rounding grows with the turn on a segment, |x| (in
-    // radians), relative to the rates: up to 64 eps max(1, |x|), where a step that no longer
-    // halves (Newton's steps shrink quadratically) is at rounding level too.
+    // Converged: each row's residual within 8 eps of the sum of its terms' sizes (a backward
+    // error at rounding level: the terms are formed to a few eps each). Where a fast turn
+    // |x| (radians) on a segment makes the rate term's rounding larger, a step that no longer
+    // halves (Newton's steps shrink quadratically until rounding stops them) with step and
+    // backward error within 64 eps max(1, |x|) is at rounding level too.
     let base_tol = T::EPSILON * T::from_f64(64.0);
-    let mut rel = T::MAX;
-    let mut prev = T::MAX;
-    for iteration in 0..NEWTON_CAP {
-        let mut lower = vec![Matrix3::ZERO; rows];
-        let mut diag = vec![Matrix3::ZERO; rows];
-        let mut upper = vec![Matrix3::ZERO; rows];
-        let mut rhs = vec![Vector3::ZERO; rows];
-        for (r, k) in (first..=last).enumerate() {
-            let (a, b, m) = weights(k);
-            diag[r] = Matrix3::IDENTITY.scale(four * (a + b));
-            if k > 0 {
-                lower[r] = jr[k - 1].scale(two * a);
-                let x = ji[k - 1] * w[k] * m;
-                diag[r] = diag[r] + rate_term_jacobian(d[k - 1], x) * ji[k - 1];
+    // Newton's method from `w` on the system with the nonlinear term scaled by `mu`; the last
+    // step's size (relative) if it does not reach rounding level.
+    let newton = |mut w: Vec<Vector3<T>>, mu: T| -> core::result::Result<(Vec<Vector3<T>>, T), T> {
+        let mut rel = T::MAX;
+        let mut prev = T::MAX;
+        for _ in 0..NEWTON_CAP {
+            let mut lower = vec![Matrix3::ZERO; rows];
+            let mut diag = vec![Matrix3::ZERO; rows];
+            let mut upper = vec![Matrix3::ZERO; rows];
+            let mut rhs = vec![Vector3::ZERO; rows];
+            for (r, k) in (first..=last).enumerate() {
+                let (a, b, m) = weights(k);
+                diag[r] = Matrix3::IDENTITY.scale(four * (a + b));
+                if k > 0 {
+                    lower[r] = jr[k - 1].scale(two * a);
+                    let x = ji[k - 1] * w[k] * m;
+                    diag[r] = diag[r] + (rate_term_jacobian(d[k - 1], x) * ji[k - 1]).scale(mu);
+                }
+                if k < n - 1 {
+                    upper[r] = ji[k].scale(two * b);
+                }
+                rhs[r] = -residual(k, &w, mu);
             }
-            if k < n - 1 {
-                upper[r] = ji[k].scale(two * b);
+            let Some(step) = solve_block_tridiagonal(&lower, &diag, &upper, &rhs) else {
+                return Err(rel);
+            };
+            rel = T::ZERO;
+            let mut turn = T::ONE;
+            for (r, k) in (first..=last).enumerate() {
+                w[k] += step[r];
+                let sz = size(k, &w);
+                let e = step[r].max_abs();
+                rel = rel.max(if e == T::ZERO { T::ZERO } else { e / sz });
+                if k > 0 {
+                    turn = turn.max((ji[k - 1] * w[k] * weights(k).2).max_abs());
+                }
             }
-            rhs[r] = -residual(k, &w);
-        }
-        let step = solve_block_tridiagonal(&lower, &diag, &upper, &rhs).ok_or(
-            Error::NotConverged {
-                what: "spline angular rates (Newton on the C2 conditions: a singular or overflowing step; the keyframes turn too fast for their time steps)",
-                iterations: iteration + 1,
-                residual: rel.to_f64(),
-            },
-        )?;
-        rel = T::ZERO;
-        let mut turn = T::ONE;
-        for (r, k) in (first..=last).enumerate() {
-            w[k] += step[r];
-            let sz = size(k, &w);
-            let e = step[r].max_abs();
-            rel = rel.max(if e == T::ZERO { T::ZERO } else { e / sz });
-            if k > 0 {
-                turn = turn.max((ji[k - 1] * w[k] * weights(k).2).max_abs());
+            if !(w.iter().all(|&x| finite3(x))) {
+                break;
             }
+            let backward = (first..=last).fold(T::ZERO, |m, k| {
+                let sz = row_size(k, &w, mu);
+                let f = residual(k, &w, mu).max_abs();
+                m.max(if f == T::ZERO { T::ZERO } else { f / sz })
+            });
+            if backward <= T::EPSILON * T::from_f64(8.0)
+                || (rel <= base_tol * turn && rel > prev * T::HALF && backward <= base_tol * turn)
+            {
+                return Ok((w, rel));
+            }
+            prev = rel;
         }
-        if !(w.iter().all(|&x| finite3(x))) {
-            break;
-        }
-        if rel <= T::EPSILON * T::from_f64(4.0) || (rel <= base_tol * turn && rel > prev * T::HALF)
-        {
-            return Ok(w);
-        }
-        prev = rel;
-    }
-    Err(Error::NotConverged {
-        what: "spline angular rates (Newton on the C2 conditions; the keyframes turn too fast for their time steps)",
+        Err(rel)
+    };
+    // From the linear solution; if Newton does not converge from there (a long segment next
+    // to a short one, turning fast), by continuation: the nonlinear term switched on in eight
+    // stages, each started from the last (E. L. Allgower and K. Georg, "Numerical
+    // Continuation Methods", 1990, ch. 1).
+    let failed = |rel: T| Error::NotConverged {
+        what: "spline angular rates (Newton on the C2 conditions, with continuation; the keyframes turn too fast for their time steps)",
         iterations: NEWTON_CAP,
         residual: rel.to_f64(),
-    })
+    };
+    match newton(w.clone(), T::ONE) {
+        Ok((w, _)) => Ok(w),
+        Err(_) => {
+            let stages = 8;
+            for stage in 1..=stages {
+                let mu = T::from_f64(stage as f64 / stages as f64);
+                w = newton(w, mu).map_err(failed)?.0;
+            }
+            Ok(w)
+        }
+    }
 }
