@@ -835,3 +835,31 @@ fn spline_on_hard_keyframes_is_c2_or_says_it_did_not_converge() {
         ok + not_converged
     );
 }
+
+#[test]
+fn spline_over_the_whole_float_range() {
+    // The span 2e308 overflows: the spline works in half the time unit, exactly.
+    let mut rng = Rng(18);
+    let rots = [
+        rng.uniform_quaternion(),
+        rng.uniform_quaternion(),
+        rng.uniform_quaternion(),
+    ];
+    let times = [-1e308, 0.0, 1e308];
+    for ends in [SplineEnds::Natural, SplineEnds::Scipy] {
+        let s = RotationSpline::with_ends(&times, &rots, ends).unwrap();
+        for (t, q) in times.iter().zip(&rots) {
+            assert!(s.rotation(*t).angle_to(*q) <= 4.0 * EPS);
+        }
+        // The same curve as at times -1, 0, 1, at the same fractions.
+        let unit = RotationSpline::with_ends(&[-1.0, 0.0, 1.0], &rots, ends).unwrap();
+        for x in [-0.75, -0.5, 0.25, 0.5, 0.875] {
+            let d = s.rotation(x * 1e308).angle_to(unit.rotation(x));
+            assert!(d <= 1e-13, "{x}: {d:e}");
+        }
+        for t in [f64::MAX, -f64::MAX, 1.5e308] {
+            assert!(finite_unit(s.rotation(t)), "{t}");
+            assert!(finite3(s.angular_acceleration(t, VelocityFrame::Space)));
+        }
+    }
+}

@@ -556,8 +556,22 @@ impl<T: Real> RotationSpline<T> {
             };
             // v = r (t - t_k): as a fraction of the end step first (so that two keyframes give
             // slerp's extension), else at twice the half elapsed time.
-            let s = fraction(self.knots[k], self.knots[k] + self.steps[i], tp);
-            let e = r * self.steps[i];
+            let h = self.steps[i];
+            let s = (tp - self.knots[k]) / h;
+            let s = if s.is_finite() {
+                s
+            } else {
+                half_diff(self.knots[k], tp) / h * T::TWO
+            };
+            // The end derivative in segment units: exactly d for a slerp segment.
+            let [d, c, u] = self.segments[i];
+            let e = if k == 0 {
+                c
+            } else if c == d && u == d {
+                d
+            } else {
+                r * h
+            };
             let v = e * s;
             let q = if s.is_finite() && finite3(v) && v.norm().is_finite() {
                 self.rotations[k] * exp(v)
