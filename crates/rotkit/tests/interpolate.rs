@@ -146,31 +146,17 @@ fn spline_interpolates_and_is_c2_across_knots() {
                 "passes through the keyframes"
             );
         }
-        let h = 1e-7;
-        for &t in &times[1..times.len() - 1] {
-            for frame in [VelocityFrame::Body, VelocityFrame::Space] {
-                let (wl, wr) = (
-                    s.angular_velocity(t - h, frame),
-                    s.angular_velocity(t + h, frame),
-                );
-                let (al, ar) = (
-                    s.angular_acceleration(t - h, frame),
-                    s.angular_acceleration(t + h, frame),
-                );
-                assert!((wl - wr).norm() < 1e-5, "rate jumps at {t}: {wl:?} {wr:?}");
-                assert!(
-                    (al - ar).norm() < 1e-4,
-                    "acceleration jumps at {t}: {al:?} {ar:?}"
-                );
-            }
+        // C2 to 1e-12 relative (this once allowed jumps of 1e-5).
+        assert_c2(&s, &rots, 1e-12);
+        // Natural ends, relative to the end rate over the end step.
+        for (t, h) in [
+            (times[0], times[1] - times[0]),
+            (times[7], times[7] - times[6]),
+        ] {
+            let a = s.angular_acceleration(t, VelocityFrame::Body).norm();
+            let w = s.angular_velocity(t, VelocityFrame::Body).norm();
+            assert!(a <= 1e-12 * w / h, "end {t}: {a:e}");
         }
-        // Natural ends.
-        assert!(s.angular_acceleration(times[0], VelocityFrame::Body).norm() < 1e-9);
-        assert!(
-            s.angular_acceleration(*times.last().unwrap(), VelocityFrame::Body)
-                .norm()
-                < 1e-9
-        );
         // The analytic rate and acceleration are the derivatives of the curve.
         for _ in 0..20 {
             let t = rng.range(times[0], *times.last().unwrap());

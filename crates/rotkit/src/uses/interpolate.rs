@@ -310,7 +310,7 @@ pub enum SplineEnds {
 ///
 /// On segment `i`, `R(t) = R_i exp(v_i(t - t_i))` with `v_i` a cubic, `v_i(0) = 0`,
 /// `v_i(dt_i) = log(R_i^-1 R_i+1)` (N. Mayorov, "Smooth Attitude Interpolation", 2019, the
-/// note behind scipy's `RotationSpline`:
+/// note of scipy's `RotationSpline`, scipy pull request 9831:
 /// <https://github.com/scipy/scipy/files/2932755/attitude_interpolation.pdf>). The body
 /// angular velocity is `w = J_r(v) v'`, so given the rates `w_k` at the keyframes each cubic is
 /// a Hermite cubic, and continuity of the angular acceleration `w' = J_r(v) v'' + (d/dt J_r(v))
