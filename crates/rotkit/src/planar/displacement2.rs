@@ -853,7 +853,7 @@ fn check_homogeneous<T: Real>(rows: [[T; 3]; 3], tolerance: T) -> Result<()> {
         .abs()
         .max(last[1].abs())
         .max((last[2] - T::ONE).abs());
-    if dev > tolerance {
+    if !crate::spatial::matrix::within_tolerance(dev, tolerance)? {
         return Err(Error::NotHomogeneous {
             deviation: dev.to_f64(),
         });

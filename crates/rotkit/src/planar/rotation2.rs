@@ -1,6 +1,6 @@
 //! [`Rotation2`]: planar rotations, as an angle or a unit complex number `cos t + i sin t`.
 
-use crate::spatial::matrix::default_orthonormality_tolerance;
+use crate::spatial::matrix::{default_orthonormality_tolerance, within_tolerance};
 use crate::{Constraint, Error, Real, Result, Vector2};
 use core::ops::{Mul, MulAssign};
 
@@ -509,7 +509,7 @@ pub fn check_orthonormal2<T: Real>(rows: [[T; 2]; 2], tolerance: T) -> Result<()
             },
         );
     }
-    if worst.0 > tolerance || det == T::ZERO {
+    if !within_tolerance(worst.0, tolerance)? || det == T::ZERO {
         return Err(Error::NotOrthonormal {
             deviation: worst.0.to_f64(),
             tolerance: tolerance.to_f64(),

@@ -380,6 +380,18 @@ fn orthonormality<T: Real>(m: &Matrix3<T>) -> (T, Constraint) {
     worst
 }
 
+/// Whether a deviation is within a tolerance, NaN-safe: a NaN tolerance is an error (no
+/// comparison with it means anything), a NaN deviation is never within. The one check of every
+/// matrix constructor with a tolerance (spatial and planar).
+pub(crate) fn within_tolerance<T: Real>(deviation: T, tolerance: T) -> Result<bool> {
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+    let nan = !(tolerance >= T::ZERO || tolerance < T::ZERO);
+    if nan {
+        return Err(Error::NotFinite { what: "tolerance" });
+    }
+    Ok(deviation <= tolerance)
+}
+
 /// Checks the invariant of a rotation matrix: finite, `det > 0`, largest entry of
 /// `|M^T M - I|` at most `tolerance`. Used by the constructors; public for validation of data.
 ///
@@ -399,10 +411,7 @@ pub fn check_orthonormal<T: Real>(m: &Matrix3<T>, tolerance: T) -> Result<()> {
         });
     }
     let (dev, constraint) = orthonormality(m);
-    // NaN-safe: a NaN tolerance or deviation rejects.
-    #[allow(clippy::neg_cmp_op_on_partial_ord)]
-    let out_of_tolerance = !(dev <= tolerance);
-    if out_of_tolerance || det == T::ZERO {
+    if !within_tolerance(dev, tolerance)? || det == T::ZERO {
         return Err(Error::NotOrthonormal {
             deviation: dev.to_f64(),
             tolerance: tolerance.to_f64(),

@@ -1,7 +1,7 @@
 //! Fitting a rotation to data: the rotation between two vectors, and Wahba's problem (aligning
 //! two sets of vectors, as scipy's `align_vectors`).
 
-use crate::uses::eigen::top_eigenvector4;
+use crate::uses::eigen::try_top_eigenvector4;
 use crate::{Error, Matrix3, Real, Result, UnitQuaternion, UnitVector3, Vector3};
 
 // A unit vector perpendicular to `n`: the cross product with the axis least aligned with it.
@@ -157,7 +157,7 @@ pub fn align_vectors<T: Real>(
             km[i + 1][j + 1] = g(i, j) + g(j, i) - if i == j { sigma } else { T::ZERO };
         }
     }
-    let (q, gap) = top_eigenvector4(km);
+    let (q, gap) = try_top_eigenvector4(km)?;
     // Fisher information of the small-angle error: sum w (|a|^2 I - a a^T).
     let mut info = Matrix3::ZERO;
     for (i, ai) in a.iter().enumerate() {

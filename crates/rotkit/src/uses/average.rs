@@ -1,8 +1,8 @@
 //! Averaging rotations (the lecture's list of uses): the chordal L2 mean, the geodesic
 //! (Karcher) mean and the robust L1 (Weiszfeld) median, all weighted.
 
-use crate::uses::eigen::top_eigenvector4;
-use crate::{Error, Real, Result, RotationVector, UnitQuaternion, Vector3};
+use crate::uses::eigen::try_top_eigenvector4;
+use crate::{Error, Matrix3, Real, Result, RotationVector, UnitQuaternion, Vector3};
 use alloc::vec::Vec;
 
 fn log<T: Real>(q: UnitQuaternion<T>) -> Vector3<T> {
@@ -13,14 +13,30 @@ fn exp<T: Real>(v: Vector3<T>) -> UnitQuaternion<T> {
     RotationVector::new_unchecked(v).to_quaternion()
 }
 
-// Validated weights (all 1 when none are given), and their total.
+/// The most Gauss-Newton (geodesic mean) or Weiszfeld (median) steps. Both converge linearly;
+/// a cap that is reached is [`Error::NotConverged`], never a silent result.
+const MAX_ITERATIONS: usize = 1000;
+
+/// The relative eigenvalue gap below which the chordal mean is not unique. The scatter matrix
+/// is summed with compensation, so its entries are within about 5 eps of the exact sums
+/// (independent of the number of rotations) and Jacobi adds a few eps of its norm: the computed
+/// gap of an exact tie stays below 2 (5 + 4) eps < 32 eps (measured: at most 4 eps in f64 and
+/// f32, tests/weights.rs). A smaller gap cannot be told from a tie, and an eigenvector for it
+/// would be rounding noise.
+fn gap_threshold<T: Real>() -> T {
+    T::EPSILON * T::from_f64(32.0)
+}
+
+// Validated weights (all 1 when none are given), scaled by a power of two (exact) so that the
+// largest is in [1, 2): their sum cannot overflow (the order of weights 1e308 and 1e308) and
+// products with them stay in range; and their total.
 fn weights<T: Real>(n: usize, w: Option<&[T]>) -> Result<(Vec<T>, T)> {
     if n == 0 {
         return Err(Error::EmptyInput {
             what: "rotations to average",
         });
     }
-    let w: Vec<T> = match w {
+    let mut w: Vec<T> = match w {
         None => alloc::vec![T::ONE; n],
         Some(w) if w.len() != n => {
             return Err(Error::WrongLength {
@@ -31,30 +47,98 @@ fn weights<T: Real>(n: usize, w: Option<&[T]>) -> Result<(Vec<T>, T)> {
         }
         Some(w) => w.to_vec(),
     };
-    let mut total = T::ZERO;
+    let mut largest = T::ZERO;
     for (i, &x) in w.iter().enumerate() {
-        if !x.is_finite() || x < T::ZERO {
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
+        let bad = !(x.is_finite() && x >= T::ZERO);
+        if bad {
             return Err(Error::BadWeight {
                 index: i,
                 weight: x.to_f64(),
             });
         }
-        total += x;
+        largest = largest.max(x);
     }
-    if total <= T::ZERO || !total.is_finite() {
+    if largest == T::ZERO {
         return Err(Error::ZeroTotalWeight);
     }
+    let scale = largest.pow2_recip();
+    let mut total = T::ZERO;
+    for x in &mut w {
+        *x *= scale;
+        total += *x;
+    }
     Ok((w, total))
+}
+
+// A compensated sum (Neumaier's variant of Kahan's, A. Neumaier, ZAMM 54, 1974): the error is
+// 2 eps of the result plus O(n eps^2) of the terms, whatever the number of terms.
+#[derive(Clone, Copy)]
+struct Sum<T> {
+    s: T,
+    c: T,
+}
+
+impl<T: Real> Sum<T> {
+    const ZERO: Self = Sum {
+        s: T::ZERO,
+        c: T::ZERO,
+    };
+    fn add(&mut self, x: T) {
+        let t = self.s + x;
+        if self.s.abs() >= x.abs() {
+            self.c += (self.s - t) + x;
+        } else {
+            self.c += (x - t) + self.s;
+        }
+        self.s = t;
+    }
+    fn value(self) -> T {
+        self.s + self.c
+    }
+}
+
+// The chordal mean of validated weights.
+fn chordal<T: Real>(
+    rotations: &[UnitQuaternion<T>],
+    w: &[T],
+    total: T,
+) -> Result<UnitQuaternion<T>> {
+    let mut sums = [[Sum::ZERO; 4]; 4];
+    for (q, &wi) in rotations.iter().zip(w) {
+        let a = q.to_wxyz();
+        let wn = wi / total;
+        for i in 0..4 {
+            for j in i..4 {
+                sums[i][j].add(wn * a[i] * a[j]);
+            }
+        }
+    }
+    let mut m = [[T::ZERO; 4]; 4];
+    for i in 0..4 {
+        for j in i..4 {
+            m[i][j] = sums[i][j].value();
+            m[j][i] = m[i][j];
+        }
+    }
+    let (v, gap) = try_top_eigenvector4(m)?;
+    if gap <= gap_threshold() {
+        return Err(Error::MeanNotUnique { gap: gap.to_f64() });
+    }
+    let q = UnitQuaternion::new_normalize(v[0], v[1], v[2], v[3])?;
+    Ok(q.canonical())
 }
 
 /// The chordal L2 mean: the rotation minimising the weighted sum of squared chordal distances
 /// `|R - R_i|_F^2`, which is the eigenvector of the largest eigenvalue of `sum w_i q_i q_i^T`
 /// (Markley, Cheng, Crassidis, Oshman, "Averaging quaternions", J. Guidance 30(4), 2007).
-/// Insensitive to the signs of the `q_i`; canonical output.
+/// Insensitive to the signs of the `q_i`; canonical output. Weights of any finite size work
+/// (they are scaled by the largest before they are summed).
 ///
 /// Errors: no rotations, bad or zero weights, and [`Error::MeanNotUnique`] when the two largest
-/// eigenvalues tie (for example two rotations pi apart): then every rotation on a whole circle
-/// is a mean, and the remedy is to add data or use weights that break the tie.
+/// eigenvalues tie to within rounding (a relative gap of at most 32 eps; for example two
+/// rotations pi apart): then every rotation on a whole circle is a mean, and the remedy is to
+/// add data or use weights that break the tie.
 ///
 /// ```
 /// use rotkit::{uses::average::chordal_mean, UnitQuaternion, UnitVector3};
@@ -69,68 +153,228 @@ pub fn chordal_mean<T: Real>(
     weights_in: Option<&[T]>,
 ) -> Result<UnitQuaternion<T>> {
     let (w, total) = weights(rotations.len(), weights_in)?;
-    let mut m = [[T::ZERO; 4]; 4];
-    for (q, &wi) in rotations.iter().zip(&w) {
-        let a = q.to_wxyz();
-        for i in 0..4 {
-            for j in 0..4 {
-                m[i][j] += wi / total * a[i] * a[j];
-            }
-        }
-    }
-    let (v, gap) = top_eigenvector4(m);
-    if gap <= T::from_f64(1e-12) {
-        return Err(Error::MeanNotUnique { gap: gap.to_f64() });
-    }
-    let q = UnitQuaternion::new_normalize(v[0], v[1], v[2], v[3])?;
-    Ok(q.canonical())
+    chordal(rotations, &w, total)
 }
 
-// Gauss-Newton steps on the tangent space from `start`; `robust` gives Weiszfeld's weights.
-fn tangent_iteration<T: Real>(
+fn renormalize<T: Real>(m: UnitQuaternion<T>) -> Result<UnitQuaternion<T>> {
+    UnitQuaternion::new_normalize(m.w(), m.x(), m.y(), m.z())
+}
+
+// Whether an iteration has settled: the step is within a few times its rounding noise, or has
+// stopped shrinking at the rounding level.
+fn settled<T: Real>(size: T, last: T, noise: T) -> bool {
+    size <= T::from_f64(4.0) * noise || (size >= last && size <= T::from_f64(64.0) * noise)
+}
+
+// The Karcher mean by Gauss-Newton on the tangent space from `start`: m <- m exp(sum w v / W),
+// v = log(m^-1 q) (Hartley et al. 2013, Algorithm 1).
+fn karcher<T: Real>(
     rotations: &[UnitQuaternion<T>],
     w: &[T],
+    total: T,
     start: UnitQuaternion<T>,
-    robust: bool,
 ) -> Result<UnitQuaternion<T>> {
     let mut m = start;
-    let tol = T::EPSILON * T::from_f64(4.0);
-    for _ in 0..500 {
+    let mut last = T::MAX;
+    for _ in 0..MAX_ITERATIONS {
         let mi = m.inverse();
-        let mut num = Vector3::ZERO;
-        let mut den = T::ZERO;
+        let (mut num, mut spread) = (Vector3::ZERO, T::ZERO);
         for (q, &wi) in rotations.iter().zip(w) {
             let v = log(mi * *q);
-            let k = if robust {
-                let d = v.norm();
-                // At a data point Weiszfeld's weight is infinite: skip it (Hartley et al. 2011's
-                // modification), the others pull the estimate off or keep it there.
-                if d <= tol {
-                    continue;
-                }
-                wi / d
-            } else {
-                wi
-            };
-            num += v * k;
-            den += k;
+            num += v * wi;
+            spread += wi * v.norm();
         }
-        if den == T::ZERO {
+        let step = num / total;
+        m = renormalize(m * exp(step))?;
+        // At the solution the computed step is rounding noise: each log is accurate to a few
+        // eps absolute plus about 1.3 eps of its length, so the noise is a few eps times one
+        // plus the weighted mean distance.
+        let size = step.norm();
+        if settled(size, last, T::EPSILON * (T::ONE + spread / total)) {
             return Ok(m.canonical());
         }
-        let step = num / den;
-        m *= exp(step);
-        if step.norm() <= tol {
-            return Ok(m.canonical());
+        last = size;
+    }
+    Err(Error::NotConverged {
+        what: "geodesic mean of rotations (are they spread beyond pi/2 of one another?)",
+        iterations: MAX_ITERATIONS,
+        residual: last.to_f64(),
+    })
+}
+
+// What the median iteration needs at `m`: the pull `sum w u` of the unit directions u to the
+// data (minus the gradient of the cost `sum w d`), Weiszfeld's `S = sum w / d`, the Hessian
+// `H = sum w (1/2) cot(d/2) (I - u u^T)` of the cost (the distance's Hessian on SO(3), which has
+// the curvature of a 3-sphere of radius 2), and the data within rounding of `m`.
+#[derive(Clone, Copy)]
+struct MedianState<T> {
+    pull: Vector3<T>,
+    s: T,
+    hessian: Matrix3<T>,
+    at: T,
+    at_point: UnitQuaternion<T>,
+    // The datum with the largest Weiszfeld weight w / d, and that weight.
+    nearest: usize,
+    nearest_k: T,
+}
+
+fn median_state<T: Real>(
+    rotations: &[UnitQuaternion<T>],
+    w: &[T],
+    m: UnitQuaternion<T>,
+) -> MedianState<T> {
+    let mi = m.inverse();
+    let mut st = MedianState {
+        pull: Vector3::ZERO,
+        s: T::ZERO,
+        hessian: Matrix3::ZERO,
+        at: T::ZERO,
+        at_point: m,
+        nearest: 0,
+        nearest_k: T::ZERO,
+    };
+    for (i, (q, &wi)) in rotations.iter().zip(w).enumerate() {
+        if wi == T::ZERO {
+            continue;
+        }
+        let v = log(mi * *q);
+        let d = v.norm();
+        // m^-1 q is rounded by about 2 eps and its log doubles that: a distance of 8 eps is "at
+        // the data point", where the direction is noise and Weiszfeld's weight infinite.
+        if d <= T::EPSILON * T::from_f64(8.0) {
+            st.at += wi;
+            st.at_point = *q;
+            continue;
+        }
+        let u = v / d;
+        st.pull += u * wi;
+        st.s += wi / d;
+        if wi / d > st.nearest_k {
+            (st.nearest, st.nearest_k) = (i, wi / d);
+        }
+        let (sin, cos) = (d * T::HALF).sin_cos();
+        let c = wi * T::HALF * cos / sin;
+        let outer = Matrix3::from_col_vectors(u * (u.x * c), u * (u.y * c), u * (u.z * c));
+        st.hessian = st.hessian + Matrix3::IDENTITY.scale(c) - outer;
+    }
+    st
+}
+
+// The L1 median from `start`: Newton steps on the cost `sum w d` where the Hessian is positive
+// definite and the step reduces the gradient, Weiszfeld steps `pull / S` (a majorise-minimise
+// step that always descends) otherwise, Vardi and Zhang's rule at data points ("The
+// multivariate L1-median and associated data depth", PNAS 97, 2000). Weiszfeld alone converges
+// linearly, slowly where the data are nearly collinear; the Newton steps finish in a few.
+fn weiszfeld<T: Real>(
+    rotations: &[UnitQuaternion<T>],
+    w: &[T],
+    total: T,
+    start: UnitQuaternion<T>,
+) -> Result<UnitQuaternion<T>> {
+    let mut m = start;
+    let mut last = T::MAX;
+    // The point and its state before a Newton step, to fall back on if the step fails.
+    let mut before: Option<(UnitQuaternion<T>, MedianState<T>)> = None;
+    let mut result = Err(Error::NotConverged {
+        what: "Weiszfeld median of rotations",
+        iterations: MAX_ITERATIONS,
+        residual: 0.0,
+    });
+    for _ in 0..MAX_ITERATIONS {
+        let mut st = median_state(rotations, w, m);
+        let mut newton_allowed = true;
+        if let Some((m0, st0)) = before.take() {
+            if st.at == T::ZERO && st.pull.norm() >= st0.pull.norm() {
+                // The Newton step did not reduce the gradient: back to a Weiszfeld step.
+                (m, st, newton_allowed) = (m0, st0, false);
+            }
+        }
+        if st.s == T::ZERO {
+            // Every weighted datum is at m.
+            result = Ok(st.at_point);
+            break;
+        }
+        if st.nearest_k >= st.s * T::HALF {
+            // Close to one datum (it has half of Weiszfeld's weight): Weiszfeld converges to a
+            // data point only linearly, at the rate of the others' pull over its weight, so
+            // test the datum itself.
+            let q = rotations[st.nearest];
+            let at_q = median_state(rotations, w, q);
+            if at_q.pull.norm() <= at_q.at {
+                result = Ok(q);
+                break;
+            }
+        }
+        let weiszfeld_step = st.pull / st.s;
+        let r = st.pull.norm();
+        if st.at > T::ZERO {
+            // Vardi-Zhang: a data point of weight `at` is the median when the others' pull does
+            // not exceed it; otherwise the Weiszfeld step is shortened by at / |pull|.
+            if r <= st.at {
+                result = Ok(st.at_point);
+                break;
+            }
+            let step = weiszfeld_step * (T::ONE - st.at / r);
+            m = renormalize(m * exp(step))?;
+            last = step.norm();
+            continue;
+        }
+        let det = st.hessian.determinant();
+        let inv = st.hessian.cofactor().transpose().scale(T::ONE / det);
+        // Gradient rounding is about eps S (each direction is good to eps / d), and the step's
+        // that times |H^-1|; Weiszfeld's (H replaced by S I) is about eps (1 + W / S).
+        let inv_norm = inv.frobenius_norm();
+        let newton_noise = T::EPSILON * st.s * inv_norm;
+        let conditioned = det > T::ZERO && inv.is_finite() && newton_noise < T::EPSILON.sqrt();
+        let newton = inv * st.pull;
+        // Newton within a trust radius of 1 rad; Weiszfeld's small step says little about the
+        // error where Newton is possible, so only a Newton step (or Weiszfeld's where Newton is
+        // not) can end the iteration.
+        let is_newton = newton_allowed && conditioned && newton.norm() <= T::ONE;
+        let (step, noise) = if is_newton {
+            before = Some((m, st));
+            (newton, newton_noise)
+        } else {
+            (weiszfeld_step, T::EPSILON * (T::ONE + total / st.s))
+        };
+        m = renormalize(m * exp(step))?;
+        let size = step.norm();
+        if (is_newton || !conditioned) && settled(size, last, noise) {
+            result = Ok(m);
+            break;
+        }
+        last = size;
+    }
+    if let Err(Error::NotConverged { residual, .. }) = &mut result {
+        *residual = last.to_f64();
+    }
+    let m = result?;
+    // The nearest data point is the median, exactly, when the others' unit pulls there do not
+    // exceed its weight (the subgradient condition).
+    let nearest = (0..rotations.len())
+        .filter(|&i| w[i] > T::ZERO)
+        .min_by(|&i, &j| {
+            m.angle_to(rotations[i])
+                .partial_cmp(&m.angle_to(rotations[j]))
+                .unwrap_or(core::cmp::Ordering::Equal)
+        });
+    if let Some(j) = nearest {
+        let q = rotations[j];
+        let st = median_state(rotations, w, q);
+        if st.pull.norm() <= st.at {
+            return Ok(q.canonical());
         }
     }
-    Err(Error::MeanDidNotConverge)
+    Ok(m.canonical())
 }
 
 /// The geodesic (Karcher) L2 mean: the rotation minimising the weighted sum of squared rotation
 /// angles to the data, by Gauss-Newton on the tangent space started from the chordal mean
 /// (Hartley, Trumpf, Dai, Li, "Rotation averaging", IJCV 103, 2013). Unique and found when the
 /// data lie within a ball of radius pi/2.
+///
+/// Errors: those of [`chordal_mean`], and [`Error::NotConverged`] (with the last step) when
+/// the iteration has not settled to rounding after 1000 steps (data spread too widely).
 ///
 /// ```
 /// use rotkit::{uses::average::geodesic_mean, UnitQuaternion, UnitVector3};
@@ -144,15 +388,19 @@ pub fn geodesic_mean<T: Real>(
     rotations: &[UnitQuaternion<T>],
     weights_in: Option<&[T]>,
 ) -> Result<UnitQuaternion<T>> {
-    let (w, _) = weights(rotations.len(), weights_in)?;
-    let start = chordal_mean(rotations, weights_in)?;
-    tangent_iteration(rotations, &w, start, false)
+    let (w, total) = weights(rotations.len(), weights_in)?;
+    let start = chordal(rotations, &w, total)?;
+    karcher(rotations, &w, total, start)
 }
 
 /// The L1 median: the rotation minimising the weighted sum of rotation angles to the data, by
 /// Weiszfeld's algorithm on the rotation group (Hartley, Aftab, Trumpf, "L1 rotation
-/// averaging using the Weiszfeld algorithm", CVPR 2011). Robust: up to half the weight can be
-/// outliers.
+/// averaging using the Weiszfeld algorithm", CVPR 2011), with Vardi and Zhang's rule at data
+/// points (2000): a rotation that carries at least the pull of all the others is returned
+/// exactly. Robust: up to half the weight can be outliers.
+///
+/// Errors: those of [`chordal_mean`] (its starting point), and [`Error::NotConverged`] (with
+/// the last step) when the iteration has not settled to rounding after 1000 steps.
 ///
 /// ```
 /// use rotkit::{uses::average::median, UnitQuaternion, UnitVector3};
@@ -167,7 +415,7 @@ pub fn median<T: Real>(
     rotations: &[UnitQuaternion<T>],
     weights_in: Option<&[T]>,
 ) -> Result<UnitQuaternion<T>> {
-    let (w, _) = weights(rotations.len(), weights_in)?;
-    let start = chordal_mean(rotations, weights_in)?;
-    tangent_iteration(rotations, &w, start, true)
+    let (w, total) = weights(rotations.len(), weights_in)?;
+    let start = chordal(rotations, &w, total)?;
+    weiszfeld(rotations, &w, total, start)
 }
