@@ -39,9 +39,9 @@ fn methods_agree_on_tight_clusters_and_ignore_signs() {
         let qs: Vec<UnitQuaternion> = (0..20).map(|_| c * rng.small(1e-3)).collect();
         let a = chordal_mean(&qs, None).unwrap();
         let b = geodesic_mean(&qs, None).unwrap();
-        let m = median(&qs, None).unwrap();
         assert!(a.angle_to(b) < 1e-9, "{}", a.angle_to(b));
-        assert!(b.angle_to(m) < 1e-3);
+        // The median is a different point; it is checked to a few eps against a 192-bit
+        // reference, with and without outliers, in tests/weights.rs.
         let flipped: Vec<UnitQuaternion> = qs
             .iter()
             .enumerate()
@@ -139,6 +139,13 @@ fn errors_say_what_is_wrong() {
             ),
             "{name}"
         );
+        for bad in [f64::INFINITY, f64::NEG_INFINITY, -0.5] {
+            let e = f(&[q, q, q], Some(&[1.0, 1.0, bad]));
+            assert!(
+                matches!(e, Err(Error::BadWeight { index: 2, weight }) if weight == bad),
+                "{name}: {e:?}"
+            );
+        }
         assert!(
             matches!(f(&[q, q], Some(&[1.0])), Err(Error::WrongLength { .. })),
             "{name}"

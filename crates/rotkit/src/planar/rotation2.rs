@@ -463,7 +463,8 @@ fn det2<T: Real>(m: [[T; 2]; 2]) -> T {
 
 /// Checks the invariant of a 2x2 rotation matrix given by rows: finite, `det > 0`, largest
 /// entry of `|M^T M - I|` at most `tolerance` (the error names the worst of the three
-/// constraints: two unit columns, orthogonal to each other).
+/// constraints: two unit columns, orthogonal to each other). A NaN tolerance is
+/// [`Error::NotFinite`], as for 3x3 matrices.
 ///
 /// ```
 /// use rotkit::planar::rotation2::check_orthonormal2;

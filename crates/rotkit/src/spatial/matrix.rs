@@ -393,7 +393,8 @@ pub(crate) fn within_tolerance<T: Real>(deviation: T, tolerance: T) -> Result<bo
 }
 
 /// Checks the invariant of a rotation matrix: finite, `det > 0`, largest entry of
-/// `|M^T M - I|` at most `tolerance`. Used by the constructors; public for validation of data.
+/// `|M^T M - I|` at most `tolerance` (a NaN tolerance is [`Error::NotFinite`]). Used by the
+/// constructors; public for validation of data.
 ///
 /// ```
 /// use rotkit::{spatial::matrix::check_orthonormal, Matrix3};
