@@ -6,7 +6,7 @@
 //! ties (f64 and f32) and the median at a heavy data point.
 //!
 //! Measured maxima are printed with `cargo test -p rotkit --all-features --test weights --
-//! --nocapture`.
+//! --nocapture`; the heavy sweep (about a minute) adds `--include-ignored`.
 
 mod common;
 mod reference;
@@ -80,6 +80,27 @@ fn gradient(method: Method, m: &Q, qs: &[Q], w: &[R]) -> V3 {
 /// true optimum, to second order. `H` by central differences of the gradient (h = 1e-12: the
 /// truncation error is 1e-24 relative, far below what is measured).
 fn newton_error(method: Method, m: &Q, qs: &[Q], w: &[R]) -> f64 {
+    if method == Method::Median {
+        // At a data point the cost has a kink: the point is the median exactly when the others'
+        // unit pulls there do not exceed its weight (the subgradient condition).
+        let at: Vec<usize> = (0..qs.len())
+            .filter(|&i| !w[i].is_zero() && m.conj().mul(&qs[i]).log().is_zero())
+            .collect();
+        if !at.is_empty() {
+            let weight = at.iter().fold(R::zero(), |s, &i| s + &w[i]);
+            let others: Vec<R> = (0..qs.len())
+                .map(|i| {
+                    if at.contains(&i) {
+                        R::zero()
+                    } else {
+                        w[i].clone()
+                    }
+                })
+                .collect();
+            let pull = gradient(method, m, qs, &others).norm();
+            return if pull <= weight { 0.0 } else { f64::INFINITY };
+        }
+    }
     let g = gradient(method, m, qs, w);
     let h = R::from_f64(1e-12);
     let cols: Vec<V3> = (0..3)
@@ -136,6 +157,7 @@ const SETS: [(&str, usize, f64, f64); 4] = [
 fn accuracy<T: Real>(seed: u64, cases: usize, eps: f64) -> [f64; 3] {
     let mut rng = Rng(seed);
     let mut worst = [0.0f64; 3];
+    let (mut far, mut counted) = ([0usize; 3], [0usize; 3]);
     for (label, n, spread, outliers) in SETS {
         for _ in 0..cases {
             let (qs64, w64) = data(&mut rng, n, spread, outliers);
@@ -152,23 +174,37 @@ fn accuracy<T: Real>(seed: u64, cases: usize, eps: f64) -> [f64; 3] {
                 }
                 let m = run(method, &qs, Some(&w)).unwrap();
                 let err = newton_error(method, &exact(m), &rq, &rw) / eps;
+                assert!(err <= BAR, "{label} {method:?}: {err} eps");
                 worst[k] = worst[k].max(err);
-                // The test can fail: the unweighted answer is far from the weighted optimum.
+                // The test can fail: the unweighted answer is far from the weighted optimum
+                // (always for the means; for the median, unless both are the same data point).
                 let ignored = run(method, &qs, None).unwrap();
                 let off = newton_error(method, &exact(ignored), &rq, &rw) / eps;
-                assert!(
-                    off > 2.0 * BAR,
-                    "{label} {method:?}: ignoring weights is only {off} eps off"
-                );
+                if off > 2.0 * BAR {
+                    far[k] += 1;
+                }
+                counted[k] += 1;
             }
         }
     }
+    assert_eq!(
+        far[..2],
+        counted[..2],
+        "means: ignoring weights is not caught"
+    );
+    assert!(
+        far[2] * 10 >= counted[2] * 9,
+        "median: {} of {}",
+        far[2],
+        counted[2]
+    );
     worst
 }
 
-// The bar: the methods' errors measured over these sets are at most 3.1 eps (f64) and 1.6 eps
-// (f32); the inherent limit is about eps |M| / gap for the chordal mean and the rounding of the
-// step for the iterations.
+// The bar. Measured (chordal, geodesic, median): f64 1.4, 0.8, 0.9 eps and f32 2.7, 0.8, 1.1
+// here; over the ignored sweep (400 sets each) f64 3.7, 1.2, 1.1 and f32 3.5, 1.1, 4.8. The
+// inherent limit is about eps |M| / gap for the chordal mean and the rounding of the step for
+// the iterations.
 const BAR: f64 = 8.0;
 
 #[test]
@@ -358,5 +394,25 @@ fn median_at_a_heavy_data_point_is_that_point() {
         // sum to at most its weight; 3 unit pulls are at most 3 < 3.5.
         let u = median(&qs, None).unwrap();
         assert!(u.angle_to(qs[0]) > 1e-6);
+    }
+}
+
+/// The heavy sweep behind the figures in the module docs:
+/// `cargo test -p rotkit --all-features --test weights -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn weighted_means_sweep() {
+    let w64 = accuracy::<f64>(101, 100, EPS64);
+    let w32 = accuracy::<f32>(102, 100, EPS32);
+    println!(
+        "sweep f64 worst (eps): chordal {:.2}, geodesic {:.2}, median {:.2}",
+        w64[0], w64[1], w64[2]
+    );
+    println!(
+        "sweep f32 worst (eps): chordal {:.2}, geodesic {:.2}, median {:.2}",
+        w32[0], w32[1], w32[2]
+    );
+    for w in [w64, w32] {
+        assert!(w.iter().all(|&x| x <= BAR), "{w:?}");
     }
 }

@@ -272,7 +272,8 @@ fn weiszfeld<T: Real>(
     start: UnitQuaternion<T>,
 ) -> Result<UnitQuaternion<T>> {
     let mut m = start;
-    let mut last = T::MAX;
+    // The last Newton and Weiszfeld step sizes: the stall rule compares like with like.
+    let (mut last, mut last_newton) = (T::MAX, T::MAX);
     // The point and its state before a Newton step, to fall back on if the step fails.
     let mut before: Option<(UnitQuaternion<T>, MedianState<T>)> = None;
     let mut result = Err(Error::NotConverged {
@@ -316,7 +317,14 @@ fn weiszfeld<T: Real>(
             }
             let step = weiszfeld_step * (T::ONE - st.at / r);
             m = renormalize(m * exp(step))?;
-            last = step.norm();
+            // The median is then within rounding of the data point but not on it (in f32 8 eps
+            // is 1e-6 rad): stop when the steps settle, as Weiszfeld's elsewhere.
+            let size = step.norm();
+            if settled(size, last, T::EPSILON * (T::ONE + total / st.s)) {
+                result = Ok(m);
+                break;
+            }
+            last = size;
             continue;
         }
         let det = st.hessian.determinant();
@@ -339,11 +347,16 @@ fn weiszfeld<T: Real>(
         };
         m = renormalize(m * exp(step))?;
         let size = step.norm();
-        if (is_newton || !conditioned) && settled(size, last, noise) {
+        let previous = if is_newton { last_newton } else { last };
+        if (is_newton || !conditioned) && settled(size, previous, noise) {
             result = Ok(m);
             break;
         }
-        last = size;
+        if is_newton {
+            last_newton = size;
+        } else {
+            last = size;
+        }
     }
     if let Err(Error::NotConverged { residual, .. }) = &mut result {
         *residual = last.to_f64();
