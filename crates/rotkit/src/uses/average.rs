@@ -167,7 +167,7 @@ fn settled<T: Real>(size: T, last: T, noise: T) -> bool {
 }
 
 // The Karcher mean by Gauss-Newton on the tangent space from `start`: m <- m exp(sum w v / W),
-// v = log(m^-1 q) (Hartley et al. 2013, Algorithm 1).
+// v = log(m^-1 q) (Hartley et al. 2013; Manton, ICARCV 2004, for its convergence).
 fn karcher<T: Real>(
     rotations: &[UnitQuaternion<T>],
     w: &[T],
@@ -359,7 +359,7 @@ fn weiszfeld<T: Real>(
         }
     }
     if let Err(Error::NotConverged { residual, .. }) = &mut result {
-        *residual = last.to_f64();
+        *residual = last.min(last_newton).to_f64();
     }
     let m = result?;
     // The nearest data point is the median, exactly, when the others' unit pulls there do not
