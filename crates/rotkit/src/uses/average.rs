@@ -330,7 +330,9 @@ fn weiszfeld<T: Real>(
         let det = st.hessian.determinant();
         let inv = st.hessian.cofactor().transpose().scale(T::ONE / det);
         // Gradient rounding is about eps S (each direction is good to eps / d), and the step's
-        // that times |H^-1|; Weiszfeld's (H replaced by S I) is about eps (1 + W / S).
+        // that times |H^-1|; Weiszfeld's (H replaced by S I) is about eps (1 + W / S). Newton is
+        // trusted while its own rounding is below sqrt(eps): beyond, H is too nearly singular
+        // (data nearly on one geodesic) for its step to mean anything.
         let inv_norm = inv.frobenius_norm();
         let newton_noise = T::EPSILON * st.s * inv_norm;
         let conditioned = det > T::ZERO && inv.is_finite() && newton_noise < T::EPSILON.sqrt();
