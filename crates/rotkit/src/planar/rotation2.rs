@@ -1,6 +1,6 @@
 //! [`Rotation2`]: planar rotations, as an angle or a unit complex number `cos t + i sin t`.
 
-use crate::spatial::matrix::default_orthonormality_tolerance;
+use crate::spatial::matrix::{default_orthonormality_tolerance, within_tolerance};
 use crate::{Constraint, Error, Real, Result, Vector2};
 use core::ops::{Mul, MulAssign};
 
@@ -463,7 +463,8 @@ fn det2<T: Real>(m: [[T; 2]; 2]) -> T {
 
 /// Checks the invariant of a 2x2 rotation matrix given by rows: finite, `det > 0`, largest
 /// entry of `|M^T M - I|` at most `tolerance` (the error names the worst of the three
-/// constraints: two unit columns, orthogonal to each other).
+/// constraints: two unit columns, orthogonal to each other). A NaN tolerance is
+/// [`Error::NotFinite`], as for 3x3 matrices.
 ///
 /// ```
 /// use rotkit::planar::rotation2::check_orthonormal2;
@@ -509,7 +510,7 @@ pub fn check_orthonormal2<T: Real>(rows: [[T; 2]; 2], tolerance: T) -> Result<()
             },
         );
     }
-    if worst.0 > tolerance || det == T::ZERO {
+    if !within_tolerance(worst.0, tolerance)? || det == T::ZERO {
         return Err(Error::NotOrthonormal {
             deviation: worst.0.to_f64(),
             tolerance: tolerance.to_f64(),
