@@ -75,7 +75,7 @@ impl fmt::Display for Constraint {
 /// assert_eq!(err, Error::ZeroNorm { what: "axis" });
 /// assert_eq!(err.to_string(), "axis has zero length; it has no direction");
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, PartialEq)]
 #[non_exhaustive]
 pub enum Error {
     /// An input number is infinite or NaN.
@@ -246,7 +246,8 @@ impl fmt::Display for Error {
             } => write!(
                 f,
                 "matrix is not a rotation: {constraint}; largest entry of |R^T R - I| is {deviation:.3e} \
-                 (tolerance {tolerance:.1e}), determinant {}",
+                 (tolerance {tolerance:.1e}), determinant {}; for a measured matrix, raise the \
+                 tolerance or take the nearest rotation (from_rows_with_tolerance, from_rows_nearest)",
                 Num(determinant)
             ),
             Error::Reflection { determinant } => write!(
@@ -364,3 +365,17 @@ impl std::error::Error for Error {}
 
 /// `Result` with rotkit's [`Error`].
 pub type Result<T, E = Error> = core::result::Result<T, E>;
+
+/// The message, as [`Display`](fmt::Display) writes it, so that `fn main() -> Result<(),
+/// rotkit::Error>` ends with a sentence (`Error: matrix is not a rotation: ...`) rather than the
+/// fields. To tell the variants apart, match on them.
+///
+/// ```
+/// let err = rotkit::UnitVector3::new(0.0, 0.0, 0.0).unwrap_err();
+/// assert_eq!(format!("{err:?}"), "axis has zero length; it has no direction");
+/// ```
+impl fmt::Debug for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Display::fmt(self, f)
+    }
+}

@@ -14,7 +14,7 @@ use core::ops::{Add, Mul, Neg, Sub};
 /// assert_eq!(m * Vector3::X, Vector3::new(1.0, 4.0, 7.0));
 /// assert_eq!(m.determinant(), -3.0);
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[repr(C)]
 pub struct Matrix3<T = f64> {

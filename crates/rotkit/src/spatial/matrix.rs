@@ -27,7 +27,7 @@ use core::ops::{Mul, MulAssign};
 /// those of an exact rotation. [`from_matrix_nearest`](Self::from_matrix_nearest) takes any
 /// matrix with positive determinant to its nearest rotation; the `_unchecked` constructors trust
 /// the caller.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[repr(transparent)]
 pub struct RotationMatrix<T = f64>(Matrix3<T>);
@@ -83,6 +83,44 @@ impl<T: Real> RotationMatrix<T> {
     /// ```
     pub fn from_cols(cols: [[T; 3]; 3]) -> Result<Self> {
         Self::from_matrix(Matrix3::from_cols(cols), default_orthonormality_tolerance())
+    }
+
+    /// From rows, accepted when the largest entry of `|M^T M - I|` is at most `tolerance` and
+    /// `det M > 0`, and replaced by the nearest rotation: for a measured matrix, whose defect
+    /// the measurement bounds. A matrix printed to 4 decimals is off by up to `5e-5` per entry,
+    /// about `1e-4` in `M^T M`: a tolerance of `1e-3` accepts it, the default `1e-6` does not.
+    ///
+    /// Errors as [`from_rows`](Self::from_rows).
+    ///
+    /// ```
+    /// use rotkit::RotationMatrix;
+    /// // A rotation by 0.3 about z, printed to 4 decimals.
+    /// let rows = [[0.9553, -0.2955, 0.0], [0.2955, 0.9553, 0.0], [0.0, 0.0, 1.0]];
+    /// assert!(RotationMatrix::from_rows(rows).is_err());
+    /// let r = RotationMatrix::from_rows_with_tolerance(rows, 1e-3)?;
+    /// assert!(r.orthonormality_defect() < 1e-15);
+    /// assert!((r.angle() - 0.3).abs() < 1e-4);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn from_rows_with_tolerance(rows: [[T; 3]; 3], tolerance: T) -> Result<Self> {
+        Self::from_matrix(Matrix3::from_rows(rows), tolerance)
+    }
+
+    /// From rows of any matrix with positive determinant: its nearest rotation (in the Frobenius
+    /// norm, the orthogonal polar factor), however far from orthonormal it is. Errors for
+    /// non-finite, singular or reflecting matrices. See
+    /// [`from_rows_with_tolerance`](Self::from_rows_with_tolerance) to bound the defect instead.
+    ///
+    /// ```
+    /// use rotkit::RotationMatrix;
+    /// let rows = [[0.9553, -0.2955, 0.0], [0.2955, 0.9553, 0.0], [0.0, 0.0, 1.0]];
+    /// let r = RotationMatrix::from_rows_nearest(rows)?;
+    /// assert!((r.angle() - 0.3).abs() < 1e-4);
+    /// assert!(RotationMatrix::from_rows_nearest([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]).is_err());
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn from_rows_nearest(rows: [[T; 3]; 3]) -> Result<Self> {
+        Self::from_matrix_nearest(Matrix3::from_rows(rows))
     }
 
     /// From a general matrix, accepted when the largest entry of `|M^T M - I|` is at most
