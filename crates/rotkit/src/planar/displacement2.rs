@@ -645,6 +645,7 @@ impl<T: Real> Displacement2<T> {
         next.mul_displacement(self)
     }
 
+    #[doc(alias = "inv")]
     /// The inverse: `R^T`, `-R^T t`.
     ///
     /// ```

@@ -297,6 +297,7 @@ impl<T: Real> Rotation2<T> {
         }
     }
 
+    #[doc(alias = "inv")]
     /// The inverse, the rotation by `-t` (the conjugate, the transpose).
     ///
     /// ```
@@ -341,6 +342,7 @@ impl<T: Real> Rotation2<T> {
         next.mul_rotation(self)
     }
 
+    #[doc(alias("transform_point", "transform_vector"))]
     /// Rotates a point (or free vector): `R p`.
     ///
     /// ```

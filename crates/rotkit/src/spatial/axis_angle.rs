@@ -101,6 +101,7 @@ impl<T: Real> AxisAngle<T> {
         (n, sh, ch)
     }
 
+    #[doc(alias("transform_point", "transform_vector"))]
     /// Rotates a point by Rodrigues's formula in the lecture's common variation,
     /// `x' = x + sin(t) n x x + (1 - cos t) n x (n x x)`, with `1 - cos t` computed as
     /// `2 sin^2(t/2)` (no cancellation for small angles); beyond `|t| = pi/2` in the geometric
@@ -208,6 +209,7 @@ impl<T: Real> AxisAngle<T> {
         Self::from_quaternion(r.to_quaternion())
     }
 
+    #[doc(alias = "inv")]
     /// The inverse: the same axis, the negated angle.
     ///
     /// ```

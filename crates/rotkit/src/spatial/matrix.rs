@@ -233,6 +233,7 @@ impl<T: Real> RotationMatrix<T> {
         self.0.get(i, j)
     }
 
+    #[doc(alias = "inv")]
     /// The inverse: the transpose (`^B_A R^-1 = ^A_B R = ^B_A R^T`).
     ///
     /// ```
@@ -246,6 +247,7 @@ impl<T: Real> RotationMatrix<T> {
         Self(self.0.transpose())
     }
 
+    #[doc(alias("transform_point", "transform_vector"))]
     /// Rotates a point: `R x` (9 multiply-adds).
     ///
     /// ```
@@ -357,6 +359,7 @@ impl<T: Real> RotationMatrix<T> {
         UnitQuaternion::from_rotation_matrix(self)
     }
 
+    #[doc(alias = "magnitude")]
     /// The rotation angle in `[0, pi]`, through the quaternion (never `acos((tr - 1) / 2)`,
     /// which loses half the digits near 0 and pi).
     ///

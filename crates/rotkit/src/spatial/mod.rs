@@ -53,6 +53,7 @@ pub trait Rotation<T: Real>: Copy + Sized {
     /// The unit quaternion of this rotation (not necessarily canonical).
     #[must_use]
     fn to_quaternion(&self) -> UnitQuaternion<T>;
+    #[doc(alias = "inv")]
     /// The inverse rotation.
     #[must_use]
     fn inverse(&self) -> Self;
@@ -67,6 +68,7 @@ pub trait Rotation<T: Real>: Copy + Sized {
     fn to_axis_angle(&self) -> AxisAngle<T> {
         AxisAngle::from_quaternion(self.to_quaternion())
     }
+    #[doc(alias("scaled_axis", "to_scaled_axis", "as_rotvec"))]
     /// The rotation vector (`|v| <= pi`).
     #[must_use]
     fn to_rotation_vector(&self) -> RotationVector<T> {
@@ -87,16 +89,19 @@ pub trait Rotation<T: Real>: Copy + Sized {
     fn then(&self, next: &Self) -> Self {
         next.compose(self)
     }
+    #[doc(alias("transform_point", "transform_vector"))]
     /// Rotates a point (or free vector).
     #[must_use]
     fn rotate(&self, p: Vector3<T>) -> Vector3<T> {
         self.to_quaternion().rotate(p)
     }
+    #[doc(alias = "magnitude")]
     /// The rotation angle, in `[0, pi]`.
     #[must_use]
     fn angle(&self) -> T {
         self.to_quaternion().angle()
     }
+    #[doc(alias = "approx_equal")]
     /// The angle of the rotation taking `self` to `other`, in `[0, pi]`.
     #[must_use]
     fn angle_to(&self, other: &Self) -> T {

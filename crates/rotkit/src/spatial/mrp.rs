@@ -256,6 +256,7 @@ impl<T: Real> Mrp<T> {
         Self(q.vector() / (T::ONE + q.w()))
     }
 
+    #[doc(alias = "inv")]
     /// The inverse, `-p`.
     ///
     /// ```

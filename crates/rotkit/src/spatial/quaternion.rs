@@ -317,6 +317,7 @@ impl<T: Real> UnitQuaternion<T> {
         }
     }
 
+    #[doc(alias = "inv")]
     /// The inverse rotation, the conjugate `w - x i - y j - z k`.
     ///
     /// ```
@@ -369,6 +370,7 @@ impl<T: Real> UnitQuaternion<T> {
         next.mul_quat(self)
     }
 
+    #[doc(alias("transform_point", "transform_vector"))]
     /// Rotates a point (or free vector): `q p q*`, by `t = 2 v x p`, `p + w t + v x t`
     /// (15 multiply-adds).
     ///
@@ -414,6 +416,7 @@ impl<T: Real> UnitQuaternion<T> {
         self.w * o.w + self.x * o.x + self.y * o.y + self.z * o.z
     }
 
+    #[doc(alias = "magnitude")]
     /// The rotation angle in `[0, pi]`, as `2 atan2(|v|, |w|)` (accurate at every angle, unlike
     /// `2 acos(w)`).
     ///
@@ -428,6 +431,7 @@ impl<T: Real> UnitQuaternion<T> {
         T::TWO * self.vector().norm().atan2(self.w.abs())
     }
 
+    #[doc(alias = "approx_equal")]
     /// The angle of the rotation that takes `self` to `other`, in `[0, pi]`.
     ///
     /// Computed as `2 atan2(|v|, |w|)` of the relative rotation `self* other = (w, v)`, with

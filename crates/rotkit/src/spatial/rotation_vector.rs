@@ -21,6 +21,7 @@ use crate::{AxisAngle, Error, Real, Result, UnitQuaternion, UnitVector3, Vector3
 pub struct RotationVector<T = f64>(Vector3<T>);
 
 impl<T: Real> RotationVector<T> {
+    #[doc(alias("from_rotvec", "from_scaled_axis"))]
     /// From a vector; an error if it or its length is not finite.
     ///
     /// ```
@@ -220,6 +221,7 @@ impl<T: Real> RotationVector<T> {
         }
     }
 
+    #[doc(alias = "inv")]
     /// The inverse, `-v`.
     ///
     /// ```

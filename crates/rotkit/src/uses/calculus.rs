@@ -290,6 +290,7 @@ pub fn left_jacobian_inverse<T: Real>(v: Vector3<T>) -> Matrix3<T> {
 }
 
 impl<T: Real> crate::UnitQuaternion<T> {
+    #[doc(alias("from_scaled_axis", "from_rotvec"))]
     /// The exponential map: the rotation of the rotation vector `v` (the same as
     /// [`crate::RotationVector::to_quaternion`]).
     ///
@@ -304,6 +305,7 @@ impl<T: Real> crate::UnitQuaternion<T> {
         crate::RotationVector::new_unchecked(v).to_quaternion()
     }
 
+    #[doc(alias("scaled_axis", "to_scaled_axis", "as_rotvec"))]
     /// The logarithm: the rotation vector, `|v| <= pi` (the same as
     /// [`crate::RotationVector::from_quaternion`]).
     ///
