@@ -1,10 +1,28 @@
-//! `Display` for every value type, and the row-wise `Debug` of the matrices.
+//! How each type prints: `Display` for every value type, and the row-wise `Debug` of the
+//! matrices.
 //!
 //! Each number is formatted with the caller's formatter, so precision (`{:.3}`), width
-//! (`{:8.3}`: per number, which aligns matrix columns) and sign (`{:+}`) apply to every entry.
-//! The forms (`core::fmt` only, no allocation):
+//! (`{:8.3}`: per number, which aligns matrix columns) and sign (`{:+}`) apply to every entry;
+//! plain `{}` prints each number in the shortest form that reads back to the same value. Names
+//! (conventions, frames) take the width but are never cut by a precision. `core::fmt` only, no
+//! allocation.
 //!
-//! | type | `{:.1}` of an example |
+//! ```
+//! use rotkit::{Displacement2, RotationMatrix, UnitQuaternion, UnitVector3};
+//! let q = UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), std::f64::consts::FRAC_PI_2);
+//! assert_eq!(format!("{q:.3}"), "wxyz(0.707, 0.707, 0.000, 0.000)");
+//! let r = RotationMatrix::from_rows([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])?;
+//! assert_eq!(format!("{r:#4.1}"), "[[ 1.0,  0.0,  0.0],\n [ 0.0,  0.0, -1.0],\n [ 0.0,  1.0,  0.0]]");
+//! assert_eq!(format!("{r:?}"), "RotationMatrix { rows: [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]] }");
+//! assert_eq!(Displacement2::from_pose(1.0, 2.0, 0.5)?.to_string(), "pose(1, 2, 0.5)");
+//! # Ok::<(), rotkit::Error>(())
+//! ```
+//!
+//! [`Debug`](core::fmt::Debug) of [`Matrix3`] and [`RotationMatrix`] prints rows too
+//! (`RotationMatrix { rows: [[..], [..], [..]] }`); that of [`Error`](crate::Error) is its
+//! message.
+//!
+//! | type | printed with `{:.1}` |
 //! |---|---|
 //! | [`Vector3`], [`UnitVector3`], [`Vector2`] | `(1.0, 2.0, 3.0)`, `(1.0, 2.0)` |
 //! | [`Matrix3`], [`RotationMatrix`] | `[[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]]` (rows; `{:#}` one row per line) |
@@ -362,7 +380,8 @@ impl Display for VelocityFrame {
 ///
 /// ```
 /// use rotkit::{DavenportAxes, Frame, UnitVector3};
-/// let d = DavenportAxes::new([UnitVector3::x_axis(), UnitVector3::y_axis(), UnitVector3::x_axis()], Frame::Extrinsic)?;
+/// let axes: [UnitVector3; 3] = [UnitVector3::x_axis(), UnitVector3::y_axis(), UnitVector3::x_axis()];
+/// let d = DavenportAxes::new(axes, Frame::Extrinsic)?;
 /// assert_eq!(d.to_string(), "extrinsic axes (1, 0, 0), (0, 1, 0), (1, 0, 0)");
 /// # Ok::<(), rotkit::Error>(())
 /// ```

@@ -75,7 +75,7 @@ compile_error!(
     "rotkit needs either the `std` feature (default) or the `libm` feature for its maths"
 );
 
-mod display;
+pub mod display;
 pub mod error;
 mod interop;
 mod matrix3;
