@@ -26,7 +26,10 @@ use core::ops::{Mul, MulAssign};
 /// tolerance, and the accepted matrix is replaced by its nearest rotation, so later results are
 /// those of an exact rotation. [`from_matrix_nearest`](Self::from_matrix_nearest) takes any
 /// matrix with positive determinant to its nearest rotation; the `_unchecked` constructors trust
-/// the caller.
+/// the caller. A measured matrix (one printed to 4 decimals is `1e-4` from orthonormal) fails the
+/// default `1e-6`: [`from_rows_with_tolerance`](Self::from_rows_with_tolerance) takes the
+/// tolerance the measurement allows, [`from_rows_nearest`](Self::from_rows_nearest) takes the
+/// nearest rotation whatever the defect.
 #[derive(Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[repr(transparent)]
