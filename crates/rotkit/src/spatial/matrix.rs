@@ -98,7 +98,7 @@ impl<T: Real> RotationMatrix<T> {
     /// ```
     /// use rotkit::RotationMatrix;
     /// // A rotation by 0.3 about z, printed to 4 decimals.
-    /// let rows = [[0.9553, -0.2955, 0.0], [0.2955, 0.9553, 0.0], [0.0, 0.0, 1.0]];
+    /// let rows: [[f64; 3]; 3] = [[0.9553, -0.2955, 0.0], [0.2955, 0.9553, 0.0], [0.0, 0.0, 1.0]];
     /// assert!(RotationMatrix::from_rows(rows).is_err());
     /// let r = RotationMatrix::from_rows_with_tolerance(rows, 1e-3)?;
     /// assert!(r.orthonormality_defect() < 1e-15);
@@ -116,7 +116,7 @@ impl<T: Real> RotationMatrix<T> {
     ///
     /// ```
     /// use rotkit::RotationMatrix;
-    /// let rows = [[0.9553, -0.2955, 0.0], [0.2955, 0.9553, 0.0], [0.0, 0.0, 1.0]];
+    /// let rows: [[f64; 3]; 3] = [[0.9553, -0.2955, 0.0], [0.2955, 0.9553, 0.0], [0.0, 0.0, 1.0]];
     /// let r = RotationMatrix::from_rows_nearest(rows)?;
     /// assert!((r.angle() - 0.3).abs() < 1e-4);
     /// assert!(RotationMatrix::from_rows_nearest([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]).is_err());
