@@ -313,7 +313,7 @@ impl<T: Real> RotationMatrix<T> {
     /// use rotkit::RotationMatrix;
     /// let a = RotationMatrix::from_rows([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])?;
     /// let b = RotationMatrix::from_rows([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])?;
-    /// assert_eq!(a.then(&b), b * a);
+    /// assert_eq!(a.then(b), b * a);
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[inline]
@@ -331,7 +331,7 @@ impl<T: Real> RotationMatrix<T> {
     /// let b_a = RotationMatrix::from_rows([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])?;
     /// // Quarter turn about B's z axis, written in A: a quarter turn about A's y axis.
     /// let quarter_z = RotationMatrix::from_rows([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])?;
-    /// let in_a = quarter_z.in_frame(&b_a.inverse());
+    /// let in_a = quarter_z.in_frame(b_a.inverse());
     /// assert_eq!(in_a * Vector3::Z, Vector3::X);
     /// # Ok::<(), rotkit::Error>(())
     /// ```

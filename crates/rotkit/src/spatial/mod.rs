@@ -31,8 +31,8 @@ pub use rotation_vector::RotationVector;
 /// do for their groups): identity, inverse, composition, action on points, angle, and the
 /// conversions to every other representation.
 ///
-/// Composition follows DESIGN.md: `a.compose(&b)` is `a * b`, which applies `b` first;
-/// `a.then(&b)` applies `a` first (the lecture's `{a; b}`).
+/// Composition (docs/CONVENTIONS.md): `a.compose(b)` is `a * b`, which applies `b` first;
+/// `a.then(b)` applies `a` first (the lecture's `{a; b}`).
 ///
 /// ```
 /// use rotkit::{AxisAngle, Mrp, Rotation, RotationMatrix, UnitQuaternion, UnitVector3, Vector3};
@@ -41,7 +41,7 @@ pub use rotation_vector::RotationVector;
 /// let by_matrix = aa.to_rotation_matrix().rotate(p);
 /// let by_mrp = aa.to_mrp().rotate(p);
 /// assert!((by_matrix - by_mrp).norm() < 1e-15);
-/// assert!(aa.then(&aa.inverse()).angle() < 1e-16);
+/// assert!(aa.then(aa.inverse()).angle() < 1e-16);
 /// ```
 pub trait Rotation<T: Real>: Copy + Sized {
     /// The identity rotation.

@@ -128,9 +128,9 @@ impl<T: Real> Mrp<T> {
     ///
     /// ```
     /// use rotkit::{Mrp, Vector3};
-    /// let a = Mrp::new(Vector3::new(0.4142135623730951, 0.0, 0.0))?; // a quarter turn about x
+    /// let a: Mrp = Mrp::new(Vector3::new(0.4142135623730951, 0.0, 0.0))?; // a quarter turn about x
     /// let half = a.compose(a);
-    /// assert!((half.vector().x - 1.0).abs() < 1e-15); // a half turn: |p| = 1
+    /// assert!((half.vector().x.abs() - 1.0).abs() < 1e-15); // a half turn: |p| = 1 (either sign)
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]

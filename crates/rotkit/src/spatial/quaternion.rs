@@ -445,8 +445,9 @@ impl<T: Real> UnitQuaternion<T> {
     /// use rotkit::{UnitQuaternion, UnitVector3};
     /// let a: UnitQuaternion = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 0.25);
     /// let b = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 0.25 + 1e-12);
-    /// let exact = (0.25 + 1e-12) - 0.25; // the angles as stored differ by this
-    /// assert!((a.angle_to(b) - exact).abs() < 1e-16 * exact);
+    /// let exact = (0.25 + 1e-12) - 0.25; // the angles as stored differ by this, to the
+    /// // rounding of the two quaternions' components (about 1e-17 rad)
+    /// assert!((a.angle_to(b) - exact).abs() < 1e-16);
     /// ```
     #[must_use]
     #[inline]
@@ -503,11 +504,13 @@ impl<T: Real> UnitQuaternion<T> {
     /// `d^2`: no division.
     ///
     /// ```
-    /// use rotkit::{UnitQuaternion, UnitVector3};
-    /// let q = UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), std::f64::consts::FRAC_PI_2);
+    /// use rotkit::UnitQuaternion;
+    /// // A quarter turn about x: entries that are exactly 0 and 1 come out so.
+    /// let h = std::f64::consts::FRAC_1_SQRT_2;
+    /// let q: UnitQuaternion = UnitQuaternion::from_wxyz([h, h, 0.0, 0.0])?;
     /// let r = q.to_rotation_matrix().to_rows();
-    /// assert_eq!(r[2][1], 1.0);
-    /// assert_eq!(r[1][1], 0.0);
+    /// assert_eq!(r, [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]]);
+    /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
     #[inline]
@@ -532,7 +535,7 @@ impl<T: Real> UnitQuaternion<T> {
     /// ```
     /// use rotkit::{RotationMatrix, UnitQuaternion};
     /// let r = RotationMatrix::from_rows([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]]).unwrap();
-    /// let q = UnitQuaternion::from_rotation_matrix(&r);
+    /// let q = UnitQuaternion::from_rotation_matrix(r);
     /// let h = std::f64::consts::FRAC_1_SQRT_2;
     /// assert!((q.w() - h).abs() < 1e-15 && (q.x() - h).abs() < 1e-15);
     /// ```

@@ -179,7 +179,7 @@ impl<T: Real> RotationVector<T> {
     ///
     /// ```
     /// use rotkit::{RotationVector, Vector3};
-    /// let a = RotationVector::new(Vector3::new(0.0, 0.0, 1.0))?;
+    /// let a: RotationVector = RotationVector::new(Vector3::new(0.0, 0.0, 1.0))?;
     /// assert!((a.compose(a).vector().z - 2.0).abs() < 1e-15);
     /// # Ok::<(), rotkit::Error>(())
     /// ```
