@@ -231,6 +231,24 @@ pub enum Error {
         /// The time step.
         step: f64,
     },
+    /// A computation on samples (differentiation, smoothing) needs more of them than were given.
+    TooFewSamples {
+        /// What needs them.
+        what: &'static str,
+        /// How many it needs.
+        needed: usize,
+        /// How many were given.
+        got: usize,
+    },
+    /// A parameter takes one of a few values, and this is none of them.
+    Unsupported {
+        /// What it is.
+        what: &'static str,
+        /// Its value.
+        value: f64,
+        /// The values accepted.
+        allowed: &'static str,
+    },
 }
 
 impl fmt::Display for Error {
@@ -355,6 +373,14 @@ impl fmt::Display for Error {
                 "time step {index} is {step}: sample times must be finite and strictly increasing, \
                  step durations finite and non-negative"
             ),
+            Error::TooFewSamples { what, needed, got } => {
+                write!(f, "{what} needs at least {needed} samples, got {got}")
+            }
+            Error::Unsupported {
+                what,
+                value,
+                allowed,
+            } => write!(f, "{what} {value} is not supported (use {allowed})"),
         }
     }
 }

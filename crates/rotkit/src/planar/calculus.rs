@@ -43,7 +43,17 @@ pub fn velocity<T: Real>(
         VelocityFrame::Space => to * from.inverse(),
         VelocityFrame::Body => from.inverse() * to,
     };
-    Ok(rel.log() * (T::ONE / dt))
+    let xi = rel.log();
+    // Divided, not multiplied by 1 / dt, which overflows for subnormal dt.
+    let xi = Twist2::new(xi.vx / dt, xi.vy / dt, xi.omega / dt);
+    if !xi.is_finite() {
+        return Err(Error::TooLarge {
+            what: "velocity twist (the displacement over a time step this short)",
+            value: f64::INFINITY,
+            limit: f64::MAX,
+        });
+    }
+    Ok(xi)
 }
 
 /// The velocity twist at every sample of a timed sequence `(t_i, D_i)`, written to `out`
@@ -106,7 +116,14 @@ pub fn differentiate<T: Real>(
             samples[i + 1].0 - samples[i].0,
         );
         let next = out[i];
-        out[i] = (next * hm + prev * hp) * (T::ONE / (hm + hp));
+        // The weights hm / (hm + hp), hp / (hm + hp), halved first if the sum overflows.
+        let (hm, hp) = if (hm + hp).is_finite() {
+            (hm, hp)
+        } else {
+            (hm * T::HALF, hp * T::HALF)
+        };
+        let sum = hm + hp;
+        out[i] = next * (hm / sum) + prev * (hp / sum);
         prev = next;
     }
     out[n - 1] = prev;
@@ -175,6 +192,13 @@ pub fn integrate_steps<T: Real>(
         }
         if !xi.is_finite() {
             return Err(Error::NotFinite { what: "twist" });
+        }
+        if !(xi * dt).is_finite() {
+            return Err(Error::TooLarge {
+                what: "twist times step duration",
+                value: f64::INFINITY,
+                limit: f64::MAX,
+            });
         }
         d = integrate(d, xi, dt, frame);
     }

@@ -740,7 +740,15 @@ impl<T: Real> Displacement2<T> {
     pub fn log(&self) -> Twist2<T> {
         let (alpha, half, w) = log_coefficients(self.rotation);
         let t = self.translation;
-        Twist2::new(alpha * t.x + half * t.y, alpha * t.y - half * t.x, w)
+        let v = Vector2::new(alpha * t.x + half * t.y, alpha * t.y - half * t.x);
+        if v.is_finite() {
+            return Twist2::from_parts(v, w);
+        }
+        // half * t overflows (|half| up to pi/2) where the sum may not: halve t (exact here).
+        // Still infinite only when the exact |v| <= (pi/2) |t| exceeds the largest number.
+        let t = t * T::HALF;
+        let v = Vector2::new(alpha * t.x + half * t.y, alpha * t.y - half * t.x);
+        Twist2::from_parts(v * T::TWO, w)
     }
 
     /// `exp(s log D)`: the fraction `s` of this displacement along its constant-velocity screw

@@ -291,17 +291,38 @@ pub fn left_jacobian_inverse<T: Real>(v: Vector3<T>) -> Matrix3<T> {
 
 impl<T: Real> crate::UnitQuaternion<T> {
     /// The exponential map: the rotation of the rotation vector `v` (the same as
-    /// [`crate::RotationVector::to_quaternion`]).
+    /// [`crate::RotationVector::to_quaternion`]). Any finite `v` gives a unit quaternion, also
+    /// when `|v|` exceeds the largest finite number (components near `T::MAX`): only the half
+    /// angle `|v / 2|` is formed then (at such lengths one rounding of `v` is many turns, so the
+    /// angle is that of the rounded length, as for any `|v|` beyond about `1 / eps`).
     ///
     /// ```
     /// use rotkit::{UnitQuaternion, Vector3};
     /// let q = UnitQuaternion::exp(Vector3::new(0.0, 0.0, 0.5_f64));
     /// assert!((q.log().z - 0.5).abs() < 1e-16);
+    /// let m = f64::MAX;
+    /// let w = UnitQuaternion::exp(Vector3::new(m, m, m)).to_wxyz();
+    /// assert!(w.iter().all(|c| c.is_finite()));
     /// ```
     #[must_use]
     #[inline]
     pub fn exp(v: Vector3<T>) -> Self {
-        crate::RotationVector::new_unchecked(v).to_quaternion()
+        // |v| <= sqrt(3) max|v_i| < 2 max|v_i|: below MAX / 2 the length is finite.
+        if v.max_abs() < T::MAX * T::HALF {
+            return crate::RotationVector::new_unchecked(v).to_quaternion();
+        }
+        Self::exp_beyond_max(v)
+    }
+
+    // exp for a vector whose length may overflow: |v / 2| <= (sqrt 3 / 2) T::MAX is finite
+    // (halving is exact at these magnitudes), q = (cos h, sin h (v / 2) / h).
+    #[cold]
+    fn exp_beyond_max(v: Vector3<T>) -> Self {
+        let u = v * T::HALF;
+        let h = u.norm();
+        let (s, c) = h.sin_cos();
+        let k = s / h;
+        Self::from_wxyz_unchecked([c, u.x * k, u.y * k, u.z * k])
     }
 
     /// The logarithm: the rotation vector, `|v| <= pi` (the same as

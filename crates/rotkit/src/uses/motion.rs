@@ -112,33 +112,77 @@ pub fn angular_velocity_from_samples<T: Real>(
         2 => 3,
         4 => 5,
         _ => {
-            return Err(Error::OutOfRange {
-                what: "finite-difference order (2 or 4)",
+            return Err(Error::Unsupported {
+                what: "finite-difference order",
                 value: order as f64,
-                low: 2.0,
-                high: 4.0,
+                allowed: "2 or 4",
             });
         }
     };
     let n = rotations.len();
-    super::check_times(times, n, width)?;
+    super::check_times(times, n, 0)?;
+    if n < width {
+        return Err(Error::TooFewSamples {
+            what: if order == 2 {
+                "finite differences of order 2"
+            } else {
+                "finite differences of order 4"
+            },
+            needed: width,
+            got: n,
+        });
+    }
     let mut out = Vec::with_capacity(n);
     for i in 0..n {
         let start = i.saturating_sub(width / 2).min(n - width);
         let idx = start..start + width;
-        let xs: Vec<T> = times[idx.clone()].to_vec();
-        let w = first_derivative_weights(times[i], &xs);
+        // Weights on offsets scaled by a power of two to about 1, the scale taken out at the end: spacings as
+        // small as the least subnormal, or spans beyond the largest number, neither over- nor
+        // underflow the weights.
+        let (xs, p, factor) = scaled_offsets(&times[idx.clone()], times[i]);
+        let w = first_derivative_weights(T::ZERO, &xs);
+        if w.iter().any(|c| !c.is_finite()) {
+            return Err(Error::TooLarge {
+                what: "finite-difference weight (the sample times are too unevenly spaced)",
+                value: f64::INFINITY,
+                limit: f64::MAX,
+            });
+        }
         let qi = rotations[i];
         let mut body = Vector3::ZERO;
         for (k, j) in idx.enumerate() {
             body += (qi.inverse() * rotations[j]).log() * w[k];
         }
-        out.push(match frame {
+        let body = body * p / factor;
+        let v = match frame {
             VelocityFrame::Body => body,
             VelocityFrame::Space => qi * body,
-        });
+        };
+        if !v.is_finite() {
+            return Err(Error::TooLarge {
+                what: "angular velocity (rad per unit time; the samples are too close in time)",
+                value: f64::INFINITY,
+                limit: f64::MAX,
+            });
+        }
+        out.push(v);
     }
     Ok(out)
+}
+
+/// The offsets `t_j - t0` as `(x_j, p, factor)` with `t_j - t0 = (x_j / p) factor`: `p` a power
+/// of two (so the scaling is exact) that brings the largest offset to about 1, `factor` 1, or 2
+/// where an offset itself overflows (times near both ends of the range).
+pub(crate) fn scaled_offsets<T: Real>(ts: &[T], t0: T) -> (Vec<T>, T, T) {
+    let mut d: Vec<T> = ts.iter().map(|&t| t - t0).collect();
+    let mut factor = T::ONE;
+    if d.iter().any(|x| !x.is_finite()) {
+        // Halving is exact for numbers this large.
+        d = ts.iter().map(|&t| t * T::HALF - t0 * T::HALF).collect();
+        factor = T::TWO;
+    }
+    let p = d.iter().fold(T::ZERO, |a, x| a.max(x.abs())).pow2_recip();
+    (d.into_iter().map(|x| x * p).collect(), p, factor)
 }
 
 /// Integrates a constant angular velocity over `dt` exactly: `q exp(w dt)` (body frame) or
@@ -157,11 +201,28 @@ pub fn integrate_constant<T: Real>(
     dt: T,
     frame: VelocityFrame,
 ) -> UnitQuaternion<T> {
-    let step = UnitQuaternion::exp(w * dt);
+    let step = exp_product(w, dt);
     match frame {
         VelocityFrame::Body => q * step,
         VelocityFrame::Space => step * q,
     }
+}
+
+// exp(w dt) for finite w and dt, also where w dt overflows. Then the angle |w| |dt| exceeds the
+// largest finite number: one rounding of w or dt is then more turns than can be counted, so
+// the rotation is determined only up to its axis; the half-angle is taken as the largest finite
+// number (the result stays a unit quaternion about the right axis, not NaN).
+fn exp_product<T: Real>(w: Vector3<T>, dt: T) -> UnitQuaternion<T> {
+    let v = w * dt;
+    if v.is_finite() || !(w.is_finite() && dt.is_finite()) {
+        return UnitQuaternion::exp(v);
+    }
+    // w is not zero here; scaled to a largest component of 1 its length is in [1, sqrt 3].
+    let u = w / w.max_abs();
+    let u = u / u.norm();
+    let u = if dt < T::ZERO { -u } else { u };
+    let (s, c) = T::MAX.sin_cos();
+    UnitQuaternion::from_wxyz_unchecked([c, u.x * s, u.y * s, u.z * s])
 }
 
 /// Integrates sampled angular velocities `w(t_k)` from the rotation `q0` at `t_0`, returning the
@@ -189,7 +250,14 @@ pub fn integrate_magnus<T: Real>(
     frame: VelocityFrame,
 ) -> Result<Vec<UnitQuaternion<T>>> {
     let n = rates.len();
-    super::check_times(times, n, 4)?;
+    super::check_times(times, n, 0)?;
+    if n < 4 {
+        return Err(Error::TooFewSamples {
+            what: "fourth-order Magnus integration (a cubic through four rates)",
+            needed: 4,
+            got: n,
+        });
+    }
     if rates.iter().any(|w| !w.is_finite()) {
         return Err(Error::NotFinite {
             what: "angular velocities",
@@ -197,37 +265,55 @@ pub fn integrate_magnus<T: Real>(
     }
     let three = T::from_f64(3.0);
     let g = three.sqrt() / (T::TWO * three); // sqrt(3) / 6
+    let c = three.sqrt() / T::from_f64(12.0);
+    let too_large = |what| Error::TooLarge {
+        what,
+        value: f64::INFINITY,
+        limit: f64::MAX,
+    };
     let mut out = Vec::with_capacity(n);
     let mut q = q0;
     out.push(q);
     for k in 0..n - 1 {
         let (t0, t1) = (times[k], times[k + 1]);
         let h = t1 - t0;
-        // The cubic through the four samples nearest the step (Lagrange form).
+        if !h.is_finite() {
+            return Err(too_large("time step (t[k+1] - t[k] overflows)"));
+        }
+        // The cubic through the four samples nearest the step (Lagrange form), on offsets from
+        // the step's middle scaled to about 1 (no overflow however far apart the times are).
         let s = k.saturating_sub(1).min(n - 4);
-        let at = |t: T| {
+        let mid = t0 + h * T::HALF;
+        let (xs, p, factor) = scaled_offsets(&times[s..s + 4], mid);
+        let at = |x: T| {
             let mut acc = Vector3::ZERO;
-            for a in s..s + 4 {
+            for a in 0..4 {
                 let mut l = T::ONE;
-                for b in s..s + 4 {
+                for b in 0..4 {
                     if a != b {
-                        l *= (t - times[b]) / (times[a] - times[b]);
+                        l *= (x - xs[b]) / (xs[a] - xs[b]);
                     }
                 }
-                acc += rates[a] * l;
+                acc += rates[s + a] * l;
             }
             acc
         };
-        let mid = t0 + h * T::HALF;
-        let (w1, w2) = (at(mid - h * g), at(mid + h * g));
-        let c = three.sqrt() / T::from_f64(12.0) * h * h;
+        let x = h * g * p / factor;
+        // The step's rotation vectors at the two Gauss points, then
+        // W = (a1 + a2) / 2 + (sqrt 3 / 12) a1 x a2 (no w1 + w2 or h^2 to overflow first).
+        let (a1, a2) = (at(-x) * h, at(x) * h);
+        let w = match frame {
+            VelocityFrame::Body => a1 * T::HALF + a2 * T::HALF + a1.cross(a2) * c,
+            VelocityFrame::Space => a1 * T::HALF + a2 * T::HALF + a2.cross(a1) * c,
+        };
+        if !w.is_finite() {
+            return Err(too_large(
+                "rotation in one Magnus step (rad; the rates times the step overflow)",
+            ));
+        }
         q = match frame {
-            VelocityFrame::Body => {
-                q * UnitQuaternion::exp((w1 + w2) * (h * T::HALF) + w1.cross(w2) * c)
-            }
-            VelocityFrame::Space => {
-                UnitQuaternion::exp((w1 + w2) * (h * T::HALF) + w2.cross(w1) * c) * q
-            }
+            VelocityFrame::Body => q * UnitQuaternion::exp(w),
+            VelocityFrame::Space => UnitQuaternion::exp(w) * q,
         };
         // Renormalise so that rounding cannot accumulate off the group over many steps.
         let c = q.to_wxyz();

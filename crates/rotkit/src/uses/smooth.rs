@@ -13,8 +13,10 @@ use alloc::vec::Vec;
 /// Strength: a wider window (`half_window`) averages more noise away (the error of white noise
 /// falls roughly as `1 / sqrt(2 half_window + 1)`), a higher `degree` follows faster motion with
 /// less bias. Motion that is polynomial in the tangent space up to `degree` (for example a
-/// constant angular velocity, degree 1) passes unchanged. Errors: mismatched or unsorted input,
-/// fewer samples than `2 half_window + 1`, or `degree >= 2 half_window + 1`.
+/// constant angular velocity, degree 1) passes unchanged. Errors: mismatched or unsorted input
+/// ([`Error::WrongLength`], [`Error::UnsortedKeyframes`]), fewer samples than
+/// `2 half_window + 1` ([`Error::TooFewSamples`], or [`Error::TooLarge`] when that number does
+/// not fit a `usize`), or `degree >= 2 half_window + 1` ([`Error::TooLarge`]).
 ///
 /// ```
 /// use rotkit::{uses::smooth::smooth, UnitQuaternion, Vector3};
@@ -32,16 +34,29 @@ pub fn smooth<T: Real>(
     degree: usize,
 ) -> Result<Vec<UnitQuaternion<T>>> {
     let n = rotations.len();
-    let width = 2 * half_window + 1;
+    super::check_times(times, n, 0)?;
+    // 2 half_window + 1 would wrap for half_window >= 2^63 (on 64 bits).
+    let Some(width) = half_window.checked_mul(2).and_then(|w| w.checked_add(1)) else {
+        return Err(Error::TooLarge {
+            what: "half_window (the window 2 half_window + 1 must fit the samples)",
+            value: half_window as f64,
+            limit: (n.saturating_sub(1) / 2) as f64,
+        });
+    };
     if degree >= width {
-        return Err(Error::OutOfRange {
+        return Err(Error::TooLarge {
             what: "polynomial degree (below the window size 2 half_window + 1)",
             value: degree as f64,
-            low: 0.0,
-            high: (width - 1) as f64,
+            limit: (width - 1) as f64,
         });
     }
-    super::check_times(times, n, width)?;
+    if n < width {
+        return Err(Error::TooFewSamples {
+            what: "the smoothing window (2 half_window + 1)",
+            needed: width,
+            got: n,
+        });
+    }
     let mut out = Vec::with_capacity(n);
     for i in 0..n {
         let start = i.saturating_sub(half_window).min(n - width);
@@ -51,10 +66,16 @@ pub fn smooth<T: Real>(
             let u: Vec<Vector3<T>> = (start..start + width)
                 .map(|j| (inv * rotations[j]).log())
                 .collect();
-            let tau: Vec<T> = (start..start + width)
-                .map(|j| times[j] - times[i])
-                .collect();
-            centre *= UnitQuaternion::exp(fit_at_zero(&tau, &u, degree));
+            // The value at 0 does not depend on the time unit: offsets scaled to about 1, so
+            // that none overflows (times near both ends of the range).
+            let (tau, _, _) = super::motion::scaled_offsets(&times[start..start + width], times[i]);
+            let step = fit_at_zero(&tau, &u, degree);
+            if !step.is_finite() {
+                return Err(Error::NotFinite {
+                    what: "the local polynomial fit (sample times too unevenly spaced for the degree)",
+                });
+            }
+            centre *= UnitQuaternion::exp(step);
         }
         out.push(centre);
     }
