@@ -302,10 +302,14 @@ pub fn integrate_magnus<T: Real>(
         // The step's rotation vectors at the two Gauss points, then
         // W = (a1 + a2) / 2 + (sqrt 3 / 12) a1 x a2 (no w1 + w2 or h^2 to overflow first).
         let (a1, a2) = (at(-x) * h, at(x) * h);
-        let w = match frame {
-            VelocityFrame::Body => a1 * T::HALF + a2 * T::HALF + a1.cross(a2) * c,
-            VelocityFrame::Space => a1 * T::HALF + a2 * T::HALF + a2.cross(a1) * c,
+        // The commutator on vectors scaled by a power of two (exact): products of large
+        // parallel vectors would overflow to inf - inf where the cross product is 0.
+        let p = a1.max_abs().max(a2.max_abs()).pow2_recip();
+        let cross = match frame {
+            VelocityFrame::Body => (a1 * p).cross(a2 * p),
+            VelocityFrame::Space => (a2 * p).cross(a1 * p),
         };
+        let w = a1 * T::HALF + a2 * T::HALF + cross * c / p / p;
         if !w.is_finite() {
             return Err(too_large(
                 "rotation in one Magnus step (rad; the rates times the step overflow)",
