@@ -23,6 +23,10 @@ fn horner<T: Real>(x: T, coeffs: &[f64]) -> T {
 // which needs no more than 1e-15.
 const SERIES_BELOW: f64 = 1.0;
 const LONG_SERIES_BELOW: f64 = 2.5;
+// Above this length the Jacobians are formed on the direction v / |v|: the products
+// `b v_i v_j` (b ~ 1 / t^2) lose b to underflow and overflow in t^2 well before f64::MAX; 2^30
+// is far below both limits for f32 too, and the direction form is as accurate there.
+const LONG_VECTOR: f64 = 1_073_741_824.0;
 
 // Taylor coefficients in powers of t^2, highest first (computed exactly, rounded once).
 // (t - sin t) / t^3 = sum (-1)^k t^2k / (2k+3)!
@@ -135,7 +139,8 @@ pub fn coef_b<T: Real>(t: T) -> T {
     if t.abs() < T::from_f64(LONG_SERIES_BELOW) {
         return horner(t * t, &B);
     }
-    (t - t.sin()) / (t * t * t)
+    // Divided in steps: t^3 overflows from |t| = 5.6e102 (f64), where b ~ 1 / t^2 does not.
+    (T::ONE - t.sin() / t) / t / t
 }
 
 /// `g(t) = (1 - (t/2) cot(t/2)) / t^2` (`1/12` at 0), the coefficient of the inverse Jacobian;
@@ -166,8 +171,8 @@ pub fn coef_a_prime_over_t<T: Real>(t: T) -> T {
         return horner(t * t, &AP);
     }
     let (s, c) = t.sin_cos();
-    let t2 = t * t;
-    (t * s - T::TWO * (T::ONE - c)) / (t2 * t2)
+    // (t sin t - 2 (1 - cos t)) / t^4, divided in steps so that nothing overflows for large t.
+    ((s - T::TWO * (T::ONE - c) / t) / t) / (t * t)
 }
 
 /// `b'(t) / t` (`-1/60` at 0), for derivatives of the Jacobians.
@@ -182,7 +187,8 @@ pub fn coef_b_prime_over_t<T: Real>(t: T) -> T {
     }
     let (s, c) = t.sin_cos();
     let t2 = t * t;
-    ((T::ONE - c) - T::from_f64(3.0) * (t - s) / t) / (t2 * t2)
+    // ((1 - cos t) - 3 (t - sin t) / t) / t^4, with 3 (t - sin t) not formed (it overflows).
+    ((T::ONE - c) - T::from_f64(3.0) * (T::ONE - s / t)) / t2 / t2
 }
 
 /// `(d/dt J_r(v(t))) v'`: the term of the body angular acceleration
@@ -197,6 +203,9 @@ pub fn coef_b_prime_over_t<T: Real>(t: T) -> T {
 #[must_use]
 pub fn right_jacobian_rate_term<T: Real>(v: Vector3<T>, dv: Vector3<T>) -> Vector3<T> {
     let t = v.norm();
+    if !small(t) {
+        return rate_term_unit(v, dv);
+    }
     let vd = v.dot(dv);
     let c1 = v.cross(dv);
     let c2 = v.cross(c1);
@@ -205,6 +214,30 @@ pub fn right_jacobian_rate_term<T: Real>(v: Vector3<T>, dv: Vector3<T>) -> Vecto
     c1 * (-coef_a_prime_over_t(t) * vd)
         + c2 * (coef_b_prime_over_t(t) * vd)
         + dv.cross(c1) * coef_b(t)
+}
+
+// The same as right_jacobian_rate_term for |v| >= 1, on the direction n = v / |v| so that no
+// product of |v|'s overflows: with v = t n the three terms are
+// (n x v') (-A (n . v')) + n x (n x v') (B (n . v')) + v' x (n x v') C, where
+// A = t^2 a'(t) / t, B = t^3 b'(t) / t and C = t b(t), all at most of order 1.
+#[cold]
+fn rate_term_unit<T: Real>(v: Vector3<T>, dv: Vector3<T>) -> Vector3<T> {
+    let (n, t) = direction(v);
+    let (s, c) = t.sin_cos();
+    let a = (s - T::TWO * (T::ONE - c) / t) / t;
+    let b = ((T::ONE - c) - T::from_f64(3.0) * (T::ONE - s / t)) / t;
+    let cc = (T::ONE - s / t) / t;
+    let nd = n.dot(dv);
+    let c1 = n.cross(dv);
+    c1 * (-a * nd) + n.cross(c1) * (b * nd) + dv.cross(c1) * cc
+}
+
+// (v / |v|, |v|) for v != 0, also where |v| overflows (then the length is taken as T::MAX: the
+// coefficients that use it are at their limits there).
+fn direction<T: Real>(v: Vector3<T>) -> (Vector3<T>, T) {
+    let p = v.max_abs().pow2_recip();
+    let u = v * p;
+    (u / u.norm(), v.norm().min(T::MAX))
 }
 
 /// `sin(t) / t` (1 at 0).
@@ -242,6 +275,13 @@ fn jacobian_form<T: Real>(v: Vector3<T>, c1: T, c2: T, diag: T) -> Matrix3<T> {
 #[inline]
 pub fn right_jacobian<T: Real>(v: Vector3<T>) -> Matrix3<T> {
     let t = v.norm();
+    if t > T::from_f64(LONG_VECTOR) {
+        // On the direction n: V = t N, so -a V = -(a t) N and b V^2 = (b t^2) (n n^T - I),
+        // with a t = (1 - cos t) / t and b t^2 = 1 - sin(t) / t (no t^2 to overflow).
+        let (n, t) = direction(v);
+        let (s, c) = t.sin_cos();
+        return jacobian_form(n, -(T::ONE - c) / t, T::ONE - s / t, s / t);
+    }
     jacobian_form(v, -coef_a(t), coef_b(t), sinc(t))
 }
 
@@ -272,6 +312,12 @@ pub fn left_jacobian<T: Real>(v: Vector3<T>) -> Matrix3<T> {
 #[inline]
 pub fn right_jacobian_inverse<T: Real>(v: Vector3<T>) -> Matrix3<T> {
     let t = v.norm();
+    if t > T::from_f64(LONG_VECTOR) {
+        // On the direction: V / 2 = (t / 2) N, g V^2 = (g t^2) (n n^T - I).
+        let (n, t) = direction(v);
+        let h = half_cot(t);
+        return jacobian_form(n, t * T::HALF, T::ONE - h, h);
+    }
     jacobian_form(v, T::HALF, coef_g(t), half_cot(t))
 }
 

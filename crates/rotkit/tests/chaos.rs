@@ -1,0 +1,1720 @@
+//! Chaos test: random f64 bit patterns (ordinary, subnormal, huge, NaN, infinite, zeros, near
+//! multiples of pi/2) through every public constructor, conversion and use of the library.
+//!
+//! For every case: no panic; finite input gives a finite, valid value (unit quaternions unit to
+//! 4 eps, matrices orthonormal to 10 eps (20 for a product) with determinant +1, angles in their documented ranges)
+//! or an `Err` whose kind is true of the input (a constructor refuses exactly the non-finite or
+//! zero inputs it documents); every `Ok` round trip between representations is within 10 eps
+//! (the 4 eps bar each way, plus the unit-norm rounding of the input).
+//!
+//! Each case has its own seed (the case number mixed with `CHAOS_SEED`), so a failure names the
+//! case and `CHAOS_CASE=n` reruns exactly that one. Counts:
+//!
+//! ```text
+//! cargo test -p rotkit --all-features --test chaos                 # 10^5 cases (default)
+//! CHAOS_CASES=100000000 cargo test -p rotkit --all-features --release --test chaos -- --nocapture
+//! CHAOS_STRICT=1 ...    # also fail on the known defects listed in KNOWN_BAD
+//! ```
+
+use rotkit::planar::calculus as pcalc;
+use rotkit::planar::mean as pmean;
+use rotkit::uses::{align, average, calculus, motion, nearest, sample, smooth};
+use rotkit::{
+    AngularVelocity, AxisAngle, DavenportAxes, Displacement2, Error, EulerAngles, EulerConvention,
+    Frame, Matrix3, Mrp, Pole, Real, Rotation2, RotationMatrix, RotationVector, Twist2,
+    UnitQuaternion, UnitVector3, Vector2, Vector3, VelocityFrame,
+};
+use std::collections::BTreeMap;
+use std::f64::consts::FRAC_PI_2;
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+/// Functions with a known defect in code this test does not own (issue 10), by name: their
+/// checks are counted and reported but do not fail the test unless `CHAOS_STRICT=1`. Remove an
+/// entry once its fix is merged. Every other function is checked strictly.
+const KNOWN_BAD: &[&str] = &[
+    // differential.rs: exp of w dt with w dt overflowing (NaN), as integrate_constant had.
+    "AngularVelocity::rotation_after",
+    // davenport.rs, euler.rs: first or third angle nextafter(pi) (issue item 15), and round
+    // trips 1e-13..1e-10 rad off for quaternions with subnormal components (item 16).
+    "DavenportAxes::from_quaternion",
+    "EulerAngles::from_quaternion",
+    "EulerAngles::from_rotation_matrix",
+    "EulerAngles::to_convention",
+    // rotation2.rs: powf / slerp with s times the angle overflowing (NaN; item 14).
+    "Rotation2::powf",
+    "Rotation2::slerp",
+    // interpolate.rs: slerp / powf with t times the angle overflowing (item 14); Slerp
+    // extrapolated far out or with keyframes 5e-324 apart; RotationSpline NaN (item 5).
+    "UnitQuaternion::slerp",
+    "UnitQuaternion::powf",
+    "Slerp::rotation",
+    "Slerp::angular_velocity",
+    "RotationSpline::rotation",
+    "RotationSpline::angular_velocity",
+    "RotationSpline::angular_acceleration",
+    // rotation2.rs, displacement2.rs: a NaN tolerance admits any matrix (item 20).
+    "Rotation2::from_rows_with_tolerance",
+    "Displacement2::from_homogeneous_with_tolerance",
+    // align.rs: rssd infinite for vectors of 1e233 (item 2).
+    "align_vectors",
+    // average.rs: weights summing past f64::MAX "sum to zero" (item 9); median 5 eps off unit.
+    "chordal_mean",
+    "geodesic_mean",
+    "median",
+    // planar/mean.rs: group mean and smoothing of translations near f64::MAX give inf / NaN;
+    // smoothing with a half width near usize::MAX panics (add with overflow).
+    "planar group_mean",
+    "planar smooth",
+];
+
+// ---------------------------------------------------------------------------------------------
+// Inputs
+
+// f64::next_up / next_down (stable only from Rust 1.86, above the crate's MSRV), for finite x.
+fn next_up(x: f64) -> f64 {
+    if x == 0.0 {
+        return 5e-324;
+    }
+    let b = x.to_bits();
+    f64::from_bits(if x > 0.0 { b + 1 } else { b - 1 })
+}
+fn next_down(x: f64) -> f64 {
+    -next_up(-x)
+}
+
+/// splitmix64 (Steele, Lea, Flood 2014).
+struct Gen(u64);
+
+impl Gen {
+    fn u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    fn below(&mut self, n: u64) -> u64 {
+        self.u64() % n
+    }
+    fn unit(&mut self) -> f64 {
+        (self.u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.unit()
+    }
+    fn sign(&mut self) -> f64 {
+        if self.u64() & 1 == 0 { 1.0 } else { -1.0 }
+    }
+    fn bool(&mut self) -> bool {
+        self.u64() & 1 == 0
+    }
+
+    /// One number from a mix of hostile classes.
+    fn num(&mut self) -> f64 {
+        const SPECIAL: [f64; 14] = [
+            0.0,
+            -0.0,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::MAX,
+            -f64::MAX,
+            f64::MIN_POSITIVE,
+            5e-324,
+            -5e-324,
+            1.0,
+            -1.0,
+            f64::EPSILON,
+            0.5,
+        ];
+        match self.below(12) {
+            // Any bit pattern at all.
+            0 => f64::from_bits(self.u64()),
+            // Subnormal.
+            1 => f64::from_bits(self.u64() & ((1 << 52) - 1)) * self.sign(),
+            // Huge: the top 50 binades.
+            2 => f64::from_bits(((1997 + self.below(50)) << 52) | (self.u64() >> 12)) * self.sign(),
+            3 => SPECIAL[self.below(SPECIAL.len() as u64) as usize],
+            // Near a multiple of pi/2: a few ulps off, or a tiny offset.
+            4 => {
+                let k = self.below(17) as f64 - 8.0;
+                let x = k * FRAC_PI_2;
+                match self.below(3) {
+                    0 => x,
+                    1 => {
+                        let mut y = x;
+                        for _ in 0..self.below(4) {
+                            y = if self.bool() {
+                                next_up(y)
+                            } else {
+                                next_down(y)
+                            };
+                        }
+                        y
+                    }
+                    _ => x + self.sign() * 10f64.powf(-self.range(8.0, 17.0)),
+                }
+            }
+            // Tiny, any binade down to the subnormals.
+            5 => self.sign() * 10f64.powf(-self.range(5.0, 320.0)),
+            // Large but not near the limit.
+            6 => self.sign() * 10f64.powf(self.range(3.0, 300.0)),
+            7 => self.below(7) as f64 - 3.0,
+            _ => self.range(-4.0, 4.0),
+        }
+    }
+    /// A finite number from the mix.
+    fn finite(&mut self) -> f64 {
+        loop {
+            let x = self.num();
+            if x.is_finite() {
+                return x;
+            }
+        }
+    }
+    /// Mostly ordinary, sometimes hostile: for inputs that must be sensible for the interesting
+    /// paths to run (keyframe rotations, weights).
+    fn mostly(&mut self) -> f64 {
+        if self.below(4) == 0 {
+            self.num()
+        } else {
+            self.range(-2.0, 2.0)
+        }
+    }
+    fn vec3(&mut self) -> Vector3 {
+        Vector3::new(self.num(), self.num(), self.num())
+    }
+    /// A quaternion's four numbers: chaos, or a unit quaternion with some entries zeroed, made
+    /// subnormal or nudged, so that the nearly-valid inputs are common.
+    fn quat4(&mut self) -> [f64; 4] {
+        if self.below(3) == 0 {
+            return [self.num(), self.num(), self.num(), self.num()];
+        }
+        let mut q = [0.0; 4];
+        for c in &mut q {
+            *c = self.range(-1.0, 1.0);
+        }
+        for c in &mut q {
+            match self.below(8) {
+                0 => *c = 0.0,
+                1 => *c *= 1e-310,
+                2 => *c *= 10f64.powf(-self.range(5.0, 300.0)),
+                _ => {}
+            }
+        }
+        if self.below(4) == 0 {
+            let i = self.below(4) as usize;
+            q[i] = self.num();
+        }
+        q
+    }
+    /// A unit quaternion (of the quat4 mix, normalised), or the identity when that fails.
+    fn quat<T: Real>(&mut self) -> UnitQuaternion<T> {
+        let q = self.quat4().map(T::from_f64);
+        UnitQuaternion::from_wxyz(q).unwrap_or(UnitQuaternion::identity())
+    }
+    /// Strictly increasing finite times: random spacings, sometimes hostile.
+    fn times(&mut self, n: usize) -> Vec<f64> {
+        let mut t = Vec::with_capacity(n);
+        let mut x = match self.below(4) {
+            0 => -self.finite().abs(),
+            1 => self.finite(),
+            _ => 0.0,
+        };
+        for _ in 0..n {
+            t.push(x);
+            let step = match self.below(6) {
+                0 => self.finite().abs(),
+                1 => 5e-324,
+                2 => 10f64.powf(self.range(-300.0, 300.0)),
+                _ => self.range(0.01, 1.0),
+            };
+            let next = x + step;
+            x = if next > x && next.is_finite() {
+                next
+            } else if next_up(x).is_finite() {
+                next_up(x)
+            } else {
+                x
+            };
+        }
+        // Rarely, leave them unsorted or with a non-finite entry (must be an error).
+        if n > 1 && self.below(20) == 0 {
+            let i = self.below(n as u64) as usize;
+            t[i] = self.num();
+        }
+        t
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Checks
+
+/// Per-thread bookkeeping: counts, and each failing function's failure count and first failure.
+#[derive(Default)]
+struct Ctx {
+    case: u64,
+    checks: u64,
+    ok: u64,
+    err: u64,
+    failures: BTreeMap<&'static str, (u64, String)>,
+    strict: bool,
+}
+
+impl Ctx {
+    fn fail(&mut self, func: &'static str, msg: String) {
+        let e = self.failures.entry(func).or_insert((0, String::new()));
+        if e.0 == 0 {
+            e.1 = format!("{msg} (rerun with CHAOS_CASE={})", self.case);
+        }
+        e.0 += 1;
+    }
+    /// False for a known-bad function whose defect is a panic or a hang (so it is not called
+    /// with the input that triggers it), unless `CHAOS_STRICT=1`.
+    fn enabled(&self, func: &'static str) -> bool {
+        self.strict || !KNOWN_BAD.contains(&func)
+    }
+    fn check(&mut self, func: &'static str, ok: bool, msg: impl FnOnce() -> String) {
+        self.checks += 1;
+        if !ok {
+            let m = msg();
+            self.fail(func, m);
+        }
+    }
+    fn result<T>(&mut self, r: &Result<T, Error>) {
+        if r.is_ok() {
+            self.ok += 1;
+        } else {
+            self.err += 1;
+        }
+    }
+}
+
+fn eps<T: Real>() -> f64 {
+    T::EPSILON.to_f64()
+}
+
+fn finite3<T: Real>(v: Vector3<T>) -> bool {
+    v.is_finite()
+}
+
+/// `|q| - 1` in f64.
+fn unit_defect<T: Real>(q: UnitQuaternion<T>) -> f64 {
+    let c = q.to_wxyz().map(|x| x.to_f64());
+    if !c.iter().all(|x| x.is_finite()) {
+        return f64::INFINITY;
+    }
+    (c.iter().map(|x| x * x).sum::<f64>().sqrt() - 1.0).abs()
+}
+
+fn check_unit<T: Real>(
+    c: &mut Ctx,
+    func: &'static str,
+    q: UnitQuaternion<T>,
+    input: &dyn Fn() -> String,
+) {
+    let d = unit_defect(q);
+    c.check(func, d <= 4.0 * eps::<T>(), || {
+        format!(
+            "not a unit quaternion ({:?}, | |q| - 1 | = {d:e}) from {}",
+            q.to_wxyz(),
+            input()
+        )
+    });
+}
+
+/// The largest entry of `|R^T R - I|`, and the determinant, in f64.
+fn orthonormal_defect<T: Real>(m: [[T; 3]; 3]) -> (f64, f64) {
+    let m = m.map(|r| r.map(|x| x.to_f64()));
+    let mut worst = 0.0f64;
+    for i in 0..3 {
+        for j in 0..3 {
+            let d: f64 = (0..3).map(|k| m[k][i] * m[k][j]).sum();
+            let e = if i == j { d - 1.0 } else { d };
+            worst = worst.max(if e.is_nan() { f64::INFINITY } else { e.abs() });
+        }
+    }
+    let det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    (worst, det)
+}
+
+/// Orthonormal to `k` eps: entries within 4 eps (the bar) give `|R^T R - I|` up to about 8 eps;
+/// 10 for one conversion, 20 for a product of two.
+fn check_rotation_matrix<T: Real>(
+    c: &mut Ctx,
+    func: &'static str,
+    r: &RotationMatrix<T>,
+    input: &dyn Fn() -> String,
+) {
+    check_rotation_matrix_k(c, func, r, 10.0, input);
+}
+
+fn check_rotation_matrix_k<T: Real>(
+    c: &mut Ctx,
+    func: &'static str,
+    r: &RotationMatrix<T>,
+    k: f64,
+    input: &dyn Fn() -> String,
+) {
+    let (d, det) = orthonormal_defect(r.to_rows());
+    c.check(func, d <= k * eps::<T>() && det > 0.0, || {
+        format!(
+            "not a rotation matrix (|R^T R - I| = {d:e}, det {det}) {:?} from {}",
+            r.to_rows(),
+            input()
+        )
+    });
+}
+
+/// The angle between two rotations, from their normalised relative quaternion (in f64).
+fn dist<T: Real>(a: UnitQuaternion<T>, b: UnitQuaternion<T>) -> f64 {
+    let p = a.to_wxyz().map(|x| x.to_f64());
+    let q = b.to_wxyz().map(|x| x.to_f64());
+    // conj(p) q
+    let w = p[0] * q[0] + p[1] * q[1] + p[2] * q[2] + p[3] * q[3];
+    let x = p[0] * q[1] - p[1] * q[0] - p[2] * q[3] + p[3] * q[2];
+    let y = p[0] * q[2] + p[1] * q[3] - p[2] * q[0] - p[3] * q[1];
+    let z = p[0] * q[3] - p[1] * q[2] + p[2] * q[1] - p[3] * q[0];
+    let v = (x * x + y * y + z * z).sqrt();
+    let a = 2.0 * v.atan2(w.abs());
+    if a.is_nan() { f64::INFINITY } else { a }
+}
+
+fn check_round_trip<T: Real>(
+    c: &mut Ctx,
+    func: &'static str,
+    a: UnitQuaternion<T>,
+    b: UnitQuaternion<T>,
+    input: &dyn Fn() -> String,
+) {
+    let d = dist(a, b);
+    c.check(func, d <= 10.0 * eps::<T>(), || {
+        format!(
+            "round trip off by {:.2} eps ({d:e} rad): {:?} -> {:?}, from {}",
+            d / eps::<T>(),
+            a.to_wxyz(),
+            b.to_wxyz(),
+            input()
+        )
+    });
+}
+
+fn in_pi<T: Real>(a: T) -> bool {
+    let a = a.to_f64();
+    // -PI (the double) is above -pi, so it is inside (-pi, pi].
+    a >= -T::PI.to_f64() && a <= T::PI.to_f64()
+}
+
+// ---------------------------------------------------------------------------------------------
+// Families: one use of the library each, fed from the generator.
+
+/// Quaternion constructors and every conversion out of and back to the quaternion.
+fn quaternions<T: Real>(g: &mut Gen, c: &mut Ctx) {
+    let raw = g.quat4();
+    let q4 = raw.map(T::from_f64);
+    let input = || format!("wxyz {q4:?}");
+    let r = UnitQuaternion::from_wxyz(q4);
+    c.result(&r);
+    let finite = q4.iter().all(|x| x.is_finite());
+    let zero = q4.iter().all(|x| *x == T::ZERO);
+    match &r {
+        Ok(_) => c.check("UnitQuaternion::from_wxyz", finite && !zero, || {
+            format!("Ok for {}", input())
+        }),
+        Err(e) => c.check("UnitQuaternion::from_wxyz", !finite || zero, || {
+            format!("{e} for {}", input())
+        }),
+    }
+    let Ok(q) = r else { return };
+    check_unit(c, "UnitQuaternion::from_wxyz", q, &input);
+    let xyzw = UnitQuaternion::from_xyzw([q4[1], q4[2], q4[3], q4[0]]);
+    c.check("UnitQuaternion::from_xyzw", xyzw == Ok(q), || {
+        format!("{xyzw:?} vs {q:?}")
+    });
+
+    // Matrix and back.
+    let m = q.to_rotation_matrix();
+    check_rotation_matrix(c, "UnitQuaternion::to_rotation_matrix", &m, &input);
+    check_round_trip(
+        c,
+        "UnitQuaternion::from_rotation_matrix",
+        q,
+        UnitQuaternion::from_rotation_matrix(&m),
+        &input,
+    );
+    let back = RotationMatrix::from_rows(m.to_rows());
+    c.check("RotationMatrix::from_rows", back.is_ok(), || {
+        format!("{back:?} for the matrix of {}", input())
+    });
+    // Axis-angle, rotation vector, MRP and back.
+    let aa = AxisAngle::from_quaternion(q);
+    c.check(
+        "AxisAngle::from_quaternion",
+        aa.angle() >= T::ZERO && aa.angle() <= T::PI && aa.angle().is_finite(),
+        || format!("angle {} for {}", aa.angle(), input()),
+    );
+    check_round_trip(c, "AxisAngle::to_quaternion", q, aa.to_quaternion(), &input);
+    check_rotation_matrix(
+        c,
+        "AxisAngle::to_rotation_matrix",
+        &aa.to_rotation_matrix(),
+        &input,
+    );
+    let rv = RotationVector::from_quaternion(q);
+    c.check(
+        "RotationVector::from_quaternion",
+        rv.vector().norm().to_f64() <= T::PI.to_f64() * (1.0 + 2.0 * eps::<T>()),
+        || format!("|v| = {} for {}", rv.vector().norm(), input()),
+    );
+    check_round_trip(
+        c,
+        "RotationVector::to_quaternion",
+        q,
+        rv.to_quaternion(),
+        &input,
+    );
+    let p = Mrp::from_quaternion(q);
+    c.check(
+        "Mrp::from_quaternion",
+        p.vector().norm().to_f64() <= 1.0 + 2.0 * eps::<T>(),
+        || format!("|p| = {} for {}", p.vector().norm(), input()),
+    );
+    check_round_trip(c, "Mrp::to_quaternion", q, p.to_quaternion(), &input);
+    if let Some(s) = p.shadow() {
+        check_round_trip(c, "Mrp::shadow", q, s.to_quaternion(), &input);
+    }
+    // log / exp, canonical form, inverse, angle.
+    let v = q.log();
+    c.check(
+        "UnitQuaternion::log",
+        finite3(v) && v.norm().to_f64() <= T::PI.to_f64() * (1.0 + 2.0 * eps::<T>()),
+        || format!("log {v:?} for {}", input()),
+    );
+    check_round_trip(c, "UnitQuaternion::exp", q, UnitQuaternion::exp(v), &input);
+    let k = q.canonical();
+    c.check(
+        "UnitQuaternion::canonical",
+        k.is_canonical()
+            && k.to_wxyz().map(|x| x.to_f64().abs()) == q.to_wxyz().map(|x| x.to_f64().abs()),
+        || format!("{:?} for {}", k.to_wxyz(), input()),
+    );
+    check_unit(c, "UnitQuaternion::inverse", q * q.inverse(), &input);
+    c.check(
+        "UnitQuaternion::inverse",
+        dist(q * q.inverse(), UnitQuaternion::identity()) <= 4.0 * eps::<T>(),
+        input,
+    );
+    let a = q.angle();
+    c.check("UnitQuaternion::angle", a >= T::ZERO && a <= T::PI, || {
+        format!("angle {a} for {}", input())
+    });
+    // Products and the action on a vector.
+    let q2: UnitQuaternion<T> = g.quat();
+    check_unit(c, "UnitQuaternion::mul", q * q2, &input);
+    let at = q.angle_to(q2);
+    c.check(
+        "UnitQuaternion::angle_to",
+        at >= T::ZERO && at <= T::PI,
+        || format!("angle_to {at} for {} and {:?}", input(), q2.to_wxyz()),
+    );
+    let x = g.vec3().cast::<T>();
+    if x.is_finite() && x.max_abs().to_f64() <= T::MAX.to_f64() / 4.0 {
+        let y = q.rotate(x);
+        let (nx, ny) = (x.cast::<f64>().norm(), y.cast::<f64>().norm());
+        c.check(
+            "UnitQuaternion::rotate",
+            y.is_finite()
+                && (ny - nx).abs()
+                    <= 8.0 * eps::<T>() * nx + 16.0 * eps::<T>() * T::MIN_POSITIVE.to_f64(),
+            || format!("{x:?} -> {y:?} by {}", input()),
+        );
+        let my = m.rotate(x);
+        c.check("RotationMatrix::rotate", my.is_finite(), || {
+            format!("{x:?} -> {my:?} by {}", input())
+        });
+    }
+    let m2 = m * q2.to_rotation_matrix();
+    check_rotation_matrix_k(c, "RotationMatrix::mul", &m2, 20.0, &input);
+    check_rotation_matrix(
+        c,
+        "UnitQuaternion::adjoint",
+        &RotationMatrix::from_matrix_unchecked(q.adjoint()),
+        &input,
+    );
+    let bm = q.boxminus(q2);
+    c.check("UnitQuaternion::boxminus", finite3(bm), input);
+    check_round_trip(c, "UnitQuaternion::boxplus", q, q2.boxplus(bm), &input);
+}
+
+/// Euler angles: from quaternions and matrices in every convention (ranges and round trips),
+/// from raw angles, and the angle rates.
+fn euler<T: Real>(g: &mut Gen, c: &mut Ctx) {
+    let conventions: Vec<EulerConvention> = EulerConvention::all().collect();
+    let conv = conventions[g.below(conventions.len() as u64) as usize];
+    let q: UnitQuaternion<T> = g.quat();
+    let input = || format!("{conv} of {:?}", q.to_wxyz());
+    let ranges = |e: &EulerAngles<T>| {
+        let [a, b, cc] = e.angles();
+        let mid = if conv.sequence.is_proper() {
+            b >= T::ZERO && b <= T::PI
+        } else {
+            b.abs() <= T::PI * T::HALF
+        };
+        in_pi(a) && in_pi(cc) && mid
+    };
+    let e = EulerAngles::from_quaternion(q, conv);
+    c.check("EulerAngles::from_quaternion", ranges(&e), || {
+        format!("angles {:?} out of range for {}", e.angles(), input())
+    });
+    check_round_trip(
+        c,
+        "EulerAngles::from_quaternion",
+        q,
+        e.to_quaternion(),
+        &input,
+    );
+    let m = q.to_rotation_matrix();
+    let em = EulerAngles::from_rotation_matrix(&m, conv);
+    c.check("EulerAngles::from_rotation_matrix", ranges(&em), || {
+        format!(
+            "angles {:?} out of range for the matrix of {}",
+            em.angles(),
+            input()
+        )
+    });
+    check_round_trip(
+        c,
+        "EulerAngles::from_rotation_matrix",
+        q,
+        em.to_quaternion(),
+        &input,
+    );
+    let other = conventions[g.below(conventions.len() as u64) as usize];
+    check_round_trip(
+        c,
+        "EulerAngles::to_convention",
+        q,
+        e.to_convention(other).to_quaternion(),
+        &input,
+    );
+
+    // Raw angles.
+    let angles = [g.num(), g.num(), g.num()].map(T::from_f64);
+    let raw = || format!("{conv} angles {angles:?}");
+    let r = EulerAngles::try_new(angles, conv);
+    c.result(&r);
+    let finite = angles.iter().all(|a| a.is_finite());
+    c.check("EulerAngles::try_new", r.is_ok() == finite, || {
+        format!("{r:?} for {}", raw())
+    });
+    let Ok(e) = r else { return };
+    check_unit(c, "EulerAngles::to_quaternion", e.to_quaternion(), &raw);
+    check_rotation_matrix(
+        c,
+        "EulerAngles::to_rotation_matrix",
+        &e.to_rotation_matrix(),
+        &raw,
+    );
+    let rates = [g.num(), g.num(), g.num()].map(T::from_f64);
+    let frame = if g.bool() {
+        VelocityFrame::Body
+    } else {
+        VelocityFrame::Space
+    };
+    if rates
+        .iter()
+        .all(|r| r.is_finite() && r.abs().to_f64() <= T::MAX.to_f64() / 4.0)
+    {
+        let w = e.angular_velocity(rates, frame);
+        c.check("EulerAngles::angular_velocity", w.is_finite(), || {
+            format!("{w:?} for rates {rates:?} at {}", raw())
+        });
+        if w.is_finite() {
+            let back = e.rates_from_angular_velocity(w, frame);
+            c.result(&back);
+            match back {
+                Ok(x) => c.check(
+                    "EulerAngles::rates_from_angular_velocity",
+                    x.iter().all(|r| r.is_finite()),
+                    || format!("{x:?} at {}", raw()),
+                ),
+                Err(err) => c.check(
+                    "EulerAngles::rates_from_angular_velocity",
+                    matches!(err, Error::GimbalLock { .. } | Error::TooLarge { .. }),
+                    || format!("{err} at {}", raw()),
+                ),
+            }
+        }
+    }
+}
+
+/// Matrices from raw numbers: checked, with a tolerance, and the nearest rotation.
+fn matrices<T: Real>(g: &mut Gen, c: &mut Ctx) {
+    // A rotation with some entries replaced, or chaos throughout.
+    let base: UnitQuaternion<T> = g.quat();
+    let mut rows = base
+        .to_rotation_matrix()
+        .to_rows()
+        .map(|r| r.map(|x| x.to_f64()));
+    let chaos = g.below(3) == 0;
+    for r in &mut rows {
+        for x in r.iter_mut() {
+            if chaos || g.below(6) == 0 {
+                *x = g.num();
+            } else if g.below(6) == 0 {
+                *x *= g.num();
+            }
+        }
+    }
+    let rows = rows.map(|r| r.map(T::from_f64));
+    let input = || format!("rows {rows:?}");
+    let finite = rows.iter().flatten().all(|x| x.is_finite());
+    let r = RotationMatrix::from_rows(rows);
+    c.result(&r);
+    if let Ok(m) = &r {
+        c.check("RotationMatrix::from_rows", finite, || {
+            format!("Ok for {}", input())
+        });
+        let (d, det) = orthonormal_defect(m.to_rows());
+        // The default tolerance is documented; a matrix it admits is orthonormal to it.
+        c.check(
+            "RotationMatrix::from_rows",
+            d.is_finite() && det > 0.0,
+            || format!("admitted |R^T R - I| = {d:e}, det {det}: {}", input()),
+        );
+        check_unit(
+            c,
+            "RotationMatrix::to_quaternion",
+            m.to_quaternion(),
+            &input,
+        );
+        let a = m.angle();
+        c.check("RotationMatrix::angle", a >= T::ZERO && a <= T::PI, || {
+            format!("{a} for {}", input())
+        });
+    }
+    let tol = T::from_f64(g.num());
+    let mm = Matrix3::from_rows(rows);
+    let r = RotationMatrix::from_matrix(mm, tol);
+    c.result(&r);
+    if let Ok(m) = &r {
+        // A NaN tolerance admits nothing; an infinite one admits any finite matrix, and what
+        // is admitted is orthonormal to the tolerance.
+        let (d, _) = orthonormal_defect(m.to_rows());
+        c.check(
+            "RotationMatrix::from_matrix",
+            finite && tol >= T::ZERO && d <= 2.0 * tol.to_f64() + 8.0 * eps::<T>(),
+            || format!("Ok with defect {d:e} with tolerance {tol} for {}", input()),
+        );
+    }
+    let r = RotationMatrix::from_matrix_nearest(mm);
+    c.result(&r);
+    match &r {
+        Ok(m) => {
+            check_rotation_matrix(c, "RotationMatrix::from_matrix_nearest", m, &input);
+            c.check("RotationMatrix::from_matrix_nearest", finite, || {
+                format!("Ok for {}", input())
+            });
+        }
+        Err(e) => c.check(
+            "RotationMatrix::from_matrix_nearest",
+            !finite
+                || matches!(
+                    e,
+                    Error::Singular { .. }
+                        | Error::Reflection { .. }
+                        | Error::NotConverged { .. }
+                        | Error::TooLarge { .. }
+                ),
+            || format!("{e} for {}", input()),
+        ),
+    }
+    let r = nearest::nearest_rotation(&mm);
+    c.result(&r);
+    if let Ok(m) = &r {
+        check_rotation_matrix(c, "nearest_rotation", m, &input);
+    }
+}
+
+/// Axis-angle, rotation vectors, MRPs and unit vectors from raw numbers.
+fn vectors<T: Real>(g: &mut Gen, c: &mut Ctx) {
+    let v = g.vec3().cast::<T>();
+    let finite = v.is_finite();
+    let zero = v == Vector3::ZERO;
+    let input = || format!("{v:?}");
+    let u = UnitVector3::from_vector(v);
+    c.result(&u);
+    c.check(
+        "UnitVector3::from_vector",
+        u.is_ok() == (finite && !zero),
+        || format!("{u:?} for {}", input()),
+    );
+    if let Ok(u) = u {
+        let n = u.into_inner().cast::<f64>().norm();
+        c.check(
+            "UnitVector3::from_vector",
+            (n - 1.0).abs() <= 4.0 * eps::<T>(),
+            || format!("|n| = {n} for {}", input()),
+        );
+        let angle = T::from_f64(g.num());
+        let aa = AxisAngle::try_new(u, angle);
+        c.result(&aa);
+        c.check(
+            "AxisAngle::try_new",
+            aa.is_ok() == angle.is_finite(),
+            || format!("{aa:?}"),
+        );
+        if let Ok(aa) = aa {
+            let ai = || format!("axis {u:?} angle {angle}");
+            let q = aa.to_quaternion();
+            check_unit(c, "AxisAngle::to_quaternion", q, &ai);
+            check_rotation_matrix(
+                c,
+                "AxisAngle::to_rotation_matrix",
+                &aa.to_rotation_matrix(),
+                &ai,
+            );
+            check_round_trip(
+                c,
+                "AxisAngle::from_quaternion",
+                q,
+                AxisAngle::from_quaternion(q).to_quaternion(),
+                &ai,
+            );
+            check_unit(
+                c,
+                "UnitQuaternion::from_axis_angle",
+                UnitQuaternion::from_axis_angle(u, angle),
+                &ai,
+            );
+            let x = Vector3::new(T::ONE, T::from_f64(-2.0), T::HALF);
+            let (a1, a2) = (aa.rotate(x), aa.rotate_decomposed(x));
+            c.check(
+                "AxisAngle::rotate",
+                a1.is_finite() && a2.is_finite(),
+                || format!("{a1:?} {a2:?} for {}", ai()),
+            );
+        }
+        let q = UnitQuaternion::from_rotation_arc(v, g.vec3().cast::<T>());
+        c.result(&q);
+        if let Ok(q) = q {
+            check_unit(c, "UnitQuaternion::from_rotation_arc", q, &input);
+        }
+    }
+    let rv = RotationVector::new(v);
+    c.result(&rv);
+    c.check(
+        "RotationVector::new",
+        rv.is_ok() == (finite && v.norm().is_finite()),
+        || format!("{rv:?} for {}", input()),
+    );
+    if let Ok(rv) = rv {
+        let q = rv.to_quaternion();
+        check_unit(c, "RotationVector::to_quaternion", q, &input);
+        check_round_trip(
+            c,
+            "RotationVector::from_quaternion",
+            q,
+            RotationVector::from_quaternion(q).to_quaternion(),
+            &input,
+        );
+        let a = rv.angle();
+        c.check(
+            "RotationVector::angle",
+            a.is_finite() && a >= T::ZERO,
+            || format!("{a} for {}", input()),
+        );
+        check_unit(
+            c,
+            "RotationVector::to_axis_angle",
+            rv.to_axis_angle().to_quaternion(),
+            &input,
+        );
+    }
+    if finite {
+        check_unit(c, "UnitQuaternion::exp", UnitQuaternion::exp(v), &input);
+    }
+    let p = Mrp::new(v);
+    c.result(&p);
+    c.check("Mrp::new", p.is_ok() == finite, || {
+        format!("{p:?} for {}", input())
+    });
+    if let Ok(p) = p {
+        let q = p.to_quaternion();
+        check_unit(c, "Mrp::to_quaternion", q, &input);
+        check_round_trip(
+            c,
+            "Mrp::from_quaternion",
+            q,
+            Mrp::from_quaternion(q).to_quaternion(),
+            &input,
+        );
+        check_unit(c, "Mrp::inverse", p.inverse().to_quaternion() * q, &input);
+    }
+    // Differential rotations.
+    let w = AngularVelocity::new(v);
+    let dt = T::from_f64(g.num());
+    if finite && dt.is_finite() {
+        check_unit(
+            c,
+            "AngularVelocity::rotation_after",
+            w.rotation_after(dt),
+            &|| format!("{v:?} for {dt}"),
+        );
+    }
+}
+
+/// Davenport axes: constructor and both conversions.
+fn davenport<T: Real>(g: &mut Gen, c: &mut Ctx) {
+    let pick = |g: &mut Gen| -> UnitVector3<T> {
+        let v = if g.below(3) == 0 {
+            g.vec3()
+        } else {
+            let mut v = [0.0; 3];
+            v[g.below(3) as usize] = 1.0;
+            v[g.below(3) as usize] += g.num() * 1e-3;
+            Vector3::new(v[0], v[1], v[2])
+        };
+        UnitVector3::from_vector(v.cast::<T>()).unwrap_or(UnitVector3::x_axis())
+    };
+    let axes = [pick(g), pick(g), pick(g)];
+    let frame = if g.bool() {
+        Frame::Intrinsic
+    } else {
+        Frame::Extrinsic
+    };
+    let d = DavenportAxes::new(axes, frame);
+    c.result(&d);
+    let Ok(d) = d else { return };
+    let q: UnitQuaternion<T> = g.quat();
+    let input = || format!("axes {axes:?} {frame:?} at {:?}", q.to_wxyz());
+    let (angles, _) = d.from_quaternion(q);
+    c.check(
+        "DavenportAxes::from_quaternion",
+        angles.iter().all(|a| a.is_finite()) && in_pi(angles[0]) && in_pi(angles[2]),
+        || format!("angles {angles:?} for {}", input()),
+    );
+    check_round_trip(
+        c,
+        "DavenportAxes::from_quaternion",
+        q,
+        d.to_quaternion(angles),
+        &input,
+    );
+    let raw = [g.finite(), g.finite(), g.finite()].map(T::from_f64);
+    check_unit(
+        c,
+        "DavenportAxes::to_quaternion",
+        d.to_quaternion(raw),
+        &|| format!("{raw:?} about {axes:?}"),
+    );
+}
+
+/// The calculus of the group: exp, Jacobians and their coefficients.
+fn group_calculus(g: &mut Gen, c: &mut Ctx) {
+    let v = g.vec3();
+    let input = || format!("{v:?}");
+    if !v.is_finite() {
+        return;
+    }
+    check_unit(c, "UnitQuaternion::exp", UnitQuaternion::exp(v), &input);
+    let t = v.x;
+    for (name, f) in [
+        ("coef_a", calculus::coef_a::<f64> as fn(f64) -> f64),
+        ("coef_b", calculus::coef_b::<f64>),
+        ("coef_a_prime_over_t", calculus::coef_a_prime_over_t::<f64>),
+        ("coef_b_prime_over_t", calculus::coef_b_prime_over_t::<f64>),
+    ] {
+        let y = f(t);
+        c.check(name, y.is_finite(), || format!("{y} at {t}"));
+    }
+    // g(t) = (1 - (t/2) cot(t/2)) / t^2 is documented for |t| < 2 pi.
+    if t.abs() < std::f64::consts::TAU {
+        let y = calculus::coef_g(t);
+        c.check("coef_g", y.is_finite(), || format!("{y} at {t}"));
+    }
+    let finite_m = |m: Matrix3| m.to_rows().iter().flatten().all(|x| x.is_finite());
+    let jr = calculus::right_jacobian(v);
+    c.check("right_jacobian", finite_m(jr), || {
+        format!("{jr:?} at {}", input())
+    });
+    let jl = calculus::left_jacobian(v);
+    c.check("left_jacobian", finite_m(jl), || {
+        format!("{jl:?} at {}", input())
+    });
+    // The Jacobian's entries are bounded by 1 + |v|/2, whatever |v|: |J_r x| <= |x|.
+    let x = Vector3::new(0.6, -0.8, 0.0);
+    let jx = jr * x;
+    c.check("right_jacobian", jx.norm() <= 1.0 + 1e-15, || {
+        format!("|J_r x| = {} at {}", jx.norm(), input())
+    });
+    // J_r(v) v = v, and across v it shrinks by |sinc(|v|/2)| <= min(1, 2 / |v|).
+    if let Ok(n) = UnitVector3::from_vector(v) {
+        let n = n.into_inner();
+        let jn = jr * n;
+        c.check(
+            "right_jacobian",
+            (jn - n).norm() <= 4.0 * f64::EPSILON,
+            || format!("J_r n - n = {:?} at {}", jn - n, input()),
+        );
+        let u = n.cross(if n.x.abs() < 0.5 {
+            Vector3::X
+        } else {
+            Vector3::Y
+        });
+        let u = u / u.norm();
+        let ju = (jr * u).norm();
+        let t = v.norm().min(f64::MAX);
+        c.check(
+            "right_jacobian",
+            ju <= (2.0 / t).min(1.0) * (1.0 + 8.0 * f64::EPSILON) + 4.0 * f64::EPSILON,
+            || format!("|J_r u| = {ju:e} across v at {}", input()),
+        );
+    }
+    if v.norm() < std::f64::consts::TAU {
+        let ji = calculus::right_jacobian_inverse(v);
+        c.check("right_jacobian_inverse", finite_m(ji), || {
+            format!("{ji:?} at {}", input())
+        });
+        let p = jr * ji;
+        let d = (0..3)
+            .flat_map(|i| (0..3).map(move |j| (i, j)))
+            .map(|(i, j)| (p.get(i, j) - if i == j { 1.0 } else { 0.0 }).abs())
+            .fold(0.0, f64::max);
+        // The inverse's norm grows as 1 / (2 pi - |v|): a relative bound.
+        let cond = 1.0 + 1.0 / (std::f64::consts::TAU - v.norm());
+        c.check(
+            "right_jacobian_inverse",
+            d <= 64.0 * f64::EPSILON * cond * cond.max(v.norm()),
+            || format!("|J J^-1 - I| = {d:e} at {}", input()),
+        );
+        let li = calculus::left_jacobian_inverse(v);
+        c.check("left_jacobian_inverse", finite_m(li), || {
+            format!("{li:?} at {}", input())
+        });
+    }
+    let dv = g.vec3();
+    if dv.is_finite() && dv.max_abs() < 1e150 {
+        let r = calculus::right_jacobian_rate_term(v, dv);
+        c.check("right_jacobian_rate_term", r.is_finite(), || {
+            format!("{r:?} at {} with {dv:?}", input())
+        });
+    }
+}
+
+/// Angular velocity from rates and samples, integration, smoothing.
+fn motion_family(g: &mut Gen, c: &mut Ctx) {
+    let frame = if g.bool() {
+        VelocityFrame::Body
+    } else {
+        VelocityFrame::Space
+    };
+    let q: UnitQuaternion = g.quat();
+    let w = g.vec3();
+    if w.is_finite() {
+        let dt = g.num();
+        if dt.is_finite() {
+            let r = motion::integrate_constant(q, w, dt, frame);
+            check_unit(c, "integrate_constant", r, &|| {
+                format!("q {:?} w {w:?} dt {dt}", q.to_wxyz())
+            });
+        }
+        if w.max_abs() < f64::MAX / 4.0 {
+            let dq = motion::quaternion_rate(q, w, frame);
+            c.check("quaternion_rate", dq.iter().all(|x| x.is_finite()), || {
+                format!("{dq:?} for {w:?}")
+            });
+            let back = motion::angular_velocity_from_rate(q, dq, frame);
+            c.check("angular_velocity_from_rate", back.is_finite(), || {
+                format!("{back:?} for {w:?}")
+            });
+        }
+    }
+    let n = 1 + g.below(9) as usize;
+    let times = g.times(n);
+    let qs: Vec<UnitQuaternion> = (0..n).map(|_| g.quat()).collect();
+    let input = || {
+        format!(
+            "times {times:?} rotations {:?}",
+            qs.iter().map(|q| q.to_wxyz()).collect::<Vec<_>>()
+        )
+    };
+    let order = [2, 4, 3, 0][g.below(4) as usize];
+    let r = motion::angular_velocity_from_samples(&times, &qs, order, frame);
+    c.result(&r);
+    if let Ok(ws) = &r {
+        c.check(
+            "angular_velocity_from_samples",
+            ws.iter().all(|w| w.is_finite()),
+            || format!("{ws:?} for {}", input()),
+        );
+    }
+    let rates: Vec<Vector3> = (0..n)
+        .map(|_| {
+            if g.bool() {
+                g.vec3()
+            } else {
+                Vector3::new(g.mostly(), g.mostly(), g.mostly())
+            }
+        })
+        .collect();
+    let r = motion::integrate_magnus(q, &times, &rates, frame);
+    c.result(&r);
+    if let Ok(out) = &r {
+        for p in out {
+            check_unit(c, "integrate_magnus", *p, &|| {
+                format!("{} rates {rates:?}", input())
+            });
+        }
+    }
+    let half = [0, 1, 2, 3, usize::MAX / 2, usize::MAX][g.below(6) as usize];
+    let degree = g.below(5) as usize;
+    let r = smooth::smooth(&times, &qs, half, degree);
+    c.result(&r);
+    if let Ok(out) = &r {
+        c.check("smooth", out.len() == n, input);
+        for p in out {
+            check_unit(c, "smooth", *p, &|| {
+                format!("{} half_window {half} degree {degree}", input())
+            });
+        }
+    }
+}
+
+/// slerp, nlerp, powf and the keyframe curves.
+fn interpolation(g: &mut Gen, c: &mut Ctx) {
+    let (a, b): (UnitQuaternion, UnitQuaternion) = (g.quat(), g.quat());
+    let t = g.num();
+    let input = || format!("{:?} {:?} at {t}", a.to_wxyz(), b.to_wxyz());
+    if t.is_finite() {
+        check_unit(c, "UnitQuaternion::slerp", a.slerp(b, t), &input);
+        check_unit(c, "UnitQuaternion::nlerp", a.nlerp(b, t), &input);
+        check_unit(c, "UnitQuaternion::powf", a.powf(t), &input);
+    }
+    let n = 1 + g.below(6) as usize;
+    let times = g.times(n);
+    let qs: Vec<UnitQuaternion> = (0..n).map(|_| g.quat()).collect();
+    let at = if g.bool() {
+        g.num()
+    } else {
+        g.range(times[0], times[n - 1])
+    };
+    let frame = if g.bool() {
+        VelocityFrame::Body
+    } else {
+        VelocityFrame::Space
+    };
+    let input = || {
+        format!(
+            "times {times:?} rotations {:?} at {at}",
+            qs.iter().map(|q| q.to_wxyz()).collect::<Vec<_>>()
+        )
+    };
+    let s = rotkit::uses::interpolate::Slerp::new(&times, &qs);
+    c.result(&s);
+    if let (Ok(s), true) = (&s, at.is_finite()) {
+        check_unit(c, "Slerp::rotation", s.rotation(at), &input);
+        let w = s.angular_velocity(at, frame);
+        c.check("Slerp::angular_velocity", w.is_finite(), || {
+            format!("{w:?} for {}", input())
+        });
+    }
+    let s = rotkit::uses::interpolate::RotationSpline::new(&times, &qs);
+    c.result(&s);
+    if let (Ok(s), true) = (&s, at.is_finite()) {
+        check_unit(c, "RotationSpline::rotation", s.rotation(at), &input);
+        let w = s.angular_velocity(at, frame);
+        c.check("RotationSpline::angular_velocity", w.is_finite(), || {
+            format!("{w:?} for {}", input())
+        });
+        let w = s.angular_acceleration(at, frame);
+        c.check(
+            "RotationSpline::angular_acceleration",
+            w.is_finite(),
+            || format!("{w:?} for {}", input()),
+        );
+        // The curve passes through its keyframes.
+        for (t, q) in times.iter().zip(&qs) {
+            let d = dist(s.rotation(*t), *q);
+            c.check("RotationSpline::rotation", d <= 16.0 * f64::EPSILON, || {
+                format!("misses keyframe at {t} by {d:e} rad: {}", input())
+            });
+        }
+    }
+}
+
+/// The weights of a mean: none, ordinary, or hostile.
+fn weights(g: &mut Gen, n: usize) -> Option<Vec<f64>> {
+    match g.below(3) {
+        0 => None,
+        1 => Some((0..n).map(|_| g.range(0.0, 2.0)).collect()),
+        _ => Some(
+            (0..n + usize::from(g.below(8) == 0))
+                .map(|_| if g.bool() { g.num().abs() } else { g.num() })
+                .collect(),
+        ),
+    }
+}
+
+/// Whether weights are as documented (finite, non-negative, one per item, not all zero).
+fn good_weights(w: &Option<Vec<f64>>, n: usize) -> bool {
+    match w {
+        None => n > 0,
+        Some(w) => {
+            w.len() == n
+                && n > 0
+                && w.iter().all(|x| x.is_finite() && *x >= 0.0)
+                && w.iter().any(|x| *x > 0.0)
+        }
+    }
+}
+
+/// Means and the Wahba fit.
+fn means_and_fits(g: &mut Gen, c: &mut Ctx) {
+    let n = g.below(6) as usize;
+    let qs: Vec<UnitQuaternion> = (0..n).map(|_| g.quat()).collect();
+    let w = weights(g, n);
+    let good = good_weights(&w, n);
+    let input = || {
+        format!(
+            "rotations {:?} weights {w:?}",
+            qs.iter().map(|q| q.to_wxyz()).collect::<Vec<_>>()
+        )
+    };
+    for (name, f) in [
+        (
+            "chordal_mean",
+            average::chordal_mean::<f64>
+                as fn(&[UnitQuaternion], Option<&[f64]>) -> rotkit::Result<UnitQuaternion>,
+        ),
+        ("geodesic_mean", average::geodesic_mean::<f64>),
+        ("median", average::median::<f64>),
+    ] {
+        let r = f(&qs, w.as_deref());
+        c.result(&r);
+        match &r {
+            Ok(m) => {
+                c.check(name, good, || format!("Ok for {}", input()));
+                check_unit(c, name, *m, &input);
+            }
+            // With good weights only the data can be at fault, never the weights.
+            Err(e) => c.check(
+                name,
+                !good
+                    || !matches!(
+                        e,
+                        Error::ZeroTotalWeight
+                            | Error::BadWeight { .. }
+                            | Error::EmptyInput { .. }
+                            | Error::WrongLength { .. }
+                    ),
+                || format!("{e} for {}", input()),
+            ),
+        }
+    }
+    // Vectors: ordinary directions at hostile scales, or chaos.
+    let m = 1 + g.below(4) as usize;
+    let scale = if g.bool() { 1.0 } else { g.num() };
+    let r: UnitQuaternion = g.quat();
+    let b: Vec<Vector3> = (0..m)
+        .map(|_| {
+            if g.below(4) == 0 {
+                g.vec3()
+            } else {
+                Vector3::new(g.range(-1.0, 1.0), g.range(-1.0, 1.0), g.range(-1.0, 1.0)) * scale
+            }
+        })
+        .collect();
+    let a: Vec<Vector3> = b.iter().map(|v| r * *v).collect();
+    let wv = weights(g, m);
+    let input = || format!("a {a:?} b {b:?} weights {wv:?}");
+    let fit = align::align_vectors(&a, &b, wv.as_deref());
+    c.result(&fit);
+    if let Ok(fit) = &fit {
+        check_unit(c, "align_vectors", fit.rotation, &input);
+        c.check(
+            "align_vectors",
+            fit.rssd.is_finite() && fit.rssd >= 0.0,
+            || format!("rssd {} for {}", fit.rssd, input()),
+        );
+        if let Some(s) = fit.sensitivity {
+            c.check(
+                "align_vectors",
+                s.to_rows().iter().flatten().all(|x| x.is_finite()),
+                || format!("sensitivity {s:?} for {}", input()),
+            );
+        }
+    }
+    // Sample-set quality.
+    if n > 0 {
+        let r = sample::min_separation(&qs);
+        c.result(&r);
+        if let Ok(d) = r {
+            c.check(
+                "min_separation",
+                (0.0..=std::f64::consts::PI).contains(&d),
+                || format!("{d} for {}", input()),
+            );
+        }
+        let r = sample::covering_radius(&qs, &qs);
+        c.result(&r);
+        if let Ok(d) = r {
+            c.check(
+                "covering_radius",
+                (0.0..=std::f64::consts::PI).contains(&d),
+                || format!("{d} for {}", input()),
+            );
+        }
+    }
+}
+
+/// Planar rotations.
+fn planar_rotations(g: &mut Gen, c: &mut Ctx) {
+    let a = g.num();
+    let unit2 = |r: Rotation2| {
+        let (co, si) = (r.cos(), r.sin());
+        co.is_finite()
+            && si.is_finite()
+            && ((co * co + si * si).sqrt() - 1.0).abs() <= 4.0 * f64::EPSILON
+    };
+    let r = Rotation2::try_from_angle(a);
+    c.result(&r);
+    c.check(
+        "Rotation2::try_from_angle",
+        r.is_ok() == a.is_finite(),
+        || format!("{r:?} for {a}"),
+    );
+    if let Ok(r) = r {
+        c.check(
+            "Rotation2::try_from_angle",
+            unit2(r) && in_pi(r.angle()),
+            || format!("{r:?} angle {} for {a}", r.angle()),
+        );
+        let s = g.num();
+        if s.is_finite() {
+            c.check("Rotation2::powf", unit2(r.powf(s)), || format!("{a} ^ {s}"));
+            let b = Rotation2::from_angle(g.finite());
+            c.check("Rotation2::slerp", unit2(r.slerp(b, s)), || {
+                format!("{a} to {b:?} at {s}")
+            });
+            let d = r.angle_to(b);
+            c.check("Rotation2::angle_to", in_pi(d), || {
+                format!("{d} from {a} to {b:?}")
+            });
+        }
+    }
+    let (co, si) = (g.num(), g.num());
+    let r = Rotation2::from_cos_sin(co, si);
+    c.result(&r);
+    if let Ok(r) = r {
+        c.check("Rotation2::from_cos_sin", unit2(r), || {
+            format!("{r:?} from {co}, {si}")
+        });
+    }
+    let rows = [[g.mostly(), g.mostly()], [g.mostly(), g.mostly()]];
+    let tol = g.num();
+    let r = Rotation2::from_rows_with_tolerance(rows, tol);
+    c.result(&r);
+    if let Ok(r) = r {
+        c.check(
+            "Rotation2::from_rows_with_tolerance",
+            tol >= 0.0 && unit2(r),
+            || format!("Ok {r:?} for {rows:?} with tolerance {tol}"),
+        );
+    }
+    let r = Rotation2::from_rows_nearest(rows);
+    c.result(&r);
+    if let Ok(r) = r {
+        c.check("Rotation2::from_rows_nearest", unit2(r), || {
+            format!("{r:?} for {rows:?}")
+        });
+    }
+}
+
+/// Planar displacements, twists, poles and their calculus.
+fn planar_displacements(g: &mut Gen, c: &mut Ctx) {
+    let (x, y, th) = (g.num(), g.num(), g.num());
+    let input = || format!("pose {x}, {y}, {th}");
+    let d = Displacement2::from_pose(x, y, th);
+    c.result(&d);
+    let finite = x.is_finite() && y.is_finite() && th.is_finite();
+    c.check("Displacement2::from_pose", d.is_ok() == finite, || {
+        format!("{d:?} for {}", input())
+    });
+    let Ok(d) = d else { return };
+    let [px, py, pt] = d.to_pose();
+    c.check(
+        "Displacement2::to_pose",
+        px == x && py == y && in_pi(pt),
+        || format!("{:?} for {}", d.to_pose(), input()),
+    );
+    // log / exp: the twist's linear part is at most (pi/2) |t|, so it is finite for |t| below
+    // 2/pi of the largest number; the round trip is exact to rounding.
+    let bounded = x.abs().max(y.abs()) <= f64::MAX / 4.0;
+    let xi = d.log();
+    if bounded {
+        c.check(
+            "Displacement2::log",
+            xi.is_finite() && in_pi(xi.omega),
+            || format!("{xi:?} for {}", input()),
+        );
+        let e = Displacement2::exp(xi);
+        let (t0, t1) = (d.translation(), e.translation());
+        let err = (t0 - t1).norm();
+        let da = (e.rotation().angle() - d.rotation().angle()).abs();
+        let da = da.min(2.0 * std::f64::consts::PI - da);
+        c.check(
+            "Displacement2::exp",
+            e.is_finite()
+                && err <= 16.0 * f64::EPSILON * t0.norm().max(f64::MIN_POSITIVE)
+                && da <= 4.0 * f64::EPSILON,
+            || {
+                format!(
+                    "exp(log) = {:?} (translation off by {err:e}, angle by {da:e}) for {}",
+                    e.to_pose(),
+                    input()
+                )
+            },
+        );
+        let inv = d.inverse();
+        c.check("Displacement2::inverse", inv.is_finite(), || {
+            format!("{inv:?} for {}", input())
+        });
+        let s = g.mostly();
+        if s.is_finite() && s.abs() <= 1.0 {
+            let p = d.powf(s);
+            c.check("Displacement2::powf", p.is_finite(), || {
+                format!("{p:?} at {s} for {}", input())
+            });
+            let other = Displacement2::from_pose(
+                g.range(-9.0, 9.0),
+                g.range(-9.0, 9.0),
+                g.range(-3.0, 3.0),
+            )
+            .unwrap();
+            let m = d.interpolate(other, s);
+            c.check("Displacement2::interpolate", m.is_finite(), || {
+                format!("{m:?} at {s} for {}", input())
+            });
+        }
+        match d.to_pole() {
+            Ok(pole) => {
+                let back = Displacement2::from_pole(pole);
+                c.check("Displacement2::from_pole", back.is_ok(), || {
+                    format!("{back:?} for {pole:?} of {}", input())
+                });
+                if let Pole::Rotation { center, angle } = pole {
+                    c.check(
+                        "Displacement2::to_pole",
+                        center.is_finite() && angle != 0.0 && in_pi(angle),
+                        || format!("{pole:?} for {}", input()),
+                    );
+                }
+            }
+            Err(e) => c.check(
+                "Displacement2::to_pole",
+                matches!(e, Error::PoleOverflow { .. }),
+                || format!("{e} for {}", input()),
+            ),
+        }
+    }
+    // Twists: the exponential's translation is at most |v|, finite for |v| below the largest.
+    let tw = Twist2::new(g.num(), g.num(), g.num());
+    if tw.is_finite() && tw.vx.abs().max(tw.vy.abs()) <= f64::MAX / 2.0 {
+        let e = tw.exp();
+        c.check("Twist2::exp", e.is_finite(), || format!("{e:?} for {tw:?}"));
+    }
+    // Homogeneous matrices.
+    let mut h = d.to_homogeneous();
+    if g.bool() {
+        h[g.below(3) as usize][g.below(3) as usize] = g.num();
+    }
+    let tol = g.num();
+    let r = Displacement2::from_homogeneous_with_tolerance(h, tol);
+    c.result(&r);
+    if let Ok(e) = r {
+        c.check(
+            "Displacement2::from_homogeneous_with_tolerance",
+            tol >= 0.0 && e.is_finite(),
+            || format!("Ok for {h:?} with tolerance {tol}"),
+        );
+    }
+    let r = Displacement2::from_homogeneous_nearest(h);
+    c.result(&r);
+    if let Ok(e) = r {
+        c.check(
+            "Displacement2::from_homogeneous_nearest",
+            e.is_finite(),
+            || format!("{e:?} for {h:?}"),
+        );
+    }
+    // Calculus: velocity over a chaos interval, sequences, integration.
+    let frame = if g.bool() {
+        VelocityFrame::Body
+    } else {
+        VelocityFrame::Space
+    };
+    let d1 = Displacement2::from_pose(g.mostly(), g.mostly(), g.mostly())
+        .unwrap_or(Displacement2::identity());
+    let dt = g.num();
+    let r = pcalc::velocity(d, d1, dt, frame);
+    c.result(&r);
+    if let Ok(v) = r {
+        c.check("planar velocity", v.is_finite(), || {
+            format!("{v:?} from {} to {d1:?} in {dt}", input())
+        });
+    }
+    let n = 1 + g.below(5) as usize;
+    let times = g.times(n);
+    let samples: Vec<(f64, Displacement2)> = times
+        .iter()
+        .map(|&t| {
+            (
+                t,
+                Displacement2::from_pose(g.mostly(), g.mostly(), g.mostly()).unwrap_or(d),
+            )
+        })
+        .collect();
+    let mut out = vec![Twist2::ZERO; n];
+    let r = pcalc::differentiate(&samples, frame, &mut out);
+    c.result(&r);
+    if r.is_ok() {
+        c.check(
+            "planar differentiate",
+            out.iter().all(|t| t.is_finite()),
+            || format!("{out:?} for {samples:?}"),
+        );
+    }
+    let steps: Vec<(f64, Twist2)> = (0..n)
+        .map(|_| (g.num(), Twist2::new(g.mostly(), g.mostly(), g.mostly())))
+        .collect();
+    let r = pcalc::integrate_steps(Displacement2::identity(), &steps, frame);
+    c.result(&r);
+    if let Ok(e) = r {
+        c.check("planar integrate_steps", e.is_finite(), || {
+            format!("{e:?} for {steps:?}")
+        });
+    }
+    // Means and smoothing.
+    let ds: Vec<Displacement2> = samples.iter().map(|s| s.1).collect();
+    let rs: Vec<Rotation2> = ds.iter().map(|d| d.rotation()).collect();
+    let w = weights(g, n);
+    let good = good_weights(&w, n);
+    let winput = || format!("{ds:?} weights {w:?}");
+    for (name, r) in [
+        (
+            "planar circular_mean",
+            pmean::circular_mean(&rs, w.as_deref()).map(Displacement2::from_rotation),
+        ),
+        (
+            "planar intrinsic_mean",
+            pmean::intrinsic_mean(&rs, w.as_deref()).map(Displacement2::from_rotation),
+        ),
+        (
+            "planar chordal_mean",
+            pmean::chordal_mean(&ds, w.as_deref()),
+        ),
+        ("planar group_mean", pmean::group_mean(&ds, w.as_deref())),
+    ] {
+        c.result(&r);
+        match r {
+            Ok(m) => c.check(name, good && m.is_finite(), || {
+                format!("{m:?} for {}", winput())
+            }),
+            Err(e) => c.check(
+                name,
+                !good || !matches!(e, Error::ZeroTotalWeight | Error::BadWeight { .. }),
+                || format!("{e} for {}", winput()),
+            ),
+        }
+    }
+    let mut out = vec![Displacement2::identity(); n];
+    // Known: a half width near usize::MAX overflows (a panic) in planar smooth.
+    let halves: &[usize] = if c.enabled("planar smooth") {
+        &[0, 1, 2, usize::MAX / 2, usize::MAX]
+    } else {
+        &[0, 1, 2]
+    };
+    let half = halves[g.below(halves.len() as u64) as usize];
+    let r = pmean::smooth(&ds, half, &mut out);
+    c.result(&r);
+    if r.is_ok() {
+        c.check("planar smooth", out.iter().all(|d| d.is_finite()), || {
+            format!("{out:?} for {ds:?} half {half}")
+        });
+    }
+    let p = Vector2::new(g.range(-1e3, 1e3), g.range(-1e3, 1e3));
+    if bounded {
+        let q = d.transform_point(p);
+        c.check("Displacement2::transform_point", q.is_finite(), || {
+            format!("{q:?} for {p:?} by {}", input())
+        });
+    }
+}
+
+type Family = fn(&mut Gen, &mut Ctx);
+
+const FAMILIES: &[(&str, Family)] = &[
+    ("quaternions f64", quaternions::<f64>),
+    ("quaternions f32", quaternions::<f32>),
+    ("euler f64", euler::<f64>),
+    ("euler f32", euler::<f32>),
+    ("matrices f64", matrices::<f64>),
+    ("matrices f32", matrices::<f32>),
+    ("vectors f64", vectors::<f64>),
+    ("vectors f32", vectors::<f32>),
+    ("davenport f64", davenport::<f64>),
+    ("group calculus", group_calculus),
+    ("motion", motion_family),
+    ("interpolation", interpolation),
+    ("means and fits", means_and_fits),
+    ("planar rotations", planar_rotations),
+    ("planar displacements", planar_displacements),
+];
+
+fn env(name: &str) -> Option<u64> {
+    std::env::var(name)
+        .ok()
+        .and_then(|s| s.replace('_', "").parse().ok())
+}
+
+std::thread_local! {
+    static PANIC_AT: std::cell::RefCell<String> = const { std::cell::RefCell::new(String::new()) };
+}
+
+/// Runs one case: its family and seed follow from the case number alone. A panic is recorded
+/// as a failure of the family, with the place it came from.
+fn run_case(case: u64, seed: u64, c: &mut Ctx) {
+    let (name, family) = FAMILIES[(case % FAMILIES.len() as u64) as usize];
+    let mut g = Gen(seed ^ case.wrapping_mul(0xD1B5_4A32_D192_ED03));
+    c.case = case;
+    if catch_unwind(AssertUnwindSafe(|| family(&mut g, c))).is_err() {
+        let at = PANIC_AT.with(|p| p.borrow().clone());
+        c.fail(name, format!("panic: {at}"));
+    }
+}
+
+#[test]
+fn chaos() {
+    let seed = env("CHAOS_SEED").unwrap_or(0x5EED_CA05);
+    let strict = std::env::var("CHAOS_STRICT").is_ok_and(|s| s == "1");
+    std::panic::set_hook(Box::new(|info| {
+        let msg = info
+            .payload()
+            .downcast_ref::<String>()
+            .cloned()
+            .or_else(|| info.payload().downcast_ref::<&str>().map(|s| s.to_string()))
+            .unwrap_or_default();
+        let at = info.location().map(|l| l.to_string()).unwrap_or_default();
+        PANIC_AT.with(|p| *p.borrow_mut() = format!("{msg} at {at}"));
+    }));
+    let (first, cases) = match env("CHAOS_CASE") {
+        Some(case) => (case, case + 1),
+        None => (0, env("CHAOS_CASES").unwrap_or(100_000)),
+    };
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()) as u64;
+    let start = std::time::Instant::now();
+    let results: Vec<Ctx> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..threads)
+            .map(|k| {
+                s.spawn(move || {
+                    let mut c = Ctx {
+                        strict,
+                        ..Ctx::default()
+                    };
+                    let mut case = first + k;
+                    while case < cases {
+                        run_case(case, seed, &mut c);
+                        case += threads;
+                    }
+                    c
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().expect("a chaos thread"))
+            .collect()
+    });
+    let _ = std::panic::take_hook();
+    let (mut checks, mut ok, mut err) = (0, 0, 0);
+    let mut failures: BTreeMap<&str, (u64, String)> = BTreeMap::new();
+    for c in results {
+        checks += c.checks;
+        ok += c.ok;
+        err += c.err;
+        for (k, (n, msg)) in c.failures {
+            let e = failures.entry(k).or_insert((0, msg));
+            e.0 += n;
+        }
+    }
+    println!(
+        "chaos: {} cases, {checks} checks, {ok} Ok and {err} Err results, in {:.1} s ({threads} threads, seed {seed:#x})",
+        cases - first,
+        start.elapsed().as_secs_f64()
+    );
+    let mut bad = Vec::new();
+    for (k, (n, msg)) in &failures {
+        let known = KNOWN_BAD.contains(k);
+        println!(
+            "{} {k}: {n} failures; first: {msg}",
+            if known { "known defect" } else { "FAILED" }
+        );
+        if strict || !known {
+            bad.push(*k);
+        }
+    }
+    assert!(bad.is_empty(), "chaos failures in {bad:?} (details above)");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Pinned cases the chaos run found in the planar calculus (issue 10, item 14).
+
+#[test]
+fn planar_log_does_not_overflow_where_the_twist_is_finite() {
+    // |t| near f64::MAX at an angle near 2: half * t overflows, the twist (about 0.4 MAX) not.
+    let m = f64::MAX;
+    let d = Displacement2::from_pose(m, m, 2.2).unwrap();
+    let xi = d.log();
+    assert!(xi.vy.is_finite(), "{xi:?}");
+    // v = V^-1 t with V^-1 = [[alpha, w/2], [-w/2, alpha]]: vy = alpha ty - (w/2) tx.
+    let alpha = 1.1 / 1.1f64.tan();
+    assert!((xi.vy / m - (alpha - 1.1)).abs() < 1e-15, "{xi:?}");
+}
+
+#[test]
+fn planar_velocity_over_the_shortest_interval() {
+    let d0 = Displacement2::identity();
+    // No motion in 5e-324 s: a zero twist (1 / dt is infinite; 0 * inf was NaN).
+    let v = pcalc::velocity(d0, d0, 5e-324, VelocityFrame::Body).unwrap();
+    assert_eq!(v, Twist2::ZERO);
+    // A tiny motion over a tiny interval: the quotient, finite.
+    let d1 = Displacement2::from_pose(1e-320, 0.0, 0.0).unwrap();
+    let v = pcalc::velocity(d0, d1, 1e-321, VelocityFrame::Space).unwrap();
+    // (subnormal: 1e-321 has three significant digits)
+    assert!(
+        (v.vx - 10.0).abs() < 0.05 && v.vy == 0.0 && v.omega == 0.0,
+        "{v:?}"
+    );
+    // A real motion in 5e-324 s: a rate beyond the largest number, a true error.
+    let d2 = Displacement2::from_pose(1.0, 0.0, 0.0).unwrap();
+    let e = pcalc::velocity(d0, d2, 5e-324, VelocityFrame::Body).unwrap_err();
+    assert!(matches!(e, Error::TooLarge { .. }), "{e}");
+    // Times spanning the range: the interval weights do not overflow.
+    let samples = [
+        (-1.5e308, d0),
+        (0.0, Displacement2::from_pose(0.0, 0.0, 1.5).unwrap()),
+        (1.5e308, Displacement2::from_pose(0.0, 0.0, 3.0).unwrap()),
+    ];
+    let mut out = [Twist2::ZERO; 3];
+    pcalc::differentiate(&samples, VelocityFrame::Body, &mut out).unwrap();
+    for t in out {
+        assert!((t.omega - 1e-308).abs() < 1e-322, "{t:?}");
+    }
+    // A twist held so long that twist * duration overflows: an error, not NaN.
+    let steps = [(1e300, Twist2::new(1e10, 0.0, 1.0))];
+    let e = pcalc::integrate_steps(d0, &steps, VelocityFrame::Body).unwrap_err();
+    assert!(matches!(e, Error::TooLarge { .. }), "{e}");
+}
