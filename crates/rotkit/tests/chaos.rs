@@ -61,6 +61,8 @@ const KNOWN_BAD: &[&str] = &[
     "chordal_mean",
     "geodesic_mean",
     "median",
+    // interop.rs: a NaN nalgebra quaternion becomes the identity (item 12).
+    "nalgebra::UnitQuaternion -> UnitQuaternion",
     // planar/mean.rs: group mean and smoothing of translations near f64::MAX give inf / NaN;
     // smoothing with a half width near usize::MAX panics (add with overflow).
     "planar group_mean",
@@ -1554,6 +1556,210 @@ fn planar_displacements(g: &mut Gen, c: &mut Ctx) {
     }
 }
 
+/// More of the surface: the `Rotation` trait's shared methods, frames, poles about points,
+/// twists, slices.
+fn more_surface(g: &mut Gen, c: &mut Ctx) {
+    use rotkit::Rotation;
+    let (a, b): (UnitQuaternion, UnitQuaternion) = (g.quat(), g.quat());
+    let input = || format!("{:?} {:?}", a.to_wxyz(), b.to_wxyz());
+    check_unit(c, "UnitQuaternion::in_frame", a.in_frame(b), &input);
+    check_unit(c, "UnitQuaternion::then", a.then(b), &input);
+    let (ma, mb) = (a.to_rotation_matrix(), b.to_rotation_matrix());
+    check_rotation_matrix_k(
+        c,
+        "RotationMatrix::in_frame",
+        &ma.in_frame(&mb),
+        30.0,
+        &input,
+    );
+    check_round_trip(
+        c,
+        "RotationMatrix::inverse",
+        a.inverse(),
+        ma.inverse().to_quaternion(),
+        &input,
+    );
+    let (pa, pb) = (Mrp::from_quaternion(a), Mrp::from_quaternion(b));
+    let pc = pa.compose(&pb);
+    check_unit(c, "Mrp::compose", pc.to_quaternion(), &input);
+    c.check("Mrp::compose", pc.vector().is_finite(), || {
+        format!("{pc:?} for {}", input())
+    });
+    let (ra, rb) = (
+        RotationVector::from_quaternion(a),
+        RotationVector::from_quaternion(b),
+    );
+    check_unit(
+        c,
+        "RotationVector::compose",
+        ra.compose(&rb).to_quaternion(),
+        &input,
+    );
+    let (xa, xb) = (AxisAngle::from_quaternion(a), AxisAngle::from_quaternion(b));
+    check_unit(
+        c,
+        "AxisAngle::compose",
+        xa.compose(&xb).to_quaternion(),
+        &input,
+    );
+    let x = g.vec3();
+    if x.is_finite() && x.max_abs() < f64::MAX / 4.0 {
+        for (name, y) in [
+            ("Mrp::rotate", pa.rotate(x)),
+            ("RotationVector::rotate", ra.rotate(x)),
+            ("AxisAngle::rotate", xa.rotate(x)),
+        ] {
+            c.check(name, y.is_finite(), || {
+                format!("{y:?} for {x:?} by {}", input())
+            });
+        }
+        let mut pts = [x, -x];
+        a.rotate_slice(&mut pts);
+        c.check(
+            "UnitQuaternion::rotate_slice",
+            pts.iter().all(|p| p.is_finite()),
+            || input(),
+        );
+    }
+    let nums: Vec<f64> = (0..g.below(5)).map(|_| g.num()).collect();
+    let r = Vector3::try_from_slice(&nums);
+    c.check(
+        "Vector3::try_from_slice",
+        r.is_ok() == (nums.len() == 3),
+        || format!("{r:?} for {nums:?}"),
+    );
+    let r = Vector2::try_from_slice(&nums);
+    c.check(
+        "Vector2::try_from_slice",
+        r.is_ok() == (nums.len() == 2),
+        || format!("{r:?} for {nums:?}"),
+    );
+    // Planar: rotations about points, poses about points, twists.
+    let center = Vector2::new(g.num(), g.num());
+    let angle = g.num();
+    let d = Displacement2::from_rotation_about(center, angle);
+    c.result(&d);
+    match &d {
+        Ok(d) => c.check(
+            "Displacement2::from_rotation_about",
+            center.is_finite() && angle.is_finite() && d.is_finite(),
+            || format!("{d:?} for {center:?} {angle}"),
+        ),
+        Err(e) => c.check(
+            "Displacement2::from_rotation_about",
+            !(center.is_finite() && angle.is_finite())
+                || matches!(e, Error::TooLarge { .. } | Error::NotFinite { .. }),
+            || format!("{e} for {center:?} {angle}"),
+        ),
+    }
+    let (x, y, th) = (g.mostly(), g.mostly(), g.mostly());
+    let d = Displacement2::from_pose_about(center, x, y, th);
+    c.result(&d);
+    if let Ok(d) = d {
+        c.check("Displacement2::from_pose_about", d.is_finite(), || {
+            format!("{d:?}")
+        });
+        if center.is_finite() && center.max_abs() < 1e150 {
+            let back = d.to_pose_about(center);
+            c.check(
+                "Displacement2::to_pose_about",
+                back.iter().all(|v| v.is_finite()) && in_pi(back[2]),
+                || format!("{back:?} for {center:?} {x} {y} {th}"),
+            );
+        }
+        let tw = Twist2::new(g.mostly(), g.mostly(), g.mostly());
+        // Bounded where the exact results are: |Ad_D xi| <= |v| + |omega| |t|.
+        let small = d.translation().max_abs() < 1e300;
+        if tw.is_finite()
+            && small
+            && tw.omega.abs() * d.translation().max_abs() < 1e300
+            && tw.vx.abs().max(tw.vy.abs()) < 1e300
+        {
+            let t2 = d.transform_twist(tw);
+            c.check("Displacement2::transform_twist", t2.is_finite(), || {
+                format!("{t2:?} for {tw:?} by {d:?}")
+            });
+            if let Some(ic) = tw.instantaneous_center() {
+                c.check("Twist2::instantaneous_center", ic.is_finite(), || {
+                    format!("{ic:?} for {tw:?}")
+                });
+            }
+            let e = tw.exp();
+            let other = d.in_frame(e);
+            c.check(
+                "Displacement2::in_frame",
+                other.is_finite() || e.translation().max_abs() > 1e300,
+                || format!("{other:?} for {d:?} in {e:?}"),
+            );
+        }
+    }
+    let tw = Twist2::try_new(g.num(), g.num(), g.num());
+    c.result(&tw);
+    if let Ok(tw) = tw {
+        c.check("Twist2::try_new", tw.is_finite(), || format!("{tw:?}"));
+    }
+}
+
+/// The interop conversions (glam, mint, nalgebra), as their features allow.
+#[allow(unused_variables)]
+fn interop(g: &mut Gen, c: &mut Ctx) {
+    let q = g.quat4();
+    let finite = q.iter().all(|x| x.is_finite());
+    let zero = q.iter().all(|x| *x == 0.0);
+    let input = || format!("wxyz {q:?}");
+    #[cfg(feature = "glam")]
+    {
+        let r = UnitQuaternion::try_from(glam::DQuat::from_xyzw(q[1], q[2], q[3], q[0]));
+        c.result(&r);
+        c.check(
+            "glam::DQuat -> UnitQuaternion",
+            r.is_ok() == (finite && !zero),
+            || format!("{r:?} for {}", input()),
+        );
+        if let Ok(u) = r {
+            check_unit(c, "glam::DQuat -> UnitQuaternion", u, &input);
+            let m = glam::DMat3::from(u.to_rotation_matrix());
+            let back = RotationMatrix::try_from(m);
+            c.check("glam::DMat3 -> RotationMatrix", back.is_ok(), || {
+                format!("{back:?} for {}", input())
+            });
+        }
+    }
+    #[cfg(feature = "mint")]
+    {
+        let m = mint::Quaternion {
+            s: q[0],
+            v: mint::Vector3 {
+                x: q[1],
+                y: q[2],
+                z: q[3],
+            },
+        };
+        let r = UnitQuaternion::try_from(m);
+        c.result(&r);
+        c.check(
+            "mint::Quaternion -> UnitQuaternion",
+            r.is_ok() == (finite && !zero),
+            || format!("{r:?} for {}", input()),
+        );
+    }
+    #[cfg(feature = "nalgebra")]
+    {
+        // Through TryFrom, which a From implies, so that this holds before and after the
+        // conversion becomes fallible (issue item 12).
+        let n = nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(
+            q[0], q[1], q[2], q[3],
+        ));
+        let ok = finite && !zero;
+        #[allow(clippy::useless_conversion, irrefutable_let_patterns)]
+        if let Ok(u) = UnitQuaternion::try_from(n) {
+            c.check("nalgebra::UnitQuaternion -> UnitQuaternion", ok, || {
+                format!("Ok {:?} for {}", u.to_wxyz(), input())
+            });
+        }
+    }
+}
+
 type Family = fn(&mut Gen, &mut Ctx);
 
 const FAMILIES: &[(&str, Family)] = &[
@@ -1572,6 +1778,8 @@ const FAMILIES: &[(&str, Family)] = &[
     ("means and fits", means_and_fits),
     ("planar rotations", planar_rotations),
     ("planar displacements", planar_displacements),
+    ("more surface", more_surface),
+    ("interop", interop),
 ];
 
 fn env(name: &str) -> Option<u64> {
@@ -1717,4 +1925,56 @@ fn planar_velocity_over_the_shortest_interval() {
     let steps = [(1e300, Twist2::new(1e10, 0.0, 1.0))];
     let e = pcalc::integrate_steps(d0, &steps, VelocityFrame::Body).unwrap_err();
     assert!(matches!(e, Error::TooLarge { .. }), "{e}");
+}
+
+// Pinned: the Jacobians and their coefficients for long rotation vectors (uses/calculus.rs).
+
+#[test]
+fn jacobians_of_long_vectors_keep_their_structure() {
+    let n = Vector3::new(0.0, 0.6, 0.8);
+    for t in [1e10, 1e120, 1e200, 1e300, f64::MAX] {
+        let v = n * t;
+        for (name, j) in [
+            ("right", calculus::right_jacobian(v)),
+            ("left", calculus::left_jacobian(v)),
+        ] {
+            let rows = j.to_rows();
+            assert!(
+                rows.iter().flatten().all(|x| x.is_finite()),
+                "{name} {t}: {rows:?}"
+            );
+            // J v = v ...
+            assert!((j * n - n).norm() < 4.0 * f64::EPSILON, "{name} {t}");
+            // ... and across v it shrinks by |2 sin(t/2) / t| (the V^2 term must not be lost).
+            let across = (j * Vector3::X).norm();
+            let expect = (2.0 * (t / 2.0).sin() / t).abs();
+            assert!(
+                (across - expect).abs() <= 4.0 * f64::EPSILON * expect + 1e-300,
+                "{name} {t}: {across:e} vs {expect:e}"
+            );
+        }
+        let r = calculus::right_jacobian_rate_term(v, Vector3::new(1.0, 2.0, -1.0));
+        assert!(r.is_finite(), "{t}: {r:?}");
+    }
+    // Continuous across the switch to the direction form (2^30).
+    let t = 1_073_741_824.0;
+    let (a, b) = (
+        calculus::right_jacobian(n * (t * (1.0 - 1e-15))),
+        calculus::right_jacobian(n * (t * (1.0 + 1e-15))),
+    );
+    for (x, y) in a
+        .to_rows()
+        .iter()
+        .flatten()
+        .zip(b.to_rows().iter().flatten())
+    {
+        assert!((x - y).abs() < 1e-14, "{x} {y}");
+    }
+    // b(t) ~ 1 / t^2 for large t (it was 0 once t^3 overflowed).
+    let b = calculus::coef_b(1e150);
+    assert!((b * 1e300 - 1.0).abs() < 1e-15, "{b:e}");
+    for t in [1e100, 1e200, 9e307, f64::MAX] {
+        assert!(calculus::coef_a_prime_over_t(t).is_finite(), "{t}");
+        assert!(calculus::coef_b_prime_over_t(t).is_finite(), "{t}");
+    }
 }
