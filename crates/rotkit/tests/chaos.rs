@@ -1618,7 +1618,7 @@ fn more_surface(g: &mut Gen, c: &mut Ctx) {
         c.check(
             "UnitQuaternion::rotate_slice",
             pts.iter().all(|p| p.is_finite()),
-            || input(),
+            input,
         );
     }
     let nums: Vec<f64> = (0..g.below(5)).map(|_| g.num()).collect();
@@ -1701,7 +1701,8 @@ fn more_surface(g: &mut Gen, c: &mut Ctx) {
 }
 
 /// The interop conversions (glam, mint, nalgebra), as their features allow.
-#[allow(unused_variables)]
+// Through TryFrom for nalgebra, which clippy calls unnecessary while the conversion is a From.
+#[allow(unused_variables, clippy::unnecessary_fallible_conversions)]
 fn interop(g: &mut Gen, c: &mut Ctx) {
     let q = g.quat4();
     let finite = q.iter().all(|x| x.is_finite());
@@ -1751,7 +1752,7 @@ fn interop(g: &mut Gen, c: &mut Ctx) {
             q[0], q[1], q[2], q[3],
         ));
         let ok = finite && !zero;
-        #[allow(clippy::useless_conversion, irrefutable_let_patterns)]
+        #[allow(irrefutable_let_patterns)]
         if let Ok(u) = UnitQuaternion::try_from(n) {
             c.check("nalgebra::UnitQuaternion -> UnitQuaternion", ok, || {
                 format!("Ok {:?} for {}", u.to_wxyz(), input())
