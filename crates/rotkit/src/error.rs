@@ -232,6 +232,13 @@ pub enum Error {
         step: f64,
     },
     /// A computation on samples (differentiation, smoothing) needs more of them than were given.
+    ///
+    /// ```
+    /// use rotkit::{uses::motion::angular_velocity_from_samples, Error, UnitQuaternion, VelocityFrame};
+    /// let q = UnitQuaternion::<f64>::identity();
+    /// let e = angular_velocity_from_samples(&[0.0, 1.0], &[q, q], 2, VelocityFrame::Body).unwrap_err();
+    /// assert!(matches!(e, Error::TooFewSamples { needed: 3, got: 2, .. }));
+    /// ```
     TooFewSamples {
         /// What needs them.
         what: &'static str,
@@ -241,6 +248,13 @@ pub enum Error {
         got: usize,
     },
     /// A parameter takes one of a few values, and this is none of them.
+    ///
+    /// ```
+    /// use rotkit::{uses::motion::angular_velocity_from_samples, UnitQuaternion, VelocityFrame};
+    /// let q = UnitQuaternion::<f64>::identity();
+    /// let e = angular_velocity_from_samples(&[0.0, 1.0, 2.0], &[q; 3], 3, VelocityFrame::Body).unwrap_err();
+    /// assert_eq!(e.to_string(), "finite-difference order 3 is not supported (use 2 or 4)");
+    /// ```
     Unsupported {
         /// What it is.
         what: &'static str,
