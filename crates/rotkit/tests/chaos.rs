@@ -1489,6 +1489,17 @@ fn planar_displacements(g: &mut Gen, c: &mut Ctx) {
             || format!("{out:?} for {samples:?}"),
         );
     }
+    // Integration: finite wherever the exact translation is, |t| <= |v| min(|dt|, 2 / |omega|).
+    let (tw, dur) = (Twist2::new(g.num(), g.num(), g.num()), g.num());
+    if tw.is_finite() && dur.is_finite() {
+        let bound = tw.vx.abs().max(tw.vy.abs()) * dur.abs().min(2.0 / tw.omega.abs());
+        if bound < 1e300 {
+            let e = pcalc::integrate(Displacement2::identity(), tw, dur, frame);
+            c.check("planar integrate", e.is_finite(), || {
+                format!("{e:?} for {tw:?} over {dur}")
+            });
+        }
+    }
     let steps: Vec<(f64, Twist2)> = (0..n)
         .map(|_| (g.num(), Twist2::new(g.mostly(), g.mostly(), g.mostly())))
         .collect();
@@ -1922,9 +1933,15 @@ fn planar_velocity_over_the_shortest_interval() {
     for t in out {
         assert!((t.omega - 1e-308).abs() < 1e-322, "{t:?}");
     }
-    // A twist held so long that twist * duration overflows: an error, not NaN.
+    // A twist held so long that twist * duration overflows: a circle of radius 1e10, finite.
     let steps = [(1e300, Twist2::new(1e10, 0.0, 1.0))];
-    let e = pcalc::integrate_steps(d0, &steps, VelocityFrame::Body).unwrap_err();
+    let e = pcalc::integrate_steps(d0, &steps, VelocityFrame::Body).unwrap();
+    assert!(e.translation().norm() <= 2e10 * (1.0 + 1e-15), "{e:?}");
+    let (s, c) = 1e300f64.sin_cos();
+    assert!((e.translation() - Vector2::new(s * 1e10, (1.0 - c) * 1e10)).norm() < 1e-5);
+    // One whose circle is beyond the largest number: a true error, not NaN.
+    let steps = [(1e300, Twist2::new(1e300, 0.0, 1e-300))];
+    let e = pcalc::integrate_steps(d0, &steps, VelocityFrame::Space).unwrap_err();
     assert!(matches!(e, Error::TooLarge { .. }), "{e}");
 }
 

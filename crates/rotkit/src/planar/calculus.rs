@@ -132,7 +132,9 @@ pub fn differentiate<T: Real>(
 
 /// The displacement reached from `start` by moving with the constant twist `xi` for
 /// `duration`: `exp(duration xi) start` (space twist) or `start exp(duration xi)` (body
-/// twist). Exact: the exponential is the closed form, not a numerical integration.
+/// twist). Exact: the exponential is the closed form, not a numerical integration. Where
+/// `duration xi` overflows the translation is still formed (it is at most `2 |v| / |omega|`);
+/// an angle `omega duration` beyond the largest number is taken as that number.
 ///
 /// ```
 /// use rotkit::{planar::calculus::integrate, Displacement2, Twist2, Vector2, VelocityFrame};
@@ -151,11 +153,37 @@ pub fn integrate<T: Real>(
     duration: T,
     frame: VelocityFrame,
 ) -> Displacement2<T> {
-    let step = Displacement2::exp(xi * duration);
+    let step = exp_product(xi, duration);
     match frame {
         VelocityFrame::Space => step * start,
         VelocityFrame::Body => start * step,
     }
+}
+
+// exp(duration xi), also where duration xi overflows: with theta = omega duration the
+// translation is [[sin, -(1 - cos)], [1 - cos, sin]] (v / omega), which needs no product
+// v duration; an angle beyond the largest number (many turns below its own rounding) is taken as
+// that number, as integrate_constant does for spatial rotations.
+fn exp_product<T: Real>(xi: Twist2<T>, duration: T) -> Displacement2<T> {
+    let p = xi * duration;
+    if p.is_finite() || xi.omega == T::ZERO || !(xi.is_finite() && duration.is_finite()) {
+        return Displacement2::exp(p);
+    }
+    let theta = xi.omega * duration;
+    let theta = if theta.is_finite() {
+        theta
+    } else if theta > T::ZERO {
+        T::MAX
+    } else {
+        -T::MAX
+    };
+    let (s, c) = theta.sin_cos();
+    let (ux, uy) = (xi.vx / xi.omega, xi.vy / xi.omega);
+    let k = T::ONE - c;
+    Displacement2::new(
+        crate::Rotation2::from_cos_sin_unchecked(c, s),
+        crate::Vector2::new(s * ux - k * uy, k * ux + s * uy),
+    )
 }
 
 /// The displacement reached from `start` by a sequence of steps `(dt_i, xi_i)`, each a
@@ -193,14 +221,14 @@ pub fn integrate_steps<T: Real>(
         if !xi.is_finite() {
             return Err(Error::NotFinite { what: "twist" });
         }
-        if !(xi * dt).is_finite() {
+        d = integrate(d, xi, dt, frame);
+        if !d.is_finite() {
             return Err(Error::TooLarge {
-                what: "twist times step duration",
+                what: "translation after a step (beyond the largest finite number)",
                 value: f64::INFINITY,
                 limit: f64::MAX,
             });
         }
-        d = integrate(d, xi, dt, frame);
     }
     Ok(d)
 }

@@ -693,7 +693,8 @@ impl<T: Real> Displacement2<T> {
     /// Computed from one `sin_cos` of `omega / 2`: `a = sinc(omega/2) cos(omega/2)`,
     /// `b = sinc(omega/2) sin(omega/2)`, `sin = 2 sin(omega/2) cos(omega/2)` and
     /// `cos = 1 - 2 sin^2(omega/2)` (or `2 cos^2(omega/2) - 1` past a quarter turn): no
-    /// cancellation anywhere, no series, exact limits at `omega = 0`.
+    /// cancellation anywhere, no series, exact limits at `omega = 0`. The translation's length is
+    /// at most `|v|`: it overflows only where the exact one exceeds the largest finite number.
     ///
     /// ```
     /// use rotkit::{Displacement2, Twist2, Vector2};
@@ -728,7 +729,8 @@ impl<T: Real> Displacement2<T> {
     ///
     /// `alpha` is `(omega / sin) (1 + cos) / 2` for `cos >= 0` and
     /// `(omega / 2) sin / (1 - cos)` otherwise: both free of cancellation, exact limits (1 at
-    /// `omega = 0`, 0 at pi), no series.
+    /// `omega = 0`, 0 at pi), no series. `|v| <= (pi/2) |t|`, and `v` is infinite only where
+    /// the exact one exceeds the largest finite number (no intermediate overflows first).
     ///
     /// ```
     /// use rotkit::{Displacement2, Twist2};
