@@ -2,7 +2,7 @@
 //! multiples of pi/2) through every public constructor, conversion and use of the library.
 //!
 //! For every case: no panic; finite input gives a finite, valid value (unit quaternions unit to
-//! 4 eps, matrices orthonormal to 10 eps (20 for a product) with determinant +1, angles in their documented ranges)
+//! 4 eps, matrices orthonormal to 14 eps (28 for a product) with determinant +1, angles in their documented ranges)
 //! or an `Err` whose kind is true of the input (a constructor refuses exactly the non-finite or
 //! zero inputs it documents); every `Ok` round trip between representations is within 10 eps
 //! (the 4 eps bar each way, plus the unit-norm rounding of the input).
@@ -342,15 +342,16 @@ fn orthonormal_defect<T: Real>(m: [[T; 3]; 3]) -> (f64, f64) {
     (worst, det)
 }
 
-/// Orthonormal to `k` eps: entries within 4 eps (the bar) give `|R^T R - I|` up to about 8 eps;
-/// 10 for one conversion, 20 for a product of two.
+/// Orthonormal to `k` eps: entries within 4 eps (the bar) of a rotation give `|R^T R - I|` up
+/// to `2 sqrt(3) 4 = 13.9` eps (each entry of `R^T E + E^T R` is at most twice a column of the
+/// error `E`); 14 for one conversion, 28 for a product of two.
 fn check_rotation_matrix<T: Real>(
     c: &mut Ctx,
     func: &'static str,
     r: &RotationMatrix<T>,
     input: &dyn Fn() -> String,
 ) {
-    check_rotation_matrix_k(c, func, r, 10.0, input);
+    check_rotation_matrix_k(c, func, r, 14.0, input);
 }
 
 fn check_rotation_matrix_k<T: Real>(
@@ -538,7 +539,7 @@ fn quaternions<T: Real>(g: &mut Gen, c: &mut Ctx) {
         });
     }
     let m2 = m * q2.to_rotation_matrix();
-    check_rotation_matrix_k(c, "RotationMatrix::mul", &m2, 20.0, &input);
+    check_rotation_matrix_k(c, "RotationMatrix::mul", &m2, 28.0, &input);
     check_rotation_matrix(
         c,
         "UnitQuaternion::adjoint",
@@ -1580,7 +1581,7 @@ fn more_surface(g: &mut Gen, c: &mut Ctx) {
         c,
         "RotationMatrix::in_frame",
         &ma.in_frame(&mb),
-        30.0,
+        42.0,
         &input,
     );
     check_round_trip(

@@ -136,9 +136,9 @@ pub fn angular_velocity_from_samples<T: Real>(
     for i in 0..n {
         let start = i.saturating_sub(width / 2).min(n - width);
         let idx = start..start + width;
-        // Weights on offsets scaled by a power of two to about 1, the scale taken out at the end: spacings as
-        // small as the least subnormal, or spans beyond the largest number, neither over- nor
-        // underflow the weights.
+        // Weights on offsets scaled by a power of two to about 1, the scale taken out at the
+        // end: spacings as small as the least subnormal, or spans beyond the largest number,
+        // neither over- nor underflow the weights.
         let (xs, p, factor) = scaled_offsets(&times[idx.clone()], times[i]);
         let w = first_derivative_weights(T::ZERO, &xs);
         if w.iter().any(|c| !c.is_finite()) {
@@ -187,7 +187,9 @@ pub(crate) fn scaled_offsets<T: Real>(ts: &[T], t0: T) -> (Vec<T>, T, T) {
 
 /// Integrates a constant angular velocity over `dt` exactly: `q exp(w dt)` (body frame) or
 /// `exp(w dt) q` (space frame). For long chains of steps, renormalise now and then (as
-/// [`integrate_magnus`] does at every step).
+/// [`integrate_magnus`] does at every step). Any finite `w` and `dt` give a unit quaternion:
+/// where `|w dt|` exceeds the largest finite number (far beyond the resolution of the angle)
+/// the rotation is about the axis of `w dt` by the angle of that number.
 ///
 /// ```
 /// use rotkit::{uses::motion::integrate_constant, UnitQuaternion, Vector3, VelocityFrame};
