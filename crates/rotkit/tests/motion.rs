@@ -522,3 +522,54 @@ mod finite_in_finite_out {
         );
     }
 }
+
+/// The same functions in f32: thresholds and scalings derive from the scalar's epsilon.
+#[test]
+fn motion_in_f32() {
+    use rotkit::uses::smooth::smooth;
+    let eps = f32::EPSILON;
+    let h = 0.05f32;
+    let times: Vec<f32> = (0..40).map(|i| h * i as f32).collect();
+    let w = Vector3::new(0.3f32, -0.2, 0.5);
+    let qs: Vec<UnitQuaternion<f32>> = times.iter().map(|&t| UnitQuaternion::exp(w * t)).collect();
+    for order in [2, 4] {
+        for frame in [VelocityFrame::Body, VelocityFrame::Space] {
+            let r = angular_velocity_from_samples(&times, &qs, order, frame).unwrap();
+            // Exact for uniform rotation but for rounding: a few eps of angle over a step h.
+            for v in &r {
+                assert!((*v - w).norm() < 16.0 * eps / h, "order {order}: {v:?}");
+            }
+        }
+    }
+    let back = integrate_magnus(
+        UnitQuaternion::identity(),
+        &times,
+        &[w; 40],
+        VelocityFrame::Body,
+    )
+    .unwrap();
+    for (t, q) in times.iter().zip(&back) {
+        // Exact steps: rounding grows by a few eps per step over 40 steps.
+        assert!(q.angle_to(UnitQuaternion::exp(w * *t)) < 160.0 * eps, "{t}");
+    }
+    let s = smooth(&times, &qs, 3, 1).unwrap();
+    for (a, b) in s.iter().zip(&qs) {
+        assert!(a.angle_to(*b) < 16.0 * eps);
+    }
+    let e = angular_velocity_from_samples(&times[..2], &qs[..2], 2, VelocityFrame::Body);
+    assert!(matches!(
+        e,
+        Err(Error::TooFewSamples {
+            needed: 3,
+            got: 2,
+            ..
+        })
+    ));
+    let q = integrate_constant(
+        UnitQuaternion::<f32>::identity(),
+        Vector3::new(f32::MAX, 1.0, 0.0),
+        4.0,
+        VelocityFrame::Body,
+    );
+    assert!(q.to_wxyz().iter().all(|c| c.is_finite()));
+}
