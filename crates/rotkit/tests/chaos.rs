@@ -1803,6 +1803,8 @@ fn env(name: &str) -> Option<u64> {
 
 std::thread_local! {
     static PANIC_AT: std::cell::RefCell<String> = const { std::cell::RefCell::new(String::new()) };
+    // True on a chaos thread: its panics are recorded, not printed (other tests print as usual).
+    static IN_CHAOS: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
 }
 
 /// Runs one case: its family and seed follow from the case number alone. A panic is recorded
@@ -1821,7 +1823,11 @@ fn run_case(case: u64, seed: u64, c: &mut Ctx) {
 fn chaos() {
     let seed = env("CHAOS_SEED").unwrap_or(0x5EED_CA05);
     let strict = std::env::var("CHAOS_STRICT").is_ok_and(|s| s == "1");
-    std::panic::set_hook(Box::new(|info| {
+    let default_hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        if !IN_CHAOS.with(std::cell::Cell::get) {
+            return default_hook(info);
+        }
         let msg = info
             .payload()
             .downcast_ref::<String>()
@@ -1841,6 +1847,7 @@ fn chaos() {
         let handles: Vec<_> = (0..threads)
             .map(|k| {
                 s.spawn(move || {
+                    IN_CHAOS.with(|f| f.set(true));
                     let mut c = Ctx {
                         strict,
                         ..Ctx::default()
@@ -1859,7 +1866,6 @@ fn chaos() {
             .map(|h| h.join().expect("a chaos thread"))
             .collect()
     });
-    let _ = std::panic::take_hook();
     let (mut checks, mut ok, mut err) = (0, 0, 0);
     let mut failures: BTreeMap<&str, (u64, String)> = BTreeMap::new();
     for c in results {
