@@ -694,7 +694,8 @@ impl<T: Real> Displacement2<T> {
     /// Computed from one `sin_cos` of `omega / 2`: `a = sinc(omega/2) cos(omega/2)`,
     /// `b = sinc(omega/2) sin(omega/2)`, `sin = 2 sin(omega/2) cos(omega/2)` and
     /// `cos = 1 - 2 sin^2(omega/2)` (or `2 cos^2(omega/2) - 1` past a quarter turn): no
-    /// cancellation anywhere, no series, exact limits at `omega = 0`.
+    /// cancellation anywhere, no series, exact limits at `omega = 0`. The translation's length is
+    /// at most `|v|`: it overflows only where the exact one exceeds the largest finite number.
     ///
     /// ```
     /// use rotkit::{Displacement2, Twist2, Vector2};
@@ -729,7 +730,8 @@ impl<T: Real> Displacement2<T> {
     ///
     /// `alpha` is `(omega / sin) (1 + cos) / 2` for `cos >= 0` and
     /// `(omega / 2) sin / (1 - cos)` otherwise: both free of cancellation, exact limits (1 at
-    /// `omega = 0`, 0 at pi), no series.
+    /// `omega = 0`, 0 at pi), no series. `|v| <= (pi/2) |t|`, and `v` is infinite only where
+    /// the exact one exceeds the largest finite number (no intermediate overflows first).
     ///
     /// ```
     /// use rotkit::{Displacement2, Twist2};
@@ -741,7 +743,15 @@ impl<T: Real> Displacement2<T> {
     pub fn log(&self) -> Twist2<T> {
         let (alpha, half, w) = log_coefficients(self.rotation);
         let t = self.translation;
-        Twist2::new(alpha * t.x + half * t.y, alpha * t.y - half * t.x, w)
+        let v = Vector2::new(alpha * t.x + half * t.y, alpha * t.y - half * t.x);
+        if v.is_finite() {
+            return Twist2::from_parts(v, w);
+        }
+        // half * t overflows (|half| up to pi/2) where the sum may not: halve t (exact here).
+        // Still infinite only when the exact |v| <= (pi/2) |t| exceeds the largest number.
+        let t = t * T::HALF;
+        let v = Vector2::new(alpha * t.x + half * t.y, alpha * t.y - half * t.x);
+        Twist2::from_parts(v * T::TWO, w)
     }
 
     /// `exp(s log D)`: the fraction `s` of this displacement along its constant-velocity screw
