@@ -444,7 +444,7 @@ fn quaternions<T: Real>(g: &mut Gen, c: &mut Ctx) {
         c,
         "UnitQuaternion::from_rotation_matrix",
         q,
-        UnitQuaternion::from_rotation_matrix(&m),
+        UnitQuaternion::from_rotation_matrix(m),
         &input,
     );
     let back = RotationMatrix::from_rows(m.to_rows());
@@ -1580,7 +1580,7 @@ fn more_surface(g: &mut Gen, c: &mut Ctx) {
     check_rotation_matrix_k(
         c,
         "RotationMatrix::in_frame",
-        &ma.in_frame(&mb),
+        &ma.in_frame(mb),
         42.0,
         &input,
     );
@@ -1592,7 +1592,7 @@ fn more_surface(g: &mut Gen, c: &mut Ctx) {
         &input,
     );
     let (pa, pb) = (Mrp::from_quaternion(a), Mrp::from_quaternion(b));
-    let pc = pa.compose(&pb);
+    let pc = pa.compose(pb);
     check_unit(c, "Mrp::compose", pc.to_quaternion(), &input);
     c.check("Mrp::compose", pc.vector().is_finite(), || {
         format!("{pc:?} for {}", input())
@@ -1604,14 +1604,14 @@ fn more_surface(g: &mut Gen, c: &mut Ctx) {
     check_unit(
         c,
         "RotationVector::compose",
-        ra.compose(&rb).to_quaternion(),
+        ra.compose(rb).to_quaternion(),
         &input,
     );
     let (xa, xb) = (AxisAngle::from_quaternion(a), AxisAngle::from_quaternion(b));
     check_unit(
         c,
         "AxisAngle::compose",
-        xa.compose(&xb).to_quaternion(),
+        xa.compose(xb).to_quaternion(),
         &input,
     );
     let x = g.vec3();
