@@ -18,8 +18,14 @@ const EPS: f64 = f64::EPSILON;
 
 /// The exact rotation of the angles, in the order the convention states.
 fn exact_rotation(angles: [f64; 3], c: EulerConvention) -> Q {
+    exact_rotation_r(angles.map(R::from_f64), c)
+}
+
+/// The same for angles given at working precision (a middle angle within 10^-17 of a lock
+/// that does not round onto it).
+fn exact_rotation_r(angles: [R; 3], c: EulerConvention) -> Q {
     let ax = c.sequence.axes();
-    let e = |i: usize| Q::about(ax[i].index(), &R::from_f64(angles[i]));
+    let e = |i: usize| Q::about(ax[i].index(), &angles[i]);
     match c.frame {
         Frame::Intrinsic => e(0).mul(&e(1)).mul(&e(2)),
         Frame::Extrinsic => e(2).mul(&e(1)).mul(&e(0)),
@@ -27,6 +33,11 @@ fn exact_rotation(angles: [f64; 3], c: EulerConvention) -> Q {
 }
 
 /// The exact middle angle of a rotation (given by its exact matrix) in a convention.
+///
+/// Independent of the library, which takes an atan2 over row f of `E_f E_s E_t`: here column
+/// t is used, and where the middle angle is well conditioned in a single entry (its cosine
+/// within `[-1/2, 1/2]` for proper sequences, its sine for Tait-Bryan) that entry alone, as an
+/// arccosine or arcsine written with `sqrt(1 - x^2)`.
 fn exact_middle(m: &M3, c: EulerConvention) -> R {
     let ax = c.sequence.axes();
     // As an intrinsic product E_f E_s E_t (extrinsic reverses the axes).
@@ -35,15 +46,38 @@ fn exact_middle(m: &M3, c: EulerConvention) -> R {
         Frame::Extrinsic => (ax[2].index(), ax[1].index(), ax[0].index()),
     };
     let hyp = |a: &R, b: &R| (a.sq() + b.sq()).sqrt();
+    let half = R::from_f64(0.5);
+    let co = |x: &R| (R::one() - x.sq()).sqrt();
     if f == t {
-        // Row f of E_f(a) E_s(b) E_f(c): cos b on the diagonal, sin b shared by the other two.
+        // Column f of E_f(a) E_s(b) E_f(c): cos b on the diagonal, sin b split over s and o.
         let o = 3 - f - s;
-        hyp(m.get(f, s), m.get(f, o)).atan2(m.get(f, f))
+        let cb = m.get(f, f);
+        if cb.abs() <= half {
+            co(cb).atan2(cb)
+        } else {
+            hyp(m.get(s, f), m.get(o, f)).atan2(cb)
+        }
     } else {
-        // Row f: sin b (with the permutation's sign) at column t, cos b split over f and s.
+        // Column t: sin b (with the permutation's sign) at row f, cos b split over s and t.
         let sign = if (f + 1) % 3 == s { 1.0 } else { -1.0 };
-        (m.get(f, t) * sign).atan2(&hyp(m.get(f, f), m.get(f, s)))
+        let sb = m.get(f, t) * sign;
+        if sb.abs() <= half {
+            sb.atan2(&co(&sb))
+        } else {
+            sb.atan2(&hyp(m.get(s, t), m.get(t, t)))
+        }
     }
+}
+
+/// The bound on the middle angle's error, in eps: for proper sequences 2 eps relative below
+/// 1 rad (near the lock at 0 a small angle is measured against itself, not against 1: the
+/// half-angle method is first order there), otherwise 2 eps absolute (a Tait-Bryan middle
+/// angle near 0 is no lock, and is only absolutely conditioned); never less than 1 ulp of
+/// the exact angle (the resolution of the output).
+fn middle_bound(mid: f64, proper: bool) -> f64 {
+    let ulp = (f64::from_bits(mid.abs().to_bits() + 1) - mid.abs()).max(f64::from_bits(1));
+    let scale = if proper { mid.abs().min(1.0) } else { 1.0 };
+    (2.0 * scale).max(ulp / EPS)
 }
 
 #[derive(Default)]
@@ -71,17 +105,28 @@ fn check(q: UnitQuaternion, c: EulerConvention, w: &mut Worst) {
         let a = e.angles();
         let rot = exact_rotation(a, c).angle_between(exact).to_f64() / EPS;
         let mid_exact = exact_middle(&exact.to_matrix(), c);
-        let ulp = |x: f64| (f64::from_bits(x.abs().to_bits() + 1) - x.abs()).max(f64::MIN_POSITIVE);
-        let mid_err = abs_err(a[1], &mid_exact, EPS);
-        let mid_bound = 2.0f64.max(ulp(mid_exact.to_f64()) / EPS);
+        let mid_bound = middle_bound(mid_exact.to_f64(), c.sequence.is_proper());
+        // Reported as a fraction of the bound times 2 (so 2.00 is the bound, as before for
+        // absolute errors): relative where the angle is small.
+        let mid_err = 2.0 * abs_err(a[1], &mid_exact, EPS) / mid_bound;
         let path = if input.is_some() {
             "matrix"
         } else {
             "quaternion"
         };
-        if rot > 4.0 || mid_err > mid_bound {
+        // The documented ranges: outer angles in (-pi, pi] (as doubles, (-PI, PI]: -PI is
+        // the rounding of -pi), middle in [0, pi] or [-pi/2, pi/2].
+        let (lo, hi) = if c.sequence.is_proper() {
+            (0.0, std::f64::consts::PI)
+        } else {
+            (-std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2)
+        };
+        let pi = std::f64::consts::PI;
+        let in_range =
+            [a[0], a[2]].iter().all(|x| *x > -pi && *x <= pi) && a[1] >= lo && a[1] <= hi;
+        if rot > 4.0 || mid_err > 2.0 || !in_range {
             w.failures.push(format!(
-                "{c} {:?} from {path}: rotation {rot:.2} eps, middle {mid_err:.2} eps (bound {mid_bound:.2}), {a:?}",
+                "{c} {:?} from {path}: rotation {rot:.2} eps, middle {mid_err:.2} (bound 2), in range {in_range}, {a:?}",
                 q.to_wxyz()
             ));
         }
@@ -110,12 +155,14 @@ fn check_forward(a: [f64; 3], c: EulerConvention, w: &mut Worst) {
     ));
 }
 
-fn locks(c: EulerConvention) -> Vec<f64> {
+/// The locks: as doubles and exactly.
+fn locks(c: EulerConvention) -> Vec<(f64, R)> {
     use std::f64::consts::{FRAC_PI_2, PI};
+    let half_pi = R::pi() * 0.5;
     if c.sequence.is_proper() {
-        vec![0.0, PI]
+        vec![(0.0, R::zero()), (PI, R::pi())]
     } else {
-        vec![FRAC_PI_2, -FRAC_PI_2]
+        vec![(FRAC_PI_2, half_pi.clone()), (-FRAC_PI_2, -half_pi)]
     }
 }
 
@@ -152,6 +199,41 @@ fn write_euler_report() {
     std::fs::write(path, doc).expect("write docs/ACCURACY_EULER.md");
 }
 
+/// Quaternions with exact zeros of either sign, +-1, tiny and subnormal components: half
+/// turns (where an atan2 of -0 gives -pi) and components whose products would underflow.
+fn hard_quaternions(rng: &mut Rng, n: usize) -> Vec<UnitQuaternion> {
+    // The cases: a near half turn about -y (ZYX printed the double above pi), and
+    // a subnormal y (zxz round-tripped 1.3e-10 rad off).
+    let mut out = vec![
+        UnitQuaternion::from_wxyz([2.642169986342905e-12, 0.0, -1.0, 0.0]).unwrap(),
+        UnitQuaternion::from_wxyz([
+            0.7803097837007309,
+            0.0,
+            -1.8830684914e-314,
+            0.6253931894903546,
+        ])
+        .unwrap(),
+    ];
+    while out.len() < n {
+        let mut q = [0.0; 4];
+        for x in &mut q {
+            let sign = if rng.next() < 0.5 { -1.0 } else { 1.0 };
+            *x = sign
+                * match (rng.next() * 6.0) as usize {
+                    0 => 0.0,
+                    1 => 1.0,
+                    2 => rng.range(0.0, 1.0) * 1e-12,
+                    3 => rng.range(0.0, 1.0) * 1e-310,
+                    _ => rng.range(0.0, 1.0),
+                };
+        }
+        if let Ok(q) = UnitQuaternion::from_wxyz(q) {
+            out.push(q);
+        }
+    }
+    out
+}
+
 fn measure() -> Vec<String> {
     let mut rng = Rng(2026);
     let mut report = vec![
@@ -179,19 +261,30 @@ fn measure() -> Vec<String> {
                 rng.range(-3.1, 3.1),
             ]);
         }
-        for lock in locks(c) {
-            // Exactly at the lock, and within 10^-k on the inside of the range.
+        let mut near: Vec<[R; 3]> = Vec::new();
+        for (lock, exact_lock) in locks(c) {
+            // Exactly at the lock (as a double), and within 10^-k on the inside of the range:
+            // the offset is added to the exact lock at working precision, so that 10^-16 and
+            // 10^-17 survive (added to the double pi they would round back onto it).
             inputs.push([rng.range(-3.0, 3.0), lock, rng.range(-3.0, 3.0)]);
             let inward = if lock > 0.0 { -1.0 } else { 1.0 };
             for k in 1..=17 {
-                let mid = lock + inward * 10f64.powi(-k);
-                inputs.push([rng.range(-3.0, 3.0), mid, rng.range(-3.0, 3.0)]);
+                let offset = R::one() / R::from_f64(10f64.powi(k));
+                let mid = &exact_lock + &(offset * inward);
+                let outer = |rng: &mut Rng| R::from_f64(rng.range(-3.0, 3.0));
+                near.push([outer(&mut rng), mid, outer(&mut rng)]);
             }
         }
         for a in &inputs {
             check_forward(*a, c, &mut w);
-            // The input rotation: the exact rotation of the angles, rounded to a quaternion.
-            let q = UnitQuaternion::from_wxyz(exact_rotation(*a, c).to_wxyz_f64()).unwrap();
+        }
+        // The input rotation: the exact rotation of the angles, rounded to a quaternion.
+        let exact_inputs = inputs
+            .iter()
+            .map(|a| exact_rotation(*a, c))
+            .chain(near.iter().map(|a| exact_rotation_r(a.clone(), c)));
+        for exact in exact_inputs {
+            let q = UnitQuaternion::from_wxyz(exact.to_wxyz_f64()).unwrap();
             check(q, c, &mut w);
         }
         // Exactly locked rotations built from exact components.
@@ -205,6 +298,9 @@ fn measure() -> Vec<String> {
             [1.0, 0.0, 0.0, 1.0],
         ] {
             check(UnitQuaternion::from_wxyz(q).unwrap(), c, &mut w);
+        }
+        for q in hard_quaternions(&mut rng, 40 * scale) {
+            check(q, c, &mut w);
         }
         assert!(w.to_quat <= 4.0, "{c}: to_quaternion {} eps", w.to_quat);
         assert!(

@@ -505,6 +505,12 @@ impl<T: Real> EulerAngles<T> {
             let hd = d.atan2(c);
             (-hd, hd)
         } else {
+            // Each pair scaled by a power of two (exact) to a largest component in [1, 2):
+            // atan2 ignores the scale, and the products then cannot underflow, which for
+            // subnormal components would leave them with only a few significant bits.
+            let s_ab = a.abs().max(b.abs()).pow2_recip();
+            let s_cd = c.abs().max(d.abs()).pow2_recip();
+            let (a, b, c, d) = (a * s_ab, b * s_ab, c * s_cd, d * s_cd);
             (
                 (b * c - a * d).atan2(a * c + b * d),
                 (b * c + a * d).atan2(a * c - b * d),
@@ -527,7 +533,7 @@ impl<T: Real> EulerAngles<T> {
         if convention.frame == Frame::Intrinsic {
             core::mem::swap(&mut first, &mut third);
         }
-        // Only an exact lock's doubled half-angle (or a negated pi) can leave (-pi, pi].
+        // An atan2 of (-0, negative) is -pi, a negated pi too: wrap_angle folds both onto pi.
         Self {
             angles: [wrap_angle(first), middle, wrap_angle(third)],
             convention,
@@ -694,17 +700,22 @@ impl<T: Real> EulerAngles<T> {
     }
 }
 
-/// `angle` reduced to `(-pi, pi]`, subtracting `2 pi` in two parts so the reduction adds no error
-/// of its own beyond one rounding.
+/// `angle` (within a turn of the range) reduced to `(-PI, PI]`, subtracting `2 pi` in two parts
+/// so the reduction adds no error of its own beyond one rounding.
 pub(crate) fn wrap_angle<T: Real>(angle: T) -> T {
     let (hi, lo) = (T::PI + T::PI, T::PI_LO + T::PI_LO);
-    if angle > T::PI {
+    let r = if angle > T::PI {
         (angle - hi) - lo
     } else if angle <= -T::PI {
         (angle + hi) + lo
     } else {
         angle
-    }
+    };
+    // A value within a rounding of the half turn can still land on -PI (atan2(-0, -1), a
+    // negated pi) or, reduced from there, on the double above PI (-PI + 2 pi rounds up, as
+    // PI is below pi). Both are the half turn: PI is the nearest value in range, and moves
+    // the angle by at most 2 (pi - PI), 1.1 eps.
+    if r > T::PI || r <= -T::PI { T::PI } else { r }
 }
 
 fn elementary_quaternion<T: Real>(axis: usize, angle: T) -> UnitQuaternion<T> {
