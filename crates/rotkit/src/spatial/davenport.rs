@@ -1,9 +1,7 @@
 //! Davenport angles: rotations about three arbitrary axes, the first and second and the second
 //! and third orthogonal (scipy's `from_davenport` / `as_davenport`).
 
-use crate::spatial::euler::{
-    EulerAngles, EulerConvention, Frame, GimbalLock, Sequence, wrap_angle,
-};
+use crate::spatial::euler::{Frame, GimbalLock, outer_angles, wrap_angle};
 use crate::{Error, Real, Result, UnitQuaternion, UnitVector3};
 
 /// Three rotation axes for Davenport angles, with `n1 . n2 = 0` and `n2 . n3 = 0`, and a frame:
@@ -12,7 +10,7 @@ use crate::{Error, Real, Result, UnitQuaternion, UnitVector3};
 /// Euler angles are the special case of coordinate axes. Extraction follows Shuster and
 /// Markley, "Generalization of Euler angles", J. Astronaut. Sci. 51(2), 2003: with `lambda` the
 /// angle from `n1` to `n3` about `n2`, `R(n2, -lambda) R` is a proper Euler sequence about `n1`,
-/// `n2`, `n1`, solved by the same half-angle method as [`EulerAngles::from_quaternion`].
+/// `n2`, `n1`, solved by the same half-angle method as [`EulerAngles::from_quaternion`](crate::EulerAngles::from_quaternion).
 ///
 /// ```
 /// use rotkit::{DavenportAxes, Frame, UnitQuaternion, UnitVector3};
@@ -33,18 +31,27 @@ pub struct DavenportAxes<T = f64> {
 }
 
 impl<T: Real> DavenportAxes<T> {
-    /// Checks that `n1 . n2` and `n2 . n3` are zero to within `sqrt(eps)`; an
+    /// Checks that `n1 . n2` and `n2 . n3` are zero to within `4 eps`; an
     /// [`Error::AxesNotOrthogonal`] says which pair fails and by how much.
+    ///
+    /// The extraction treats the pairs as exactly orthogonal, so a dot product `d` costs about
+    /// `2 |d|` radians in the rotation the angles describe: the tolerance admits axes that are
+    /// orthogonal up to the rounding of their components (computed with cross products and
+    /// normalised), and nothing that would cost more than a few eps.
     ///
     /// ```
     /// use rotkit::{DavenportAxes, Frame, UnitVector3};
-    /// let x = UnitVector3::x_axis();
-    /// let bad = DavenportAxes::new([x, UnitVector3::new(1.0, 1.0, 0.0)?, x], Frame::Intrinsic);
-    /// assert!(bad.is_err());
+    /// let (x, z) = (UnitVector3::x_axis(), UnitVector3::z_axis());
+    /// let off = UnitVector3::new(1e-9, 1.0, 0.0)?; // n1 . n2 = 1e-9
+    /// assert!(DavenportAxes::new([x, off, x], Frame::Extrinsic).is_err());
+    /// assert!(DavenportAxes::new([x, UnitVector3::y_axis(), z], Frame::Extrinsic).is_ok());
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     pub fn new(axes: [UnitVector3<T>; 3], frame: Frame) -> Result<Self> {
-        let tol = T::EPSILON.sqrt();
+        // 4 eps: a few roundings of unit components; each unit of eps in a dot product costs
+        // about 2 eps of rotation (see above); past this it would outweigh the extraction's own
+        // rounding. Derived from the scalar's eps, so f32 axes get f32's tolerance.
+        let tol = T::EPSILON * T::from_f64(4.0);
         for (i, j) in [(0, 1), (1, 2)] {
             let dot = axes[i].into_inner().dot(axes[j].into_inner());
             if dot.abs() > tol {
@@ -126,26 +133,31 @@ impl<T: Real> DavenportAxes<T> {
         };
         let (u1, u2, u3) = (n1.into_inner(), n2.into_inner(), n3.into_inner());
         let lambda = u1.cross(u3).dot(u2).atan2(u1.dot(u3));
-        // R(n2, -lambda) R, written in the frame whose x, y axes are n1, n2.
-        let q1 = UnitQuaternion::from_axis_angle(n2, -lambda) * q;
+        // R(n2, -lambda) R, written in the frame whose x, y axes are n1, n2. The half-angle
+        // pair (cos, sin)(lambda / 2) is kept: adding lambda back through the same pair
+        // undoes exactly the rotation applied, not the slightly different one of lambda.
+        let (sh, ch) = (lambda * T::HALF).sin_cos();
+        let pre = UnitQuaternion::from_wxyz_unchecked([ch, -sh * u2.x, -sh * u2.y, -sh * u2.z]);
+        let q1 = pre * q;
         let v = q1.vector();
         let u12 = u1.cross(u2);
-        let qc = UnitQuaternion::from_wxyz_unchecked([q1.w(), u1.dot(v), u2.dot(v), u12.dot(v)]);
-        let xyx = EulerConvention::new(Sequence::XYX, Frame::Extrinsic);
-        let e = EulerAngles::from_quaternion(qc, xyx);
-        let [mut a, mut beta, mut c] = e.angles();
-        if lambda > T::ZERO {
-            // The other solution, (a + pi, -beta, c + pi), puts the middle angle in
-            // [lambda - pi, lambda]: for Euler axes that is [-pi/2, pi/2] as for Tait-Bryan.
-            // pi added in two parts, so the shift itself is exact to a rounding.
-            let plus_pi = |x: T| wrap_angle((x + T::PI) + T::PI_LO);
-            (a, beta, c) = (plus_pi(a), -beta, plus_pi(c));
-        }
-        let middle = wrap_angle(beta + lambda);
+        // Extrinsic x, y, x on (w, x, y, z): the half-angle form is (a, b, c, d) as is.
+        let (a, b, c, d) = (q1.w(), u1.dot(v), u2.dot(v), u12.dot(v));
+        // For lambda > 0 the other solution, (a + pi, -beta, c + pi), puts the middle angle in
+        // [lambda - pi, lambda]: for Euler axes that is [-pi/2, pi/2] as for Tait-Bryan. Taken
+        // directly (outer_angles with `other`), so the shift by pi adds no rounding.
+        let other = lambda > T::ZERO;
+        let (first, third, lock) = outer_angles(a, b, c, d, other);
+        // The middle angle beta + lambda (or lambda - beta) as one atan2: its half is the
+        // argument of (r_ab +- i r_cd)(ch + i sh), with beta = 2 atan2(r_cd, r_ab).
+        let (r_ab, r_cd) = (a.hypot(b), c.hypot(d));
+        let r_cd = if other { -r_cd } else { r_cd };
+        let middle = T::TWO * (r_ab * sh + r_cd * ch).atan2(r_ab * ch - r_cd * sh);
+        let (a, middle, c) = (wrap_angle(first), wrap_angle(middle), wrap_angle(third));
         let angles = match self.frame {
             Frame::Extrinsic => [a, middle, c],
             Frame::Intrinsic => [c, middle, a],
         };
-        (angles, e.gimbal_lock())
+        (angles, lock)
     }
 }

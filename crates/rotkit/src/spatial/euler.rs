@@ -492,37 +492,7 @@ impl<T: Real> EulerAngles<T> {
             // 2 atan2(r_cd, r_ab) - pi/2, written without the cancellation.
             T::TWO * (r_cd - r_ab).atan2(r_cd + r_ab)
         };
-        // The outer angles are half_sum -+ half_diff with half_sum = atan2(b, a) and
-        // half_diff = atan2(d, c). Each is taken as one atan2 of the product
-        // (a + ib)(c -+ id), which lands in (-pi, pi] directly: adding two rounded half-angles
-        // and wrapping would round three times. At an exact lock one factor is 0 and the
-        // product says nothing, so the determined half-angle is used alone (atan2(0, 0) = 0
-        // for the other, as the lecture says).
-        let (mut first, mut third) = if r_cd == T::ZERO {
-            let hs = b.atan2(a);
-            (hs, hs)
-        } else if r_ab == T::ZERO {
-            let hd = d.atan2(c);
-            (-hd, hd)
-        } else {
-            // Each pair scaled by a power of two (exact) to a largest component in [1, 2):
-            // atan2 ignores the scale, and the products then cannot underflow, which for
-            // subnormal components would leave them with only a few significant bits.
-            let s_ab = a.abs().max(b.abs()).pow2_recip();
-            let s_cd = c.abs().max(d.abs()).pow2_recip();
-            let (a, b, c, d) = (a * s_ab, b * s_ab, c * s_cd, d * s_cd);
-            (
-                (b * c - a * d).atan2(a * c + b * d),
-                (b * c + a * d).atan2(a * c - b * d),
-            )
-        };
-        let mut lock = if r_cd == T::ZERO {
-            Some(GimbalLock::Sum)
-        } else if r_ab == T::ZERO {
-            Some(GimbalLock::Difference)
-        } else {
-            None
-        };
+        let (mut first, mut third, mut lock) = outer_angles(a, b, c, d, false);
         if !proper && sign < T::ZERO {
             third = -third;
             lock = lock.map(|l| match l {
@@ -697,6 +667,46 @@ impl<T: Real> EulerAngles<T> {
         } else {
             Err(lock)
         }
+    }
+}
+
+/// The outer angles `(first, third)` of the proper extrinsic half-angle form `(a, b, c, d)`
+/// (Bernardes and Viollet), and the lock if exactly at one. With `other`, those of the second
+/// solution `(first + pi, -middle, third + pi)`, exactly: atan2 of both arguments negated is
+/// the angle plus pi with one rounding, where adding pi would round again.
+pub(crate) fn outer_angles<T: Real>(
+    a: T,
+    b: T,
+    c: T,
+    d: T,
+    other: bool,
+) -> (T, T, Option<GimbalLock>) {
+    let flip = |x: T| if other { -x } else { x };
+    // The outer angles are half_sum -+ half_diff with half_sum = atan2(b, a) and
+    // half_diff = atan2(d, c). Each is taken as one atan2 of the product
+    // (a + ib)(c -+ id), which lands in (-pi, pi] directly: adding two rounded half-angles
+    // and wrapping would round three times. At an exact lock one factor is 0 and the
+    // product says nothing, so the determined half-angle is used alone (atan2(0, 0) = 0
+    // for the other, as the lecture says).
+    if c == T::ZERO && d == T::ZERO {
+        let hs = flip(b).atan2(flip(a));
+        (hs, hs, Some(GimbalLock::Sum))
+    } else if a == T::ZERO && b == T::ZERO {
+        // -hd, hd; the other solution pi - hd, hd + pi.
+        let first = if other { d.atan2(-c) } else { -d.atan2(c) };
+        (first, flip(d).atan2(flip(c)), Some(GimbalLock::Difference))
+    } else {
+        // Each pair scaled by a power of two (exact) to a largest component in [1, 2):
+        // atan2 ignores the scale, and the products then cannot underflow, which for
+        // subnormal components would leave them with only a few significant bits.
+        let s_ab = a.abs().max(b.abs()).pow2_recip();
+        let s_cd = c.abs().max(d.abs()).pow2_recip();
+        let (a, b, c, d) = (a * s_ab, b * s_ab, c * s_cd, d * s_cd);
+        (
+            flip(b * c - a * d).atan2(flip(a * c + b * d)),
+            flip(b * c + a * d).atan2(flip(a * c - b * d)),
+            None,
+        )
     }
 }
 
