@@ -1,18 +1,22 @@
-//! Euler angles against the arbitrary-precision reference (DESIGN.md): for all 24 conventions,
-//! from quaternion and matrix input, on random rotations and on middle angles within 10^-k of
-//! every lock, exactly at it, and at pi/2 for Tait-Bryan sequences.
+//! Euler and Davenport angles against the arbitrary-precision reference (tests/reference), in
+//! f64 and f32: for all 24 conventions, from quaternion and matrix input, on random rotations,
+//! on middle angles within 10^-k of every lock (exact offsets), exactly at it, and on hard
+//! components (signed zeros, half turns, tiny and subnormal values).
 //!
 //! Measures: the rotation angle between the output angles' rotation (evaluated exactly, as the
 //! product of three elementary rotations in the convention's order) and the input rotation, at
-//! most 4 eps; the middle angle against its exact value, at most 2 eps or 1 ulp of the angle.
-//! The exact middle angle comes from the exact rotation matrix (an independent formula).
+//! most 4 eps; the middle angle against its exact value, at most 2 eps (relative below 1 rad
+//! for proper sequences) or 1 ulp of the angle; the documented ranges. The exact middle angle
+//! comes from the exact rotation matrix by a formula independent of the library's.
 
 mod common;
 use common::Rng;
 
 mod reference;
 use reference::*;
-use rotkit::{EulerAngles, EulerConvention, Frame, UnitQuaternion};
+use rotkit::{
+    DavenportAxes, EulerAngles, EulerConvention, Frame, Real, UnitQuaternion, UnitVector3,
+};
 
 const EPS: f64 = f64::EPSILON;
 
@@ -74,10 +78,25 @@ fn exact_middle(m: &M3, c: EulerConvention) -> R {
 /// half-angle method is first order there), otherwise 2 eps absolute (a Tait-Bryan middle
 /// angle near 0 is no lock, and is only absolutely conditioned); never less than 1 ulp of
 /// the exact angle (the resolution of the output).
-fn middle_bound(mid: f64, proper: bool) -> f64 {
-    let ulp = (f64::from_bits(mid.abs().to_bits() + 1) - mid.abs()).max(f64::from_bits(1));
+fn middle_bound<T: Real>(mid: f64, proper: bool) -> f64 {
     let scale = if proper { mid.abs().min(1.0) } else { 1.0 };
-    (2.0 * scale).max(ulp / EPS)
+    (2.0 * scale).max(ulp::<T>(mid) / eps::<T>())
+}
+
+/// The scalar's eps as f64.
+fn eps<T: Real>() -> f64 {
+    T::EPSILON.to_f64()
+}
+
+/// One ulp of `|x|` (rounded to T) in T; for subnormal angles two quanta, as the middle angle
+/// is twice a rounded half-angle and doubling a subnormal doubles its rounding error.
+fn ulp<T: Real>(x: f64) -> f64 {
+    if eps::<T>() == f64::from(f32::EPSILON) {
+        let a = (x as f32).abs();
+        f64::from((f32::from_bits(a.to_bits() + 1) - a).max(f32::from_bits(2)))
+    } else {
+        (f64::from_bits(x.abs().to_bits() + 1) - x.abs()).max(f64::from_bits(2))
+    }
 }
 
 #[derive(Default)]
@@ -92,23 +111,26 @@ struct Worst {
     cases: usize,
 }
 
-/// Checks one input rotation (a quaternion, and its f64 matrix as a second input).
-fn check(q: UnitQuaternion, c: EulerConvention, w: &mut Worst) {
-    let q_exact = Q::from_wxyz_f64(q.to_wxyz()).normalized();
+/// Checks one input rotation (a quaternion, and its matrix as a second input), in f64 or f32
+/// (errors in that type's eps).
+fn check<T: Real>(q: UnitQuaternion<T>, c: EulerConvention, w: &mut Worst) {
+    let eps = eps::<T>();
+    let q_exact = Q::from_wxyz_f64(q.to_wxyz().map(|x| x.to_f64())).normalized();
     let r = q.to_rotation_matrix();
-    let r_exact = Q::from_matrix_nearest(&M3::from_rows_f64(r.to_rows()));
+    let rows = r.to_rows().map(|row| row.map(|x| x.to_f64()));
+    let r_exact = Q::from_matrix_nearest(&M3::from_rows_f64(rows));
     for (input, exact) in [(None, &q_exact), (Some(&r), &r_exact)] {
         let e = match input {
             None => EulerAngles::from_quaternion(q, c),
             Some(r) => EulerAngles::from_rotation_matrix(r, c),
         };
-        let a = e.angles();
-        let rot = exact_rotation(a, c).angle_between(exact).to_f64() / EPS;
+        let a = e.angles().map(|x| x.to_f64());
+        let rot = exact_rotation(a, c).angle_between(exact).to_f64() / eps;
         let mid_exact = exact_middle(&exact.to_matrix(), c);
-        let mid_bound = middle_bound(mid_exact.to_f64(), c.sequence.is_proper());
+        let mid_bound = middle_bound::<T>(mid_exact.to_f64(), c.sequence.is_proper());
         // Reported as a fraction of the bound times 2 (so 2.00 is the bound, as before for
         // absolute errors): relative where the angle is small.
-        let mid_err = 2.0 * abs_err(a[1], &mid_exact, EPS) / mid_bound;
+        let mid_err = 2.0 * abs_err(a[1], &mid_exact, eps) / mid_bound;
         let path = if input.is_some() {
             "matrix"
         } else {
@@ -116,18 +138,19 @@ fn check(q: UnitQuaternion, c: EulerConvention, w: &mut Worst) {
         };
         // The documented ranges: outer angles in (-pi, pi] (as doubles, (-PI, PI]: -PI is
         // the rounding of -pi), middle in [0, pi] or [-pi/2, pi/2].
+        // In T: the f32 nearest pi is above pi, so f32 angles may reach it.
+        let pi = T::PI.to_f64();
         let (lo, hi) = if c.sequence.is_proper() {
-            (0.0, std::f64::consts::PI)
+            (0.0, pi)
         } else {
-            (-std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2)
+            (-(T::PI * T::HALF).to_f64(), (T::PI * T::HALF).to_f64())
         };
-        let pi = std::f64::consts::PI;
         let in_range =
             [a[0], a[2]].iter().all(|x| *x > -pi && *x <= pi) && a[1] >= lo && a[1] <= hi;
         if rot > 4.0 || mid_err > 2.0 || !in_range {
             w.failures.push(format!(
                 "{c} {:?} from {path}: rotation {rot:.2} eps, middle {mid_err:.2} (bound 2), in range {in_range}, {a:?}",
-                q.to_wxyz()
+                q.to_wxyz().map(|x| x.to_f64())
             ));
         }
         let (wr, wm) = if input.is_some() {
@@ -181,15 +204,22 @@ fn write_euler_report() {
         "# Accuracy of Euler angles\n\nGenerated by\n\n```sh\n\
          ROTKIT_ACCURACY_SCALE=20 cargo test --release -p rotkit --test euler_accuracy -- --ignored write_euler_report\n\
          ```\n\n(`crates/rotkit/tests/euler_accuracy.rs`; do not edit by hand). For all 24 conventions, from \
-         quaternion and from matrix input, on random rotations and on middle angles within `10^-k` \
-         (k = 1..17) of every gimbal lock, exactly at it, and exactly locked rotations. Errors in \
-         eps = 2^-52: **rotation**, the angle between the rotation the output angles describe \
-         (evaluated exactly as the product of three elementary rotations, in the convention's \
-         order) and the input rotation (a matrix stands for its nearest rotation); **middle**, the \
-         absolute error of the middle angle against its exact value (from the exact rotation \
-         matrix, an independent formula); **to quaternion / to matrix**, the forward conversions \
-         on the same angles. Bounds asserted: rotation 4 eps, middle 2 eps (or 1 ulp of the angle \
-         where that is larger), forward 4 eps.\n\n",
+         quaternion and from matrix input, in f64 and f32: random rotations; middle angles within \
+         `10^-k` (k = 1..17) of every gimbal lock (the offset added to the exact lock, so that it \
+         survives rounding), exactly at it; exactly locked rotations; and components that are \
+         zeros of either sign, +-1, tiny or subnormal (half turns, underflowing products). \
+         Errors in eps = 2^-52 (f32: 2^-23): **rotation**, the angle between the rotation the \
+         output angles describe (evaluated exactly as the product of three elementary rotations, \
+         in the convention's order) and the input rotation (a matrix stands for its nearest \
+         rotation); **middle**, the error of the middle angle against its exact value, computed \
+         from the exact rotation matrix by a formula independent of the library's (column \
+         instead of row, arccosine or arcsine of one entry where that is well conditioned), as \
+         a multiple of the bound times 2: the bound is 2 eps relative below 1 rad for proper \
+         sequences (whose lock is at 0), else 2 eps absolute, and at least 1 ulp of the angle \
+         (2 quanta for subnormal angles); **to quaternion / to matrix**, the forward conversions \
+         on the same angles. Asserted: rotation 4 eps, middle at most 2 (the bound), forward 4 \
+         eps, outer angles in (-pi, pi] and the middle angle in its range. Then Davenport \
+         angles on exactly orthogonal axes (bound 4 eps) and on axes orthogonal to rounding.\n\n",
     );
     for line in measure() {
         doc.push_str(&line);
@@ -201,7 +231,7 @@ fn write_euler_report() {
 
 /// Quaternions with exact zeros of either sign, +-1, tiny and subnormal components: half
 /// turns (where an atan2 of -0 gives -pi) and components whose products would underflow.
-fn hard_quaternions(rng: &mut Rng, n: usize) -> Vec<UnitQuaternion> {
+fn hard_quaternions(rng: &mut Rng, n: usize, subnormal: f64) -> Vec<UnitQuaternion> {
     // The issue's cases: a near half turn about -y (ZYX printed the double above pi), and
     // a subnormal y (zxz round-tripped 1.3e-10 rad off).
     let mut out = vec![
@@ -223,7 +253,7 @@ fn hard_quaternions(rng: &mut Rng, n: usize) -> Vec<UnitQuaternion> {
                     0 => 0.0,
                     1 => 1.0,
                     2 => rng.range(0.0, 1.0) * 1e-12,
-                    3 => rng.range(0.0, 1.0) * 1e-310,
+                    3 => rng.range(0.0, 1.0) * subnormal,
                     _ => rng.range(0.0, 1.0),
                 };
         }
@@ -234,21 +264,30 @@ fn hard_quaternions(rng: &mut Rng, n: usize) -> Vec<UnitQuaternion> {
     out
 }
 
+/// The f64 table, the f32 table and the Davenport table.
 fn measure() -> Vec<String> {
     let mut rng = Rng(2026);
-    let mut report = vec![
+    let header = [
         "| convention | rotation (quat in) | middle (quat in) | rotation (matrix in) | middle (matrix in) | to quaternion | to matrix | cases |".to_string(),
         "|---|---|---|---|---|---|---|---|".to_string(),
     ];
+    let mut report = vec!["## f64\n".to_string()];
+    report.extend(header.iter().cloned());
+    let mut report32 = vec![
+        String::new(),
+        "## f32 (errors in f32 eps = 2^-23; no forward columns)\n".to_string(),
+    ];
+    report32.extend(header.iter().cloned());
     let mut failures = Vec::new();
+    // ROTKIT_ACCURACY_SCALE=10 samples ten times as many random inputs (as accuracy.rs).
+    let scale: usize = std::env::var("ROTKIT_ACCURACY_SCALE")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1);
     for c in EulerConvention::all() {
         let mut w = Worst::default();
+        let mut w32 = Worst::default();
         let mut inputs: Vec<[f64; 3]> = Vec::new();
-        // ROTKIT_ACCURACY_SCALE=10 samples ten times as many random inputs (as accuracy.rs).
-        let scale: usize = std::env::var("ROTKIT_ACCURACY_SCALE")
-            .ok()
-            .and_then(|s| s.parse().ok())
-            .unwrap_or(1);
         for _ in 0..60 * scale {
             let (lo, hi) = if c.sequence.is_proper() {
                 (0.0, std::f64::consts::PI)
@@ -278,14 +317,20 @@ fn measure() -> Vec<String> {
         for a in &inputs {
             check_forward(*a, c, &mut w);
         }
-        // The input rotation: the exact rotation of the angles, rounded to a quaternion.
+        // The input rotation: the exact rotation of the angles, rounded to a quaternion
+        // (and, for f32, to singles).
         let exact_inputs = inputs
             .iter()
             .map(|a| exact_rotation(*a, c))
             .chain(near.iter().map(|a| exact_rotation_r(a.clone(), c)));
         for exact in exact_inputs {
-            let q = UnitQuaternion::from_wxyz(exact.to_wxyz_f64()).unwrap();
-            check(q, c, &mut w);
+            let wxyz = exact.to_wxyz_f64();
+            check(UnitQuaternion::from_wxyz(wxyz).unwrap(), c, &mut w);
+            check(
+                UnitQuaternion::from_wxyz(wxyz.map(|x| x as f32)).unwrap(),
+                c,
+                &mut w32,
+            );
         }
         // Exactly locked rotations built from exact components.
         for q in [
@@ -298,9 +343,17 @@ fn measure() -> Vec<String> {
             [1.0, 0.0, 0.0, 1.0],
         ] {
             check(UnitQuaternion::from_wxyz(q).unwrap(), c, &mut w);
+            check(
+                UnitQuaternion::from_wxyz(q.map(|x| x as f32)).unwrap(),
+                c,
+                &mut w32,
+            );
         }
-        for q in hard_quaternions(&mut rng, 40 * scale) {
+        for q in hard_quaternions(&mut rng, 40 * scale, 1e-310) {
             check(q, c, &mut w);
+        }
+        for q in hard_quaternions(&mut rng, 40 * scale, 1e-40) {
+            check(q.cast::<f32>(), c, &mut w32);
         }
         assert!(w.to_quat <= 4.0, "{c}: to_quaternion {} eps", w.to_quat);
         assert!(
@@ -312,8 +365,15 @@ fn measure() -> Vec<String> {
             "| `{c}` | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {} |",
             w.rotation, w.middle, w.rotation_m, w.middle_m, w.to_quat, w.to_matrix, w.cases
         ));
+        report32.push(format!(
+            "| `{c}` | {:.2} | {:.2} | {:.2} | {:.2} | | | {} |",
+            w32.rotation, w32.middle, w32.rotation_m, w32.middle_m, w32.cases
+        ));
         failures.extend(w.failures);
+        failures.extend(w32.failures.into_iter().map(|f| format!("f32: {f}")));
     }
+    report.extend(report32);
+    report.extend(measure_davenport(&mut rng, scale, &mut failures));
     assert!(
         failures.is_empty(),
         "{} failures:\n{}",
@@ -322,3 +382,111 @@ fn measure() -> Vec<String> {
     );
     report
 }
+
+/// The exact rotation of Davenport angles about the given axes (normalised exactly).
+fn exact_davenport(axes: [[f64; 3]; 3], frame: Frame, a: [f64; 3]) -> Q {
+    let e = |i: usize| Q::from_axis_angle(&V3::from_f64(axes[i]), &R::from_f64(a[i]));
+    match frame {
+        Frame::Intrinsic => e(0).mul(&e(1)).mul(&e(2)),
+        Frame::Extrinsic => e(2).mul(&e(1)).mul(&e(0)),
+    }
+}
+
+/// The rotation error (in T's eps) of the angles `DavenportAxes::from_quaternion` gives.
+fn davenport_error<T: Real>(axes: &DavenportAxes<T>, q: UnitQuaternion<T>) -> f64 {
+    let (a, _) = axes.from_quaternion(q);
+    let n = axes.axes().map(|n| n.to_array().map(|x| x.to_f64()));
+    let exact = Q::from_wxyz_f64(q.to_wxyz().map(|x| x.to_f64()));
+    exact_davenport(n, axes.frame(), a.map(|x| x.to_f64()))
+        .angle_between(&exact)
+        .to_f64()
+        / eps::<T>()
+}
+
+/// Davenport angles, f64 and f32: on exactly orthogonal axes (two coordinate axes and a third
+/// in the plane normal to the second, at any angle lambda), and on random axes made
+/// orthogonal by cross products (accepted to the 4 eps tolerance), both frames.
+fn measure_davenport(rng: &mut Rng, scale: usize, failures: &mut Vec<String>) -> Vec<String> {
+    let mut exact_frame = [0.0f64; 2];
+    let mut general = [0.0f64; 2];
+    let mut cases = [0usize; 2];
+    for _ in 0..150 * scale {
+        let i = (rng.next() * 3.0) as usize;
+        let j = (i + 1 + (rng.next() * 2.0) as usize) % 3;
+        let lambda = rng.range(-3.1, 3.1);
+        let mut n1 = [0.0; 3];
+        n1[i] = 1.0;
+        let mut n2 = [0.0; 3];
+        n2[j] = 1.0;
+        // R(e_j, lambda) e_i: its j component is exactly zero.
+        let k = 3 - i - j;
+        let sign = if (j + 1) % 3 == k { -1.0 } else { 1.0 };
+        let mut n3 = [0.0; 3];
+        n3[i] = lambda.cos();
+        n3[k] = sign * lambda.sin();
+        let n = [n1, n2, n3];
+        let g1 = rng.unit().into_inner();
+        let g2 = UnitVector3::from_vector(g1.cross(rng.vector())).unwrap();
+        let g3 = UnitVector3::from_vector(g2.into_inner().cross(rng.vector())).unwrap();
+        let g = [UnitVector3::from_vector(g1).unwrap(), g2, g3];
+        let frame = if rng.next() < 0.5 {
+            Frame::Intrinsic
+        } else {
+            Frame::Extrinsic
+        };
+        let q = rng.uniform_quaternion();
+        let unit = |v: [f64; 3]| UnitVector3::new(v[0], v[1], v[2]).unwrap();
+        let unit32 = |v: [f64; 3]| UnitVector3::new(v[0] as f32, v[1] as f32, v[2] as f32);
+        let e = DavenportAxes::new(n.map(unit), frame).unwrap();
+        let e32 = DavenportAxes::new(n.map(|v| unit32(v).unwrap()), frame).unwrap();
+        let cases_here = [
+            (davenport_error(&e, q), 0, true),
+            (davenport_error(&e32, q.cast::<f32>()), 1, true),
+        ];
+        let mut all = cases_here.to_vec();
+        if let Ok(d) = DavenportAxes::new(g, frame) {
+            all.push((davenport_error(&d, q), 0, false));
+        }
+        let g32 = g.map(|v| unit32(v.to_array()).unwrap());
+        if let Ok(d) = DavenportAxes::new(g32, frame) {
+            all.push((davenport_error(&d, q.cast::<f32>()), 1, false));
+        }
+        for (err, t, exact) in all {
+            let (worst, bound) = if exact {
+                (&mut exact_frame[t], 4.0)
+            } else {
+                (&mut general[t], DAVENPORT_GENERAL_BOUND)
+            };
+            *worst = worst.max(err);
+            cases[t] += 1;
+            if err > bound {
+                failures.push(format!(
+                    "Davenport {} axes {:?} {frame:?} {:?}: rotation {err:.2} eps (bound {bound})",
+                    if t == 0 { "f64" } else { "f32" },
+                    if exact { n } else { g.map(|v| v.to_array()) },
+                    q.to_wxyz()
+                ));
+            }
+        }
+    }
+    vec![
+        String::new(),
+        "## Davenport angles (rotation error)\n".to_string(),
+        "| axes | f64 | f32 |".to_string(),
+        "|---|---|---|".to_string(),
+        format!(
+            "| exactly orthogonal (bound 4) | {:.2} | {:.2} |",
+            exact_frame[0], exact_frame[1]
+        ),
+        format!(
+            "| orthogonal to rounding, dot products up to 4 eps (bound {DAVENPORT_GENERAL_BOUND}) | {:.2} | {:.2} |",
+            general[0], general[1]
+        ),
+        format!("| cases | {} | {} |", cases[0], cases[1]),
+    ]
+}
+
+/// Davenport axes computed in floating point are orthogonal only to a few eps, and the
+/// extraction treats them as exactly orthogonal (each eps of dot product costs about 2 eps of
+/// rotation), besides projecting onto a frame that is orthonormal only to rounding.
+const DAVENPORT_GENERAL_BOUND: f64 = 12.0;
