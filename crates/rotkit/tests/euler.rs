@@ -4,8 +4,8 @@ mod common;
 use common::Rng;
 
 use rotkit::{
-    EulerAngles, EulerConvention, Frame, GimbalLock, Rotation, RotationMatrix, RotationVector,
-    Sequence, UnitQuaternion, Vector3, VelocityFrame,
+    Error, EulerAngles, EulerConvention, Frame, GimbalLock, Rotation, RotationMatrix,
+    RotationVector, Sequence, UnitQuaternion, Vector3, VelocityFrame,
 };
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -332,7 +332,7 @@ fn rates_and_angular_velocity_both_ways_every_convention() {
         if locked.gimbal_lock().is_some() {
             let r = locked
                 .rates_from_angular_velocity(Vector3::new(0.1, 0.2, 0.3), VelocityFrame::Body);
-            assert!(r.is_err(), "{conv}");
+            assert!(matches!(r, Err(Error::GimbalLock { .. })), "{conv}: {r:?}");
         }
     }
     let e = EulerAngles::new([0.1, FRAC_PI_2, 0.2], "ZYX".parse().unwrap());
@@ -340,6 +340,113 @@ fn rates_and_angular_velocity_both_ways_every_convention() {
     // pi/2 in f64 is not exactly pi/2: the rates are huge but finite, or an error; never NaN.
     if let Ok(r) = r {
         assert!(r.iter().all(|x| x.is_finite()));
+    }
+}
+
+/// Outer angles in `(-PI, PI]` from quaternion and matrix input, at half turns: a component
+/// that is 0 (of either sign) makes an atan2 of -0 and a negative number, -pi, and wrapping
+/// -pi added 2 pi and rounded up to the double above PI (issue: `rot convert --to euler:ZYX
+/// 2.642169986342905e-12 0 -1 0` printed 3.1415926535897936).
+#[test]
+fn outer_angles_stay_in_range_at_half_turns_every_convention() {
+    let q = UnitQuaternion::from_wxyz([2.642169986342905e-12, 0.0, -1.0, 0.0]).unwrap();
+    let e = EulerAngles::from_quaternion(q, "ZYX".parse().unwrap());
+    assert_eq!((e.angles()[0], e.angles()[2]), (PI, PI));
+    let values = [
+        0.0,
+        -0.0,
+        1.0,
+        -1.0,
+        2.642169986342905e-12,
+        -1e-12,
+        0.5,
+        -0.5,
+    ];
+    let mut rng = Rng(21);
+    for conv in EulerConvention::all() {
+        let (lo, hi) = middle_range(conv);
+        for _ in 0..400 {
+            let c = [0; 4].map(|_| values[(rng.next() * values.len() as f64) as usize]);
+            let Ok(q) = UnitQuaternion::from_wxyz(c) else {
+                continue;
+            };
+            for (path, e) in [
+                ("quaternion", EulerAngles::from_quaternion(q, conv)),
+                (
+                    "matrix",
+                    EulerAngles::from_rotation_matrix(&q.to_rotation_matrix(), conv),
+                ),
+            ] {
+                let a = e.angles();
+                for x in [a[0], a[2]] {
+                    assert!(x > -PI && x <= PI, "{conv} {c:?} from {path}: {a:?}");
+                }
+                assert!(a[1] >= lo && a[1] <= hi, "{conv} {c:?} from {path}: {a:?}");
+                assert!(e.to_quaternion().angle_to(q) <= 8.0 * EPS, "{conv} {c:?}");
+            }
+        }
+    }
+}
+
+/// Subnormal components: the products of the half-angle forms underflowed and kept a few bits
+/// (issue: zxz round-tripped 1.28e-10 rad off).
+#[test]
+fn subnormal_components_round_trip_every_convention() {
+    let q = UnitQuaternion::from_wxyz([
+        0.7803097837007309,
+        0.0,
+        -1.8830684914e-314,
+        0.6253931894903546,
+    ])
+    .unwrap();
+    let e = EulerAngles::from_quaternion(q, "zxz".parse().unwrap());
+    assert!(
+        e.to_quaternion().angle_to(q) <= 4.0 * EPS,
+        "{:e}",
+        e.to_quaternion().angle_to(q)
+    );
+    let mut rng = Rng(22);
+    for conv in EulerConvention::all() {
+        for _ in 0..200 {
+            let mut c = rng.uniform_quaternion().to_wxyz();
+            // One or two components subnormal.
+            for _ in 0..2 {
+                c[(rng.next() * 4.0) as usize] = rng.range(-1.0, 1.0) * 1e-310;
+            }
+            let Ok(q) = UnitQuaternion::from_wxyz(c) else {
+                continue;
+            };
+            let e = EulerAngles::from_quaternion(q, conv);
+            assert!(e.to_quaternion().angle_to(q) <= 4.0 * EPS, "{conv} {c:?}");
+        }
+    }
+}
+
+/// f32: the same half-angle method with f32's rounding, within 4 f32 eps (the reference
+/// measurement is in tests/euler_accuracy.rs; here a round trip through f64 products).
+#[test]
+fn f32_round_trip_every_convention() {
+    let mut rng = Rng(23);
+    let eps32 = f64::from(f32::EPSILON);
+    for conv in EulerConvention::all() {
+        for _ in 0..200 {
+            let q32: UnitQuaternion<f32> = rng.uniform_quaternion().cast();
+            let q = q32.cast::<f64>();
+            for e in [
+                EulerAngles::from_quaternion(q32, conv),
+                EulerAngles::from_rotation_matrix(&q32.to_rotation_matrix(), conv),
+            ] {
+                let back = EulerAngles::new(e.angles().map(f64::from), conv).to_quaternion();
+                let err = back.angle_to(q);
+                assert!(err <= 4.0 * eps32, "{conv}: {} f32 eps", err / eps32);
+                let pi = std::f32::consts::PI;
+                let a = e.angles();
+                assert!(
+                    a[0] > -pi && a[0] <= pi && a[2] > -pi && a[2] <= pi,
+                    "{a:?}"
+                );
+            }
+        }
     }
 }
 
@@ -412,6 +519,73 @@ mod davenport {
                     let d = (a[k] - b[k]).abs();
                     assert!(d < 1e-9 || (d - 2.0 * PI).abs() < 1e-9, "{a:?} vs {b:?}");
                 }
+            }
+        }
+    }
+
+    /// Axes 1e-9 off orthogonal were accepted (tolerance sqrt(eps)) and round-tripped 2e-9
+    /// rad off; the tolerance is now 4 eps (of the scalar type), and the error gives the dot
+    /// product and the tolerance.
+    #[test]
+    fn nearly_orthogonal_axes_are_refused_at_4_eps() {
+        let x = UnitVector3::x_axis();
+        let off = UnitVector3::new(1e-9, 1.0, 0.0).unwrap();
+        let e = DavenportAxes::new([x, off, x], Frame::Extrinsic).unwrap_err();
+        match e {
+            Error::AxesNotOrthogonal {
+                first: 1,
+                second: 2,
+                dot,
+                tolerance,
+            } => {
+                assert!((dot - 1e-9).abs() < 1e-20, "{dot}");
+                assert_eq!(tolerance, 4.0 * EPS);
+            }
+            _ => panic!("{e:?}"),
+        }
+        assert!(e.to_string().contains("1.000e-9"), "{e}");
+        // Second pair, and f32 with f32's tolerance.
+        let z = UnitVector3::z_axis();
+        let off3 = UnitVector3::new(0.0, 1e-15, 1.0).unwrap();
+        let y = UnitVector3::y_axis();
+        assert!(matches!(
+            DavenportAxes::new([x, y, off3], Frame::Intrinsic),
+            Err(Error::AxesNotOrthogonal {
+                first: 2,
+                second: 3,
+                ..
+            })
+        ));
+        assert!(DavenportAxes::new([x, y, z], Frame::Intrinsic).is_ok());
+        let off32 = UnitVector3::new(1e-6f32, 1.0, 0.0).unwrap();
+        let x32 = UnitVector3::<f32>::x_axis();
+        match DavenportAxes::new([x32, off32, x32], Frame::Extrinsic) {
+            Err(Error::AxesNotOrthogonal { tolerance, .. }) => {
+                assert_eq!(tolerance, 4.0 * f64::from(f32::EPSILON));
+            }
+            r => panic!("{r:?}"),
+        }
+    }
+
+    /// f32 axes: round trip within a few f32 eps (the reference measurement is in
+    /// tests/euler_accuracy.rs).
+    #[test]
+    fn f32_axes_round_trip() {
+        let mut rng = Rng(24);
+        let eps32 = f64::from(f32::EPSILON);
+        for _ in 0..300 {
+            let lambda = rng.range(-3.1, 3.1) as f32;
+            let n3 = UnitVector3::new(lambda.cos(), 0.0, -lambda.sin()).unwrap();
+            // z, y and a third axis in the x-z plane: exactly orthogonal in f32.
+            let axes = [UnitVector3::z_axis(), UnitVector3::y_axis(), n3];
+            for frame in [Frame::Intrinsic, Frame::Extrinsic] {
+                let d = DavenportAxes::new(axes, frame).unwrap();
+                let q: UnitQuaternion<f32> = rng.uniform_quaternion().cast();
+                let (a, _) = d.from_quaternion(q);
+                let back = d.to_quaternion(a);
+                let err = f64::from(back.angle_to(q));
+                // The forward product rounds too: 4 eps for the extraction, 4 for the product.
+                assert!(err <= 8.0 * eps32, "{} f32 eps", err / eps32);
             }
         }
     }

@@ -10,7 +10,14 @@ use crate::{Error, Real, Result, UnitQuaternion, UnitVector3};
 /// Euler angles are the special case of coordinate axes. Extraction follows Shuster and
 /// Markley, "Generalization of Euler angles", J. Astronaut. Sci. 51(2), 2003: with `lambda` the
 /// angle from `n1` to `n3` about `n2`, `R(n2, -lambda) R` is a proper Euler sequence about `n1`,
-/// `n2`, `n1`, solved by the same half-angle method as [`EulerAngles::from_quaternion`](crate::EulerAngles::from_quaternion).
+/// `n2`, `n1`, solved by the same half-angle method as
+/// [`EulerAngles::from_quaternion`](crate::EulerAngles::from_quaternion).
+///
+/// Accuracy (tests/euler_accuracy.rs, against a 192-bit reference): on exactly orthogonal
+/// axes the angles reproduce the rotation within 4 eps. Axes computed in floating point are
+/// orthogonal and of unit length only to a few eps, and the extraction takes them as exact
+/// (each eps of dot product costs about 2 eps of rotation): such axes, up to the tolerance of
+/// [`new`](Self::new), reach about 10 eps.
 ///
 /// ```
 /// use rotkit::{DavenportAxes, Frame, UnitQuaternion, UnitVector3};
