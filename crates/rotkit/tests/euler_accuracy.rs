@@ -392,9 +392,13 @@ fn exact_davenport(axes: [[f64; 3]; 3], frame: Frame, a: [f64; 3]) -> Q {
     }
 }
 
-/// The rotation error (in T's eps) of the angles `DavenportAxes::from_quaternion` gives.
+/// The rotation error (in T's eps) of the angles `DavenportAxes::from_quaternion` gives;
+/// infinite if an outer angle leaves `(-PI, PI]`.
 fn davenport_error<T: Real>(axes: &DavenportAxes<T>, q: UnitQuaternion<T>) -> f64 {
     let (a, _) = axes.from_quaternion(q);
+    if [a[0], a[2]].iter().any(|x| !(*x > -T::PI && *x <= T::PI)) {
+        return f64::INFINITY;
+    }
     let n = axes.axes().map(|n| n.to_array().map(|x| x.to_f64()));
     let exact = Q::from_wxyz_f64(q.to_wxyz().map(|x| x.to_f64()));
     exact_davenport(n, axes.frame(), a.map(|x| x.to_f64()))
@@ -434,7 +438,12 @@ fn measure_davenport(rng: &mut Rng, scale: usize, failures: &mut Vec<String>) ->
         } else {
             Frame::Extrinsic
         };
-        let q = rng.uniform_quaternion();
+        // Mostly uniform rotations, some with zero, half-turn or subnormal components.
+        let q = if rng.next() < 0.8 {
+            rng.uniform_quaternion()
+        } else {
+            hard_quaternions(rng, 3, 1e-310)[2]
+        };
         let unit = |v: [f64; 3]| UnitVector3::new(v[0], v[1], v[2]).unwrap();
         let unit32 = |v: [f64; 3]| UnitVector3::new(v[0] as f32, v[1] as f32, v[2] as f32);
         let e = DavenportAxes::new(n.map(unit), frame).unwrap();
