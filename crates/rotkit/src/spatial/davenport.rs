@@ -1,7 +1,7 @@
 //! Davenport angles: rotations about three arbitrary axes, the first and second and the second
 //! and third orthogonal (scipy's `from_davenport` / `as_davenport`).
 
-use crate::spatial::euler::{Frame, GimbalLock, outer_angles, wrap_angle};
+use crate::spatial::euler::{Frame, GimbalLock, narrower_than_f64, outer_angles, wrap_angle};
 use crate::{Error, Real, Result, UnitQuaternion, UnitVector3};
 
 /// Three rotation axes for Davenport angles, with `n1 . n2 = 0` and `n2 . n3 = 0`, and a frame:
@@ -133,6 +133,21 @@ impl<T: Real> DavenportAxes<T> {
     /// ```
     #[must_use]
     pub fn from_quaternion(&self, q: UnitQuaternion<T>) -> ([T; 3], Option<GimbalLock>) {
+        if narrower_than_f64::<T>() {
+            // f32 (exactly widened): computed in f64 and rounded once per angle, as for
+            // Euler angles.
+            let wide = |n: UnitVector3<T>| {
+                UnitVector3::new_unchecked(crate::Vector3::from_array(n.to_array().map(T::to_f64)))
+            };
+            let axes = DavenportAxes {
+                axes: self.axes.map(wide),
+                frame: self.frame,
+            };
+            let q64 = UnitQuaternion::from_wxyz_unchecked(q.to_wxyz().map(T::to_f64));
+            let (a, lock) = axes.from_quaternion(q64);
+            let [a, b, c] = a.map(T::from_f64);
+            return ([wrap_angle(a), wrap_angle(b), wrap_angle(c)], lock);
+        }
         // Work extrinsically: intrinsic (n1, n2, n3; a, b, c) is extrinsic (n3, n2, n1; c, b, a).
         let [n1, n2, n3] = match self.frame {
             Frame::Extrinsic => self.axes,

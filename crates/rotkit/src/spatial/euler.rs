@@ -470,6 +470,12 @@ impl<T: Real> EulerAngles<T> {
     /// ```
     #[must_use]
     pub fn from_quaternion(q: UnitQuaternion<T>, convention: EulerConvention) -> Self {
+        if narrower_than_f64::<T>() {
+            // f32 (exactly widened): computed in f64 and rounded once per angle, within half
+            // an ulp of each angle, where f32's own atan2 and hypot would add their errors.
+            let q64 = UnitQuaternion::from_wxyz_unchecked(q.to_wxyz().map(T::to_f64));
+            return EulerAngles::<f64>::from_quaternion(q64, convention).narrowed();
+        }
         let [i, j, k0] = convention.extrinsic_axes();
         let proper = i == k0;
         let k = if proper { 3 - i - j } else { k0 };
@@ -525,6 +531,14 @@ impl<T: Real> EulerAngles<T> {
     /// ```
     #[must_use]
     pub fn from_rotation_matrix(r: &RotationMatrix<T>, convention: EulerConvention) -> Self {
+        if narrower_than_f64::<T>() {
+            // As in from_quaternion: through f64, one rounding per angle.
+            let m = r.matrix();
+            let rows: [[f64; 3]; 3] =
+                core::array::from_fn(|i| core::array::from_fn(|j| m.get(i, j).to_f64()));
+            let r64 = RotationMatrix::from_rows_unchecked(rows);
+            return EulerAngles::<f64>::from_rotation_matrix(&r64, convention).narrowed();
+        }
         // A matrix is orthonormal only to rounding; one Newton-Schulz step, X = M (3I - M^T M) / 2,
         // takes it to its nearest rotation to second order (the defect is ~eps, so the
         // correction is computed almost exactly), and the angles below are those of that rotation.
@@ -666,6 +680,24 @@ impl<T: Real> EulerAngles<T> {
             Ok(rates)
         } else {
             Err(lock)
+        }
+    }
+}
+
+/// True for a scalar with less precision than f64 (f32), whose extractions are computed in f64.
+pub(crate) fn narrower_than_f64<T: Real>() -> bool {
+    T::EPSILON.to_f64() > f64::EPSILON
+}
+
+impl EulerAngles<f64> {
+    /// Rounded to T, each angle once; the outer angles folded into `(-PI, PI]` of T (the f32
+    /// nearest pi is above pi, so an f64 angle near -pi can round to -PI of f32).
+    fn narrowed<T: Real>(self) -> EulerAngles<T> {
+        let [a, b, c] = self.angles.map(T::from_f64);
+        EulerAngles {
+            angles: [wrap_angle(a), b, wrap_angle(c)],
+            convention: self.convention,
+            lock: self.lock,
         }
     }
 }
