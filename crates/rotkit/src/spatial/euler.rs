@@ -457,7 +457,8 @@ impl<T: Real> EulerAngles<T> {
     /// `2 atan2(|(c, d)|, |(a, b)|)`: every quantity is first order in the components, so there
     /// is no threshold and no band around the lock. At an exact lock `atan2(0, 0) = 0` makes the
     /// undetermined half-angle 0, the outer angles share the determined combination equally,
-    /// and [`gimbal_lock`](Self::gimbal_lock) says which.
+    /// and [`gimbal_lock`](Self::gimbal_lock) says which. For f32 the computation is done in
+    /// f64 and each angle rounded once (within half an ulp).
     ///
     /// ```
     /// use rotkit::{EulerAngles, UnitQuaternion, UnitVector3};
@@ -754,9 +755,9 @@ pub(crate) fn wrap_angle<T: Real>(angle: T) -> T {
         angle
     };
     // A value within a rounding of the half turn can still land on -PI (atan2(-0, -1), a
-    // negated pi) or, reduced from there, on the double above PI (-PI + 2 pi rounds up, as
-    // PI is below pi). Both are the half turn: PI is the nearest value in range, and moves
-    // the angle by at most 2 (pi - PI), 1.1 eps.
+    // negated pi) or, reduced from there, just above PI (-PI + 2 pi rounds up when PI is
+    // below pi, as for f64). Both are the half turn: PI is the nearest value in range, and
+    // moves the angle by at most 2 |pi - PI| (1.1 eps for f64, 1.5 for f32).
     if r > T::PI || r <= -T::PI { T::PI } else { r }
 }
 
