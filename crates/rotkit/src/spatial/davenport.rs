@@ -136,8 +136,11 @@ impl<T: Real> DavenportAxes<T> {
         if narrower_than_f64::<T>() {
             // f32 (exactly widened): computed in f64 and rounded once per angle, as for
             // Euler angles.
+            // Renormalised in f64: an f32 unit vector is of unit length only to f32 rounding,
+            // which the extraction would otherwise take as a change of frame.
             let wide = |n: UnitVector3<T>| {
-                UnitVector3::new_unchecked(crate::Vector3::from_array(n.to_array().map(T::to_f64)))
+                let v = crate::Vector3::from_array(n.to_array().map(T::to_f64));
+                UnitVector3::from_vector(v).unwrap_or(UnitVector3::new_unchecked(v))
             };
             let axes = DavenportAxes {
                 axes: self.axes.map(wide),
