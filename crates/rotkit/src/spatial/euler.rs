@@ -457,7 +457,8 @@ impl<T: Real> EulerAngles<T> {
     /// `2 atan2(|(c, d)|, |(a, b)|)`: every quantity is first order in the components, so there
     /// is no threshold and no band around the lock. At an exact lock `atan2(0, 0) = 0` makes the
     /// undetermined half-angle 0, the outer angles share the determined combination equally,
-    /// and [`gimbal_lock`](Self::gimbal_lock) says which.
+    /// and [`gimbal_lock`](Self::gimbal_lock) says which. For f32 the computation is done in
+    /// f64 and each angle rounded once (within half an ulp).
     ///
     /// ```
     /// use rotkit::{EulerAngles, UnitQuaternion, UnitVector3};
@@ -470,6 +471,12 @@ impl<T: Real> EulerAngles<T> {
     /// ```
     #[must_use]
     pub fn from_quaternion(q: UnitQuaternion<T>, convention: EulerConvention) -> Self {
+        if narrower_than_f64::<T>() {
+            // f32 (exactly widened): computed in f64 and rounded once per angle, within half
+            // an ulp of each angle, where f32's own atan2 and hypot would add their errors.
+            let q64 = UnitQuaternion::from_wxyz_unchecked(q.to_wxyz().map(T::to_f64));
+            return EulerAngles::<f64>::from_quaternion(q64, convention).narrowed();
+        }
         let [i, j, k0] = convention.extrinsic_axes();
         let proper = i == k0;
         let k = if proper { 3 - i - j } else { k0 };
@@ -492,31 +499,7 @@ impl<T: Real> EulerAngles<T> {
             // 2 atan2(r_cd, r_ab) - pi/2, written without the cancellation.
             T::TWO * (r_cd - r_ab).atan2(r_cd + r_ab)
         };
-        // The outer angles are half_sum -+ half_diff with half_sum = atan2(b, a) and
-        // half_diff = atan2(d, c). Each is taken as one atan2 of the product
-        // (a + ib)(c -+ id), which lands in (-pi, pi] directly: adding two rounded half-angles
-        // and wrapping would round three times. At an exact lock one factor is 0 and the
-        // product says nothing, so the determined half-angle is used alone (atan2(0, 0) = 0
-        // for the other, as the lecture says).
-        let (mut first, mut third) = if r_cd == T::ZERO {
-            let hs = b.atan2(a);
-            (hs, hs)
-        } else if r_ab == T::ZERO {
-            let hd = d.atan2(c);
-            (-hd, hd)
-        } else {
-            (
-                (b * c - a * d).atan2(a * c + b * d),
-                (b * c + a * d).atan2(a * c - b * d),
-            )
-        };
-        let mut lock = if r_cd == T::ZERO {
-            Some(GimbalLock::Sum)
-        } else if r_ab == T::ZERO {
-            Some(GimbalLock::Difference)
-        } else {
-            None
-        };
+        let (mut first, mut third, mut lock) = outer_angles(a, b, c, d, false);
         if !proper && sign < T::ZERO {
             third = -third;
             lock = lock.map(|l| match l {
@@ -527,7 +510,7 @@ impl<T: Real> EulerAngles<T> {
         if convention.frame == Frame::Intrinsic {
             core::mem::swap(&mut first, &mut third);
         }
-        // Only an exact lock's doubled half-angle (or a negated pi) can leave (-pi, pi].
+        // An atan2 of (-0, negative) is -pi, a negated pi too: wrap_angle folds both onto pi.
         Self {
             angles: [wrap_angle(first), middle, wrap_angle(third)],
             convention,
@@ -549,6 +532,14 @@ impl<T: Real> EulerAngles<T> {
     /// ```
     #[must_use]
     pub fn from_rotation_matrix(r: &RotationMatrix<T>, convention: EulerConvention) -> Self {
+        if narrower_than_f64::<T>() {
+            // As in from_quaternion: through f64, one rounding per angle.
+            let m = r.matrix();
+            let rows: [[f64; 3]; 3] =
+                core::array::from_fn(|i| core::array::from_fn(|j| m.get(i, j).to_f64()));
+            let r64 = RotationMatrix::from_rows_unchecked(rows);
+            return EulerAngles::<f64>::from_rotation_matrix(&r64, convention).narrowed();
+        }
         // A matrix is orthonormal only to rounding; one Newton-Schulz step, X = M (3I - M^T M) / 2,
         // takes it to its nearest rotation to second order (the defect is ~eps, so the
         // correction is computed almost exactly), and the angles below are those of that rotation.
@@ -694,17 +685,80 @@ impl<T: Real> EulerAngles<T> {
     }
 }
 
-/// `angle` reduced to `(-pi, pi]`, subtracting `2 pi` in two parts so the reduction adds no error
-/// of its own beyond one rounding.
+/// True for a scalar with less precision than f64 (f32), whose extractions are computed in f64.
+pub(crate) fn narrower_than_f64<T: Real>() -> bool {
+    T::EPSILON.to_f64() > f64::EPSILON
+}
+
+impl EulerAngles<f64> {
+    /// Rounded to T, each angle once; the outer angles folded into `(-PI, PI]` of T (the f32
+    /// nearest pi is above pi, so an f64 angle near -pi can round to -PI of f32).
+    fn narrowed<T: Real>(self) -> EulerAngles<T> {
+        let [a, b, c] = self.angles.map(T::from_f64);
+        EulerAngles {
+            angles: [wrap_angle(a), b, wrap_angle(c)],
+            convention: self.convention,
+            lock: self.lock,
+        }
+    }
+}
+
+/// The outer angles `(first, third)` of the proper extrinsic half-angle form `(a, b, c, d)`
+/// (Bernardes and Viollet), and the lock if exactly at one. With `other`, those of the second
+/// solution `(first + pi, -middle, third + pi)`, exactly: atan2 of both arguments negated is
+/// the angle plus pi with one rounding, where adding pi would round again.
+pub(crate) fn outer_angles<T: Real>(
+    a: T,
+    b: T,
+    c: T,
+    d: T,
+    other: bool,
+) -> (T, T, Option<GimbalLock>) {
+    let flip = |x: T| if other { -x } else { x };
+    // The outer angles are half_sum -+ half_diff with half_sum = atan2(b, a) and
+    // half_diff = atan2(d, c). Each is taken as one atan2 of the product
+    // (a + ib)(c -+ id), which lands in (-pi, pi] directly: adding two rounded half-angles
+    // and wrapping would round three times. At an exact lock one factor is 0 and the
+    // product says nothing, so the determined half-angle is used alone (atan2(0, 0) = 0
+    // for the other, as the lecture says).
+    if c == T::ZERO && d == T::ZERO {
+        let hs = flip(b).atan2(flip(a));
+        (hs, hs, Some(GimbalLock::Sum))
+    } else if a == T::ZERO && b == T::ZERO {
+        // -hd, hd; the other solution pi - hd, hd + pi.
+        let first = if other { d.atan2(-c) } else { -d.atan2(c) };
+        (first, flip(d).atan2(flip(c)), Some(GimbalLock::Difference))
+    } else {
+        // Each pair scaled by a power of two (exact) to a largest component in [1, 2):
+        // atan2 ignores the scale, and the products then cannot underflow, which for
+        // subnormal components would leave them with only a few significant bits.
+        let s_ab = a.abs().max(b.abs()).pow2_recip();
+        let s_cd = c.abs().max(d.abs()).pow2_recip();
+        let (a, b, c, d) = (a * s_ab, b * s_ab, c * s_cd, d * s_cd);
+        (
+            flip(b * c - a * d).atan2(flip(a * c + b * d)),
+            flip(b * c + a * d).atan2(flip(a * c - b * d)),
+            None,
+        )
+    }
+}
+
+/// `angle` (within a turn of the range) reduced to `(-PI, PI]`, subtracting `2 pi` in two parts
+/// so the reduction adds no error of its own beyond one rounding.
 pub(crate) fn wrap_angle<T: Real>(angle: T) -> T {
     let (hi, lo) = (T::PI + T::PI, T::PI_LO + T::PI_LO);
-    if angle > T::PI {
+    let r = if angle > T::PI {
         (angle - hi) - lo
     } else if angle <= -T::PI {
         (angle + hi) + lo
     } else {
         angle
-    }
+    };
+    // A value within a rounding of the half turn can still land on -PI (atan2(-0, -1), a
+    // negated pi) or, reduced from there, just above PI (-PI + 2 pi rounds up when PI is
+    // below pi, as for f64). Both are the half turn: PI is the nearest value in range, and
+    // moves the angle by at most 2 |pi - PI| (1.1 eps for f64, 1.5 for f32).
+    if r > T::PI || r <= -T::PI { T::PI } else { r }
 }
 
 fn elementary_quaternion<T: Real>(axis: usize, angle: T) -> UnitQuaternion<T> {
