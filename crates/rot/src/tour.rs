@@ -67,7 +67,7 @@ pub fn print() -> io::Result<()> {
     )?;
     writeln!(o)?;
 
-    let aa = AxisAngle::from_rotation_matrix(&r);
+    let aa = AxisAngle::from_rotation_matrix(r);
     let p = Vector3::new(1.0, 2.0, 3.0);
     writeln!(
         o,
@@ -125,8 +125,8 @@ pub fn print() -> io::Result<()> {
     )?;
     writeln!(o)?;
     // The same example as Euler angles, in the lecture's ZYZ and as yaw-pitch-roll.
-    let zyz = rotkit::EulerAngles::from_rotation_matrix(&r, "ZYZ".parse().expect("a sequence"));
-    let zyx = rotkit::EulerAngles::from_rotation_matrix(&r, "ZYX".parse().expect("a sequence"));
+    let zyz = rotkit::EulerAngles::from_rotation_matrix(r, "ZYZ".parse().expect("a sequence"));
+    let zyx = rotkit::EulerAngles::from_rotation_matrix(r, "ZYX".parse().expect("a sequence"));
     writeln!(
         o,
         "As Euler angles (`--to euler:ZYZ`, moving frame): {} ({}), and ZYX (yaw pitch roll): {}",

@@ -914,7 +914,7 @@ fn nearest_suite<T: Real>(t: &mut Tally, n_random: usize, seed: u64) {
         t.add(
             "nearest_rotation",
             spec.class,
-            mat_err(f33(&nearest_rotation(&m).unwrap()), &polar, eps),
+            mat_err(f33(&nearest_rotation(m).unwrap()), &polar, eps),
             &m,
         );
         let checked = RotationMatrix::from_rows(m.to_rows()).unwrap();
@@ -931,7 +931,7 @@ fn nearest_suite<T: Real>(t: &mut Tally, n_random: usize, seed: u64) {
                 t.add(
                     "nearest_rotation",
                     Class::Noise,
-                    mat_err(f33(&nearest_rotation(&m).unwrap()), &polar, eps),
+                    mat_err(f33(&nearest_rotation(m).unwrap()), &polar, eps),
                     &m,
                 );
             }
@@ -952,7 +952,7 @@ fn nearest_suite<T: Real>(t: &mut Tally, n_random: usize, seed: u64) {
                 t.add(
                     "nearest_rotation",
                     Class::Scale,
-                    mat_err(f33(&nearest_rotation(&m).unwrap()), &polar, eps),
+                    mat_err(f33(&nearest_rotation(m).unwrap()), &polar, eps),
                     &m,
                 );
             }

@@ -45,7 +45,7 @@ fn noisy_data_matches_the_polar_factor_of_b() {
         if bm.determinant() <= 0.0 {
             continue;
         }
-        let kabsch = nearest_rotation(&bm).unwrap().to_quaternion();
+        let kabsch = nearest_rotation(bm).unwrap().to_quaternion();
         let fit = align_vectors(&a, &b, Some(&w)).unwrap();
         assert!(
             fit.rotation.angle_to(kabsch) < 1e-12,
@@ -177,7 +177,7 @@ mod nearest {
                         *x += noise * rng.range(-1.0, 1.0);
                     }
                 }
-                let got = nearest_rotation(&Matrix3::from_rows(m)).unwrap().to_rows();
+                let got = nearest_rotation(Matrix3::from_rows(m)).unwrap().to_rows();
                 let exact = M3::from_rows_f64(m).polar();
                 worst = worst.max(mat_err(got, &exact, 1.0));
             }

@@ -579,7 +579,7 @@ fn euler<T: Real>(g: &mut Gen, c: &mut Ctx) {
         &input,
     );
     let m = q.to_rotation_matrix();
-    let em = EulerAngles::from_rotation_matrix(&m, conv);
+    let em = EulerAngles::from_rotation_matrix(m, conv);
     c.check("EulerAngles::from_rotation_matrix", ranges(&em), || {
         format!(
             "angles {:?} out of range for the matrix of {}",
@@ -734,7 +734,7 @@ fn matrices<T: Real>(g: &mut Gen, c: &mut Ctx) {
             || format!("{e} for {}", input()),
         ),
     }
-    let r = nearest::nearest_rotation(&mm);
+    let r = nearest::nearest_rotation(mm);
     c.result(&r);
     if let Ok(m) = &r {
         check_rotation_matrix(c, "nearest_rotation", m, &input);

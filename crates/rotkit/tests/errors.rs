@@ -49,7 +49,7 @@ fn matrix_constructors(rows: [[f64; 3]; 3]) -> Vec<(&'static str, Result<Rotatio
         ("from_matrix", RotationMatrix::from_matrix(m, tol)),
         (
             "check_orthonormal",
-            check_orthonormal(&m, tol).map(|()| RotationMatrix::identity()),
+            check_orthonormal(m, tol).map(|()| RotationMatrix::identity()),
         ),
     ]
 }
@@ -58,7 +58,7 @@ fn matrix_constructors(rows: [[f64; 3]; 3]) -> Vec<(&'static str, Result<Rotatio
 fn nearest_constructors(rows: [[f64; 3]; 3]) -> Vec<(&'static str, Result<RotationMatrix, Error>)> {
     let m = Matrix3::from_rows(rows);
     vec![
-        ("nearest_rotation", nearest_rotation(&m)),
+        ("nearest_rotation", nearest_rotation(m)),
         (
             "from_matrix_nearest",
             RotationMatrix::from_matrix_nearest(m),
@@ -339,7 +339,7 @@ fn singular_matrices_are_rejected() {
             }
         }
     }
-    let e = nearest_rotation(&Matrix3::<f64>::ZERO)
+    let e = nearest_rotation(Matrix3::<f64>::ZERO)
         .unwrap_err()
         .to_string();
     assert!(e.contains("singular") && e.contains("determinant 0"), "{e}");
@@ -375,7 +375,7 @@ fn non_finite_matrices_are_rejected() {
                         Err(Error::NotFinite { what: "matrix" })
                     );
                     assert_eq!(
-                        nearest_rotation(&m32),
+                        nearest_rotation(m32),
                         Err(Error::NotFinite { what: "matrix" })
                     );
                 }
@@ -837,7 +837,7 @@ proptest! {
         if let Ok(r) = RotationMatrix::from_matrix(m, tol) {
             is_valid_rotation(r)?;
         }
-        let _ = check_orthonormal(&m, tol);
+        let _ = check_orthonormal(m, tol);
         // f32.
         let m32 = m.cast::<f32>();
         if let Ok(r) = RotationMatrix::try_from(m32) {
@@ -868,7 +868,7 @@ proptest! {
         }
         let m32 = m.cast::<f32>();
         prop_assume!(!(m32.is_finite() && m32.max_abs() > 0.0 && m32.max_abs() < 2f32.powi(-125)));
-        if let Ok(r) = nearest_rotation(&m32) {
+        if let Ok(r) = nearest_rotation(m32) {
             is_valid_rotation(r)?;
         }
     }
@@ -951,7 +951,7 @@ fn nearest_rotation_of_a_subnormal_matrix() {
     // 1 / max|m_ij| overflows to infinity, the determinant test is false for NaN, and the
     // Newton loop runs out its 100 steps and returns the NaN matrix as a rotation.
     let m = Matrix3::<f64>::IDENTITY.scale(1e-310);
-    let r = nearest_rotation(&m);
+    let r = nearest_rotation(m);
     assert!(
         matches!(r, Ok(ref r) if r.matrix() == Matrix3::IDENTITY),
         "{r:?}"
@@ -961,7 +961,7 @@ fn nearest_rotation_of_a_subnormal_matrix() {
 #[test]
 fn nan_tolerance_is_rejected() {
     let m = Matrix3::<f64>::IDENTITY.scale(2.0);
-    assert!(check_orthonormal(&m, f64::NAN).is_err());
+    assert!(check_orthonormal(m, f64::NAN).is_err());
     assert!(RotationMatrix::from_matrix(m, f64::NAN).is_err());
 }
 
@@ -971,12 +971,12 @@ fn nearest_rotation_of_moderately_conditioned_matrices() {
     // precision (condition 1e8 and 1e3), and the nearest rotation is exactly the identity.
     let m = Matrix3::from_rows([[1.0, 0.0, 0.0], [0.0, 1e-8, 0.0], [0.0, 0.0, 1e-8]]);
     assert_eq!(
-        nearest_rotation(&m).map(|r| r.matrix()),
+        nearest_rotation(m).map(|r| r.matrix()),
         Ok(Matrix3::IDENTITY)
     );
     let m32 = Matrix3::from_rows([[1.0f32, 0.0, 0.0], [0.0, 1e-3, 0.0], [0.0, 0.0, 1e-3]]);
     assert_eq!(
-        nearest_rotation(&m32).map(|r| r.matrix()),
+        nearest_rotation(m32).map(|r| r.matrix()),
         Ok(Matrix3::IDENTITY)
     );
 }
@@ -984,7 +984,7 @@ fn nearest_rotation_of_moderately_conditioned_matrices() {
 #[test]
 fn reflection_reports_a_meaningful_determinant() {
     let m = Matrix3::<f64>::IDENTITY.scale(-1e-200);
-    match nearest_rotation(&m) {
+    match nearest_rotation(m) {
         Err(Error::Reflection { determinant }) => {
             assert!(
                 determinant < 0.0 && determinant.is_finite(),

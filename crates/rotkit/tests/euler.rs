@@ -160,7 +160,7 @@ fn random_rotations_every_convention_from_quaternion_and_matrix() {
             let e = EulerAngles::from_quaternion(q, conv);
             assert!(e.to_quaternion().angle_to(q) <= 8.0 * EPS, "{conv}");
             let r = q.to_rotation_matrix();
-            let f = EulerAngles::from_rotation_matrix(&r, conv);
+            let f = EulerAngles::from_rotation_matrix(r, conv);
             assert!(f.to_quaternion().angle_to(q) <= 12.0 * EPS, "{conv}");
             // Matrix path agrees with the direct matrix product too.
             let rr = f.to_rotation_matrix().to_rows();
@@ -235,7 +235,7 @@ fn clean_way_beats_the_ugly_way_near_the_lock() {
         ];
         let r = EulerAngles::new(a, conv).to_rotation_matrix();
         let ugly = ugly_zyz(&r.to_rows());
-        let clean = EulerAngles::from_rotation_matrix(&r, conv).angles();
+        let clean = EulerAngles::from_rotation_matrix(r, conv).angles();
         for k in 0..3 {
             assert!(
                 (ugly[k] - clean[k]).abs() < 1e-12,
@@ -374,7 +374,7 @@ fn outer_angles_stay_in_range_at_half_turns_every_convention() {
                 ("quaternion", EulerAngles::from_quaternion(q, conv)),
                 (
                     "matrix",
-                    EulerAngles::from_rotation_matrix(&q.to_rotation_matrix(), conv),
+                    EulerAngles::from_rotation_matrix(q.to_rotation_matrix(), conv),
                 ),
             ] {
                 let a = e.angles();
@@ -434,7 +434,7 @@ fn f32_round_trip_every_convention() {
             let q = q32.cast::<f64>();
             for e in [
                 EulerAngles::from_quaternion(q32, conv),
-                EulerAngles::from_rotation_matrix(&q32.to_rotation_matrix(), conv),
+                EulerAngles::from_rotation_matrix(q32.to_rotation_matrix(), conv),
             ] {
                 let back = EulerAngles::new(e.angles().map(f64::from), conv).to_quaternion();
                 let err = back.angle_to(q);
@@ -454,7 +454,7 @@ fn f32_round_trip_every_convention() {
 fn matrix_input_is_taken_through_the_quaternion() {
     let r =
         RotationMatrix::from_rows([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]]).unwrap();
-    let e = EulerAngles::from_rotation_matrix(&r, "xyz".parse().unwrap());
+    let e = EulerAngles::from_rotation_matrix(r, "xyz".parse().unwrap());
     assert!((e.angles()[0] - FRAC_PI_2).abs() <= EPS);
     assert!(e.angles()[1].abs() <= EPS && e.angles()[2].abs() <= EPS);
     assert!(Rotation::angle_to(e.to_quaternion(), r.to_quaternion()) <= 4.0 * EPS);

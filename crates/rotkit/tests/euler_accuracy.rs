@@ -122,7 +122,7 @@ fn check<T: Real>(q: UnitQuaternion<T>, c: EulerConvention, w: &mut Worst) {
     for (input, exact) in [(None, &q_exact), (Some(&r), &r_exact)] {
         let e = match input {
             None => EulerAngles::from_quaternion(q, c),
-            Some(r) => EulerAngles::from_rotation_matrix(r, c),
+            Some(r) => EulerAngles::from_rotation_matrix(*r, c),
         };
         let a = e.angles().map(|x| x.to_f64());
         let rot = exact_rotation(a, c).angle_between(exact).to_f64() / eps;

@@ -359,7 +359,7 @@ fn check_chain<T: Real>(q: [f64; 4]) -> Result<(), TestCaseError> {
     );
     prop_assert!(q_r.is_canonical());
 
-    let aa = AxisAngle::from_rotation_matrix(&r);
+    let aa = AxisAngle::from_rotation_matrix(r);
     let rv: RotationVector<T> = aa.into();
     let mrp: Mrp<T> = rv.into();
     let q_back: UnitQuaternion<T> = mrp.into();
@@ -458,7 +458,7 @@ fn check_produced_matrices<T: Real>(
     let checked = RotationMatrix::from_cols(ra.to_cols()).unwrap();
     assert_rotation_matrix(&checked, 4.0, "from_cols")?;
     assert_rotation_matrix(
-        &nearest_rotation(&ra.matrix()).unwrap(),
+        &nearest_rotation(ra.matrix()).unwrap(),
         4.0,
         "nearest_rotation",
     )?;
@@ -1005,13 +1005,13 @@ proptest! {
             // `r` is a rotation only to rounding: its polar factor differs from it by about
             // 1.5 times its defect (U = R (I - E / 2) to first order, E = R^T R - I).
             let bound = 1.5 * defect(&r).0 + 3.0 * e;
-            let n = nearest_rotation(&r.matrix()).unwrap();
+            let n = nearest_rotation(r.matrix()).unwrap();
             let d = mdist(&n, &r);
             prop_assert!(d <= bound, "{} eps (bound {} eps)", d / e, bound / e);
             let n = RotationMatrix::from_matrix_nearest(r.matrix()).unwrap();
             prop_assert!(mdist(&n, &r) <= bound);
             // Any positive multiple (huge and tiny scales included) has the same polar factor.
-            let n = nearest_rotation(&r.matrix().scale(scale)).unwrap();
+            let n = nearest_rotation(r.matrix().scale(scale)).unwrap();
             let d = mdist(&n, &r);
             prop_assert!(d <= bound + e, "scale {scale:?}: {} eps", d / e);
             Ok(())
@@ -1027,7 +1027,7 @@ proptest! {
         let sym = spd(quat::<f64>(qs), s);
         let m = r.matrix() * sym;
         let cond = s.iter().cloned().fold(0.0, f64::max) / s.iter().cloned().fold(f64::MAX, f64::min);
-        let n = nearest_rotation(&m).unwrap();
+        let n = nearest_rotation(m).unwrap();
         assert_rotation_matrix(&n, 6.0, "polar factor")?;
         let d = mdist(&n, &r);
         prop_assert!(d <= 8.0 * e * cond, "{} eps (cond {cond})", d / e);

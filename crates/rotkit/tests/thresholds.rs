@@ -45,7 +45,7 @@ fn nan_tolerances<T: Real>() {
         nan
     )));
     assert!(tolerance_error(check_orthonormal(
-        &Matrix3::from_rows(id3),
+        Matrix3::from_rows(id3),
         nan
     )));
     // An infinite tolerance accepts any matrix with a positive determinant, in both.
@@ -85,7 +85,7 @@ fn nearest<T: Real>(seed: u64) -> f64 {
         let d = Matrix3::from_rows([[1.0, 0.0, 0.0], [0.0, mid, 0.0], [0.0, 0.0, small]]);
         let m = u.to_rotation_matrix().matrix() * d * v.to_rotation_matrix().matrix();
         let m: Matrix3<T> = m.cast();
-        match nearest_rotation(&m) {
+        match nearest_rotation(m) {
             Ok(r) => {
                 let defect = r.orthonormality_defect().to_f64();
                 assert!(
@@ -113,7 +113,7 @@ fn nearest<T: Real>(seed: u64) -> f64 {
                     1.0 / small > 1e-3 / eps,
                     "cond {:e}: {:?}",
                     1.0 / small,
-                    nearest_rotation(&m)
+                    nearest_rotation(m)
                 );
             }
             Err(e) => panic!("cond {:e}: {e}", 1.0 / small),

@@ -169,7 +169,7 @@ impl<T: Real> Displacement2<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn to_pose(&self) -> [T; 3] {
+    pub fn to_pose(self) -> [T; 3] {
         [
             self.translation.x,
             self.translation.y,
@@ -218,7 +218,7 @@ impl<T: Real> Displacement2<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
-    pub fn to_pose_about(&self, origin: Vector2<T>) -> [T; 3] {
+    pub fn to_pose_about(self, origin: Vector2<T>) -> [T; 3] {
         let d = self.translation - self.rotation.one_minus_apply(origin);
         [d.x, d.y, self.rotation.angle()]
     }
@@ -315,7 +315,7 @@ impl<T: Real> Displacement2<T> {
     /// assert!((center - Vector2::new(0.0, 1.0)).norm() < 1e-16 && angle == std::f64::consts::PI);
     /// # Ok::<(), rotkit::Error>(())
     /// ```
-    pub fn to_pole(&self) -> Result<Pole<T>> {
+    pub fn to_pole(self) -> Result<Pole<T>> {
         let (c, s) = (self.rotation.cos(), self.rotation.sin());
         let t = self.translation;
         if s == T::ZERO && c > T::ZERO {
@@ -359,7 +359,7 @@ impl<T: Real> Displacement2<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn as_translation(&self) -> Option<Vector2<T>> {
+    pub fn as_translation(self) -> Option<Vector2<T>> {
         if self.is_translation() {
             Some(self.translation)
         } else {
@@ -374,7 +374,7 @@ impl<T: Real> Displacement2<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn is_translation(&self) -> bool {
+    pub fn is_translation(self) -> bool {
         self.rotation.sin() == T::ZERO && self.rotation.cos() > T::ZERO
     }
 
@@ -387,7 +387,7 @@ impl<T: Real> Displacement2<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub const fn rotation(&self) -> Rotation2<T> {
+    pub const fn rotation(self) -> Rotation2<T> {
         self.rotation
     }
 
@@ -400,7 +400,7 @@ impl<T: Real> Displacement2<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub const fn translation(&self) -> Vector2<T> {
+    pub const fn translation(self) -> Vector2<T> {
         self.translation
     }
 
@@ -412,7 +412,7 @@ impl<T: Real> Displacement2<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn angle(&self) -> T {
+    pub fn angle(self) -> T {
         self.rotation.angle()
     }
 
@@ -425,7 +425,7 @@ impl<T: Real> Displacement2<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
-    pub fn to_homogeneous(&self) -> [[T; 3]; 3] {
+    pub fn to_homogeneous(self) -> [[T; 3]; 3] {
         let [[a, b], [c, d]] = self.rotation.to_rows();
         let t = self.translation;
         [[a, b, t.x], [c, d, t.y], [T::ZERO, T::ZERO, T::ONE]]
@@ -438,7 +438,7 @@ impl<T: Real> Displacement2<T> {
     /// assert_eq!(Displacement2::<f64>::identity().to_matrix3(), Matrix3::IDENTITY);
     /// ```
     #[must_use]
-    pub fn to_matrix3(&self) -> Matrix3<T> {
+    pub fn to_matrix3(self) -> Matrix3<T> {
         Matrix3::from_rows(self.to_homogeneous())
     }
 
@@ -520,7 +520,7 @@ impl<T: Real> Displacement2<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn transform_point(&self, p: Vector2<T>) -> Vector2<T> {
+    pub fn transform_point(self, p: Vector2<T>) -> Vector2<T> {
         self.rotation.rotate(p) + self.translation
     }
 
@@ -534,7 +534,7 @@ impl<T: Real> Displacement2<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn transform_vector(&self, v: Vector2<T>) -> Vector2<T> {
+    pub fn transform_vector(self, v: Vector2<T>) -> Vector2<T> {
         self.rotation.rotate(v)
     }
 
@@ -550,7 +550,7 @@ impl<T: Real> Displacement2<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn inverse_transform_point(&self, p: Vector2<T>) -> Vector2<T> {
+    pub fn inverse_transform_point(self, p: Vector2<T>) -> Vector2<T> {
         self.rotation.inverse_rotate(p - self.translation)
     }
 
@@ -564,7 +564,7 @@ impl<T: Real> Displacement2<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn inverse_transform_vector(&self, v: Vector2<T>) -> Vector2<T> {
+    pub fn inverse_transform_vector(self, v: Vector2<T>) -> Vector2<T> {
         self.rotation.inverse_rotate(v)
     }
 
@@ -577,8 +577,8 @@ impl<T: Real> Displacement2<T> {
     /// d.transform_points(&mut pts);
     /// assert_eq!(pts, [Vector2::new(1.0, 0.0), Vector2::new(1.0, 1.0)]);
     /// ```
-    pub fn transform_points(&self, points: &mut [Vector2<T>]) {
-        let d = *self;
+    pub fn transform_points(self, points: &mut [Vector2<T>]) {
+        let d = self;
         for p in points.iter_mut() {
             *p = d.transform_point(*p);
         }
@@ -594,7 +594,7 @@ impl<T: Real> Displacement2<T> {
     /// assert_eq!(out[1], Vector2::new(1.0, 1.0));
     /// # Ok::<(), rotkit::Error>(())
     /// ```
-    pub fn transform_points_into(&self, src: &[Vector2<T>], dst: &mut [Vector2<T>]) -> Result<()> {
+    pub fn transform_points_into(self, src: &[Vector2<T>], dst: &mut [Vector2<T>]) -> Result<()> {
         if src.len() != dst.len() {
             return Err(Error::WrongLength {
                 what: "output slice",
@@ -602,7 +602,7 @@ impl<T: Real> Displacement2<T> {
                 got: dst.len(),
             });
         }
-        let d = *self;
+        let d = self;
         for (o, p) in dst.iter_mut().zip(src) {
             *o = d.transform_point(*p);
         }
@@ -657,7 +657,7 @@ impl<T: Real> Displacement2<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn inverse(&self) -> Self {
+    pub fn inverse(self) -> Self {
         let (c, s) = (self.rotation.cos(), self.rotation.sin());
         let t = self.translation;
         // -R^T t, written out so that only the first component needs a negation.
@@ -682,8 +682,8 @@ impl<T: Real> Displacement2<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
-    pub fn in_frame(&self, a_b: Self) -> Self {
-        a_b * *self * a_b.inverse()
+    pub fn in_frame(self, a_b: Self) -> Self {
+        a_b * self * a_b.inverse()
     }
 
     /// The exponential map: the displacement reached from the identity by moving with the
@@ -740,7 +740,7 @@ impl<T: Real> Displacement2<T> {
     /// assert!((back - xi).to_array().iter().all(|e| e.abs() < 1e-15));
     /// ```
     #[must_use]
-    pub fn log(&self) -> Twist2<T> {
+    pub fn log(self) -> Twist2<T> {
         let (alpha, half, w) = log_coefficients(self.rotation);
         let t = self.translation;
         let v = Vector2::new(alpha * t.x + half * t.y, alpha * t.y - half * t.x);
@@ -765,7 +765,7 @@ impl<T: Real> Displacement2<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
-    pub fn powf(&self, s: T) -> Self {
+    pub fn powf(self, s: T) -> Self {
         Self::exp(self.log() * s)
     }
 
@@ -781,7 +781,7 @@ impl<T: Real> Displacement2<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
-    pub fn adjoint(&self) -> Matrix3<T> {
+    pub fn adjoint(self) -> Matrix3<T> {
         let [[a, b], [c, d]] = self.rotation.to_rows();
         let t = self.translation;
         Matrix3::from_rows([[a, b, t.y], [c, d, -t.x], [T::ZERO, T::ZERO, T::ONE]])
@@ -800,7 +800,7 @@ impl<T: Real> Displacement2<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
-    pub fn transform_twist(&self, xi: Twist2<T>) -> Twist2<T> {
+    pub fn transform_twist(self, xi: Twist2<T>) -> Twist2<T> {
         let v = self.rotation.rotate(xi.linear());
         let t = self.translation;
         Twist2::new(v.x + xi.omega * t.y, v.y - xi.omega * t.x, xi.omega)
@@ -813,7 +813,7 @@ impl<T: Real> Displacement2<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn is_finite(&self) -> bool {
+    pub fn is_finite(self) -> bool {
         self.rotation.is_finite() && self.translation.is_finite()
     }
 
@@ -825,7 +825,7 @@ impl<T: Real> Displacement2<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
-    pub fn cast<U: Real>(&self) -> Displacement2<U> {
+    pub fn cast<U: Real>(self) -> Displacement2<U> {
         Displacement2::new(self.rotation.cast(), self.translation.cast())
     }
 }

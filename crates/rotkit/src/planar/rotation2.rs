@@ -151,7 +151,7 @@ impl<T: Real> Rotation2<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub const fn cos(&self) -> T {
+    pub const fn cos(self) -> T {
         self.cos
     }
 
@@ -162,7 +162,7 @@ impl<T: Real> Rotation2<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub const fn sin(&self) -> T {
+    pub const fn sin(self) -> T {
         self.sin
     }
 
@@ -173,7 +173,7 @@ impl<T: Real> Rotation2<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub const fn to_cos_sin(&self) -> [T; 2] {
+    pub const fn to_cos_sin(self) -> [T; 2] {
         [self.cos, self.sin]
     }
 
@@ -188,7 +188,7 @@ impl<T: Real> Rotation2<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn angle(&self) -> T {
+    pub fn angle(self) -> T {
         // `+ 0` turns a sine of -0 into +0, so that exactly -1 + 0i gives +pi, not -pi.
         (self.sin + T::ZERO).atan2(self.cos)
     }
@@ -201,7 +201,7 @@ impl<T: Real> Rotation2<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn log(&self) -> T {
+    pub fn log(self) -> T {
         self.angle()
     }
 
@@ -214,7 +214,7 @@ impl<T: Real> Rotation2<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn to_rows(&self) -> [[T; 2]; 2] {
+    pub fn to_rows(self) -> [[T; 2]; 2] {
         [[self.cos, -self.sin], [self.sin, self.cos]]
     }
 
@@ -306,7 +306,7 @@ impl<T: Real> Rotation2<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn inverse(&self) -> Self {
+    pub fn inverse(self) -> Self {
         Self {
             cos: self.cos,
             sin: -self.sin,
@@ -353,7 +353,7 @@ impl<T: Real> Rotation2<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn rotate(&self, p: Vector2<T>) -> Vector2<T> {
+    pub fn rotate(self, p: Vector2<T>) -> Vector2<T> {
         Vector2::new(
             self.cos * p.x - self.sin * p.y,
             self.sin * p.x + self.cos * p.y,
@@ -370,7 +370,7 @@ impl<T: Real> Rotation2<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn inverse_rotate(&self, p: Vector2<T>) -> Vector2<T> {
+    pub fn inverse_rotate(self, p: Vector2<T>) -> Vector2<T> {
         Vector2::new(
             self.cos * p.x + self.sin * p.y,
             self.cos * p.y - self.sin * p.x,
@@ -389,7 +389,7 @@ impl<T: Real> Rotation2<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn angle_to(&self, other: Self) -> T {
+    pub fn angle_to(self, other: Self) -> T {
         other.mul_rotation(self.inverse()).angle()
     }
 
@@ -402,8 +402,8 @@ impl<T: Real> Rotation2<T> {
     /// assert!((m.angle() - 0.75).abs() < 1e-15);
     /// ```
     #[must_use]
-    pub fn slerp(&self, other: Self, s: T) -> Self {
-        Self::from_angle(self.angle_to(other) * s).mul_rotation(*self)
+    pub fn slerp(self, other: Self, s: T) -> Self {
+        Self::from_angle(self.angle_to(other) * s).mul_rotation(self)
     }
 
     /// The rotation by `s` times this one's angle in `(-pi, pi]`: `exp(s log R)`.
@@ -413,7 +413,7 @@ impl<T: Real> Rotation2<T> {
     /// assert!((r.angle() - 0.5).abs() < 1e-16);
     /// ```
     #[must_use]
-    pub fn powf(&self, s: T) -> Self {
+    pub fn powf(self, s: T) -> Self {
         Self::from_angle(self.angle() * s)
     }
 
@@ -424,7 +424,7 @@ impl<T: Real> Rotation2<T> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn is_finite(&self) -> bool {
+    pub fn is_finite(self) -> bool {
         self.cos.is_finite() && self.sin.is_finite()
     }
 
@@ -435,7 +435,7 @@ impl<T: Real> Rotation2<T> {
     /// assert!((r.angle() - 0.5).abs() < 1e-7);
     /// ```
     #[must_use]
-    pub fn cast<U: Real>(&self) -> Rotation2<U> {
+    pub fn cast<U: Real>(self) -> Rotation2<U> {
         let c = |t: T| U::from_f64(t.to_f64());
         Rotation2::from_cos_sin(c(self.cos), c(self.sin)).unwrap_or(Rotation2::IDENTITY)
     }
@@ -443,7 +443,7 @@ impl<T: Real> Rotation2<T> {
     /// `1 - cos t` without cancellation: `sin^2 t / (1 + cos t)` (the half-angle identity
     /// `1 - cos t = 2 sin^2(t/2)`) while `cos t >= 0`, else `1 - cos t` directly.
     #[inline]
-    pub(crate) fn one_minus_cos(&self) -> T {
+    pub(crate) fn one_minus_cos(self) -> T {
         if self.cos >= T::ZERO {
             self.sin * self.sin / (T::ONE + self.cos)
         } else {
@@ -453,7 +453,7 @@ impl<T: Real> Rotation2<T> {
 
     /// `(I - R) v`, accurate as `t -> 0`: `((1 - cos) vx + sin vy, (1 - cos) vy - sin vx)`.
     #[inline]
-    pub(crate) fn one_minus_apply(&self, v: Vector2<T>) -> Vector2<T> {
+    pub(crate) fn one_minus_apply(self, v: Vector2<T>) -> Vector2<T> {
         let h = self.one_minus_cos();
         Vector2::new(h * v.x + self.sin * v.y, h * v.y - self.sin * v.x)
     }

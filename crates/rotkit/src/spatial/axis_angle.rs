@@ -201,11 +201,11 @@ impl<T: Real> AxisAngle<T> {
     /// Through the quaternion, as the lecture advises (the axis is undefined at angle 0).
     ///
     /// ```
-    /// let aa = rotkit::AxisAngle::from_rotation_matrix(&rotkit::RotationMatrix::<f64>::identity());
+    /// let aa = rotkit::AxisAngle::from_rotation_matrix(rotkit::RotationMatrix::<f64>::identity());
     /// assert_eq!(aa.axis(), None);
     /// ```
     #[must_use]
-    pub fn from_rotation_matrix(r: &RotationMatrix<T>) -> Self {
+    pub fn from_rotation_matrix(r: RotationMatrix<T>) -> Self {
         Self::from_quaternion(r.to_quaternion())
     }
 

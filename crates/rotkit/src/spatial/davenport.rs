@@ -82,7 +82,7 @@ impl<T: Real> DavenportAxes<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
-    pub const fn axes(&self) -> [UnitVector3<T>; 3] {
+    pub const fn axes(self) -> [UnitVector3<T>; 3] {
         self.axes
     }
 
@@ -95,7 +95,7 @@ impl<T: Real> DavenportAxes<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
-    pub const fn frame(&self) -> Frame {
+    pub const fn frame(self) -> Frame {
         self.frame
     }
 
@@ -110,7 +110,7 @@ impl<T: Real> DavenportAxes<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
-    pub fn to_quaternion(&self, angles: [T; 3]) -> UnitQuaternion<T> {
+    pub fn to_quaternion(self, angles: [T; 3]) -> UnitQuaternion<T> {
         let e = |i: usize| UnitQuaternion::from_axis_angle(self.axes[i], angles[i]);
         match self.frame {
             Frame::Intrinsic => e(0) * e(1) * e(2),
@@ -132,7 +132,7 @@ impl<T: Real> DavenportAxes<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
-    pub fn from_quaternion(&self, q: UnitQuaternion<T>) -> ([T; 3], Option<GimbalLock>) {
+    pub fn from_quaternion(self, q: UnitQuaternion<T>) -> ([T; 3], Option<GimbalLock>) {
         if narrower_than_f64::<T>() {
             // f32 (exactly widened): computed in f64 and rounded once per angle, as for
             // Euler angles.

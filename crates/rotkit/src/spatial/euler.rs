@@ -372,7 +372,7 @@ impl<T: Real> EulerAngles<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
-    pub const fn angles(&self) -> [T; 3] {
+    pub const fn angles(self) -> [T; 3] {
         self.angles
     }
 
@@ -384,7 +384,7 @@ impl<T: Real> EulerAngles<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
-    pub const fn convention(&self) -> EulerConvention {
+    pub const fn convention(self) -> EulerConvention {
         self.convention
     }
 
@@ -400,7 +400,7 @@ impl<T: Real> EulerAngles<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
-    pub const fn gimbal_lock(&self) -> Option<GimbalLock> {
+    pub const fn gimbal_lock(self) -> Option<GimbalLock> {
         self.lock
     }
 
@@ -415,7 +415,7 @@ impl<T: Real> EulerAngles<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
-    pub fn to_quaternion(&self) -> UnitQuaternion<T> {
+    pub fn to_quaternion(self) -> UnitQuaternion<T> {
         let ax = self.convention.sequence.axes();
         let e = |i: usize| elementary_quaternion(ax[i].index(), self.angles[i]);
         match self.convention.frame {
@@ -437,7 +437,7 @@ impl<T: Real> EulerAngles<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
-    pub fn to_rotation_matrix(&self) -> RotationMatrix<T> {
+    pub fn to_rotation_matrix(self) -> RotationMatrix<T> {
         let ax = self.convention.sequence.axes();
         let e = |i: usize| elementary_matrix(ax[i].index(), self.angles[i]);
         let m = match self.convention.frame {
@@ -526,19 +526,19 @@ impl<T: Real> EulerAngles<T> {
     /// ```
     /// use rotkit::{EulerAngles, RotationMatrix};
     /// let r = RotationMatrix::from_rows([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])?;
-    /// let e = EulerAngles::from_rotation_matrix(&r, "xyz".parse()?);
+    /// let e = EulerAngles::from_rotation_matrix(r, "xyz".parse()?);
     /// assert!((e.angles()[0] - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
-    pub fn from_rotation_matrix(r: &RotationMatrix<T>, convention: EulerConvention) -> Self {
+    pub fn from_rotation_matrix(r: RotationMatrix<T>, convention: EulerConvention) -> Self {
         if narrower_than_f64::<T>() {
             // As in from_quaternion: through f64, one rounding per angle.
             let m = r.matrix();
             let rows: [[f64; 3]; 3] =
                 core::array::from_fn(|i| core::array::from_fn(|j| m.get(i, j).to_f64()));
             let r64 = RotationMatrix::from_rows_unchecked(rows);
-            return EulerAngles::<f64>::from_rotation_matrix(&r64, convention).narrowed();
+            return EulerAngles::<f64>::from_rotation_matrix(r64, convention).narrowed();
         }
         // A matrix is orthonormal only to rounding; one Newton-Schulz step, X = M (3I - M^T M) / 2,
         // takes it to its nearest rotation to second order (the defect is ~eps, so the
@@ -578,7 +578,7 @@ impl<T: Real> EulerAngles<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
-    pub fn to_convention(&self, convention: EulerConvention) -> Self {
+    pub fn to_convention(self, convention: EulerConvention) -> Self {
         Self::from_quaternion(self.to_quaternion(), convention)
     }
 }
@@ -600,7 +600,7 @@ pub enum VelocityFrame {
 
 impl<T: Real> EulerAngles<T> {
     // Columns: the angular velocity of a unit rate of each angle, in the space frame.
-    fn rate_matrix(&self, frame: VelocityFrame) -> Matrix3<T> {
+    fn rate_matrix(self, frame: VelocityFrame) -> Matrix3<T> {
         let ax = self.convention.sequence.axes();
         // Order the rotations as they multiply, left to right: R = E_l(.) E_m(.) E_r(.).
         let (idx, ang) = match self.convention.frame {
@@ -643,7 +643,7 @@ impl<T: Real> EulerAngles<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
-    pub fn angular_velocity(&self, rates: [T; 3], frame: VelocityFrame) -> crate::Vector3<T> {
+    pub fn angular_velocity(self, rates: [T; 3], frame: VelocityFrame) -> crate::Vector3<T> {
         self.rate_matrix(frame) * crate::Vector3::from_array(rates)
     }
 

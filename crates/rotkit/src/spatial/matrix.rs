@@ -136,8 +136,8 @@ impl<T: Real> RotationMatrix<T> {
     /// assert!(RotationMatrix::from_matrix(m, 1e-3).is_ok());
     /// ```
     pub fn from_matrix(m: Matrix3<T>, tolerance: T) -> Result<Self> {
-        check_orthonormal(&m, tolerance)?;
-        crate::uses::nearest::nearest_rotation(&m)
+        check_orthonormal(m, tolerance)?;
+        crate::uses::nearest::nearest_rotation(m)
     }
 
     /// The nearest rotation (in the Frobenius norm: the orthogonal polar factor) to any matrix
@@ -153,7 +153,7 @@ impl<T: Real> RotationMatrix<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     pub fn from_matrix_nearest(m: Matrix3<T>) -> Result<Self> {
-        crate::uses::nearest::nearest_rotation(&m)
+        crate::uses::nearest::nearest_rotation(m)
     }
 
     /// From rows the caller knows to be a rotation; no check, no projection (for hot paths).
@@ -387,7 +387,7 @@ impl<T: Real> RotationMatrix<T> {
     #[must_use]
     pub fn cast<U: Real>(self) -> RotationMatrix<U> {
         let m = self.0.cast::<U>();
-        crate::uses::nearest::nearest_rotation(&m).unwrap_or(RotationMatrix(m))
+        crate::uses::nearest::nearest_rotation(m).unwrap_or(RotationMatrix(m))
     }
 }
 
@@ -442,10 +442,10 @@ pub(crate) fn within_tolerance<T: Real>(deviation: T, tolerance: T) -> Result<bo
 ///
 /// ```
 /// use rotkit::{spatial::matrix::check_orthonormal, Matrix3};
-/// assert!(check_orthonormal(&Matrix3::<f64>::IDENTITY, 1e-12).is_ok());
-/// assert!(check_orthonormal(&Matrix3::<f64>::IDENTITY.scale(1.1), 1e-12).is_err());
+/// assert!(check_orthonormal(Matrix3::<f64>::IDENTITY, 1e-12).is_ok());
+/// assert!(check_orthonormal(Matrix3::<f64>::IDENTITY.scale(1.1), 1e-12).is_err());
 /// ```
-pub fn check_orthonormal<T: Real>(m: &Matrix3<T>, tolerance: T) -> Result<()> {
+pub fn check_orthonormal<T: Real>(m: Matrix3<T>, tolerance: T) -> Result<()> {
     if !m.is_finite() {
         return Err(Error::NotFinite { what: "matrix" });
     }
@@ -455,7 +455,7 @@ pub fn check_orthonormal<T: Real>(m: &Matrix3<T>, tolerance: T) -> Result<()> {
             determinant: det.to_f64(),
         });
     }
-    let (dev, constraint) = orthonormality(m);
+    let (dev, constraint) = orthonormality(&m);
     if !within_tolerance(dev, tolerance)? || det == T::ZERO {
         return Err(Error::NotOrthonormal {
             deviation: dev.to_f64(),

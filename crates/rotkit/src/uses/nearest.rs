@@ -78,12 +78,12 @@ fn householder_qr<T: Real>(x: Matrix3<T>) -> (Matrix3<T>, Matrix3<T>) {
 /// ```
 /// use rotkit::{uses::nearest::nearest_rotation, Matrix3};
 /// let noisy = Matrix3::from_rows([[1.0, 1e-3, 0.0], [0.0, 1.0, -2e-3], [1e-3, 0.0, 1.0]]);
-/// let r = nearest_rotation(&noisy)?;
+/// let r = nearest_rotation(noisy)?;
 /// assert!(r.orthonormality_defect() < 1e-15);
-/// assert!(nearest_rotation(&Matrix3::<f64>::ZERO).is_err());
+/// assert!(nearest_rotation(Matrix3::<f64>::ZERO).is_err());
 /// # Ok::<(), rotkit::Error>(())
 /// ```
-pub fn nearest_rotation<T: Real>(m: &Matrix3<T>) -> Result<RotationMatrix<T>> {
+pub fn nearest_rotation<T: Real>(m: Matrix3<T>) -> Result<RotationMatrix<T>> {
     if !m.is_finite() {
         return Err(Error::NotFinite { what: "matrix" });
     }
