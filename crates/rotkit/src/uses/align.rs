@@ -1,22 +1,11 @@
 //! Fitting a rotation to data: the rotation between two vectors, and Wahba's problem (aligning
 //! two sets of vectors, as scipy's `align_vectors`).
 
-use crate::uses::eigen::top_eigenvector4;
-use crate::{Error, Matrix3, Real, Result, UnitQuaternion, UnitVector3, Vector3};
-
-// A unit vector perpendicular to `n`: the cross product with the axis least aligned with it.
-fn perpendicular<T: Real>(n: Vector3<T>) -> Vector3<T> {
-    let (ax, ay, az) = (n.x.abs(), n.y.abs(), n.z.abs());
-    let e = if ax <= ay && ax <= az {
-        Vector3::X
-    } else if ay <= az {
-        Vector3::Y
-    } else {
-        Vector3::Z
-    };
-    let p = n.cross(e);
-    p / p.norm()
-}
+use crate::uses::svd3::{perpendicular, svd3};
+use crate::{
+    Error, Matrix3, Real, Result, RotationMatrix, RotationVector, UnitQuaternion, UnitVector3,
+    Vector3,
+};
 
 impl<T: Real> UnitQuaternion<T> {
     /// The smallest rotation taking the direction of `from` to the direction of `to`.
@@ -55,25 +44,45 @@ impl<T: Real> UnitQuaternion<T> {
 pub struct Alignment<T: Real = f64> {
     /// The rotation `R` minimising `sum w_i |a_i - R b_i|^2`.
     pub rotation: UnitQuaternion<T>,
-    /// The root of that sum at the optimum (scipy's `rssd`).
+    /// The root of that sum at the optimum (scipy's `rssd`; a pair with an infinite weight,
+    /// aligned exactly by construction, counts as zero, as in scipy).
     pub rssd: T,
-    /// The sensitivity matrix (scipy's): `mean(w) (sum w_i (|a_i|^2 I - a_i a_i^T))^-1`, the
-    /// covariance of the estimate's small-angle error (a rotation vector in frame A) per unit
-    /// measurement variance. `None` when the rotation is not determined by the data (all vectors
-    /// parallel), so that the covariance is unbounded.
+    /// scipy's sensitivity matrix, `mean(w) / zeta (kappa I + B B^T)` from the signed singular
+    /// values `s` of `B = sum w_i a_i b_i^T` (`zeta = (s1 + s2)(s2 + s3)(s3 + s1)`,
+    /// `kappa = s1 s2 + s2 s3 + s3 s1`). It equals `mean(w) H^-1`, with `H` the Hessian of
+    /// the loss in the small-angle error (a rotation vector in frame A), which is how it is
+    /// computed here: the covariance of that error per unit measurement variance.
+    ///
+    /// `None` when it is not meaningful or not representable: the rotation is not determined
+    /// (all pairs parallel, or a degenerate fit; the covariance is unbounded), one pair has an
+    /// infinite weight or outweighs all the others together by more than `1 / eps^2` (then it
+    /// is aligned exactly, as scipy does for an infinite weight, and scipy refuses to give a
+    /// sensitivity), there is a single pair, or an entry overflows.
     pub sensitivity: Option<Matrix3<T>>,
 }
 
 /// The rotation that best maps the vectors `b` onto the vectors `a` (`a_i ~ R b_i`), weighted:
-/// Wahba's problem, solved by Davenport's q-method (the eigenvector of the largest eigenvalue of
-/// the 4x4 matrix `K` built from `B = sum w_i a_i b_i^T`; Markley and Crassidis, *Fundamentals
-/// of Spacecraft Attitude Determination and Control*, 2014, sec. 5.5). Exact for any number of
-/// pairs, including antiparallel ones.
+/// Wahba's problem, with scipy's `align_vectors` semantics.
 ///
-/// When every pair is parallel (a single pair, or vectors along one line) the rotation about that
-/// line is not determined: the smallest rotation aligning the heaviest pair is returned and
-/// `sensitivity` is `None`. Errors: empty or unequal inputs, non-finite numbers, bad or zero
-/// weights, or only zero vectors.
+/// Method: the SVD of `B = sum w_i a_i b_i^T` gives the optimum `U diag(1, 1, det U V^T) V^T`
+/// (Markley, "Attitude determination using vector observations and the singular value
+/// decomposition", J. Astronaut. Sci. 36, 1988), which is then refined by Newton's method on
+/// the loss itself: the gradient `sum w_i (R b_i) x a_i` is formed from residuals and the
+/// Hessian in the basis of `B`'s left singular vectors, so that neither is limited by the
+/// rounding of `B` (whose error, `eps |B|`, would move the rotation about a weakly held axis
+/// by `eps` times the weight ratio). Data are scaled by powers of two first, so any finite
+/// magnitude works. Exact data are fitted exactly at any weight ratio and any scale.
+///
+/// An infinite weight (at most one) aligns its pair exactly and fits the rotation about it to
+/// the other pairs (scipy's rule; "align-constrain"). A pair that outweighs all the others
+/// together by more than `1 / eps^2` is treated the same way (the difference is below rounding).
+///
+/// When the rotation is not determined (all pairs parallel to working precision, or the top
+/// two eigenvalues of Davenport's matrix equal to working precision), the smallest rotation
+/// aligning the heaviest pair is returned and `sensitivity` is `None`; the decision uses only
+/// scale-free ratios. Errors: empty or unequal inputs, non-finite vectors, negative or NaN
+/// weights, more than one infinite weight, zero total weight, only zero vectors (or a zero
+/// vector in the infinitely weighted pair), or a refinement that does not converge.
 ///
 /// ```
 /// use rotkit::{uses::align::align_vectors, UnitQuaternion, UnitVector3, Vector3};
@@ -82,6 +91,9 @@ pub struct Alignment<T: Real = f64> {
 /// let a = b.map(|v| r * v);
 /// let fit = align_vectors(&a, &b, None)?;
 /// assert!(fit.rotation.angle_to(r) < 1e-15 && fit.rssd < 1e-15);
+/// // An infinite weight aligns its pair exactly.
+/// let fit = align_vectors(&a, &b, Some(&[f64::INFINITY, 1.0, 1.0]))?;
+/// assert!((fit.rotation * b[0] - a[0]).norm() < 1e-15 && fit.sensitivity.is_none());
 /// # Ok::<(), rotkit::Error>(())
 /// ```
 pub fn align_vectors<T: Real>(
@@ -110,79 +122,328 @@ pub fn align_vectors<T: Real>(
             });
         }
     }
+    let n = a.len();
     let weight = |i: usize| weights.map_or(T::ONE, |w| w[i]);
-    let mut total = T::ZERO;
-    let mut bm = Matrix3::ZERO;
-    let mut heaviest = None;
-    let mut heaviest_size = T::ZERO;
-    for i in 0..a.len() {
+    let mut infinite = None;
+    let (mut amax, mut bmax, mut wmax) = (T::ZERO, T::ZERO, T::ZERO);
+    for i in 0..n {
         let w = weight(i);
-        if !w.is_finite() || w < T::ZERO {
+        let inf = w > T::MAX;
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
+        let bad = !(w >= T::ZERO) || (inf && infinite.is_some());
+        if bad {
             return Err(Error::BadWeight {
                 index: i,
                 weight: w.to_f64(),
             });
+        }
+        if inf {
+            infinite = Some(i);
+        } else {
+            wmax = wmax.max(w);
         }
         if !a[i].is_finite() || !b[i].is_finite() {
             return Err(Error::NotFinite {
                 what: "vectors to align",
             });
         }
-        total += w;
-        bm = bm + Matrix3::from_col_vectors(a[i] * b[i].x, a[i] * b[i].y, a[i] * b[i].z).scale(w);
-        let size = w * a[i].norm() * b[i].norm();
-        if size > heaviest_size {
-            (heaviest, heaviest_size) = (Some(i), size);
-        }
+        amax = amax.max(a[i].max_abs());
+        bmax = bmax.max(b[i].max_abs());
     }
-    if total <= T::ZERO {
+    if wmax == T::ZERO && infinite.is_none() {
         return Err(Error::ZeroTotalWeight);
     }
-    let Some(k) = heaviest else {
+    // Exact power-of-two scales bringing the largest entry of each set, and the largest finite
+    // weight, into [1, 2): no product below over- or underflows for the pairs that matter.
+    let p2 = |x: T| if x > T::ZERO { x.pow2_recip() } else { T::ONE };
+    let d = Data {
+        a,
+        b,
+        weights,
+        sa: p2(amax),
+        sb: p2(bmax),
+        sw: p2(wmax),
+    };
+    if let Some(k) = infinite {
+        if d.a(k) == Vector3::ZERO || d.b(k) == Vector3::ZERO {
+            return Err(Error::ZeroNorm {
+                what: "infinitely weighted vector pair",
+            });
+        }
+        let rotation = constrained(&d, k)?;
+        return Ok(Alignment {
+            rotation,
+            rssd: d.rssd(rotation, Some(k))?,
+            sensitivity: None,
+        });
+    }
+    // The heaviest pair by w |a| |b|, its share, and B.
+    let (mut k, mut heavy, mut total) = (0, T::ZERO, T::ZERO);
+    let mut bm = Matrix3::ZERO;
+    for i in 0..n {
+        let (ai, bi, w) = (d.a(i), d.b(i), d.w(i));
+        let size = w * ai.norm() * bi.norm();
+        total += size;
+        if size > heavy {
+            (k, heavy) = (i, size);
+        }
+        bm = bm + Matrix3::from_col_vectors(ai * bi.x, ai * bi.y, ai * bi.z).scale(w);
+    }
+    if heavy == T::ZERO {
         return Err(Error::ZeroNorm {
             what: "every vector pair",
         });
-    };
-    // K = [[tr B, z^T], [z, B + B^T - tr B I]], z = (B32 - B23, B13 - B31, B21 - B12), for the
-    // active rotation a = R b (gain g(q) = tr(R B^T) = q^T K q).
-    let g = |i: usize, j: usize| bm.get(i, j);
-    let sigma = g(0, 0) + g(1, 1) + g(2, 2);
-    let z = [g(2, 1) - g(1, 2), g(0, 2) - g(2, 0), g(1, 0) - g(0, 1)];
-    let mut km = [[T::ZERO; 4]; 4];
-    km[0][0] = sigma;
-    for i in 0..3 {
-        km[0][i + 1] = z[i];
-        km[i + 1][0] = z[i];
-        for j in 0..3 {
-            km[i + 1][j + 1] = g(i, j) + g(j, i) - if i == j { sigma } else { T::ZERO };
+    }
+    let mut others = T::ZERO;
+    for i in (0..n).filter(|&i| i != k) {
+        others += d.w(i) * d.a(i).norm() * d.b(i).norm();
+    }
+    let eps = T::EPSILON;
+    if others <= eps * eps * heavy {
+        // One pair outweighs the rest by more than 1/eps^2 (or is alone): its exact alignment
+        // is the optimum to below rounding, and the rotation about it is fitted to the rest.
+        let rotation = constrained(&d, k)?;
+        return Ok(Alignment {
+            rotation,
+            rssd: d.rssd(rotation, None)?,
+            sensitivity: None,
+        });
+    }
+    let svd = svd3(&bm)?;
+    let e = svd.u;
+    let mut r0 = Matrix3::ZERO;
+    for j in 0..3 {
+        let (u, v) = (svd.u[j], svd.v[j]);
+        r0 = r0 + Matrix3::from_col_vectors(u * v.x, u * v.y, u * v.z);
+    }
+    let q0 = RotationMatrix::from_matrix_unchecked(r0).to_quaternion();
+    let mut q = UnitQuaternion::new_normalize(q0.w(), q0.x(), q0.y(), q0.z())?;
+    // The rotation about the weakest axis (e0, B's first left singular vector) exactly: the
+    // SVD's error there grows with the weight ratio, and the loss along that circle is
+    // C cos phi + S sin phi, maximal at atan2(S, C).
+    let (mut s, mut c) = (T::ZERO, T::ZERO);
+    for i in 0..n {
+        let (ai, ci, w) = (d.a(i), q * d.b(i), d.w(i));
+        s += w * residual(ai, ci).cross(ai).dot(e[0]);
+        c += w * e[0].cross(ci).dot(e[0].cross(ai));
+    }
+    q = UnitQuaternion::from_axis_angle(UnitVector3::from_vector(e[0])?, s.atan2(c)) * q;
+    let sys = d.newton(q, &e);
+    if !sys.determined() {
+        let rotation = UnitQuaternion::from_rotation_arc(d.b(k), d.a(k))?.canonical();
+        return Ok(Alignment {
+            rotation,
+            rssd: d.rssd(rotation, None)?,
+            sensitivity: None,
+        });
+    }
+    // Newton: maximise the gain sum w a.(R b); its gradient in the rotation vector (frame A)
+    // is sum w c x a (c = R b) and its Hessian -H, H = sum w ((a.c) I - sym(a c^T)).
+    const STEPS: usize = 30;
+    let mut sys = sys;
+    let mut last = T::MAX;
+    let mut converged = false;
+    for _ in 0..STEPS {
+        let Some(x) = sys.solve() else { break };
+        let delta = e[0] * x[0] + e[1] * x[1] + e[2] * x[2];
+        let step = delta.norm();
+        q = RotationVector::new(delta)?.to_quaternion() * q;
+        sys = d.newton(q, &e);
+        // Done when the step is at rounding level, or has stopped shrinking quadratically
+        // once below sqrt(eps) (it is then rounding noise of an ill-conditioned fit).
+        if step <= T::from_f64(4.0) * eps || (step > last * T::HALF && last <= eps.sqrt()) {
+            converged = true;
+            break;
         }
+        last = step;
     }
-    let (q, gap) = top_eigenvector4(km);
-    // Fisher information of the small-angle error: sum w (|a|^2 I - a a^T).
-    let mut info = Matrix3::ZERO;
-    for (i, ai) in a.iter().enumerate() {
-        let outer = Matrix3::from_col_vectors(*ai * ai.x, *ai * ai.y, *ai * ai.z);
-        info = info + (Matrix3::IDENTITY.scale(ai.norm_squared()) - outer).scale(weight(i));
+    if !converged {
+        return Err(Error::NotConverged {
+            what: "Wahba fit (Newton refinement)",
+            iterations: STEPS,
+            residual: last.to_f64(),
+        });
     }
-    let det = info.determinant();
-    let scale = info.max_abs();
-    let determined = gap > T::from_f64(1e-12) && det > T::from_f64(1e-12) * scale * scale * scale;
-    let rotation = if determined {
-        UnitQuaternion::new_normalize(q[0], q[1], q[2], q[3])?.canonical()
-    } else {
-        UnitQuaternion::from_rotation_arc(b[k], a[k])?.canonical()
-    };
-    let mut sum = T::ZERO;
-    for i in 0..a.len() {
-        sum += weight(i) * (a[i] - rotation * b[i]).norm_squared();
-    }
-    let sensitivity = determined.then(|| {
-        let mean = total / T::from_f64(a.len() as f64);
-        info.cofactor().transpose().scale(mean / det)
+    let rotation = q.canonical();
+    let sensitivity = sys.inverse().and_then(|h| {
+        // mean(w) H^-1 in the data's units: H scales as sw sa sb, mean(w) as sw.
+        let mean = (0..n).fold(T::ZERO, |acc, i| acc + d.w(i)) / T::from_f64(n as f64);
+        let f = mean * d.sa * d.sb;
+        let mut m = Matrix3::ZERO;
+        for l in 0..3 {
+            for j in 0..3 {
+                let el = e[l] * (h[l][j] * f);
+                m = m + Matrix3::from_col_vectors(el * e[j].x, el * e[j].y, el * e[j].z);
+            }
+        }
+        m.is_finite().then_some(m)
     });
     Ok(Alignment {
         rotation,
-        rssd: sum.sqrt(),
+        rssd: d.rssd(rotation, None)?,
         sensitivity,
     })
+}
+
+/// `c - (|c| / |a|) a`: the part of `c` off the direction of `a`, small when the pair fits,
+/// so that `residual(a, c) x a` (which is `c x a`) is accurate along `a` too.
+fn residual<T: Real>(a: Vector3<T>, c: Vector3<T>) -> Vector3<T> {
+    let na = a.norm();
+    if na == T::ZERO {
+        return c;
+    }
+    c - a * (c.norm() / na)
+}
+
+/// The input, scaled: `a sa`, `b sb`, `w sw` (powers of two).
+struct Data<'x, T: Real> {
+    a: &'x [Vector3<T>],
+    b: &'x [Vector3<T>],
+    weights: Option<&'x [T]>,
+    sa: T,
+    sb: T,
+    sw: T,
+}
+
+impl<T: Real> Data<'_, T> {
+    fn a(&self, i: usize) -> Vector3<T> {
+        self.a[i] * self.sa
+    }
+    fn b(&self, i: usize) -> Vector3<T> {
+        self.b[i] * self.sb
+    }
+    // The scaled weight, 0 for an infinite one (handled apart).
+    fn w(&self, i: usize) -> T {
+        let w = self.weights.map_or(T::ONE, |w| w[i]);
+        if w > T::MAX { T::ZERO } else { w * self.sw }
+    }
+
+    /// `sqrt(sum w |a - R b|^2)`, skipping `skip`, on a common scale of both sets.
+    fn rssd(&self, r: UnitQuaternion<T>, skip: Option<usize>) -> Result<T> {
+        let big = (0..self.a.len()).fold(T::ZERO, |m, i| {
+            m.max(self.a[i].max_abs()).max(self.b[i].max_abs())
+        });
+        let s = if big > T::ZERO {
+            big.pow2_recip()
+        } else {
+            T::ONE
+        };
+        let mut sum = T::ZERO;
+        for i in (0..self.a.len()).filter(|&i| Some(i) != skip) {
+            sum += self.w(i) * (self.a[i] * s - r * (self.b[i] * s)).norm_squared();
+        }
+        let rssd = sum.sqrt() / s / self.sw.sqrt();
+        if rssd.is_finite() {
+            Ok(rssd)
+        } else {
+            Err(Error::TooLarge {
+                what: "root sum of squared distances",
+                value: rssd.to_f64(),
+                limit: T::MAX.to_f64(),
+            })
+        }
+    }
+
+    /// Newton's system at `q` in the orthonormal basis `e`.
+    fn newton(&self, q: UnitQuaternion<T>, e: &[Vector3<T>; 3]) -> System<T> {
+        let mut sys = System {
+            h: [[T::ZERO; 3]; 3],
+            g: [T::ZERO; 3],
+            lever: [T::ZERO; 3],
+            size: T::ZERO,
+        };
+        for i in 0..self.a.len() {
+            let (a, w) = (self.a(i), self.w(i));
+            if w == T::ZERO {
+                continue;
+            }
+            let c = q * self.b(i);
+            let t = residual(a, c).cross(a);
+            // e_l^T H e_m = ((e_l x a).(e_m x c) + (e_l x c).(e_m x a)) / 2 (Binet-Cauchy):
+            // in this form the entries along a nearly parallel e_l are small and accurate.
+            let xa = e.map(|el| el.cross(a));
+            let xc = e.map(|el| el.cross(c));
+            for l in 0..3 {
+                sys.g[l] += w * t.dot(e[l]);
+                sys.lever[l] += w * xa[l].norm() * xc[l].norm();
+                for m in 0..3 {
+                    sys.h[l][m] += w * (xa[l].dot(xc[m]) + xc[l].dot(xa[m])) * T::HALF;
+                }
+            }
+            sys.size += w * a.norm() * c.norm();
+        }
+        sys
+    }
+}
+
+/// The Hessian `h` of the loss and the gradient `g` of the gain, in the basis of `B`'s left
+/// singular vectors; `lever[l] = sum w |e_l x a| |e_l x c|`, the data's hold on the axis `e_l`;
+/// `size = sum w |a| |c|`.
+struct System<T: Real> {
+    h: [[T; 3]; 3],
+    g: [T; 3],
+    lever: [T; 3],
+    size: T,
+}
+
+impl<T: Real> System<T> {
+    /// Whether the rotation is determined to working precision, by scale-free ratios: the data
+    /// hold the weakest axis e0 by more than rounding (`lever / size > 64 eps^2`: not all
+    /// parallel), and the Hessian is positive definite with its smallest eigenvalues above
+    /// the rounding of their own terms (`8 eps lever`): the top eigenvalues of Davenport's
+    /// matrix, which differ by `2 (s2 + s3)`, are distinct.
+    fn determined(&self) -> bool {
+        let eps = T::EPSILON;
+        let h = &self.h;
+        let (p, r, s) = (h[1][1], h[2][2], h[1][2]);
+        // The smaller eigenvalue of the strong 2x2 block, then the Schur complement on e0
+        // (the stiffness about e0 once the strong axes relax).
+        let mu = (p + r) * T::HALF - ((p - r) * T::HALF).hypot(s);
+        let det2 = p * r - s * s;
+        let schur = h[0][0]
+            - (h[0][1] * h[0][1] * r - T::TWO * h[0][1] * h[0][2] * s + h[0][2] * h[0][2] * p)
+                / det2;
+        let e8 = T::from_f64(8.0) * eps;
+        mu > e8 * (self.lever[1] + self.lever[2])
+            && det2 > T::ZERO
+            && self.lever[0] > T::from_f64(64.0) * eps * eps * self.size
+            && schur > e8 * self.lever[0]
+    }
+
+    /// `H^-1` by cofactors (accurate for a graded H, whose ill-conditioning is in the scaling
+    /// of the basis: each term of the determinant carries the same scale).
+    fn inverse(&self) -> Option<[[T; 3]; 3]> {
+        let m = Matrix3::from_rows(self.h);
+        let det = m.determinant();
+        if !(det > T::ZERO && det.is_finite()) {
+            return None;
+        }
+        let inv = m.cofactor().transpose().scale(T::ONE / det);
+        inv.is_finite().then(|| inv.to_rows())
+    }
+
+    /// The Newton step `H^-1 g`.
+    fn solve(&self) -> Option<[T; 3]> {
+        let inv = self.inverse()?;
+        let g = self.g;
+        Some(core::array::from_fn(|l| {
+            inv[l][0] * g[0] + inv[l][1] * g[1] + inv[l][2] * g[2]
+        }))
+    }
+}
+
+/// Pair `k` aligned exactly (the smallest rotation), then the rotation about `a_k` that best
+/// fits the other pairs: `atan2(sum w (c x a).n, sum w (n x c).(n x a))` with `c` the other
+/// `b`s after the first rotation and `n` the unit `a_k` (scipy's rule for an infinite weight).
+fn constrained<T: Real>(d: &Data<'_, T>, k: usize) -> Result<UnitQuaternion<T>> {
+    let first = UnitQuaternion::from_rotation_arc(d.b(k), d.a(k))?;
+    let axis = UnitVector3::from_vector(d.a(k))?;
+    let nrm = axis.into_inner();
+    let (mut s, mut c) = (T::ZERO, T::ZERO);
+    for i in (0..d.a.len()).filter(|&i| i != k) {
+        let (ai, ci, w) = (d.a(i), first * d.b(i), d.w(i));
+        s += w * ci.cross(ai).dot(nrm);
+        c += w * nrm.cross(ci).dot(nrm.cross(ai));
+    }
+    Ok((UnitQuaternion::from_axis_angle(axis, s.atan2(c)) * first).canonical())
 }
