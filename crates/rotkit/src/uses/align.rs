@@ -55,7 +55,7 @@ pub struct Alignment<T: Real = f64> {
     ///
     /// `None` when it is not meaningful or not representable: the rotation is not determined
     /// (all pairs parallel, or a degenerate fit; the covariance is unbounded), one pair has an
-    /// infinite weight or outweighs all the others together by more than `1 / eps^2` (then it
+    /// infinite weight or outweighs all the others together by more than `1 / eps` (then it
     /// is aligned exactly, as scipy does for an infinite weight, and scipy refuses to give a
     /// sensitivity), there is a single pair, or an entry overflows.
     pub sensitivity: Option<Matrix3<T>>,
@@ -75,7 +75,7 @@ pub struct Alignment<T: Real = f64> {
 ///
 /// An infinite weight (at most one) aligns its pair exactly and fits the rotation about it to
 /// the other pairs (scipy's rule; "align-constrain"). A pair that outweighs all the others
-/// together by more than `1 / eps^2` is treated the same way (the difference is below rounding).
+/// together by more than `1 / eps` is treated the same way (the difference is below rounding).
 ///
 /// When the rotation is not determined (all pairs parallel to working precision, or the top
 /// two eigenvalues of Davenport's matrix equal to working precision), the smallest rotation
@@ -199,9 +199,11 @@ pub fn align_vectors<T: Real>(
         others += d.w(i) * d.a(i).norm() * d.b(i).norm();
     }
     let eps = T::EPSILON;
-    if others <= eps * eps * heavy {
-        // One pair outweighs the rest by more than 1/eps^2 (or is alone): its exact alignment
-        // is the optimum to below rounding, and the rotation about it is fitted to the rest.
+    if others <= eps * heavy {
+        // One pair outweighs the rest by more than 1/eps (or is alone). Aligning it exactly
+        // moves the optimum by under eps times the misfit of the rest (the others' torque over
+        // its stiffness), while the fit about its axis would now carry its rounding times the
+        // weight ratio: the rotation about it is fitted to the rest instead.
         let rotation = constrained(&d, k)?;
         return Ok(Alignment {
             rotation,
@@ -244,18 +246,16 @@ pub fn align_vectors<T: Real>(
     let mut last = T::MAX;
     let mut converged = false;
     for _ in 0..STEPS {
-        let Some(x) = sys.solve() else { break };
+        let Some((x, floor)) = sys.solve() else { break };
         let delta = e[0] * x[0] + e[1] * x[1] + e[2] * x[2];
         let step = delta.norm();
         q = RotationVector::new(delta)?.to_quaternion() * q;
         sys = d.newton(q, &e);
-        // Done when the step is at rounding level, or has stopped shrinking quadratically
-        // once below sqrt(eps) (it is then rounding noise of an ill-conditioned fit).
-        if step <= T::from_f64(4.0) * eps || (step > last * T::HALF && last <= eps.sqrt()) {
+        last = step;
+        if step <= floor {
             converged = true;
             break;
         }
-        last = step;
     }
     if !converged {
         return Err(Error::NotConverged {
@@ -350,7 +350,8 @@ impl<T: Real> Data<'_, T> {
             h: [[T::ZERO; 3]; 3],
             g: [T::ZERO; 3],
             lever: [T::ZERO; 3],
-            size: T::ZERO,
+            held: T::ZERO,
+            noise: [T::ZERO; 3],
         };
         for i in 0..self.a.len() {
             let (a, w) = (self.a(i), self.w(i));
@@ -366,30 +367,38 @@ impl<T: Real> Data<'_, T> {
             for l in 0..3 {
                 sys.g[l] += w * t.dot(e[l]);
                 sys.lever[l] += w * xa[l].norm() * xc[l].norm();
+                sys.noise[l] += w * xa[l].norm() * c.norm();
                 for m in 0..3 {
                     sys.h[l][m] += w * (xa[l].dot(xc[m]) + xc[l].dot(xa[m])) * T::HALF;
                 }
             }
-            sys.size += w * a.norm() * c.norm();
+            // A pair holds the axis e0 if it is off it by more than rounding (both vectors at
+            // angles above 8 eps, say): then the rotation about e0 is determined.
+            let size = a.norm() * c.norm();
+            let off = xa[0].norm() * xc[0].norm();
+            if off > T::from_f64(64.0) * T::EPSILON * T::EPSILON * size {
+                sys.held += w * off;
+            }
         }
         sys
     }
 }
 
 /// The Hessian `h` of the loss and the gradient `g` of the gain, in the basis of `B`'s left
-/// singular vectors; `lever[l] = sum w |e_l x a| |e_l x c|`, the data's hold on the axis `e_l`;
-/// `size = sum w |a| |c|`.
+/// singular vectors; `lever[l] = sum w |e_l x a| |e_l x c|`, the data's hold on the axis `e_l`,
+/// and `held` the part of `lever[0]` from pairs off that axis by more than rounding;
+/// `noise[l] = sum w |e_l x a| |c|`, the gradient's rounding along `e_l` over eps.
 struct System<T: Real> {
     h: [[T; 3]; 3],
     g: [T; 3],
     lever: [T; 3],
-    size: T,
+    held: T,
+    noise: [T; 3],
 }
 
 impl<T: Real> System<T> {
-    /// Whether the rotation is determined to working precision, by scale-free ratios: the data
-    /// hold the weakest axis e0 by more than rounding (`lever / size > 64 eps^2`: not all
-    /// parallel), and the Hessian is positive definite with its smallest eigenvalues above
+    /// Whether the rotation is determined to working precision, by scale-free ratios: some
+    /// pair holds the weakest axis e0 by more than rounding (not all parallel), and the Hessian is positive definite with its smallest eigenvalues above
     /// the rounding of their own terms (`8 eps lever`): the top eigenvalues of Davenport's
     /// matrix, which differ by `2 (s2 + s3)`, are distinct.
     fn determined(&self) -> bool {
@@ -406,7 +415,7 @@ impl<T: Real> System<T> {
         let e8 = T::from_f64(8.0) * eps;
         mu > e8 * (self.lever[1] + self.lever[2])
             && det2 > T::ZERO
-            && self.lever[0] > T::from_f64(64.0) * eps * eps * self.size
+            && self.held > T::ZERO
             && schur > e8 * self.lever[0]
     }
 
@@ -422,13 +431,26 @@ impl<T: Real> System<T> {
         inv.is_finite().then(|| inv.to_rows())
     }
 
-    /// The Newton step `H^-1 g`.
-    fn solve(&self) -> Option<[T; 3]> {
+    /// The Newton step `H^-1 g`, and the size of its rounding noise: a pair's gradient term
+    /// `c x a` carries the rounding of `c`, `eps |c|`, crossed with `a`, so along `e_l` it is
+    /// off by up to `eps w |c| |e_l x a|` (`noise[l]`, summed), and the step by `|H^-1|`
+    /// times that (the fit's condition number times eps along each axis; a few eps for a
+    /// well-conditioned fit). A step below it is convergence.
+    fn solve(&self) -> Option<([T; 3], T)> {
         let inv = self.inverse()?;
         let g = self.g;
-        Some(core::array::from_fn(|l| {
-            inv[l][0] * g[0] + inv[l][1] * g[1] + inv[l][2] * g[2]
-        }))
+        let mut big = T::ZERO;
+        for row in &inv {
+            let t = row[0].abs() * self.noise[0]
+                + row[1].abs() * self.noise[1]
+                + row[2].abs() * self.noise[2];
+            big = big.max(t);
+        }
+        let floor = T::from_f64(4.0) * T::EPSILON * (T::ONE + big);
+        Some((
+            core::array::from_fn(|l| inv[l][0] * g[0] + inv[l][1] * g[1] + inv[l][2] * g[2]),
+            floor,
+        ))
     }
 }
 
