@@ -580,15 +580,10 @@ fn agrees_with_scipy_on_rotation_rssd_and_sensitivity() {
             .iter()
             .flatten()
             .fold(0.0f64, |m, x| m.max(x.abs()));
-        for i in 0..3 {
-            for j in 0..3 {
-                let d = (s[i][j] - case.sens[i][j]).abs();
-                assert!(
-                    d <= 1e-12 * size,
-                    "case {k} entry {i}{j}: {} vs {}",
-                    s[i][j],
-                    case.sens[i][j]
-                );
+        for (i, (row, want)) in s.iter().zip(&case.sens).enumerate() {
+            for (j, (x, y)) in row.iter().zip(want).enumerate() {
+                let d = (x - y).abs();
+                assert!(d <= 1e-12 * size, "case {k} entry {i}{j}: {x} vs {y}");
             }
         }
     }

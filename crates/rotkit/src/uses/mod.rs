@@ -6,6 +6,7 @@ pub mod align;
 #[cfg(feature = "alloc")]
 pub mod average;
 pub mod calculus;
+#[cfg(feature = "alloc")]
 mod eigen;
 #[cfg(feature = "alloc")]
 pub mod interpolate;

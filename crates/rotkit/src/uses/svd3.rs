@@ -80,7 +80,7 @@ pub(crate) fn svd3<T: Real>(m: &Matrix3<T>) -> Result<Svd3<T>> {
     // Sort by decreasing column length.
     let mut idx = [0usize, 1, 2];
     let norms = [x[0].norm(), x[1].norm(), x[2].norm()];
-    idx.sort_by(|&i, &j| {
+    idx.sort_unstable_by(|&i, &j| {
         norms[j]
             .partial_cmp(&norms[i])
             .unwrap_or(core::cmp::Ordering::Equal)
