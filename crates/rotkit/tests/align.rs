@@ -891,3 +891,64 @@ fn bad_weights_name_the_weight() {
     let fit = align_vectors(&v, &v, Some(&[f64::MAX, f64::MAX, f64::MAX])).unwrap();
     assert!(fit.rotation.angle() == 0.0 && fit.rssd == 0.0);
 }
+
+/// Accuracy on noisy, ill-conditioned problems against scipy's SVD, both measured against the
+/// 192-bit optimum. Needs the problem file from tests/data/align_sweep.py:
+/// `python3 crates/rotkit/tests/data/align_sweep.py 10000 /tmp/align_sweep.txt`, then
+/// `ALIGN_SWEEP=/tmp/align_sweep.txt cargo test -p rotkit --all-features --release --test align -- --ignored --nocapture sweep`.
+#[test]
+#[ignore]
+fn sweep_against_scipy() {
+    let path = std::env::var("ALIGN_SWEEP").unwrap_or_else(|_| "/tmp/align_sweep.txt".into());
+    let text = std::fs::read_to_string(&path).expect("problem file (see the comment)");
+    let (mut ours, mut theirs, mut ratio) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut undetermined, mut not_worse, mut worse_by) = (0, 0, 0.0f64);
+    for line in text.lines() {
+        let x: Vec<f64> = line.split(' ').map(|t| t.parse().unwrap()).collect();
+        let n = x[0] as usize;
+        let vecs = |o: usize| -> Vec<Vector3> {
+            (0..n)
+                .map(|i| Vector3::new(x[o + 3 * i], x[o + 3 * i + 1], x[o + 3 * i + 2]))
+                .collect()
+        };
+        let (a, b) = (vecs(1), vecs(1 + 3 * n));
+        let w = &x[1 + 6 * n..1 + 7 * n];
+        let q = &x[1 + 7 * n..];
+        let scipy = UnitQuaternion::from_wxyz([q[0], q[1], q[2], q[3]]).unwrap();
+        let fit = align_vectors(&a, &b, Some(w)).unwrap();
+        if fit.sensitivity.is_none() {
+            undetermined += 1;
+            continue;
+        }
+        let (reference, cond) = reference_fit(&a, &b, w, fit.rotation);
+        let (e1, e2) = (
+            angle_err(fit.rotation, &reference),
+            angle_err(scipy, &reference),
+        );
+        not_worse += usize::from(e1 <= e2.max(4.0));
+        worse_by = worse_by.max(e1 / e2.max(4.0));
+
+        ours.push(e1);
+        theirs.push(e2);
+        ratio.push(e1 / cond.max(1.0));
+    }
+    let stats = |v: &mut Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        let mean = v.iter().sum::<f64>() / v.len() as f64;
+        (v[v.len() / 2], v[v.len() * 99 / 100], v[v.len() - 1], mean)
+    };
+    let (m1, p1, w1, a1) = stats(&mut ours);
+    let (m2, p2, w2, a2) = stats(&mut theirs);
+    let (_, _, wr, _) = stats(&mut ratio);
+    println!(
+        "{} problems ({undetermined} not determined, skipped)",
+        ours.len()
+    );
+    println!("rotkit: median {m1:.3} eps, 99% {p1:.3e}, worst {w1:.3e}, mean {a1:.3e}");
+    println!("scipy:  median {m2:.3} eps, 99% {p2:.3e}, worst {w2:.3e}, mean {a2:.3e}");
+    println!(
+        "rotkit within max(scipy, 4 eps) on {not_worse} (at most {worse_by:.2}x beyond); \
+         worst rotkit error / condition {wr:.3}"
+    );
+    assert!(w1 <= w2 && a1 <= a2);
+}
