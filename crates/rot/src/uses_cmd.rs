@@ -690,7 +690,9 @@ Finds the rotation R that best maps the vectors of B onto those of A (a_i ~ R b_
 problem, as scipy's align_vectors): files with one vector (x y z) per line, the same count.
 Prints the rotation, then its root-sum-square residual (rssd), then with --sensitivity the 3x3
 sensitivity matrix (row-major; all NaN-free: absent when the rotation is not determined, e.g.
-all vectors parallel, in which case the smallest aligning rotation is printed).")]
+all vectors parallel, in which case the smallest aligning rotation is printed).
+One weight may be inf: that pair is aligned exactly and the rotation about it fitted to the
+rest (scipy's rule); there is then no sensitivity matrix.")]
 pub struct AlignArgs {
     /// File of the target vectors A.
     #[arg(long, value_name = "FILE")]
@@ -698,7 +700,7 @@ pub struct AlignArgs {
     /// File of the vectors B to be rotated onto A.
     #[arg(long, value_name = "FILE")]
     b: PathBuf,
-    /// File of weights, one per line.
+    /// File of weights, one per line (non-negative; one may be inf).
     #[arg(long, value_name = "FILE")]
     weights: Option<PathBuf>,
     /// Also print the sensitivity matrix.
@@ -739,7 +741,11 @@ pub fn align(a: AlignArgs) -> io::Result<ExitCode> {
     let weights = match &a.weights {
         None => None,
         Some(p) => match read_all(Some(p), |line, toks| {
-            number(line, 1, "weight", toks.first().copied())
+            // An infinite weight is meaningful here (an exact constraint); NaN is not.
+            match toks.first().map(|t| t.parse::<f64>()) {
+                Some(Ok(w)) if w == f64::INFINITY => Ok(w),
+                _ => number(line, 1, "weight", toks.first().copied()),
+            }
         })? {
             Ok(w) => Some(w),
             Err(bad) => return Ok(report(&bad, "weights")),
@@ -763,7 +769,8 @@ pub fn align(a: AlignArgs) -> io::Result<ExitCode> {
                 extra.extend(s.to_rows().into_iter().flatten());
             }
             None => eprintln!(
-                "rot: the rotation is not determined by the data (all vectors parallel): no sensitivity"
+                "rot: no sensitivity: the rotation is not determined by the data (all vectors \
+                 parallel), one pair has an infinite or overwhelming weight, or it overflows"
             ),
         }
     }

@@ -486,5 +486,42 @@ fn smooth_and_align() {
     );
     assert_ne!(o.status.code(), Some(0));
     assert!(stderr(&o).contains("cannot open"), "{}", stderr(&o));
+    // Heavy and infinite weights give the exact fit (was 90 degrees off at 1e12): the
+    // cyclic permutation x -> y -> z -> x, a third of a turn about (1, 1, 1).
+    std::fs::write(&a, "0 1 0\n0 1 1\n").unwrap();
+    std::fs::write(&b, "1 0 0\n1 1 0\n").unwrap();
+    let wf = dir.join("w.txt");
+    let align_weighted = |weights: &str, extra: &[&str]| {
+        std::fs::write(&wf, weights).unwrap();
+        let mut args = vec![
+            "align",
+            "--a",
+            a.to_str().unwrap(),
+            "--b",
+            b.to_str().unwrap(),
+            "--weights",
+            wf.to_str().unwrap(),
+        ];
+        args.extend(extra);
+        rot(&args, "")
+    };
+    for weights in ["1e12\n1\n", "1\n1e15\n", "inf\n1\n", "1\ninf\n"] {
+        let o = align_weighted(weights, &["--to", "quat"]);
+        assert!(o.status.success(), "{weights:?}: {}", stderr(&o));
+        let r = rows(&stdout(&o));
+        for k in 0..4 {
+            assert!((r[0][k] - 0.5).abs() < 1e-15, "{weights:?}: {r:?}");
+        }
+        assert!(r[0][4] < 1e-15, "{weights:?}: rssd {r:?}");
+    }
+    for (weights, message) in [
+        ("inf\ninf\n", "weight 1 is inf"),
+        ("nan\n1\n", "not finite"),
+        ("-inf\n1\n", "not finite"),
+    ] {
+        let o = align_weighted(weights, &[]);
+        assert_eq!(o.status.code(), Some(2), "{weights:?}");
+        assert!(stderr(&o).contains(message), "{weights:?}: {}", stderr(&o));
+    }
     std::fs::remove_dir_all(&dir).ok();
 }
