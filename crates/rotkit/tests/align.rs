@@ -765,7 +765,7 @@ fn nearly_equal_top_eigenvalues() {
     // Determined for d well above rounding (accurate to the conditioning, 1/d), and reported
     // not determined at d = 0.
     let mut rng = Rng(8);
-    for d in [1e-1, 1e-4, 1e-8, 1e-12] {
+    for d in [1e-1, 1e-4, 1e-8, 1e-12, 1e-13, 3e-14] {
         for _ in 0..20 {
             let r = rng.box_quaternion();
             let b: [Vector3; 3] = [Vector3::X, Vector3::Y, Vector3::Z];

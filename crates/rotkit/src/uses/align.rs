@@ -230,32 +230,62 @@ pub fn align_vectors<T: Real>(
         c += w * e[0].cross(ci).dot(e[0].cross(ai));
     }
     q = UnitQuaternion::from_axis_angle(UnitVector3::from_vector(e[0])?, s.atan2(c)) * q;
-    let sys = d.newton(q, &e);
-    if !sys.determined() {
+    let undetermined = |d: &Data<'_, T>| -> Result<Alignment<T>> {
         let rotation = UnitQuaternion::from_rotation_arc(d.b(k), d.a(k))?.canonical();
-        return Ok(Alignment {
+        Ok(Alignment {
             rotation,
             rssd: d.rssd(rotation, None)?,
             sensitivity: None,
-        });
+        })
+    };
+    let mut sys = d.newton(q, &e);
+    if sys.held == T::ZERO {
+        // All pairs parallel to the weak axis (to rounding), wherever the iteration stands.
+        return undetermined(&d);
     }
-    // Newton: maximise the gain sum w a.(R b); its gradient in the rotation vector (frame A)
-    // is sum w c x a (c = R b) and its Hessian -H, H = sum w ((a.c) I - sym(a c^T)).
+    // Maximise the gain sum w a.(R b). Along a unit rotation vector n (frame A) it is exactly
+    // g0 + sin(t) n.g - (1 - cos(t)) n^T H n, with gradient g = sum w c x a (c = R b) and
+    // H = sum w ((a.c) I - sym(a c^T)): each step takes Newton's direction H^-1 g (the
+    // gradient where H is not positive definite) and the exact best angle along it,
+    // t = atan2(n.g, n^T H n). It never lowers the gain and is Newton's step near the optimum.
     const STEPS: usize = 30;
-    let mut sys = sys;
     let mut last = T::MAX;
     let mut converged = false;
+    // Where H is not positive definite (within the noise of a fit so ill-conditioned that
+    // the Hessian changes sign across it), the noise is judged from B's singular values:
+    // eps times the condition (s0 + s1) / (s1 + s2).
+    let (s0, s1, s2) = (svd.s[0], svd.s[1], svd.s[2]);
+    let by_svd = s1 + s2 > T::from_f64(8.0) * eps * (s0 + s1);
+    let floor_svd = T::from_f64(4.0) * eps * (T::ONE + (s0 + s1) / (s1 + s2).max(T::MIN_POSITIVE));
     for _ in 0..STEPS {
-        let Some((x, floor)) = sys.solve() else { break };
-        let delta = e[0] * x[0] + e[1] * x[1] + e[2] * x[2];
-        let step = delta.norm();
+        let Some((n_e, floor)) = sys.direction() else {
+            converged = true; // a zero gradient: at the optimum exactly
+            break;
+        };
+        let slope = n_e[0] * sys.g[0] + n_e[1] * sys.g[1] + n_e[2] * sys.g[2];
+        let mut curve = T::ZERO;
+        for l in 0..3 {
+            for m in 0..3 {
+                curve += n_e[l] * sys.h[l][m] * n_e[m];
+            }
+        }
+        let t = slope.atan2(curve);
+        let floor = floor.unwrap_or(floor_svd);
+        let delta = (e[0] * n_e[0] + e[1] * n_e[1] + e[2] * n_e[2]) * t;
         q = RotationVector::new(delta)?.to_quaternion() * q;
         sys = d.newton(q, &e);
-        last = step;
-        if step <= floor {
+        last = t;
+        if t <= floor {
             converged = true;
             break;
         }
+    }
+    // Determined when the Hessian at the fit says so (accurate for weighted data, where B's
+    // small singular values are not), or B's singular values do (accurate where the fit is so
+    // ill-conditioned that the Hessian at it is noise).
+    let by_hessian = sys.determined();
+    if !by_hessian && !by_svd {
+        return undetermined(&d);
     }
     if !converged {
         return Err(Error::NotConverged {
@@ -265,7 +295,28 @@ pub fn align_vectors<T: Real>(
         });
     }
     let rotation = q.canonical();
-    let sensitivity = sys.inverse().and_then(|h| {
+    // H^-1: from B's singular values (H = U diag(s1 + s2, s0 + s2, s0 + s1) U^T at the
+    // optimum; scipy's formula) when they give it well, to eps times a condition number up to
+    // 1/sqrt(eps); else at the fit, in the graded basis (accurate for weighted data, whose
+    // small singular values B does not carry); else from the singular values if they
+    // determine the fit at all.
+    let from_svd = || {
+        let mut m = [[T::ZERO; 3]; 3];
+        m[0][0] = T::ONE / (s1 + s2);
+        m[1][1] = T::ONE / (s0 + s2);
+        m[2][2] = T::ONE / (s0 + s1);
+        Some(m)
+    };
+    let hinv = if by_svd && s1 + s2 >= eps.sqrt() * (s0 + s1) {
+        from_svd()
+    } else if let Some(h) = sys.inverse().filter(|_| by_hessian) {
+        Some(h)
+    } else if by_svd {
+        from_svd()
+    } else {
+        None
+    };
+    let sensitivity = hinv.and_then(|h| {
         // mean(w) H^-1 in the data's units: H scales as sw sa sb, mean(w) as sw.
         let mean = (0..n).fold(T::ZERO, |acc, i| acc + d.w(i)) / T::from_f64(n as f64);
         let f = mean * d.sa * d.sb;
@@ -431,26 +482,35 @@ impl<T: Real> System<T> {
         inv.is_finite().then(|| inv.to_rows())
     }
 
-    /// The Newton step `H^-1 g`, and the size of its rounding noise: a pair's gradient term
-    /// `c x a` carries the rounding of `c`, `eps |c|`, crossed with `a`, so along `e_l` it is
-    /// off by up to `eps w |c| |e_l x a|` (`noise[l]`, summed), and the step by `|H^-1|`
-    /// times that (the fit's condition number times eps along each axis; a few eps for a
-    /// well-conditioned fit). A step below it is convergence.
-    fn solve(&self) -> Option<([T; 3], T)> {
-        let inv = self.inverse()?;
+    /// The unit direction of the step (in the basis `e`): Newton's, `H^-1 g`, where it goes
+    /// uphill, else the gradient's; `None` for a zero gradient. With it the size of the step's
+    /// rounding noise: a pair's gradient term `c x a` carries the rounding of `c`, `eps |c|`,
+    /// crossed with `a`, so along `e_l` it is off by up to `eps w |c| |e_l x a|` (`noise[l]`,
+    /// summed), and the step by `|H^-1|` times that (the fit's condition number times eps
+    /// along each axis; a few eps for a well-conditioned fit). A step below it is convergence.
+    /// (`None` where H is not positive definite.)
+    fn direction(&self) -> Option<([T; 3], Option<T>)> {
         let g = self.g;
-        let mut big = T::ZERO;
-        for row in &inv {
-            let t = row[0].abs() * self.noise[0]
-                + row[1].abs() * self.noise[1]
-                + row[2].abs() * self.noise[2];
-            big = big.max(t);
+        let unit = |x: [T; 3]| {
+            let n = x[0].hypot(x[1]).hypot(x[2]);
+            (n > T::ZERO && n.is_finite()).then(|| x.map(|v| v / n))
+        };
+        let eps4 = T::from_f64(4.0) * T::EPSILON;
+        if let Some(inv) = self.inverse() {
+            let x: [T; 3] =
+                core::array::from_fn(|l| inv[l][0] * g[0] + inv[l][1] * g[1] + inv[l][2] * g[2]);
+            if x[0] * g[0] + x[1] * g[1] + x[2] * g[2] > T::ZERO {
+                let mut big = T::ZERO;
+                for row in &inv {
+                    let t = row[0].abs() * self.noise[0]
+                        + row[1].abs() * self.noise[1]
+                        + row[2].abs() * self.noise[2];
+                    big = big.max(t);
+                }
+                return unit(x).map(|n| (n, Some(eps4 * (T::ONE + big))));
+            }
         }
-        let floor = T::from_f64(4.0) * T::EPSILON * (T::ONE + big);
-        Some((
-            core::array::from_fn(|l| inv[l][0] * g[0] + inv[l][1] * g[1] + inv[l][2] * g[2]),
-            floor,
-        ))
+        unit(g).map(|n| (n, None))
     }
 }
 
