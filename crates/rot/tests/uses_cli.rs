@@ -515,7 +515,10 @@ fn smooth_and_align() {
         assert!(r[0][4] < 1e-15, "{weights:?}: rssd {r:?}");
     }
     for (weights, message) in [
-        ("inf\ninf\n", "weight 1 is inf"),
+        (
+            "inf\ninf\n",
+            "number of infinite weights 2 is too large (at most 1)",
+        ),
         ("nan\n1\n", "not finite"),
         ("-inf\n1\n", "not finite"),
     ] {

@@ -865,9 +865,10 @@ fn bad_weights_name_the_weight() {
     let inf = f64::INFINITY;
     assert_eq!(
         align_vectors(&v, &v, Some(&[inf, 1.0, inf])).unwrap_err(),
-        Error::BadWeight {
-            index: 2,
-            weight: inf
+        Error::TooLarge {
+            what: "number of infinite weights",
+            value: 2.0,
+            limit: 1.0
         }
     );
     assert!(matches!(

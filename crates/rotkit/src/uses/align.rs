@@ -81,7 +81,7 @@ pub struct Alignment<T: Real = f64> {
 /// two eigenvalues of Davenport's matrix equal to working precision), the smallest rotation
 /// aligning the heaviest pair is returned and `sensitivity` is `None`; the decision uses only
 /// scale-free ratios. Errors: empty or unequal inputs, non-finite vectors, negative or NaN
-/// weights, more than one infinite weight, zero total weight, only zero vectors (or a zero
+/// weights, more than one infinite weight ([`Error::TooLarge`]), zero total weight, only zero vectors (or a zero
 /// vector in the infinitely weighted pair), or a refinement that does not converge.
 ///
 /// ```
@@ -129,8 +129,15 @@ pub fn align_vectors<T: Real>(
     for i in 0..n {
         let w = weight(i);
         let inf = w > T::MAX;
+        if inf && infinite.is_some() {
+            return Err(Error::TooLarge {
+                what: "number of infinite weights",
+                value: 2.0,
+                limit: 1.0,
+            });
+        }
         #[allow(clippy::neg_cmp_op_on_partial_ord)]
-        let bad = !(w >= T::ZERO) || (inf && infinite.is_some());
+        let bad = !(w >= T::ZERO);
         if bad {
             return Err(Error::BadWeight {
                 index: i,
