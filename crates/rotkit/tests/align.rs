@@ -953,3 +953,72 @@ fn sweep_against_scipy() {
     );
     assert!(w1 <= w2 && a1 <= a2);
 }
+
+#[test]
+fn hostile_inputs_give_a_valid_fit_or_a_true_error() {
+    // Random magnitudes from subnormal to near overflow, zeros, exact repeats and opposites,
+    // weights zero, huge, tiny or infinite: never a panic, and every Ok is finite and valid.
+    let mut rng = Rng(12);
+    let mut pick = |rng: &mut Rng| -> f64 {
+        match (rng.next() * 8.0) as u32 {
+            0 => 0.0,
+            1 => 5e-324 * rng.range(1.0, 100.0).round(),
+            2 => f64::MAX * rng.range(-1.0, 1.0),
+            3 => 10f64.powf(rng.range(-300.0, 300.0)) * rng.range(-1.0, 1.0),
+            _ => rng.range(-1.0, 1.0),
+        }
+    };
+    let (mut ok, mut err, mut stalled) = (0, 0, 0);
+    for _ in 0..20000 {
+        let n = 1 + (rng.next() * 5.0) as usize;
+        let mut a: Vec<Vector3> = Vec::new();
+        let mut b: Vec<Vector3> = Vec::new();
+        for _ in 0..n {
+            let v = Vector3::new(pick(&mut rng), pick(&mut rng), pick(&mut rng));
+            let u = match (rng.next() * 4.0) as u32 {
+                0 => v,
+                1 => -v,
+                _ => Vector3::new(pick(&mut rng), pick(&mut rng), pick(&mut rng)),
+            };
+            a.push(v);
+            b.push(u);
+        }
+        let w: Vec<f64> = (0..n)
+            .map(|_| match (rng.next() * 6.0) as u32 {
+                0 => 0.0,
+                1 => f64::MAX,
+                2 => f64::INFINITY,
+                3 => 1e-300,
+                _ => rng.range(0.0, 2.0),
+            })
+            .collect();
+        match align_vectors(&a, &b, Some(&w)) {
+            Ok(fit) => {
+                ok += 1;
+                let q = fit.rotation.to_wxyz();
+                let norm: f64 = q.iter().map(|x| x * x).sum();
+                assert!((norm - 1.0).abs() < 4.0 * EPS, "{a:?} {b:?} {w:?}");
+                assert!(fit.rssd.is_finite() && fit.rssd >= 0.0, "{a:?} {b:?} {w:?}");
+                if let Some(s) = fit.sensitivity {
+                    assert!(s.is_finite());
+                }
+            }
+            Err(
+                Error::ZeroNorm { .. }
+                | Error::ZeroTotalWeight
+                | Error::TooLarge { .. }
+                | Error::BadWeight { .. },
+            ) => err += 1,
+            // Pairs whose products reach the subnormal range lose relative precision, and the
+            // refinement can then stall above its rounding floor: an honest error.
+            Err(Error::NotConverged { .. }) => {
+                stalled += 1;
+                println!("stalled: {a:?} {b:?} {w:?}");
+            }
+            Err(e) => panic!("{e:?} for {a:?} {b:?} {w:?}"),
+        }
+    }
+    println!("{ok} fits, {err} errors, {stalled} stalled refinements");
+    assert!(stalled * 1000 <= ok, "{stalled}");
+    assert!(ok > 10000);
+}

@@ -46,16 +46,26 @@ pub(crate) fn svd3<T: Real>(m: &Matrix3<T>) -> Result<Svd3<T>> {
             let alpha = x[p].norm_squared();
             let beta = x[q].norm_squared();
             let gamma = x[p].dot(x[q]);
-            if gamma == T::ZERO || gamma.abs() <= tol * (alpha * beta).sqrt() {
+            // The cosine, divided in turn so that tiny columns do not underflow it.
+            let (na, nb) = (alpha.sqrt(), beta.sqrt());
+            if gamma == T::ZERO || na == T::ZERO || nb == T::ZERO {
                 continue;
             }
-            rotated = true;
-            last = last.max(gamma.abs() / (alpha * beta).sqrt());
+            let cosine = (gamma.abs() / na) / nb;
+            if cosine <= tol {
+                continue;
+            }
             // The rotation that zeroes the off-diagonal entry of the 2x2 Gram matrix
             // (Golub and Van Loan, Matrix Computations, sec. 8.5.2), with the small angle.
             let zeta = (beta - alpha) / (T::TWO * gamma);
             let t = T::ONE / (zeta.abs() + T::ONE.hypot(zeta));
             let t = if zeta < T::ZERO { -t } else { t };
+            if t == T::ZERO {
+                // Below rounding (a column so small that its Gram entries underflow).
+                continue;
+            }
+            rotated = true;
+            last = last.max(cosine);
             let c = T::ONE / T::ONE.hypot(t);
             let s = c * t;
             let (xp, xq) = (x[p], x[q]);
