@@ -959,7 +959,7 @@ fn hostile_inputs_give_a_valid_fit_or_a_true_error() {
     // Random magnitudes from subnormal to near overflow, zeros, exact repeats and opposites,
     // weights zero, huge, tiny or infinite: never a panic, and every Ok is finite and valid.
     let mut rng = Rng(12);
-    let mut pick = |rng: &mut Rng| -> f64 {
+    let pick = |rng: &mut Rng| -> f64 {
         match (rng.next() * 8.0) as u32 {
             0 => 0.0,
             1 => 5e-324 * rng.range(1.0, 100.0).round(),
