@@ -956,23 +956,31 @@ fn sweep_against_scipy() {
 
 #[test]
 fn hostile_inputs_give_a_valid_fit_or_a_true_error() {
-    // Random magnitudes from subnormal to near overflow, zeros, exact repeats and opposites,
-    // weights zero, huge, tiny or infinite: never a panic, and every Ok is finite and valid.
-    let mut rng = Rng(12);
-    let pick = |rng: &mut Rng| -> f64 {
-        match (rng.next() * 8.0) as u32 {
+    hostile::<f64>(12, 1e-300, 300.0);
+    hostile::<f32>(13, 1e-37, 37.0);
+}
+
+// Random magnitudes from subnormal to near overflow, zeros, exact repeats and opposites,
+// weights zero, huge, tiny or infinite: never a panic, and every Ok is finite and valid.
+fn hostile<T: rotkit::Real>(seed: u64, tiny: f64, exp: f64) {
+    let eps = T::EPSILON.to_f64();
+    let big = T::MAX.to_f64();
+    let sub = T::MIN_POSITIVE.to_f64() * T::EPSILON.to_f64();
+    let mut rng = Rng(seed);
+    let pick = |rng: &mut Rng| -> T {
+        T::from_f64(match (rng.next() * 8.0) as u32 {
             0 => 0.0,
-            1 => 5e-324 * rng.range(1.0, 100.0).round(),
-            2 => f64::MAX * rng.range(-1.0, 1.0),
-            3 => 10f64.powf(rng.range(-300.0, 300.0)) * rng.range(-1.0, 1.0),
+            1 => sub * rng.range(1.0, 100.0).round(),
+            2 => big * rng.range(-1.0, 1.0),
+            3 => 10f64.powf(rng.range(-exp, exp)) * rng.range(-1.0, 1.0),
             _ => rng.range(-1.0, 1.0),
-        }
+        })
     };
     let (mut ok, mut err, mut stalled) = (0, 0, 0);
     for _ in 0..20000 {
         let n = 1 + (rng.next() * 5.0) as usize;
-        let mut a: Vec<Vector3> = Vec::new();
-        let mut b: Vec<Vector3> = Vec::new();
+        let mut a: Vec<Vector3<T>> = Vec::new();
+        let mut b: Vec<Vector3<T>> = Vec::new();
         for _ in 0..n {
             let v = Vector3::new(pick(&mut rng), pick(&mut rng), pick(&mut rng));
             let u = match (rng.next() * 4.0) as u32 {
@@ -983,22 +991,25 @@ fn hostile_inputs_give_a_valid_fit_or_a_true_error() {
             a.push(v);
             b.push(u);
         }
-        let w: Vec<f64> = (0..n)
-            .map(|_| match (rng.next() * 6.0) as u32 {
-                0 => 0.0,
-                1 => f64::MAX,
-                2 => f64::INFINITY,
-                3 => 1e-300,
-                _ => rng.range(0.0, 2.0),
+        let w: Vec<T> = (0..n)
+            .map(|_| {
+                T::from_f64(match (rng.next() * 6.0) as u32 {
+                    0 => 0.0,
+                    1 => big,
+                    2 => f64::INFINITY,
+                    3 => tiny,
+                    _ => rng.range(0.0, 2.0),
+                })
             })
             .collect();
         match align_vectors(&a, &b, Some(&w)) {
             Ok(fit) => {
                 ok += 1;
-                let q = fit.rotation.to_wxyz();
+                let q = fit.rotation.to_wxyz().map(|x| x.to_f64());
                 let norm: f64 = q.iter().map(|x| x * x).sum();
-                assert!((norm - 1.0).abs() < 4.0 * EPS, "{a:?} {b:?} {w:?}");
-                assert!(fit.rssd.is_finite() && fit.rssd >= 0.0, "{a:?} {b:?} {w:?}");
+                assert!((norm - 1.0).abs() < 4.0 * eps, "{a:?} {b:?} {w:?}");
+                let rssd = fit.rssd.to_f64();
+                assert!(rssd.is_finite() && rssd >= 0.0, "{a:?} {b:?} {w:?}");
                 if let Some(s) = fit.sensitivity {
                     assert!(s.is_finite());
                 }

@@ -154,8 +154,11 @@ pub fn align_vectors<T: Real>(
                 what: "vectors to align",
             });
         }
-        amax = amax.max(a[i].max_abs());
-        bmax = bmax.max(b[i].max_abs());
+        // A pair of zero weight plays no part, not even in the scales.
+        if w != T::ZERO {
+            amax = amax.max(a[i].max_abs());
+            bmax = bmax.max(b[i].max_abs());
+        }
     }
     if wmax == T::ZERO && infinite.is_none() {
         return Err(Error::ZeroTotalWeight);
@@ -180,14 +183,14 @@ pub fn align_vectors<T: Real>(
         let rotation = constrained(&d, k)?;
         return Ok(Alignment {
             rotation,
-            rssd: d.rssd(rotation, Some(k))?,
+            rssd: d.rssd(rotation)?,
             sensitivity: None,
         });
     }
     // The heaviest pair by w |a| |b|, its share, and B.
     let (mut k, mut heavy, mut total) = (0, T::ZERO, T::ZERO);
     let mut bm = Matrix3::ZERO;
-    for i in 0..n {
+    for i in d.used() {
         let (ai, bi, w) = (d.a(i), d.b(i), d.w(i));
         let size = w * ai.norm() * bi.norm();
         total += size;
@@ -202,7 +205,7 @@ pub fn align_vectors<T: Real>(
         });
     }
     let mut others = T::ZERO;
-    for i in (0..n).filter(|&i| i != k) {
+    for i in d.used().filter(|&i| i != k) {
         others += d.w(i) * d.a(i).norm() * d.b(i).norm();
     }
     let eps = T::EPSILON;
@@ -214,7 +217,7 @@ pub fn align_vectors<T: Real>(
         let rotation = constrained(&d, k)?;
         return Ok(Alignment {
             rotation,
-            rssd: d.rssd(rotation, None)?,
+            rssd: d.rssd(rotation)?,
             sensitivity: None,
         });
     }
@@ -231,7 +234,7 @@ pub fn align_vectors<T: Real>(
     // SVD's error there grows with the weight ratio, and the loss along that circle is
     // C cos phi + S sin phi, maximal at atan2(S, C).
     let (mut s, mut c) = (T::ZERO, T::ZERO);
-    for i in 0..n {
+    for i in d.used() {
         let (ai, ci, w) = (d.a(i), q * d.b(i), d.w(i));
         s += w * residual(ai, ci).cross(ai).dot(e[0]);
         c += w * e[0].cross(ci).dot(e[0].cross(ai));
@@ -241,7 +244,7 @@ pub fn align_vectors<T: Real>(
         let rotation = UnitQuaternion::from_rotation_arc(d.b(k), d.a(k))?.canonical();
         Ok(Alignment {
             rotation,
-            rssd: d.rssd(rotation, None)?,
+            rssd: d.rssd(rotation)?,
             sensitivity: None,
         })
     };
@@ -325,7 +328,7 @@ pub fn align_vectors<T: Real>(
     };
     let sensitivity = hinv.and_then(|h| {
         // mean(w) H^-1 in the data's units: H scales as sw sa sb, mean(w) as sw.
-        let mean = (0..n).fold(T::ZERO, |acc, i| acc + d.w(i)) / T::from_f64(n as f64);
+        let mean = d.used().fold(T::ZERO, |acc, i| acc + d.w(i)) / T::from_f64(n as f64);
         let f = mean * d.sa * d.sb;
         let mut m = Matrix3::ZERO;
         for l in 0..3 {
@@ -338,7 +341,7 @@ pub fn align_vectors<T: Real>(
     });
     Ok(Alignment {
         rotation,
-        rssd: d.rssd(rotation, None)?,
+        rssd: d.rssd(rotation)?,
         sensitivity,
     })
 }
@@ -370,15 +373,25 @@ impl<T: Real> Data<'_, T> {
     fn b(&self, i: usize) -> Vector3<T> {
         self.b[i] * self.sb
     }
+    // The pairs of finite non-zero weight (a zero-weight pair's vectors may not even be
+    // representable at the scales of the others).
+    fn used(&self) -> impl Iterator<Item = usize> + '_ {
+        (0..self.a.len()).filter(|&i| {
+            let w = self.weights.map_or(T::ONE, |w| w[i]);
+            w != T::ZERO && w <= T::MAX
+        })
+    }
     // The scaled weight, 0 for an infinite one (handled apart).
     fn w(&self, i: usize) -> T {
         let w = self.weights.map_or(T::ONE, |w| w[i]);
         if w > T::MAX { T::ZERO } else { w * self.sw }
     }
 
-    /// `sqrt(sum w |a - R b|^2)`, skipping `skip`, on a common scale of both sets.
-    fn rssd(&self, r: UnitQuaternion<T>, skip: Option<usize>) -> Result<T> {
-        let big = (0..self.a.len()).fold(T::ZERO, |m, i| {
+    /// `sqrt(sum w |a - R b|^2)` over the pairs of finite weight (an infinitely weighted pair
+    /// is aligned exactly by construction and counts as zero, as in scipy), on a common scale
+    /// of both sets.
+    fn rssd(&self, r: UnitQuaternion<T>) -> Result<T> {
+        let big = self.used().fold(T::ZERO, |m, i| {
             m.max(self.a[i].max_abs()).max(self.b[i].max_abs())
         });
         let s = if big > T::ZERO {
@@ -387,7 +400,7 @@ impl<T: Real> Data<'_, T> {
             T::ONE
         };
         let mut sum = T::ZERO;
-        for i in (0..self.a.len()).filter(|&i| Some(i) != skip) {
+        for i in self.used() {
             sum += self.w(i) * (self.a[i] * s - r * (self.b[i] * s)).norm_squared();
         }
         let rssd = sum.sqrt() / s / self.sw.sqrt();
@@ -411,11 +424,8 @@ impl<T: Real> Data<'_, T> {
             held: T::ZERO,
             noise: [T::ZERO; 3],
         };
-        for i in 0..self.a.len() {
+        for i in self.used() {
             let (a, w) = (self.a(i), self.w(i));
-            if w == T::ZERO {
-                continue;
-            }
             let c = q * self.b(i);
             let t = residual(a, c).cross(a);
             // e_l^T H e_m = ((e_l x a).(e_m x c) + (e_l x c).(e_m x a)) / 2 (Binet-Cauchy):
@@ -529,7 +539,7 @@ fn constrained<T: Real>(d: &Data<'_, T>, k: usize) -> Result<UnitQuaternion<T>> 
     let axis = UnitVector3::from_vector(d.a(k))?;
     let nrm = axis.into_inner();
     let (mut s, mut c) = (T::ZERO, T::ZERO);
-    for i in (0..d.a.len()).filter(|&i| i != k) {
+    for i in d.used().filter(|&i| i != k) {
         let (ai, ci, w) = (d.a(i), first * d.b(i), d.w(i));
         s += w * ci.cross(ai).dot(nrm);
         c += w * nrm.cross(ci).dot(nrm.cross(ai));
