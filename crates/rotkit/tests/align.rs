@@ -976,7 +976,7 @@ fn hostile<T: rotkit::Real>(seed: u64, tiny: f64, exp: f64) {
             _ => rng.range(-1.0, 1.0),
         })
     };
-    let (mut ok, mut err, mut stalled) = (0, 0, 0);
+    let (mut ok, mut err) = (0, 0);
     for _ in 0..20000 {
         let n = 1 + (rng.next() * 5.0) as usize;
         let mut a: Vec<Vector3<T>> = Vec::new();
@@ -1007,7 +1007,7 @@ fn hostile<T: rotkit::Real>(seed: u64, tiny: f64, exp: f64) {
                 ok += 1;
                 let q = fit.rotation.to_wxyz().map(|x| x.to_f64());
                 let norm: f64 = q.iter().map(|x| x * x).sum();
-                assert!((norm - 1.0).abs() < 4.0 * eps, "{a:?} {b:?} {w:?}");
+                assert!((norm - 1.0).abs() < 4.0 * eps, "{norm} {a:?} {b:?} {w:?}");
                 let rssd = fit.rssd.to_f64();
                 assert!(rssd.is_finite() && rssd >= 0.0, "{a:?} {b:?} {w:?}");
                 if let Some(s) = fit.sensitivity {
@@ -1020,16 +1020,11 @@ fn hostile<T: rotkit::Real>(seed: u64, tiny: f64, exp: f64) {
                 | Error::TooLarge { .. }
                 | Error::BadWeight { .. },
             ) => err += 1,
-            // Pairs whose products reach the subnormal range lose relative precision, and the
-            // refinement can then stall above its rounding floor: an honest error.
-            Err(Error::NotConverged { .. }) => {
-                stalled += 1;
-                println!("stalled: {a:?} {b:?} {w:?}");
-            }
+            // (A refinement that stalls would be an honest error, but it should not happen:
+            // with pairs of very different sizes scaled together it did, 1 in 2000 in f32.)
             Err(e) => panic!("{e:?} for {a:?} {b:?} {w:?}"),
         }
     }
-    println!("{ok} fits, {err} errors, {stalled} stalled refinements");
-    assert!(stalled * 1000 <= ok, "{stalled}");
+    println!("{ok} fits, {err} errors");
     assert!(ok > 10000);
 }

@@ -125,7 +125,7 @@ pub fn align_vectors<T: Real>(
     let n = a.len();
     let weight = |i: usize| weights.map_or(T::ONE, |w| w[i]);
     let mut infinite = None;
-    let (mut amax, mut bmax, mut wmax) = (T::ZERO, T::ZERO, T::ZERO);
+    let mut wmax = T::ZERO;
     for i in 0..n {
         let w = weight(i);
         let inf = w > T::MAX;
@@ -154,26 +154,21 @@ pub fn align_vectors<T: Real>(
                 what: "vectors to align",
             });
         }
-        // A pair of zero weight plays no part, not even in the scales.
-        if w != T::ZERO {
-            amax = amax.max(a[i].max_abs());
-            bmax = bmax.max(b[i].max_abs());
-        }
     }
     if wmax == T::ZERO && infinite.is_none() {
         return Err(Error::ZeroTotalWeight);
     }
-    // Exact power-of-two scales bringing the largest entry of each set, and the largest finite
-    // weight, into [1, 2): no product below over- or underflows for the pairs that matter.
-    let p2 = |x: T| if x > T::ZERO { x.pow2_recip() } else { T::ONE };
-    let d = Data {
+    // Each pair scaled on its own by exact powers of two: its vectors to a largest entry in
+    // [1, 2), its weight so that w |a| |b| keeps its ratio to the largest pair's, which is
+    // brought to [1, 8). The problem is unchanged (each pair enters as w a b^T), and no
+    // product over- or underflows unless a pair is negligible (2^-1000 of the largest).
+    let mut d = Data {
         a,
         b,
         weights,
-        sa: p2(amax),
-        sb: p2(bmax),
-        sw: p2(wmax),
+        top: 0,
     };
+    d.top = d.used().map(|i| d.order(i)).max().unwrap_or(0);
     if let Some(k) = infinite {
         if d.a(k) == Vector3::ZERO || d.b(k) == Vector3::ZERO {
             return Err(Error::ZeroNorm {
@@ -327,9 +322,10 @@ pub fn align_vectors<T: Real>(
         None
     };
     let sensitivity = hinv.and_then(|h| {
-        // mean(w) H^-1 in the data's units: H scales as sw sa sb, mean(w) as sw.
-        let mean = d.used().fold(T::ZERO, |acc, i| acc + d.w(i)) / T::from_f64(n as f64);
-        let f = mean * d.sa * d.sb;
+        // mean(w) H^-1 in the data's units: H is 2^top times the scaled one.
+        let count = T::from_f64(n as f64);
+        let mean = d.used().fold(T::ZERO, |acc, i| acc + d.raw_w(i) / count);
+        let f = ldexp(mean, -d.top);
         let mut m = Matrix3::ZERO;
         for l in 0..3 {
             for j in 0..3 {
@@ -356,54 +352,111 @@ fn residual<T: Real>(a: Vector3<T>, c: Vector3<T>) -> Vector3<T> {
     c - a * (c.norm() / na)
 }
 
-/// The input, scaled: `a sa`, `b sb`, `w sw` (powers of two).
+/// `floor(log2 x)` for finite `x > 0` (0 for 0), exactly, from the bits.
+fn log2_floor<T: Real>(x: T) -> i32 {
+    let bits = x.to_f64().to_bits();
+    let e = ((bits >> 52) & 0x7ff) as i32;
+    if e == 0 {
+        let m = bits & ((1u64 << 52) - 1);
+        if m == 0 {
+            return 0;
+        }
+        return 63 - m.leading_zeros() as i32 - 1074;
+    }
+    e - 1023
+}
+
+/// `x 2^k`, exactly unless the result is subnormal, in steps the scalar can represent.
+fn ldexp<T: Real>(mut x: T, mut k: i32) -> T {
+    // 2^100 and 2^-100 are normal in f32 and f64 alike.
+    let step = 100;
+    let up = T::from_f64(f64::from_bits(((step + 1023) as u64) << 52));
+    let down = T::from_f64(f64::from_bits(((1023 - step) as u64) << 52));
+    if x == T::ZERO {
+        return x; // (and the last factor below, 2^k with |k| <= 100, is then always finite)
+    }
+    while k > step {
+        x *= up;
+        k -= step;
+    }
+    while k < -step {
+        x *= down;
+        k += step;
+    }
+    x * T::from_f64(f64::from_bits(((k + 1023) as u64) << 52))
+}
+
+/// The input, each pair scaled by powers of two (see [`align_vectors`]).
 struct Data<'x, T: Real> {
     a: &'x [Vector3<T>],
     b: &'x [Vector3<T>],
     weights: Option<&'x [T]>,
-    sa: T,
-    sb: T,
-    sw: T,
+    /// The largest `order`.
+    top: i32,
 }
 
 impl<T: Real> Data<'_, T> {
+    fn raw_w(&self, i: usize) -> T {
+        self.weights.map_or(T::ONE, |w| w[i])
+    }
+    fn ea(&self, i: usize) -> i32 {
+        log2_floor(self.a[i].max_abs())
+    }
+    fn eb(&self, i: usize) -> i32 {
+        log2_floor(self.b[i].max_abs())
+    }
+    /// `log2` of the pair's size `w |a|_max |b|_max`, rounded down per factor.
+    fn order(&self, i: usize) -> i32 {
+        log2_floor(self.raw_w(i)) + self.ea(i) + self.eb(i)
+    }
     fn a(&self, i: usize) -> Vector3<T> {
-        self.a[i] * self.sa
+        let k = -self.ea(i);
+        let v = self.a[i];
+        Vector3::new(ldexp(v.x, k), ldexp(v.y, k), ldexp(v.z, k))
     }
     fn b(&self, i: usize) -> Vector3<T> {
-        self.b[i] * self.sb
+        let k = -self.eb(i);
+        let v = self.b[i];
+        Vector3::new(ldexp(v.x, k), ldexp(v.y, k), ldexp(v.z, k))
     }
-    // The pairs of finite non-zero weight (a zero-weight pair's vectors may not even be
-    // representable at the scales of the others).
+    // The pairs of finite non-zero weight (an infinite one is handled apart).
     fn used(&self) -> impl Iterator<Item = usize> + '_ {
         (0..self.a.len()).filter(|&i| {
-            let w = self.weights.map_or(T::ONE, |w| w[i]);
+            let w = self.raw_w(i);
             w != T::ZERO && w <= T::MAX
         })
     }
-    // The scaled weight, 0 for an infinite one (handled apart).
+    // The scaled weight, 0 for an infinite one: `w 2^(ea + eb - top)`.
     fn w(&self, i: usize) -> T {
-        let w = self.weights.map_or(T::ONE, |w| w[i]);
-        if w > T::MAX { T::ZERO } else { w * self.sw }
+        let w = self.raw_w(i);
+        if w > T::MAX {
+            T::ZERO
+        } else {
+            ldexp(w, self.ea(i) + self.eb(i) - self.top)
+        }
     }
 
     /// `sqrt(sum w |a - R b|^2)` over the pairs of finite weight (an infinitely weighted pair
-    /// is aligned exactly by construction and counts as zero, as in scipy), on a common scale
-    /// of both sets.
+    /// is aligned exactly by construction and counts as zero, as in scipy), each pair's term
+    /// `sqrt(w) |a - R b|` formed at the pair's own scale, then their norm without overflow.
     fn rssd(&self, r: UnitQuaternion<T>) -> Result<T> {
-        let big = self.used().fold(T::ZERO, |m, i| {
-            m.max(self.a[i].max_abs()).max(self.b[i].max_abs())
-        });
-        let s = if big > T::ZERO {
-            big.pow2_recip()
-        } else {
-            T::ONE
+        let term = |i: usize| {
+            let e = self.ea(i).max(self.eb(i));
+            let sc = |v: Vector3<T>| Vector3::new(ldexp(v.x, -e), ldexp(v.y, -e), ldexp(v.z, -e));
+            let dist = (sc(self.a[i]) - r * sc(self.b[i])).norm();
+            ldexp(dist * self.raw_w(i).sqrt(), e)
         };
-        let mut sum = T::ZERO;
-        for i in self.used() {
-            sum += self.w(i) * (self.a[i] * s - r * (self.b[i] * s)).norm_squared();
-        }
-        let rssd = sum.sqrt() / s / self.sw.sqrt();
+        let big = self.used().fold(T::ZERO, |m, i| m.max(term(i)));
+        let rssd = if big > T::ZERO && big.is_finite() {
+            let mut sum = T::ZERO;
+            for i in self.used() {
+                let t = term(i) / big;
+                sum += t * t;
+            }
+            big * sum.sqrt()
+        } else {
+            big
+        };
         if rssd.is_finite() {
             Ok(rssd)
         } else {
