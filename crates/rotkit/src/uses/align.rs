@@ -70,8 +70,9 @@ pub struct Alignment<T: Real = f64> {
 /// the loss itself: the gradient `sum w_i (R b_i) x a_i` is formed from residuals and the
 /// Hessian in the basis of `B`'s left singular vectors, so that neither is limited by the
 /// rounding of `B` (whose error, `eps |B|`, would move the rotation about a weakly held axis
-/// by `eps` times the weight ratio). Data are scaled by powers of two first, so any finite
-/// magnitude works. Exact data are fitted exactly at any weight ratio and any scale.
+/// by `eps` times the weight ratio). Each pair is scaled by powers of two first (exact), so
+/// any finite magnitudes work, mixed freely. Exact data are fitted exactly (to a few eps) at
+/// any weight ratio and any scale.
 ///
 /// An infinite weight (at most one) aligns its pair exactly and fits the rotation about it to
 /// the other pairs (scipy's rule; "align-constrain"). A pair that outweighs all the others
