@@ -1028,3 +1028,24 @@ fn hostile<T: rotkit::Real>(seed: u64, tiny: f64, exp: f64) {
     println!("{ok} fits, {err} errors");
     assert!(ok > 10000);
 }
+
+/// Time per fit of 16 noisy pairs:
+/// `cargo test -p rotkit --all-features --release --test align -- --ignored --nocapture speed`.
+#[test]
+#[ignore]
+fn speed() {
+    let mut rng = Rng(14);
+    let r = rng.box_quaternion();
+    let b: Vec<Vector3> = (0..16).map(|_| rng.vector()).collect();
+    let a: Vec<Vector3> = b.iter().map(|v| r * *v + rng.vector() * 0.01).collect();
+    let runs = 100_000;
+    let start = std::time::Instant::now();
+    let mut sink = 0.0;
+    for _ in 0..runs {
+        sink += std::hint::black_box(align_vectors(std::hint::black_box(&a), &b, None))
+            .unwrap()
+            .rssd;
+    }
+    let ns = start.elapsed().as_nanos() as f64 / runs as f64;
+    println!("{ns:.0} ns per fit of 16 pairs ({sink:.3})");
+}

@@ -82,8 +82,9 @@ pub struct Alignment<T: Real = f64> {
 /// two eigenvalues of Davenport's matrix equal to working precision), the smallest rotation
 /// aligning the heaviest pair is returned and `sensitivity` is `None`; the decision uses only
 /// scale-free ratios. Errors: empty or unequal inputs, non-finite vectors, negative or NaN
-/// weights, more than one infinite weight ([`Error::TooLarge`]), zero total weight, only zero vectors (or a zero
-/// vector in the infinitely weighted pair), or a refinement that does not converge.
+/// weights, more than one infinite weight ([`Error::TooLarge`]), zero total weight, only zero
+/// vectors (or a zero vector in the infinitely weighted pair), or a refinement that does not
+/// converge.
 ///
 /// ```
 /// use rotkit::{uses::align::align_vectors, UnitQuaternion, UnitVector3, Vector3};
@@ -168,8 +169,21 @@ pub fn align_vectors<T: Real>(
         b,
         weights,
         top: 0,
+        plain: false,
     };
-    d.top = d.used().map(|i| d.order(i)).max().unwrap_or(0);
+    // When every magnitude is within 2^+-60 (f64) no product can over- or underflow, not even
+    // the Hessian's determinant (2^+-550 at most), and the scaling is skipped for speed.
+    let moderate = |e: i32, lim: i32| (-lim..=lim).contains(&e);
+    d.plain = (0..n).all(|i| {
+        let w = d.raw_w(i);
+        w == T::ZERO
+            || (moderate(d.ea(i), 60)
+                && moderate(d.eb(i), 60)
+                && (w > T::MAX || moderate(log2_floor(w), 60)))
+    }) && T::MAX > T::from_f64(1e300);
+    if !d.plain {
+        d.top = d.used().map(|i| d.order(i)).max().unwrap_or(0);
+    }
     if let Some(k) = infinite {
         if d.a(k) == Vector3::ZERO || d.b(k) == Vector3::ZERO {
             return Err(Error::ZeroNorm {
@@ -200,10 +214,8 @@ pub fn align_vectors<T: Real>(
             what: "every vector pair",
         });
     }
-    let mut others = T::ZERO;
-    for i in d.used().filter(|&i| i != k) {
-        others += d.w(i) * d.a(i).norm() * d.b(i).norm();
-    }
+    // (Its rounding, eps total, matters only at the switch below, where both ways are good.)
+    let others = total - heavy;
     let eps = T::EPSILON;
     if others <= eps * heavy {
         // One pair outweighs the rest by more than 1/eps (or is alone). Aligning it exactly
@@ -226,16 +238,19 @@ pub fn align_vectors<T: Real>(
     }
     let q0 = RotationMatrix::from_matrix_unchecked(r0).to_quaternion();
     let mut q = UnitQuaternion::new_normalize(q0.w(), q0.x(), q0.y(), q0.z())?;
-    // The rotation about the weakest axis (e0, B's first left singular vector) exactly: the
-    // SVD's error there grows with the weight ratio, and the loss along that circle is
-    // C cos phi + S sin phi, maximal at atan2(S, C).
-    let (mut s, mut c) = (T::ZERO, T::ZERO);
-    for i in d.used() {
-        let (ai, ci, w) = (d.a(i), q * d.b(i), d.w(i));
-        s += w * residual(ai, ci).cross(ai).dot(e[0]);
-        c += w * e[0].cross(ci).dot(e[0].cross(ai));
+    // When one pair outweighs the rest by over 1/sqrt(eps), the rotation about the weakest
+    // axis (e0, B's first left singular vector) exactly: the SVD's error there grows with the
+    // weight ratio, and the loss along that circle is C cos phi + S sin phi, maximal at
+    // atan2(S, C). (Below that the SVD is within the refinement's reach.)
+    if others < eps.sqrt() * heavy {
+        let (mut s, mut c) = (T::ZERO, T::ZERO);
+        for i in d.used() {
+            let (ai, ci, w) = (d.a(i), q * d.b(i), d.w(i));
+            s += w * residual(ai, ci).cross(ai).dot(e[0]);
+            c += w * e[0].cross(ci).dot(e[0].cross(ai));
+        }
+        q = UnitQuaternion::from_axis_angle(UnitVector3::from_vector(e[0])?, s.atan2(c)) * q;
     }
-    q = UnitQuaternion::from_axis_angle(UnitVector3::from_vector(e[0])?, s.atan2(c)) * q;
     let undetermined = |d: &Data<'_, T>| -> Result<Alignment<T>> {
         let rotation = UnitQuaternion::from_rotation_arc(d.b(k), d.a(k))?.canonical();
         Ok(Alignment {
@@ -244,7 +259,7 @@ pub fn align_vectors<T: Real>(
             sensitivity: None,
         })
     };
-    let mut sys = d.newton(q, &e);
+    let mut sys = d.newton(q, &e, true);
     if sys.held == T::ZERO {
         // All pairs parallel to the weak axis (to rounding), wherever the iteration stands.
         return undetermined(&d);
@@ -279,7 +294,13 @@ pub fn align_vectors<T: Real>(
         let floor = floor.unwrap_or(floor_svd);
         let delta = (e[0] * n_e[0] + e[1] * n_e[1] + e[2] * n_e[2]) * t;
         q = RotationVector::new(delta)?.to_quaternion() * q;
-        sys = d.newton(q, &e);
+        let next = d.newton(q, &e, false);
+        sys = System {
+            lever: sys.lever,
+            noise: sys.noise,
+            held: sys.held,
+            ..next
+        };
         last = t;
         if t <= floor {
             converged = true;
@@ -394,6 +415,8 @@ struct Data<'x, T: Real> {
     weights: Option<&'x [T]>,
     /// The largest `order`.
     top: i32,
+    /// No scaling needed (f64 with moderate magnitudes).
+    plain: bool,
 }
 
 impl<T: Real> Data<'_, T> {
@@ -411,11 +434,17 @@ impl<T: Real> Data<'_, T> {
         log2_floor(self.raw_w(i)) + self.ea(i) + self.eb(i)
     }
     fn a(&self, i: usize) -> Vector3<T> {
+        if self.plain {
+            return self.a[i];
+        }
         let k = -self.ea(i);
         let v = self.a[i];
         Vector3::new(ldexp(v.x, k), ldexp(v.y, k), ldexp(v.z, k))
     }
     fn b(&self, i: usize) -> Vector3<T> {
+        if self.plain {
+            return self.b[i];
+        }
         let k = -self.eb(i);
         let v = self.b[i];
         Vector3::new(ldexp(v.x, k), ldexp(v.y, k), ldexp(v.z, k))
@@ -432,6 +461,8 @@ impl<T: Real> Data<'_, T> {
         let w = self.raw_w(i);
         if w > T::MAX {
             T::ZERO
+        } else if self.plain {
+            w
         } else {
             ldexp(w, self.ea(i) + self.eb(i) - self.top)
         }
@@ -441,6 +472,13 @@ impl<T: Real> Data<'_, T> {
     /// is aligned exactly by construction and counts as zero, as in scipy), each pair's term
     /// `sqrt(w) |a - R b|` formed at the pair's own scale, then their norm without overflow.
     fn rssd(&self, r: UnitQuaternion<T>) -> Result<T> {
+        if self.plain {
+            // Moderate magnitudes: the plain sum cannot over- or underflow.
+            let sum = self.used().fold(T::ZERO, |acc, i| {
+                acc + self.raw_w(i) * (self.a[i] - r * self.b[i]).norm_squared()
+            });
+            return Ok(sum.sqrt());
+        }
         let term = |i: usize| {
             let e = self.ea(i).max(self.eb(i));
             let sc = |v: Vector3<T>| Vector3::new(ldexp(v.x, -e), ldexp(v.y, -e), ldexp(v.z, -e));
@@ -470,7 +508,8 @@ impl<T: Real> Data<'_, T> {
     }
 
     /// Newton's system at `q` in the orthonormal basis `e`.
-    fn newton(&self, q: UnitQuaternion<T>, e: &[Vector3<T>; 3]) -> System<T> {
+    /// (`full`: also the levers, noise and hold, which hardly move between iterations.)
+    fn newton(&self, q: UnitQuaternion<T>, e: &[Vector3<T>; 3], full: bool) -> System<T> {
         let mut sys = System {
             h: [[T::ZERO; 3]; 3],
             g: [T::ZERO; 3],
@@ -488,16 +527,29 @@ impl<T: Real> Data<'_, T> {
             let xc = e.map(|el| el.cross(c));
             for l in 0..3 {
                 sys.g[l] += w * t.dot(e[l]);
-                sys.lever[l] += w * xa[l].norm() * xc[l].norm();
-                sys.noise[l] += w * xa[l].norm() * c.norm();
                 for m in 0..3 {
                     sys.h[l][m] += w * (xa[l].dot(xc[m]) + xc[l].dot(xa[m])) * T::HALF;
                 }
             }
+            if !full {
+                continue;
+            }
+            // (Roots of products of squares: half the square roots; the scaled magnitudes keep
+            // them far from over- and underflow.)
+            let c2 = c.norm_squared();
+            let mut off = T::ZERO;
+            for l in 0..3 {
+                let xa2 = xa[l].norm_squared();
+                let lever = (xa2 * xc[l].norm_squared()).sqrt();
+                sys.lever[l] += w * lever;
+                sys.noise[l] += w * (xa2 * c2).sqrt();
+                if l == 0 {
+                    off = lever;
+                }
+            }
             // A pair holds the axis e0 if it is off it by more than rounding (both vectors at
             // angles above 8 eps, say): then the rotation about e0 is determined.
-            let size = a.norm() * c.norm();
-            let off = xa[0].norm() * xc[0].norm();
+            let size = (a.norm_squared() * c2).sqrt();
             if off > T::from_f64(64.0) * T::EPSILON * T::EPSILON * size {
                 sys.held += w * off;
             }

@@ -58,7 +58,14 @@ pub(crate) fn svd3<T: Real>(m: &Matrix3<T>) -> Result<Svd3<T>> {
             // The rotation that zeroes the off-diagonal entry of the 2x2 Gram matrix
             // (Golub and Van Loan, Matrix Computations, sec. 8.5.2), with the small angle.
             let zeta = (beta - alpha) / (T::TWO * gamma);
-            let t = T::ONE / (zeta.abs() + T::ONE.hypot(zeta));
+            // sqrt(1 + zeta^2) directly (hypot is slow) unless zeta^2 could overflow; then
+            // t = 1 / (2 zeta) to working precision.
+            let za = zeta.abs();
+            let t = if za < T::ONE / T::EPSILON {
+                T::ONE / (za + (T::ONE + za * za).sqrt())
+            } else {
+                T::HALF / za
+            };
             let t = if zeta < T::ZERO { -t } else { t };
             if t == T::ZERO {
                 // Below rounding (a column so small that its Gram entries underflow).
@@ -66,7 +73,7 @@ pub(crate) fn svd3<T: Real>(m: &Matrix3<T>) -> Result<Svd3<T>> {
             }
             rotated = true;
             last = last.max(cosine);
-            let c = T::ONE / T::ONE.hypot(t);
+            let c = T::ONE / (T::ONE + t * t).sqrt();
             let s = c * t;
             let (xp, xq) = (x[p], x[q]);
             x[p] = xp * c - xq * s;
