@@ -11,8 +11,7 @@ pub(crate) struct Svd3<T: Real> {
     pub u: [Vector3<T>; 3],
     /// Right singular vectors (columns).
     pub v: [Vector3<T>; 3],
-    /// Singular values, the last one signed (read by the tests; the fit needs only the vectors).
-    #[allow(dead_code)]
+    /// Singular values, the last one signed.
     pub s: [T; 3],
 }
 
