@@ -1,22 +1,11 @@
 //! Fitting a rotation to data: the rotation between two vectors, and Wahba's problem (aligning
 //! two sets of vectors, as scipy's `align_vectors`).
 
-use crate::uses::eigen::try_top_eigenvector4;
-use crate::{Error, Matrix3, Real, Result, UnitQuaternion, UnitVector3, Vector3};
-
-// A unit vector perpendicular to `n`: the cross product with the axis least aligned with it.
-fn perpendicular<T: Real>(n: Vector3<T>) -> Vector3<T> {
-    let (ax, ay, az) = (n.x.abs(), n.y.abs(), n.z.abs());
-    let e = if ax <= ay && ax <= az {
-        Vector3::X
-    } else if ay <= az {
-        Vector3::Y
-    } else {
-        Vector3::Z
-    };
-    let p = n.cross(e);
-    p / p.norm()
-}
+use crate::uses::svd3::{perpendicular, svd3};
+use crate::{
+    Error, Matrix3, Real, Result, RotationMatrix, RotationVector, UnitQuaternion, UnitVector3,
+    Vector3,
+};
 
 impl<T: Real> UnitQuaternion<T> {
     /// The smallest rotation taking the direction of `from` to the direction of `to`.
@@ -55,25 +44,47 @@ impl<T: Real> UnitQuaternion<T> {
 pub struct Alignment<T: Real = f64> {
     /// The rotation `R` minimising `sum w_i |a_i - R b_i|^2`.
     pub rotation: UnitQuaternion<T>,
-    /// The root of that sum at the optimum (scipy's `rssd`).
+    /// The root of that sum at the optimum (scipy's `rssd`; a pair with an infinite weight,
+    /// aligned exactly by construction, counts as zero, as in scipy).
     pub rssd: T,
-    /// The sensitivity matrix (scipy's): `mean(w) (sum w_i (|a_i|^2 I - a_i a_i^T))^-1`, the
-    /// covariance of the estimate's small-angle error (a rotation vector in frame A) per unit
-    /// measurement variance. `None` when the rotation is not determined by the data (all vectors
-    /// parallel), so that the covariance is unbounded.
+    /// scipy's sensitivity matrix, `mean(w) / zeta (kappa I + B B^T)` from the signed singular
+    /// values `s` of `B = sum w_i a_i b_i^T` (`zeta = (s1 + s2)(s2 + s3)(s3 + s1)`,
+    /// `kappa = s1 s2 + s2 s3 + s3 s1`). It equals `mean(w) H^-1`, with `H` the Hessian of
+    /// the loss in the small-angle error (a rotation vector in frame A), which is how it is
+    /// computed here: the covariance of that error per unit measurement variance.
+    ///
+    /// `None` when it is not meaningful or not representable: the rotation is not determined
+    /// (all pairs parallel, or a degenerate fit; the covariance is unbounded), one pair has an
+    /// infinite weight or outweighs all the others together by more than `1 / eps` (then it
+    /// is aligned exactly, as scipy does for an infinite weight, and scipy refuses to give a
+    /// sensitivity), there is a single pair, or an entry overflows.
     pub sensitivity: Option<Matrix3<T>>,
 }
 
 /// The rotation that best maps the vectors `b` onto the vectors `a` (`a_i ~ R b_i`), weighted:
-/// Wahba's problem, solved by Davenport's q-method (the eigenvector of the largest eigenvalue of
-/// the 4x4 matrix `K` built from `B = sum w_i a_i b_i^T`; Markley and Crassidis, *Fundamentals
-/// of Spacecraft Attitude Determination and Control*, 2014, sec. 5.5). Exact for any number of
-/// pairs, including antiparallel ones.
+/// Wahba's problem, with scipy's `align_vectors` semantics.
 ///
-/// When every pair is parallel (a single pair, or vectors along one line) the rotation about that
-/// line is not determined: the smallest rotation aligning the heaviest pair is returned and
-/// `sensitivity` is `None`. Errors: empty or unequal inputs, non-finite numbers, bad or zero
-/// weights, or only zero vectors.
+/// Method: the SVD of `B = sum w_i a_i b_i^T` gives the optimum `U diag(1, 1, det U V^T) V^T`
+/// (Markley, "Attitude determination using vector observations and the singular value
+/// decomposition", J. Astronaut. Sci. 36, 1988), which is then refined by Newton's method on
+/// the loss itself: the gradient `sum w_i (R b_i) x a_i` is formed from residuals and the
+/// Hessian in the basis of `B`'s left singular vectors, so that neither is limited by the
+/// rounding of `B` (whose error, `eps |B|`, would move the rotation about a weakly held axis
+/// by `eps` times the weight ratio). Each pair is scaled by powers of two first (exact), so
+/// any finite magnitudes work, mixed freely. Exact data are fitted exactly (to a few eps) at
+/// any weight ratio and any scale.
+///
+/// An infinite weight (at most one) aligns its pair exactly and fits the rotation about it to
+/// the other pairs (scipy's rule; "align-constrain"). A pair that outweighs all the others
+/// together by more than `1 / eps` is treated the same way (the difference is below rounding).
+///
+/// When the rotation is not determined (all pairs parallel to working precision, or the top
+/// two eigenvalues of Davenport's matrix equal to working precision), the smallest rotation
+/// aligning the heaviest pair is returned and `sensitivity` is `None`; the decision uses only
+/// scale-free ratios. Errors: empty or unequal inputs, non-finite vectors, negative or NaN
+/// weights, more than one infinite weight ([`Error::TooLarge`]), zero total weight, only zero
+/// vectors (or a zero vector in the infinitely weighted pair), or a refinement that does not
+/// converge.
 ///
 /// ```
 /// use rotkit::{uses::align::align_vectors, UnitQuaternion, UnitVector3, Vector3};
@@ -82,6 +93,9 @@ pub struct Alignment<T: Real = f64> {
 /// let a = b.map(|v| r * v);
 /// let fit = align_vectors(&a, &b, None)?;
 /// assert!(fit.rotation.angle_to(r) < 1e-15 && fit.rssd < 1e-15);
+/// // An infinite weight aligns its pair exactly.
+/// let fit = align_vectors(&a, &b, Some(&[f64::INFINITY, 1.0, 1.0]))?;
+/// assert!((fit.rotation * b[0] - a[0]).norm() < 1e-15 && fit.sensitivity.is_none());
 /// # Ok::<(), rotkit::Error>(())
 /// ```
 pub fn align_vectors<T: Real>(
@@ -110,79 +124,531 @@ pub fn align_vectors<T: Real>(
             });
         }
     }
+    let n = a.len();
     let weight = |i: usize| weights.map_or(T::ONE, |w| w[i]);
-    let mut total = T::ZERO;
-    let mut bm = Matrix3::ZERO;
-    let mut heaviest = None;
-    let mut heaviest_size = T::ZERO;
-    for i in 0..a.len() {
+    let mut infinite = None;
+    let mut wmax = T::ZERO;
+    for i in 0..n {
         let w = weight(i);
-        if !w.is_finite() || w < T::ZERO {
+        let inf = w > T::MAX;
+        if inf && infinite.is_some() {
+            return Err(Error::TooLarge {
+                what: "number of infinite weights",
+                value: 2.0,
+                limit: 1.0,
+            });
+        }
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
+        let bad = !(w >= T::ZERO);
+        if bad {
             return Err(Error::BadWeight {
                 index: i,
                 weight: w.to_f64(),
             });
+        }
+        if inf {
+            infinite = Some(i);
+        } else {
+            wmax = wmax.max(w);
         }
         if !a[i].is_finite() || !b[i].is_finite() {
             return Err(Error::NotFinite {
                 what: "vectors to align",
             });
         }
-        total += w;
-        bm = bm + Matrix3::from_col_vectors(a[i] * b[i].x, a[i] * b[i].y, a[i] * b[i].z).scale(w);
-        let size = w * a[i].norm() * b[i].norm();
-        if size > heaviest_size {
-            (heaviest, heaviest_size) = (Some(i), size);
-        }
     }
-    if total <= T::ZERO {
+    if wmax == T::ZERO && infinite.is_none() {
         return Err(Error::ZeroTotalWeight);
     }
-    let Some(k) = heaviest else {
+    // Each pair scaled on its own by exact powers of two: its vectors to a largest entry in
+    // [1, 2), its weight so that w |a| |b| keeps its ratio to the largest pair's, which is
+    // brought to [1, 8). The problem is unchanged (each pair enters as w a b^T), and no
+    // product over- or underflows unless a pair is negligible (2^-1000 of the largest).
+    let mut d = Data {
+        a,
+        b,
+        weights,
+        top: 0,
+        plain: false,
+    };
+    // When every magnitude is within 2^+-60 (f64) no product can over- or underflow, not even
+    // the Hessian's determinant (2^+-550 at most), and the scaling is skipped for speed.
+    let moderate = |e: i32, lim: i32| (-lim..=lim).contains(&e);
+    d.plain = (0..n).all(|i| {
+        let w = d.raw_w(i);
+        w == T::ZERO
+            || (moderate(d.ea(i), 60)
+                && moderate(d.eb(i), 60)
+                && (w > T::MAX || moderate(log2_floor(w), 60)))
+    }) && T::MAX > T::from_f64(1e300);
+    if !d.plain {
+        d.top = d.used().map(|i| d.order(i)).max().unwrap_or(0);
+    }
+    if let Some(k) = infinite {
+        if d.a(k) == Vector3::ZERO || d.b(k) == Vector3::ZERO {
+            return Err(Error::ZeroNorm {
+                what: "infinitely weighted vector pair",
+            });
+        }
+        let rotation = constrained(&d, k)?;
+        return Ok(Alignment {
+            rotation,
+            rssd: d.rssd(rotation)?,
+            sensitivity: None,
+        });
+    }
+    // The heaviest pair by w |a| |b|, its share, and B.
+    let (mut k, mut heavy, mut total) = (0, T::ZERO, T::ZERO);
+    let mut bm = Matrix3::ZERO;
+    for i in d.used() {
+        let (ai, bi, w) = (d.a(i), d.b(i), d.w(i));
+        let size = w * ai.norm() * bi.norm();
+        total += size;
+        if size > heavy {
+            (k, heavy) = (i, size);
+        }
+        bm = bm + Matrix3::from_col_vectors(ai * bi.x, ai * bi.y, ai * bi.z).scale(w);
+    }
+    if heavy == T::ZERO {
         return Err(Error::ZeroNorm {
             what: "every vector pair",
         });
+    }
+    // (Its rounding, eps total, matters only at the switch below, where both ways are good.)
+    let others = total - heavy;
+    let eps = T::EPSILON;
+    if others <= eps * heavy {
+        // One pair outweighs the rest by more than 1/eps (or is alone). Aligning it exactly
+        // moves the optimum by under eps times the misfit of the rest (the others' torque over
+        // its stiffness), while the fit about its axis would now carry its rounding times the
+        // weight ratio: the rotation about it is fitted to the rest instead.
+        let rotation = constrained(&d, k)?;
+        return Ok(Alignment {
+            rotation,
+            rssd: d.rssd(rotation)?,
+            sensitivity: None,
+        });
+    }
+    let svd = svd3(&bm)?;
+    let e = svd.u;
+    let mut r0 = Matrix3::ZERO;
+    for j in 0..3 {
+        let (u, v) = (svd.u[j], svd.v[j]);
+        r0 = r0 + Matrix3::from_col_vectors(u * v.x, u * v.y, u * v.z);
+    }
+    let q0 = RotationMatrix::from_matrix_unchecked(r0).to_quaternion();
+    let mut q = UnitQuaternion::new_normalize(q0.w(), q0.x(), q0.y(), q0.z())?;
+    // When one pair outweighs the rest by over 1/sqrt(eps), the rotation about the weakest
+    // axis (e0, B's first left singular vector) exactly: the SVD's error there grows with the
+    // weight ratio, and the loss along that circle is C cos phi + S sin phi, maximal at
+    // atan2(S, C). (Below that the SVD is within the refinement's reach.)
+    if others < eps.sqrt() * heavy {
+        let (mut s, mut c) = (T::ZERO, T::ZERO);
+        for i in d.used() {
+            let (ai, ci, w) = (d.a(i), q * d.b(i), d.w(i));
+            s += w * residual(ai, ci).cross(ai).dot(e[0]);
+            c += w * e[0].cross(ci).dot(e[0].cross(ai));
+        }
+        q = UnitQuaternion::from_axis_angle(UnitVector3::from_vector(e[0])?, s.atan2(c)) * q;
+    }
+    let undetermined = |d: &Data<'_, T>| -> Result<Alignment<T>> {
+        let rotation = UnitQuaternion::from_rotation_arc(d.b(k), d.a(k))?.canonical();
+        Ok(Alignment {
+            rotation,
+            rssd: d.rssd(rotation)?,
+            sensitivity: None,
+        })
     };
-    // K = [[tr B, z^T], [z, B + B^T - tr B I]], z = (B32 - B23, B13 - B31, B21 - B12), for the
-    // active rotation a = R b (gain g(q) = tr(R B^T) = q^T K q).
-    let g = |i: usize, j: usize| bm.get(i, j);
-    let sigma = g(0, 0) + g(1, 1) + g(2, 2);
-    let z = [g(2, 1) - g(1, 2), g(0, 2) - g(2, 0), g(1, 0) - g(0, 1)];
-    let mut km = [[T::ZERO; 4]; 4];
-    km[0][0] = sigma;
-    for i in 0..3 {
-        km[0][i + 1] = z[i];
-        km[i + 1][0] = z[i];
-        for j in 0..3 {
-            km[i + 1][j + 1] = g(i, j) + g(j, i) - if i == j { sigma } else { T::ZERO };
+    let mut sys = d.newton(q, &e, true);
+    if sys.held == T::ZERO {
+        // All pairs parallel to the weak axis (to rounding), wherever the iteration stands.
+        return undetermined(&d);
+    }
+    // Maximise the gain sum w a.(R b). Along a unit rotation vector n (frame A) it is exactly
+    // g0 + sin(t) n.g - (1 - cos(t)) n^T H n, with gradient g = sum w c x a (c = R b) and
+    // H = sum w ((a.c) I - sym(a c^T)): each step takes Newton's direction H^-1 g (the
+    // gradient where H is not positive definite) and the exact best angle along it,
+    // t = atan2(n.g, n^T H n). It never lowers the gain and is Newton's step near the optimum.
+    const STEPS: usize = 30;
+    let mut last = T::MAX;
+    let mut converged = false;
+    // Where H is not positive definite (within the noise of a fit so ill-conditioned that
+    // the Hessian changes sign across it), the noise is judged from B's singular values:
+    // eps times the condition (s0 + s1) / (s1 + s2).
+    let (s0, s1, s2) = (svd.s[0], svd.s[1], svd.s[2]);
+    let by_svd = s1 + s2 > T::from_f64(8.0) * eps * (s0 + s1);
+    let floor_svd = T::from_f64(4.0) * eps * (T::ONE + (s0 + s1) / (s1 + s2).max(T::MIN_POSITIVE));
+    for _ in 0..STEPS {
+        let Some((n_e, floor)) = sys.direction() else {
+            converged = true; // a zero gradient: at the optimum exactly
+            break;
+        };
+        let slope = n_e[0] * sys.g[0] + n_e[1] * sys.g[1] + n_e[2] * sys.g[2];
+        let mut curve = T::ZERO;
+        for l in 0..3 {
+            for m in 0..3 {
+                curve += n_e[l] * sys.h[l][m] * n_e[m];
+            }
+        }
+        let t = slope.atan2(curve);
+        let floor = floor.unwrap_or(floor_svd);
+        let delta = (e[0] * n_e[0] + e[1] * n_e[1] + e[2] * n_e[2]) * t;
+        q = RotationVector::new(delta)?.to_quaternion() * q;
+        let next = d.newton(q, &e, false);
+        sys = System {
+            lever: sys.lever,
+            noise: sys.noise,
+            held: sys.held,
+            ..next
+        };
+        last = t;
+        if t <= floor {
+            converged = true;
+            break;
         }
     }
-    let (q, gap) = try_top_eigenvector4(km)?;
-    // Fisher information of the small-angle error: sum w (|a|^2 I - a a^T).
-    let mut info = Matrix3::ZERO;
-    for (i, ai) in a.iter().enumerate() {
-        let outer = Matrix3::from_col_vectors(*ai * ai.x, *ai * ai.y, *ai * ai.z);
-        info = info + (Matrix3::IDENTITY.scale(ai.norm_squared()) - outer).scale(weight(i));
+    // Determined when the Hessian at the fit says so (accurate for weighted data, where B's
+    // small singular values are not), or B's singular values do (accurate where the fit is so
+    // ill-conditioned that the Hessian at it is noise).
+    let by_hessian = sys.determined();
+    if !by_hessian && !by_svd {
+        return undetermined(&d);
     }
-    let det = info.determinant();
-    let scale = info.max_abs();
-    let determined = gap > T::from_f64(1e-12) && det > T::from_f64(1e-12) * scale * scale * scale;
-    let rotation = if determined {
-        UnitQuaternion::new_normalize(q[0], q[1], q[2], q[3])?.canonical()
-    } else {
-        UnitQuaternion::from_rotation_arc(b[k], a[k])?.canonical()
+    if !converged {
+        return Err(Error::NotConverged {
+            what: "Wahba fit (Newton refinement)",
+            iterations: STEPS,
+            residual: last.to_f64(),
+        });
+    }
+    let rotation = q.canonical();
+    // H^-1: from B's singular values (H = U diag(s1 + s2, s0 + s2, s0 + s1) U^T at the
+    // optimum; scipy's formula) when they give it well, to eps times a condition number up to
+    // 1/sqrt(eps); else at the fit, in the graded basis (accurate for weighted data, whose
+    // small singular values B does not carry); else from the singular values if they
+    // determine the fit at all.
+    let from_svd = || {
+        let mut m = [[T::ZERO; 3]; 3];
+        m[0][0] = T::ONE / (s1 + s2);
+        m[1][1] = T::ONE / (s0 + s2);
+        m[2][2] = T::ONE / (s0 + s1);
+        Some(m)
     };
-    let mut sum = T::ZERO;
-    for i in 0..a.len() {
-        sum += weight(i) * (a[i] - rotation * b[i]).norm_squared();
-    }
-    let sensitivity = determined.then(|| {
-        let mean = total / T::from_f64(a.len() as f64);
-        info.cofactor().transpose().scale(mean / det)
+    let hinv = if by_svd && s1 + s2 >= eps.sqrt() * (s0 + s1) {
+        from_svd()
+    } else if let Some(h) = sys.inverse().filter(|_| by_hessian) {
+        Some(h)
+    } else if by_svd {
+        from_svd()
+    } else {
+        None
+    };
+    let sensitivity = hinv.and_then(|h| {
+        // mean(w) H^-1 in the data's units: H is 2^top times the scaled one.
+        let count = T::from_f64(n as f64);
+        let mean = d.used().fold(T::ZERO, |acc, i| acc + d.raw_w(i) / count);
+        let f = ldexp(mean, -d.top);
+        let mut m = Matrix3::ZERO;
+        for l in 0..3 {
+            for j in 0..3 {
+                let el = e[l] * (h[l][j] * f);
+                m = m + Matrix3::from_col_vectors(el * e[j].x, el * e[j].y, el * e[j].z);
+            }
+        }
+        m.is_finite().then_some(m)
     });
     Ok(Alignment {
         rotation,
-        rssd: sum.sqrt(),
+        rssd: d.rssd(rotation)?,
         sensitivity,
     })
+}
+
+/// `c - (|c| / |a|) a`: the part of `c` off the direction of `a`, small when the pair fits,
+/// so that `residual(a, c) x a` (which is `c x a`) is accurate along `a` too.
+fn residual<T: Real>(a: Vector3<T>, c: Vector3<T>) -> Vector3<T> {
+    let na = a.norm();
+    if na == T::ZERO {
+        return c;
+    }
+    c - a * (c.norm() / na)
+}
+
+/// `floor(log2 x)` for finite `x > 0` (0 for 0), exactly, from the bits.
+fn log2_floor<T: Real>(x: T) -> i32 {
+    let bits = x.to_f64().to_bits();
+    let e = ((bits >> 52) & 0x7ff) as i32;
+    if e == 0 {
+        let m = bits & ((1u64 << 52) - 1);
+        if m == 0 {
+            return 0;
+        }
+        return 63 - m.leading_zeros() as i32 - 1074;
+    }
+    e - 1023
+}
+
+/// `x 2^k`, exactly unless the result is subnormal, in steps the scalar can represent.
+fn ldexp<T: Real>(mut x: T, mut k: i32) -> T {
+    // 2^100 and 2^-100 are normal in f32 and f64 alike.
+    let step = 100;
+    let up = T::from_f64(f64::from_bits(((step + 1023) as u64) << 52));
+    let down = T::from_f64(f64::from_bits(((1023 - step) as u64) << 52));
+    if x == T::ZERO {
+        return x; // (and the last factor below, 2^k with |k| <= 100, is then always finite)
+    }
+    while k > step {
+        x *= up;
+        k -= step;
+    }
+    while k < -step {
+        x *= down;
+        k += step;
+    }
+    x * T::from_f64(f64::from_bits(((k + 1023) as u64) << 52))
+}
+
+/// The input, each pair scaled by powers of two (see [`align_vectors`]).
+struct Data<'x, T: Real> {
+    a: &'x [Vector3<T>],
+    b: &'x [Vector3<T>],
+    weights: Option<&'x [T]>,
+    /// The largest `order`.
+    top: i32,
+    /// No scaling needed (f64 with moderate magnitudes).
+    plain: bool,
+}
+
+impl<T: Real> Data<'_, T> {
+    fn raw_w(&self, i: usize) -> T {
+        self.weights.map_or(T::ONE, |w| w[i])
+    }
+    fn ea(&self, i: usize) -> i32 {
+        log2_floor(self.a[i].max_abs())
+    }
+    fn eb(&self, i: usize) -> i32 {
+        log2_floor(self.b[i].max_abs())
+    }
+    /// `log2` of the pair's size `w |a|_max |b|_max`, rounded down per factor.
+    fn order(&self, i: usize) -> i32 {
+        log2_floor(self.raw_w(i)) + self.ea(i) + self.eb(i)
+    }
+    fn a(&self, i: usize) -> Vector3<T> {
+        if self.plain {
+            return self.a[i];
+        }
+        let k = -self.ea(i);
+        let v = self.a[i];
+        Vector3::new(ldexp(v.x, k), ldexp(v.y, k), ldexp(v.z, k))
+    }
+    fn b(&self, i: usize) -> Vector3<T> {
+        if self.plain {
+            return self.b[i];
+        }
+        let k = -self.eb(i);
+        let v = self.b[i];
+        Vector3::new(ldexp(v.x, k), ldexp(v.y, k), ldexp(v.z, k))
+    }
+    // The pairs of finite non-zero weight (an infinite one is handled apart).
+    fn used(&self) -> impl Iterator<Item = usize> + '_ {
+        (0..self.a.len()).filter(|&i| {
+            let w = self.raw_w(i);
+            w != T::ZERO && w <= T::MAX
+        })
+    }
+    // The scaled weight, 0 for an infinite one: `w 2^(ea + eb - top)`.
+    fn w(&self, i: usize) -> T {
+        let w = self.raw_w(i);
+        if w > T::MAX {
+            T::ZERO
+        } else if self.plain {
+            w
+        } else {
+            ldexp(w, self.ea(i) + self.eb(i) - self.top)
+        }
+    }
+
+    /// `sqrt(sum w |a - R b|^2)` over the pairs of finite weight (an infinitely weighted pair
+    /// is aligned exactly by construction and counts as zero, as in scipy), each pair's term
+    /// `sqrt(w) |a - R b|` formed at the pair's own scale, then their norm without overflow.
+    fn rssd(&self, r: UnitQuaternion<T>) -> Result<T> {
+        if self.plain {
+            // Moderate magnitudes: the plain sum cannot over- or underflow.
+            let sum = self.used().fold(T::ZERO, |acc, i| {
+                acc + self.raw_w(i) * (self.a[i] - r * self.b[i]).norm_squared()
+            });
+            return Ok(sum.sqrt());
+        }
+        let term = |i: usize| {
+            let e = self.ea(i).max(self.eb(i));
+            let sc = |v: Vector3<T>| Vector3::new(ldexp(v.x, -e), ldexp(v.y, -e), ldexp(v.z, -e));
+            let dist = (sc(self.a[i]) - r * sc(self.b[i])).norm();
+            ldexp(dist * self.raw_w(i).sqrt(), e)
+        };
+        let big = self.used().fold(T::ZERO, |m, i| m.max(term(i)));
+        let rssd = if big > T::ZERO && big.is_finite() {
+            let mut sum = T::ZERO;
+            for i in self.used() {
+                let t = term(i) / big;
+                sum += t * t;
+            }
+            big * sum.sqrt()
+        } else {
+            big
+        };
+        if rssd.is_finite() {
+            Ok(rssd)
+        } else {
+            Err(Error::TooLarge {
+                what: "root sum of squared distances",
+                value: rssd.to_f64(),
+                limit: T::MAX.to_f64(),
+            })
+        }
+    }
+
+    /// Newton's system at `q` in the orthonormal basis `e`.
+    /// (`full`: also the levers, noise and hold, which hardly move between iterations.)
+    fn newton(&self, q: UnitQuaternion<T>, e: &[Vector3<T>; 3], full: bool) -> System<T> {
+        let mut sys = System {
+            h: [[T::ZERO; 3]; 3],
+            g: [T::ZERO; 3],
+            lever: [T::ZERO; 3],
+            held: T::ZERO,
+            noise: [T::ZERO; 3],
+        };
+        for i in self.used() {
+            let (a, w) = (self.a(i), self.w(i));
+            let c = q * self.b(i);
+            let t = residual(a, c).cross(a);
+            // e_l^T H e_m = ((e_l x a).(e_m x c) + (e_l x c).(e_m x a)) / 2 (Binet-Cauchy):
+            // in this form the entries along a nearly parallel e_l are small and accurate.
+            let xa = e.map(|el| el.cross(a));
+            let xc = e.map(|el| el.cross(c));
+            for l in 0..3 {
+                sys.g[l] += w * t.dot(e[l]);
+                for m in 0..3 {
+                    sys.h[l][m] += w * (xa[l].dot(xc[m]) + xc[l].dot(xa[m])) * T::HALF;
+                }
+            }
+            if !full {
+                continue;
+            }
+            // (Roots of products of squares: half the square roots; the scaled magnitudes keep
+            // them far from over- and underflow.)
+            let c2 = c.norm_squared();
+            let mut off = T::ZERO;
+            for l in 0..3 {
+                let xa2 = xa[l].norm_squared();
+                let lever = (xa2 * xc[l].norm_squared()).sqrt();
+                sys.lever[l] += w * lever;
+                sys.noise[l] += w * (xa2 * c2).sqrt();
+                if l == 0 {
+                    off = lever;
+                }
+            }
+            // A pair holds the axis e0 if it is off it by more than rounding (both vectors at
+            // angles above 8 eps, say): then the rotation about e0 is determined.
+            let size = (a.norm_squared() * c2).sqrt();
+            if off > T::from_f64(64.0) * T::EPSILON * T::EPSILON * size {
+                sys.held += w * off;
+            }
+        }
+        sys
+    }
+}
+
+/// The Hessian `h` of the loss and the gradient `g` of the gain, in the basis of `B`'s left
+/// singular vectors; `lever[l] = sum w |e_l x a| |e_l x c|`, the data's hold on the axis `e_l`,
+/// and `held` the part of `lever[0]` from pairs off that axis by more than rounding;
+/// `noise[l] = sum w |e_l x a| |c|`, the gradient's rounding along `e_l` over eps.
+struct System<T: Real> {
+    h: [[T; 3]; 3],
+    g: [T; 3],
+    lever: [T; 3],
+    held: T,
+    noise: [T; 3],
+}
+
+impl<T: Real> System<T> {
+    /// Whether the rotation is determined to working precision, by scale-free ratios: some
+    /// pair holds the weakest axis e0 by more than rounding (not all parallel), and the Hessian is positive definite with its smallest eigenvalues above
+    /// the rounding of their own terms (`8 eps lever`): the top eigenvalues of Davenport's
+    /// matrix, which differ by `2 (s2 + s3)`, are distinct.
+    fn determined(&self) -> bool {
+        let eps = T::EPSILON;
+        let h = &self.h;
+        let (p, r, s) = (h[1][1], h[2][2], h[1][2]);
+        // The smaller eigenvalue of the strong 2x2 block, then the Schur complement on e0
+        // (the stiffness about e0 once the strong axes relax).
+        let mu = (p + r) * T::HALF - ((p - r) * T::HALF).hypot(s);
+        let det2 = p * r - s * s;
+        let schur = h[0][0]
+            - (h[0][1] * h[0][1] * r - T::TWO * h[0][1] * h[0][2] * s + h[0][2] * h[0][2] * p)
+                / det2;
+        let e8 = T::from_f64(8.0) * eps;
+        mu > e8 * (self.lever[1] + self.lever[2])
+            && det2 > T::ZERO
+            && self.held > T::ZERO
+            && schur > e8 * self.lever[0]
+    }
+
+    /// `H^-1` by cofactors (accurate for a graded H, whose ill-conditioning is in the scaling
+    /// of the basis: each term of the determinant carries the same scale).
+    fn inverse(&self) -> Option<[[T; 3]; 3]> {
+        let m = Matrix3::from_rows(self.h);
+        let det = m.determinant();
+        if !(det > T::ZERO && det.is_finite()) {
+            return None;
+        }
+        let inv = m.cofactor().transpose().scale(T::ONE / det);
+        inv.is_finite().then(|| inv.to_rows())
+    }
+
+    /// The unit direction of the step (in the basis `e`): Newton's, `H^-1 g`, where it goes
+    /// uphill, else the gradient's; `None` for a zero gradient. With it the size of the step's
+    /// rounding noise: a pair's gradient term `c x a` carries the rounding of `c`, `eps |c|`,
+    /// crossed with `a`, so along `e_l` it is off by up to `eps w |c| |e_l x a|` (`noise[l]`,
+    /// summed), and the step by `|H^-1|` times that (the fit's condition number times eps
+    /// along each axis; a few eps for a well-conditioned fit). A step below it is convergence.
+    /// (`None` where H is not positive definite.)
+    fn direction(&self) -> Option<([T; 3], Option<T>)> {
+        let g = self.g;
+        let unit = |x: [T; 3]| {
+            let n = x[0].hypot(x[1]).hypot(x[2]);
+            (n > T::ZERO && n.is_finite()).then(|| x.map(|v| v / n))
+        };
+        let eps4 = T::from_f64(4.0) * T::EPSILON;
+        if let Some(inv) = self.inverse() {
+            let x: [T; 3] =
+                core::array::from_fn(|l| inv[l][0] * g[0] + inv[l][1] * g[1] + inv[l][2] * g[2]);
+            if x[0] * g[0] + x[1] * g[1] + x[2] * g[2] > T::ZERO {
+                let mut big = T::ZERO;
+                for row in &inv {
+                    let t = row[0].abs() * self.noise[0]
+                        + row[1].abs() * self.noise[1]
+                        + row[2].abs() * self.noise[2];
+                    big = big.max(t);
+                }
+                return unit(x).map(|n| (n, Some(eps4 * (T::ONE + big))));
+            }
+        }
+        unit(g).map(|n| (n, None))
+    }
+}
+
+/// Pair `k` aligned exactly (the smallest rotation), then the rotation about `a_k` that best
+/// fits the other pairs: `atan2(sum w (c x a).n, sum w (n x c).(n x a))` with `c` the other
+/// `b`s after the first rotation and `n` the unit `a_k` (scipy's rule for an infinite weight).
+fn constrained<T: Real>(d: &Data<'_, T>, k: usize) -> Result<UnitQuaternion<T>> {
+    let first = UnitQuaternion::from_rotation_arc(d.b(k), d.a(k))?;
+    let axis = UnitVector3::from_vector(d.a(k))?;
+    let nrm = axis.into_inner();
+    let (mut s, mut c) = (T::ZERO, T::ZERO);
+    for i in d.used().filter(|&i| i != k) {
+        let (ai, ci, w) = (d.a(i), first * d.b(i), d.w(i));
+        s += w * ci.cross(ai).dot(nrm);
+        c += w * nrm.cross(ci).dot(nrm.cross(ai));
+    }
+    Ok((UnitQuaternion::from_axis_angle(axis, s.atan2(c)) * first).canonical())
 }

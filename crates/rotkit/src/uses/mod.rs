@@ -6,6 +6,7 @@ pub mod align;
 #[cfg(feature = "alloc")]
 pub mod average;
 pub mod calculus;
+#[cfg(feature = "alloc")]
 mod eigen;
 #[cfg(feature = "alloc")]
 pub mod interpolate;
@@ -16,6 +17,7 @@ pub mod nearest;
 pub mod sample;
 #[cfg(feature = "alloc")]
 pub mod smooth;
+mod svd3;
 
 use crate::{Error, Real, Result};
 
