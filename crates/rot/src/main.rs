@@ -1,5 +1,7 @@
 //! `rot`: the rotkit command-line tool.
 
+mod apply;
+mod compose;
 mod output;
 mod planar;
 mod plot;
@@ -11,7 +13,7 @@ mod uses_cmd;
 use clap::{Args, Parser, Subcommand};
 use output::Format;
 use records::{RecordError, parse_record, tokens};
-use repr::{ReadOptions, Repr};
+use repr::{AxesArg, ReadOptions, Repr};
 use std::io::{self, BufWriter, Write};
 use std::process::ExitCode;
 
@@ -43,6 +45,10 @@ Exit status:
 enum Command {
     /// Convert rotations from one representation to others.
     Convert(ConvertArgs),
+    /// Compose a sequence of rotations (the lecture's order, or the body-frame order).
+    Compose(compose::ComposeArgs),
+    /// Rotate points (or free vectors) read from stdin by one rotation given on the command line.
+    Apply(apply::ApplyArgs),
     /// Interpolate through timed keyframes (slerp or a C2 spline), with rates.
     Interpolate(uses_cmd::InterpolateArgs),
     /// Sample rotations: uniform random, super-Fibonacci spiral or Hopf grid.
@@ -71,10 +77,11 @@ struct ConvertArgs {
     /// Input representation: quat (w x y z), quat-xyzw (x y z w), matrix (9 numbers,
     /// row-major), axis-angle (nx ny nz angle), rotvec (3), mrp (3), euler:SEQ (3 angles in
     /// the order applied; SEQ upper case is intrinsic, e.g. euler:ZYZ, lower case extrinsic,
-    /// e.g. euler:zyx).
-    #[arg(long, value_name = "REPR")]
+    /// e.g. euler:zyx), davenport:intrinsic or davenport:extrinsic (3 angles about --axes).
+    #[arg(long, value_name = "REPR", value_parser = parse_from)]
     from: Repr,
-    /// Output representations, comma-separated, printed in this order; `all` for every one.
+    /// Output representations, comma-separated, printed in this order; `all` for every one but
+    /// euler, davenport and angle (the rotation's angle in [0, pi], its magnitude).
     #[arg(long, value_name = "REPR[,REPR...]", value_delimiter = ',', required = true, value_parser = parse_to)]
     to: Vec<ToRepr>,
     /// Angles in degrees (the axis-angle angle, the rotation vector's length), in and out.
@@ -87,6 +94,11 @@ struct ConvertArgs {
     /// matrix must be orthonormal to 1e-6).
     #[arg(long)]
     orthonormalize: bool,
+    /// Print the inverse rotation (^A_B R for the input ^B_A R: coordinates from B to A).
+    #[arg(long)]
+    inverse: bool,
+    #[command(flatten)]
+    axes: AxesArg,
     /// One rotation's numbers; without them, rotations are read from stdin, one per line.
     #[arg(value_name = "NUMBERS", allow_negative_numbers = true)]
     numbers: Vec<String>,
@@ -115,9 +127,15 @@ Exponential coordinates: `--from rotvec` is the exponential map and `--to rotvec
 Euler sequences: the 12 of ZYZ ZXZ YZY YXY XZX XYX XYZ XZY YXZ YZX ZXY ZYX, upper case for
 intrinsic (moving frame: z, then the new y', then z''), lower case for extrinsic (fixed frame),
 as scipy writes them. Intrinsic ZYZ (a, b, c) is Rz(a) Ry(b) Rz(c); extrinsic zyz (a, b, c) is
-Rz(c) Ry(b) Rz(a). Davenport angles (about three arbitrary axes, the library's DavenportAxes)
-have no form here: a record would need nine axis numbers besides its three angles, which is a
-different table rather than a representation.
+Rz(c) Ry(b) Rz(a).
+
+Davenport angles: three angles about the axes n1, n2, n3 given once with --axes (n1 . n2 = 0,
+n2 . n3 = 0), per record only the angles: davenport:intrinsic is R = R(n1,a) R(n2,b) R(n3,c),
+davenport:extrinsic R = R(n3,c) R(n2,b) R(n1,a). On output the first and third angle are in
+(-pi, pi]; coordinate axes give the Euler ranges.
+
+--to angle prints the rotation's angle (its magnitude, in [0, pi]); --inverse prints the inverse
+rotation in every output.
 
 Errors: a bad record is reported on stderr with its line and field, and the exit status is 2.
 Output stops at the first bad record, so that line i of the output is always record i of the
@@ -127,15 +145,28 @@ every bad record is reported (the first 20 in full), so one run finds them all.
 Examples:
   rot convert --from axis-angle --to quat,matrix 1 0 0 90 --degrees
   rot convert --from euler:ZYZ --degrees --to quat,matrix 30 45 60
-  rot convert --from quat --to rotvec --format json < quats.txt";
+  rot convert --from quat --to rotvec --format json < quats.txt
+  rot convert --from davenport:intrinsic --axes 1,1,0,0,0,1,1,-1,0 --to quat,angle 0.1 0.2 0.3
+  rot convert --from quat --to davenport:extrinsic --axes x,y,x --inverse < quats.txt";
 
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum ToRepr {
+pub(crate) enum ToRepr {
     One(Repr),
     All,
 }
 
-fn parse_to(s: &str) -> Result<ToRepr, String> {
+/// `--from`: a representation that determines a rotation (not `angle`).
+pub(crate) fn parse_from(s: &str) -> Result<Repr, String> {
+    match s.parse()? {
+        Repr::Angle => Err(
+            "'angle' is an output only (an angle alone has no axis); as input use axis-angle or rotvec"
+                .into(),
+        ),
+        r => Ok(r),
+    }
+}
+
+pub(crate) fn parse_to(s: &str) -> Result<ToRepr, String> {
     if s == "all" {
         Ok(ToRepr::All)
     } else {
@@ -148,6 +179,8 @@ fn main() -> ExitCode {
     let result = match cli.command {
         None | Some(Command::Tour) => tour::print().map(|()| ExitCode::SUCCESS),
         Some(Command::Convert(args)) => convert(args),
+        Some(Command::Compose(args)) => compose::run(args),
+        Some(Command::Apply(args)) => apply::run(args),
         Some(Command::Planar(args)) => planar::run(args),
         Some(Command::Plot(args)) => plot::run(args),
         Some(Command::Interpolate(args)) => uses_cmd::interpolate(args),
@@ -174,21 +207,33 @@ fn main() -> ExitCode {
     }
 }
 
-fn convert(args: ConvertArgs) -> io::Result<ExitCode> {
+/// The representations of `--to`, `all` expanded.
+pub(crate) fn expand(to: &[ToRepr]) -> Vec<Repr> {
     let mut reprs = Vec::new();
-    for t in &args.to {
+    for t in to {
         match t {
             ToRepr::One(r) => reprs.push(*r),
             ToRepr::All => reprs.extend(repr::ALL),
         }
     }
+    reprs
+}
+
+fn convert(args: ConvertArgs) -> io::Result<ExitCode> {
+    let mut reprs = expand(&args.to);
+    reprs.push(args.from);
+    if let Err(e) = args.axes.fill(&mut reprs) {
+        return Ok(records::fail(e));
+    }
+    let from = reprs.pop().unwrap_or(args.from);
     let opts = ReadOptions {
         degrees: args.degrees,
         orthonormalize: args.orthonormalize,
     };
     let stdout = io::stdout();
     let mut out = BufWriter::with_capacity(1 << 16, stdout.lock());
-    let mut conv = Converter::new(args.from, reprs, opts, args.format, args.degrees);
+    let mut conv = Converter::new(from, reprs, opts, args.format, args.degrees);
+    conv.inverse = args.inverse;
     if args.format == Format::Csv {
         writeln!(out, "{}", output::csv_header(&conv.groups))?;
     }
@@ -229,6 +274,7 @@ struct Converter {
     opts: ReadOptions,
     format: Format,
     degrees: bool,
+    inverse: bool,
     numbers: Vec<f64>,
     values: Vec<f64>,
     ryu: ryu::Buffer,
@@ -247,6 +293,7 @@ impl Converter {
             opts,
             format,
             degrees,
+            inverse: false,
             numbers: Vec::new(),
             values: Vec::new(),
             ryu: ryu::Buffer::new(),
@@ -264,6 +311,7 @@ impl Converter {
             Ok(r) => r,
             Err(e) => return Ok(Err(e)),
         };
+        let rot = if self.inverse { rot.inverse() } else { rot };
         self.values.clear();
         for &r in &self.to {
             rot.write_numbers(r, self.degrees, &mut self.values);

@@ -127,8 +127,13 @@ impl Group {
         }
     }
 
-    /// The columns of a representation; angle fields get a `_deg` suffix under `--degrees`.
+    /// The columns of a representation; angle fields get a `_deg` suffix under `--degrees`
+    /// (a single value, `angle`, is then named `angle_deg` throughout).
     pub fn of_repr(r: Repr, degrees: bool) -> Self {
+        if r == Repr::Angle {
+            let name = if degrees { "angle_deg" } else { "angle" };
+            return Self::new(name, &[name]);
+        }
         let fields = r
             .fields()
             .iter()

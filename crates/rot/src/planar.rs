@@ -1,6 +1,7 @@
 //! `rot planar`: planar displacements in every form of the lecture, applied to points and
 //! composed. Same input, output, degree, format and error rules as `rot convert`.
 
+use crate::compose::Order;
 use crate::output::{self, Format, Group};
 use crate::records::{RecordError, read_numbers, record_error, tokens};
 use crate::repr::{FieldError, MATRIX_TOLERANCE};
@@ -259,6 +260,10 @@ struct ComposeArgs {
     /// final one only.
     #[arg(long)]
     running: bool,
+    /// The frame each next displacement is in: fixed (the lecture's {D1; D2} = D2 D1) or body
+    /// (D1 D2: odometry, each step from where the robot is).
+    #[arg(long, value_enum, default_value_t = Order::Fixed)]
+    order: Order,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     format: Format,
@@ -269,9 +274,11 @@ struct ComposeArgs {
 
 const COMPOSE_HELP: &str = "\
 Composes the displacements in the order given, the lecture's {D1; D2; ...; Dn}: first D1, then
-D2, and so on, which is the matrix product Dn ... D2 D1. Without --running one record is printed,
-the whole composition (the identity for no input); with --running line i is {D1; ...; Di}, as an
-odometer would print it.
+D2, and so on, which is the matrix product Dn ... D2 D1: each next displacement in the fixed
+frame. With --order body each next displacement is in the frame the previous ones moved (the
+robot's), the product D1 D2 ... Dn: odometry, \"drive 1, then turn, then drive 2 from where I
+am\". Without --running one record is printed, the whole composition (the identity for no
+input); with --running line i is the composition of records 1 to i, as an odometer prints it.
 
 Input: on the command line, the displacements separated by the word `then`; otherwise stdin, one
 per line. Errors as for `rot planar convert` (without --running nothing is printed if any record
@@ -279,7 +286,8 @@ is bad).
 
 Examples:
   rot planar compose --degrees 0 0 90 then 1 0 0
-  rot planar compose --from twist --running < steps.txt";
+  rot planar compose --from twist --running < steps.txt
+  rot planar compose --order body --running --degrees < odometry-steps.txt";
 
 /// Runs `rot planar ...`.
 pub fn run(args: PlanarArgs) -> io::Result<ExitCode> {
@@ -562,7 +570,7 @@ fn compose(a: ComposeArgs) -> io::Result<ExitCode> {
     w.header(&mut out)?;
     let mut buf = Vec::new();
     let mut total = Displacement2::identity();
-    let (input, running) = (a.input, a.running);
+    let (input, running, order) = (a.input, a.running, a.order);
     // Composes one more record, {total; d}; writes it with --running.
     let mut one = |line: usize,
                    toks: &mut dyn Iterator<Item = &str>,
@@ -573,7 +581,10 @@ fn compose(a: ComposeArgs) -> io::Result<ExitCode> {
             Ok(d) => d,
             Err(e) => return Ok(Err(e)),
         };
-        total = total.then(d);
+        total = match order {
+            Order::Fixed => d * total,
+            Order::Body => total * d,
+        };
         if running {
             if let Err(message) = w.prepare(&total) {
                 return Ok(Err(RecordError {

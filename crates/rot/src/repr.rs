@@ -1,8 +1,8 @@
 //! The representations `rot` reads and writes, and their number layouts.
 
 use rotkit::{
-    AxisAngle, Error, EulerAngles, EulerConvention, Matrix3, Mrp, Rotation, RotationMatrix,
-    RotationVector, UnitQuaternion, UnitVector3, Vector3,
+    AxisAngle, DavenportAxes, Error, EulerAngles, EulerConvention, Frame, Matrix3, Mrp, Rotation,
+    RotationMatrix, RotationVector, UnitQuaternion, UnitVector3, Vector3,
 };
 use std::borrow::Cow;
 use std::fmt;
@@ -25,6 +25,35 @@ pub enum Repr {
     Mrp,
     /// `euler:SEQ`: three Euler angles in the order applied; `ZYZ` intrinsic, `zyz` extrinsic.
     Euler(EulerConvention),
+    /// `davenport:intrinsic` or `davenport:extrinsic`: three angles about the axes of `--axes`.
+    Davenport(Davenport),
+    /// `angle`: the rotation's angle (magnitude) in `[0, pi]`; an output only.
+    Angle,
+}
+
+/// The Davenport form: its frame from the name, its axes from `--axes` (filled in by
+/// [`Repr::with_axes`] once the command line is read).
+#[derive(Clone, Copy, Debug)]
+pub struct Davenport {
+    pub frame: Frame,
+    pub axes: Option<DavenportAxes>,
+}
+
+// Axes are unit vectors of finite numbers, so `==` is an equivalence.
+impl PartialEq for Davenport {
+    fn eq(&self, other: &Self) -> bool {
+        self.frame == other.frame && self.axes == other.axes
+    }
+}
+impl Eq for Davenport {}
+
+impl Davenport {
+    fn frame_name(self) -> &'static str {
+        match self.frame {
+            Frame::Intrinsic => "davenport:intrinsic",
+            Frame::Extrinsic => "davenport:extrinsic",
+        }
+    }
 }
 
 /// Every representation without a parameter, in the order `--to all` prints them.
@@ -38,7 +67,8 @@ pub const ALL: [Repr; 6] = [
 ];
 
 /// The list shown in help and error messages.
-pub const NAMES: &str = "quat, quat-xyzw, matrix, axis-angle, rotvec, mrp, euler:SEQ";
+pub const NAMES: &str = "quat, quat-xyzw, matrix, axis-angle, rotvec, mrp, euler:SEQ, \
+                         davenport:intrinsic, davenport:extrinsic, angle (output only)";
 
 impl Repr {
     /// The name as written on the command line (and as the JSON key).
@@ -51,6 +81,8 @@ impl Repr {
             Repr::Rotvec => "rotvec",
             Repr::Mrp => "mrp",
             Repr::Euler(c) => return Cow::Owned(format!("euler:{c}")),
+            Repr::Davenport(d) => d.frame_name(),
+            Repr::Angle => "angle",
         })
     }
 
@@ -65,7 +97,8 @@ impl Repr {
             Repr::AxisAngle => &["nx", "ny", "nz", "angle"],
             Repr::Rotvec => &["x", "y", "z"],
             Repr::Mrp => &["x", "y", "z"],
-            Repr::Euler(_) => &["angle1", "angle2", "angle3"],
+            Repr::Euler(_) | Repr::Davenport(_) => &["angle1", "angle2", "angle3"],
+            Repr::Angle => &["angle"],
         }
     }
 
@@ -73,7 +106,7 @@ impl Repr {
     pub fn is_angle(self, field: usize) -> bool {
         match self {
             Repr::AxisAngle => field == 3,
-            Repr::Euler(_) => true,
+            Repr::Euler(_) | Repr::Davenport(_) | Repr::Angle => true,
             _ => false,
         }
     }
@@ -82,6 +115,102 @@ impl Repr {
     pub fn len(self) -> usize {
         self.fields().len()
     }
+
+    /// The representation with the Davenport axes of `--axes` filled in; an error (for the
+    /// command line) when a Davenport form has none.
+    pub fn with_axes(self, axes: Option<[UnitVector3; 3]>) -> Result<Self, String> {
+        let Repr::Davenport(d) = self else {
+            return Ok(self);
+        };
+        let Some(axes) = axes else {
+            return Err(format!(
+                "{} needs its axes: --axes N1,N2,N3, each axis x, y, z, -x, -y, -z or three \
+                 numbers (e.g. --axes x,y,x or --axes 1,1,0,0,0,1,1,-1,0)",
+                d.frame_name()
+            ));
+        };
+        let axes = DavenportAxes::new(axes, d.frame).map_err(|e| format!("--axes: {e}"))?;
+        Ok(Repr::Davenport(Davenport {
+            frame: d.frame,
+            axes: Some(axes),
+        }))
+    }
+}
+
+/// The `--axes` option of the commands that read or write Davenport angles.
+#[derive(clap::Args, Clone, Copy, Debug, Default)]
+pub struct AxesArg {
+    /// The Davenport axes n1,n2,n3 (for davenport:intrinsic / davenport:extrinsic): each axis
+    /// x, y, z, -x, -y, -z or three numbers, all comma-separated, n1 . n2 = n2 . n3 = 0 (e.g.
+    /// x,y,x or 1,1,0,0,0,1,1,-1,0).
+    #[arg(long, value_name = "N1,N2,N3", value_parser = parse_axes, allow_hyphen_values = true)]
+    pub axes: Option<[UnitVector3; 3]>,
+}
+
+impl AxesArg {
+    /// `reprs` with the axes filled in; an error when a Davenport form has none, or when axes
+    /// are given and no Davenport form uses them.
+    pub fn fill(self, reprs: &mut [Repr]) -> Result<(), String> {
+        let mut used = false;
+        for r in reprs.iter_mut() {
+            used |= matches!(r, Repr::Davenport(_));
+            *r = r.with_axes(self.axes)?;
+        }
+        if self.axes.is_some() && !used {
+            return Err(
+                "--axes is for Davenport angles: name davenport:intrinsic or davenport:extrinsic in --from or --to"
+                    .into(),
+            );
+        }
+        Ok(())
+    }
+}
+
+/// Parses `--axes`: three axes, each `x`, `y`, `z` (or negated) or three numbers, all
+/// separated by commas (9 numbers, or letters for some of them: `x,0,1,1,z`). Each axis is
+/// normalised; a zero axis is an error.
+pub fn parse_axes(s: &str) -> Result<[UnitVector3; 3], String> {
+    let mut numbers = Vec::new();
+    for tok in s.split(',').map(str::trim) {
+        let unit = match tok {
+            "x" | "+x" => Some([1.0, 0.0, 0.0]),
+            "y" | "+y" => Some([0.0, 1.0, 0.0]),
+            "z" | "+z" => Some([0.0, 0.0, 1.0]),
+            "-x" => Some([-1.0, 0.0, 0.0]),
+            "-y" => Some([0.0, -1.0, 0.0]),
+            "-z" => Some([0.0, 0.0, -1.0]),
+            _ => None,
+        };
+        if let Some(u) = unit {
+            if numbers.len() % 3 != 0 {
+                return Err(format!(
+                    "'{tok}' starts an axis in the middle of one: give each axis as a letter \
+                     or as three numbers"
+                ));
+            }
+            numbers.extend(u);
+            continue;
+        }
+        let x: f64 = tok.parse().map_err(|_| {
+            format!("'{tok}' is neither a number nor an axis (x, y, z, -x, -y, -z)")
+        })?;
+        if !x.is_finite() {
+            return Err(format!("'{tok}' is not finite"));
+        }
+        numbers.push(x);
+    }
+    if numbers.len() != 9 {
+        return Err(format!(
+            "three axes are needed (9 numbers, or a letter x/y/z per axis), got {} numbers",
+            numbers.len()
+        ));
+    }
+    let mut axes = [UnitVector3::x_axis(); 3];
+    for (i, a) in axes.iter_mut().enumerate() {
+        let [x, y, z] = [numbers[3 * i], numbers[3 * i + 1], numbers[3 * i + 2]];
+        *a = UnitVector3::new(x, y, z).map_err(|e| format!("axis {}: {e}", i + 1))?;
+    }
+    Ok(axes)
 }
 
 impl fmt::Display for Repr {
@@ -98,6 +227,24 @@ impl FromStr for Repr {
                 .parse()
                 .map(Repr::Euler)
                 .map_err(|e| format!("'{s}': {e}"));
+        }
+        if let Some(frame) = s.strip_prefix("davenport:") {
+            let frame = match frame {
+                "intrinsic" | "i" => Frame::Intrinsic,
+                "extrinsic" | "e" => Frame::Extrinsic,
+                _ => {
+                    return Err(format!(
+                        "'{s}': the frame is intrinsic or extrinsic (davenport:intrinsic, davenport:extrinsic)"
+                    ));
+                }
+            };
+            return Ok(Repr::Davenport(Davenport { frame, axes: None }));
+        }
+        if s == "davenport" {
+            return Err("'davenport' needs a frame: davenport:intrinsic (R = R(n1,a) R(n2,b) R(n3,c)) or davenport:extrinsic (R = R(n3,c) R(n2,b) R(n1,a)), with --axes".into());
+        }
+        if s == "angle" {
+            return Ok(Repr::Angle);
         }
         if s == "euler" {
             return Err("'euler' needs a sequence: euler:ZYZ (intrinsic, upper case) or euler:zyz (extrinsic, lower case)".into());
@@ -204,6 +351,18 @@ impl Rot {
                 Rot::Rotvec(RotationVector::new(v).map_err(|e| whole(e.to_string()))?)
             }
             Repr::Euler(c) => Rot::Euler(EulerAngles::new([deg(x[0]), deg(x[1]), deg(x[2])], c)),
+            Repr::Davenport(d) => {
+                let axes = d.axes.ok_or_else(|| {
+                    whole("Davenport angles need --axes, which this command does not take".into())
+                })?;
+                Rot::Quat(axes.to_quaternion([deg(x[0]), deg(x[1]), deg(x[2])]))
+            }
+            Repr::Angle => {
+                return Err(whole(
+                    "an angle alone is not a rotation (it has no axis): `angle` is an output only"
+                        .into(),
+                ));
+            }
             Repr::Mrp => Rot::Mrp(
                 Mrp::new(Vector3::new(x[0], x[1], x[2])).map_err(|e| whole(e.to_string()))?,
             ),
@@ -219,6 +378,29 @@ impl Rot {
             Rot::Rotvec(v) => v.to_quaternion(),
             Rot::Mrp(p) => p.to_quaternion(),
             Rot::Euler(e) => e.to_quaternion(),
+        }
+    }
+
+    /// The inverse rotation, in the same representation where that is exact (a matrix's
+    /// transpose, a quaternion's conjugate, a negated vector), else as a quaternion.
+    #[must_use]
+    pub fn inverse(&self) -> Self {
+        match self {
+            Rot::Quat(q) => Rot::Quat(q.inverse()),
+            Rot::Matrix(r) => Rot::Matrix(r.inverse()),
+            Rot::Rotvec(v) => Rot::Rotvec(v.inverse()),
+            Rot::Mrp(p) => Rot::Mrp(p.inverse()),
+            _ => Rot::Quat(self.quaternion().inverse()),
+        }
+    }
+
+    /// The image of the point (or free vector) `p`: by the matrix itself for a matrix, through
+    /// the quaternion otherwise.
+    #[must_use]
+    pub fn rotate(&self, p: Vector3) -> Vector3 {
+        match self {
+            Rot::Matrix(r) => *r * p,
+            _ => self.quaternion().rotate(p),
         }
     }
 
@@ -260,6 +442,12 @@ impl Rot {
                         .map(deg),
                 );
             }
+            Repr::Davenport(d) => match d.axes {
+                Some(axes) => out.extend(axes.from_quaternion(self.quaternion()).0.map(deg)),
+                // Not reached (the command line fills the axes in); NaN is never printed.
+                None => out.extend([f64::NAN; 3]),
+            },
+            Repr::Angle => out.push(deg(self.quaternion().angle())),
         }
         // Never print "-0": it parses back equal but reads as a sign error.
         for v in &mut out[start..] {

@@ -319,7 +319,7 @@ fn case(g: &mut Gen) -> Case {
     let mut args;
     let mut stdin = Vec::new();
     let out;
-    match g.rng.random_range(0..17) {
+    match g.rng.random_range(0..19) {
         0 | 1 => {
             let to = if g.chance(0.3) {
                 "quat".to_string()
@@ -659,6 +659,81 @@ fn case(g: &mut Gen) -> Case {
             args.push("--".into());
             args.extend((0..m).map(|_| g.number()));
             out = Out::Svg;
+        }
+        16 => {
+            // rot compose (fixed or body order, --running or not) and convert's 3D extras:
+            // --inverse, --to angle, Davenport angles.
+            let sub = g.pick(&["compose", "compose-running", "convert-extra"]);
+            let davenport = g.chance(0.3);
+            let (from, n) = if davenport {
+                (g.pick(&["davenport:intrinsic", "davenport:extrinsic"]), 3)
+            } else {
+                (repr, n)
+            };
+            let to = g.pick(&[
+                "quat",
+                "angle",
+                "matrix,angle",
+                "davenport:extrinsic",
+                "all",
+            ]);
+            let cmd = if sub == "convert-extra" {
+                "convert"
+            } else {
+                "compose"
+            };
+            args = s(&[cmd, "--from", from, "--to", to]);
+            if davenport || to.starts_with("davenport") || g.chance(0.1) {
+                let axes = g.pick(&["x,y,x", "z,y,z", "1,1,0,0,0,1,1,-1,0", "x,x,y", "0,0,0,y,z"]);
+                args.push(format!("--axes={axes}"));
+            }
+            if degrees {
+                args.push("--degrees".into());
+            }
+            if g.chance(0.3) {
+                args.push("--inverse".into());
+            }
+            if cmd == "compose" {
+                args.extend(s(&[
+                    "--order",
+                    g.pick(&["fixed", "body", "lecture", "local"]),
+                ]));
+            }
+            output_format(g, &mut args);
+            let streaming = sub != "compose";
+            if sub == "compose-running" {
+                args.push("--running".into());
+            }
+            // --inverse is convert's; compose rejects it (a usage error, exit 2, no output).
+            if cmd == "compose" {
+                args.retain(|a| a != "--inverse");
+            }
+            stdin = g.lines(lines, |g| g.record(from, n));
+            out = Out::Records {
+                rows: if streaming { None } else { Some(1) },
+                streaming,
+            };
+        }
+        17 => {
+            // rot apply: one rotation on the command line, points on stdin.
+            args = s(&["apply", "--from", repr]);
+            if degrees {
+                args.push("--degrees".into());
+            }
+            if g.chance(0.3) {
+                args.push("--vectors".into());
+            }
+            if g.chance(0.3) {
+                args.push("--inverse".into());
+            }
+            output_format(g, &mut args);
+            args.push("--".into());
+            args.extend(g.record(repr, n));
+            stdin = g.lines(lines, |g| (0..3).map(|_| g.number()).collect());
+            out = Out::Records {
+                rows: None,
+                streaming: true,
+            };
         }
         _ => {
             args = if g.chance(0.5) {
