@@ -7,7 +7,7 @@ use crate::records::{self, RecordError, parse_record, tokens};
 use crate::repr::{AxesArg, ReadOptions, Repr, Rot};
 use crate::{ToRepr, expand, parse_from, parse_to};
 use clap::{Args, ValueEnum};
-use rotkit::UnitQuaternion;
+use rotkit::{RotationMatrix, UnitQuaternion};
 use std::io::{self, BufWriter, Write};
 use std::process::ExitCode;
 
@@ -100,10 +100,14 @@ impl Writer {
     }
 
     /// The numbers of one record, or the message of why it cannot be written.
-    fn prepare(&mut self, q: UnitQuaternion) -> Result<(), String> {
+    fn prepare(&mut self, total: &Total) -> Result<(), String> {
+        let rot = match total.exact {
+            Some(m) => Rot::Both(total.q, m),
+            None => Rot::Quat(total.q),
+        };
         self.values.clear();
         for &r in &self.to {
-            Rot::Quat(q).write_numbers(r, self.degrees, &mut self.values);
+            rot.write_numbers(r, self.degrees, &mut self.values);
         }
         output::check_finite(&self.groups, &self.values).map_err(|e| e.to_string())
     }
@@ -113,14 +117,43 @@ impl Writer {
     }
 }
 
-/// `total` followed by `q` in `order`, renormalised so that a long --running stream does not
-/// drift off the unit sphere (each product adds about one rounding to the norm).
-fn compose(total: UnitQuaternion, q: UnitQuaternion, order: Order) -> UnitQuaternion {
-    let product = match order {
-        Order::Fixed => q * total,
-        Order::Body => total * q,
-    };
-    UnitQuaternion::from_wxyz(product.to_wxyz()).unwrap_or(product)
+/// The running composition: the quaternion product, and the matrix product while every factor
+/// is a signed permutation matrix (quarter turns about coordinate axes, as `--degrees` gives
+/// them exactly): such products are exact, so `90 deg about x, then 90 about z` prints a matrix
+/// of exact 0 and 1.
+struct Total {
+    q: UnitQuaternion,
+    exact: Option<RotationMatrix>,
+}
+
+fn signed_permutation(m: &RotationMatrix) -> bool {
+    m.to_rows()
+        .iter()
+        .flatten()
+        .all(|&e| e == 0.0 || e == 1.0 || e == -1.0)
+}
+
+impl Total {
+    /// `self` followed by `r` in `order`. The quaternion is renormalised so that a long
+    /// --running stream does not drift off the unit sphere (each product adds about one
+    /// rounding to the norm).
+    fn then(&mut self, r: &Rot, order: Order) {
+        let q = r.quaternion();
+        let product = match order {
+            Order::Fixed => q * self.q,
+            Order::Body => self.q * q,
+        };
+        self.q = UnitQuaternion::from_wxyz(product.to_wxyz()).unwrap_or(product);
+        self.exact = match (self.exact, r) {
+            (Some(t), Rot::Both(_, m) | Rot::Matrix(m)) if signed_permutation(m) => {
+                Some(match order {
+                    Order::Fixed => *m * t,
+                    Order::Body => t * *m,
+                })
+            }
+            _ => None,
+        };
+    }
 }
 
 /// Runs `rot compose`.
@@ -145,7 +178,10 @@ pub fn run(a: ComposeArgs) -> io::Result<ExitCode> {
         writeln!(out, "{}", output::csv_header(&w.groups))?;
     }
     let mut buf = Vec::new();
-    let mut total = UnitQuaternion::identity();
+    let mut total = Total {
+        q: UnitQuaternion::identity(),
+        exact: Some(RotationMatrix::identity()),
+    };
     let (order, running) = (a.order, a.running);
     // Composes one more record; writes the partial composition with --running.
     let mut one = |line: usize,
@@ -153,13 +189,13 @@ pub fn run(a: ComposeArgs) -> io::Result<ExitCode> {
                    writing: bool,
                    out: &mut BufWriter<io::StdoutLock<'static>>|
      -> io::Result<Result<(), RecordError>> {
-        let q = match parse_record(from, line, toks, opts, &mut buf) {
-            Ok(r) => r.quaternion(),
+        let r = match parse_record(from, line, toks, opts, &mut buf) {
+            Ok(r) => r,
             Err(e) => return Ok(Err(e)),
         };
-        total = compose(total, q, order);
+        total.then(&r, order);
         if running {
-            if let Err(message) = w.prepare(total) {
+            if let Err(message) = w.prepare(&total) {
                 return Ok(Err(RecordError {
                     line,
                     field: None,
@@ -186,7 +222,7 @@ pub fn run(a: ComposeArgs) -> io::Result<ExitCode> {
         bad = records::each_stdin_record(|line, toks, writing| one(line, toks, writing, &mut out))?;
     }
     if bad == 0 && !running {
-        match w.prepare(total) {
+        match w.prepare(&total) {
             Ok(()) => w.write(&mut out)?,
             Err(message) => {
                 out.flush()?;

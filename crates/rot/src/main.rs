@@ -84,7 +84,8 @@ struct ConvertArgs {
     /// euler, davenport and angle (the rotation's angle in [0, pi], its magnitude).
     #[arg(long, value_name = "REPR[,REPR...]", value_delimiter = ',', required = true, value_parser = parse_to)]
     to: Vec<ToRepr>,
-    /// Angles in degrees (the axis-angle angle, the rotation vector's length), in and out.
+    /// Angles in degrees (the axis-angle angle, the rotation vector's length, Euler and
+    /// Davenport angles), in and out; reduced exactly, so multiples of 90 give exact 0 and 1.
     #[arg(long)]
     degrees: bool,
     /// Output format.

@@ -6,6 +6,7 @@ use crate::output::{self, Format, Group};
 use crate::records::{RecordError, read_numbers, record_error, tokens};
 use crate::repr::{FieldError, MATRIX_TOLERANCE};
 use clap::{Args, Subcommand};
+use rotkit::degrees::radians_to_degrees;
 use rotkit::{Displacement2, Error, Pole, Twist2, Vector2};
 use std::fmt;
 use std::io::{self, BufWriter, Write};
@@ -312,7 +313,7 @@ fn read_displacement(
     x: &[f64],
     input: InputArgs,
 ) -> Result<Displacement2, FieldError> {
-    let deg = |a: f64| if input.degrees { a.to_radians() } else { a };
+    let degrees = input.degrees;
     let matrix_hint = |e: Error| {
         let hint = match e {
             Error::NotOrthonormal { .. } => " (use --orthonormalize to take the nearest rotation)",
@@ -322,9 +323,17 @@ fn read_displacement(
     };
     let other = |e: Error| whole(e.to_string());
     match repr {
-        PlanarRepr::Pose => Displacement2::from_pose(x[0], x[1], deg(x[2])).map_err(other),
+        // Degrees reduced exactly (rotkit::degrees): quarter turns give exact 0 and 1.
+        PlanarRepr::Pose if degrees => {
+            Displacement2::from_pose_degrees(x[0], x[1], x[2]).map_err(other)
+        }
+        PlanarRepr::Pose => Displacement2::from_pose(x[0], x[1], x[2]).map_err(other),
+        PlanarRepr::Pole if degrees => {
+            Displacement2::from_rotation_about_degrees(Vector2::new(x[0], x[1]), x[2])
+                .map_err(other)
+        }
         PlanarRepr::Pole => {
-            Displacement2::from_rotation_about(Vector2::new(x[0], x[1]), deg(x[2])).map_err(other)
+            Displacement2::from_rotation_about(Vector2::new(x[0], x[1]), x[2]).map_err(other)
         }
         PlanarRepr::Translation => Ok(Displacement2::from_translation(Vector2::new(x[0], x[1]))),
         PlanarRepr::Matrix => {
@@ -336,7 +345,8 @@ fn read_displacement(
                     .map_err(matrix_hint)
             }
         }
-        PlanarRepr::Twist => Ok(Displacement2::exp(Twist2::new(x[0], x[1], deg(x[2])))),
+        PlanarRepr::Twist if degrees => Ok(Displacement2::exp_degrees(x[0], x[1], x[2])),
+        PlanarRepr::Twist => Ok(Displacement2::exp(Twist2::new(x[0], x[1], x[2]))),
     }
 }
 
@@ -363,7 +373,8 @@ fn write_numbers(
     degrees: bool,
     out: &mut Vec<f64>,
 ) -> Result<(), String> {
-    let deg = |a: f64| if degrees { a.to_degrees() } else { a };
+    // Rounded once, so that the double nearest pi/2 prints as 90.
+    let deg = |a: f64| if degrees { radians_to_degrees(a) } else { a };
     let start = out.len();
     match repr {
         PlanarRepr::Pose => {

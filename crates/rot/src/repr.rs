@@ -1,5 +1,6 @@
 //! The representations `rot` reads and writes, and their number layouts.
 
+use rotkit::degrees::radians_to_degrees;
 use rotkit::{
     AxisAngle, DavenportAxes, Error, EulerAngles, EulerConvention, Frame, Matrix3, Mrp, Rotation,
     RotationMatrix, RotationVector, UnitQuaternion, UnitVector3, Vector3,
@@ -266,6 +267,10 @@ pub enum Rot {
     Rotvec(RotationVector),
     Mrp(Mrp),
     Euler(EulerAngles),
+    /// A rotation given in degrees, both as the quaternion of its half angles and the matrix of
+    /// its full angles, each from the exactly reduced degrees (`rotkit::degrees`): so that a
+    /// quarter turn prints exact 0 and 1 in the matrix and equal components in the quaternion.
+    Both(UnitQuaternion, RotationMatrix),
 }
 
 /// What went wrong with one record, before the line number is attached.
@@ -338,11 +343,29 @@ impl Rot {
                         field: Some(1),
                         message: format!("{e} (only the identity, 0 0 0 0, may have a zero axis)"),
                     })?;
-                    Rot::AxisAngle(AxisAngle::new(n, angle))
+                    if opts.degrees {
+                        Rot::Both(
+                            UnitQuaternion::from_axis_angle_degrees(n, x[3]),
+                            RotationMatrix::from_axis_angle_degrees(n, x[3]),
+                        )
+                    } else {
+                        Rot::AxisAngle(AxisAngle::new(n, angle))
+                    }
                 }
             }
             Repr::Rotvec => {
                 let v = Vector3::new(x[0], x[1], x[2]);
+                let len = v.norm();
+                if opts.degrees && len.is_finite() {
+                    // Axis and angle in degrees, the angle reduced exactly.
+                    return Ok(match UnitVector3::new(x[0], x[1], x[2]) {
+                        Ok(n) => Rot::Both(
+                            UnitQuaternion::from_axis_angle_degrees(n, len),
+                            RotationMatrix::from_axis_angle_degrees(n, len),
+                        ),
+                        Err(_) => Rot::Quat(UnitQuaternion::identity()),
+                    });
+                }
                 let v = if opts.degrees {
                     v * 1f64.to_radians()
                 } else {
@@ -350,12 +373,27 @@ impl Rot {
                 };
                 Rot::Rotvec(RotationVector::new(v).map_err(|e| whole(e.to_string()))?)
             }
-            Repr::Euler(c) => Rot::Euler(EulerAngles::new([deg(x[0]), deg(x[1]), deg(x[2])], c)),
+            Repr::Euler(c) if opts.degrees => {
+                let a = [x[0], x[1], x[2]];
+                Rot::Both(
+                    UnitQuaternion::from_euler_degrees(a, c),
+                    RotationMatrix::from_euler_degrees(a, c),
+                )
+            }
+            Repr::Euler(c) => Rot::Euler(EulerAngles::new([x[0], x[1], x[2]], c)),
             Repr::Davenport(d) => {
                 let axes = d.axes.ok_or_else(|| {
                     whole("Davenport angles need --axes, which this command does not take".into())
                 })?;
-                Rot::Quat(axes.to_quaternion([deg(x[0]), deg(x[1]), deg(x[2])]))
+                let a = [x[0], x[1], x[2]];
+                if opts.degrees {
+                    Rot::Both(
+                        axes.to_quaternion_degrees(a),
+                        axes.to_rotation_matrix_degrees(a),
+                    )
+                } else {
+                    Rot::Quat(axes.to_quaternion(a))
+                }
             }
             Repr::Angle => {
                 return Err(whole(
@@ -378,6 +416,7 @@ impl Rot {
             Rot::Rotvec(v) => v.to_quaternion(),
             Rot::Mrp(p) => p.to_quaternion(),
             Rot::Euler(e) => e.to_quaternion(),
+            Rot::Both(q, _) => *q,
         }
     }
 
@@ -390,6 +429,7 @@ impl Rot {
             Rot::Matrix(r) => Rot::Matrix(r.inverse()),
             Rot::Rotvec(v) => Rot::Rotvec(v.inverse()),
             Rot::Mrp(p) => Rot::Mrp(p.inverse()),
+            Rot::Both(q, m) => Rot::Both(q.inverse(), m.inverse()),
             _ => Rot::Quat(self.quaternion().inverse()),
         }
     }
@@ -399,12 +439,13 @@ impl Rot {
     #[must_use]
     pub fn rotate(&self, p: Vector3) -> Vector3 {
         match self {
-            Rot::Matrix(r) => *r * p,
+            Rot::Matrix(r) | Rot::Both(_, r) => *r * p,
             _ => self.quaternion().rotate(p),
         }
     }
 
-    fn matrix(&self) -> RotationMatrix {
+    /// The rotation as a matrix.
+    pub fn matrix(&self) -> RotationMatrix {
         match self {
             Rot::Quat(q) => q.to_rotation_matrix(),
             Rot::Matrix(r) => *r,
@@ -412,12 +453,14 @@ impl Rot {
             Rot::Rotvec(v) => Rotation::to_rotation_matrix(v),
             Rot::Mrp(p) => Rotation::to_rotation_matrix(p),
             Rot::Euler(e) => e.to_rotation_matrix(),
+            Rot::Both(_, m) => *m,
         }
     }
 
     /// Appends the numbers of `repr` (canonical forms, DESIGN.md) to `out`.
     pub fn write_numbers(&self, repr: Repr, degrees: bool, out: &mut Vec<f64>) {
-        let deg = |a: f64| if degrees { a.to_degrees() } else { a };
+        // Rounded once, so that the double nearest pi/2 prints as 90.
+        let deg = |a: f64| if degrees { radians_to_degrees(a) } else { a };
         let start = out.len();
         match repr {
             Repr::Quat => out.extend(self.quaternion().canonical().to_wxyz()),
@@ -429,9 +472,15 @@ impl Rot {
                 out.extend(n);
                 out.push(deg(aa.angle()));
             }
+            Repr::Rotvec if degrees => {
+                // The axis times the angle in degrees, so that a quarter turn prints 90.
+                let aa = AxisAngle::from_quaternion(self.quaternion());
+                let n = aa.axis().map_or([0.0; 3], UnitVector3::to_array);
+                let a = deg(aa.angle());
+                out.extend(n.map(|c| c * a));
+            }
             Repr::Rotvec => {
                 let v = RotationVector::from_quaternion(self.quaternion()).vector();
-                let v = if degrees { v * 1f64.to_degrees() } else { v };
                 out.extend(v.to_array());
             }
             Repr::Mrp => out.extend(Mrp::from_quaternion(self.quaternion()).vector().to_array()),

@@ -386,11 +386,11 @@ fn euler_sequences_convert_both_ways() {
     for (got, want) in v[..3].iter().zip([30.0, 45.0, 60.0]) {
         assert!((got - want).abs() < 1e-13, "{got} vs {want}");
     }
-    let e = rotkit::EulerAngles::new(
-        [30f64.to_radians(), 45f64.to_radians(), 60f64.to_radians()],
-        "ZYZ".parse().unwrap(),
-    );
-    let q = e.to_quaternion().canonical().to_wxyz();
+    // --degrees: the angles reduced exactly (rotkit::degrees), not through to_radians.
+    let q: [f64; 4] =
+        rotkit::UnitQuaternion::from_euler_degrees([30.0, 45.0, 60.0], "ZYZ".parse().unwrap())
+            .canonical()
+            .to_wxyz();
     for (got, want) in v[3..].iter().zip(q) {
         assert_eq!(got.to_bits(), want.to_bits());
     }

@@ -223,11 +223,14 @@ fn forms_that_do_not_exist_are_record_errors() {
         "",
     );
     assert_eq!(o.status.code(), Some(2));
-    assert!(
-        stderr(&o).contains("not a pure translation: it also rotates by 29.99"),
-        "{}",
-        stderr(&o)
-    );
+    // The angle to rounding (30 degrees has no exact radian double): 30 or a neighbour.
+    let e = stderr(&o);
+    let by = e
+        .split("not a pure translation: it also rotates by ")
+        .nth(1)
+        .and_then(|r| r.split(' ').next())
+        .and_then(|n| n.parse::<f64>().ok());
+    assert!(by.is_some_and(|a| (a - 30.0).abs() < 1e-13), "{e}");
     // A pole beyond the largest number.
     let o = planar(
         &[

@@ -520,3 +520,218 @@ fn planar_compose_in_the_body_frame_is_odometry() {
         ) < 1e-15
     );
 }
+
+#[test]
+fn degrees_are_reduced_exactly() {
+    // The example: a quarter turn about x prints exact 0 and 1 (it printed 2.2e-16).
+    let o = rot(
+        &[
+            "convert",
+            "--from",
+            "axis-angle",
+            "--degrees",
+            "--to",
+            "matrix,quat,axis-angle",
+            "1",
+            "0",
+            "0",
+            "90",
+        ],
+        "",
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let h = 0.5f64.sqrt().to_string();
+    assert_eq!(
+        stdout(&o).trim(),
+        format!("1 0 0 0 0 -1 0 1 0 {h} {h} 0 0 1 0 0 90")
+    );
+    for (angle, matrix) in [
+        ("180", "1 0 0 0 -1 0 0 0 -1"),
+        ("270", "1 0 0 0 0 1 0 -1 0"),
+        ("-90", "1 0 0 0 0 1 0 -1 0"),
+        ("450", "1 0 0 0 0 -1 0 1 0"),
+        ("-720", "1 0 0 0 1 0 0 0 1"),
+    ] {
+        let o = rot(
+            &[
+                "convert",
+                "--from",
+                "axis-angle",
+                "--degrees",
+                "--to",
+                "matrix",
+                "1",
+                "0",
+                "0",
+                angle,
+            ],
+            "",
+        );
+        assert_eq!(stdout(&o).trim(), matrix, "{angle}");
+    }
+    let o = rot(
+        &[
+            "convert",
+            "--from",
+            "axis-angle",
+            "--degrees",
+            "--to",
+            "quat",
+            "0",
+            "1",
+            "0",
+            "180",
+        ],
+        "",
+    );
+    assert_eq!(stdout(&o).trim(), "0 0 1 0");
+    // Euler angles, both ways; rotation vectors (length in degrees); Davenport angles.
+    let o = rot(
+        &[
+            "convert",
+            "--from",
+            "euler:ZYX",
+            "--degrees",
+            "--to",
+            "matrix,euler:ZYX",
+            "90",
+            "0",
+            "0",
+        ],
+        "",
+    );
+    assert_eq!(stdout(&o).trim(), "0 -1 0 1 0 0 0 0 1 90 0 0");
+    let o = rot(
+        &[
+            "convert",
+            "--from",
+            "euler:zyz",
+            "--degrees",
+            "--to",
+            "matrix",
+            "90",
+            "180",
+            "-90",
+        ],
+        "",
+    );
+    let m = numbers(stdout(&o).trim());
+    assert!(m.iter().all(|&e| e == 0.0 || e.abs() == 1.0), "{m:?}");
+    let o = rot(
+        &[
+            "convert",
+            "--from",
+            "rotvec",
+            "--degrees",
+            "--to",
+            "matrix,rotvec",
+            "0",
+            "0",
+            "-90",
+        ],
+        "",
+    );
+    assert_eq!(stdout(&o).trim(), "0 1 0 -1 0 0 0 0 1 0 0 -90");
+    let o = rot(
+        &[
+            "convert",
+            "--from",
+            "davenport:intrinsic",
+            "--axes",
+            "z,y,z",
+            "--degrees",
+            "--to",
+            "matrix",
+            "90",
+            "0",
+            "0",
+        ],
+        "",
+    );
+    assert_eq!(stdout(&o).trim(), "0 -1 0 1 0 0 0 0 1");
+    // Apply and compose: quarter turns stay exact.
+    let o = rot(
+        &[
+            "apply",
+            "--from",
+            "axis-angle",
+            "--degrees",
+            "0",
+            "0",
+            "1",
+            "90",
+        ],
+        "1 0 0\n0 1 0\n",
+    );
+    assert_eq!(stdout(&o), "0 1 0\n-1 0 0\n");
+    let o = rot(
+        &[
+            "compose",
+            "--from",
+            "axis-angle",
+            "--degrees",
+            "1",
+            "0",
+            "0",
+            "90",
+            "then",
+            "0",
+            "0",
+            "1",
+            "90",
+            "--to",
+            "matrix",
+        ],
+        "",
+    );
+    assert_eq!(stdout(&o).trim(), "0 0 1 1 0 0 0 1 0");
+    // Planar poses, poles and twists.
+    let o = rot(
+        &[
+            "planar",
+            "convert",
+            "--from",
+            "pose",
+            "--degrees",
+            "--to",
+            "matrix,pose",
+            "1",
+            "-1",
+            "90",
+        ],
+        "",
+    );
+    assert_eq!(stdout(&o).trim(), "0 -1 1 1 0 -1 0 0 1 1 -1 90");
+    let o = rot(
+        &[
+            "planar",
+            "convert",
+            "--from",
+            "pole",
+            "--degrees",
+            "--to",
+            "pose",
+            "1",
+            "0",
+            "180",
+        ],
+        "",
+    );
+    assert_eq!(stdout(&o).trim(), "2 0 180");
+    let o = rot(
+        &[
+            "planar",
+            "convert",
+            "--from",
+            "twist",
+            "--degrees",
+            "--to",
+            "matrix",
+            "0",
+            "0",
+            "-90",
+        ],
+        "",
+    );
+    assert_eq!(stdout(&o).trim(), "0 1 0 -1 0 0 0 0 1");
+}

@@ -75,6 +75,7 @@ compile_error!(
     "rotkit needs either the `std` feature (default) or the `libm` feature for its maths"
 );
 
+pub mod degrees;
 pub mod error;
 mod interop;
 mod matrix3;
