@@ -158,7 +158,7 @@ pub(crate) enum ToRepr {
 
 /// `--from`: a representation that determines a rotation (not `angle`).
 pub(crate) fn parse_from(s: &str) -> Result<Repr, String> {
-    match s.parse()? {
+    match repr::parse_with_davenport(s)? {
         Repr::Angle => Err(
             "'angle' is an output only (an angle alone has no axis); as input use axis-angle or rotvec"
                 .into(),
@@ -171,7 +171,7 @@ pub(crate) fn parse_to(s: &str) -> Result<ToRepr, String> {
     if s == "all" {
         Ok(ToRepr::All)
     } else {
-        s.parse().map(ToRepr::One)
+        repr::parse_with_davenport(s).map(ToRepr::One)
     }
 }
 

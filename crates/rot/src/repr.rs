@@ -229,20 +229,11 @@ impl FromStr for Repr {
                 .map(Repr::Euler)
                 .map_err(|e| format!("'{s}': {e}"));
         }
-        if let Some(frame) = s.strip_prefix("davenport:") {
-            let frame = match frame {
-                "intrinsic" | "i" => Frame::Intrinsic,
-                "extrinsic" | "e" => Frame::Extrinsic,
-                _ => {
-                    return Err(format!(
-                        "'{s}': the frame is intrinsic or extrinsic (davenport:intrinsic, davenport:extrinsic)"
-                    ));
-                }
-            };
-            return Ok(Repr::Davenport(Davenport { frame, axes: None }));
-        }
-        if s == "davenport" {
-            return Err("'davenport' needs a frame: davenport:intrinsic (R = R(n1,a) R(n2,b) R(n3,c)) or davenport:extrinsic (R = R(n3,c) R(n2,b) R(n1,a)), with --axes".into());
+        if s.starts_with("davenport") {
+            // Only the commands with --axes read this name (`parse_with_davenport`).
+            return Err(format!(
+                "'{s}': Davenport angles need --axes, which only rot convert, compose and apply take"
+            ));
         }
         if s == "angle" {
             return Ok(Repr::Angle);
@@ -255,6 +246,27 @@ impl FromStr for Repr {
             .find(|r| r.name() == s)
             .ok_or_else(|| format!("unknown representation '{s}' (expected one of: {NAMES})"))
     }
+}
+
+/// Parses a representation name, Davenport forms included (for the commands that take
+/// `--axes`: their axes are filled in by [`AxesArg::fill`]).
+pub fn parse_with_davenport(s: &str) -> Result<Repr, String> {
+    if let Some(frame) = s.strip_prefix("davenport:") {
+        let frame = match frame {
+            "intrinsic" | "i" => Frame::Intrinsic,
+            "extrinsic" | "e" => Frame::Extrinsic,
+            _ => {
+                return Err(format!(
+                    "'{s}': the frame is intrinsic or extrinsic (davenport:intrinsic, davenport:extrinsic)"
+                ));
+            }
+        };
+        return Ok(Repr::Davenport(Davenport { frame, axes: None }));
+    }
+    if s == "davenport" {
+        return Err("'davenport' needs a frame: davenport:intrinsic (R = R(n1,a) R(n2,b) R(n3,c)) or davenport:extrinsic (R = R(n3,c) R(n2,b) R(n1,a)), with --axes".into());
+    }
+    s.parse()
 }
 
 /// A parsed rotation, kept in the representation it came in so that every output takes the

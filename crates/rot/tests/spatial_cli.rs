@@ -500,6 +500,24 @@ fn davenport_angles_from_the_command_line() {
 }
 
 #[test]
+fn commands_without_axes_refuse_davenport_names_truly() {
+    // Not a NaN "the computation broke down": the name is refused for what it is.
+    for args in [
+        vec!["mean", "--from", "quat", "--to", "davenport:intrinsic"],
+        vec!["mean", "--from", "davenport:extrinsic"],
+    ] {
+        let o = rot(&args, "1 0 0 0\n");
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(stdout(&o).is_empty());
+        assert!(
+            stderr(&o).contains("only rot convert, compose and apply"),
+            "{}",
+            stderr(&o)
+        );
+    }
+}
+
+#[test]
 fn planar_compose_in_the_body_frame_is_odometry() {
     // Drive 1, turn a quarter, drive 2, then a small arc: from where the robot is.
     let steps = "1 0 0\n0 0 1.5707963267948966\n2 0 0\n0.1 0 0.3\n";
