@@ -94,16 +94,21 @@ pub(super) fn read_planar(
     let fields = form.fields();
     read_numbers(&FormName(form.name()), fields, line, toks.into_iter(), buf)?;
     let x = &buf[..];
-    let d = |a: f64| if degrees { a.to_radians() } else { a };
+    // Degrees reduced exactly, as in `rot planar` (a quarter turn is exact).
     let r = match form {
-        PlanarForm::Pose => Displacement2::from_pose(x[0], x[1], d(x[2])),
-        PlanarForm::Pole => Displacement2::from_rotation_about(Vector2::new(x[0], x[1]), d(x[2])),
+        PlanarForm::Pose if degrees => Displacement2::from_pose_degrees(x[0], x[1], x[2]),
+        PlanarForm::Pose => Displacement2::from_pose(x[0], x[1], x[2]),
+        PlanarForm::Pole if degrees => {
+            Displacement2::from_rotation_about_degrees(Vector2::new(x[0], x[1]), x[2])
+        }
+        PlanarForm::Pole => Displacement2::from_rotation_about(Vector2::new(x[0], x[1]), x[2]),
         PlanarForm::Translation => Ok(Displacement2::from_translation(Vector2::new(x[0], x[1]))),
         PlanarForm::Matrix => Displacement2::from_homogeneous_with_tolerance(
             [[x[0], x[1], x[2]], [x[3], x[4], x[5]], [x[6], x[7], x[8]]],
             MATRIX_TOLERANCE,
         ),
-        PlanarForm::Twist => Ok(Displacement2::exp(Twist2::new(x[0], x[1], d(x[2])))),
+        PlanarForm::Twist if degrees => Ok(Displacement2::exp_degrees(x[0], x[1], x[2])),
+        PlanarForm::Twist => Ok(Displacement2::exp(Twist2::new(x[0], x[1], x[2]))),
     };
     r.map_err(|e| record_error(line, fields, None, e.to_string()))
 }
