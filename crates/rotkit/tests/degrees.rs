@@ -324,3 +324,71 @@ fn constructors_agree_with_radians_elsewhere() {
     let want = (1e-10f64).to_radians();
     assert!((m[1][0] - want).abs() <= want * 2.0 * f64::EPSILON);
 }
+
+#[test]
+fn constructors_against_the_reference() {
+    // Matrix: largest element error; quaternion: largest component error (up to sign); in eps.
+    let mut rng = StdRng::seed_from_u64(14);
+    let (mut worst_m, mut worst_q) = (0.0f64, 0.0f64);
+    let mut angles: Vec<f64> = (0..200).map(|_| rng.random_range(-720.0..720.0)).collect();
+    angles.extend([
+        1e-10,
+        -1e-5,
+        0.001,
+        29.9,
+        30.0,
+        45.0,
+        59.99,
+        60.0,
+        89.999,
+        179.9,
+        1e6 + 0.5,
+    ]);
+    for t in angles {
+        let n = UnitVector3::new(
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+        )
+        .unwrap();
+        let u = n.to_array();
+        let len = u
+            .iter()
+            .map(|&x| R::from_f64(x).sq())
+            .fold(R::zero(), |a, b| &a + &b)
+            .sqrt();
+        let nr: Vec<R> = u.iter().map(|&x| &R::from_f64(x) / &len).collect();
+        let (s, c) = reference(t);
+        let one_c = &R::one() - &c;
+        let m = RotationMatrix::from_axis_angle_degrees(n, t).to_rows();
+        for i in 0..3 {
+            for j in 0..3 {
+                let mut e = &(&one_c * &nr[i]) * &nr[j];
+                if i == j {
+                    e = &e + &c;
+                } else {
+                    // The cross-product matrix: N[i][j] = -eps_ijk n_k.
+                    let k = 3 - i - j;
+                    let sign = if (i + 1) % 3 == j { -1.0 } else { 1.0 };
+                    e = &e + &(&(&s * &nr[k]) * sign);
+                }
+                let err = (&R::from_f64(m[i][j]) - &e).abs().to_f64() / f64::EPSILON;
+                worst_m = worst_m.max(err);
+            }
+        }
+        let (sh, ch) = reference(t / 2.0);
+        let q = UnitQuaternion::from_axis_angle_degrees(n, t).to_wxyz();
+        let want = [ch, &sh * &nr[0], &sh * &nr[1], &sh * &nr[2]];
+        let err = |sign: f64| {
+            (0..4)
+                .map(|i| (&R::from_f64(sign * q[i]) - &want[i]).abs().to_f64())
+                .fold(0.0, f64::max)
+                / f64::EPSILON
+        };
+        worst_q = worst_q.max(err(1.0).min(err(-1.0)));
+    }
+    println!(
+        "from_axis_angle_degrees: matrix max {worst_m:.3} eps, quaternion max {worst_q:.3} eps"
+    );
+    assert!(worst_m <= 4.0 && worst_q <= 4.0, "{worst_m} {worst_q}");
+}
