@@ -107,7 +107,7 @@ fn noisy_data_is_the_reference_optimum_whatever_the_sign_of_det_b() {
         let fit = align_vectors(&a, &b, Some(&w)).unwrap();
         if bm.determinant() > 0.0 {
             positive += 1;
-            let kabsch = nearest_rotation(&bm).unwrap().to_quaternion();
+            let kabsch = nearest_rotation(bm).unwrap().to_quaternion();
             assert!(fit.rotation.angle_to(kabsch) < 1e-12);
         } else {
             negative += 1;
@@ -248,7 +248,7 @@ mod nearest {
                         *x += noise * rng.range(-1.0, 1.0);
                     }
                 }
-                let got = nearest_rotation(&Matrix3::from_rows(m)).unwrap().to_rows();
+                let got = nearest_rotation(Matrix3::from_rows(m)).unwrap().to_rows();
                 let exact = M3::from_rows_f64(m).polar();
                 worst = worst.max(mat_err(got, &exact, 1.0));
             }
