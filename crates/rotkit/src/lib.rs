@@ -77,6 +77,7 @@ compile_error!(
 
 pub mod degrees;
 pub mod display;
+mod doors;
 pub mod error;
 mod interop;
 mod matrix3;
@@ -86,6 +87,7 @@ pub mod spatial;
 pub mod uses;
 mod vector;
 
+pub use doors::{f32, f64};
 pub use error::{Constraint, Error, Result};
 pub use matrix3::Matrix3;
 pub use planar::{Displacement2, Pole, Rotation2, Twist2, Vector2};
@@ -102,11 +104,32 @@ pub use vector::{UnitVector3, Vector3};
 #[doc = include_str!("../../../README.md")]
 struct ReadmeDoctests;
 
-/// Everything a typical user needs, in one `use rotkit::prelude::*`.
+/// Everything a typical f64 program needs, in one `use rotkit::prelude::*`: the types at `f64`
+/// (from [`f64`](crate::f64); so no annotations are needed), the traits, the conventions' enums
+/// and the uses' entry points. For f32 use `rotkit::f32::*`; for generic code import the
+/// generic types from the crate root.
+///
+/// ```
+/// use rotkit::prelude::*;
+/// let q = UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), 0.5);
+/// let m = UnitQuaternion::from_axis_angle(UnitVector3::y_axis(), 0.25);
+/// let qs = vec![q, m];
+/// let angles: Vec<f64> = qs.iter().map(|q| q.angle_to(m)).collect();
+/// assert!((angles[1]).abs() < 1e-16 && (q.angle() - 0.5).abs() < 1e-15);
+/// let e = EulerAngles::from_quaternion(q, "ZYX".parse()?);
+/// assert!(e.to_quaternion().angle_to(q) < 1e-15);
+/// # Ok::<(), rotkit::Error>(())
+/// ```
 pub mod prelude {
-    pub use crate::{
-        AngularVelocity, AxisAngle, Error, Matrix3, Mrp, Real, Rotation, RotationMatrix,
-        RotationVector, UnitQuaternion, UnitVector3, Vector3,
+    pub use crate::f64::*;
+    pub use crate::spatial::{Axis, EulerConvention, Frame, GimbalLock, Sequence, VelocityFrame};
+    #[cfg(feature = "alloc")]
+    pub use crate::uses::{
+        align::align_vectors,
+        average::{chordal_mean, geodesic_mean, median},
+        interpolate::SplineEnds,
+        motion::{angular_velocity_from_samples, integrate_constant, integrate_magnus},
+        smooth::smooth,
     };
-    pub use crate::{Displacement2, Pole, Rotation2, Twist2, Vector2};
+    pub use crate::{Error, Real, Result, Rotation};
 }

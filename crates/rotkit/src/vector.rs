@@ -393,6 +393,21 @@ impl<T: Real> Mul<T> for Vector3<T> {
         Self::new(self.x * s, self.y * s, self.z * s)
     }
 }
+// Scalar on the left, `2.0 * v`, as on the right (one impl per scalar type: a generic
+// `impl<T> Mul<Vector3<T>> for T` is not allowed for a foreign `T`).
+macro_rules! scalar_left_vector3 {
+    ($($t:ty),*) => {$(
+        impl Mul<Vector3<$t>> for $t {
+            type Output = Vector3<$t>;
+            #[inline]
+            fn mul(self, v: Vector3<$t>) -> Vector3<$t> {
+                v * self
+            }
+        }
+    )*};
+}
+scalar_left_vector3!(f32, f64);
+
 impl<T: Real> Div<T> for Vector3<T> {
     type Output = Self;
     #[inline]

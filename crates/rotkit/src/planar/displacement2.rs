@@ -629,8 +629,10 @@ impl<T: Real> Displacement2<T> {
         }
     }
 
-    /// `self` first, then `next`: the lecture's `{self; next}` ("do x then y"), equal to
-    /// `next * self`.
+    /// `self` first, then `next`, with `next` expressed in the **fixed (space) frame**: the
+    /// lecture's `{self; next}`, equal to `next * self`. This is *not* odometry: a step
+    /// "drive 1 m, then turn" measured by the robot is in its body frame; compose those with
+    /// [`then_local`](Self::then_local).
     ///
     /// ```
     /// use rotkit::Displacement2;
@@ -643,6 +645,32 @@ impl<T: Real> Displacement2<T> {
     #[must_use]
     pub fn then(self, next: Self) -> Self {
         next.mul_displacement(self)
+    }
+
+    #[doc(alias("then_body", "compose_local", "odometry"))]
+    /// `self` first, then `next`, with `next` expressed in **`self`'s body frame**: equal to
+    /// `self * next`. Odometry: each step `(dx, dy, dtheta)` is measured by the robot from
+    /// where it stands.
+    ///
+    /// ```
+    /// use rotkit::Displacement2;
+    /// use std::f64::consts::FRAC_PI_2;
+    /// // Drive 1 m, turn left a quarter turn, drive 2 m, then a short arc.
+    /// let steps = [(1.0, 0.0, 0.0), (0.0, 0.0, FRAC_PI_2), (2.0, 0.0, 0.0), (0.1, 0.0, 0.3)];
+    /// let mut pose = Displacement2::identity();
+    /// for (dx, dy, dt) in steps {
+    ///     pose = pose.then_local(Displacement2::from_pose(dx, dy, dt)?);
+    /// }
+    /// let [x, y, theta] = pose.to_pose();
+    /// // 1 m along x, then 2.1 m along the new heading (y).
+    /// assert!((x - 1.0).abs() < 1e-15 && (y - 2.1).abs() < 1e-15);
+    /// assert!((theta - (FRAC_PI_2 + 0.3)).abs() < 1e-15);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn then_local(self, next: Self) -> Self {
+        self.mul_displacement(next)
     }
 
     #[doc(alias = "inv")]

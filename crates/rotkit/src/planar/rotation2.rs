@@ -329,7 +329,9 @@ impl<T: Real> Rotation2<T> {
         }
     }
 
-    /// `self` first, then `next`: the lecture's `{self; next}`, equal to `next * self`.
+    /// `self` first, then `next`: the lecture's `{self; next}`, equal to `next * self`. (Planar
+    /// rotations commute, so [`then_local`](Self::then_local) gives the same rotation; the two
+    /// differ for displacements.)
     ///
     /// ```
     /// use rotkit::Rotation2;
@@ -340,6 +342,20 @@ impl<T: Real> Rotation2<T> {
     #[must_use]
     pub fn then(self, next: Self) -> Self {
         next.mul_rotation(self)
+    }
+
+    #[doc(alias("then_body", "compose_local"))]
+    /// `self` first, then `next` in `self`'s body frame: `self * next`.
+    ///
+    /// ```
+    /// use rotkit::Rotation2;
+    /// let (a, b) = (Rotation2::from_angle(0.25), Rotation2::from_angle(1.0));
+    /// assert_eq!(a.then_local(b), a * b);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn then_local(self, next: Self) -> Self {
+        self.mul_rotation(next)
     }
 
     #[doc(alias("transform_point", "transform_vector"))]

@@ -254,6 +254,21 @@ impl<T: Real> Mul<T> for Vector2<T> {
     }
 }
 
+// Scalar on the left, `2.0 * v`, as on the right (one impl per scalar type: a generic
+// `impl<T> Mul<Vector2<T>> for T` is not allowed for a foreign `T`).
+macro_rules! scalar_left_vector2 {
+    ($($t:ty),*) => {$(
+        impl Mul<Vector2<$t>> for $t {
+            type Output = Vector2<$t>;
+            #[inline]
+            fn mul(self, v: Vector2<$t>) -> Vector2<$t> {
+                v * self
+            }
+        }
+    )*};
+}
+scalar_left_vector2!(f32, f64);
+
 impl<T: Real> Div<T> for Vector2<T> {
     type Output = Self;
     #[inline]

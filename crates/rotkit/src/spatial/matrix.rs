@@ -307,7 +307,9 @@ impl<T: Real> RotationMatrix<T> {
         Ok(())
     }
 
-    /// `self` first, then `next`: the lecture's `{R1; R2} = R2 R1`.
+    /// `self` first, then `next`, with `next` expressed in the **fixed (space) frame**: the
+    /// lecture's `{R1; R2} = R2 R1`. For a step measured in the body frame, see
+    /// [`then_local`](Self::then_local).
     ///
     /// ```
     /// use rotkit::RotationMatrix;
@@ -320,6 +322,22 @@ impl<T: Real> RotationMatrix<T> {
     #[must_use]
     pub fn then(self, next: Self) -> Self {
         next * self
+    }
+
+    #[doc(alias("then_body", "compose_local"))]
+    /// `self` first, then `next`, with `next` expressed in **`self`'s body frame**: `self * next`.
+    ///
+    /// ```
+    /// use rotkit::RotationMatrix;
+    /// let a = RotationMatrix::from_rows([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])?;
+    /// let b = RotationMatrix::from_rows([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])?;
+    /// assert_eq!(a.then_local(b), a * b);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn then_local(self, next: Self) -> Self {
+        self * next
     }
 
     /// The coordinate transform of a rotation (the lecture's `^A R = ^A_B R ^B R ^B_A R`): with

@@ -84,10 +84,18 @@ pub trait Rotation<T: Real>: Copy + Sized {
     fn compose(self, rhs: Self) -> Self {
         Self::from_quaternion(self.to_quaternion() * rhs.to_quaternion())
     }
-    /// `self` first, then `next`: `next * self`.
+    /// `self` first, then `next`, with `next` expressed in the fixed (space) frame:
+    /// `next * self` (the lecture's `{self; next}`).
     #[must_use]
     fn then(self, next: Self) -> Self {
         next.compose(self)
+    }
+    #[doc(alias("then_body", "compose_local"))]
+    /// `self` first, then `next`, with `next` expressed in `self`'s body frame: `self * next`
+    /// (gyro increments, odometry steps).
+    #[must_use]
+    fn then_local(self, next: Self) -> Self {
+        self.compose(next)
     }
     #[doc(alias("transform_point", "transform_vector"))]
     /// Rotates a point (or free vector).

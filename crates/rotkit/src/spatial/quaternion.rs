@@ -356,7 +356,11 @@ impl<T: Real> UnitQuaternion<T> {
         }
     }
 
-    /// `self` first, then `next`: the lecture's `{self; next}`, equal to `next * self`.
+    /// `self` first, then `next`, with `next` expressed in the **fixed (space) frame**: the
+    /// lecture's `{self; next}`, equal to `next * self`.
+    ///
+    /// For an increment measured in the moving body (a gyro's `dq`, an odometry step) use
+    /// [`then_local`](Self::then_local): `q.then(dq)` turns about the space axes.
     ///
     /// ```
     /// use rotkit::{UnitQuaternion, UnitVector3};
@@ -368,6 +372,35 @@ impl<T: Real> UnitQuaternion<T> {
     #[must_use]
     pub fn then(self, next: Self) -> Self {
         next.mul_quat(self)
+    }
+
+    #[doc(alias("then_body", "compose_local", "rplus"))]
+    /// `self` first, then `next`, with `next` expressed in **`self`'s body frame**: equal to
+    /// `self * next`. This is how gyro increments and odometry steps compose: each is
+    /// measured in the frame the body has reached.
+    ///
+    /// A gyro reports body-frame increments; the attitude after each is `q.then_local(dq)`:
+    ///
+    /// ```
+    /// use rotkit::{UnitQuaternion, UnitVector3, Vector3};
+    /// use std::f64::consts::FRAC_PI_2;
+    /// // Pitch up a quarter turn about the body's y axis, then roll a quarter turn about the
+    /// // body's (new) x axis.
+    /// let q = UnitQuaternion::<f64>::IDENTITY;
+    /// let q = q.then_local(UnitQuaternion::from_axis_angle(UnitVector3::y_axis(), FRAC_PI_2));
+    /// let q = q.then_local(UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), FRAC_PI_2));
+    /// // The body's x axis (the nose) points down after the pitch, and the roll keeps it there.
+    /// assert!((q * Vector3::X - Vector3::new(0.0, 0.0, -1.0)).norm() < 1e-15);
+    /// // The fixed-frame order would roll about the space x axis instead.
+    /// let p = UnitQuaternion::<f64>::IDENTITY
+    ///     .then(UnitQuaternion::from_axis_angle(UnitVector3::y_axis(), FRAC_PI_2))
+    ///     .then(UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), FRAC_PI_2));
+    /// assert!((p * Vector3::X - Vector3::new(0.0, 1.0, 0.0)).norm() < 1e-15);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn then_local(self, next: Self) -> Self {
+        self.mul_quat(next)
     }
 
     #[doc(alias("transform_point", "transform_vector"))]
