@@ -115,7 +115,7 @@ const MAT_TO_QUAT_CANDIDATES: &[(&str, &str)] = &[(
     "`candidates::mat_to_quat_branchless`: the same with selects instead of branches; the loop vectorises",
 )];
 
-const MAT_TO_QUAT_NOTE: &str = "rotkit renormalises and gives the canonical sign, which DESIGN.md \
+const MAT_TO_QUAT_NOTE: &str = "rotkit renormalises and gives the canonical sign, which docs/CONVENTIONS.md \
      requires (unit output, w > 0) and glam and nalgebra do not: Shepperd's branch forms \
      a = 4 q_k q from sums of entries, and q = a / |a| costs one square root and four divisions, \
      where glam and nalgebra take one square root and one division and return the unnormalised \
@@ -538,7 +538,7 @@ fn write_report(out: &Path, rot: Option<PathBuf>) -> Result<(), String> {
          means rotkit is faster. Every benchmark runs twice, the second pass in the reverse order,\n\
          and each time is the fastest sample of the faster pass, because load from other processes\n\
          only ever adds time. The ratio of criterion's medians (of the same pass) is shown beside\n\
-         it, as a check. The bar (DESIGN.md) is no ratio above 1.0 against the faster of the two\n\
+         it, as a check. The bar (docs/CONVENTIONS.md) is no ratio above 1.0 against the faster of the two\n\
          libraries. On a shared machine, ratios within {:.0}% of 1.0 cannot be told apart from 1.0.\n\n\
          Machine: {}.\n",
         (NOISE_LIMIT - 1.0) * 100.0,
@@ -892,14 +892,14 @@ fn recommendations(doc: &mut String, measured: &[Measured]) {
             rounding of `|a|`, so their ratios, which fix every derived angle, are free of it: the\n   \
             lecture's example gives `w = x` exactly, and the accuracy report improved (matrix to\n   \
             quaternion 1.43 to 0.93 eps, to rotation vector 2.23 to 2.17). What is left is the\n   \
-            renormalisation (four correctly rounded divisions, which DESIGN.md's unit output needs)\n   \
+            renormalisation (four correctly rounded divisions, which docs/CONVENTIONS.md's unit output needs)\n   \
             and Shepperd's four-way branch. A variant without branches (`candidate_branchless`: all\n   \
             ten sums formed, the chosen four taken by selects) lets a loop vectorise and does not\n   \
             depend on the data: {} on random matrices, but {} on learnable ones. It suits a batch\n   \
             function rather than the scalar conversion.\n\
          2. **Quaternion to rotation vector (`RotationVector::from_quaternion`): no change\n   \
             recommended.** The gap is glibc's `atan2`, which all three libraries call. Its speed\n   \
-            depends on its arguments. The canonical form (`|v| <= pi`, which DESIGN.md requires)\n   \
+            depends on its arguments. The canonical form (`|v| <= pi`, which rotkit's conventions require)\n   \
             always asks for the first quadrant, while glam, which does not canonicalise, asks for\n   \
             both. In a separate loop that calls only `atan2` on the same kind of data, the\n   \
             first-quadrant calls were about 10% slower when the branch outcomes could be learned,\n   \

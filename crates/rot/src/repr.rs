@@ -469,7 +469,7 @@ impl Rot {
         }
     }
 
-    /// Appends the numbers of `repr` (canonical forms, DESIGN.md) to `out`.
+    /// Appends the numbers of `repr` (canonical forms, docs/CONVENTIONS.md) to `out`.
     pub fn write_numbers(&self, repr: Repr, degrees: bool, out: &mut Vec<f64>) {
         // Rounded once, so that the double nearest pi/2 prints as 90.
         let deg = |a: f64| if degrees { radians_to_degrees(a) } else { a };

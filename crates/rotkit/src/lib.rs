@@ -29,6 +29,8 @@
 //! `From` between every pair.
 //!
 //! ## Conventions
+//! The full list, with the numerical standards, is the [`conventions`] page (the project's
+//! docs/CONVENTIONS.md).
 //! - Rotations are **active**: they move points, `x' = R x`, column vectors. The columns of a
 //!   rotation matrix are the images of the frame's axes.
 //! - **Composition**: `b * a` applies `a` first (the lecture's `{R1; R2} = R2 R1`);
@@ -98,6 +100,10 @@ pub use spatial::{
     RotationMatrix, RotationVector, Sequence, UnitQuaternion, VelocityFrame,
 };
 pub use vector::{UnitVector3, Vector3};
+
+/// rotkit's conventions and numerical standards (docs/CONVENTIONS.md of the project).
+#[doc = include_str!("../../../docs/CONVENTIONS.md")]
+pub mod conventions {}
 
 // The README's example runs as a doctest.
 #[cfg(doctest)]

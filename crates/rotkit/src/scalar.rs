@@ -54,7 +54,7 @@ pub trait Real:
     /// `pi - PI` rounded: with [`Real::PI`] it gives pi to twice the working precision
     /// (for exact range reduction of angles).
     const PI_LO: Self;
-    /// The unit roundoff times two: `2^-52` for f64, `2^-23` for f32 (DESIGN.md's `eps`).
+    /// The unit roundoff times two: `2^-52` for f64, `2^-23` for f32 (the `eps` of docs/CONVENTIONS.md).
     const EPSILON: Self;
     /// The largest finite value.
     const MAX: Self;

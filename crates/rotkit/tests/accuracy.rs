@@ -1,7 +1,7 @@
 //! Accuracy of every conversion and operation against the arbitrary-precision reference
-//! (`tests/reference`), on the hard inputs of DESIGN.md and a few thousand seeded random ones.
+//! (`tests/reference`), on the hard inputs of docs/CONVENTIONS.md and a few thousand seeded random ones.
 //!
-//! Measures (DESIGN.md, in units of eps = 2^-52 for f64, 2^-23 for f32; bound 4 everywhere):
+//! Measures (docs/CONVENTIONS.md, in units of eps = 2^-52 for f64, 2^-23 for f32; bound 4 everywhere):
 //! quaternions, the smaller over the sign of the largest component error; matrices, the largest
 //! element error; points, `|x' - x'_ref| / |x|`; rotation vectors and MRPs, `|v - v_ref| /
 //! |v_ref|`; angles, the absolute error; unit axes, `|n - n_ref|`.
@@ -32,7 +32,7 @@ use std::collections::HashMap;
 use std::f64::consts::PI;
 use std::fmt::{Debug, Write as _};
 
-/// DESIGN.md's bar, in eps, for every function and every input.
+/// docs/CONVENTIONS.md's bar, in eps, for every function and every input.
 const BOUND: f64 = 4.0;
 
 // ---------------------------------------------------------------------------------------------
@@ -293,7 +293,7 @@ fn aa(axis: [f64; 3], angle: f64) -> Q {
     Q::from_axis_angle(&V3::from_f64(axis), &R::from_f64(angle))
 }
 
-/// The hard rotations of DESIGN.md (as exact quaternions), then `n` random ones.
+/// The hard rotations of docs/CONVENTIONS.md (as exact quaternions), then `n` random ones.
 fn specs(rng: &mut Rng, n: usize) -> Vec<Spec> {
     let axes = hard_axes(rng);
     let mut out = Vec::new();
@@ -1341,7 +1341,7 @@ fn f32_in_f32_eps() {
 }
 
 /// The reference itself: independent formulas agree to far below 2^-52, and the angle between
-/// rotations is `4 atan2(|q1 - q2|, |q1 + q2|)` (not 2, as DESIGN.md's text has it).
+/// rotations is `4 atan2(|q1 - q2|, |q1 + q2|)` (not 2, as an earlier statement of the convention had it).
 #[test]
 fn reference_is_self_consistent() {
     let tiny = R::from_f64(1e-50);
@@ -1446,12 +1446,12 @@ cargo test -p rotkit --all-features --test accuracy -- --ignored write_accuracy_
 
 (`crates/rotkit/tests/accuracy.rs`; do not edit by hand). Every function is measured against an
 arbitrary-precision reference (`crates/rotkit/tests/reference`, astro-float at 192 bits, about
-57 digits) computed from the exact bits of the input, on the hard inputs of DESIGN.md and a few
+57 digits) computed from the exact bits of the input, on the hard inputs of docs/CONVENTIONS.md and a few
 thousand seeded random ones. The bar is **4 eps** for every function on every input; the tests
 (`cargo test -p rotkit --test accuracy`) assert it. Each cell is the largest error measured for
 that function and input class.
 
-Measures (DESIGN.md): quaternion outputs, the smaller over the sign of the largest component
+Measures (docs/CONVENTIONS.md): quaternion outputs, the smaller over the sign of the largest component
 error; matrix outputs, the largest element error; points, `|x' - x'_ref| / |x|`; rotation vectors
 and MRPs, `|v - v_ref| / |v_ref|`; angles, the absolute error; unit axes, `|n - n_ref|`.
 `A → B` is the conversion `B::from(a)` (the `Rotation` trait's `to_*`).

@@ -4,7 +4,7 @@
 //!
 //! Distances are measured in f64 from the stored values: angles by the wrapped difference,
 //! translations relative to the size of the numbers involved. Strategies mix uniform draws with
-//! DESIGN.md's hard inputs: angles `10^-k` and `pi - 10^-k` for `k` up to 17, exactly 0, pi/2 and
+//! docs/CONVENTIONS.md's hard inputs: angles `10^-k` and `pi - 10^-k` for `k` up to 17, exactly 0, pi/2 and
 //! the double nearest pi, angles outside `(-pi, pi]`.
 
 use core::f64::consts::{FRAC_PI_2, PI};

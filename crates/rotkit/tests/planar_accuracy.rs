@@ -1,4 +1,4 @@
-//! Planar displacements against the arbitrary-precision reference (DESIGN.md, "Numerical
+//! Planar displacements against the arbitrary-precision reference (docs/CONVENTIONS.md, "Numerical
 //! standards"): every conversion between the forms, exp and log, and the operations, on angles
 //! within 10^-k of 0 and of pi (k up to 17), the doubles nearest pi and pi/2, huge and tiny
 //! translations, noisy homogeneous matrices and seeded random inputs; in f64 and in f32.
@@ -10,7 +10,7 @@
 //! - translations, pole centers, twists' linear parts: `|v - v_ref| / |v_ref|`;
 //! - points displaced, compositions, inverses, poses about an origin: the error over the size of
 //!   the terms that are added (`|R p| + |t|`: a rigid displacement adds a rotated point and a
-//!   translation, so this is the points measure `|x' - x'_ref| / |x|` of DESIGN.md carried over).
+//!   translation, so this is the points measure `|x' - x'_ref| / |x|` of docs/CONVENTIONS.md carried over).
 //!
 //! The reference takes the exact bits of the input: a pose `(dx, dy, theta)` stands for the
 //! exact rotation by `theta`, a homogeneous matrix for the nearest rotation (polar factor) of its

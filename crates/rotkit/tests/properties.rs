@@ -1,11 +1,11 @@
 //! Property tests (proptest): every round trip and identity of the spatial representations.
 //!
-//! Error measures are DESIGN.md's, computed here independently of the library (in f64 from the
+//! Error measures are docs/CONVENTIONS.md's, computed here independently of the library (in f64 from the
 //! stored values): quaternions by the smaller over the sign of the largest component error,
 //! matrices by the largest element error, points by `|x' - x'_ref| / |x|`. Bounds are a few
 //! `eps` (the scalar type's own) per operation in the chain being tested.
 //!
-//! Strategies mix uniform draws with DESIGN.md's hard inputs: angles `10^-k` and `pi - 10^-k`
+//! Strategies mix uniform draws with docs/CONVENTIONS.md's hard inputs: angles `10^-k` and `pi - 10^-k`
 //! for `k` up to 17, exactly 0, pi/2 and the double nearest pi, angles outside `[0, pi]`,
 //! exact and nearly exact coordinate axes, and quaternions with exactly zero components.
 
@@ -27,7 +27,7 @@ fn eps<T: Real>() -> f64 {
     T::EPSILON.to_f64()
 }
 
-/// DESIGN.md's quaternion measure: the smaller over the sign of the largest component error.
+/// docs/CONVENTIONS.md's quaternion measure: the smaller over the sign of the largest component error.
 fn qdist<T: Real>(a: UnitQuaternion<T>, b: UnitQuaternion<T>) -> f64 {
     let (a, b) = (a.to_wxyz(), b.to_wxyz());
     let (mut same, mut opposite) = (0.0f64, 0.0f64);
@@ -87,7 +87,7 @@ fn defect<T: Real>(r: &RotationMatrix<T>) -> (f64, f64) {
 
 /// Asserts that `r` is a rotation to within `bound` eps (on `|R^T R - I|` and `|det R - 1|`).
 ///
-/// A conversion whose elements are within 4 eps of the exact rotation (DESIGN.md's bar) of an
+/// A conversion whose elements are within 4 eps of the exact rotation (docs/CONVENTIONS.md's bar) of an
 /// input that is itself unit only to rounding can show a defect of about 10 eps (measured: 8.3
 /// through the quaternion, 13 through Rodrigues's matrix form); the projection to the nearest
 /// rotation (`from_rows`, `nearest_rotation`) brings it down to about 3 eps.
@@ -749,7 +749,7 @@ fn check_canonical<T: Real>(q: [f64; 4]) -> Result<(), TestCaseError> {
     let q = quat::<T>(q);
     let c = q.canonical();
     prop_assert!(c.is_canonical(), "{c:?} from {q:?}");
-    // Canonical by DESIGN.md's definition, checked here independently.
+    // Canonical by docs/CONVENTIONS.md's definition, checked here independently.
     let [w, x, y, z] = c.to_wxyz();
     let first_nonzero = [w, x, y, z].into_iter().find(|v| *v != T::ZERO);
     prop_assert!(first_nonzero.is_some_and(|v| v > T::ZERO), "{c:?}");
@@ -875,7 +875,7 @@ proptest! {
 
     #[test]
     fn angle_to_is_accurate_for_close_rotations(q in quat_raw(), ax in axis_raw(), k in 1i32..=15) {
-        // DESIGN.md: 2 atan2 form keeps relative accuracy where acos of the dot loses 1e-8 rad.
+        // docs/CONVENTIONS.md: 2 atan2 form keeps relative accuracy where acos of the dot loses 1e-8 rad.
         let a = quat::<f64>(q);
         let delta = 10f64.powi(-k);
         let step = UnitQuaternion::from_axis_angle(axis::<f64>(ax), delta);

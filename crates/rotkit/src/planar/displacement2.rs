@@ -21,7 +21,7 @@ use core::ops::{Mul, MulAssign};
 /// | homogeneous 3x3 matrix (for operating on points) | [`from_homogeneous`](Self::from_homogeneous) | [`to_homogeneous`](Self::to_homogeneous) |
 /// | twist `(vx, vy, omega)` (exponential coordinates) | [`exp`](Self::exp) | [`log`](Self::log) |
 ///
-/// Conventions (DESIGN.md):
+/// Conventions (docs/CONVENTIONS.md):
 /// - Displacements are active: they move points. `b * a` applies `a` first, then `b`;
 ///   [`then`](Self::then) reads in the lecture's order, `{a; b} = b * a`.
 /// - Frames: `^B_A D` moves frame B onto frame A and, read the other way, transforms

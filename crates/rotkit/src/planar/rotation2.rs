@@ -10,7 +10,7 @@ use core::ops::{Mul, MulAssign};
 /// `[[cos t, -sin t], [sin t, cos t]]`), so composing is a complex product and rotating a point
 /// four multiplies; [`angle`](Self::angle) gives the angle back in `(-pi, pi]`.
 ///
-/// Conventions (DESIGN.md): rotations are active, `p' = R p`, column vectors; `b * a` applies
+/// Conventions (docs/CONVENTIONS.md): rotations are active, `p' = R p`, column vectors; `b * a` applies
 /// `a` first, [`then`](Self::then) reads in the lecture's order (`{a; b} = b a`). Planar
 /// rotations commute, so the order only matters once translations join in
 /// ([`Displacement2`](crate::Displacement2)).

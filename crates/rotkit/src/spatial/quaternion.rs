@@ -5,7 +5,7 @@ use core::ops::{Mul, MulAssign, Neg};
 
 /// A rotation as a unit quaternion `q = w + x i + y j + z k` (Hamilton: `ij = k`).
 ///
-/// Conventions (DESIGN.md):
+/// Conventions (docs/CONVENTIONS.md):
 /// - Rotations are active: `q` sends a point `p` to `q p q*`.
 /// - `b * a` applies `a` first, then `b`; [`UnitQuaternion::then`] reads in the lecture's order.
 /// - Arrays always name their order: [`from_wxyz`](Self::from_wxyz) (scalar first, as Eigen's

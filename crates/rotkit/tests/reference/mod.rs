@@ -1,4 +1,4 @@
-//! Arbitrary-precision reference for the accuracy tests (DESIGN.md "Numerical standards").
+//! Arbitrary-precision reference for the accuracy tests (docs/CONVENTIONS.md "Numerical standards").
 //!
 //! Every value here is a 192-bit binary float (about 57 decimal digits) from `astro-float`,
 //! built from the exact bits of the f64 (or f32) inputs; the rotation formulas on top are the
@@ -692,7 +692,7 @@ pub fn axis_angle_matrix(axis: &V3, angle: &R) -> M3 {
         .add(&n.mul(&n).scale(&(R::one() - c)))
 }
 
-// ---- error measures (DESIGN.md), in units of `eps`; a non-finite output is infinitely wrong ----
+// ---- error measures (docs/CONVENTIONS.md), in units of `eps`; a non-finite output is infinitely wrong ----
 
 /// `|a|` as a double (for error values, where the last bit does not matter).
 fn f(x: &R) -> f64 {
