@@ -111,7 +111,7 @@ pub mod conventions {}
 struct ReadmeDoctests;
 
 /// Everything a typical f64 program needs, in one `use rotkit::prelude::*`: the types at `f64`
-/// (from [`f64`](crate::f64); so no annotations are needed), the traits, the conventions' enums
+/// (from [`crate::f64`]; so no annotations are needed), the traits, the conventions' enums
 /// and the uses' entry points. For f32 use `rotkit::f32::*`; for generic code import the
 /// generic types from the crate root.
 ///
