@@ -21,8 +21,9 @@
 //!
 //! The lecture's uses of a representation live in [`uses`]: interpolate
 //! ([`uses::interpolate`]), sample ([`uses::sample`]), average ([`uses::average`]), smooth
-//! ([`uses::smooth`]), differentiate and integrate ([`uses::calculus`], [`uses::motion`]), fit
-//! ([`uses::align`], [`uses::nearest`]); the planar ones in [`planar`].
+//! ([`uses::smooth`]), differentiate and integrate ([`uses::motion`]), exponential coordinates
+//! and Jacobians ([`uses::calculus`]), fit ([`uses::align`], [`uses::nearest`]); the planar ones
+//! in [`planar`].
 //!
 //! Every spatial representation implements [`Rotation`]: the same operations under the same
 //! names (identity, inverse, compose, then, rotate, angle, `to_*` for every other type), and

@@ -1,6 +1,18 @@
-//! The uses of a representation (the lecture's list): interpolate ([`interpolate`]), sample
-//! ([`sample`]), average ([`average`]), differentiate ([`calculus`]), fit to vector data ([`align`]) and bring
-//! a measured matrix back to a rotation ([`nearest`]).
+//! The uses of a representation (the lecture's list), one module each:
+//!
+//! | use | module | what is there |
+//! |---|---|---|
+//! | interpolate | [`interpolate`] | slerp, nlerp, powf; `Slerp` and `RotationSpline` through timed keyframes |
+//! | sample | [`sample`] | uniform random rotations, super-Fibonacci sets, Hopf grids, set quality |
+//! | average | [`average`] | chordal mean, geodesic (Karcher) mean, Weiszfeld median |
+//! | smooth | [`smooth`] | tangent-space Savitzky-Golay smoothing of timed samples |
+//! | differentiate | [`motion`] | angular velocity from timed samples, quaternion rates |
+//! | integrate | [`motion`] | exact constant-rate steps, 4th-order Magnus for sampled rates |
+//! | calculus | [`calculus`] | exp and log coordinates, boxplus/boxminus, adjoint, Jacobians and their inverses |
+//! | fit | [`align`] | the rotation between two vectors; Wahba's problem for weighted vector pairs |
+//! | repair | [`nearest`] | the nearest rotation to a measured matrix |
+//!
+//! The planar counterparts are in [`crate::planar`].
 
 pub mod align;
 #[cfg(feature = "alloc")]
