@@ -82,6 +82,8 @@ mod interop;
 mod matrix3;
 pub mod planar;
 pub mod scalar;
+#[cfg(feature = "serde")]
+mod serde_impl;
 pub mod spatial;
 pub mod uses;
 mod vector;

@@ -15,7 +15,6 @@ use core::ops::{Add, Mul, Neg, Sub};
 /// assert_eq!(m.determinant(), -3.0);
 /// ```
 #[derive(Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[repr(C)]
 pub struct Matrix3<T = f64> {
     cols: [Vector3<T>; 3],

@@ -14,6 +14,7 @@ use core::ops::{Add, AddAssign, Div, Index, Mul, Neg, Sub, SubAssign};
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 #[repr(C)]
 pub struct Vector3<T = f64> {
     /// First coordinate.
@@ -438,7 +439,6 @@ impl<T: Real> From<Vector3<T>> for [T; 3] {
 /// assert_eq!(UnitVector3::new(f64::NAN, 0.0, 1.0), Err(Error::NotFinite { what: "axis" }));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[repr(transparent)]
 pub struct UnitVector3<T = f64>(Vector3<T>);
 
@@ -595,13 +595,5 @@ impl<T: Real> From<UnitVector3<T>> for Vector3<T> {
     #[inline]
     fn from(n: UnitVector3<T>) -> Self {
         n.0
-    }
-}
-
-#[cfg(feature = "serde")]
-impl<'de, T: Real + serde::Deserialize<'de>> serde::Deserialize<'de> for UnitVector3<T> {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> core::result::Result<Self, D::Error> {
-        let v = Vector3::<T>::deserialize(d)?;
-        Self::from_vector(v).map_err(serde::de::Error::custom)
     }
 }

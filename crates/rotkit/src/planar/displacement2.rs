@@ -44,11 +44,6 @@ use core::ops::{Mul, MulAssign};
 /// # Ok::<(), rotkit::Error>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(bound(deserialize = "T: Real + serde::Deserialize<'de>"))
-)]
 #[repr(C)]
 pub struct Displacement2<T = f64> {
     rotation: Rotation2<T>,

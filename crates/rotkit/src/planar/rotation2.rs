@@ -23,7 +23,6 @@ use core::ops::{Mul, MulAssign};
 /// assert!((r.then(r).angle() - 2.0 * FRAC_PI_2).abs() < 1e-15);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[repr(C)]
 pub struct Rotation2<T = f64> {
     cos: T,
@@ -544,18 +543,5 @@ impl<T: Real> Mul<Vector2<T>> for Rotation2<T> {
     #[inline]
     fn mul(self, p: Vector2<T>) -> Vector2<T> {
         self.rotate(p)
-    }
-}
-
-#[cfg(feature = "serde")]
-impl<'de, T: Real + serde::Deserialize<'de>> serde::Deserialize<'de> for Rotation2<T> {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> core::result::Result<Self, D::Error> {
-        #[derive(serde::Deserialize)]
-        struct Raw<T> {
-            cos: T,
-            sin: T,
-        }
-        let r = Raw::<T>::deserialize(d)?;
-        Self::from_cos_sin(r.cos, r.sin).map_err(serde::de::Error::custom)
     }
 }

@@ -18,7 +18,6 @@ use crate::{Real, RotationMatrix, UnitQuaternion, UnitVector3, Vector3};
 /// assert_eq!((identity.axis(), identity.angle()), (None, 0.0));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct AxisAngle<T = f64> {
     axis: Option<UnitVector3<T>>,
     angle: T,
@@ -237,32 +236,6 @@ impl<T: Real> AxisAngle<T> {
         // Through the quaternion, so that the result is wrapped to |v| <= pi like every other
         // conversion (and the `Rotation` trait's method, which this one shadows).
         crate::RotationVector::from_quaternion(self.to_quaternion())
-    }
-}
-
-#[cfg(feature = "serde")]
-impl<'de, T: Real + serde::Deserialize<'de>> serde::Deserialize<'de> for AxisAngle<T> {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> core::result::Result<Self, D::Error> {
-        use serde::de::Error as _;
-        #[derive(serde::Deserialize)]
-        #[serde(bound(deserialize = "T: Real + serde::Deserialize<'de>"))]
-        struct Raw<T> {
-            axis: Option<UnitVector3<T>>,
-            angle: T,
-        }
-        let r = Raw::<T>::deserialize(d)?;
-        if !r.angle.is_finite() {
-            return Err(D::Error::custom("axis-angle: the angle is not finite"));
-        }
-        if r.axis.is_none() && r.angle != T::ZERO {
-            return Err(D::Error::custom(
-                "axis-angle: a non-zero angle needs an axis",
-            ));
-        }
-        Ok(Self {
-            axis: r.axis,
-            angle: r.angle,
-        })
     }
 }
 

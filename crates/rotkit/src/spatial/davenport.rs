@@ -31,7 +31,6 @@ use crate::{Error, Real, Result, UnitQuaternion, UnitVector3};
 /// # Ok::<(), rotkit::Error>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct DavenportAxes<T = f64> {
     axes: [UnitVector3<T>; 3],
     frame: Frame,

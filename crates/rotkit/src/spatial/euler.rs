@@ -189,7 +189,6 @@ pub enum Frame {
 /// # Ok::<(), rotkit::Error>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct EulerConvention {
     /// The axes.
     pub sequence: Sequence,
@@ -323,7 +322,6 @@ pub enum GimbalLock {
 /// # Ok::<(), rotkit::Error>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct EulerAngles<T = f64> {
     angles: [T; 3],
     convention: EulerConvention,
@@ -787,5 +785,62 @@ impl<T: Real> From<EulerAngles<T>> for UnitQuaternion<T> {
 impl<T: Real> From<EulerAngles<T>> for RotationMatrix<T> {
     fn from(e: EulerAngles<T>) -> Self {
         e.to_rotation_matrix()
+    }
+}
+
+// serde (feature `serde`): `{"convention": "ZYZ", "angles": [a, b, c]}` (docs/SERDE.md). The lock
+// is derived, so it is neither written nor read: on reading it is recomputed from the angles.
+#[cfg(feature = "serde")]
+mod serde_impl {
+    use super::{EulerAngles, EulerConvention, GimbalLock};
+    use crate::Real;
+    use serde::ser::SerializeStruct;
+
+    impl<T: Real + serde::Serialize> serde::Serialize for EulerAngles<T> {
+        fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            let mut st = s.serialize_struct("EulerAngles", 2)?;
+            st.serialize_field("convention", &self.convention)?;
+            st.serialize_field("angles", &self.angles)?;
+            st.end()
+        }
+    }
+
+    impl<'de, T: Real + serde::Deserialize<'de>> serde::Deserialize<'de> for EulerAngles<T> {
+        fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            #[derive(serde::Deserialize)]
+            #[serde(deny_unknown_fields, rename = "EulerAngles")]
+            struct Raw<T> {
+                convention: EulerConvention,
+                angles: [T; 3],
+            }
+            let r = Raw::<T>::deserialize(d)?;
+            let e =
+                EulerAngles::try_new(r.angles, r.convention).map_err(serde::de::Error::custom)?;
+            Ok(EulerAngles {
+                lock: lock_at(r.angles[1], r.convention),
+                ..e
+            })
+        }
+    }
+
+    /// The lock of a middle angle exactly at a singular value, as extraction reports it: proper
+    /// sequences lock at 0 (the sum is determined) and pi (the difference); Tait-Bryan at
+    /// `-pi/2` and `pi/2`, Sum and Difference for an even permutation of the fixed-frame axes
+    /// and the other way round for an odd one.
+    fn lock_at<T: Real>(middle: T, c: EulerConvention) -> Option<GimbalLock> {
+        let (sum, difference) = if c.sequence.is_proper() {
+            (middle == T::ZERO, middle == T::PI || middle == -T::PI)
+        } else {
+            let quarter = T::PI * T::HALF;
+            let [i, j, _] = c.extrinsic_axes();
+            let even = (i + 1) % 3 == j;
+            let (s, d) = (middle == -quarter, middle == quarter);
+            if even { (s, d) } else { (d, s) }
+        };
+        match (sum, difference) {
+            (true, _) => Some(GimbalLock::Sum),
+            (_, true) => Some(GimbalLock::Difference),
+            _ => None,
+        }
     }
 }

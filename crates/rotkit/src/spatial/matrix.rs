@@ -31,7 +31,6 @@ use core::ops::{Mul, MulAssign};
 /// tolerance the measurement allows, [`from_rows_nearest`](Self::from_rows_nearest) takes the
 /// nearest rotation whatever the defect.
 #[derive(Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[repr(transparent)]
 pub struct RotationMatrix<T = f64>(Matrix3<T>);
 
@@ -503,13 +502,5 @@ impl<T: Real> From<RotationMatrix<T>> for Matrix3<T> {
     #[inline]
     fn from(r: RotationMatrix<T>) -> Self {
         r.0
-    }
-}
-
-#[cfg(feature = "serde")]
-impl<'de, T: Real + serde::Deserialize<'de>> serde::Deserialize<'de> for RotationMatrix<T> {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> core::result::Result<Self, D::Error> {
-        let m = Matrix3::<T>::deserialize(d)?;
-        Self::try_from(m).map_err(serde::de::Error::custom)
     }
 }

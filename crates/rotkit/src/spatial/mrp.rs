@@ -14,7 +14,6 @@ use crate::{Error, Real, Result, RotationMatrix, UnitQuaternion, Vector3};
 /// assert_eq!(Mrp::from_quaternion(q).vector().z, 1.0); // tan(pi/4)
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[repr(transparent)]
 pub struct Mrp<T = f64>(Vector3<T>);
 
@@ -275,12 +274,5 @@ impl<T: Real> TryFrom<Vector3<T>> for Mrp<T> {
     type Error = Error;
     fn try_from(v: Vector3<T>) -> Result<Self> {
         Self::new(v)
-    }
-}
-
-#[cfg(feature = "serde")]
-impl<'de, T: Real + serde::Deserialize<'de>> serde::Deserialize<'de> for Mrp<T> {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> core::result::Result<Self, D::Error> {
-        Self::new(Vector3::<T>::deserialize(d)?).map_err(serde::de::Error::custom)
     }
 }

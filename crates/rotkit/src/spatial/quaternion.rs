@@ -25,7 +25,6 @@ use core::ops::{Mul, MulAssign, Neg};
 /// assert!((p - Vector3::new(0.0, 0.0, 1.0)).norm() < 1e-15);
 /// ```
 #[derive(Clone, Copy, Debug)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[repr(C)]
 pub struct UnitQuaternion<T = f64> {
     w: T,
@@ -650,21 +649,6 @@ impl<T: Real> TryFrom<[T; 4]> for UnitQuaternion<T> {
     /// Interprets the array as `[w, x, y, z]` (scalar first); see also `from_xyzw`.
     fn try_from(a: [T; 4]) -> Result<Self> {
         Self::from_wxyz(a)
-    }
-}
-
-#[cfg(feature = "serde")]
-impl<'de, T: Real + serde::Deserialize<'de>> serde::Deserialize<'de> for UnitQuaternion<T> {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> core::result::Result<Self, D::Error> {
-        #[derive(serde::Deserialize)]
-        struct Raw<T> {
-            w: T,
-            x: T,
-            y: T,
-            z: T,
-        }
-        let r = Raw::<T>::deserialize(d)?;
-        Self::new_normalize(r.w, r.x, r.y, r.z).map_err(serde::de::Error::custom)
     }
 }
 

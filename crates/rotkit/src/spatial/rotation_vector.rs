@@ -16,7 +16,6 @@ use crate::{AxisAngle, Error, Real, Result, UnitQuaternion, UnitVector3, Vector3
 /// # Ok::<(), rotkit::Error>(())
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[repr(transparent)]
 pub struct RotationVector<T = f64>(Vector3<T>);
 
@@ -246,12 +245,5 @@ impl<T: Real> TryFrom<Vector3<T>> for RotationVector<T> {
 impl<T: Real> From<RotationVector<T>> for Vector3<T> {
     fn from(v: RotationVector<T>) -> Self {
         v.0
-    }
-}
-
-#[cfg(feature = "serde")]
-impl<'de, T: Real + serde::Deserialize<'de>> serde::Deserialize<'de> for RotationVector<T> {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> core::result::Result<Self, D::Error> {
-        Self::new(Vector3::<T>::deserialize(d)?).map_err(serde::de::Error::custom)
     }
 }
