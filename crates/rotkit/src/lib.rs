@@ -60,6 +60,27 @@
 //! # Ok::<(), rotkit::Error>(())
 //! ```
 //!
+//! ## Serde
+//! With the `serde` feature every type reads and writes the shapes of `docs/SERDE.md`: matrices
+//! by rows (`[[1,0,0],[0,0,-1],[0,1,0]]`), quaternions `{"w":..,"x":..,"y":..,"z":..}`, Euler
+//! conventions as scipy spells them (`"ZYZ"` intrinsic, `"zyz"` extrinsic), Euler angles
+//! `{"convention":"ZYZ","angles":[a,b,c]}`, `Displacement2` as its homogeneous matrix by rows.
+//! What rotkit writes it reads back bit for bit (serde_json needs its `float_roundtrip`
+//! feature). Reading checks the data: a value within 16 eps of unit length or orthonormal is kept
+//! as it is, one within the constructors' default tolerance is normalised or projected, anything
+//! else is an error with the library's message.
+//!
+//! ```
+//! # #[cfg(feature = "serde")] {
+//! use rotkit::{RotationMatrix, UnitQuaternion, Vector3};
+//! let r: RotationMatrix = serde_json::from_str("[[1,0,0],[0,0,-1],[0,1,0]]").unwrap();
+//! assert_eq!(r * Vector3::Y, Vector3::Z);
+//! assert_eq!(serde_json::to_string(&r).unwrap(), "[[1.0,0.0,0.0],[0.0,0.0,-1.0],[0.0,1.0,0.0]]");
+//! let err = serde_json::from_str::<UnitQuaternion>(r#"{"w":2,"x":0,"y":0,"z":0}"#).unwrap_err();
+//! assert!(err.to_string().contains("|q|^2 4 is outside"));
+//! # }
+//! ```
+//!
 //! ## Features
 //! `std` (default; without it enable `libm`), `serde`, `approx`, `mint`, `nalgebra`, `glam`.
 

@@ -74,6 +74,7 @@ const EPS32: f32 = f32::EPSILON;
 // ---------------------------------------------------------------------------------------------
 #[cfg(feature = "serde")]
 mod serde_round_trips {
+    //! The shapes of docs/SERDE.md; tests/serde.rs has the 10^4-value sweeps.
     use super::*;
     use serde::{Serialize, de::DeserializeOwned};
 
@@ -87,25 +88,16 @@ mod serde_round_trips {
     fn quaternions() {
         for q in rotations() {
             let (s, back): (_, UnitQuaternion) = round_trip(&q);
-            // The components, named, in the stored sign (to the one ulp serde_json's default
-            // float parser may lose).
+            // The components, named, in the stored sign, and read back bit for bit.
             let v: serde_json::Value = serde_json::from_str(&s).unwrap();
             for (k, c) in ["w", "x", "y", "z"].iter().zip(q.to_wxyz()) {
                 let got = v[k].as_f64().unwrap_or_else(|| panic!("{s} lacks {k}"));
-                assert!(
-                    (got - c).abs() <= c.abs() * EPS,
-                    "{s}: {k} = {got}, stored {c}"
-                );
+                assert_eq!(got.to_bits(), c.to_bits(), "{s}: {k}");
             }
-            // serde_json's default float parsing may be off by one ulp; renormalising adds one.
-            let d = (0..4)
-                .map(|i| (back.to_wxyz()[i] - q.to_wxyz()[i]).abs())
-                .fold(0.0, f64::max);
-            assert!(d <= 2.0 * EPS, "{q:?} -> {s} -> {back:?}");
-            // f32 too.
+            assert_eq!(back.to_wxyz(), q.to_wxyz(), "{s}");
             let q32: UnitQuaternion<f32> = q.cast();
-            let (_, b32): (_, UnitQuaternion<f32>) = round_trip(&q32);
-            assert!(qdist(b32.cast(), q32.cast()) <= 2.0 * EPS32 as f64);
+            let (s, b32): (_, UnitQuaternion<f32>) = round_trip(&q32);
+            assert_eq!(b32.to_wxyz(), q32.to_wxyz(), "{s}");
         }
     }
 
@@ -113,35 +105,31 @@ mod serde_round_trips {
     fn matrices_and_other_representations() {
         for q in rotations() {
             let r = q.to_rotation_matrix();
-            let (_, back): (_, RotationMatrix) = round_trip(&r);
-            assert!(mdist(&back, &r) <= 4.0 * EPS, "{r:?} -> {back:?}");
+            let (s, back): (_, RotationMatrix) = round_trip(&r);
+            assert_eq!(back.to_rows(), r.to_rows(), "{s}");
+            let rows: [[f64; 3]; 3] = serde_json::from_str(&s).unwrap();
+            assert_eq!(rows, r.to_rows(), "{s}");
 
             let aa = AxisAngle::from_quaternion(q);
             let (s, back): (_, AxisAngle) = round_trip(&aa);
-            assert!((back.angle() - aa.angle()).abs() <= 2.0 * EPS, "{s}");
-            assert_eq!(back.axis().is_some(), aa.axis().is_some(), "{s}");
-            if let (Some(a), Some(b)) = (aa.axis(), back.axis()) {
-                assert!(
-                    (a.into_inner() - b.into_inner()).max_abs() <= 2.0 * EPS,
-                    "{s}"
-                );
-            }
+            assert_eq!(back, aa, "{s}");
 
             let rv = RotationVector::from_quaternion(q);
-            let (_, back): (_, RotationVector) = round_trip(&rv);
-            assert!((back.vector() - rv.vector()).max_abs() <= 2.0 * EPS * PI);
+            assert_eq!(round_trip(&rv).1, rv);
 
             let m = Mrp::from_quaternion(q);
-            let (_, back): (_, Mrp) = round_trip(&m);
-            assert!((back.vector() - m.vector()).max_abs() <= 2.0 * EPS);
+            assert_eq!(round_trip(&m).1, m);
         }
         let v = Vector3::new(1.5, -2.25, 1e-300);
         assert_eq!(round_trip(&v).1, v);
         let n = UnitVector3::new(0.0, 0.6, 0.8).unwrap();
-        let (_, back): (_, UnitVector3) = round_trip(&n);
-        assert!((back.into_inner() - n.into_inner()).max_abs() <= 2.0 * EPS);
+        assert_eq!(round_trip(&n).1, n);
         let m = Matrix3::from_rows([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0], [7.0, 8.0, 10.0]]);
-        assert_eq!(round_trip(&m).1, m);
+        let (s, back) = round_trip(&m);
+        assert_eq!(
+            (back, s.as_str()),
+            (m, "[[1.0,2.0,3.0],[4.0,5.0,6.0],[7.0,8.0,10.0]]")
+        );
         let w = AngularVelocity::new(Vector3::new(0.0, 0.5, -2.0));
         assert_eq!(round_trip(&w).1, w);
         let id = AxisAngle::<f64>::identity();
@@ -150,9 +138,16 @@ mod serde_round_trips {
     }
 
     #[test]
-    fn non_unit_quaternions_are_normalised() {
-        let q: UnitQuaternion = serde_json::from_str(r#"{"w":0,"x":0,"y":3,"z":4}"#).unwrap();
-        assert_eq!(q.to_wxyz(), [0.0, 0.0, 0.6, 0.8]);
+    fn nearly_unit_quaternions_are_normalised_and_others_refused() {
+        // Within the default tolerance (1e-6 on |q|^2 - 1): normalised, as `from_wxyz` does.
+        let q: UnitQuaternion =
+            serde_json::from_str(r#"{"w":0,"x":0,"y":0.6,"z":0.8000001}"#).unwrap();
+        let [w, x, y, z] = q.to_wxyz();
+        assert!((w * w + x * x + y * y + z * z - 1.0).abs() <= 2.0 * EPS);
+        // Beyond it: refused, where `from_wxyz` would normalise (data must say what they mean).
+        let e = serde_json::from_str::<UnitQuaternion>(r#"{"w":0,"x":0,"y":3,"z":4}"#);
+        let msg = e.unwrap_err().to_string();
+        assert!(msg.contains("|q|^2 25 is outside"), "{msg}");
     }
 
     #[test]
@@ -168,26 +163,21 @@ mod serde_round_trips {
             serde_json::from_str::<UnitQuaternion<f32>>(r#"{"w":0,"x":0,"y":0,"z":0}"#).is_err()
         );
 
-        let cols = |c: [[f64; 3]; 3]| {
-            format!(
-                r#"{{"cols":[{{"x":{},"y":{},"z":{}}},{{"x":{},"y":{},"z":{}}},{{"x":{},"y":{},"z":{}}}]}}"#,
-                c[0][0], c[0][1], c[0][2], c[1][0], c[1][1], c[1][2], c[2][0], c[2][1], c[2][2]
-            )
-        };
+        let rows = |r: [[f64; 3]; 3]| serde_json::to_string(&r).unwrap();
         // The format is the one serialisation produces.
         let id = serde_json::to_string(&RotationMatrix::<f64>::identity()).unwrap();
         let parsed: RotationMatrix = serde_json::from_str(&id).unwrap();
         assert_eq!(parsed, RotationMatrix::identity());
         let ok: RotationMatrix =
-            serde_json::from_str(&cols([[0.0, 1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]))
+            serde_json::from_str(&rows([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]))
                 .unwrap();
-        assert!((ok * Vector3::X - Vector3::Y).norm() <= EPS);
-        let reflection = cols([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]);
+        assert_eq!(ok * Vector3::X, Vector3::Y);
+        let reflection = rows([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]);
         let msg = serde_json::from_str::<RotationMatrix>(&reflection)
             .unwrap_err()
             .to_string();
         assert!(msg.contains("reflection"), "{msg}");
-        let sheared = cols([[1.0, 0.0, 0.0], [0.1, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+        let sheared = rows([[1.0, 0.0, 0.0], [0.1, 1.0, 0.0], [0.0, 0.0, 1.0]]);
         let msg = serde_json::from_str::<RotationMatrix>(&sheared)
             .unwrap_err()
             .to_string();
@@ -195,7 +185,7 @@ mod serde_round_trips {
             msg.contains("not a rotation") && msg.contains("columns 1 and 2"),
             "{msg}"
         );
-        let singular = cols([[0.0; 3]; 3]);
+        let singular = rows([[0.0; 3]; 3]);
         assert!(serde_json::from_str::<RotationMatrix>(&singular).is_err());
 
         let msg = serde_json::from_str::<UnitVector3>(r#"{"x":0,"y":0,"z":0}"#)
