@@ -138,6 +138,11 @@ fn quaternions_round_trip_bit_for_bit() {
         same(q, wxyz);
         let q32: UnitQuaternion<f32> = q.cast();
         same(q32, wxyz);
+        // f32 subnormal components.
+        let sub = f32::from_bits(rng.random_range(1..1u32 << 23));
+        let mut c = [1.0f32, sub, -sub, 0.0];
+        c.rotate_right(i % 4);
+        same(UnitQuaternion::from_wxyz_unchecked(c), wxyz);
     }
 }
 
@@ -323,6 +328,8 @@ fn planar_types_round_trip_bit_for_bit() {
         same(r, cs);
         same(r.then(Rotation2::from_angle(sym(&mut rng))), cs);
         same(Rotation2::<f32>::from_angle(t as f32), cs32);
+        let sub = f64::from_bits(rng.random_range(1..1u64 << 52));
+        same(Rotation2::from_cos_sin_unchecked(-1.0, sub), cs);
         let v = vector(&mut rng, i);
         let p = Vector2::new(v.x, v.y);
         same(p, |p| vec![p.x, p.y]);
