@@ -132,7 +132,8 @@ pub fn differentiate<T: Real>(
 
 /// The displacement reached from `start` by moving with the constant twist `xi` for
 /// `duration`: `exp(duration xi) start` (space twist) or `start exp(duration xi)` (body
-/// twist). Exact: the exponential is the closed form, not a numerical integration. Where
+/// twist), its rotation [renormalised](Displacement2::renormalize) so that chains of steps stay
+/// unit. Exact: the exponential is the closed form, not a numerical integration. Where
 /// `duration xi` overflows the translation is still formed (it is at most `2 |v| / |omega|`);
 /// an angle `omega duration` beyond the largest number is taken as that number.
 ///
@@ -154,10 +155,13 @@ pub fn integrate<T: Real>(
     frame: VelocityFrame,
 ) -> Displacement2<T> {
     let step = exp_product(xi, duration);
-    match frame {
+    let d = match frame {
         VelocityFrame::Space => step * start,
         VelocityFrame::Body => start * step,
-    }
+    };
+    // Each product adds about an eps of drift to the rotation's length; renormalised (a Newton
+    // step, only where the drift shows) so that chains of steps stay unit.
+    d.renormalize()
 }
 
 // exp(duration xi), also where duration xi overflows: with theta = omega duration the

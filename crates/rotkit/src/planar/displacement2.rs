@@ -160,6 +160,32 @@ impl<T: Real> Displacement2<T> {
         Self::new(Rotation2::from_angle(theta), Vector2::new(dx, dy))
     }
 
+    #[doc(alias = "normalize")]
+    /// The same displacement with its rotation brought back to unit length
+    /// ([`Rotation2::renormalize`]), for one that drifted through many unchecked products; the
+    /// translation is kept. A rotation already within rounding of unit is left unchanged.
+    ///
+    /// ```
+    /// use rotkit::{Displacement2, Twist2};
+    /// let step = Displacement2::exp(Twist2::new(0.01_f32, 0.0, 1e-3));
+    /// let mut d = Displacement2::identity();
+    /// for _ in 0..100_000 {
+    ///     d = d * step; // unchecked products: the rotation's length drifts
+    /// }
+    /// let r = d.renormalize().rotation();
+    /// let n2 = f64::from(r.cos()).powi(2) + f64::from(r.sin()).powi(2);
+    /// assert!((n2 - 1.0).abs() <= 4.0 * f64::from(f32::EPSILON));
+    /// assert_eq!(d.renormalize().translation(), d.translation());
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn renormalize(self) -> Self {
+        Self {
+            rotation: self.rotation.renormalize(),
+            translation: self.translation,
+        }
+    }
+
     /// `[dx, dy, theta]` with `theta` in `(-pi, pi]`: the translation and the angle.
     ///
     /// ```

@@ -144,6 +144,47 @@ impl<T: Real> Rotation2<T> {
         Self { cos, sin }
     }
 
+    #[doc(alias = "normalize")]
+    /// The same rotation brought back to unit length, for a unit complex number that drifted
+    /// through many unchecked operations: afterwards `|cos^2 + sin^2 - 1|` is at most 4 eps. A
+    /// value already within rounding of unit (`cos^2 + sin^2` computed within 2 eps of 1) is
+    /// returned unchanged, bit for bit.
+    ///
+    /// With `cos^2 + sin^2 = 1 + d`: for `d^2 <= eps` one Newton step for `1 / sqrt(1 + d)`
+    /// from 1, `(1 - d / 2)` (Newton's iteration `y <- y (3 - s y^2) / 2` for `y = 1 / sqrt(s)`,
+    /// error `3 d^2 / 8`, below rounding there); further off, the division by the length (as
+    /// [`from_cos_sin`](Self::from_cos_sin)). A zero or non-finite value is returned as it is.
+    ///
+    /// ```
+    /// use rotkit::Rotation2;
+    /// let step = Rotation2::from_angle(1e-3_f32);
+    /// let mut r = Rotation2::identity();
+    /// for _ in 0..100_000 {
+    ///     r = r * step; // unchecked products: the length drifts
+    /// }
+    /// let r = r.renormalize();
+    /// let n2 = f64::from(r.cos()).powi(2) + f64::from(r.sin()).powi(2);
+    /// assert!((n2 - 1.0).abs() <= 4.0 * f64::from(f32::EPSILON));
+    /// assert_eq!(r.renormalize(), r); // a no-op once unit
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn renormalize(self) -> Self {
+        let d = (self.cos * self.cos + self.sin * self.sin) - T::ONE;
+        // The sum of squares is rounded by up to about 2 eps: within that, leave it.
+        if d.abs() <= T::TWO * T::EPSILON {
+            return self;
+        }
+        if d * d <= T::EPSILON {
+            let k = T::ONE - d * T::HALF;
+            return Self {
+                cos: self.cos * k,
+                sin: self.sin * k,
+            };
+        }
+        Self::from_cos_sin(self.cos, self.sin).unwrap_or(self)
+    }
+
     /// `cos t`, the real part.
     ///
     /// ```

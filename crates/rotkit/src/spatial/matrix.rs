@@ -350,6 +350,55 @@ impl<T: Real> RotationMatrix<T> {
         orthonormality(&self.0).0
     }
 
+    #[doc(alias = "normalize")]
+    /// The nearest rotation again, for a matrix that drifted from orthonormal through many
+    /// unchecked operations (products, `_unchecked` data): afterwards the
+    /// [defect](Self::orthonormality_defect) is at most 4 eps. A matrix already within 4 eps is
+    /// returned unchanged, bit for bit.
+    ///
+    /// One or two Newton-Schulz steps, `X <- X (3 I - X^T X) / 2`, written `X - X E / 2` with
+    /// `E = X^T X - I` (Bjorck and Bowie, "An iterative algorithm for computing the best
+    /// estimate of an orthogonal matrix", SIAM J. Numer. Anal. 8, 1971; Higham, "Functions of
+    /// Matrices", 2008, ch. 8): each step squares the defect (`E' = -3/4 E^2 + E^3 / 4`) and
+    /// converges to the polar factor, the nearest rotation; 27 multiply-adds for `E` and 27 for
+    /// the step. A defect beyond `1/4`, or one two steps do not remove, goes to Higham's scaled
+    /// Newton iteration ([`from_matrix_nearest`](Self::from_matrix_nearest)). A matrix that is
+    /// no drifted rotation (singular, a reflection, not finite) is returned as it is.
+    ///
+    /// ```
+    /// use rotkit::{RotationMatrix, UnitQuaternion, UnitVector3};
+    /// let step = UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), 0.01_f32).to_rotation_matrix();
+    /// let mut r = RotationMatrix::identity();
+    /// for _ in 0..10_000 {
+    ///     r = r * step; // unchecked products: the columns drift
+    /// }
+    /// assert!(r.orthonormality_defect() > 4.0 * f32::EPSILON);
+    /// let r = r.renormalize();
+    /// assert!(r.orthonormality_defect() <= 4.0 * f32::EPSILON);
+    /// assert_eq!(r.renormalize(), r); // a no-op once orthonormal
+    /// ```
+    #[must_use]
+    pub fn renormalize(self) -> Self {
+        // Entries of X^T X are dot products of three, rounded by up to about 2 eps: within
+        // 4 eps the matrix is as orthonormal as it can be checked.
+        let tol = T::from_f64(4.0) * T::EPSILON;
+        let mut x = self.0;
+        for step in 0..=2 {
+            let e = x.transpose() * x - Matrix3::IDENTITY;
+            let defect = e.max_abs();
+            if defect <= tol {
+                return Self(x);
+            }
+            // Newton-Schulz converges for |E| < 1 but slowly far off: from 1e-2 two steps
+            // reach 1e-4 and 1e-8; beyond 1/4 (or after two steps) Higham's iteration.
+            if step == 2 || !(defect <= T::from_f64(0.25)) {
+                break;
+            }
+            x = x - (x * e).scale(T::HALF);
+        }
+        crate::uses::nearest::nearest_rotation(x).unwrap_or(self)
+    }
+
     /// The quaternion (Shepperd's method); see [`UnitQuaternion::from_rotation_matrix`].
     ///
     /// ```

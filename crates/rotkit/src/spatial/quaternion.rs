@@ -493,6 +493,51 @@ impl<T: Real> UnitQuaternion<T> {
             .unwrap_or(UnitQuaternion::IDENTITY)
     }
 
+    #[doc(alias = "normalize")]
+    /// The same rotation brought back to unit length, for a quaternion that drifted off the unit
+    /// sphere through many unchecked operations (products, `from_wxyz_unchecked` data):
+    /// afterwards `| |q|^2 - 1 |` is at most 4 eps. A value already within rounding of unit
+    /// (`|q|^2` computed within 2 eps of 1) is returned unchanged, bit for bit.
+    ///
+    /// With `|q|^2 = 1 + d`: for `d^2 <= eps` one Newton step for `1 / sqrt(1 + d)` from 1,
+    /// `q (1 - d / 2)` (Newton's iteration `y <- y (3 - s y^2) / 2` for `y = 1 / sqrt(s)`, whose
+    /// error `3 d^2 / 8` is below rounding there): four multiplications, no square root, no
+    /// division. Further off, the division by `|q|` (as [`new_normalize`](Self::new_normalize)).
+    /// A zero or non-finite value is no drifted rotation and is returned as it is.
+    ///
+    /// ```
+    /// use rotkit::{UnitQuaternion, UnitVector3};
+    /// let dq = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 1e-3_f32);
+    /// let mut q = UnitQuaternion::identity();
+    /// for _ in 0..100_000 {
+    ///     q = q * dq; // unchecked products: the norm drifts
+    /// }
+    /// let n2 = |q: UnitQuaternion<f32>| q.to_wxyz().iter().map(|&c| f64::from(c).powi(2)).sum::<f64>();
+    /// let r = q.renormalize();
+    /// assert!((n2(r) - 1.0).abs() <= 4.0 * f64::from(f32::EPSILON));
+    /// assert_eq!(r.renormalize().to_wxyz(), r.to_wxyz()); // a no-op once unit
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn renormalize(self) -> Self {
+        let d = self.dot(self) - T::ONE;
+        // The sum of squares is rounded by up to about 2 eps: within that the value is as
+        // unit as it can be computed, and a step would only move it by rounding.
+        if d.abs() <= T::TWO * T::EPSILON {
+            return self;
+        }
+        if d * d <= T::EPSILON {
+            let k = T::ONE - d * T::HALF;
+            return Self {
+                w: self.w * k,
+                x: self.x * k,
+                y: self.y * k,
+                z: self.z * k,
+            };
+        }
+        Self::new_normalize(self.w, self.x, self.y, self.z).unwrap_or(self)
+    }
+
     /// The rotation matrix, in the homogeneous form divided by `|q|^2`:
     /// `r11 = (w^2 + x^2) - (y^2 + z^2)`, `r12 = 2(xy - wz)`, ..., each times `1 / |q|^2`.
     ///
@@ -634,6 +679,109 @@ impl<T: Real> Neg for UnitQuaternion<T> {
     #[inline]
     fn neg(self) -> Self {
         self.negated()
+    }
+}
+
+impl<T: Real> UnitQuaternion<T> {
+    // The group operations of the exponential map (Sola, Deray, Atchuthan, "A micro Lie
+    // theory for state estimation in robotics", 2018); the Jacobians are in `uses::calculus`.
+
+    #[doc(alias("from_scaled_axis", "from_rotvec"))]
+    /// The exponential map: the rotation of the rotation vector `v` (the same as
+    /// [`crate::RotationVector::to_quaternion`]). Any finite `v` gives a unit quaternion, also
+    /// when `|v|` exceeds the largest finite number (components near `T::MAX`): only the half
+    /// angle `|v / 2|` is formed then (at such lengths one rounding of `v` is many turns, so the
+    /// angle is that of the rounded length, as for any `|v|` beyond about `1 / eps`).
+    ///
+    /// ```
+    /// use rotkit::{UnitQuaternion, Vector3};
+    /// let q = UnitQuaternion::exp(Vector3::new(0.0, 0.0, 0.5_f64));
+    /// assert!((q.log().z - 0.5).abs() < 1e-16);
+    /// let m = f64::MAX;
+    /// let w = UnitQuaternion::exp(Vector3::new(m, m, m)).to_wxyz();
+    /// assert!(w.iter().all(|c| c.is_finite()));
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn exp(v: Vector3<T>) -> Self {
+        // |v| <= sqrt(3) max|v_i| < 2 max|v_i|: below MAX / 2 the length is finite.
+        if v.max_abs() < T::MAX * T::HALF {
+            return crate::RotationVector::new_unchecked(v).to_quaternion();
+        }
+        Self::exp_beyond_max(v)
+    }
+
+    // exp for a vector whose length may overflow: |v / 2| <= (sqrt 3 / 2) T::MAX is finite
+    // (halving is exact at these magnitudes), q = (cos h, sin h (v / 2) / h).
+    #[cold]
+    fn exp_beyond_max(v: Vector3<T>) -> Self {
+        let u = v * T::HALF;
+        let h = u.norm();
+        let (s, c) = h.sin_cos();
+        let k = s / h;
+        Self::from_wxyz_unchecked([c, u.x * k, u.y * k, u.z * k])
+    }
+
+    #[doc(alias("scaled_axis", "to_scaled_axis", "as_rotvec"))]
+    /// The logarithm: the rotation vector, `|v| <= pi` (the same as
+    /// [`crate::RotationVector::from_quaternion`]).
+    ///
+    /// ```
+    /// let q = rotkit::UnitQuaternion::<f64>::identity();
+    /// assert_eq!(q.log(), rotkit::Vector3::ZERO);
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn log(self) -> Vector3<T> {
+        crate::RotationVector::from_quaternion(self).vector()
+    }
+
+    /// `self * exp(v)`: a step `v` in the body frame (Sola et al.'s right plus, `R (+) v`),
+    /// [renormalised](Self::renormalize) so that a chain of steps stays unit.
+    ///
+    /// ```
+    /// use rotkit::{UnitQuaternion, Vector3};
+    /// let a: UnitQuaternion = UnitQuaternion::from_wxyz([0.9, 0.1, -0.3, 0.2])?;
+    /// let v = Vector3::new(0.01, 0.02, -0.03);
+    /// assert!((a.boxplus(v).boxminus(a) - v).norm() < 1e-15);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn boxplus(self, v: Vector3<T>) -> Self {
+        // Renormalised (one Newton step at most): chains of steps stay unit.
+        (self * Self::exp(v)).renormalize()
+    }
+
+    /// `log(other^-1 self)`: the body-frame step from `other` to `self` (`self (-) other`), so
+    /// that `other.boxplus(self.boxminus(other)) == self`.
+    ///
+    /// ```
+    /// use rotkit::{UnitQuaternion, UnitVector3};
+    /// let a: UnitQuaternion = UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), 0.2);
+    /// let b = UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), 0.5);
+    /// assert!((b.boxminus(a).x - 0.3).abs() < 1e-16);
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn boxminus(self, other: Self) -> Vector3<T> {
+        (other.inverse() * self).log()
+    }
+
+    /// The adjoint of the rotation group, `Ad(R) = R`: it maps body-frame tangent vectors to
+    /// space-frame ones, `R exp(v) = exp(Ad(R) v) R`.
+    ///
+    /// ```
+    /// use rotkit::{UnitQuaternion, UnitVector3, Vector3};
+    /// let r: UnitQuaternion = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 1.0);
+    /// let v = Vector3::new(0.1, 0.0, 0.0);
+    /// let lhs = r * UnitQuaternion::exp(v);
+    /// let rhs = UnitQuaternion::exp(r.adjoint() * v) * r;
+    /// assert!(lhs.angle_to(rhs) < 1e-16);
+    /// ```
+    #[must_use]
+    pub fn adjoint(self) -> crate::Matrix3<T> {
+        self.to_rotation_matrix().matrix()
     }
 }
 

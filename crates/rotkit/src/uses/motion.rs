@@ -186,8 +186,9 @@ pub(crate) fn scaled_offsets<T: Real>(ts: &[T], t0: T) -> (Vec<T>, T, T) {
 }
 
 /// Integrates a constant angular velocity over `dt` exactly: `q exp(w dt)` (body frame) or
-/// `exp(w dt) q` (space frame). For long chains of steps, renormalise now and then (as
-/// [`integrate_magnus`] does at every step). Any finite `w` and `dt` give a unit quaternion:
+/// `exp(w dt) q` (space frame), [renormalised](UnitQuaternion::renormalize), so that a chain of
+/// steps stays unit (within 4 eps after any number of steps). Any finite `w` and `dt` give a
+/// unit quaternion:
 /// where `|w dt|` exceeds the largest finite number (far beyond the resolution of the angle)
 /// the rotation is about the axis of `w dt` by the angle of that number.
 ///
@@ -204,10 +205,13 @@ pub fn integrate_constant<T: Real>(
     frame: VelocityFrame,
 ) -> UnitQuaternion<T> {
     let step = exp_product(w, dt);
-    match frame {
+    let q = match frame {
         VelocityFrame::Body => q * step,
         VelocityFrame::Space => step * q,
-    }
+    };
+    // A product adds about an eps of drift off the unit sphere; the renormalisation (a Newton
+    // step for 1 / |q|, only where the drift shows) keeps chains of steps unit.
+    q.renormalize()
 }
 
 // exp(w dt) for finite w and dt, also where w dt overflows. Then the angle |w| |dt| exceeds the
@@ -321,9 +325,9 @@ pub fn integrate_magnus<T: Real>(
             VelocityFrame::Body => q * UnitQuaternion::exp(w),
             VelocityFrame::Space => UnitQuaternion::exp(w) * q,
         };
-        // Renormalise so that rounding cannot accumulate off the group over many steps.
-        let c = q.to_wxyz();
-        q = UnitQuaternion::new_normalize(c[0], c[1], c[2], c[3])?;
+        // Renormalise so that rounding cannot accumulate off the group over many steps (a
+        // Newton step for 1 / |q| where the drift shows, no square root).
+        q = q.renormalize();
         out.push(q);
     }
     Ok(out)
