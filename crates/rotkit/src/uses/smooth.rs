@@ -1,6 +1,6 @@
 //! Smoothing a noisy sequence of rotations (the lecture's list of uses).
 
-use crate::{Error, Real, Result, UnitQuaternion, Vector3};
+use crate::{Error, Real, Result, UnitQuaternion, Vector3, VelocityFrame};
 use alloc::vec::Vec;
 
 /// Smooths a timed sequence of rotations with a local polynomial filter on the tangent space:
@@ -13,7 +13,8 @@ use alloc::vec::Vec;
 /// Strength: a wider window (`half_window`) averages more noise away (the error of white noise
 /// falls roughly as `1 / sqrt(2 half_window + 1)`), a higher `degree` follows faster motion with
 /// less bias. Motion that is polynomial in the tangent space up to `degree` (for example a
-/// constant angular velocity, degree 1) passes unchanged. Errors: mismatched or unsorted input
+/// constant angular velocity, degree 1) passes unchanged. The fit's angular velocity and
+/// acceleration come with [`smooth_with_rates`]. Errors: mismatched or unsorted input
 /// ([`Error::WrongLength`], [`Error::UnsortedKeyframes`]), fewer samples than
 /// `2 half_window + 1` ([`Error::TooFewSamples`], or [`Error::TooLarge`] when that number does
 /// not fit a `usize`), or `degree >= 2 half_window + 1` ([`Error::TooLarge`]).
@@ -33,6 +34,118 @@ pub fn smooth<T: Real>(
     half_window: usize,
     degree: usize,
 ) -> Result<Vec<UnitQuaternion<T>>> {
+    let mut out = Vec::with_capacity(rotations.len());
+    smooth_each(times, rotations, half_window, degree, |q, _, _| {
+        out.push(q);
+        Ok(())
+    })?;
+    Ok(out)
+}
+
+/// One sample of [`smooth_with_rates`]: the smoothed rotation and the angular velocity and
+/// acceleration of the local fit there, in the frame asked for.
+///
+/// ```
+/// use rotkit::{uses::smooth::Smoothed, UnitQuaternion, Vector3};
+/// let s: Smoothed = Smoothed {
+///     rotation: UnitQuaternion::identity(),
+///     angular_velocity: Vector3::Z,
+///     angular_acceleration: Vector3::ZERO,
+/// };
+/// assert_eq!(s.angular_velocity.z, 1.0);
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct Smoothed<T = f64> {
+    /// The smoothed rotation (the one [`smooth`] returns).
+    pub rotation: UnitQuaternion<T>,
+    /// The angular velocity of the fit, radians per unit time.
+    pub angular_velocity: Vector3<T>,
+    /// The angular acceleration of the fit, radians per unit time squared.
+    pub angular_acceleration: Vector3<T>,
+}
+
+/// [`smooth`], with the angular velocity and acceleration of the local fit at every sample: the
+/// fit is `q(t) = c exp(u(t))` about the (re-centred) estimate `c`, with `u` the polynomial in
+/// the tangent space, so the body angular velocity is `w_b = J_r(u) u'` and its derivative
+/// `w_b' = J_r(u) u'' + (d/dt J_r(u)) u'` (the right Jacobian of the exponential map; Sola,
+/// Deray, Atchuthan, "A micro Lie theory", 2018, eq. 143), at `t_i`. In the space frame
+/// `w_s = q w_b` and `w_s' = q w_b'` (the term `q' w_b = q (w_b x w_b)` is zero). The rotations
+/// are those of [`smooth`], bit for bit. The rates are the fit's, so as smooth as the
+/// rotations: noise in the samples reaches them amplified by about `1 / (window span)` (and its
+/// square for the acceleration), far less than in finite differences of the raw samples. The
+/// acceleration of a degree-1 fit has only the Jacobian's term (the polynomial's second
+/// derivative is zero): take `degree >= 2` for it.
+///
+/// Errors as [`smooth`]; also `degree` 0 ([`Error::Unsupported`]: a constant fit has no rate),
+/// and rates that overflow ([`Error::TooLarge`], sample times far closer than the motion).
+///
+/// ```
+/// use rotkit::{uses::smooth::smooth_with_rates, UnitQuaternion, Vector3, VelocityFrame};
+/// // A body turning about z at rate 0.5 t (angular acceleration 0.5).
+/// let times: Vec<f64> = (0..50).map(|i| 0.02 * i as f64).collect();
+/// let qs: Vec<UnitQuaternion> = times
+///     .iter()
+///     .map(|&t| UnitQuaternion::exp(Vector3::new(0.0, 0.0, 0.25 * t * t)))
+///     .collect();
+/// let s = smooth_with_rates(&times, &qs, 5, 2, VelocityFrame::Body)?;
+/// assert!((s[20].angular_velocity - Vector3::new(0.0, 0.0, 0.5 * times[20])).norm() < 1e-12);
+/// assert!((s[20].angular_acceleration - Vector3::new(0.0, 0.0, 0.5)).norm() < 1e-10);
+/// # Ok::<(), rotkit::Error>(())
+/// ```
+pub fn smooth_with_rates<T: Real>(
+    times: &[T],
+    rotations: &[UnitQuaternion<T>],
+    half_window: usize,
+    degree: usize,
+    frame: VelocityFrame,
+) -> Result<Vec<Smoothed<T>>> {
+    if degree == 0 {
+        return Err(Error::Unsupported {
+            what: "polynomial degree for rates",
+            value: 0.0,
+            allowed: "1 or more (a constant fit has no rate)",
+        });
+    }
+    let mut out = Vec::with_capacity(rotations.len());
+    smooth_each(times, rotations, half_window, degree, |q, u, per_time| {
+        let [u0, u1, u2] = u;
+        // Derivatives in the fit's scaled time X = (t - t_i) per_time, taken out stepwise.
+        let du = u1 * per_time;
+        let ddu = u2 * per_time * per_time * T::TWO;
+        let jr = crate::uses::calculus::right_jacobian(u0);
+        let w = jr * du;
+        let a = jr * ddu + crate::uses::calculus::right_jacobian_rate_term(u0, du);
+        let (w, a) = match frame {
+            VelocityFrame::Body => (w, a),
+            VelocityFrame::Space => (q * w, q * a),
+        };
+        if !(w.is_finite() && a.is_finite()) {
+            return Err(Error::TooLarge {
+                what: "angular rate of the fit (rad per unit time; the sample times are too close)",
+                value: f64::INFINITY,
+                limit: f64::MAX,
+            });
+        }
+        out.push(Smoothed {
+            rotation: q,
+            angular_velocity: w,
+            angular_acceleration: a,
+        });
+        Ok(())
+    })?;
+    Ok(out)
+}
+
+// The smoothing loop shared by `smooth` and `smooth_with_rates`: for every sample, calls
+// `emit(estimate, [u(0), u'(0), u''(0) / 2] in the scaled time, per_time)` with the
+// coefficients of the last pass's fit, where the scaled time is `(t - t_i) * per_time`.
+fn smooth_each<T: Real>(
+    times: &[T],
+    rotations: &[UnitQuaternion<T>],
+    half_window: usize,
+    degree: usize,
+    mut emit: impl FnMut(UnitQuaternion<T>, [Vector3<T>; 3], T) -> Result<()>,
+) -> Result<()> {
     let n = rotations.len();
     super::check_times(times, n, 0)?;
     // 2 half_window + 1 would wrap for half_window >= 2^63 (on 64 bits).
@@ -57,35 +170,48 @@ pub fn smooth<T: Real>(
             got: n,
         });
     }
-    let mut out = Vec::with_capacity(n);
     for i in 0..n {
         let start = i.saturating_sub(half_window).min(n - width);
         let mut centre = rotations[i];
+        let mut coeffs = [Vector3::ZERO; 3];
+        let mut per_time = T::ONE;
         for _pass in 0..2 {
             let inv = centre.inverse();
             let u: Vec<Vector3<T>> = (start..start + width)
                 .map(|j| (inv * rotations[j]).log())
                 .collect();
             // The value at 0 does not depend on the time unit: offsets scaled to about 1, so
-            // that none overflows (times near both ends of the range).
-            let (tau, _, _) = super::motion::scaled_offsets(&times[start..start + width], times[i]);
-            let step = fit_at_zero(&tau, &u, degree);
+            // that none overflows (times near both ends of the range); the scale is kept for
+            // the derivatives, x = (t - t_i) p / factor.
+            let (tau, p, factor) =
+                super::motion::scaled_offsets(&times[start..start + width], times[i]);
+            let (c, scale) = fit_low_coefficients(&tau, &u, degree);
+            let step = c[0];
             if !step.is_finite() {
                 return Err(Error::NotFinite {
                     what: "the local polynomial fit (sample times too unevenly spaced for the degree)",
                 });
             }
+            // The estimate moves to centre exp(u(0)); the derivatives are those of the fit about
+            // the old centre at u(0), which is the same curve.
+            coeffs = c;
+            per_time = p / factor / scale;
             centre *= UnitQuaternion::exp(step);
         }
-        out.push(centre);
+        emit(centre, coeffs, per_time)?;
     }
-    Ok(out)
+    Ok(())
 }
-
-// The least-squares polynomial of `degree` through (tau_j, u_j), evaluated at 0, for each of the
-// three components. Times are scaled to [-1, 1] and the normal equations solved by Gaussian
-// elimination with partial pivoting (at most 5 unknowns, well conditioned after scaling).
-fn fit_at_zero<T: Real>(tau: &[T], u: &[Vector3<T>], degree: usize) -> Vector3<T> {
+// The least-squares polynomial of `degree` through (tau_j, u_j), for each of the three
+// components: its coefficients of x^0, x^1, x^2 (zero above `degree`) in the scaled time
+// x = tau / scale, and that scale. Times are scaled to [-1, 1] and the normal equations solved
+// by Gauss-Jordan elimination with partial pivoting (at most 5 unknowns, well conditioned
+// after scaling).
+fn fit_low_coefficients<T: Real>(
+    tau: &[T],
+    u: &[Vector3<T>],
+    degree: usize,
+) -> ([Vector3<T>; 3], T) {
     let m = degree + 1;
     let scale = tau
         .iter()
@@ -133,10 +259,13 @@ fn fit_at_zero<T: Real>(tau: &[T], u: &[Vector3<T>], degree: usize) -> Vector3<T
             }
         }
     }
-    // The constant coefficient is the value at 0.
-    let d = a[0][0];
-    if d == T::ZERO {
-        return Vector3::ZERO;
+    // Fully reduced: row k holds the coefficient of x^k alone.
+    let mut c = [Vector3::ZERO; 3];
+    for (k, ck) in c.iter_mut().enumerate().take(m) {
+        let d = a[k][k];
+        if d != T::ZERO {
+            *ck = Vector3::new(a[k][m] / d, a[k][m + 1] / d, a[k][m + 2] / d);
+        }
     }
-    Vector3::new(a[0][m] / d, a[0][m + 1] / d, a[0][m + 2] / d)
+    (c, scale)
 }
