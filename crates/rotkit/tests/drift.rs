@@ -46,7 +46,7 @@ fn renormalize_brings_back_a_drifted_quaternion() {
     let dq = step_quaternion();
     let mut q = UnitQuaternion::<f32>::identity();
     for _ in 0..STEPS {
-        q = q * dq;
+        q *= dq;
     }
     let before = unit_defect(q);
     assert!(before > 100.0 * EPS32, "drift {before:e} too small to test");
@@ -100,7 +100,7 @@ fn renormalize_brings_back_a_drifted_matrix() {
     let step = step_quaternion().to_rotation_matrix();
     let mut r = RotationMatrix::<f32>::identity();
     for _ in 0..STEPS {
-        r = r * step;
+        r *= step;
     }
     let before = matrix_defect(r);
     assert!(before > 100.0 * EPS32, "drift {before:e} too small to test");
@@ -144,8 +144,8 @@ fn renormalize_brings_back_drifted_planar_values() {
     let dstep = Displacement2::exp(Twist2::new(0.01_f32, -0.02, 2.3e-3));
     let mut d = Displacement2::<f32>::identity();
     for _ in 0..STEPS {
-        r = r * step;
-        d = d * dstep;
+        r *= step;
+        d *= dstep;
     }
     assert!(unit_defect2(r) > 100.0 * EPS32, "{:e}", unit_defect2(r));
     assert!(unit_defect2(d.rotation()) > 100.0 * EPS32);

@@ -573,3 +573,29 @@ fn motion_in_f32() {
     );
     assert!(q.to_wxyz().iter().all(|c| c.is_finite()));
 }
+
+// Angular velocities are plain vectors in `motion` (as in nalgebra, glam and scipy);
+// `AngularVelocity`, the differential rotation, converts both ways.
+#[test]
+fn angular_velocity_and_vectors_convert_both_ways() {
+    use rotkit::AngularVelocity;
+    let times: Vec<f64> = (0..6).map(|i| 0.1 * i as f64).collect();
+    let w = Vector3::new(0.3, -0.1, 0.5);
+    let qs: Vec<UnitQuaternion> = times.iter().map(|&t| UnitQuaternion::exp(w * t)).collect();
+    let rates = angular_velocity_from_samples(&times, &qs, 4, VelocityFrame::Body).unwrap();
+    let omega: AngularVelocity = rates[2].into();
+    assert!((omega.rotation_after(0.1).angle_to(qs[1]) - 0.0).abs() < 1e-13);
+    // Back into the motion functions.
+    let back: Vector3 = omega.into();
+    assert_eq!(back, rates[2]);
+    let q = integrate_constant(
+        UnitQuaternion::identity(),
+        omega.into(),
+        0.1,
+        VelocityFrame::Body,
+    );
+    assert!(q.angle_to(qs[1]) < 1e-13);
+    let dq = quaternion_rate(q, AngularVelocity::new(w).into(), VelocityFrame::Space);
+    let w_back: AngularVelocity = angular_velocity_from_rate(q, dq, VelocityFrame::Space).into();
+    assert!((w_back.vector() - w).norm() < 1e-15);
+}

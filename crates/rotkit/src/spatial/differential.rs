@@ -100,3 +100,11 @@ impl<T: Real> From<Vector3<T>> for AngularVelocity<T> {
         Self(v)
     }
 }
+
+impl<T: Real> From<AngularVelocity<T>> for Vector3<T> {
+    /// The vector `n * speed` (as [`AngularVelocity::vector`]): the form the motion functions
+    /// take and return.
+    fn from(w: AngularVelocity<T>) -> Self {
+        w.0
+    }
+}

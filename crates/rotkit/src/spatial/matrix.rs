@@ -391,7 +391,7 @@ impl<T: Real> RotationMatrix<T> {
             }
             // Newton-Schulz converges for |E| < 1 but slowly far off: from 1e-2 two steps
             // reach 1e-4 and 1e-8; beyond 1/4 (or after two steps) Higham's iteration.
-            if step == 2 || !(defect <= T::from_f64(0.25)) {
+            if step == 2 || !defect.is_finite() || defect > T::from_f64(0.25) {
                 break;
             }
             x = x - (x * e).scale(T::HALF);

@@ -1,6 +1,9 @@
-//! Differentiating on the rotation group: the right and left Jacobians of the exponential map
-//! and their inverses (Sola, Deray, Atchuthan, "A micro Lie theory for state estimation in
-//! robotics", 2018, eqs. 143-146).
+//! Calculus on the rotation group: the right and left Jacobians of the exponential map and
+//! their inverses (Sola, Deray, Atchuthan, "A micro Lie theory for state estimation in
+//! robotics", 2018, eqs. 143-146), and their coefficients. The group operations they go with
+//! (`exp`, `log`, `boxplus`, `boxminus`, `adjoint`) are methods of
+//! [`UnitQuaternion`](crate::UnitQuaternion); differentiating and integrating sampled motion
+//! is in [`motion`](super::motion).
 //!
 //! With `V = hat(v)` and `t = |v|`:
 //! `J_r(v) = I - a(t) V + b(t) V^2`, `J_r(v)^-1 = I + V / 2 + g(t) V^2`, `J_l(v) = J_r(-v)`, with

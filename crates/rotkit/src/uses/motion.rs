@@ -1,6 +1,27 @@
 //! Differentiating and integrating rotational motion (the lecture: "differential rotations are
 //! vectors"): angular velocity from sampled rotations, quaternion rates, and integration of
-//! angular velocity by the exact exponential or a fourth-order Magnus method.
+//! angular velocity by the exact exponential or a fourth-order Magnus method. The Jacobians of
+//! the exponential map these rest on are in [`calculus`](super::calculus); smoothed rates in
+//! [`smooth`](super::smooth::smooth_with_rates).
+//!
+//! Angular velocities here are plain [`Vector3`]s, radians per unit time, in the frame a
+//! [`VelocityFrame`] names: they add, scale and feed the exponential as vectors, as in nalgebra
+//! (`from_scaled_axis(w * dt)`), glam and scipy (`from_rotvec(w * dt)`). [`AngularVelocity`]
+//! is the lecture's differential rotation around such a vector (point velocities `w x x`, the
+//! first-order matrix `I + dt N`); it converts both ways with `From`/`Into`:
+//!
+//! ```
+//! use rotkit::{uses::motion::angular_velocity_from_samples, AngularVelocity, UnitQuaternion, Vector3, VelocityFrame};
+//! let times = [0.0, 0.1, 0.2];
+//! let qs = times.map(|t| UnitQuaternion::exp(Vector3::new(0.0, 0.0, 2.0 * t)));
+//! let w: AngularVelocity = angular_velocity_from_samples(&times, &qs, 2, VelocityFrame::Body)?[1].into();
+//! assert!((w.point_velocity(Vector3::X) - Vector3::new(0.0, 2.0, 0.0)).norm() < 1e-14);
+//! let v: Vector3 = w.into();
+//! assert!((v.z - 2.0).abs() < 1e-14);
+//! # Ok::<(), rotkit::Error>(())
+//! ```
+//!
+//! [`AngularVelocity`]: crate::AngularVelocity
 
 use crate::spatial::euler::VelocityFrame;
 use crate::{Error, Real, Result, UnitQuaternion, Vector3};
