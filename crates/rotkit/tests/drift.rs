@@ -180,7 +180,10 @@ fn integrate_constant_stays_unit_over_a_million_f32_steps() {
             q = integrate_constant(q, w, 0.01, frame);
             worst = worst.max(unit_defect(q));
         }
-        println!("integrate_constant {frame:?}: worst {:.2} f32 eps", worst / EPS32);
+        println!(
+            "integrate_constant {frame:?}: worst {:.2} f32 eps",
+            worst / EPS32
+        );
         assert!(worst <= 4.0 * EPS32, "{frame:?}: {:.2} eps", worst / EPS32);
     }
 }
@@ -212,7 +215,10 @@ fn integrate_magnus_stays_unit_over_a_million_f32_steps() {
         let qs = integrate_magnus(UnitQuaternion::identity(), &times, &rates, frame)
             .expect("valid input");
         let worst = qs.iter().map(|&q| unit_defect(q)).fold(0.0, f64::max);
-        println!("integrate_magnus {frame:?}: worst {:.2} f32 eps", worst / EPS32);
+        println!(
+            "integrate_magnus {frame:?}: worst {:.2} f32 eps",
+            worst / EPS32
+        );
         assert!(worst <= 4.0 * EPS32, "{frame:?}: {:.2} eps", worst / EPS32);
     }
 }
@@ -227,7 +233,10 @@ fn planar_integration_stays_unit_over_a_million_f32_steps() {
             d = integrate(d, xi, 0.01, frame);
             worst = worst.max(unit_defect2(d.rotation()));
         }
-        println!("planar integrate {frame:?}: worst {:.2} f32 eps", worst / EPS32);
+        println!(
+            "planar integrate {frame:?}: worst {:.2} f32 eps",
+            worst / EPS32
+        );
         assert!(worst <= 4.0 * EPS32, "{frame:?}: {:.2} eps", worst / EPS32);
         let steps = vec![(0.01_f32, xi); STEPS];
         let end = integrate_steps(Displacement2::identity(), &steps, frame).expect("valid");

@@ -209,9 +209,9 @@ pub(crate) fn scaled_offsets<T: Real>(ts: &[T], t0: T) -> (Vec<T>, T, T) {
 /// Integrates a constant angular velocity over `dt` exactly: `q exp(w dt)` (body frame) or
 /// `exp(w dt) q` (space frame), [renormalised](UnitQuaternion::renormalize), so that a chain of
 /// steps stays unit (within 4 eps after any number of steps). Any finite `w` and `dt` give a
-/// unit quaternion:
-/// where `|w dt|` exceeds the largest finite number (far beyond the resolution of the angle)
-/// the rotation is about the axis of `w dt` by the angle of that number.
+/// unit quaternion: where `|w dt|` exceeds the largest finite number (far beyond the
+/// resolution of the angle) the rotation is about the axis of `w dt` by the angle of that
+/// number.
 ///
 /// ```
 /// use rotkit::{uses::motion::integrate_constant, UnitQuaternion, Vector3, VelocityFrame};
