@@ -1,6 +1,9 @@
-//! Differentiating on the rotation group: the right and left Jacobians of the exponential map
-//! and their inverses (Sola, Deray, Atchuthan, "A micro Lie theory for state estimation in
-//! robotics", 2018, eqs. 143-146).
+//! Calculus on the rotation group: the right and left Jacobians of the exponential map and
+//! their inverses (Sola, Deray, Atchuthan, "A micro Lie theory for state estimation in
+//! robotics", 2018, eqs. 143-146), and their coefficients. The group operations they go with
+//! (`exp`, `log`, `boxplus`, `boxminus`, `adjoint`) are methods of
+//! [`UnitQuaternion`](crate::UnitQuaternion); differentiating and integrating sampled motion
+//! is in [`motion`](super::motion).
 //!
 //! With `V = hat(v)` and `t = |v|`:
 //! `J_r(v) = I - a(t) V + b(t) V^2`, `J_r(v)^-1 = I + V / 2 + g(t) V^2`, `J_l(v) = J_r(-v)`, with
@@ -333,102 +336,4 @@ pub fn right_jacobian_inverse<T: Real>(v: Vector3<T>) -> Matrix3<T> {
 #[inline]
 pub fn left_jacobian_inverse<T: Real>(v: Vector3<T>) -> Matrix3<T> {
     right_jacobian_inverse(-v)
-}
-
-impl<T: Real> crate::UnitQuaternion<T> {
-    #[doc(alias("from_scaled_axis", "from_rotvec"))]
-    /// The exponential map: the rotation of the rotation vector `v` (the same as
-    /// [`crate::RotationVector::to_quaternion`]). Any finite `v` gives a unit quaternion, also
-    /// when `|v|` exceeds the largest finite number (components near `T::MAX`): only the half
-    /// angle `|v / 2|` is formed then (at such lengths one rounding of `v` is many turns, so the
-    /// angle is that of the rounded length, as for any `|v|` beyond about `1 / eps`).
-    ///
-    /// ```
-    /// use rotkit::{UnitQuaternion, Vector3};
-    /// let q = UnitQuaternion::exp(Vector3::new(0.0, 0.0, 0.5_f64));
-    /// assert!((q.log().z - 0.5).abs() < 1e-16);
-    /// let m = f64::MAX;
-    /// let w = UnitQuaternion::exp(Vector3::new(m, m, m)).to_wxyz();
-    /// assert!(w.iter().all(|c| c.is_finite()));
-    /// ```
-    #[must_use]
-    #[inline]
-    pub fn exp(v: Vector3<T>) -> Self {
-        // |v| <= sqrt(3) max|v_i| < 2 max|v_i|: below MAX / 2 the length is finite.
-        if v.max_abs() < T::MAX * T::HALF {
-            return crate::RotationVector::new_unchecked(v).to_quaternion();
-        }
-        Self::exp_beyond_max(v)
-    }
-
-    // exp for a vector whose length may overflow: |v / 2| <= (sqrt 3 / 2) T::MAX is finite
-    // (halving is exact at these magnitudes), q = (cos h, sin h (v / 2) / h).
-    #[cold]
-    fn exp_beyond_max(v: Vector3<T>) -> Self {
-        let u = v * T::HALF;
-        let h = u.norm();
-        let (s, c) = h.sin_cos();
-        let k = s / h;
-        Self::from_wxyz_unchecked([c, u.x * k, u.y * k, u.z * k])
-    }
-
-    #[doc(alias("scaled_axis", "to_scaled_axis", "as_rotvec"))]
-    /// The logarithm: the rotation vector, `|v| <= pi` (the same as
-    /// [`crate::RotationVector::from_quaternion`]).
-    ///
-    /// ```
-    /// let q = rotkit::UnitQuaternion::<f64>::identity();
-    /// assert_eq!(q.log(), rotkit::Vector3::ZERO);
-    /// ```
-    #[must_use]
-    #[inline]
-    pub fn log(self) -> Vector3<T> {
-        crate::RotationVector::from_quaternion(self).vector()
-    }
-
-    /// `self * exp(v)`: a step `v` in the body frame (Sola et al.'s right plus, `R (+) v`).
-    ///
-    /// ```
-    /// use rotkit::{UnitQuaternion, Vector3};
-    /// let a: UnitQuaternion = UnitQuaternion::from_wxyz([0.9, 0.1, -0.3, 0.2])?;
-    /// let v = Vector3::new(0.01, 0.02, -0.03);
-    /// assert!((a.boxplus(v).boxminus(a) - v).norm() < 1e-15);
-    /// # Ok::<(), rotkit::Error>(())
-    /// ```
-    #[must_use]
-    #[inline]
-    pub fn boxplus(self, v: Vector3<T>) -> Self {
-        self * Self::exp(v)
-    }
-
-    /// `log(other^-1 self)`: the body-frame step from `other` to `self` (`self (-) other`), so
-    /// that `other.boxplus(self.boxminus(other)) == self`.
-    ///
-    /// ```
-    /// use rotkit::{UnitQuaternion, UnitVector3};
-    /// let a: UnitQuaternion = UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), 0.2);
-    /// let b = UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), 0.5);
-    /// assert!((b.boxminus(a).x - 0.3).abs() < 1e-16);
-    /// ```
-    #[must_use]
-    #[inline]
-    pub fn boxminus(self, other: Self) -> Vector3<T> {
-        (other.inverse() * self).log()
-    }
-
-    /// The adjoint of the rotation group, `Ad(R) = R`: it maps body-frame tangent vectors to
-    /// space-frame ones, `R exp(v) = exp(Ad(R) v) R`.
-    ///
-    /// ```
-    /// use rotkit::{UnitQuaternion, UnitVector3, Vector3};
-    /// let r: UnitQuaternion = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 1.0);
-    /// let v = Vector3::new(0.1, 0.0, 0.0);
-    /// let lhs = r * UnitQuaternion::exp(v);
-    /// let rhs = UnitQuaternion::exp(r.adjoint() * v) * r;
-    /// assert!(lhs.angle_to(rhs) < 1e-16);
-    /// ```
-    #[must_use]
-    pub fn adjoint(self) -> Matrix3<T> {
-        self.to_rotation_matrix().matrix()
-    }
 }

@@ -1,6 +1,27 @@
 //! Differentiating and integrating rotational motion (the lecture: "differential rotations are
 //! vectors"): angular velocity from sampled rotations, quaternion rates, and integration of
-//! angular velocity by the exact exponential or a fourth-order Magnus method.
+//! angular velocity by the exact exponential or a fourth-order Magnus method. The Jacobians of
+//! the exponential map these rest on are in [`calculus`](super::calculus); smoothed rates in
+//! [`smooth`](super::smooth::smooth_with_rates).
+//!
+//! Angular velocities here are plain [`Vector3`]s, radians per unit time, in the frame a
+//! [`VelocityFrame`] names: they add, scale and feed the exponential as vectors, as in nalgebra
+//! (`from_scaled_axis(w * dt)`), glam and scipy (`from_rotvec(w * dt)`). [`AngularVelocity`]
+//! is the lecture's differential rotation around such a vector (point velocities `w x x`, the
+//! first-order matrix `I + dt N`); it converts both ways with `From`/`Into`:
+//!
+//! ```
+//! use rotkit::{uses::motion::angular_velocity_from_samples, AngularVelocity, UnitQuaternion, Vector3, VelocityFrame};
+//! let times = [0.0, 0.1, 0.2];
+//! let qs = times.map(|t| UnitQuaternion::exp(Vector3::new(0.0, 0.0, 2.0 * t)));
+//! let w: AngularVelocity = angular_velocity_from_samples(&times, &qs, 2, VelocityFrame::Body)?[1].into();
+//! assert!((w.point_velocity(Vector3::X) - Vector3::new(0.0, 2.0, 0.0)).norm() < 1e-14);
+//! let v: Vector3 = w.into();
+//! assert!((v.z - 2.0).abs() < 1e-14);
+//! # Ok::<(), rotkit::Error>(())
+//! ```
+//!
+//! [`AngularVelocity`]: crate::AngularVelocity
 
 use crate::spatial::euler::VelocityFrame;
 use crate::{Error, Real, Result, UnitQuaternion, Vector3};
@@ -186,10 +207,11 @@ pub(crate) fn scaled_offsets<T: Real>(ts: &[T], t0: T) -> (Vec<T>, T, T) {
 }
 
 /// Integrates a constant angular velocity over `dt` exactly: `q exp(w dt)` (body frame) or
-/// `exp(w dt) q` (space frame). For long chains of steps, renormalise now and then (as
-/// [`integrate_magnus`] does at every step). Any finite `w` and `dt` give a unit quaternion:
-/// where `|w dt|` exceeds the largest finite number (far beyond the resolution of the angle)
-/// the rotation is about the axis of `w dt` by the angle of that number.
+/// `exp(w dt) q` (space frame), [renormalised](UnitQuaternion::renormalize), so that a chain of
+/// steps stays unit (within 4 eps after any number of steps). Any finite `w` and `dt` give a
+/// unit quaternion: where `|w dt|` exceeds the largest finite number (far beyond the
+/// resolution of the angle) the rotation is about the axis of `w dt` by the angle of that
+/// number.
 ///
 /// ```
 /// use rotkit::{uses::motion::integrate_constant, UnitQuaternion, Vector3, VelocityFrame};
@@ -204,10 +226,13 @@ pub fn integrate_constant<T: Real>(
     frame: VelocityFrame,
 ) -> UnitQuaternion<T> {
     let step = exp_product(w, dt);
-    match frame {
+    let q = match frame {
         VelocityFrame::Body => q * step,
         VelocityFrame::Space => step * q,
-    }
+    };
+    // A product adds about an eps of drift off the unit sphere; the renormalisation (a Newton
+    // step for 1 / |q|, only where the drift shows) keeps chains of steps unit.
+    q.renormalize()
 }
 
 // exp(w dt) for finite w and dt, also where w dt overflows. Then the angle |w| |dt| exceeds the
@@ -321,9 +346,9 @@ pub fn integrate_magnus<T: Real>(
             VelocityFrame::Body => q * UnitQuaternion::exp(w),
             VelocityFrame::Space => UnitQuaternion::exp(w) * q,
         };
-        // Renormalise so that rounding cannot accumulate off the group over many steps.
-        let c = q.to_wxyz();
-        q = UnitQuaternion::new_normalize(c[0], c[1], c[2], c[3])?;
+        // Renormalise so that rounding cannot accumulate off the group over many steps (a
+        // Newton step for 1 / |q| where the drift shows, no square root).
+        q = q.renormalize();
         out.push(q);
     }
     Ok(out)
