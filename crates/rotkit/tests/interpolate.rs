@@ -666,10 +666,12 @@ fn spline_is_c2_to_1e12_from_tiny_steps_to_near_pi_and_uneven_times() {
                         let a = s.angular_acceleration(t, VelocityFrame::Body).norm();
                         let w = s.angular_velocity(t, VelocityFrame::Body).norm();
                         let h = times[k + 1] - times[k];
+                        // The acceleration's own scale is w/h and w^2 (the end rate's change
+                        // over the segment, and the rate squared in the rotation's curvature).
+                        let scale = w / h + w * w;
                         assert!(
-                            a <= 1e-12 * w / h + 1e-300,
-                            "natural end {t}: {a:e} vs {:e}",
-                            w / h
+                            a <= 1e-12 * scale + 1e-300,
+                            "natural end {t}: {a:e} vs {scale:e}"
                         );
                     }
                 }
