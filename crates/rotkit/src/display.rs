@@ -227,7 +227,7 @@ impl<T: Real> Display for AxisAngle<T> {
             None => f.write_str("no axis")?,
         }
         f.write_str(", ")?;
-        Display::fmt(&self.angle(), f)?;
+        Display::fmt(&self.angle_unwrapped(), f)?;
         f.write_char(')')
     }
 }

@@ -22,7 +22,9 @@
 //! The lecture's uses of a representation live in [`uses`]: interpolate
 //! ([`uses::interpolate`]), sample ([`uses::sample`]), average ([`uses::average`]), smooth
 //! ([`uses::smooth`]), differentiate and integrate ([`uses::calculus`], [`uses::motion`]), fit
-//! ([`uses::align`], [`uses::nearest`]); the planar ones in [`planar`].
+//! ([`uses::align`], [`uses::nearest`]); the planar ones in [`planar`]. The groups SO(3), SO(2)
+//! and SE(2) share one [`LieGroup`] trait, and the uses that are the same mathematics for each
+//! are written once over it in [`group`] (with the map of which function does what).
 //!
 //! Every spatial representation implements [`Rotation`]: the same operations under the same
 //! names (identity, inverse, compose, then, rotate, angle, `to_*` for every other type), and
@@ -78,6 +80,7 @@ compile_error!(
 pub mod degrees;
 pub mod display;
 pub mod error;
+pub mod group;
 mod interop;
 mod matrix3;
 pub mod planar;
@@ -87,6 +90,7 @@ pub mod uses;
 mod vector;
 
 pub use error::{Constraint, Error, Result};
+pub use group::LieGroup;
 pub use matrix3::Matrix3;
 pub use planar::{Displacement2, Pole, Rotation2, Twist2, Vector2};
 pub use scalar::Real;

@@ -31,6 +31,9 @@ impl<T: Real> AxisAngle<T> {
     /// ```
     /// let aa = rotkit::AxisAngle::new(rotkit::UnitVector3::x_axis(), 1.0);
     /// assert_eq!(aa.angle(), 1.0);
+    /// // Any angle is accepted and kept; `angle()` is the rotation's, in [0, pi].
+    /// let aa = rotkit::AxisAngle::new(rotkit::UnitVector3::x_axis(), -4.0);
+    /// assert_eq!(aa.angle_unwrapped(), -4.0);
     /// ```
     #[inline]
     #[must_use]
@@ -82,14 +85,44 @@ impl<T: Real> AxisAngle<T> {
         self.axis
     }
 
-    /// The angle, radians.
+    #[doc(alias = "magnitude")]
+    /// The rotation angle, in `[0, pi]`, as [`Rotation::angle`](crate::Rotation::angle) of every
+    /// representation: the stored angle folded into `[0, pi]` (a rotation by 5 rad about `n` is
+    /// one by `2 pi - 5` about `-n`). The stored angle itself is
+    /// [`angle_unwrapped`](Self::angle_unwrapped).
     ///
     /// ```
-    /// assert_eq!(rotkit::AxisAngle::<f64>::identity().angle(), 0.0);
+    /// use rotkit::{AxisAngle, UnitVector3};
+    /// assert_eq!(AxisAngle::<f64>::identity().angle(), 0.0);
+    /// assert_eq!(AxisAngle::new(UnitVector3::x_axis(), -0.5).angle(), 0.5);
+    /// let aa = AxisAngle::new(UnitVector3::x_axis(), 5.0);
+    /// assert!((aa.angle() - (2.0 * std::f64::consts::PI - 5.0)).abs() < 1e-15);
     /// ```
     #[inline]
     #[must_use]
-    pub const fn angle(self) -> T {
+    pub fn angle(self) -> T {
+        let a = self.angle.abs();
+        if a <= T::PI {
+            // Already the rotation angle (exact: no round trip through the quaternion).
+            return a;
+        }
+        self.to_quaternion().angle()
+    }
+
+    #[doc(alias("raw_angle", "signed_angle"))]
+    /// The angle as stored, radians: any finite value, the sign and any whole turns kept (what
+    /// [`new`](Self::new) was given; conversions *to* axis-angle store it in `[0, pi]`). The
+    /// rotation angle in `[0, pi]` is [`angle`](Self::angle).
+    ///
+    /// ```
+    /// use rotkit::{AxisAngle, UnitVector3};
+    /// let aa = AxisAngle::new(UnitVector3::x_axis(), 5.0);
+    /// assert_eq!(aa.angle_unwrapped(), 5.0);
+    /// assert_eq!(aa.inverse().angle_unwrapped(), -5.0);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn angle_unwrapped(self) -> T {
         self.angle
     }
 
@@ -214,7 +247,7 @@ impl<T: Real> AxisAngle<T> {
     ///
     /// ```
     /// let aa = rotkit::AxisAngle::new(rotkit::UnitVector3::z_axis(), 0.5);
-    /// assert_eq!(aa.inverse().angle(), -0.5);
+    /// assert_eq!(aa.inverse().angle_unwrapped(), -0.5);
     /// ```
     #[inline]
     #[must_use]

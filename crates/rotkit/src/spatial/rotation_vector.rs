@@ -77,18 +77,43 @@ impl<T: Real> RotationVector<T> {
         self.0
     }
 
-    /// The angle `|v|`.
+    #[doc(alias("norm", "magnitude_unwrapped"))]
+    /// The length `|v|`: the angle turned about `v / |v|`, any whole turns kept (it may exceed
+    /// pi). The rotation angle in `[0, pi]` is [`angle`](Self::angle).
     ///
     /// ```
     /// let v = rotkit::RotationVector::new(rotkit::Vector3::new(0.0, 3.0, 4.0))?;
-    /// assert_eq!(v.angle(), 5.0);
+    /// assert_eq!(v.length(), 5.0);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn length(self) -> T {
+        // Rounded to nearest (a plain sqrt of the rounded sum of squares is up to 0.75 eps off).
+        self.0.norm_dd().0
+    }
+
+    #[doc(alias = "magnitude")]
+    /// The rotation angle, in `[0, pi]`, as [`Rotation::angle`](crate::Rotation::angle) of every
+    /// representation: `|v|` up to pi, and beyond it the angle of the wrapped rotation (a
+    /// vector of length 5 is a rotation by `2 pi - 5`). The length itself is
+    /// [`length`](Self::length).
+    ///
+    /// ```
+    /// let v = rotkit::RotationVector::new(rotkit::Vector3::new(0.0, 0.3, 0.4))?;
+    /// assert_eq!(v.angle(), 0.5);
+    /// let v = rotkit::RotationVector::new(rotkit::Vector3::new(0.0, 3.0, 4.0))?;
+    /// assert!((v.angle() - (2.0 * std::f64::consts::PI - 5.0)).abs() < 1e-15);
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[inline]
     #[must_use]
     pub fn angle(self) -> T {
-        // Rounded to nearest (a plain sqrt of the rounded sum of squares is up to 0.75 eps off).
-        self.0.norm_dd().0
+        let t = self.length();
+        if t <= T::PI {
+            return t;
+        }
+        self.to_quaternion().angle()
     }
 
     /// The quaternion `(cos(t/2), (sin(t/2) / t) v)` with `t = |v|` (the limit `1/2` at `t = 0`);
@@ -204,19 +229,45 @@ impl<T: Real> RotationVector<T> {
         Self(u * (T::TWO * n.atan2(w) / n))
     }
 
-    /// The axis-angle form: `(v / |v|, |v|)`, no axis at `v = 0`.
+    /// The axis-angle form with the angle in `[0, pi]`, as
+    /// [`Rotation::to_axis_angle`](crate::Rotation::to_axis_angle) of every representation:
+    /// `(v / |v|, |v|)` up to `|v| = pi`, the wrapped rotation beyond; no axis at `v = 0`. The
+    /// unwrapped form is [`to_axis_angle_unwrapped`](Self::to_axis_angle_unwrapped).
     ///
     /// ```
     /// let v = rotkit::RotationVector::new(rotkit::Vector3::new(0.0, 0.0, -2.0))?;
     /// let aa = v.to_axis_angle();
     /// assert_eq!((aa.axis().unwrap().z(), aa.angle()), (-1.0, 2.0));
+    /// // Beyond pi: a rotation by 5 about -z is one by 2 pi - 5 about +z.
+    /// let v = rotkit::RotationVector::new(rotkit::Vector3::new(0.0, 0.0, -5.0))?;
+    /// let aa = v.to_axis_angle();
+    /// assert_eq!(aa.axis().unwrap().z(), 1.0);
+    /// assert!((aa.angle() - (2.0 * std::f64::consts::PI - 5.0)).abs() < 1e-15);
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
     #[inline]
     pub fn to_axis_angle(self) -> AxisAngle<T> {
+        if self.length() <= T::PI {
+            return self.to_axis_angle_unwrapped();
+        }
+        AxisAngle::from_quaternion(self.to_quaternion())
+    }
+
+    /// The axis-angle form `(v / |v|, |v|)` as it stands, the length kept even beyond pi (no
+    /// axis at `v = 0`); [`to_axis_angle`](Self::to_axis_angle) wraps it into `[0, pi]`.
+    ///
+    /// ```
+    /// let v = rotkit::RotationVector::new(rotkit::Vector3::new(0.0, 0.0, -5.0))?;
+    /// let aa = v.to_axis_angle_unwrapped();
+    /// assert_eq!((aa.axis().unwrap().z(), aa.angle_unwrapped()), (-1.0, 5.0));
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn to_axis_angle_unwrapped(self) -> AxisAngle<T> {
         match UnitVector3::from_vector(self.0) {
-            Ok(n) => AxisAngle::new(n, self.angle()),
+            Ok(n) => AxisAngle::new(n, self.length()),
             Err(_) => AxisAngle::identity(),
         }
     }
