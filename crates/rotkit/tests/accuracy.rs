@@ -534,7 +534,7 @@ impl<T: Real> Source<T> for AxisAngle<T> {
         match self.axis() {
             Some(n) => Q::from_axis_angle(
                 &V3::from_f64(f3(n.into_inner())),
-                &R::from_f64(self.angle().to_f64()),
+                &R::from_f64(self.angle_unwrapped().to_f64()),
             ),
             None => Q::identity(),
         }
@@ -543,7 +543,7 @@ impl<T: Real> Source<T> for AxisAngle<T> {
         let eps = eps_of::<T>();
         let Some(axis) = self.axis() else { return };
         let n = V3::from_f64(f3(axis.into_inner()));
-        let angle = R::from_f64(self.angle().to_f64());
+        let angle = R::from_f64(self.angle_unwrapped().to_f64());
         // Rodrigues's formula evaluated exactly, independently of the quaternion reference.
         let exact = rodrigues(&n, &angle, &p.exact);
         let out = f3(self.rotate_decomposed(p.p));
@@ -578,15 +578,15 @@ impl<T: Real> Source<T> for RotationVector<T> {
         let norm = v.norm();
         // A length, unbounded: relative error.
         t.add(
-            "RotationVector::angle (length, unwrapped; relative)",
+            "RotationVector::length (unwrapped; relative)",
             class,
-            scalar_rel_err(RotationVector::angle(*self).to_f64(), &norm, eps),
+            scalar_rel_err(RotationVector::length(*self).to_f64(), &norm, eps),
             self,
         );
-        let direct = RotationVector::to_axis_angle(*self);
+        let direct = RotationVector::to_axis_angle_unwrapped(*self);
         if norm.is_zero() {
             t.add(
-                "RotationVector::to_axis_angle (unwrapped; axis, relative angle)",
+                "RotationVector::to_axis_angle_unwrapped (axis, relative angle)",
                 class,
                 if direct.axis().is_none() {
                     0.0
@@ -599,12 +599,12 @@ impl<T: Real> Source<T> for RotationVector<T> {
         }
         let n = f3(direct.axis().unwrap().into_inner());
         let err = vec_abs_err(n, &v.normalized(), eps).max(scalar_rel_err(
-            direct.angle().to_f64(),
+            direct.angle_unwrapped().to_f64(),
             &norm,
             eps,
         ));
         t.add(
-            "RotationVector::to_axis_angle (unwrapped; axis, relative angle)",
+            "RotationVector::to_axis_angle_unwrapped (axis, relative angle)",
             class,
             err,
             self,

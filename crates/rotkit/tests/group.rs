@@ -480,12 +480,14 @@ fn reference_jacobians(xi: [f64; 3]) -> [[[R; 3]; 3]; 4] {
     [jr, jl, jri, jli]
 }
 
-// The largest entry error over eps (1 + |rho|): the third column adds terms of size |rho|.
-fn jac_err(out: [[f64; 3]; 3], r: &[[R; 3]; 3], scale: f64, eps: f64) -> f64 {
+// The largest entry error over eps: absolute in the rotation block (entries at most 1), over
+// |rho| in the third column (whose terms are |rho| times coefficients at most 1).
+fn jac_err(out: [[f64; 3]; 3], r: &[[R; 3]; 3], rho: f64, eps: f64) -> f64 {
     let mut m = 0.0f64;
     for i in 0..3 {
         for j in 0..3 {
             let e = (R::from_f64(out[i][j]) - &r[i][j]).abs().to_f64();
+            let scale = if j == 2 && i < 2 { rho } else { 1.0 };
             m = m.max(e / (eps * scale));
         }
     }
@@ -510,7 +512,7 @@ fn se2_jacobians_against_reference() {
     for theta in se2_thetas() {
         for (r1, r2) in [(1.0, 0.0), (0.0, 1.0), (-0.7, 1.3), (3.0, -2.5)] {
             let xi = Twist2::new(r1, r2, theta);
-            let scale = 1.0 + f64::hypot(r1, r2);
+            let scale = f64::hypot(r1, r2);
             let out = [
                 group::se2::right_jacobian(xi),
                 group::se2::left_jacobian(xi),
