@@ -528,17 +528,17 @@ fn check_weights<T: Real>(n: usize, weights: Option<&[T]>) -> Result<(T, T)> {
 /// assert!((m.angle() + 0.1).abs() < 1e-15);
 /// # Ok::<(), rotkit::Error>(())
 /// ```
-#[doc(alias("group_mean", "karcher_mean", "intrinsic_mean", "exponential_barycenter"))]
+#[doc(alias(
+    "group_mean",
+    "karcher_mean",
+    "intrinsic_mean",
+    "exponential_barycenter"
+))]
 pub fn geodesic_mean<T: Real, G: LieGroup<T>>(elements: &[G], weights: Option<&[T]>) -> Result<G> {
     let (scale, total) = check_weights(elements.len(), weights)?;
     let weight = |i: usize| weights.map_or(T::ONE, |w| w[i] * scale);
-    let start = (0..elements.len()).fold(0, |best, i| {
-        if weight(i) > weight(best) {
-            i
-        } else {
-            best
-        }
-    });
+    let start =
+        (0..elements.len()).fold(0, |best, i| if weight(i) > weight(best) { i } else { best });
     let mut m = elements[start];
     let mut last = T::MAX;
     for _ in 0..MAX_ITERATIONS {
@@ -796,7 +796,11 @@ pub mod so3 {
     /// ```
     #[doc(alias = "slerp")]
     #[must_use]
-    pub fn interpolate<T: Real>(a: UnitQuaternion<T>, b: UnitQuaternion<T>, t: T) -> UnitQuaternion<T> {
+    pub fn interpolate<T: Real>(
+        a: UnitQuaternion<T>,
+        b: UnitQuaternion<T>,
+        t: T,
+    ) -> UnitQuaternion<T> {
         a.slerp(b, t)
     }
 
@@ -990,13 +994,13 @@ pub mod so2 {
 /// `c = (theta - sin theta)/theta^2`, `d = (1 - cos theta)/theta^2`. The closed forms cancel
 /// near `theta = 0`; here `a = sinc(theta/2) cos(theta/2)`, `b = sinc(theta/2) sin(theta/2)`,
 /// `d = sinc^2(theta/2) / 2` (no cancellation anywhere) and `c = theta (theta - sin
-/// theta)/theta^3` with the series of [`coef_b`](crate::uses::calculus::coef_b) below 1.
+/// theta)/theta^3` with the series of [`coef_b`] below 1.
 ///
 /// The inverses, from the block form `[[A, u], [0, 1]]^-1 = [[A^-1, -A^-1 u], [0, 1]]` with
 /// `A` a rotation-scaling: `J_r^-1 = [[al, -theta/2, theta g rho_1 + rho_2/2],
 /// [theta/2, al, theta g rho_2 - rho_1/2], [0, 0, 1]]`, `al = (theta/2) cot(theta/2)` (formed
 /// as `cos(theta/2) / sinc(theta/2)`, exact at 0 and pi) and
-/// `g = (1 - (theta/2) cot(theta/2)) / theta^2` ([`coef_g`](crate::uses::calculus::coef_g),
+/// `g = (1 - (theta/2) cot(theta/2)) / theta^2` ([`coef_g`],
 /// series below 1); valid for `|theta| < 2 pi`.
 pub mod se2 {
     use super::{coef_a, coef_b, coef_g};
@@ -1033,7 +1037,11 @@ pub mod se2 {
     /// ```
     #[doc(alias = "slerp")]
     #[must_use]
-    pub fn interpolate<T: Real>(a: Displacement2<T>, b: Displacement2<T>, t: T) -> Displacement2<T> {
+    pub fn interpolate<T: Real>(
+        a: Displacement2<T>,
+        b: Displacement2<T>,
+        t: T,
+    ) -> Displacement2<T> {
         a.interpolate(b, t)
     }
 

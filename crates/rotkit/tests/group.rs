@@ -27,24 +27,51 @@ fn angle_means_the_rotation_angle_beyond_pi() {
     let n = UnitVector3::from_vector(Vector3::new(1.0, -2.0, 0.5)).unwrap();
     // 2 pi - 5 etc. to the last bit: 2 PI is 2.4e-16 short of 2 pi.
     let tau_lo = 2.0 * 1.224_646_799_147_353_2e-16;
-    let cases = [(5.0, 2.0 * PI - 5.0 + tau_lo), (-4.0, 2.0 * PI - 4.0 + tau_lo), (7.0, 7.0 - 2.0 * PI - tau_lo)];
+    let cases = [
+        (5.0, 2.0 * PI - 5.0 + tau_lo),
+        (-4.0, 2.0 * PI - 4.0 + tau_lo),
+        (7.0, 7.0 - 2.0 * PI - tau_lo),
+    ];
     for (a, expected) in cases {
         let aa = AxisAngle::new(n, a);
-        assert!((aa.angle() - expected).abs() < 4.0 * f64::EPSILON, "{a}: {}", aa.angle());
-        assert!((aa.angle() - Rotation::angle(aa)).abs() < 4.0 * f64::EPSILON, "{a}");
+        assert!(
+            (aa.angle() - expected).abs() < 4.0 * f64::EPSILON,
+            "{a}: {}",
+            aa.angle()
+        );
+        assert!(
+            (aa.angle() - Rotation::angle(aa)).abs() < 4.0 * f64::EPSILON,
+            "{a}"
+        );
         assert_eq!(aa.angle_unwrapped(), a);
         // Along z the length is exact (along n it is rounded, by up to 9e-16 at 5).
         let vz = RotationVector::new(Vector3::new(0.0, 0.0, a)).unwrap();
-        assert!((vz.angle() - expected).abs() < 4.0 * f64::EPSILON, "{a}: {}", vz.angle());
+        assert!(
+            (vz.angle() - expected).abs() < 4.0 * f64::EPSILON,
+            "{a}: {}",
+            vz.angle()
+        );
         let v = RotationVector::new(n.into_inner() * a).unwrap();
-        assert!((v.angle() - Rotation::angle(v)).abs() < 4.0 * f64::EPSILON, "{a}");
+        assert!(
+            (v.angle() - Rotation::angle(v)).abs() < 4.0 * f64::EPSILON,
+            "{a}"
+        );
         assert!((v.length() - a.abs()).abs() < 1e-15);
         // to_axis_angle: the inherent method is the trait's, wrapped into [0, pi].
         let (inh, tr) = (v.to_axis_angle(), Rotation::to_axis_angle(v));
-        assert!((inh.angle_unwrapped() - tr.angle_unwrapped()).abs() < 4.0 * f64::EPSILON, "{a}");
-        assert!((vz.to_axis_angle().angle_unwrapped() - expected).abs() < 4.0 * f64::EPSILON, "{a}");
+        assert!(
+            (inh.angle_unwrapped() - tr.angle_unwrapped()).abs() < 4.0 * f64::EPSILON,
+            "{a}"
+        );
+        assert!(
+            (vz.to_axis_angle().angle_unwrapped() - expected).abs() < 4.0 * f64::EPSILON,
+            "{a}"
+        );
         assert!((inh.angle_unwrapped() - expected).abs() < 2e-15, "{a}");
-        let (ni, nt) = (inh.axis().unwrap().into_inner(), tr.axis().unwrap().into_inner());
+        let (ni, nt) = (
+            inh.axis().unwrap().into_inner(),
+            tr.axis().unwrap().into_inner(),
+        );
         assert!((ni - nt).norm() < 4.0 * f64::EPSILON, "{a}");
         // The unwrapped form keeps the length and the direction of v.
         let un = v.to_axis_angle_unwrapped();
@@ -60,7 +87,10 @@ fn angle_means_the_rotation_angle_beyond_pi() {
     assert_eq!((aa.angle(), aa.angle_unwrapped()), (3.0, 3.0));
     assert_eq!(AxisAngle::new(n, -0.5).angle(), 0.5);
     let v = RotationVector::new(Vector3::new(0.0, 3.0, 0.0)).unwrap();
-    assert_eq!((v.angle(), v.length(), v.to_axis_angle().angle()), (3.0, 3.0, 3.0));
+    assert_eq!(
+        (v.angle(), v.length(), v.to_axis_angle().angle()),
+        (3.0, 3.0, 3.0)
+    );
     // Printing shows what was stored.
     let aa = AxisAngle::new(UnitVector3::x_axis(), 5.0);
     assert_eq!(aa.to_string(), "rot((1, 0, 0), 5)");
@@ -74,7 +104,10 @@ fn angle_beyond_pi_in_f32() {
         let aa = AxisAngle::new(n, a);
         assert!((aa.angle() - e).abs() < 4.0 * f32::EPSILON, "{a}");
         let v = RotationVector::new(n.into_inner() * a).unwrap();
-        assert!((v.angle() - Rotation::angle(v)).abs() < 4.0 * f32::EPSILON, "{a}");
+        assert!(
+            (v.angle() - Rotation::angle(v)).abs() < 4.0 * f32::EPSILON,
+            "{a}"
+        );
     }
 }
 
@@ -87,15 +120,17 @@ fn dist<T: Real, G: LieGroup<T>>(a: G, b: G) -> T {
 
 /// The group axioms, on elements `gs` and tangent vectors `vs` (rotation angles below pi), to
 /// within `tol` (absolute, for data of unit size).
-fn axioms<T: Real, G: LieGroup<T>>(gs: &[G], vs: &[G::Tangent], tol: T)
+fn axioms<T: Real, G: LieGroup<T> + core::fmt::Debug>(gs: &[G], vs: &[G::Tangent], tol: T)
 where
-    G: core::fmt::Debug,
     G::Tangent: core::fmt::Debug,
 {
     let e = G::identity();
     let id = <G::Matrix as TangentMap<T, G::Tangent>>::identity();
     for &a in gs {
-        assert!(dist(a.compose(e), a) <= tol && dist(e.compose(a), a) <= tol, "{a:?}");
+        assert!(
+            dist(a.compose(e), a) <= tol && dist(e.compose(a), a) <= tol,
+            "{a:?}"
+        );
         assert!(a.compose(a.inverse()).log().norm() <= tol, "{a:?}");
         assert!(a.inverse().compose(a).log().norm() <= tol, "{a:?}");
         assert!(dist(G::exp(a.log()), a) <= tol, "exp(log g) = g: {a:?}");
@@ -129,16 +164,21 @@ where
         let g0 = G::exp(v);
         for &d in vs {
             let d = d.div_scalar(d.norm().max(T::MIN_POSITIVE));
-            let fr = (g0.between(G::exp(v + d * h)).log()
-                - g0.between(G::exp(v - d * h)).log())
-            .div_scalar(T::TWO * h);
+            let fr = (g0.between(G::exp(v + d * h)).log() - g0.between(G::exp(v - d * h)).log())
+                .div_scalar(T::TWO * h);
             let fl = (G::exp(v + d * h).compose(g0.inverse()).log()
                 - G::exp(v - d * h).compose(g0.inverse()).log())
             .div_scalar(T::TWO * h);
             // The central difference is good to about eps^(2/3).
             let cd = T::from_f64(64.0) * h * h;
-            assert!((fr - jr.apply(d)).norm() <= cd, "J_r by differences: {v:?} {d:?}");
-            assert!((fl - jl.apply(d)).norm() <= cd, "J_l by differences: {v:?} {d:?}");
+            assert!(
+                (fr - jr.apply(d)).norm() <= cd,
+                "J_r by differences: {v:?} {d:?}"
+            );
+            assert!(
+                (fl - jl.apply(d)).norm() <= cd,
+                "J_l by differences: {v:?} {d:?}"
+            );
         }
     }
 }
@@ -168,9 +208,7 @@ fn se2_tangents<T: Real>() -> Vec<Twist2<T>> {
 }
 
 fn so2_tangents<T: Real>() -> Vec<T> {
-    [0.0, 1e-12, 0.4, -1.3, 2.9, -3.1]
-        .map(T::from_f64)
-        .to_vec()
+    [0.0, 1e-12, 0.4, -1.3, 2.9, -3.1].map(T::from_f64).to_vec()
 }
 
 fn all_axioms<T: Real>(tol: T) {
@@ -198,7 +236,10 @@ fn group_axioms_f32() {
 // ---- the generic uses against each group's own functions -------------------------------------
 
 fn se2_close(a: Displacement2, b: Displacement2, tol: f64) -> bool {
-    a.to_pose().iter().zip(b.to_pose()).all(|(x, y)| (x - y).abs() <= tol)
+    a.to_pose()
+        .iter()
+        .zip(b.to_pose())
+        .all(|(x, y)| (x - y).abs() <= tol)
 }
 
 #[test]
@@ -215,7 +256,9 @@ fn generic_geodesic_mean_equals_the_groups_own() {
         assert!(g.angle_to(own) <= 4.0 * eps, "{}", g.angle_to(own) / eps);
         assert!(group::so3::group_mean(&qs, weights).unwrap().angle_to(own) == 0.0);
     }
-    let rs: Vec<Rotation2> = [0.1, -0.4, 0.9, 1.2, -1.0, 0.0].map(Rotation2::from_angle).to_vec();
+    let rs: Vec<Rotation2> = [0.1, -0.4, 0.9, 1.2, -1.0, 0.0]
+        .map(Rotation2::from_angle)
+        .to_vec();
     for weights in [None, Some(&w[..])] {
         let g = group::geodesic_mean(&rs, weights).unwrap();
         let own = pmean::intrinsic_mean(&rs, weights).unwrap();
@@ -248,7 +291,11 @@ fn geodesic_mean_checks_its_input() {
     ));
     assert!(matches!(
         group::geodesic_mean(&qs, Some(&[1.0])),
-        Err(Error::WrongLength { expected: 2, got: 1, .. })
+        Err(Error::WrongLength {
+            expected: 2,
+            got: 1,
+            ..
+        })
     ));
     assert!(matches!(
         group::geodesic_mean(&qs, Some(&[1.0, -1.0])),
@@ -301,7 +348,8 @@ fn generic_differentiate_and_integrate_equal_the_groups_own() {
     let times = [0.0, 0.1, 0.25, 0.3, 0.6, 0.65];
     // SE(2): the same algorithm as planar::calculus.
     let path = |t: f64| {
-        Displacement2::exp(Twist2::new(1.0, 0.5 * t, 0.8 - t)) * Displacement2::exp(Twist2::new(0.1, 0.0, t * t))
+        Displacement2::exp(Twist2::new(1.0, 0.5 * t, 0.8 - t))
+            * Displacement2::exp(Twist2::new(0.1, 0.0, t * t))
     };
     let s: Vec<(f64, Displacement2)> = times.iter().map(|&t| (t, path(t))).collect();
     for frame in [VelocityFrame::Body, VelocityFrame::Space] {
@@ -335,7 +383,10 @@ fn generic_differentiate_and_integrate_equal_the_groups_own() {
         group::so3::differentiate(&s, frame, &mut out).unwrap();
         let own = motion::angular_velocity_from_samples(&times, &qs, 2, frame).unwrap();
         for (x, y) in out.iter().zip(&own) {
-            assert!((*x - w).norm() <= 1e-14 && (*y - w).norm() <= 1e-14, "{x:?} {y:?}");
+            assert!(
+                (*x - w).norm() <= 1e-14 && (*y - w).norm() <= 1e-14,
+                "{x:?} {y:?}"
+            );
         }
         assert_eq!(
             group::integrate(q0, w, 0.7, frame),
@@ -353,7 +404,10 @@ fn generic_differentiate_and_integrate_equal_the_groups_own() {
         assert!(q.angle_to(by_hand) <= 4.0 * f64::EPSILON);
     }
     // SO(2).
-    let s: Vec<(f64, Rotation2)> = times.iter().map(|&t| (t, Rotation2::from_angle(0.2 + 3.0 * t))).collect();
+    let s: Vec<(f64, Rotation2)> = times
+        .iter()
+        .map(|&t| (t, Rotation2::from_angle(0.2 + 3.0 * t)))
+        .collect();
     let mut out = [0.0; 6];
     group::so2::differentiate(&s, VelocityFrame::Body, &mut out).unwrap();
     assert!(out.iter().all(|x| (x - 3.0).abs() <= 1e-14));
@@ -373,7 +427,11 @@ fn differentiate_and_integrate_check_their_input() {
     ));
     assert!(matches!(
         group::differentiate(&[(0.0, q), (1.0, q)], VelocityFrame::Body, &mut out[..1]),
-        Err(Error::WrongLength { expected: 2, got: 1, .. })
+        Err(Error::WrongLength {
+            expected: 2,
+            got: 1,
+            ..
+        })
     ));
     let far = UnitQuaternion::exp(Vector3::new(1.0, 0.0, 0.0));
     assert!(matches!(
@@ -385,15 +443,29 @@ fn differentiate_and_integrate_check_their_input() {
         Err(Error::BadTimeStep { index: 0, .. })
     ));
     assert!(matches!(
-        group::integrate_steps(q, &[(1.0, Vector3::new(f64::NAN, 0.0, 0.0))], VelocityFrame::Body),
+        group::integrate_steps(
+            q,
+            &[(1.0, Vector3::new(f64::NAN, 0.0, 0.0))],
+            VelocityFrame::Body
+        ),
         Err(Error::NotFinite { .. })
     ));
     // Finite in, finite out, where the angle overflows.
     let r = group::integrate(Rotation2::identity(), f64::MAX, 4.0, VelocityFrame::Body);
     assert!(r.is_finite());
-    let q = group::integrate(q, Vector3::new(f64::MAX, 0.0, 0.0), 4.0, VelocityFrame::Space);
+    let q = group::integrate(
+        q,
+        Vector3::new(f64::MAX, 0.0, 0.0),
+        4.0,
+        VelocityFrame::Space,
+    );
     assert!(q.to_wxyz().iter().all(|c| c.is_finite()));
-    let d = group::integrate(Displacement2::identity(), Twist2::new(1.0, 0.0, f64::MAX), 4.0, VelocityFrame::Body);
+    let d = group::integrate(
+        Displacement2::identity(),
+        Twist2::new(1.0, 0.0, f64::MAX),
+        4.0,
+        VelocityFrame::Body,
+    );
     assert!(d.is_finite());
 }
 
@@ -419,7 +491,18 @@ fn se2_jr_by_differences(xi: Twist2) -> [[f64; 3]; 3] {
 
 #[test]
 fn se2_jacobians_against_central_differences() {
-    for &theta in &[1e-17, 1e-8, 1e-3, 0.5, 0.999_999_9, 1.0, 1.000_000_1, 2.0, 3.0, PI - 1e-6] {
+    for &theta in &[
+        1e-17,
+        1e-8,
+        1e-3,
+        0.5,
+        0.999_999_9,
+        1.0,
+        1.000_000_1,
+        2.0,
+        3.0,
+        PI - 1e-6,
+    ] {
         for &(r1, r2) in &[(1.0, 0.0), (0.0, 1.0), (-0.7, 1.3)] {
             for s in [1.0, -1.0] {
                 let xi = Twist2::new(r1, r2, theta * s);
@@ -427,7 +510,12 @@ fn se2_jacobians_against_central_differences() {
                 let jr = group::se2::right_jacobian(xi).to_rows();
                 for i in 0..3 {
                     for j in 0..3 {
-                        assert!((fd[i][j] - jr[i][j]).abs() < 1e-8, "{xi:?} ({i},{j}): {} {}", fd[i][j], jr[i][j]);
+                        assert!(
+                            (fd[i][j] - jr[i][j]).abs() < 1e-8,
+                            "{xi:?} ({i},{j}): {} {}",
+                            fd[i][j],
+                            jr[i][j]
+                        );
                     }
                 }
             }
@@ -500,7 +588,19 @@ fn se2_thetas() -> Vec<f64> {
         let x = 10f64.powi(-k);
         v.extend([x, -x, PI - x]);
     }
-    v.extend([0.5, 0.999_999_999_999, 1.0, 1.000_000_000_001, 1.5, 2.0, 2.5, 3.0, PI, -PI, std::f64::consts::FRAC_PI_2]);
+    v.extend([
+        0.5,
+        0.999_999_999_999,
+        1.0,
+        1.000_000_000_001,
+        1.5,
+        2.0,
+        2.5,
+        3.0,
+        PI,
+        -PI,
+        std::f64::consts::FRAC_PI_2,
+    ]);
     v.retain(|t| t.abs() <= PI);
     v
 }
@@ -539,20 +639,41 @@ fn se2_jacobians_against_reference() {
         }
     }
     for k in 0..4 {
-        println!("{:7} f64 {:.2} eps   f32 {:.2} eps", names[k], worst64[k], worst32[k]);
-        assert!(worst64[k] <= 4.0 && worst32[k] <= 4.0, "{}: {} {}", names[k], worst64[k], worst32[k]);
+        println!(
+            "{:7} f64 {:.2} eps   f32 {:.2} eps",
+            names[k], worst64[k], worst32[k]
+        );
+        assert!(
+            worst64[k] <= 4.0 && worst32[k] <= 4.0,
+            "{}: {} {}",
+            names[k],
+            worst64[k],
+            worst32[k]
+        );
     }
 }
 
 #[test]
 fn lie_group_through_the_trait_objects_of_each_group() {
     // The associated types are what the module map says.
-    assert_eq!(<<UnitQuaternion as LieGroup<f64>>::Tangent as Tangent<f64>>::DIM, 3);
-    assert_eq!(<<Rotation2 as LieGroup<f64>>::Tangent as Tangent<f64>>::DIM, 1);
-    assert_eq!(<<Displacement2 as LieGroup<f64>>::Tangent as Tangent<f64>>::DIM, 3);
+    assert_eq!(
+        <<UnitQuaternion as LieGroup<f64>>::Tangent as Tangent<f64>>::DIM,
+        3
+    );
+    assert_eq!(
+        <<Rotation2 as LieGroup<f64>>::Tangent as Tangent<f64>>::DIM,
+        1
+    );
+    assert_eq!(
+        <<Displacement2 as LieGroup<f64>>::Tangent as Tangent<f64>>::DIM,
+        3
+    );
     let q = UnitQuaternion::exp(Vector3::new(0.1, 0.2, 0.3));
     assert_eq!(LieGroup::adjoint(q), q.to_rotation_matrix().matrix());
     let m: Matrix3 = <UnitQuaternion as LieGroup<f64>>::right_jacobian(Vector3::new(0.1, 0.2, 0.3));
-    assert_eq!(m, rotkit::uses::calculus::right_jacobian(Vector3::new(0.1, 0.2, 0.3)));
+    assert_eq!(
+        m,
+        rotkit::uses::calculus::right_jacobian(Vector3::new(0.1, 0.2, 0.3))
+    );
     assert_eq!(LieGroup::act(q, Vector3::X), q.rotate(Vector3::X));
 }
