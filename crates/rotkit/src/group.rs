@@ -50,7 +50,7 @@
 //! let z = UnitVector3::z_axis();
 //! let qs = [0.1, 0.2, 0.6].map(|a| UnitQuaternion::from_axis_angle(z, a));
 //! assert!(geodesic_mean(&qs, None)?.angle_to(UnitQuaternion::from_axis_angle(z, 0.3)) < 1e-15);
-//! let ds = [(0.0, 0.0, 0.1), (2.0, 0.0, 0.5)].map(|(x, y, t)| Displacement2::from_pose_unchecked(x, y, t));
+//! let ds: [Displacement2; 2] = [(0.0, 0.0, 0.1), (2.0, 0.0, 0.5)].map(|(x, y, t)| Displacement2::from_pose_unchecked(x, y, t));
 //! let mid = interpolate(ds[0], ds[1], 0.5);
 //! assert!((mid.angle() - 0.3).abs() < 1e-15);
 //! // exp and log are each other's inverse, for every group.
@@ -521,9 +521,9 @@ fn check_weights<T: Real>(n: usize, weights: Option<&[T]>) -> Result<(T, T)> {
 ///
 /// ```
 /// use rotkit::{group::geodesic_mean, Displacement2, Rotation2};
-/// let r = [0.0, 0.1, 0.5].map(Rotation2::from_angle);
+/// let r: [Rotation2; 3] = [0.0, 0.1, 0.5].map(Rotation2::from_angle);
 /// assert!((geodesic_mean(&r, None)?.angle() - 0.2).abs() < 1e-16);
-/// let d = [Displacement2::from_pose(0.0, 0.0, 0.2)?, Displacement2::from_pose(2.0, 0.0, -0.2)?];
+/// let d: [Displacement2; 2] = [Displacement2::from_pose(0.0, 0.0, 0.2)?, Displacement2::from_pose(2.0, 0.0, -0.2)?];
 /// let m = geodesic_mean(&d, Some(&[1.0, 3.0]))?;
 /// assert!((m.angle() + 0.1).abs() < 1e-15);
 /// # Ok::<(), rotkit::Error>(())
@@ -693,9 +693,9 @@ pub fn differentiate<T: Real, G: LieGroup<T>>(
 ///
 /// ```
 /// use rotkit::{group::integrate, Displacement2, Twist2, UnitQuaternion, Vector3, VelocityFrame};
-/// let q = integrate(UnitQuaternion::identity(), Vector3::new(0.0, 0.0, 1.0), 0.5, VelocityFrame::Body);
+/// let q: UnitQuaternion = integrate(UnitQuaternion::identity(), Vector3::new(0.0, 0.0, 1.0), 0.5, VelocityFrame::Body);
 /// assert!((q.angle() - 0.5).abs() < 1e-16);
-/// let d = integrate(Displacement2::identity(), Twist2::new(1.0, 0.0, 0.0), 2.0, VelocityFrame::Body);
+/// let d: Displacement2 = integrate(Displacement2::identity(), Twist2::new(1.0, 0.0, 0.0), 2.0, VelocityFrame::Body);
 /// assert_eq!(d.to_pose(), [2.0, 0.0, 0.0]);
 /// ```
 #[doc(alias = "integrate_constant")]
@@ -791,7 +791,7 @@ pub mod so3 {
     /// ```
     /// use rotkit::{group::so3, UnitQuaternion, UnitVector3};
     /// let z = UnitVector3::z_axis();
-    /// let m = so3::interpolate(UnitQuaternion::identity(), UnitQuaternion::from_axis_angle(z, 1.0), 0.5);
+    /// let m: UnitQuaternion = so3::interpolate(UnitQuaternion::identity(), UnitQuaternion::from_axis_angle(z, 1.0), 0.5);
     /// assert!((m.angle() - 0.5).abs() < 1e-16);
     /// ```
     #[doc(alias = "slerp")]
@@ -808,7 +808,7 @@ pub mod so3 {
     ///
     /// ```
     /// use rotkit::{group::so3, UnitQuaternion, Vector3, VelocityFrame};
-    /// let q = UnitQuaternion::exp(Vector3::new(0.0, 0.0, 0.2));
+    /// let q: UnitQuaternion = UnitQuaternion::exp(Vector3::new(0.0, 0.0, 0.2));
     /// let w = so3::velocity(UnitQuaternion::identity(), q, 0.1, VelocityFrame::Space)?;
     /// assert!((w.z - 2.0).abs() < 1e-14);
     /// # Ok::<(), rotkit::Error>(())
@@ -851,7 +851,7 @@ pub mod so3 {
     /// ```
     /// use rotkit::{group::so3, UnitQuaternion, Vector3, VelocityFrame};
     /// let steps = [(0.5, Vector3::new(0.0, 0.0, 1.0)); 4];
-    /// let q = so3::integrate_steps(UnitQuaternion::identity(), &steps, VelocityFrame::Body)?;
+    /// let q: UnitQuaternion = so3::integrate_steps(UnitQuaternion::identity(), &steps, VelocityFrame::Body)?;
     /// assert!((q.angle() - 2.0).abs() < 1e-15);
     /// # Ok::<(), rotkit::Error>(())
     /// ```
@@ -873,7 +873,7 @@ pub mod so2 {
     ///
     /// ```
     /// use rotkit::{group::so2, Rotation2};
-    /// let r = [0.0, 0.1, 0.5].map(Rotation2::from_angle);
+    /// let r: [Rotation2; 3] = [0.0, 0.1, 0.5].map(Rotation2::from_angle);
     /// assert!((so2::geodesic_mean(&r, None)?.angle() - 0.2).abs() < 1e-16);
     /// # Ok::<(), rotkit::Error>(())
     /// ```
@@ -889,7 +889,7 @@ pub mod so2 {
     ///
     /// ```
     /// use rotkit::{group::so2, Rotation2};
-    /// let r = [0.2, 0.4].map(Rotation2::from_angle);
+    /// let r: [Rotation2; 2] = [0.2, 0.4].map(Rotation2::from_angle);
     /// assert!((so2::group_mean(&r, None)?.angle() - 0.3).abs() < 1e-16);
     /// # Ok::<(), rotkit::Error>(())
     /// ```
@@ -904,7 +904,7 @@ pub mod so2 {
     ///
     /// ```
     /// use rotkit::{group::so2, Rotation2};
-    /// let m = so2::interpolate(Rotation2::from_angle(0.5), Rotation2::from_angle(1.5), 0.25);
+    /// let m: Rotation2 = so2::interpolate(Rotation2::from_angle(0.5), Rotation2::from_angle(1.5), 0.25);
     /// assert!((m.angle() - 0.75).abs() < 1e-15);
     /// ```
     #[doc(alias = "slerp")]
@@ -918,7 +918,7 @@ pub mod so2 {
     ///
     /// ```
     /// use rotkit::{group::so2, Rotation2, VelocityFrame};
-    /// let w = so2::velocity(Rotation2::from_angle(0.1), Rotation2::from_angle(0.3), 0.1, VelocityFrame::Body)?;
+    /// let w: f64 = so2::velocity(Rotation2::from_angle(0.1), Rotation2::from_angle(0.3), 0.1, VelocityFrame::Body)?;
     /// assert!((w - 2.0).abs() < 1e-14);
     /// # Ok::<(), rotkit::Error>(())
     /// ```
@@ -936,7 +936,7 @@ pub mod so2 {
     /// ```
     /// use rotkit::{group::so2, Rotation2, VelocityFrame};
     /// let s = [0.0, 0.5, 1.0].map(|t| (t, Rotation2::from_angle(2.0 * t)));
-    /// let mut out = [0.0; 3];
+    /// let mut out = [0.0_f64; 3];
     /// so2::differentiate(&s, VelocityFrame::Body, &mut out)?;
     /// assert!(out.iter().all(|w| (w - 2.0).abs() < 1e-15));
     /// # Ok::<(), rotkit::Error>(())
@@ -953,7 +953,7 @@ pub mod so2 {
     ///
     /// ```
     /// use rotkit::{group::so2, Rotation2, VelocityFrame};
-    /// let r = so2::integrate(Rotation2::from_angle(0.5), 2.0, 0.25, VelocityFrame::Body);
+    /// let r: Rotation2 = so2::integrate(Rotation2::from_angle(0.5), 2.0, 0.25, VelocityFrame::Body);
     /// assert!((r.angle() - 1.0).abs() < 1e-16);
     /// ```
     #[must_use]
@@ -970,7 +970,7 @@ pub mod so2 {
     ///
     /// ```
     /// use rotkit::{group::so2, Rotation2, VelocityFrame};
-    /// let r = so2::integrate_steps(Rotation2::identity(), &[(1.0, 0.25), (2.0, 0.5)], VelocityFrame::Body)?;
+    /// let r: Rotation2 = so2::integrate_steps(Rotation2::identity(), &[(1.0, 0.25), (2.0, 0.5)], VelocityFrame::Body)?;
     /// assert!((r.angle() - 1.25).abs() < 1e-16);
     /// # Ok::<(), rotkit::Error>(())
     /// ```
@@ -1015,7 +1015,7 @@ pub mod se2 {
     /// ```
     /// use rotkit::{group::se2, Displacement2, Vector2};
     /// let c = Vector2::new(3.0, 1.0);
-    /// let d = [Displacement2::from_rotation_about(c, 0.5)?, Displacement2::from_rotation_about(c, -0.5)?];
+    /// let d: [Displacement2; 2] = [Displacement2::from_rotation_about(c, 0.5)?, Displacement2::from_rotation_about(c, -0.5)?];
     /// assert!(se2::geodesic_mean(&d, None)?.to_pose().iter().all(|e| e.abs() < 1e-15));
     /// # Ok::<(), rotkit::Error>(())
     /// ```
