@@ -654,7 +654,7 @@ fn se2_jacobians_against_reference() {
 }
 
 #[test]
-fn lie_group_through_the_trait_objects_of_each_group() {
+fn associated_types_and_delegation() {
     // The associated types are what the module map says.
     assert_eq!(
         <<UnitQuaternion as LieGroup<f64>>::Tangent as Tangent<f64>>::DIM,
@@ -676,4 +676,34 @@ fn lie_group_through_the_trait_objects_of_each_group() {
         rotkit::uses::calculus::right_jacobian(Vector3::new(0.1, 0.2, 0.3))
     );
     assert_eq!(LieGroup::act(q, Vector3::X), q.rotate(Vector3::X));
+}
+
+// With the prelude (the `Rotation` trait) and `LieGroup` both in scope, the inherent methods
+// and the trait paths compile without annotations beyond the element type.
+mod prelude_and_lie_group_together {
+    use rotkit::LieGroup;
+    use rotkit::prelude::*;
+
+    #[test]
+    fn mixes() {
+        let q: UnitQuaternion = UnitQuaternion::exp(Vector3::new(0.1, 0.2, 0.3));
+        let r = q.inverse() * q;
+        assert!(r.angle() < 1e-15);
+        assert!((q.log() - Vector3::new(0.1, 0.2, 0.3)).norm() < 1e-15);
+        // Where both traits name the operation, the trait path says which (they agree).
+        let a = LieGroup::compose(q, q);
+        let b = Rotation::compose(q, q);
+        assert!(a.angle_to(b) == 0.0);
+        let e: UnitQuaternion = LieGroup::identity();
+        assert_eq!(e, <UnitQuaternion as Rotation<f64>>::identity());
+        let d = Displacement2::from_pose_unchecked(1.0, 2.0, 0.3);
+        assert!(
+            d.compose(d.inverse())
+                .log()
+                .to_array()
+                .iter()
+                .all(|x| x.abs() < 1e-15)
+        );
+        assert_eq!(d.act(Vector2::X), d.transform_point(Vector2::X));
+    }
 }
