@@ -23,7 +23,9 @@
 //! ([`uses::interpolate`]), sample ([`uses::sample`]), average ([`uses::average`]), smooth
 //! ([`uses::smooth`]), differentiate and integrate ([`uses::motion`]), exponential coordinates
 //! and Jacobians ([`uses::calculus`]), fit ([`uses::align`], [`uses::nearest`]); the planar ones
-//! in [`planar`].
+//! in [`planar`]. The groups SO(3), SO(2) and SE(2) share one [`LieGroup`] trait, and the uses that
+//! are the same mathematics for each are written once over it in [`group`] (with the map of
+//! which function does what).
 //!
 //! Every spatial representation implements [`Rotation`]: the same operations under the same
 //! names (identity, inverse, compose, then, rotate, angle, `to_*` for every other type), and
@@ -103,6 +105,7 @@ pub mod degrees;
 pub mod display;
 mod doors;
 pub mod error;
+pub mod group;
 mod interop;
 mod matrix3;
 pub mod planar;
@@ -115,6 +118,7 @@ mod vector;
 
 pub use doors::{f32, f64};
 pub use error::{Constraint, Error, Result};
+pub use group::LieGroup;
 pub use matrix3::Matrix3;
 pub use planar::{Displacement2, Pole, Rotation2, Twist2, Vector2};
 pub use scalar::Real;
