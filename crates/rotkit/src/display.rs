@@ -472,3 +472,65 @@ impl<T: Real> Display for Alignment<T> {
         Display::fmt(&self.rssd, f)
     }
 }
+
+/// The rotation as a quaternion (canonical), then the translation:
+/// `wxyz(1, 0, 0, 0), t(1, 2, 3)`.
+///
+/// ```
+/// use rotkit::{Displacement3, Vector3};
+/// let d = Displacement3::from_translation(Vector3::new(1.0, 2.0, 3.0));
+/// assert_eq!(d.to_string(), "wxyz(1, 0, 0, 0), t(1, 2, 3)");
+/// ```
+impl<T: Real> Display for crate::Displacement3<T> {
+    fn fmt(&self, f: &mut Formatter<'_>) -> fmt::Result {
+        Display::fmt(&self.rotation(), f)?;
+        f.write_str(", ")?;
+        let t = self.translation();
+        tuple(f, "t", &[t.x, t.y, t.z])
+    }
+}
+
+/// `twist(wx, wy, wz, vx, vy, vz)`, angular part first.
+///
+/// ```
+/// let xi = rotkit::Twist3::from_array([0.0, 0.0, 0.5, 1.0, 0.0, 0.0]);
+/// assert_eq!(xi.to_string(), "twist(0, 0, 0.5, 1, 0, 0)");
+/// ```
+impl<T: Real> Display for crate::Twist3<T> {
+    fn fmt(&self, f: &mut Formatter<'_>) -> fmt::Result {
+        tuple(f, "twist", &self.to_array())
+    }
+}
+
+/// `screw(axis (x, y, z), point (x, y, z), angle, translation)` for a rotation about an axis,
+/// `translation(x, y, z)` otherwise.
+///
+/// ```
+/// use rotkit::{Screw, UnitVector3, Vector3};
+/// let s = Screw::Rotation { axis: UnitVector3::z_axis(), point: Vector3::X, angle: 0.5, translation: 2.0 };
+/// assert_eq!(s.to_string(), "screw(axis (0, 0, 1), point (1, 0, 0), angle 0.5, translation 2)");
+/// assert_eq!(Screw::Translation(Vector3::new(3.0, 0.0, 0.0)).to_string(), "translation(3, 0, 0)");
+/// ```
+impl<T: Real> Display for crate::Screw<T> {
+    fn fmt(&self, f: &mut Formatter<'_>) -> fmt::Result {
+        match *self {
+            crate::Screw::Rotation {
+                axis,
+                point,
+                angle,
+                translation,
+            } => {
+                f.write_str("screw(axis ")?;
+                Display::fmt(&axis.into_inner(), f)?;
+                f.write_str(", point ")?;
+                Display::fmt(&point, f)?;
+                f.write_str(", angle ")?;
+                Display::fmt(&angle, f)?;
+                f.write_str(", translation ")?;
+                Display::fmt(&translation, f)?;
+                f.write_char(')')
+            }
+            crate::Screw::Translation(t) => tuple(f, "translation", &[t.x, t.y, t.z]),
+        }
+    }
+}

@@ -48,6 +48,12 @@ macro_rules! doors {
             pub type Twist2 = crate::Twist2<$t>;
             /// [`crate::Pole`] at this scalar.
             pub type Pole = crate::Pole<$t>;
+            /// [`crate::Displacement3`] at this scalar.
+            pub type Displacement3 = crate::Displacement3<$t>;
+            /// [`crate::Twist3`] at this scalar.
+            pub type Twist3 = crate::Twist3<$t>;
+            /// [`crate::Screw`] at this scalar.
+            pub type Screw = crate::Screw<$t>;
             /// [`crate::uses::align::Alignment`] at this scalar.
             pub type Alignment = crate::uses::align::Alignment<$t>;
             /// [`crate::uses::interpolate::Slerp`] at this scalar.

@@ -164,3 +164,106 @@ mod glam_impl {
     impls!(f64, glam::DVec3, glam::DQuat, glam::DMat3);
     impls!(f32, glam::Vec3, glam::Quat, glam::Mat3);
 }
+
+// Spatial rigid displacements ([`crate::Displacement3`]): nalgebra's `Isometry3` carries a
+// unit quaternion, so it converts with `TryFrom` checked as the quaternion; glam's `DAffine3`
+// and mint's 4x4 matrices carry no invariant and are validated as
+// [`crate::Displacement3::from_homogeneous`].
+#[cfg(feature = "nalgebra")]
+mod nalgebra_displacement3 {
+    use crate::{Displacement3, Error, UnitQuaternion, Vector3};
+
+    macro_rules! impls {
+        ($t:ty) => {
+            impl From<Displacement3<$t>> for nalgebra::Isometry3<$t> {
+                fn from(d: Displacement3<$t>) -> Self {
+                    let t: nalgebra::Vector3<$t> = d.translation().into();
+                    nalgebra::Isometry3::from_parts(t.into(), d.rotation().into())
+                }
+            }
+            impl TryFrom<nalgebra::Isometry3<$t>> for Displacement3<$t> {
+                type Error = Error;
+                /// The rotation checked as the quaternion (finite, non-zero; renormalised),
+                /// the translation finite.
+                fn try_from(d: nalgebra::Isometry3<$t>) -> Result<Self, Error> {
+                    let q = UnitQuaternion::try_from(d.rotation)?;
+                    let t: Vector3<$t> = d.translation.vector.into();
+                    Displacement3::from_parts(q, t)
+                }
+            }
+        };
+    }
+    impls!(f64);
+    impls!(f32);
+}
+
+#[cfg(feature = "glam")]
+mod glam_displacement3 {
+    use crate::{Displacement3, Error};
+
+    impl From<Displacement3<f64>> for glam::DAffine3 {
+        fn from(d: Displacement3<f64>) -> Self {
+            glam::DAffine3::from_cols_array_2d(&{
+                let h = d.to_homogeneous();
+                [
+                    [h[0][0], h[1][0], h[2][0]],
+                    [h[0][1], h[1][1], h[2][1]],
+                    [h[0][2], h[1][2], h[2][2]],
+                    [h[0][3], h[1][3], h[2][3]],
+                ]
+            })
+        }
+    }
+    impl TryFrom<glam::DAffine3> for Displacement3<f64> {
+        type Error = Error;
+        /// Checked as [`Displacement3::from_homogeneous`]: the linear part must be a rotation
+        /// (to 1e-6; it is then projected onto the nearest one).
+        fn try_from(a: glam::DAffine3) -> Result<Self, Error> {
+            let c = a.to_cols_array_2d();
+            Displacement3::from_homogeneous([
+                [c[0][0], c[1][0], c[2][0], c[3][0]],
+                [c[0][1], c[1][1], c[2][1], c[3][1]],
+                [c[0][2], c[1][2], c[2][2], c[3][2]],
+                [0.0, 0.0, 0.0, 1.0],
+            ])
+        }
+    }
+}
+
+#[cfg(feature = "mint")]
+mod mint_displacement3 {
+    use crate::{Displacement3, Error, Real};
+
+    impl<T: Real> From<Displacement3<T>> for mint::ColumnMatrix4<T> {
+        fn from(d: Displacement3<T>) -> Self {
+            let h = d.to_homogeneous();
+            let col = |j: usize| mint::Vector4 {
+                x: h[0][j],
+                y: h[1][j],
+                z: h[2][j],
+                w: h[3][j],
+            };
+            mint::ColumnMatrix4 {
+                x: col(0),
+                y: col(1),
+                z: col(2),
+                w: col(3),
+            }
+        }
+    }
+    impl<T: Real> TryFrom<mint::ColumnMatrix4<T>> for Displacement3<T> {
+        type Error = Error;
+        /// Validated as [`Displacement3::from_homogeneous`].
+        fn try_from(m: mint::ColumnMatrix4<T>) -> Result<Self, Error> {
+            let c = [m.x, m.y, m.z, m.w];
+            let mut rows = [[T::ZERO; 4]; 4];
+            for (j, v) in c.iter().enumerate() {
+                rows[0][j] = v.x;
+                rows[1][j] = v.y;
+                rows[2][j] = v.z;
+                rows[3][j] = v.w;
+            }
+            Displacement3::from_homogeneous(rows)
+        }
+    }
+}

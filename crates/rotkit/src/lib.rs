@@ -100,6 +100,7 @@ pub use spatial::{
     Axis, AxisAngle, DavenportAxes, EulerAngles, EulerConvention, Frame, GimbalLock, Mrp, Rotation,
     RotationMatrix, RotationVector, Sequence, UnitQuaternion, VelocityFrame,
 };
+pub use spatial::{Displacement3, Screw, Twist3};
 pub use vector::{UnitVector3, Vector3};
 
 /// rotkit's conventions and numerical standards (docs/CONVENTIONS.md of the project).

@@ -12,20 +12,24 @@
 pub mod axis_angle;
 pub mod davenport;
 pub mod differential;
+pub mod displacement3;
 pub mod euler;
 pub mod matrix;
 pub mod mrp;
 pub mod quaternion;
 pub mod rotation_vector;
+pub mod twist3;
 
 use crate::{Real, Vector3};
 pub use axis_angle::AxisAngle;
 pub use davenport::DavenportAxes;
+pub use displacement3::{Displacement3, Screw};
 pub use euler::{Axis, EulerAngles, EulerConvention, Frame, GimbalLock, Sequence, VelocityFrame};
 pub use matrix::RotationMatrix;
 pub use mrp::Mrp;
 pub use quaternion::UnitQuaternion;
 pub use rotation_vector::RotationVector;
+pub use twist3::Twist3;
 
 /// What every spatial rotation representation offers, under the same names (as Sophus and manif
 /// do for their groups): identity, inverse, composition, action on points, angle, and the

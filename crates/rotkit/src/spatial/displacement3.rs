@@ -1,0 +1,1054 @@
+//! [`Displacement3`]: rigid displacements in space (SE(3)) in every form, and [`Screw`], the
+//! screw form of Chasles's theorem (a rotation about an axis with a translation along it, or a
+//! pure translation).
+
+use crate::spatial::matrix::{default_orthonormality_tolerance, within_tolerance};
+use crate::uses::calculus::{coef_a, coef_b, coef_g};
+use crate::{
+    Error, Real, Result, Rotation, RotationMatrix, Twist3, UnitQuaternion, UnitVector3, Vector3,
+};
+use core::ops::{Mul, MulAssign};
+
+/// A rigid displacement in space (an element of SE(3)): rotate about the origin by `R`, then
+/// translate by `t`:
+///
+/// `p' = R p + t`, homogeneous form `[[R, t], [0, 1]]`.
+///
+/// The rotation is stored as a unit quaternion; the forms, each both ways:
+///
+/// | form | from | to |
+/// |---|---|---|
+/// | rotation (any representation) and translation | [`from_parts`](Self::from_parts), [`new`](Self::new) | [`rotation`](Self::rotation), [`rotation_as`](Self::rotation_as), [`translation`](Self::translation) |
+/// | homogeneous 4x4 matrix | [`from_homogeneous`](Self::from_homogeneous) (and `_with_tolerance`, `_nearest`) | [`to_homogeneous`](Self::to_homogeneous) |
+/// | twist `(w, v)` (exponential coordinates) | [`exp`](Self::exp) | [`log`](Self::log) |
+/// | screw (Chasles): axis, point, angle, translation along the axis | [`from_screw`](Self::from_screw) | [`to_screw`](Self::to_screw) |
+/// | unit dual quaternion (8 numbers) | [`from_dual_quaternion`](Self::from_dual_quaternion) | [`to_dual_quaternion`](Self::to_dual_quaternion) |
+///
+/// Conventions (docs/CONVENTIONS.md):
+/// - Displacements are active: they move points. `b * a` applies `a` first, then `b`;
+///   [`then`](Self::then) is `b * a` with `b` in the fixed frame, and
+///   [`then_local`](Self::then_local) is `a * b` with `b` in `a`'s body frame.
+/// - Frames: `^B_A D` moves frame B onto frame A and transforms coordinates from A to B,
+///   `^B p = ^B_A D ^A p`: its rotation is A's orientation and its translation A's origin, both
+///   written in B.
+/// - Twists put the angular part first: `(w, v)`.
+///
+/// ```
+/// use rotkit::{Displacement3, UnitQuaternion, UnitVector3, Vector3};
+/// use std::f64::consts::FRAC_PI_2;
+/// // A robot wrist: base -> shoulder -> wrist, each a rotation and a translation.
+/// let shoulder = Displacement3::from_parts(
+///     UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), FRAC_PI_2),
+///     Vector3::new(0.0, 0.0, 1.0),
+/// )?;
+/// let wrist = Displacement3::from_parts(UnitQuaternion::IDENTITY, Vector3::new(0.5, 0.0, 0.0))?;
+/// // The wrist's origin in the base frame: R_s (0.5, 0, 0) + (0, 0, 1).
+/// let p = (shoulder * wrist).transform_point(Vector3::ZERO);
+/// assert!((p - Vector3::new(0.0, 0.5, 1.0)).norm() < 1e-15);
+/// # Ok::<(), rotkit::Error>(())
+/// ```
+#[derive(Clone, Copy, Debug)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(deserialize = "T: Real + serde::Deserialize<'de>"))
+)]
+#[cfg_attr(feature = "serde", serde(try_from = "Parts<T>"))]
+#[repr(C)]
+pub struct Displacement3<T = f64> {
+    rotation: UnitQuaternion<T>,
+    translation: Vector3<T>,
+}
+
+// What serde reads: the rotation (validated by its own deserializer) and the translation,
+// checked finite.
+#[cfg(feature = "serde")]
+#[derive(serde::Deserialize)]
+#[serde(bound(deserialize = "T: Real + serde::Deserialize<'de>"))]
+struct Parts<T> {
+    rotation: UnitQuaternion<T>,
+    translation: Vector3<T>,
+}
+
+#[cfg(feature = "serde")]
+impl<T: Real> TryFrom<Parts<T>> for Displacement3<T> {
+    type Error = Error;
+    fn try_from(p: Parts<T>) -> Result<Self> {
+        Self::from_parts(p.rotation, p.translation)
+    }
+}
+
+// Equal as displacements: the rotations compare as rotations (q and -q are equal).
+impl<T: Real> PartialEq for Displacement3<T> {
+    fn eq(&self, o: &Self) -> bool {
+        self.rotation == o.rotation && self.translation == o.translation
+    }
+}
+
+impl<T: Real> Default for Displacement3<T> {
+    fn default() -> Self {
+        Self::IDENTITY
+    }
+}
+
+/// The screw form of a spatial displacement (Chasles's theorem: every rigid displacement is a
+/// rotation about an axis combined with a translation along that axis), or a pure translation,
+/// which has no axis. The spatial counterpart of the planar [`Pole`](crate::Pole).
+///
+/// [`Displacement3::to_screw`] returns `Translation` exactly when the rotation is the identity,
+/// and otherwise the axis, accurate however small the angle (the axis then lies far away, at a
+/// distance `|t_perp| / (2 sin(angle/2))`).
+///
+/// ```
+/// use rotkit::{Displacement3, Screw, UnitQuaternion, Vector3};
+/// let slide = Displacement3::from_translation(Vector3::new(1.0, 2.0, 3.0));
+/// assert_eq!(slide.to_screw()?, Screw::Translation(Vector3::new(1.0, 2.0, 3.0)));
+/// # Ok::<(), rotkit::Error>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(deserialize = "T: Real + serde::Deserialize<'de>"))
+)]
+pub enum Screw<T = f64> {
+    /// A rotation by `angle` about the line through `point` along `axis`, with a translation by
+    /// `translation` along `axis` (the pitch times the angle).
+    Rotation {
+        /// The direction of the screw axis.
+        axis: UnitVector3<T>,
+        /// A point of the axis; on output the one nearest the origin.
+        point: Vector3<T>,
+        /// The rotation angle, radians; on output in `(0, pi]`.
+        angle: T,
+        /// The translation along `axis`.
+        translation: T,
+    },
+    /// A pure translation by the given vector.
+    Translation(Vector3<T>),
+}
+
+impl<T: Real> Displacement3<T> {
+    /// The identity displacement.
+    pub const IDENTITY: Self = Self {
+        rotation: UnitQuaternion::IDENTITY,
+        translation: Vector3::ZERO,
+    };
+
+    /// The identity.
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, Vector3};
+    /// assert_eq!(Displacement3::<f64>::identity().translation(), Vector3::ZERO);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn identity() -> Self {
+        Self::IDENTITY
+    }
+
+    /// From a unit quaternion and a translation, with no check (see
+    /// [`from_parts`](Self::from_parts) for the checked form with any rotation type).
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, UnitQuaternion, Vector3};
+    /// let d = Displacement3::new(UnitQuaternion::IDENTITY, Vector3::new(1.0, 2.0, 3.0));
+    /// assert_eq!(d.translation().z, 3.0);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn new(rotation: UnitQuaternion<T>, translation: Vector3<T>) -> Self {
+        Self {
+            rotation,
+            translation,
+        }
+    }
+
+    /// From a rotation in any representation and a translation: rotate about the origin, then
+    /// translate. An error if the translation is not finite.
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, RotationMatrix, Vector3};
+    /// let r = RotationMatrix::from_rows([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])?;
+    /// let d = Displacement3::from_parts(r, Vector3::new(1.0, 0.0, 0.0))?;
+    /// assert!((d.transform_point(Vector3::X) - Vector3::new(1.0, 1.0, 0.0)).norm() < 1e-15);
+    /// assert!(Displacement3::from_parts(r, Vector3::new(f64::NAN, 0.0, 0.0)).is_err());
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn from_parts<R: Rotation<T>>(rotation: R, translation: Vector3<T>) -> Result<Self> {
+        if !translation.is_finite() {
+            return Err(Error::NotFinite {
+                what: "translation",
+            });
+        }
+        let q = rotation.to_quaternion();
+        if !q.vector().is_finite() || !q.w().is_finite() {
+            return Err(Error::NotFinite { what: "rotation" });
+        }
+        Ok(Self::new(q, translation))
+    }
+
+    /// A pure translation by `t`.
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, Vector3};
+    /// let d = Displacement3::from_translation(Vector3::new(1.0, 2.0, 3.0));
+    /// assert_eq!(d.transform_point(Vector3::ZERO), Vector3::new(1.0, 2.0, 3.0));
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn from_translation(t: Vector3<T>) -> Self {
+        Self::new(UnitQuaternion::IDENTITY, t)
+    }
+
+    /// A rotation about the origin, in any representation.
+    ///
+    /// ```
+    /// use rotkit::f64::{AxisAngle, Displacement3, UnitVector3, Vector3};
+    /// let d = Displacement3::from_rotation(AxisAngle::new(UnitVector3::z_axis(), 0.5));
+    /// assert_eq!(d.translation(), Vector3::ZERO);
+    /// assert!((d.angle() - 0.5).abs() < 1e-16);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn from_rotation<R: Rotation<T>>(rotation: R) -> Self {
+        Self::new(rotation.to_quaternion(), Vector3::ZERO)
+    }
+
+    /// The rotation part (about the origin), as a unit quaternion.
+    ///
+    /// ```
+    /// use rotkit::f64::{Displacement3, UnitQuaternion, Vector3};
+    /// let d = Displacement3::from_translation(Vector3::X);
+    /// assert_eq!(d.rotation(), UnitQuaternion::IDENTITY);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn rotation(self) -> UnitQuaternion<T> {
+        self.rotation
+    }
+
+    /// The rotation part in the representation of your choice.
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, RotationMatrix, RotationVector, Vector3};
+    /// let d = Displacement3::from_rotation(RotationVector::new(Vector3::new(0.0, 0.0, 0.5))?);
+    /// let m: RotationMatrix = d.rotation_as();
+    /// assert!((m.angle() - 0.5).abs() < 1e-16);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn rotation_as<R: Rotation<T>>(self) -> R {
+        R::from_quaternion(self.rotation)
+    }
+
+    /// The translation part `t`: where the origin goes.
+    ///
+    /// ```
+    /// use rotkit::f64::{Displacement3, Vector3};
+    /// assert_eq!(Displacement3::from_translation(Vector3::Y).translation(), Vector3::Y);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn translation(self) -> Vector3<T> {
+        self.translation
+    }
+
+    /// The rotation angle, in `[0, pi]`.
+    ///
+    /// ```
+    /// use rotkit::f64::{Displacement3, UnitQuaternion, UnitVector3};
+    /// let d = Displacement3::from_rotation(UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), 2.0));
+    /// assert!((d.angle() - 2.0).abs() < 1e-15);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn angle(self) -> T {
+        self.rotation.angle()
+    }
+
+    /// True when the rotation is exactly the identity.
+    ///
+    /// ```
+    /// use rotkit::f64::{Displacement3, Vector3};
+    /// assert!(Displacement3::from_translation(Vector3::X).is_translation());
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn is_translation(self) -> bool {
+        self.rotation.vector() == Vector3::ZERO
+    }
+
+    /// The homogeneous matrix by rows, `[[R, t], [0, 0, 0, 1]]`: `(p', 1) = H (p, 1)`.
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, Vector3};
+    /// let h = Displacement3::from_translation(Vector3::new(1.0, 2.0, 3.0)).to_homogeneous();
+    /// assert_eq!(h[0], [1.0, 0.0, 0.0, 1.0]);
+    /// assert_eq!(h[3], [0.0, 0.0, 0.0, 1.0]);
+    /// ```
+    #[must_use]
+    pub fn to_homogeneous(self) -> [[T; 4]; 4] {
+        let r = self.rotation.to_rotation_matrix().to_rows();
+        let t = self.translation.to_array();
+        let (z, o) = (T::ZERO, T::ONE);
+        [
+            [r[0][0], r[0][1], r[0][2], t[0]],
+            [r[1][0], r[1][1], r[1][2], t[1]],
+            [r[2][0], r[2][1], r[2][2], t[2]],
+            [z, z, z, o],
+        ]
+    }
+
+    /// From a homogeneous 4x4 matrix by rows, validated: every entry finite, the last row
+    /// `(0, 0, 0, 1)` and the rotation block orthonormal with determinant +1, both to the
+    /// [default tolerance](crate::spatial::matrix::default_orthonormality_tolerance) (1e-6); the
+    /// block is then replaced by its nearest rotation.
+    ///
+    /// The error says what is wrong and by how much: [`Error::NotHomogeneous`] with the last
+    /// row's deviation, [`Error::NotOrthonormal`] with the worst constraint,
+    /// [`Error::Reflection`] with the determinant.
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, Error, Vector3};
+    /// let d = Displacement3::from_homogeneous([
+    ///     [0.0, -1.0, 0.0, 1.0],
+    ///     [1.0, 0.0, 0.0, 2.0],
+    ///     [0.0, 0.0, 1.0, 3.0],
+    ///     [0.0, 0.0, 0.0, 1.0],
+    /// ])?;
+    /// assert_eq!(d.translation(), Vector3::new(1.0, 2.0, 3.0));
+    /// let mut bad = d.to_homogeneous();
+    /// bad[3][0] = 0.25;
+    /// assert_eq!(Displacement3::from_homogeneous(bad), Err(Error::NotHomogeneous { deviation: 0.25 }));
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn from_homogeneous(rows: [[T; 4]; 4]) -> Result<Self> {
+        Self::from_homogeneous_with_tolerance(rows, default_orthonormality_tolerance())
+    }
+
+    /// As [`from_homogeneous`](Self::from_homogeneous) with a tolerance of your choice (on the
+    /// last row and on the largest entry of `|R^T R - I|`), for measured matrices.
+    ///
+    /// ```
+    /// use rotkit::Displacement3;
+    /// let m = [[1.0, 1e-4, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
+    /// assert!(Displacement3::from_homogeneous_with_tolerance(m, 1e-6).is_err());
+    /// assert!(Displacement3::from_homogeneous_with_tolerance(m, 1e-3).is_ok());
+    /// ```
+    pub fn from_homogeneous_with_tolerance(rows: [[T; 4]; 4], tolerance: T) -> Result<Self> {
+        check_homogeneous(rows, tolerance)?;
+        let r = RotationMatrix::from_rows_with_tolerance(block(rows), tolerance)?;
+        Ok(Self::new(r.to_quaternion(), column(rows)))
+    }
+
+    /// From a homogeneous matrix whose rotation block may be far from orthonormal: any block
+    /// with positive determinant is replaced by its nearest rotation (the polar factor); the
+    /// last row must still be `(0, 0, 0, 1)` to the default tolerance.
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, Vector3};
+    /// let m = [[2.0, 0.0, 0.0, 1.0], [0.0, 0.5, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
+    /// let d = Displacement3::from_homogeneous_nearest(m)?;
+    /// assert!(d.is_translation() && d.translation() == Vector3::X);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn from_homogeneous_nearest(rows: [[T; 4]; 4]) -> Result<Self> {
+        check_homogeneous(rows, default_orthonormality_tolerance())?;
+        let r = RotationMatrix::from_rows_nearest(block(rows))?;
+        Ok(Self::new(r.to_quaternion(), column(rows)))
+    }
+
+    /// The exponential map (Murray, Li, Sastry 1994, eq. 2.36): the displacement reached from
+    /// the identity by moving with the constant twist `xi = (w, v)` for unit time,
+    /// `R = exp(hat(w))`, `t = V v` with `V = I + a W + b W^2` (`W = hat(w)`, `theta = |w|`,
+    /// `a = (1 - cos theta) / theta^2`, `b = (theta - sin theta) / theta^3`; `V` is the left
+    /// Jacobian of the rotation group).
+    ///
+    /// `V v` is formed as `sinc(theta) v + a (w x v) + b (w . v) w` (`W^2 = w w^T - theta^2 I`),
+    /// so the diagonal carries no `1 - b theta^2` to cancel; `a` in half-angle form and `b` by
+    /// its series below `theta = 1` ([`crate::uses::calculus`]); above, on the direction
+    /// `n = w / theta` (no power of `theta` to overflow).
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, Twist3, Vector3};
+    /// use std::f64::consts::PI;
+    /// // Moving at unit speed along x while turning by pi about z: a half circle.
+    /// let d = Displacement3::exp(Twist3::new(Vector3::new(0.0, 0.0, PI), Vector3::X));
+    /// assert!((d.translation() - Vector3::new(0.0, 2.0 / PI, 0.0)).norm() < 1e-16);
+    /// ```
+    #[must_use]
+    pub fn exp(xi: Twist3<T>) -> Self {
+        let (w, v) = (xi.angular, xi.linear);
+        let rotation = UnitQuaternion::exp(w);
+        let theta = w.norm();
+        let t = if theta < T::ONE {
+            let sinc = if theta == T::ZERO {
+                T::ONE
+            } else {
+                theta.sin() / theta
+            };
+            v * sinc + w.cross(v) * coef_a(theta) + w * (coef_b(theta) * w.dot(v))
+        } else {
+            // On n = w / theta: a W = ((1 - cos) / theta) N, b W^2 = (1 - sinc) N^2, from the
+            // half angle (1 - cos = 2 sin^2(theta/2)).
+            let n = direction(w);
+            let theta = theta.min(T::MAX);
+            let (sh, ch) = (theta * T::HALF).sin_cos();
+            let sinc = T::TWO * sh * ch / theta;
+            let a = T::TWO * sh * sh / theta;
+            v * sinc + n.cross(v) * a + n * ((T::ONE - sinc) * n.dot(v))
+        };
+        Self::new(rotation, t)
+    }
+
+    /// The logarithm (Murray, Li, Sastry 1994, section 2.3, the inverse of eq. 2.36): the twist
+    /// `(w, v)` with `|w| <= pi` whose exponential is this displacement, `w = log R` and
+    /// `v = V^-1 t`, `V^-1 = I - W/2 + g W^2`, `g = (1 - (theta/2) cot(theta/2)) / theta^2`.
+    ///
+    /// `V^-1 t` is formed as `c t - (w x t) / 2 + g (w . t) w` with `c = (theta/2)
+    /// cot(theta/2)`, where `cot(theta/2) = q_w / |q_v|` is read off the quaternion (exact
+    /// near pi, where `theta/2` would round away the small cosine); `g` by its series below
+    /// 2.5 rad. `|v|` is at most `(pi/2) |t|`, and infinite only where the exact one exceeds the
+    /// largest finite number.
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, Twist3};
+    /// let xi = Twist3::from_array([0.3, -0.2, 0.9, 1.0, 2.0, -3.0]);
+    /// assert!((Displacement3::exp(xi).log() - xi).max_abs() < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn log(self) -> Twist3<T> {
+        let q = self.rotation.canonical();
+        let w = q.log();
+        let t = self.translation;
+        let theta = w.norm();
+        if theta == T::ZERO {
+            return Twist3::new(w, t);
+        }
+        let s = q.vector().norm();
+        let c = theta * T::HALF * (q.w() / s);
+        let g = if theta < T::from_f64(2.5) {
+            coef_g(theta)
+        } else {
+            (T::ONE - c) / theta / theta
+        };
+        let apply = |t: Vector3<T>| t * c - w.cross(t) * T::HALF + w * (g * w.dot(t));
+        let v = apply(t);
+        if v.is_finite() {
+            return Twist3::new(w, v);
+        }
+        // w x t overflows (|w| up to pi) where the sum may not: halve t (exact here).
+        Twist3::new(w, apply(t * T::HALF) * T::TWO)
+    }
+
+    /// `exp(s log D)`: the fraction `s` of this displacement along its constant-twist screw
+    /// path.
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, Twist3};
+    /// let d = Displacement3::exp(Twist3::from_array([0.1, 0.2, 0.3, 1.0, 0.0, 0.0]));
+    /// let half = d.powf(0.5);
+    /// assert!(((half * half).log() - d.log()).max_abs() < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn powf(self, s: T) -> Self {
+        Self::exp(self.log() * s)
+    }
+
+    /// The screw form (Chasles's theorem; Murray, Li, Sastry 1994, section 2.2): a rotation by
+    /// the angle in `(0, pi]` about the axis through the point nearest the origin, with the
+    /// translation `n . t` along it; or [`Screw::Translation`] when the rotation is exactly the
+    /// identity.
+    ///
+    /// The point solves `(I - R) p = t_perp` in the plane normal to the axis `n`:
+    /// `p = (t_perp + cot(angle/2) (n x t)) / 2`, with `t_perp = (n x t) x n` and
+    /// `cot(angle/2) = q_w / |q_v|` from the quaternion: no cancellation near 0 or pi.
+    ///
+    /// Error: [`Error::PoleOverflow`] when the point lies beyond the largest finite number (a
+    /// tiny angle with a large translation across the axis).
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, Screw, Twist3, UnitVector3, Vector3};
+    /// use std::f64::consts::PI;
+    /// // A half turn about z followed by (0, 2, 1): a half turn about the line x = 0, y = 1,
+    /// // with a translation of 1 along z.
+    /// let d = Displacement3::from_parts(
+    ///     rotkit::UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), PI),
+    ///     Vector3::new(0.0, 2.0, 1.0),
+    /// )?;
+    /// let Screw::Rotation { axis, point, angle, translation } = d.to_screw()? else { unreachable!() };
+    /// assert!((point - Vector3::Y).norm() < 1e-15 && (angle - PI).abs() < 1e-15);
+    /// assert!((axis.into_inner() - Vector3::Z).norm() < 1e-15 && translation == 1.0);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn to_screw(self) -> Result<Screw<T>> {
+        let q = self.rotation.canonical();
+        let qv = q.vector();
+        let t = self.translation;
+        if qv == Vector3::ZERO {
+            return Ok(Screw::Translation(t));
+        }
+        let s = qv.norm();
+        let n = direction(qv);
+        let angle = T::TWO * s.atan2(q.w());
+        let nt = n.cross(t);
+        let perp = nt.cross(n);
+        let h = nt * T::HALF;
+        // cot(angle/2) (n x t) / 2, ordered so that an intermediate overflows only when the
+        // point itself does.
+        let k = if h.max_abs() <= T::ONE {
+            (h / s) * q.w()
+        } else {
+            h * (q.w() / s)
+        };
+        let point = perp * T::HALF + k;
+        if !point.is_finite() {
+            return Err(Error::PoleOverflow {
+                angle: angle.to_f64(),
+                translation: perp.norm().to_f64(),
+            });
+        }
+        Ok(Screw::Rotation {
+            axis: UnitVector3::new_unchecked(n),
+            point,
+            angle,
+            translation: n.dot(t),
+        })
+    }
+
+    /// From the screw form: the rotation by `angle` about the line through `point` along `axis`
+    /// (any point of the line), then the translation by `translation` along `axis`:
+    /// `t = (I - R) point + translation axis`, with `I - R` in half-angle form
+    /// (`-2 q_w (q_v x p) - 2 q_v x (q_v x p)`) so that small angles keep full accuracy.
+    ///
+    /// Errors: a non-finite number, or a translation that overflows.
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, Screw, UnitVector3, Vector3};
+    /// let screw = Screw::Rotation {
+    ///     axis: UnitVector3::z_axis(),
+    ///     point: Vector3::new(1.0, 0.0, 0.0),
+    ///     angle: std::f64::consts::PI,
+    ///     translation: 2.0,
+    /// };
+    /// let d = Displacement3::from_screw(screw)?;
+    /// assert!((d.transform_point(Vector3::ZERO) - Vector3::new(2.0, 0.0, 2.0)).norm() < 1e-15);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn from_screw(screw: Screw<T>) -> Result<Self> {
+        match screw {
+            Screw::Translation(t) if t.is_finite() => Ok(Self::from_translation(t)),
+            Screw::Translation(_) => Err(Error::NotFinite {
+                what: "translation",
+            }),
+            Screw::Rotation {
+                axis,
+                point,
+                angle,
+                translation,
+            } => {
+                if !(point.is_finite() && translation.is_finite()) {
+                    return Err(Error::NotFinite {
+                        what: "screw point or translation",
+                    });
+                }
+                if !(angle.is_finite() && axis.into_inner().is_finite()) {
+                    return Err(Error::NotFinite {
+                        what: "screw axis or angle",
+                    });
+                }
+                let q = UnitQuaternion::from_axis_angle(axis, angle);
+                let qv = q.vector();
+                let c = qv.cross(point);
+                let t =
+                    c * (-T::TWO * q.w()) - qv.cross(c) * T::TWO + axis.into_inner() * translation;
+                if !t.is_finite() {
+                    return Err(Error::NotFinite {
+                        what: "translation (overflow)",
+                    });
+                }
+                Ok(Self::new(q, t))
+            }
+        }
+    }
+
+    /// The unit dual quaternion `q_r + eps q_d` with `q_d = t q_r / 2`, as 8 numbers: the real
+    /// part `w, x, y, z` (canonical, `w >= 0`), then the dual part `w, x, y, z`.
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, Vector3};
+    /// let dq = Displacement3::from_translation(Vector3::new(2.0, 0.0, 0.0)).to_dual_quaternion();
+    /// assert_eq!(dq, [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0]);
+    /// ```
+    #[must_use]
+    pub fn to_dual_quaternion(self) -> [T; 8] {
+        let q = self.rotation.canonical();
+        let (w, v) = (q.w(), q.vector());
+        let t = self.translation * T::HALF;
+        // (0, t) (w, v) = (-t . v, w t + t x v).
+        let d = t * w + t.cross(v);
+        [w, v.x, v.y, v.z, -t.dot(v), d.x, d.y, d.z]
+    }
+
+    /// From a unit dual quaternion (real `w, x, y, z`, then dual `w, x, y, z`), validated to the
+    /// [default tolerance](crate::spatial::matrix::default_orthonormality_tolerance): the real
+    /// part of unit length, and orthogonal to the dual part
+    /// (`|q_r . q_d| <= tolerance |q_r| |q_d|`). The real part is then normalised and
+    /// `t = 2 vec(q_d q_r*)`.
+    ///
+    /// Errors: [`Error::NotFinite`], [`Error::OutOfRange`] with the real part's norm or the
+    /// normalised dot product and the accepted range.
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, Twist3};
+    /// let d = Displacement3::exp(Twist3::from_array([0.1, 0.2, 0.3, 1.0, 2.0, 3.0]));
+    /// let back = Displacement3::from_dual_quaternion(d.to_dual_quaternion())?;
+    /// assert!((back.translation() - d.translation()).norm() < 1e-15);
+    /// assert!(Displacement3::from_dual_quaternion([2.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]).is_err());
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn from_dual_quaternion(dq: [T; 8]) -> Result<Self> {
+        Self::from_dual_quaternion_with_tolerance(dq, default_orthonormality_tolerance())
+    }
+
+    /// As [`from_dual_quaternion`](Self::from_dual_quaternion) with a tolerance of your choice
+    /// (on `| |q_r| - 1 |` and on `|q_r . q_d| / (|q_r| |q_d|)`).
+    ///
+    /// ```
+    /// use rotkit::Displacement3;
+    /// let dq = [1.0001, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0];
+    /// assert!(Displacement3::from_dual_quaternion_with_tolerance(dq, 1e-6).is_err());
+    /// assert!(Displacement3::from_dual_quaternion_with_tolerance(dq, 1e-3).is_ok());
+    /// ```
+    pub fn from_dual_quaternion_with_tolerance(dq: [T; 8], tolerance: T) -> Result<Self> {
+        if !dq.iter().all(|x| x.is_finite()) {
+            return Err(Error::NotFinite {
+                what: "dual quaternion",
+            });
+        }
+        let qr = UnitQuaternion::from_wxyz([dq[0], dq[1], dq[2], dq[3]])?;
+        let norm = |a: &[T]| {
+            let m = a.iter().fold(T::ZERO, |m, x| m.max(x.abs()));
+            if m == T::ZERO {
+                return T::ZERO;
+            }
+            let p = m.pow2_recip();
+            a.iter()
+                .fold(T::ZERO, |s, x| s + (*x * p) * (*x * p))
+                .sqrt()
+                / p
+        };
+        let nr = norm(&dq[..4]);
+        let dev = (nr - T::ONE).abs();
+        if !within_tolerance(dev, tolerance)? {
+            return Err(Error::OutOfRange {
+                what: "norm of the dual quaternion's real part",
+                value: nr.to_f64(),
+                low: (T::ONE - tolerance).to_f64(),
+                high: (T::ONE + tolerance).to_f64(),
+            });
+        }
+        let nd = norm(&dq[4..]);
+        // q_d scaled with the real part's normalisation.
+        let d = [dq[4] / nr, dq[5] / nr, dq[6] / nr, dq[7] / nr];
+        let (w, v) = (qr.w(), qr.vector());
+        if nd > T::ZERO {
+            let (dw, dv) = (d[0], Vector3::new(d[1], d[2], d[3]));
+            let cos = (w * dw + v.dot(dv)) / (nd / nr);
+            if !within_tolerance(cos.abs(), tolerance)? {
+                return Err(Error::OutOfRange {
+                    what: "q_r . q_d / (|q_r| |q_d|) of the dual quaternion",
+                    value: cos.to_f64(),
+                    low: (-tolerance).to_f64(),
+                    high: tolerance.to_f64(),
+                });
+            }
+        }
+        let (dw, dv) = (d[0], Vector3::new(d[1], d[2], d[3]));
+        // t = 2 vec(q_d q_r*) = 2 (w dv - dw v + v x dv); its scalar part, q_r . q_d, is dropped.
+        let t = (dv * w - v * dw + v.cross(dv)) * T::TWO;
+        if !t.is_finite() {
+            return Err(Error::NotFinite {
+                what: "translation (overflow)",
+            });
+        }
+        Ok(Self::new(qr, t))
+    }
+
+    /// Displaces a point: `R p + t`.
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, Vector3};
+    /// let d = Displacement3::from_translation(Vector3::X);
+    /// assert_eq!(d.transform_point(Vector3::Y), Vector3::new(1.0, 1.0, 0.0));
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn transform_point(self, p: Vector3<T>) -> Vector3<T> {
+        self.rotation.rotate(p) + self.translation
+    }
+
+    /// Displaces a free vector (a direction, a difference of points): `R v`, not translated.
+    ///
+    /// ```
+    /// use rotkit::f64::{Displacement3, Vector3};
+    /// let d = Displacement3::from_translation(Vector3::X);
+    /// assert_eq!(d.transform_vector(Vector3::Y), Vector3::Y);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn transform_vector(self, v: Vector3<T>) -> Vector3<T> {
+        self.rotation.rotate(v)
+    }
+
+    /// The point that this displacement sends to `p`: `R^T (p - t)`.
+    ///
+    /// ```
+    /// use rotkit::f64::{Displacement3, Vector3};
+    /// let d = Displacement3::from_translation(Vector3::X);
+    /// assert_eq!(d.inverse_transform_point(Vector3::X), Vector3::ZERO);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn inverse_transform_point(self, p: Vector3<T>) -> Vector3<T> {
+        self.rotation.inverse().rotate(p - self.translation)
+    }
+
+    /// The free vector that this displacement sends to `v`: `R^T v`.
+    ///
+    /// ```
+    /// use rotkit::f64::{Displacement3, Vector3};
+    /// let d = Displacement3::from_translation(Vector3::X);
+    /// assert_eq!(d.inverse_transform_vector(Vector3::Z), Vector3::Z);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn inverse_transform_vector(self, v: Vector3<T>) -> Vector3<T> {
+        self.rotation.inverse().rotate(v)
+    }
+
+    /// The product `self * rhs`: apply `rhs` first, then `self`
+    /// (`R = R1 R2`, `t = R1 t2 + t1`, the product of the homogeneous matrices).
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, UnitQuaternion, UnitVector3, Vector3};
+    /// let a = Displacement3::from_translation(Vector3::X);
+    /// let b = Displacement3::from_rotation(UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), std::f64::consts::FRAC_PI_2));
+    /// // Translate, then turn: the origin goes to (1, 0, 0), then to (0, 1, 0).
+    /// assert!((b.mul_displacement(a).transform_point(Vector3::ZERO) - Vector3::Y).norm() < 1e-15);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn mul_displacement(self, rhs: Self) -> Self {
+        Self {
+            rotation: self.rotation * rhs.rotation,
+            translation: self.rotation.rotate(rhs.translation) + self.translation,
+        }
+    }
+
+    /// `self` first, then `next`, with `next` expressed in the **fixed (space) frame**: equal
+    /// to `next * self`. For steps measured in the moving body's own frame (odometry, a
+    /// joint's motion relative to its parent link) use [`then_local`](Self::then_local).
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, Twist3};
+    /// let a = Displacement3::exp(Twist3::from_array([0.1, 0.0, 0.2, 1.0, 0.0, 0.0]));
+    /// let b = Displacement3::exp(Twist3::from_array([0.0, 0.3, 0.0, 0.0, 2.0, 0.0]));
+    /// assert_eq!(a.then(b), b * a);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn then(self, next: Self) -> Self {
+        next.mul_displacement(self)
+    }
+
+    #[doc(alias("then_body", "compose_local", "odometry"))]
+    /// `self` first, then `next`, with `next` expressed in **`self`'s body frame**: equal to
+    /// `self * next` (a kinematic chain: base to link, then link to the next link).
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, UnitQuaternion, UnitVector3, Vector3};
+    /// use std::f64::consts::FRAC_PI_2;
+    /// let turned = Displacement3::from_rotation(UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), FRAC_PI_2));
+    /// // One step forward (x) in the turned body frame is along y in the fixed frame.
+    /// let p = turned.then_local(Displacement3::from_translation(Vector3::X)).translation();
+    /// assert!((p - Vector3::Y).norm() < 1e-15);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn then_local(self, next: Self) -> Self {
+        self.mul_displacement(next)
+    }
+
+    #[doc(alias = "inv")]
+    /// The inverse: `R^T`, `-R^T t`.
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, Twist3};
+    /// let d = Displacement3::exp(Twist3::from_array([0.1, 0.2, 0.3, 1.0, 2.0, 3.0]));
+    /// assert!((d.inverse() * d).log().max_abs() < 1e-15);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn inverse(self) -> Self {
+        let r = self.rotation.inverse();
+        Self {
+            rotation: r,
+            translation: -r.rotate(self.translation),
+        }
+    }
+
+    /// The same displacement written in another frame: with `self = ^B D` written in frame B
+    /// and `a_b = ^A_B D`, returns `^A D = ^A_B D ^B D ^B_A D`.
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, UnitQuaternion, UnitVector3, Vector3};
+    /// // A half turn about B's z axis; B's origin is at (5, 0, 0) in A.
+    /// let in_b = Displacement3::from_rotation(UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), std::f64::consts::PI));
+    /// let a_b = Displacement3::from_translation(Vector3::new(5.0, 0.0, 0.0));
+    /// let in_a = in_b.in_frame(a_b);
+    /// assert!((in_a.transform_point(Vector3::ZERO) - Vector3::new(10.0, 0.0, 0.0)).norm() < 1e-14);
+    /// ```
+    #[must_use]
+    pub fn in_frame(self, a_b: Self) -> Self {
+        a_b * self * a_b.inverse()
+    }
+
+    /// The 6x6 adjoint matrix by rows, acting on twists `(w, v)` (angular part first):
+    /// `[[R, 0], [hat(t) R, R]]`, so that `D exp(xi) D^-1 = exp(Ad_D xi)` (Murray, Li, Sastry
+    /// 1994, eq. 2.58 with the blocks swapped for the angular-first order).
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, Vector3};
+    /// let ad = Displacement3::from_translation(Vector3::new(1.0, 2.0, 3.0)).adjoint();
+    /// assert_eq!(ad[3], [0.0, -3.0, 2.0, 1.0, 0.0, 0.0]);
+    /// assert_eq!(ad[0], [1.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    /// ```
+    #[must_use]
+    pub fn adjoint(self) -> [[T; 6]; 6] {
+        let r = self.rotation.to_rotation_matrix().matrix();
+        let tr = self.translation.hat() * r;
+        let (r, tr) = (r.to_rows(), tr.to_rows());
+        let mut ad = [[T::ZERO; 6]; 6];
+        for i in 0..3 {
+            for j in 0..3 {
+                ad[i][j] = r[i][j];
+                ad[i + 3][j + 3] = r[i][j];
+                ad[i + 3][j] = tr[i][j];
+            }
+        }
+        ad
+    }
+
+    /// The adjoint applied to a twist, `Ad_D (w, v) = (R w, R v + t x R w)`: a body twist of a
+    /// frame at `D` expressed in the fixed frame (`xi_s = Ad_D xi_b`).
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, Twist3};
+    /// let d = Displacement3::exp(Twist3::from_array([0.1, 0.2, 0.3, 1.0, 2.0, 3.0]));
+    /// let xi = Twist3::from_array([0.5, -0.25, 0.75, 0.1, 0.2, 0.3]);
+    /// let lhs = d * Displacement3::exp(xi) * d.inverse();
+    /// let rhs = Displacement3::exp(d.transform_twist(xi));
+    /// assert!((lhs.log() - rhs.log()).max_abs() < 1e-14);
+    /// ```
+    #[must_use]
+    pub fn transform_twist(self, xi: Twist3<T>) -> Twist3<T> {
+        let w = self.rotation.rotate(xi.angular);
+        let v = self.rotation.rotate(xi.linear) + self.translation.cross(w);
+        Twist3::new(w, v)
+    }
+
+    /// The same displacement with its quaternion rescaled to unit length (after long products,
+    /// whose roundings let it drift from unit length by about `eps` per step).
+    ///
+    /// ```
+    /// use rotkit::f64::{Displacement3, Twist3};
+    /// let step = Displacement3::exp(Twist3::from_array([0.01, 0.02, 0.03, 0.1, 0.0, 0.0]));
+    /// let mut d = Displacement3::identity();
+    /// for _ in 0..1000 {
+    ///     d = (d * step).renormalize();
+    /// }
+    /// let [w, x, y, z] = d.rotation().to_wxyz();
+    /// assert!((w * w + x * x + y * y + z * z - 1.0).abs() < 4.0 * f64::EPSILON);
+    /// ```
+    #[must_use]
+    pub fn renormalize(self) -> Self {
+        let [w, x, y, z] = self.rotation.to_wxyz();
+        let q = UnitQuaternion::new_normalize(w, x, y, z).unwrap_or(self.rotation);
+        Self::new(q, self.translation)
+    }
+
+    /// True unless a number is infinite or NaN.
+    ///
+    /// ```
+    /// assert!(rotkit::Displacement3::<f64>::identity().is_finite());
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn is_finite(self) -> bool {
+        let [w, x, y, z] = self.rotation.to_wxyz();
+        w.is_finite()
+            && x.is_finite()
+            && y.is_finite()
+            && z.is_finite()
+            && self.translation.is_finite()
+    }
+
+    /// Converts to another scalar type (the rotation renormalised).
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, Vector3};
+    /// let d: Displacement3<f32> = Displacement3::from_translation(Vector3::new(1.0, 2.0, 3.0)).cast();
+    /// assert_eq!(d.translation().x, 1.0f32);
+    /// ```
+    #[must_use]
+    pub fn cast<U: Real>(self) -> Displacement3<U> {
+        Displacement3::new(self.rotation.cast(), self.translation.cast())
+    }
+}
+
+// v / |v| for v != 0, also where |v| overflows.
+fn direction<T: Real>(v: Vector3<T>) -> Vector3<T> {
+    let u = v * v.max_abs().pow2_recip();
+    u / u.norm()
+}
+
+fn block<T: Real>(rows: [[T; 4]; 4]) -> [[T; 3]; 3] {
+    [
+        [rows[0][0], rows[0][1], rows[0][2]],
+        [rows[1][0], rows[1][1], rows[1][2]],
+        [rows[2][0], rows[2][1], rows[2][2]],
+    ]
+}
+
+fn column<T: Real>(rows: [[T; 4]; 4]) -> Vector3<T> {
+    Vector3::new(rows[0][3], rows[1][3], rows[2][3])
+}
+
+// Finite entries and a last row of (0, 0, 0, 1) to `tolerance`.
+fn check_homogeneous<T: Real>(rows: [[T; 4]; 4], tolerance: T) -> Result<()> {
+    if !rows.iter().flatten().all(|x| x.is_finite()) {
+        return Err(Error::NotFinite { what: "matrix" });
+    }
+    let last = rows[3];
+    let dev = last[0]
+        .abs()
+        .max(last[1].abs())
+        .max(last[2].abs())
+        .max((last[3] - T::ONE).abs());
+    if !within_tolerance(dev, tolerance)? {
+        return Err(Error::NotHomogeneous {
+            deviation: dev.to_f64(),
+        });
+    }
+    Ok(())
+}
+
+impl<T: Real> Mul for Displacement3<T> {
+    type Output = Self;
+    /// `b * a` applies `a` first.
+    #[inline]
+    fn mul(self, rhs: Self) -> Self {
+        self.mul_displacement(rhs)
+    }
+}
+
+impl<T: Real> MulAssign for Displacement3<T> {
+    #[inline]
+    fn mul_assign(&mut self, rhs: Self) {
+        *self = self.mul_displacement(rhs);
+    }
+}
+
+impl<T: Real> Mul<Vector3<T>> for Displacement3<T> {
+    type Output = Vector3<T>;
+    /// Displaces a *point* (`R p + t`); for a free vector use
+    /// [`Displacement3::transform_vector`].
+    #[inline]
+    fn mul(self, p: Vector3<T>) -> Vector3<T> {
+        self.transform_point(p)
+    }
+}
+
+impl<T: Real> From<UnitQuaternion<T>> for Displacement3<T> {
+    #[inline]
+    fn from(q: UnitQuaternion<T>) -> Self {
+        Self::from_rotation(q)
+    }
+}
+
+impl<T: Real> From<RotationMatrix<T>> for Displacement3<T> {
+    #[inline]
+    fn from(r: RotationMatrix<T>) -> Self {
+        Self::from_rotation(r)
+    }
+}
+
+impl<T: Real> TryFrom<[[T; 4]; 4]> for Displacement3<T> {
+    type Error = Error;
+    /// Validated as [`Displacement3::from_homogeneous`].
+    fn try_from(rows: [[T; 4]; 4]) -> Result<Self> {
+        Self::from_homogeneous(rows)
+    }
+}
+
+impl<T: Real> From<Displacement3<T>> for [[T; 4]; 4] {
+    #[inline]
+    fn from(d: Displacement3<T>) -> Self {
+        d.to_homogeneous()
+    }
+}
+
+#[cfg(feature = "approx")]
+mod approx_impl {
+    use super::Displacement3;
+    use approx::{AbsDiffEq, RelativeEq, UlpsEq};
+
+    // The rotation compares as a rotation (q and -q equal), the translation element by element.
+    macro_rules! impl_approx {
+        ($t:ty) => {
+            impl AbsDiffEq for Displacement3<$t> {
+                type Epsilon = $t;
+                fn default_epsilon() -> $t {
+                    <$t>::default_epsilon()
+                }
+                fn abs_diff_eq(&self, o: &Self, eps: $t) -> bool {
+                    self.rotation.abs_diff_eq(&o.rotation, eps)
+                        && self
+                            .translation
+                            .to_array()
+                            .abs_diff_eq(&o.translation.to_array(), eps)
+                }
+            }
+            impl RelativeEq for Displacement3<$t> {
+                fn default_max_relative() -> $t {
+                    <$t>::default_max_relative()
+                }
+                fn relative_eq(&self, o: &Self, eps: $t, rel: $t) -> bool {
+                    self.rotation.relative_eq(&o.rotation, eps, rel)
+                        && self.translation.to_array().relative_eq(
+                            &o.translation.to_array(),
+                            eps,
+                            rel,
+                        )
+                }
+            }
+            impl UlpsEq for Displacement3<$t> {
+                fn default_max_ulps() -> u32 {
+                    <$t>::default_max_ulps()
+                }
+                fn ulps_eq(&self, o: &Self, eps: $t, ulps: u32) -> bool {
+                    self.rotation.ulps_eq(&o.rotation, eps, ulps)
+                        && self
+                            .translation
+                            .to_array()
+                            .ulps_eq(&o.translation.to_array(), eps, ulps)
+                }
+            }
+        };
+    }
+    impl_approx!(f64);
+    impl_approx!(f32);
+}
