@@ -20,7 +20,7 @@
 //!
 //! The table: `cargo test -p rotkit --all-features --test se3_accuracy -- --ignored --nocapture report`.
 
-#[allow(clippy::needless_range_loop, dead_code)]
+#[allow(clippy::needless_range_loop)]
 mod reference;
 #[allow(dead_code)]
 #[path = "reference/se3.rs"]
@@ -88,7 +88,7 @@ impl Tally {
         let bad: Vec<_> = self
             .0
             .iter()
-            .filter(|(_, (e, _, _))| !(*e <= bound))
+            .filter(|(_, (e, _, _))| e.is_nan() || *e > bound)
             .collect();
         assert!(bad.is_empty(), "over {bound} eps:\n{}", self.table());
     }
