@@ -346,3 +346,72 @@ fn approx_compares_rotations_as_rotations() {
     approx::assert_relative_eq!(a, b);
     assert_eq!(a, b);
 }
+
+#[allow(clippy::needless_range_loop)]
+fn mat6_mul(a: &[[f64; 6]; 6], b: &[[f64; 6]; 6]) -> [[f64; 6]; 6] {
+    let mut m = [[0.0; 6]; 6];
+    for i in 0..6 {
+        for k in 0..6 {
+            m[i][k] = (0..6).map(|j| a[i][j] * b[j][k]).sum();
+        }
+    }
+    m
+}
+
+// (Index loops read as the matrix formulas do.)
+#[allow(clippy::needless_range_loop)]
+/// The Jacobians against central differences of exp (step 1e-6: truncation ~1e-12, rounding
+/// ~1e-10 relative), and the inverses against the products.
+#[test]
+fn jacobians_against_central_differences() {
+    let mut rng = StdRng::seed_from_u64(6);
+    let h = 1e-6;
+    for i in 0..300 {
+        let theta = match i % 5 {
+            0 => 10f64.powi(-(rng.random_range(1..17))),
+            1 => PI - 10f64.powi(-(rng.random_range(2..6))),
+            2 => rng.random_range(2.4..2.6),
+            3 => rng.random_range(3.2..6.0),
+            _ => rng.random_range(0.0..PI),
+        };
+        let dir = vec3(&mut rng, 1.0).normalize().unwrap().into_inner();
+        let xi = Twist3::new(dir * theta, vec3(&mut rng, 3.0));
+        let (jl, jr) = (xi.left_jacobian(), xi.right_jacobian());
+        let e = Displacement3::exp(xi);
+        for j in 0..6 {
+            let mut d = [0.0; 6];
+            d[j] = h;
+            let d = Twist3::from_array(d);
+            let (p, m) = (Displacement3::exp(xi + d), Displacement3::exp(xi - d));
+            let left = ((p * e.inverse()).log() - (m * e.inverse()).log()) * (0.5 / h);
+            let right = ((e.inverse() * p).log() - (e.inverse() * m).log()) * (0.5 / h);
+            let (left, right) = (left.to_array(), right.to_array());
+            for r in 0..6 {
+                assert!(
+                    (left[r] - jl[r][j]).abs() < 1e-7,
+                    "{i} {xi}: J_l[{r}][{j}] {} vs {}",
+                    jl[r][j],
+                    left[r]
+                );
+                assert!(
+                    (right[r] - jr[r][j]).abs() < 1e-7,
+                    "{i} {xi}: J_r[{r}][{j}]"
+                );
+            }
+        }
+        if theta < 6.0 {
+            for (j, ji) in [
+                (jl, xi.left_jacobian_inverse()),
+                (jr, xi.right_jacobian_inverse()),
+            ] {
+                let p = mat6_mul(&j, &ji);
+                for r in 0..6 {
+                    for c in 0..6 {
+                        let id = if r == c { 1.0 } else { 0.0 };
+                        assert!((p[r][c] - id).abs() < 1e-12 * (1.0 + xi.max_abs()), "{xi}");
+                    }
+                }
+            }
+        }
+    }
+}
