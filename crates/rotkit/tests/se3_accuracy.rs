@@ -12,6 +12,8 @@
 //! - screw axes: `|n - n_ref|`; angles: the absolute error; the translation along the axis:
 //!   the error over `|t|` (it is `n . t`, conditioned by `|t|`);
 //! - dual parts: the largest component error over `|q_d|`;
+//! - Jacobians and their inverses (elements): the angular blocks absolute (entries of order
+//!   1), the block linear in `v` over `|v|`;
 //! - points displaced, compositions, inverses: the error over the size of the terms added
 //!   (`|R p| + |t|`, the points measure carried over).
 //!
@@ -145,7 +147,7 @@ fn run<T: Real>(eps: f64, max_exp: i32) -> Tally {
             let n = vec_t::<T>(axis).normalize().unwrap();
             let w = n.into_inner() * T::from_f64(angle);
             let q = UnitQuaternion::from_axis_angle(n, T::from_f64(angle));
-            for t in translations(max_exp) {
+            for (ti, t) in translations(max_exp).into_iter().enumerate() {
                 let tv = vec_t::<T>(t);
                 let input = (arr(w), t);
                 // exp of the twist (w, t).
@@ -164,6 +166,47 @@ fn run<T: Real>(eps: f64, max_exp: i32) -> Tally {
                     rel_err(arr(d.translation()), &tr, eps),
                     &input,
                 );
+
+                // The Jacobians, elements: the blocks J and J^-1 absolute (entries of order 1),
+                // the blocks linear in v over |v|.
+                // (Every other translation: the run stays short.)
+                if ti % 2 == 0 {
+                    for (name, out, exact) in [
+                        (
+                            "left_jacobian",
+                            xi.left_jacobian(),
+                            se3_ref::left_jacobian(&wr, &vr),
+                        ),
+                        (
+                            "left_jacobian_inverse",
+                            xi.left_jacobian_inverse(),
+                            se3_ref::left_jacobian_inverse(&wr, &vr),
+                        ),
+                    ] {
+                        let vn = vr.norm();
+                        let mut e = 0.0f64;
+                        for i in 0..6 {
+                            for k in 0..6 {
+                                let d = (R::from_f64(out[i][k].to_f64()) - &exact[i][k]).abs();
+                                let d = if i >= 3 && k < 3 {
+                                    if vn.is_zero() {
+                                        if d.is_zero() { 0.0 } else { f64::INFINITY }
+                                    } else {
+                                        (d / &vn).to_f64()
+                                    }
+                                } else {
+                                    d.to_f64()
+                                };
+                                e = e.max(if out[i][k].is_finite() {
+                                    d
+                                } else {
+                                    f64::INFINITY
+                                });
+                            }
+                        }
+                        tally.add(name, e / eps, &input);
+                    }
+                }
 
                 // log of the displacement (q, t).
                 let disp = Displacement3::new(q, tv);

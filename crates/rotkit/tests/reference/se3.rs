@@ -73,3 +73,108 @@ impl ScaleBy for Q {
         Q::new(&self.w * k, self.v.scale(k))
     }
 }
+
+/// `(c2, c3, c4)` of the SE(3) Jacobian's `Q` block and `(sinc, a, b)` of the rotation
+/// group's, by their Taylor series below 0.5 rad (the closed forms of c3 and c4 cancel by
+/// `theta^4`, more than 192 bits at 1e-17) and in closed form above.
+pub fn jacobian_coefficients(t: &R) -> [R; 6] {
+    let t2 = t.sq();
+    if t < &R::from_f64(0.5) {
+        // sum_k (-1)^k x^k / (2k+n)! for n = 1 (sinc), 2 (a), 3 (b); c3 from n = 4 (k >= 0,
+        // shifted), c4 from its own terms.
+        let series = |n: i32, f: &dyn Fn(i32) -> R| {
+            let mut sum = R::zero();
+            let mut p = R::one(); // x^k
+            let mut fact = R::one(); // (2k + n)!
+            for i in 1..=n {
+                fact = fact * R::int(i);
+            }
+            for k in 0..40 {
+                let term = &p * f(k) / &fact;
+                sum = if k % 2 == 0 { sum + term } else { sum - term };
+                p = p * &t2;
+                fact = fact * R::int(2 * k + n + 1) * R::int(2 * k + n + 2);
+            }
+            sum
+        };
+        let one = |_: i32| R::one();
+        let sinc = series(1, &one);
+        let a = series(2, &one);
+        let b = series(3, &one);
+        let c3 = series(4, &one);
+        // c4 = sum_{k>=0} (-1)^k (k + 1) x^k / (2k+5)!
+        let c4 = series(5, &|k| R::int(k + 1));
+        [b.clone(), c3, c4, sinc, a, b]
+    } else {
+        let (s, c) = (t.sin(), t.cos());
+        let t3 = &t2 * t;
+        let t4 = &t2 * &t2;
+        let c2 = (t - &s) / &t3;
+        let c3 = (&t2 + &c * 2.0 - 2.0) / (&t4 * 2.0);
+        let c4 = (t * 2.0 - &s * 3.0 + t * &c) / (&t4 * t * 2.0);
+        let a = (R::one() - &c) / &t2;
+        [c2.clone(), c3, c4, &s / t, a, c2]
+    }
+}
+
+/// The SE(3) left Jacobian, angular part first: `[[J, 0], [Q, J]]`.
+pub fn left_jacobian(w: &V3, v: &V3) -> [[R; 6]; 6] {
+    use crate::reference::M3;
+    let t = w.norm();
+    let [c2, c3, c4, sinc, a, b] = jacobian_coefficients(&t);
+    let (wm, vm) = (M3::hat(w), M3::hat(v));
+    // J = I + a W + b W^2.
+    let j = M3::identity()
+        .add(&wm.scale(&a))
+        .add(&wm.mul(&wm).scale(&b));
+    let _ = sinc;
+    let wv = wm.mul(&vm);
+    let vw = vm.mul(&wm);
+    let wvw = wm.mul(&vw);
+    let q = vm
+        .scale(&R::from_f64(0.5))
+        .add(&wv.add(&vw).add(&wvw).scale(&c2))
+        .add(
+            &wm.mul(&wv)
+                .add(&vw.mul(&wm))
+                .sub(&wvw.scale(&R::from_f64(3.0)))
+                .scale(&c3),
+        )
+        .add(&wvw.mul(&wm).add(&wm.mul(&wvw)).scale(&c4));
+    core::array::from_fn(|i| {
+        core::array::from_fn(|k| match (i < 3, k < 3) {
+            (true, true) => j.get(i, k).clone(),
+            (true, false) => R::zero(),
+            (false, true) => q.get(i - 3, k).clone(),
+            (false, false) => j.get(i - 3, k - 3).clone(),
+        })
+    })
+}
+
+/// The inverse of the SE(3) left Jacobian: `[[Ji, 0], [-Ji Q Ji, Ji]]`,
+/// `Ji = I - W/2 + g W^2`, `g = (1 - (t/2) cot(t/2)) / t^2`.
+pub fn left_jacobian_inverse(w: &V3, v: &V3) -> [[R; 6]; 6] {
+    use crate::reference::M3;
+    let j = left_jacobian(w, v);
+    let q = M3::from_fn(|i, k| j[i + 3][k].clone());
+    let t = w.norm();
+    let wm = M3::hat(w);
+    let ji = if t.is_zero() {
+        M3::identity()
+    } else {
+        let h = &t * 0.5;
+        let g = (R::one() - &h * h.cos() / h.sin()) / t.sq();
+        M3::identity()
+            .sub(&wm.scale(&R::from_f64(0.5)))
+            .add(&wm.mul(&wm).scale(&g))
+    };
+    let b = ji.mul(&q).mul(&ji);
+    core::array::from_fn(|i| {
+        core::array::from_fn(|k| match (i < 3, k < 3) {
+            (true, true) => ji.get(i, k).clone(),
+            (true, false) => R::zero(),
+            (false, true) => -b.get(i - 3, k),
+            (false, false) => ji.get(i - 3, k - 3).clone(),
+        })
+    })
+}
