@@ -90,6 +90,11 @@ fn round_trips_between_forms() {
         let m: RotationMatrix = d.rotation_as();
         let back = Displacement3::from_parts(m, d.translation()).unwrap();
         assert!(dist(back, d, 10.0) < 8.0 * EPS);
+        // Pose arrays, both quaternion orders.
+        let p = Displacement3::from_pose_wxyz(d.to_pose_wxyz()).unwrap();
+        assert!(dist(p, d, 10.0) < 2.0 * EPS);
+        let p = Displacement3::from_pose_xyzw(d.to_pose_xyzw()).unwrap();
+        assert!(dist(p, d, 10.0) < 2.0 * EPS);
         // Homogeneous matrix.
         let h = Displacement3::from_homogeneous(d.to_homogeneous()).unwrap();
         assert!(dist(h, d, 10.0) < 8.0 * EPS);

@@ -19,6 +19,7 @@ use core::ops::{Mul, MulAssign};
 /// | form | from | to |
 /// |---|---|---|
 /// | rotation (any representation) and translation | [`from_parts`](Self::from_parts), [`new`](Self::new) | [`rotation`](Self::rotation), [`rotation_as`](Self::rotation_as), [`translation`](Self::translation) |
+/// | pose, 7 numbers (quaternion and translation) | [`from_pose_wxyz`](Self::from_pose_wxyz), [`from_pose_xyzw`](Self::from_pose_xyzw) | [`to_pose_wxyz`](Self::to_pose_wxyz), [`to_pose_xyzw`](Self::to_pose_xyzw) |
 /// | homogeneous 4x4 matrix | [`from_homogeneous`](Self::from_homogeneous) (and `_with_tolerance`, `_nearest`) | [`to_homogeneous`](Self::to_homogeneous) |
 /// | twist `(w, v)` (exponential coordinates) | [`exp`](Self::exp) | [`log`](Self::log) |
 /// | screw (Chasles): axis, point, angle, translation along the axis | [`from_screw`](Self::from_screw) | [`to_screw`](Self::to_screw) |
@@ -186,6 +187,60 @@ impl<T: Real> Displacement3<T> {
             return Err(Error::NotFinite { what: "rotation" });
         }
         Ok(Self::new(q, translation))
+    }
+
+    /// From 7 numbers `w, x, y, z, tx, ty, tz`: the rotation's quaternion (scalar first,
+    /// normalised; an error if zero or not finite) and the translation (finite).
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, Vector3};
+    /// let d = Displacement3::from_pose_wxyz([2.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0])?;
+    /// assert!(d.is_translation() && d.translation() == Vector3::new(1.0, 2.0, 3.0));
+    /// assert!(Displacement3::from_pose_wxyz([0.0; 7]).is_err());
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn from_pose_wxyz(p: [T; 7]) -> Result<Self> {
+        let q = UnitQuaternion::from_wxyz([p[0], p[1], p[2], p[3]])?;
+        Self::from_parts(q, Vector3::new(p[4], p[5], p[6]))
+    }
+
+    /// `[w, x, y, z, tx, ty, tz]`: the canonical quaternion (scalar first) and the translation.
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, Vector3};
+    /// let d = Displacement3::from_translation(Vector3::new(1.0, 2.0, 3.0));
+    /// assert_eq!(d.to_pose_wxyz(), [1.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0]);
+    /// ```
+    #[must_use]
+    pub fn to_pose_wxyz(self) -> [T; 7] {
+        let [w, x, y, z] = self.rotation.canonical().to_wxyz();
+        let t = self.translation;
+        [w, x, y, z, t.x, t.y, t.z]
+    }
+
+    /// From 7 numbers `x, y, z, w, tx, ty, tz` (the quaternion scalar last, as scipy and glam).
+    ///
+    /// ```
+    /// use rotkit::Displacement3;
+    /// let d = Displacement3::from_pose_xyzw([0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 3.0])?;
+    /// assert_eq!(d.to_pose_xyzw(), [0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 3.0]);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn from_pose_xyzw(p: [T; 7]) -> Result<Self> {
+        Self::from_pose_wxyz([p[3], p[0], p[1], p[2], p[4], p[5], p[6]])
+    }
+
+    /// `[x, y, z, w, tx, ty, tz]`: the canonical quaternion (scalar last) and the translation.
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, Vector3};
+    /// let d = Displacement3::from_translation(Vector3::new(1.0, 2.0, 3.0));
+    /// assert_eq!(d.to_pose_xyzw(), [0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 3.0]);
+    /// ```
+    #[must_use]
+    pub fn to_pose_xyzw(self) -> [T; 7] {
+        let [w, x, y, z, tx, ty, tz] = self.to_pose_wxyz();
+        [x, y, z, w, tx, ty, tz]
     }
 
     /// A pure translation by `t`.
