@@ -300,6 +300,13 @@ fn finite_in_finite_out_at_extremes() {
         back.is_finite() && twist_err(back, xi) < 64.0 * EPS,
         "{back}"
     );
+    // The largest translations: w . v overflows where V v (here v itself: v along the axis)
+    // does not.
+    let m = f64::MAX * 0.9;
+    let xi = Twist3::new(Vector3::new(0.5, 0.5, 0.5), Vector3::new(m, m, m));
+    let d = Displacement3::exp(xi);
+    assert!(d.is_finite(), "{d}");
+    assert!((d.translation() - xi.linear).max_abs() < 4.0 * EPS * m);
     // Huge angles: exp on the direction.
     let xi = Twist3::new(Vector3::new(f64::MAX, f64::MAX, 0.0), Vector3::X);
     assert!(Displacement3::exp(xi).is_finite());

@@ -438,23 +438,31 @@ impl<T: Real> Displacement3<T> {
         let (w, v) = (xi.angular, xi.linear);
         let rotation = UnitQuaternion::exp(w);
         let theta = w.norm();
-        let t = if theta < T::ONE {
-            let sinc = if theta == T::ZERO {
-                T::ONE
+        let apply = |v: Vector3<T>| {
+            if theta < T::ONE {
+                let sinc = if theta == T::ZERO {
+                    T::ONE
+                } else {
+                    theta.sin() / theta
+                };
+                v * sinc + w.cross(v) * coef_a(theta) + w * (coef_b(theta) * w.dot(v))
             } else {
-                theta.sin() / theta
-            };
-            v * sinc + w.cross(v) * coef_a(theta) + w * (coef_b(theta) * w.dot(v))
-        } else {
-            // On n = w / theta: a W = ((1 - cos) / theta) N, b W^2 = (1 - sinc) N^2, from the
-            // half angle (1 - cos = 2 sin^2(theta/2)).
-            let n = direction(w);
-            let theta = theta.min(T::MAX);
-            let (sh, ch) = (theta * T::HALF).sin_cos();
-            let sinc = T::TWO * sh * ch / theta;
-            let a = T::TWO * sh * sh / theta;
-            v * sinc + n.cross(v) * a + n * ((T::ONE - sinc) * n.dot(v))
+                // On n = w / theta: a W = ((1 - cos) / theta) N, b W^2 = (1 - sinc) N^2, from
+                // the half angle (1 - cos = 2 sin^2(theta/2)).
+                let n = direction(w);
+                let theta = theta.min(T::MAX);
+                let (sh, ch) = (theta * T::HALF).sin_cos();
+                let sinc = T::TWO * sh * ch / theta;
+                let a = T::TWO * sh * sh / theta;
+                v * sinc + n.cross(v) * a + n * ((T::ONE - sinc) * n.dot(v))
+            }
         };
+        let mut t = apply(v);
+        if !t.is_finite() && v.is_finite() {
+            // A partial sum overflows (|v| near the largest number) where |V v| <= |v| may not:
+            // halve v (exact here).
+            t = apply(v * T::HALF) * T::TWO;
+        }
         Self::new(rotation, t)
     }
 
