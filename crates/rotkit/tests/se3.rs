@@ -307,6 +307,14 @@ fn finite_in_finite_out_at_extremes() {
     let d = Displacement3::exp(xi);
     assert!(d.is_finite(), "{d}");
     assert!((d.translation() - xi.linear).max_abs() < 4.0 * EPS * m);
+    // And back: w . t overflows too, by more than a factor 2.
+    let d = Displacement3::new(
+        UnitQuaternion::exp(Vector3::new(1.8, 1.8, 1.8)),
+        Vector3::new(m, m, m),
+    );
+    let back = d.log();
+    assert!(back.is_finite(), "{back}");
+    assert!(twist_err(Displacement3::exp(back).log(), back) < 64.0 * EPS);
     // Huge angles: exp on the direction.
     let xi = Twist3::new(Vector3::new(f64::MAX, f64::MAX, 0.0), Vector3::X);
     assert!(Displacement3::exp(xi).is_finite());

@@ -460,8 +460,9 @@ impl<T: Real> Displacement3<T> {
         let mut t = apply(v);
         if !t.is_finite() && v.is_finite() {
             // A partial sum overflows (|v| near the largest number) where |V v| <= |v| may not:
-            // halve v (exact here).
-            t = apply(v * T::HALF) * T::TWO;
+            // scale v to a largest component in [1, 2) (a power of two, exact here) and back.
+            let p = v.max_abs().pow2_recip();
+            t = apply(v * p) / p;
         }
         Self::new(rotation, t)
     }
@@ -502,8 +503,10 @@ impl<T: Real> Displacement3<T> {
         if v.is_finite() {
             return Twist3::new(w, v);
         }
-        // w x t overflows (|w| up to pi) where the sum may not: halve t (exact here).
-        Twist3::new(w, apply(t * T::HALF) * T::TWO)
+        // w x t or w . t overflows (|w| up to pi) where the sum may not: scale t to a largest
+        // component in [1, 2) (a power of two, exact here) and back.
+        let p = t.max_abs().pow2_recip();
+        Twist3::new(w, apply(t * p) / p)
     }
 
     /// `exp(s log D)`: the fraction `s` of this displacement along its constant-twist screw
