@@ -315,6 +315,22 @@ fn finite_in_finite_out_at_extremes() {
     let back = d.log();
     assert!(back.is_finite(), "{back}");
     assert!(twist_err(Displacement3::exp(back).log(), back) < 64.0 * EPS);
+    // The screw of a half turn with the largest translations: n x t overflows where the point
+    // (t / 2 here, t normal to the axis) does not; and back.
+    let n = Vector3::new(1.0, 1.0, 1.0).normalize().unwrap();
+    let d = Displacement3::new(
+        UnitQuaternion::from_axis_angle(n, PI),
+        Vector3::new(m, -m, 0.0),
+    );
+    let Screw::Rotation { point, .. } = d.to_screw().unwrap() else {
+        panic!()
+    };
+    assert!(
+        (point - Vector3::new(m, -m, 0.0) * 0.5).max_abs() < 4.0 * EPS * m,
+        "{point}"
+    );
+    let back = Displacement3::from_screw(d.to_screw().unwrap()).unwrap();
+    assert!((back.translation() - d.translation()).max_abs() < 8.0 * EPS * m);
     // Huge angles: exp on the direction.
     let xi = Twist3::new(Vector3::new(f64::MAX, f64::MAX, 0.0), Vector3::X);
     assert!(Displacement3::exp(xi).is_finite());

@@ -559,28 +559,43 @@ impl<T: Real> Displacement3<T> {
         let s = qv.norm();
         let n = direction(qv);
         let angle = T::TWO * s.atan2(q.w());
-        let nt = n.cross(t);
+        // Large translations are scaled by a power of two (exact) to a largest component in
+        // [1, 2), so that n x t and (n x t) x n (up to sqrt 2 |t_i|) cannot overflow.
+        let big = t.max_abs() > T::ONE;
+        let sc = if big {
+            t.max_abs().pow2_recip()
+        } else {
+            T::ONE
+        };
+        let ts = t * sc;
+        let nt = n.cross(ts);
         let perp = nt.cross(n);
         let h = nt * T::HALF;
         // cot(angle/2) (n x t) / 2, ordered so that an intermediate overflows only when the
         // point itself does.
-        let k = if h.max_abs() <= T::ONE {
-            (h / s) * q.w()
-        } else {
+        let k = if big {
             h * (q.w() / s)
+        } else {
+            (h / s) * q.w()
         };
-        let point = perp * T::HALF + k;
+        let point = (perp * T::HALF + k) / sc;
         if !point.is_finite() {
             return Err(Error::PoleOverflow {
                 angle: angle.to_f64(),
-                translation: perp.norm().to_f64(),
+                translation: (perp.norm() / sc).to_f64(),
+            });
+        }
+        let along = n.dot(ts) / sc;
+        if !along.is_finite() {
+            return Err(Error::NotFinite {
+                what: "translation along the screw axis (overflow)",
             });
         }
         Ok(Screw::Rotation {
             axis: UnitVector3::new_unchecked(n),
             point,
             angle,
-            translation: n.dot(t),
+            translation: along,
         })
     }
 
@@ -627,9 +642,18 @@ impl<T: Real> Displacement3<T> {
                 }
                 let q = UnitQuaternion::from_axis_angle(axis, angle);
                 let qv = q.vector();
-                let c = qv.cross(point);
-                let t =
-                    c * (-T::TWO * q.w()) - qv.cross(c) * T::TWO + axis.into_inner() * translation;
+                // A large point is scaled by a power of two (exact) to a largest component in
+                // [1, 2): qv x p and qv x (qv x p) cannot overflow then.
+                let big = point.max_abs() > T::ONE;
+                let sc = if big {
+                    point.max_abs().pow2_recip()
+                } else {
+                    T::ONE
+                };
+                let ps = point * sc;
+                let c = qv.cross(ps);
+                let ts = c * (-T::TWO * q.w()) - qv.cross(c) * T::TWO;
+                let t = ts / sc + axis.into_inner() * translation;
                 if !t.is_finite() {
                     return Err(Error::NotFinite {
                         what: "translation (overflow)",
