@@ -32,41 +32,11 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 /// checks are counted and reported but do not fail the test unless `CHAOS_STRICT=1`. Remove an
 /// entry once its fix is merged. Every other function is checked strictly.
 const KNOWN_BAD: &[&str] = &[
-    // differential.rs: exp of w dt with w dt overflowing (NaN), as integrate_constant had.
-    "AngularVelocity::rotation_after",
-    // davenport.rs, euler.rs: first or third angle nextafter(pi) (issue item 15), and round
-    // trips 1e-13..1e-10 rad off for quaternions with subnormal components (item 16).
-    "DavenportAxes::from_quaternion",
-    "EulerAngles::from_quaternion",
-    "EulerAngles::from_rotation_matrix",
-    "EulerAngles::to_convention",
-    // rotation2.rs: powf / slerp with s times the angle overflowing (NaN; item 14).
-    "Rotation2::powf",
-    "Rotation2::slerp",
-    // interpolate.rs: slerp / powf with t times the angle overflowing (item 14); Slerp
-    // extrapolated far out or with keyframes 5e-324 apart; RotationSpline NaN (item 5).
-    "UnitQuaternion::slerp",
-    "UnitQuaternion::powf",
-    "Slerp::rotation",
+    // interpolate.rs: Slerp and RotationSpline rates NaN or infinite for keyframes a subnormal
+    // or near-subnormal time apart (times [0, 2.2e-308]; item 14).
     "Slerp::angular_velocity",
-    "RotationSpline::rotation",
     "RotationSpline::angular_velocity",
     "RotationSpline::angular_acceleration",
-    // rotation2.rs, displacement2.rs: a NaN tolerance admits any matrix (item 20).
-    "Rotation2::from_rows_with_tolerance",
-    "Displacement2::from_homogeneous_with_tolerance",
-    // align.rs: rssd infinite for vectors of 1e233 (item 2).
-    "align_vectors",
-    // average.rs: weights summing past f64::MAX "sum to zero" (item 9); median 5 eps off unit.
-    "chordal_mean",
-    "geodesic_mean",
-    "median",
-    // interop.rs: a NaN nalgebra quaternion becomes the identity (item 12).
-    "nalgebra::UnitQuaternion -> UnitQuaternion",
-    // planar/mean.rs: group mean and smoothing of translations near f64::MAX give inf / NaN;
-    // smoothing with a half width near usize::MAX panics (add with overflow).
-    "planar group_mean",
-    "planar smooth",
 ];
 
 // ---------------------------------------------------------------------------------------------
@@ -260,7 +230,6 @@ struct Ctx {
     ok: u64,
     err: u64,
     failures: BTreeMap<&'static str, (u64, String)>,
-    strict: bool,
 }
 
 impl Ctx {
@@ -270,11 +239,6 @@ impl Ctx {
             e.1 = format!("{msg} (rerun with CHAOS_CASE={})", self.case);
         }
         e.0 += 1;
-    }
-    /// False for a known-bad function whose defect is a panic or a hang (so it is not called
-    /// with the input that triggers it), unless `CHAOS_STRICT=1`.
-    fn enabled(&self, func: &'static str) -> bool {
-        self.strict || !KNOWN_BAD.contains(&func)
     }
     fn check(&mut self, func: &'static str, ok: bool, msg: impl FnOnce() -> String) {
         self.checks += 1;
@@ -1545,12 +1509,8 @@ fn planar_displacements(g: &mut Gen, c: &mut Ctx) {
         }
     }
     let mut out = vec![Displacement2::identity(); n];
-    // Known: a half width near usize::MAX overflows (a panic) in planar smooth.
-    let halves: &[usize] = if c.enabled("planar smooth") {
-        &[0, 1, 2, usize::MAX / 2, usize::MAX]
-    } else {
-        &[0, 1, 2]
-    };
+    // Half widths near usize::MAX once overflowed (a panic).
+    let halves: &[usize] = &[0, 1, 2, usize::MAX / 2, usize::MAX];
     let half = halves[g.below(halves.len() as u64) as usize];
     let r = pmean::smooth(&ds, half, &mut out);
     c.result(&r);
@@ -1848,10 +1808,7 @@ fn chaos() {
             .map(|k| {
                 s.spawn(move || {
                     IN_CHAOS.with(|f| f.set(true));
-                    let mut c = Ctx {
-                        strict,
-                        ..Ctx::default()
-                    };
+                    let mut c = Ctx::default();
                     let mut case = first + k;
                     while case < cases {
                         run_case(case, seed, &mut c);
@@ -2002,4 +1959,109 @@ fn jacobians_of_long_vectors_keep_their_structure() {
         assert!(calculus::coef_a_prime_over_t(t).is_finite(), "{t}");
         assert!(calculus::coef_b_prime_over_t(t).is_finite(), "{t}");
     }
+}
+
+// Pinned: results that overflowed to NaN (issue 10, item 14) and the planar means near the ends
+// of the range (spatial/differential.rs, planar/rotation2.rs, displacement2.rs, mean.rs).
+
+#[test]
+fn rotation_after_a_turn_beyond_the_largest_number() {
+    for (w, dt) in [
+        (Vector3::new(1e300, 0.0, 0.0), 1e10),
+        (
+            Vector3::new(2.1660363511646024, -4.193572548645677e303, -2.0),
+            7.461e91,
+        ),
+        (Vector3::new(f64::MAX, f64::MAX, -f64::MAX), f64::MAX),
+    ] {
+        let w = AngularVelocity::new(w);
+        let q = w.rotation_after(dt);
+        assert!(unit_defect(q) <= 4.0 * f64::EPSILON, "{q:?} for {w:?} {dt}");
+        // About the axis of w (the sine's direction), and -dt is the inverse turn.
+        let axis = Vector3::new(q.x(), q.y(), q.z());
+        let n = w.vector() / w.vector().max_abs();
+        assert!(
+            axis.cross(n).norm() <= 4.0 * f64::EPSILON * axis.norm() * n.norm(),
+            "{q:?}"
+        );
+        assert_eq!(w.rotation_after(-dt), q.inverse());
+    }
+    // Below the overflow the plain exponential, unchanged.
+    let w = AngularVelocity::new(Vector3::new(0.0, 0.0, 2.0));
+    assert_eq!(
+        w.rotation_after(0.25),
+        UnitQuaternion::exp(Vector3::new(0.0, 0.0, 0.5))
+    );
+}
+
+#[test]
+fn planar_powers_beyond_the_largest_number() {
+    let unit = |r: Rotation2| (r.cos().hypot(r.sin()) - 1.0).abs() <= 4.0 * f64::EPSILON;
+    let m = f64::MAX;
+    let r = Rotation2::from_angle(-0.0).slerp(Rotation2::from_angle(-2.96), m);
+    assert!(unit(r), "{r:?}");
+    let r = Rotation2::from_angle(-3.8061415242492327).powf(-m);
+    assert!(unit(r), "{r:?}");
+    // One doubling: the angle 2 MAX is MAX turned twice.
+    let r = Rotation2::from_angle(2.0).powf(m);
+    let twice = Rotation2::from_angle(m).mul_rotation(Rotation2::from_angle(m));
+    assert!(
+        unit(r) && r.angle_to(twice).abs() <= 4.0 * f64::EPSILON,
+        "{r:?} {twice:?}"
+    );
+
+    // Displacement2::powf where the log overflows: D^s has translation
+    // t e^(i (s - 1) w / 2) sin(s w / 2) / sin(w / 2), finite for |s| <= 1.
+    let d = Displacement2::from_pose(m, 0.0, 3.0).unwrap();
+    assert!(!d.log().is_finite());
+    let p = d.powf(0.5);
+    let k = 0.75f64.sin() / 1.5f64.sin();
+    let expect = Vector2::new(m * k * 0.75f64.cos(), -m * k * 0.75f64.sin());
+    let err = (p.translation() - expect).norm() / expect.norm();
+    assert!(err <= 8.0 * f64::EPSILON, "{p:?} vs {expect:?}");
+    assert!(p.rotation().angle_to(Rotation2::from_angle(1.5)).abs() <= f64::EPSILON);
+    // The same as the plain path at a power-of-two smaller scale (powf is linear in t).
+    let small = Displacement2::from_pose(m / 1024.0, 0.0, 3.0)
+        .unwrap()
+        .powf(0.5);
+    let err = (p.translation() - small.translation() * 1024.0).norm() / expect.norm();
+    assert!(err <= 8.0 * f64::EPSILON, "{p:?} vs {small:?}");
+    // A straight line pushed past the largest number: infinite where the exact one is, not NaN.
+    let p = Displacement2::from_pose(m, 0.0, 0.0).unwrap().powf(2.0);
+    assert_eq!((p.translation().x, p.translation().y), (f64::INFINITY, 0.0));
+    // A twist s log D that overflows through s alone.
+    let p = Displacement2::from_pose(1.0, 2.0, 3.0).unwrap().powf(m);
+    assert!(
+        !p.translation().x.is_nan() && !p.translation().y.is_nan(),
+        "{p:?}"
+    );
+}
+
+#[test]
+fn planar_group_mean_near_the_largest_number() {
+    let m = f64::MAX;
+    // The mean of one displacement is itself.
+    let d = Displacement2::from_pose(0.0, -m, 0.5).unwrap();
+    assert_eq!(pmean::group_mean(&[d], None).unwrap(), d);
+    assert_eq!(pmean::group_mean(&[d, d], Some(&[1.0, 3.0])).unwrap(), d);
+    // Translations scale exactly: the mean near MAX is 2^20 times the mean at MAX / 2^20.
+    let k = 1048576.0;
+    let ds = [
+        Displacement2::from_pose(m, -m / 2.0, 0.3).unwrap(),
+        Displacement2::from_pose(m / 4.0, m, -0.1).unwrap(),
+        Displacement2::from_pose(-m / 2.0, 3.0, 0.2).unwrap(),
+    ];
+    let small: Vec<Displacement2> = ds
+        .iter()
+        .map(|d| Displacement2::new(d.rotation(), d.translation() / k))
+        .collect();
+    let big = pmean::group_mean(&ds, None).unwrap();
+    let small = pmean::group_mean(&small, None).unwrap();
+    assert!(big.is_finite(), "{big:?}");
+    assert_eq!(big.rotation(), small.rotation());
+    assert_eq!(big.translation(), small.translation() * k);
+    // Smoothing with a half width near usize::MAX: every output the mean of all samples.
+    let mut out = [Displacement2::identity(); 3];
+    pmean::smooth(&ds, usize::MAX, &mut out).unwrap();
+    assert!(out.iter().all(|&o| o == big), "{out:?}");
 }

@@ -764,9 +764,45 @@ impl<T: Real> Displacement2<T> {
     /// assert!((half * half).to_pose().iter().zip(d.to_pose()).all(|(a, b)| (a - b).abs() < 1e-15));
     /// # Ok::<(), rotkit::Error>(())
     /// ```
+    ///
+    /// For finite `s` the result is finite wherever the exact one is (for `|s| <= 1` always: the
+    /// translation is then no longer than this one's), also where the twist `s log D` itself
+    /// overflows: there the translation is `t (e^(i s w) - 1) / (e^(i w) - 1)` as a complex
+    /// product, `= t e^(i (s - 1) w / 2) sin(s w / 2) / sin(w / 2)`.
     #[must_use]
     pub fn powf(self, s: T) -> Self {
-        Self::exp(self.log() * s)
+        let xi = self.log() * s;
+        if xi.is_finite() || !s.is_finite() {
+            return Self::exp(xi);
+        }
+        self.powf_beyond_max(s)
+    }
+
+    // D^s where s log D overflows: V(s w) s V(w)^-1 is, as complex numbers,
+    // (e^(i s w) - 1) / (e^(i w) - 1) (V(w) = (e^(i w) - 1) / (i w)), computed from half angles.
+    #[cold]
+    fn powf_beyond_max(self, s: T) -> Self {
+        let rotation = self.rotation.powf(s);
+        let w = self.rotation.angle();
+        let t = self.translation;
+        let h = Rotation2::from_angle(w * T::HALF);
+        if h.sin() == T::ZERO {
+            // No rotation: a straight line, t s (infinite only where the exact one is).
+            return Self {
+                rotation,
+                translation: t * s,
+            };
+        }
+        let hs = Rotation2::from_angle_times(w * T::HALF, s);
+        let k = hs.sin() / h.sin();
+        // Halving a large t first keeps the rotation of it from overflowing where k t does not.
+        let big = t.max_abs() > T::ONE;
+        let t = if big { t * T::HALF } else { t };
+        let p = hs.mul_rotation(h.inverse()).rotate(t) * k;
+        Self {
+            rotation,
+            translation: if big { p * T::TWO } else { p },
+        }
     }
 
     /// The adjoint matrix `Ad_D`, acting on twists `(vx, vy, omega)`:

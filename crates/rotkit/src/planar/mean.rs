@@ -236,7 +236,18 @@ pub fn group_mean<T: Real>(
 ) -> Result<Displacement2<T>> {
     let n = displacements.len();
     let weights = check_weights(n, weights, "displacements")?;
+    // The mean of copies of one displacement is that displacement, exactly (also at the ends
+    // of the range, where rounding through R^T t and back could overflow).
+    if displacements.iter().all(|d| *d == displacements[0]) {
+        return Ok(displacements[0]);
+    }
     let r = intrinsic(n, |i| displacements[i].rotation(), weights)?;
+    // The translations scaled by a power of two (exact) to a largest component in [1, 4): the
+    // products with z_i (|z_i| <= sqrt(1 + pi^2 / 4)) and their sum cannot overflow.
+    let largest = displacements
+        .iter()
+        .fold(T::ZERO, |m, d| m.max(d.translation().max_abs()));
+    let scale = largest.pow2_recip();
     // A = sum w z_i and b = sum w z_i u_i, as complex numbers (re, im).
     let (mut a_re, mut a_im) = (T::ZERO, T::ZERO);
     let mut b = Vector2::ZERO;
@@ -246,7 +257,7 @@ pub fn group_mean<T: Real>(
         // (a_i, phi_i / 2), by the stable formulas of `Displacement2::log`.
         let (alpha, half, _) = super::displacement2::log_coefficients(rel);
         let z = (alpha, half);
-        let u = r.inverse_rotate(d.translation());
+        let u = r.inverse_rotate(d.translation() * scale);
         a_re += w * z.0;
         a_im -= w * z.1;
         // z u = (a ux + (phi/2) uy, a uy - (phi/2) ux)
@@ -263,7 +274,18 @@ pub fn group_mean<T: Real>(
         (b.x * a_re + b.y * a_im) / den,
         (b.y * a_re - b.x * a_im) / den,
     );
-    Ok(Displacement2::new(r, r.rotate(u)))
+    let t = r.rotate(u) * (T::ONE / scale);
+    if !t.is_finite() {
+        // Beyond the largest number only when sum w_i z_i nearly cancels (the relative angles
+        // near +-pi): say by how much. Here scale <= 1 (smaller translations cannot reach the
+        // limit), so scale * MAX is finite and exact.
+        return Err(Error::TooLarge {
+            what: "the group mean's translation, in units of the largest finite number,",
+            value: (r.rotate(u).max_abs() / (scale * T::MAX)).to_f64(),
+            limit: 1.0,
+        });
+    }
+    Ok(Displacement2::new(r, t))
 }
 
 /// Smoothing by a moving [group mean](group_mean): `out[i]` is the bi-invariant mean of the
@@ -293,7 +315,11 @@ pub fn smooth<T: Real>(
     }
     for (i, o) in out.iter_mut().enumerate() {
         let lo = i.saturating_sub(half_width);
-        let hi = (i + half_width + 1).min(samples.len());
+        // Saturating: `i + half_width + 1` wraps for a half width near usize::MAX.
+        let hi = i
+            .saturating_add(half_width)
+            .saturating_add(1)
+            .min(samples.len());
         *o = group_mean(&samples[lo..hi], None)?;
     }
     Ok(())

@@ -401,20 +401,53 @@ impl<T: Real> Rotation2<T> {
     /// let m: Rotation2 = Rotation2::from_angle(0.5).slerp(Rotation2::from_angle(1.5), 0.25);
     /// assert!((m.angle() - 0.75).abs() < 1e-15);
     /// ```
+    ///
+    /// For any finite `s` the result is a unit complex number: where `s d` passes the largest
+    /// float the angle is formed at `s / 2^j` and doubled back (see [`powf`](Self::powf)).
     #[must_use]
     pub fn slerp(self, other: Self, s: T) -> Self {
-        Self::from_angle(self.angle_to(other) * s).mul_rotation(self)
+        Self::from_angle_times(self.angle_to(other), s).mul_rotation(self)
     }
 
     /// The rotation by `s` times this one's angle in `(-pi, pi]`: `exp(s log R)`.
     ///
+    /// For any finite `s` the result is a unit complex number: where `s` times the angle passes
+    /// the largest float, the angle is formed at `s / 2^j` and doubled back `j` times
+    /// (`sin 2b = 2 sin b cos b`), which gives the rotation by the rounded angle as if the
+    /// exponent range were wider (valid, not meaningful), as the spatial `slerp` does.
+    ///
     /// ```
     /// let r: rotkit::Rotation2 = rotkit::Rotation2::from_angle(1.0).powf(0.5);
     /// assert!((r.angle() - 0.5).abs() < 1e-16);
+    /// assert!(rotkit::Rotation2::from_angle(-2.96).powf(f64::MAX).is_finite());
     /// ```
     #[must_use]
     pub fn powf(self, s: T) -> Self {
-        Self::from_angle(self.angle() * s)
+        Self::from_angle_times(self.angle(), s)
+    }
+
+    // The rotation by `angle * s` for finite `angle` and `s`, never NaN: where the product
+    // overflows, the angle `angle s 2^-j` (the smallest `j` that keeps it finite) is doubled
+    // back by `j` double-angle steps, `sin 2b = 2 sin b cos b`, `cos 2b = (cos b - sin b)(cos b
+    // + sin b)`, and renormalised.
+    pub(crate) fn from_angle_times(angle: T, s: T) -> Self {
+        let p = angle * s;
+        if p.is_finite() || !(angle.is_finite() && s.is_finite()) {
+            return Self::from_angle(p);
+        }
+        // |angle| > 1 here (s <= MAX), so halving s stays exact until the product is finite.
+        let (mut s, mut j) = (s, 0u32);
+        let mut b = angle * s;
+        while !b.is_finite() {
+            s *= T::HALF;
+            j += 1;
+            b = angle * s;
+        }
+        let (mut sn, mut c) = b.sin_cos();
+        for _ in 0..j {
+            (sn, c) = (T::TWO * sn * c, (c - sn) * (c + sn));
+        }
+        Self::from_cos_sin(c, sn).unwrap_or(Self::IDENTITY)
     }
 
     /// True unless a component is infinite or NaN.
