@@ -142,14 +142,17 @@ pub enum Error {
         /// How many were given.
         got: usize,
     },
-    /// Keyframe times must be strictly increasing.
+    /// Keyframe or sample times must be strictly increasing.
     UnsortedKeyframes {
-        /// 0-based index of the offending keyframe.
+        /// 0-based index of the offending time (of a keyframe or a sample).
         index: usize,
         /// The time before it.
         previous: f64,
         /// Its time.
         time: f64,
+        /// What the times belong to: `"keyframe"` (interpolation) or `"sample"`
+        /// (differentiation, smoothing).
+        what: &'static str,
     },
     /// An operation that needs data was given none.
     EmptyInput {
@@ -302,8 +305,9 @@ impl fmt::Display for Error {
             ),
             Error::GimbalLock { middle } => write!(
                 f,
-                "Euler angle rates are not defined at gimbal lock (middle angle {middle} rad): \
-                 the angular velocity does not determine the outer rates there"
+                "Euler angle rates are not defined at gimbal lock (middle angle {} rad): \
+                 the angular velocity does not determine the outer rates there",
+                Num(middle)
             ),
             Error::AxesNotOrthogonal {
                 first,
@@ -322,16 +326,20 @@ impl fmt::Display for Error {
                 index,
                 previous,
                 time,
+                what,
             } => write!(
                 f,
-                "keyframe times must be strictly increasing: keyframe {index} has time {time}, \
-                 not after {previous}"
+                "{what} times must be strictly increasing: {what} {index} has time {}, not after {} \
+                 (counting from 0)",
+                Num(time),
+                Num(previous)
             ),
             Error::EmptyInput { what } => write!(f, "no {what}: at least one is needed"),
             Error::BadWeight { index, weight } => {
                 write!(
                     f,
-                    "weight {index} is {weight}: weights must be finite and non-negative"
+                    "weight {index} is {}: weights must be finite and non-negative",
+                    Num(weight)
                 )
             }
             Error::ZeroTotalWeight => write!(f, "the weights sum to zero: no mean is defined"),
@@ -347,7 +355,12 @@ impl fmt::Display for Error {
                  unique geodesic mean (within pi/2 of one another); use the chordal mean instead"
             ),
             Error::TooLarge { what, value, limit } => {
-                write!(f, "{what} {value} is too large (at most {limit})")
+                write!(
+                    f,
+                    "{what} {} is too large (at most {})",
+                    Num(value),
+                    Num(limit)
+                )
             }
             Error::OutOfRange {
                 what,
@@ -355,7 +368,13 @@ impl fmt::Display for Error {
                 low,
                 high,
             } => {
-                write!(f, "{what} {value} is outside ({low}, {high}]")
+                write!(
+                    f,
+                    "{what} {} is outside ({}, {}]",
+                    Num(value),
+                    Num(low),
+                    Num(high)
+                )
             }
             Error::WrongLength {
                 what,
@@ -385,8 +404,9 @@ impl fmt::Display for Error {
             ),
             Error::BadTimeStep { index, step } => write!(
                 f,
-                "time step {index} is {step}: sample times must be finite and strictly increasing, \
-                 step durations finite and non-negative"
+                "time step {index} is {}: sample times must be finite and strictly increasing, \
+                 step durations finite and non-negative",
+                Num(step)
             ),
             Error::TooFewSamples { what, needed, got } => {
                 write!(f, "{what} needs at least {needed} samples, got {got}")
@@ -395,7 +415,7 @@ impl fmt::Display for Error {
                 what,
                 value,
                 allowed,
-            } => write!(f, "{what} {value} is not supported (use {allowed})"),
+            } => write!(f, "{what} {} is not supported (use {allowed})", Num(value)),
         }
     }
 }

@@ -22,10 +22,11 @@ mod svd3;
 use crate::{Error, Real, Result};
 
 /// Checks a series of sample times: `n` of them (as many as the samples), at least `min`,
-/// finite and strictly increasing. Shared by the keyframe curves, differentiation and
-/// smoothing.
+/// finite and strictly increasing. Shared by the keyframe curves (`min` 2: the times are
+/// keyframes' and errors say so) and differentiation and smoothing (`min` 0: samples').
 #[cfg_attr(not(feature = "alloc"), allow(dead_code))]
 pub(crate) fn check_times<T: Real>(times: &[T], n: usize, min: usize) -> Result<()> {
+    let what = if min > 0 { "keyframe" } else { "sample" };
     if times.len() != n {
         return Err(Error::WrongLength {
             what: "sample times",
@@ -39,7 +40,11 @@ pub(crate) fn check_times<T: Real>(times: &[T], n: usize, min: usize) -> Result<
     for (i, w) in times.windows(2).enumerate() {
         if !(w[0].is_finite() && w[1].is_finite()) {
             return Err(Error::NotFinite {
-                what: "sample times",
+                what: if min > 0 {
+                    "keyframe times"
+                } else {
+                    "sample times"
+                },
             });
         }
         if w[1] <= w[0] {
@@ -47,8 +52,73 @@ pub(crate) fn check_times<T: Real>(times: &[T], n: usize, min: usize) -> Result<
                 index: i + 1,
                 previous: w[0].to_f64(),
                 time: w[1].to_f64(),
+                what,
             });
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::check_times;
+    use crate::Error;
+
+    #[test]
+    fn unsorted_times_are_named_by_what_they_belong_to() {
+        let e = check_times(&[0.0, 2.0, 1.0], 3, 2).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "keyframe times must be strictly increasing: keyframe 2 has time 1, not after 2 \
+             (counting from 0)"
+        );
+        let e = check_times(&[0.0, 1e300, 1e300], 3, 0).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "sample times must be strictly increasing: sample 2 has time 1e300, not after 1e300 \
+             (counting from 0)"
+        );
+        let e = check_times(&[0.0, f64::NAN], 2, 0).unwrap_err();
+        assert_eq!(
+            e,
+            Error::NotFinite {
+                what: "sample times"
+            }
+        );
+    }
+
+    #[test]
+    fn messages_print_numbers_readably() {
+        let e = Error::TooLarge {
+            what: "half_window",
+            value: 1e300,
+            limit: 4.0,
+        };
+        assert_eq!(e.to_string(), "half_window 1e300 is too large (at most 4)");
+        let e = Error::OutOfRange {
+            what: "angle",
+            value: -1e-300,
+            low: 0.0,
+            high: 3.5,
+        };
+        assert_eq!(e.to_string(), "angle -1e-300 is outside (0, 3.5]");
+        let e = Error::BadWeight {
+            index: 1,
+            weight: -1.5e308,
+        };
+        assert!(e.to_string().starts_with("weight 1 is -1.5e308: "), "{e}");
+        let e = Error::BadTimeStep {
+            index: 0,
+            step: 5e-324,
+        };
+        assert!(e.to_string().starts_with("time step 0 is 5e-324: "), "{e}");
+        let e = Error::Unsupported {
+            what: "order",
+            value: 1e20,
+            allowed: "2 or 4",
+        };
+        assert_eq!(e.to_string(), "order 1e20 is not supported (use 2 or 4)");
+        let e = Error::GimbalLock { middle: 1e-200 };
+        assert!(e.to_string().contains("(middle angle 1e-200 rad)"), "{e}");
+    }
 }
