@@ -2060,6 +2060,12 @@ fn planar_group_mean_near_the_largest_number() {
     assert!(big.is_finite(), "{big:?}");
     assert_eq!(big.rotation(), small.rotation());
     assert_eq!(big.translation(), small.translation() * k);
+    // The chordal mean of translations at the largest number: within the data, not past them.
+    let d = Displacement2::from_pose(-m, 3.0, -2.4).unwrap();
+    let c = pmean::chordal_mean(&[d, d], Some(&[1.476744732098147, 1.9178263830855984])).unwrap();
+    assert_eq!(c.translation(), d.translation());
+    let c = pmean::chordal_mean(&ds, Some(&[1.0, 2.0, 3.0])).unwrap();
+    assert!(c.is_finite(), "{c:?}");
     // Smoothing with a half width near usize::MAX: every output the mean of all samples.
     let mut out = [Displacement2::identity(); 3];
     pmean::smooth(&ds, usize::MAX, &mut out).unwrap();

@@ -203,10 +203,29 @@ pub fn chordal_mean<T: Real>(
     let n = displacements.len();
     let w = check_weights(n, weights, "displacements")?;
     let r = circular(n, |i| displacements[i].rotation(), w)?;
-    let mut t = Vector2::ZERO;
+    // Summed scaled by a power of two (exact) to a largest component in [1, 4), so no partial
+    // sum overflows; and, as the exact mean lies within the data's range in each component,
+    // clamped to it (weights w_i / W that round to a sum above 1 could otherwise carry a mean
+    // of translations near the largest number past it).
+    let largest = displacements
+        .iter()
+        .fold(T::ZERO, |m, d| m.max(d.translation().max_abs()));
+    let scale = largest.pow2_recip();
+    let (mut t, mut lo, mut hi) = (
+        Vector2::ZERO,
+        Vector2::new(T::MAX, T::MAX),
+        Vector2::new(-T::MAX, -T::MAX),
+    );
     for (i, d) in displacements.iter().enumerate() {
-        t += d.translation() * (w.get(i) / w.total);
+        let ti = d.translation();
+        t += ti * scale * (w.get(i) / w.total);
+        (lo, hi) = (
+            Vector2::new(lo.x.min(ti.x), lo.y.min(ti.y)),
+            Vector2::new(hi.x.max(ti.x), hi.y.max(ti.y)),
+        );
     }
+    let t = t * (T::ONE / scale);
+    let t = Vector2::new(t.x.max(lo.x).min(hi.x), t.y.max(lo.y).min(hi.y));
     Ok(Displacement2::new(r, t))
 }
 
