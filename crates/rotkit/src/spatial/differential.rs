@@ -89,7 +89,7 @@ impl<T: Real> AngularVelocity<T> {
     /// let q = w.rotation_after(0.5);
     /// assert!((q.angle() - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
     /// // Finite in, finite out, also where w dt overflows (a valid rotation, not a meaningful one).
-    /// let far = AngularVelocity::new(Vector3::new(1e300, 0.0, 0.0)).rotation_after(1e10);
+    /// let far = AngularVelocity::new(Vector3::new(1e300, 0.0, 0.0_f64)).rotation_after(1e10);
     /// assert!(far.to_wxyz().iter().all(|c| c.is_finite()));
     /// ```
     ///
