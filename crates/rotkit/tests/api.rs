@@ -22,7 +22,7 @@ fn odometry_composes_in_the_body_frame() {
     for (dx, dy, dt) in steps {
         let step = Displacement2::from_pose(dx, dy, dt).unwrap();
         body = body.then_local(step);
-        times = times * step;
+        times *= step;
         fixed = fixed.then(step);
     }
     assert_eq!(body, times);

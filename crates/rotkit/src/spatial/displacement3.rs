@@ -52,7 +52,10 @@ use core::ops::{Mul, MulAssign};
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(
     feature = "serde",
-    serde(bound(deserialize = "T: Real + serde::Deserialize<'de>"))
+    serde(bound(
+        serialize = "T: Real + serde::Serialize",
+        deserialize = "T: Real + serde::Deserialize<'de>"
+    ))
 )]
 #[cfg_attr(feature = "serde", serde(try_from = "Parts<T>"))]
 #[repr(C)]
@@ -110,7 +113,10 @@ impl<T: Real> Default for Displacement3<T> {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(
     feature = "serde",
-    serde(bound(deserialize = "T: Real + serde::Deserialize<'de>"))
+    serde(bound(
+        serialize = "T: Real + serde::Serialize",
+        deserialize = "T: Real + serde::Deserialize<'de>"
+    ))
 )]
 pub enum Screw<T = f64> {
     /// A rotation by `angle` about the line through `point` along `axis`, with a translation by
