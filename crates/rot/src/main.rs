@@ -8,7 +8,7 @@ mod plot;
 mod records;
 mod repr;
 mod tour;
-mod uses_cmd;
+mod uses;
 
 use clap::{Args, Parser, Subcommand};
 use output::Format;
@@ -50,19 +50,19 @@ enum Command {
     /// Rotate points (or free vectors) read from stdin by one rotation given on the command line.
     Apply(apply::ApplyArgs),
     /// Interpolate through timed keyframes (slerp or a C2 spline), with rates.
-    Interpolate(uses_cmd::InterpolateArgs),
+    Interpolate(uses::InterpolateArgs),
     /// Sample rotations: uniform random, super-Fibonacci spiral or Hopf grid.
-    Sample(uses_cmd::SampleArgs),
+    Sample(uses::SampleArgs),
     /// Average rotations read from stdin: chordal mean, geodesic mean or L1 median.
-    Mean(uses_cmd::MeanArgs),
+    Mean(uses::MeanArgs),
     /// Angular velocity of timed rotations read from stdin (finite differences of order 2 or 4).
-    Differentiate(uses_cmd::DifferentiateArgs),
+    Differentiate(uses::DifferentiateArgs),
     /// Rotations reached by integrating timed angular velocities (4th-order Magnus or exact steps).
-    Integrate(uses_cmd::IntegrateArgs),
+    Integrate(uses::IntegrateArgs),
     /// Smooth a noisy sequence of timed rotations (tangent-space Savitzky-Golay).
-    Smooth(uses_cmd::SmoothArgs),
+    Smooth(uses::SmoothArgs),
     /// Best rotation between two vector sets (Wahba's problem), with residual and sensitivity.
-    Align(uses_cmd::AlignArgs),
+    Align(uses::AlignArgs),
     /// Planar displacements: convert between forms, displace points, compose.
     Planar(planar::PlanarArgs),
     /// Draw rotations, Euler decompositions, paths, sample sets and planar displacements as SVG.
@@ -184,13 +184,13 @@ fn main() -> ExitCode {
         Some(Command::Apply(args)) => apply::run(args),
         Some(Command::Planar(args)) => planar::run(args),
         Some(Command::Plot(args)) => plot::run(args),
-        Some(Command::Interpolate(args)) => uses_cmd::interpolate(args),
-        Some(Command::Sample(args)) => uses_cmd::sample(args),
-        Some(Command::Mean(args)) => uses_cmd::mean(args),
-        Some(Command::Differentiate(args)) => uses_cmd::differentiate(args),
-        Some(Command::Integrate(args)) => uses_cmd::integrate(args),
-        Some(Command::Smooth(args)) => uses_cmd::smooth(args),
-        Some(Command::Align(args)) => uses_cmd::align(args),
+        Some(Command::Interpolate(args)) => uses::interpolate(args),
+        Some(Command::Sample(args)) => uses::sample(args),
+        Some(Command::Mean(args)) => uses::mean(args),
+        Some(Command::Differentiate(args)) => uses::differentiate(args),
+        Some(Command::Integrate(args)) => uses::integrate(args),
+        Some(Command::Smooth(args)) => uses::smooth(args),
+        Some(Command::Align(args)) => uses::align(args),
     };
     match result {
         Ok(code) => code,
