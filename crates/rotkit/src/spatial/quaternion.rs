@@ -604,6 +604,165 @@ impl<T: Real> UnitQuaternion<T> {
     }
 }
 
+// Interpolation and fitting (the uses `interpolate` and `align`): slerp, nlerp, powers, and the
+// rotation between two vectors.
+impl<T: Real> UnitQuaternion<T> {
+    // `exp(v s 2^k)` for finite `v` and `s`, never NaN. When the angle `|v| |s| 2^k` is finite
+    // it is the plain exp. Beyond the float range the half angle `b = |v| s / 2` is formed at
+    // `s 2^-j` (the smallest `j` that keeps it finite) and brought back by `j + k` double-angle
+    // steps, `sin 2b = 2 sin b cos b`, `cos 2b = (cos b - sin b)(cos b + sin b)`: for one step
+    // (all that `powf` and `slerp` need, since there `|v| <= pi`) that is the rotation by the
+    // rounded angle as if the exponent range were wider, each step doubling the earlier
+    // rounding of the angle. (Also the keyframe curves' extension far beyond their ends.)
+    pub(crate) fn exp_scaled(v: Vector3<T>, s: T, k: u32) -> Self {
+        if k == 0 {
+            let p = v * s;
+            if p.x.is_finite() && p.y.is_finite() && p.z.is_finite() && p.norm().is_finite() {
+                return Self::exp(p);
+            }
+        }
+        let theta = v.norm();
+        if theta == T::ZERO || !theta.is_finite() || !s.is_finite() {
+            return Self::IDENTITY;
+        }
+        let n = v / theta;
+        let (mut s, mut j) = (s, k);
+        let mut b = theta * T::HALF * s;
+        // Terminates: each pass halves `s`, and `b` is finite once `|s| <= 1`.
+        while !b.is_finite() {
+            s *= T::HALF;
+            j += 1;
+            b = theta * T::HALF * s;
+        }
+        let (mut sn, mut c) = b.sin_cos();
+        for _ in 0..j {
+            (sn, c) = (T::TWO * sn * c, (c - sn) * (c + sn));
+        }
+        Self::new_normalize(c, sn * n.x, sn * n.y, sn * n.z).unwrap_or(Self::IDENTITY)
+    }
+
+    /// Spherical linear interpolation from `self` (`t = 0`) to `other` (`t = 1`) the short way,
+    /// at constant angular speed; any `t` (outside `[0, 1]` it extrapolates along the same
+    /// great circle).
+    ///
+    /// Computed as `q0 exp(t log(q0^-1 q1))` from the nearer end, with the accurate log and exp
+    /// of this crate: no division by `sin` of the angle, so it is as accurate for rotations
+    /// 1e-15 apart as for rotations nearly pi apart, and both endpoints are exact. For any
+    /// finite `t` the result is a finite unit quaternion: when `t` times the angle passes the
+    /// largest float, the half angle is formed at `t / 2` and doubled back (`sin 2b = 2 sin b
+    /// cos b`), which gives the rotation by the rounded angle as if the exponent range were
+    /// wider (an angle rounded to a multiple of a power of two far above 2 pi: a valid rotation,
+    /// not a meaningful one).
+    ///
+    /// ```
+    /// use rotkit::{UnitQuaternion, UnitVector3};
+    /// let a: UnitQuaternion = UnitQuaternion::identity();
+    /// let b = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 1.0);
+    /// let m = a.slerp(b, 0.25);
+    /// assert!((m.angle() - 0.25).abs() < 1e-16);
+    /// assert_eq!(a.slerp(b, 1.0), b);
+    /// assert!(a.slerp(b, 1e308).to_wxyz().iter().all(|x| x.is_finite()));
+    /// ```
+    #[must_use]
+    pub fn slerp(self, other: Self, t: T) -> Self {
+        let other = if self.dot(other) < T::ZERO {
+            other.negated()
+        } else {
+            other
+        };
+        if t == T::ZERO {
+            return self;
+        }
+        if t == T::ONE {
+            return other;
+        }
+        if t <= T::HALF {
+            self * Self::exp_scaled((self.inverse() * other).log(), t, 0)
+        } else {
+            other * Self::exp_scaled((other.inverse() * self).log(), T::ONE - t, 0)
+        }
+    }
+
+    /// Normalised linear interpolation, the short way: cheaper than [`slerp`](Self::slerp),
+    /// the same path, but not at constant speed. Finite for every finite `t`.
+    ///
+    /// ```
+    /// use rotkit::{UnitQuaternion, UnitVector3};
+    /// let a: UnitQuaternion = UnitQuaternion::identity();
+    /// let b = UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), 1.0);
+    /// assert!((a.nlerp(b, 0.5).angle() - 0.5).abs() < 1e-15); // the midpoint is exact
+    /// ```
+    #[must_use]
+    pub fn nlerp(self, other: Self, t: T) -> Self {
+        let other = if self.dot(other) < T::ZERO {
+            other.negated()
+        } else {
+            other
+        };
+        // (1 - t) a + t b, divided by max(1, |t|) (normalisation removes it) so that huge `t`
+        // cannot overflow.
+        let m = T::ONE.max(t.abs());
+        let (s, t) = ((T::ONE - t) / m, t / m);
+        let (a, b) = (self.to_wxyz(), other.to_wxyz());
+        // With aligned signs the combination has length >= 1/sqrt 2 for t in [0, 1]; outside
+        // it cannot vanish either (it is a multiple of q0 only if q1 = q0).
+        Self::new_normalize(
+            s * a[0] + t * b[0],
+            s * a[1] + t * b[1],
+            s * a[2] + t * b[2],
+            s * a[3] + t * b[3],
+        )
+        .unwrap_or(self)
+    }
+
+    /// The rotation scaled by `t`: the same axis, `t` times the angle (`q^t = exp(t log q)`,
+    /// with the angle taken in `[0, pi]`, so `q` and `-q` give the same power). For every
+    /// finite `t` the result is a finite unit quaternion (see [`slerp`](Self::slerp) for
+    /// angles beyond the float range).
+    ///
+    /// ```
+    /// use rotkit::{UnitQuaternion, UnitVector3};
+    /// let q: UnitQuaternion = UnitQuaternion::from_axis_angle(UnitVector3::y_axis(), 0.6);
+    /// assert!((q.powf(0.5).angle() - 0.3).abs() < 1e-16);
+    /// assert!(q.powf(2.0).angle_to(q * q) < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn powf(self, t: T) -> Self {
+        Self::exp_scaled(self.log(), t, 0)
+    }
+
+    /// The smallest rotation taking the direction of `from` to the direction of `to`.
+    ///
+    /// By the half-way vector `h = (f + t) / |f + t|` of the unit directions:
+    /// `q = (|f + t| / 2, f x h)`, since `|f + t| = 2 cos(angle / 2)` and `|f x h| = sin(angle / 2)`.
+    /// Both parts are first order in the data, so it is accurate for nearly parallel and nearly
+    /// opposite vectors alike (`cos(angle/2)` as `f . h` would lose digits near opposite, and
+    /// `(1 + f . t, f x t)` near opposite as well). For exactly
+    /// opposite directions every axis perpendicular to them works: a half turn about a fixed
+    /// choice is returned. Errors for zero or non-finite vectors.
+    ///
+    /// ```
+    /// use rotkit::{UnitQuaternion, Vector3};
+    /// let q = UnitQuaternion::from_rotation_arc(Vector3::new(1.0, 0.0, 0.0), Vector3::new(0.0, 2.0, 0.0))?;
+    /// assert!((q * Vector3::X - Vector3::Y).norm() < 1e-15);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[doc(alias = "rotation_between")]
+    pub fn from_rotation_arc(from: Vector3<T>, to: Vector3<T>) -> Result<Self> {
+        let f = crate::UnitVector3::from_vector(from)?.into_inner();
+        let t = crate::UnitVector3::from_vector(to)?.into_inner();
+        let s = f + t;
+        let n = s.norm();
+        if n <= T::EPSILON {
+            // Opposite (to rounding): a half turn about a perpendicular axis.
+            let p = crate::uses::svd3::perpendicular(f);
+            return Ok(Self::from_wxyz_unchecked([T::ZERO, p.x, p.y, p.z]));
+        }
+        let v = f.cross(s / n);
+        Self::new_normalize(n * T::HALF, v.x, v.y, v.z)
+    }
+}
+
 impl<T: Real> Mul for UnitQuaternion<T> {
     type Output = Self;
     /// The Hamilton product: `b * a` applies `a` first.

@@ -1,43 +1,12 @@
-//! Fitting a rotation to data: the rotation between two vectors, and Wahba's problem (aligning
-//! two sets of vectors, as scipy's `align_vectors`).
+//! Fitting a rotation to data: Wahba's problem (aligning two sets of vectors, as scipy's
+//! `align_vectors`). The rotation between two vectors is
+//! [`UnitQuaternion::from_rotation_arc`] (in the quaternion's file).
 
-use crate::uses::svd3::{perpendicular, svd3};
+use crate::uses::svd3::svd3;
 use crate::{
     Error, Matrix3, Real, Result, RotationMatrix, RotationVector, UnitQuaternion, UnitVector3,
     Vector3,
 };
-
-impl<T: Real> UnitQuaternion<T> {
-    /// The smallest rotation taking the direction of `from` to the direction of `to`.
-    ///
-    /// By the half-way vector `h = (f + t) / |f + t|` of the unit directions:
-    /// `q = (|f + t| / 2, f x h)`, since `|f + t| = 2 cos(angle / 2)` and `|f x h| = sin(angle / 2)`.
-    /// Both parts are first order in the data, so it is accurate for nearly parallel and nearly
-    /// opposite vectors alike (`cos(angle/2)` as `f . h` would lose digits near opposite, and
-    /// `(1 + f . t, f x t)` near opposite as well). For exactly
-    /// opposite directions every axis perpendicular to them works: a half turn about a fixed
-    /// choice is returned. Errors for zero or non-finite vectors.
-    ///
-    /// ```
-    /// use rotkit::{UnitQuaternion, Vector3};
-    /// let q = UnitQuaternion::from_rotation_arc(Vector3::new(1.0, 0.0, 0.0), Vector3::new(0.0, 2.0, 0.0))?;
-    /// assert!((q * Vector3::X - Vector3::Y).norm() < 1e-15);
-    /// # Ok::<(), rotkit::Error>(())
-    /// ```
-    pub fn from_rotation_arc(from: Vector3<T>, to: Vector3<T>) -> Result<Self> {
-        let f = UnitVector3::from_vector(from)?.into_inner();
-        let t = UnitVector3::from_vector(to)?.into_inner();
-        let s = f + t;
-        let n = s.norm();
-        if n <= T::EPSILON {
-            // Opposite (to rounding): a half turn about a perpendicular axis.
-            let p = perpendicular(f);
-            return Ok(Self::from_wxyz_unchecked([T::ZERO, p.x, p.y, p.z]));
-        }
-        let v = f.cross(s / n);
-        Self::new_normalize(n * T::HALF, v.x, v.y, v.z)
-    }
-}
 
 /// The solution of Wahba's problem.
 #[derive(Clone, Copy, Debug, PartialEq)]

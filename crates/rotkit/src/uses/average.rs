@@ -2,16 +2,8 @@
 //! (Karcher) mean and the robust L1 (Weiszfeld) median, all weighted.
 
 use crate::uses::eigen::try_top_eigenvector4;
-use crate::{Error, Matrix3, Real, Result, RotationVector, UnitQuaternion, Vector3};
+use crate::{Error, Matrix3, Real, Result, UnitQuaternion, Vector3};
 use alloc::vec::Vec;
-
-fn log<T: Real>(q: UnitQuaternion<T>) -> Vector3<T> {
-    RotationVector::from_quaternion(q).vector()
-}
-
-fn exp<T: Real>(v: Vector3<T>) -> UnitQuaternion<T> {
-    RotationVector::new_unchecked(v).to_quaternion()
-}
 
 /// The most Gauss-Newton (geodesic mean) or Weiszfeld (median) steps. Both converge linearly;
 /// a cap that is reached is [`Error::NotConverged`], never a silent result.
@@ -180,12 +172,12 @@ fn karcher<T: Real>(
         let mi = m.inverse();
         let (mut num, mut spread) = (Vector3::ZERO, T::ZERO);
         for (q, &wi) in rotations.iter().zip(w) {
-            let v = log(mi * *q);
+            let v = (mi * *q).log();
             num += v * wi;
             spread += wi * v.norm();
         }
         let step = num / total;
-        m = renormalize(m * exp(step))?;
+        m = renormalize(m * UnitQuaternion::exp(step))?;
         // At the solution the computed step is rounding noise: each log is accurate to a few
         // eps absolute plus about 1.3 eps of its length, so the noise is a few eps times one
         // plus the weighted mean distance.
@@ -237,7 +229,7 @@ fn median_state<T: Real>(
         if wi == T::ZERO {
             continue;
         }
-        let v = log(mi * *q);
+        let v = (mi * *q).log();
         let d = v.norm();
         // m^-1 q is rounded by about 2 eps and its log doubles that: a distance of 8 eps is "at
         // the data point", where the direction is noise and Weiszfeld's weight infinite.
@@ -316,7 +308,7 @@ fn weiszfeld<T: Real>(
                 break;
             }
             let step = weiszfeld_step * (T::ONE - st.at / r);
-            m = renormalize(m * exp(step))?;
+            m = renormalize(m * UnitQuaternion::exp(step))?;
             // The median is then within rounding of the data point but not on it (in f32 8 eps
             // is 1e-6 rad): stop when the steps settle, as Weiszfeld's elsewhere.
             let size = step.norm();
@@ -347,7 +339,7 @@ fn weiszfeld<T: Real>(
         } else {
             (weiszfeld_step, T::EPSILON * (T::ONE + total / st.s))
         };
-        m = renormalize(m * exp(step))?;
+        m = renormalize(m * UnitQuaternion::exp(step))?;
         let size = step.norm();
         let previous = if is_newton { last_newton } else { last };
         if (is_newton || !conditioned) && settled(size, previous, noise) {

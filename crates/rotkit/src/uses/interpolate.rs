@@ -1,145 +1,12 @@
-//! Interpolation (the lecture's list of uses): slerp, nlerp, powers, and curves through timed
-//! keyframes (piecewise slerp and a C2 spline).
+//! Interpolation (the lecture's list of uses): curves through timed keyframes (piecewise slerp
+//! and a C2 spline). Between two rotations: [`UnitQuaternion::slerp`],
+//! [`UnitQuaternion::nlerp`] and powers, [`UnitQuaternion::powf`] (in the quaternion's file).
 
 use crate::spatial::euler::VelocityFrame;
 use crate::uses::calculus::{right_jacobian, right_jacobian_inverse, right_jacobian_rate_term};
-use crate::{Error, Matrix3, Real, Result, RotationVector, UnitQuaternion, Vector3};
+use crate::{Error, Matrix3, Real, Result, UnitQuaternion, Vector3};
 
 use alloc::{vec, vec::Vec};
-
-fn exp<T: Real>(v: Vector3<T>) -> UnitQuaternion<T> {
-    RotationVector::new_unchecked(v).to_quaternion()
-}
-
-fn log<T: Real>(q: UnitQuaternion<T>) -> Vector3<T> {
-    RotationVector::from_quaternion(q).vector()
-}
-
-// `exp(v s 2^k)` for finite `v` and `s`, never NaN. When the angle `|v| |s| 2^k` is finite it is
-// the plain exp. Beyond the float range the half angle `b = |v| s / 2` is formed at `s 2^-j` (the
-// smallest `j` that keeps it finite) and brought back by `j + k` double-angle steps,
-// `sin 2b = 2 sin b cos b`, `cos 2b = (cos b - sin b)(cos b + sin b)`: for one step (all that
-// `powf` and `slerp` need, since there `|v| <= pi`) that is the rotation by the rounded angle as
-// if the exponent range were wider, each step doubling the earlier rounding of the angle.
-fn exp_scaled<T: Real>(v: Vector3<T>, s: T, k: u32) -> UnitQuaternion<T> {
-    if k == 0 {
-        let p = v * s;
-        if p.x.is_finite() && p.y.is_finite() && p.z.is_finite() && p.norm().is_finite() {
-            return exp(p);
-        }
-    }
-    let theta = v.norm();
-    if theta == T::ZERO || !theta.is_finite() || !s.is_finite() {
-        return UnitQuaternion::IDENTITY;
-    }
-    let n = v / theta;
-    let (mut s, mut j) = (s, k);
-    let mut b = theta * T::HALF * s;
-    // Terminates: each pass halves `s`, and `b` is finite once `|s| <= 1`.
-    while !b.is_finite() {
-        s *= T::HALF;
-        j += 1;
-        b = theta * T::HALF * s;
-    }
-    let (mut sn, mut c) = b.sin_cos();
-    for _ in 0..j {
-        (sn, c) = (T::TWO * sn * c, (c - sn) * (c + sn));
-    }
-    UnitQuaternion::new_normalize(c, sn * n.x, sn * n.y, sn * n.z)
-        .unwrap_or(UnitQuaternion::IDENTITY)
-}
-
-impl<T: Real> UnitQuaternion<T> {
-    /// Spherical linear interpolation from `self` (`t = 0`) to `other` (`t = 1`) the short way,
-    /// at constant angular speed; any `t` (outside `[0, 1]` it extrapolates along the same
-    /// great circle).
-    ///
-    /// Computed as `q0 exp(t log(q0^-1 q1))` from the nearer end, with the accurate log and exp
-    /// of this crate: no division by `sin` of the angle, so it is as accurate for rotations
-    /// 1e-15 apart as for rotations nearly pi apart, and both endpoints are exact. For any
-    /// finite `t` the result is a finite unit quaternion: when `t` times the angle passes the
-    /// largest float, the half angle is formed at `t / 2` and doubled back (`sin 2b = 2 sin b
-    /// cos b`), which gives the rotation by the rounded angle as if the exponent range were
-    /// wider (an angle rounded to a multiple of a power of two far above 2 pi: a valid rotation,
-    /// not a meaningful one).
-    ///
-    /// ```
-    /// use rotkit::{UnitQuaternion, UnitVector3};
-    /// let a: UnitQuaternion = UnitQuaternion::identity();
-    /// let b = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 1.0);
-    /// let m = a.slerp(b, 0.25);
-    /// assert!((m.angle() - 0.25).abs() < 1e-16);
-    /// assert_eq!(a.slerp(b, 1.0), b);
-    /// assert!(a.slerp(b, 1e308).to_wxyz().iter().all(|x| x.is_finite()));
-    /// ```
-    #[must_use]
-    pub fn slerp(self, other: Self, t: T) -> Self {
-        let other = if self.dot(other) < T::ZERO {
-            other.negated()
-        } else {
-            other
-        };
-        if t == T::ZERO {
-            return self;
-        }
-        if t == T::ONE {
-            return other;
-        }
-        if t <= T::HALF {
-            self * exp_scaled(log(self.inverse() * other), t, 0)
-        } else {
-            other * exp_scaled(log(other.inverse() * self), T::ONE - t, 0)
-        }
-    }
-
-    /// Normalised linear interpolation, the short way: cheaper than [`slerp`](Self::slerp),
-    /// the same path, but not at constant speed. Finite for every finite `t`.
-    ///
-    /// ```
-    /// use rotkit::{UnitQuaternion, UnitVector3};
-    /// let a: UnitQuaternion = UnitQuaternion::identity();
-    /// let b = UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), 1.0);
-    /// assert!((a.nlerp(b, 0.5).angle() - 0.5).abs() < 1e-15); // the midpoint is exact
-    /// ```
-    #[must_use]
-    pub fn nlerp(self, other: Self, t: T) -> Self {
-        let other = if self.dot(other) < T::ZERO {
-            other.negated()
-        } else {
-            other
-        };
-        // (1 - t) a + t b, divided by max(1, |t|) (normalisation removes it) so that huge `t`
-        // cannot overflow.
-        let m = T::ONE.max(t.abs());
-        let (s, t) = ((T::ONE - t) / m, t / m);
-        let (a, b) = (self.to_wxyz(), other.to_wxyz());
-        // With aligned signs the combination has length >= 1/sqrt 2 for t in [0, 1]; outside
-        // it cannot vanish either (it is a multiple of q0 only if q1 = q0).
-        Self::new_normalize(
-            s * a[0] + t * b[0],
-            s * a[1] + t * b[1],
-            s * a[2] + t * b[2],
-            s * a[3] + t * b[3],
-        )
-        .unwrap_or(self)
-    }
-
-    /// The rotation scaled by `t`: the same axis, `t` times the angle (`q^t = exp(t log q)`,
-    /// with the angle taken in `[0, pi]`, so `q` and `-q` give the same power). For every
-    /// finite `t` the result is a finite unit quaternion (see [`slerp`](Self::slerp) for
-    /// angles beyond the float range).
-    ///
-    /// ```
-    /// use rotkit::{UnitQuaternion, UnitVector3};
-    /// let q: UnitQuaternion = UnitQuaternion::from_axis_angle(UnitVector3::y_axis(), 0.6);
-    /// assert!((q.powf(0.5).angle() - 0.3).abs() < 1e-16);
-    /// assert!(q.powf(2.0).angle_to(q * q) < 1e-15);
-    /// ```
-    #[must_use]
-    pub fn powf(self, t: T) -> Self {
-        exp_scaled(log(self), t, 0)
-    }
-}
 
 // The segment holding `t`: the last keyframe index i with times[i] <= t, clamped to 0..n-2.
 fn segment<T: Real>(times: &[T], t: T) -> usize {
@@ -225,7 +92,7 @@ impl<T: Real> Slerp<T> {
             }
         }
         let rates = (0..r.len() - 1)
-            .map(|i| segment_rate(log(r[i].inverse() * r[i + 1]), times[i], times[i + 1]))
+            .map(|i| segment_rate((r[i].inverse() * r[i + 1]).log(), times[i], times[i + 1]))
             .collect::<Result<Vec<_>>>()?;
         Ok(Self {
             times: times.to_vec(),
@@ -253,7 +120,7 @@ impl<T: Real> Slerp<T> {
             self.rotations[i].slerp(self.rotations[i + 1], u)
         } else {
             // Far beyond an end: the end segment's rate for the elapsed time (twice its half).
-            self.rotations[i] * exp_scaled(self.rates[i], half_diff(a, t), 1)
+            self.rotations[i] * UnitQuaternion::exp_scaled(self.rates[i], half_diff(a, t), 1)
         }
     }
 
@@ -461,7 +328,7 @@ impl<T: Real> RotationSpline<T> {
         }
         let rot: Vec<UnitQuaternion<T>> = rotations.to_vec();
         let d: Vec<Vector3<T>> = (0..n - 1)
-            .map(|i| log(rot[i].inverse() * rot[i + 1]))
+            .map(|i| (rot[i].inverse() * rot[i + 1]).log())
             .collect();
         // Chord (slerp) rates, checked to be floats.
         for i in 0..n - 1 {
@@ -574,9 +441,10 @@ impl<T: Real> RotationSpline<T> {
             };
             let v = e * s;
             let q = if s.is_finite() && finite3(v) && v.norm().is_finite() {
-                self.rotations[k] * exp(v)
+                self.rotations[k] * UnitQuaternion::exp(v)
             } else {
-                self.rotations[k] * exp_scaled(r * p, half_diff(self.times[k], t), 1)
+                self.rotations[k]
+                    * UnitQuaternion::exp_scaled(r * p, half_diff(self.times[k], t), 1)
             };
             // v is parallel to the rate, so J_r(v) r = r: report v = 0 for the Jacobians.
             return (q, Vector3::ZERO, r * p, Vector3::ZERO);
@@ -609,7 +477,7 @@ impl<T: Real> RotationSpline<T> {
         let q = if t == self.times[n - 1] {
             self.rotations[n - 1]
         } else {
-            self.rotations[i] * exp(v)
+            self.rotations[i] * UnitQuaternion::exp(v)
         };
         (q, v, dv, ddv)
     }

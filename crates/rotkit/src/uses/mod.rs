@@ -17,7 +17,7 @@ pub mod nearest;
 pub mod sample;
 #[cfg(feature = "alloc")]
 pub mod smooth;
-mod svd3;
+pub(crate) mod svd3;
 
 use crate::{Error, Real, Result};
 
