@@ -2,7 +2,7 @@
 //! `align_vectors`). The rotation between two vectors is
 //! [`UnitQuaternion::from_rotation_arc`] (in the quaternion's file).
 
-use crate::uses::svd3::svd3;
+use crate::uses::svd3::{Svd3, svd3};
 use crate::{
     Error, Matrix3, Real, Result, RotationMatrix, RotationVector, UnitQuaternion, UnitVector3,
     Vector3,
@@ -72,6 +72,53 @@ pub fn align_vectors<T: Real>(
     b: &[Vector3<T>],
     weights: Option<&[T]>,
 ) -> Result<Alignment<T>> {
+    let infinite = check_input(a, b, weights)?;
+    let d = Data::scaled(a, b, weights);
+    if let Some(k) = infinite {
+        if d.a(k) == Vector3::ZERO || d.b(k) == Vector3::ZERO {
+            return Err(Error::ZeroNorm {
+                what: "infinitely weighted vector pair",
+            });
+        }
+        return d.exact_pair(k);
+    }
+    let (k, heavy, total, bm) = weight_matrix(&d)?;
+    // (Its rounding, eps total, matters only at the switch below, where both ways are good.)
+    let others = total - heavy;
+    let eps = T::EPSILON;
+    if others <= eps * heavy {
+        // One pair outweighs the rest by more than 1/eps (or is alone). Aligning it exactly
+        // moves the optimum by under eps times the misfit of the rest (the others' torque over
+        // its stiffness), while the fit about its axis would now carry its rounding times the
+        // weight ratio: the rotation about it is fitted to the rest instead.
+        return d.exact_pair(k);
+    }
+    let svd = svd3(&bm)?;
+    let q = initial_rotation(&d, &svd, others < eps.sqrt() * heavy)?;
+    let Some((q, sys, by_hessian)) = refine(&d, q, &svd)? else {
+        // The smallest rotation aligning the heaviest pair.
+        let rotation = UnitQuaternion::from_rotation_arc(d.b(k), d.a(k))?.canonical();
+        return Ok(Alignment {
+            rotation,
+            rssd: d.rssd(rotation)?,
+            sensitivity: None,
+        });
+    };
+    let rotation = q.canonical();
+    Ok(Alignment {
+        rotation,
+        rssd: d.rssd(rotation)?,
+        sensitivity: sensitivity(&d, &sys, &svd, by_hessian),
+    })
+}
+
+/// The checks of [`align_vectors`]' input, in its order of errors; the index of the pair with
+/// an infinite weight, if any.
+fn check_input<T: Real>(
+    a: &[Vector3<T>],
+    b: &[Vector3<T>],
+    weights: Option<&[T]>,
+) -> Result<Option<usize>> {
     if a.is_empty() {
         return Err(Error::EmptyInput {
             what: "vector pairs to align",
@@ -93,11 +140,10 @@ pub fn align_vectors<T: Real>(
             });
         }
     }
-    let n = a.len();
     let weight = |i: usize| weights.map_or(T::ONE, |w| w[i]);
     let mut infinite = None;
     let mut wmax = T::ZERO;
-    for i in 0..n {
+    for i in 0..a.len() {
         let w = weight(i);
         let inf = w > T::MAX;
         if inf && infinite.is_some() {
@@ -129,44 +175,12 @@ pub fn align_vectors<T: Real>(
     if wmax == T::ZERO && infinite.is_none() {
         return Err(Error::ZeroTotalWeight);
     }
-    // Each pair scaled on its own by exact powers of two: its vectors to a largest entry in
-    // [1, 2), its weight so that w |a| |b| keeps its ratio to the largest pair's, which is
-    // brought to [1, 8). The problem is unchanged (each pair enters as w a b^T), and no
-    // product over- or underflows unless a pair is negligible (2^-1000 of the largest).
-    let mut d = Data {
-        a,
-        b,
-        weights,
-        top: 0,
-        plain: false,
-    };
-    // When every magnitude is within 2^+-60 (f64) no product can over- or underflow, not even
-    // the Hessian's determinant (2^+-550 at most), and the scaling is skipped for speed.
-    let moderate = |e: i32, lim: i32| (-lim..=lim).contains(&e);
-    d.plain = (0..n).all(|i| {
-        let w = d.raw_w(i);
-        w == T::ZERO
-            || (moderate(d.ea(i), 60)
-                && moderate(d.eb(i), 60)
-                && (w > T::MAX || moderate(log2_floor(w), 60)))
-    }) && T::MAX > T::from_f64(1e300);
-    if !d.plain {
-        d.top = d.used().map(|i| d.order(i)).max().unwrap_or(0);
-    }
-    if let Some(k) = infinite {
-        if d.a(k) == Vector3::ZERO || d.b(k) == Vector3::ZERO {
-            return Err(Error::ZeroNorm {
-                what: "infinitely weighted vector pair",
-            });
-        }
-        let rotation = constrained(&d, k)?;
-        return Ok(Alignment {
-            rotation,
-            rssd: d.rssd(rotation)?,
-            sensitivity: None,
-        });
-    }
-    // The heaviest pair by w |a| |b|, its share, and B.
+    Ok(infinite)
+}
+
+/// Build B: `B = sum w_i a_i b_i^T` over the scaled pairs, with the heaviest pair by
+/// `w |a| |b|`, its size and the total size.
+fn weight_matrix<T: Real>(d: &Data<'_, T>) -> Result<(usize, T, T, Matrix3<T>)> {
     let (mut k, mut heavy, mut total) = (0, T::ZERO, T::ZERO);
     let mut bm = Matrix3::ZERO;
     for i in d.used() {
@@ -183,22 +197,17 @@ pub fn align_vectors<T: Real>(
             what: "every vector pair",
         });
     }
-    // (Its rounding, eps total, matters only at the switch below, where both ways are good.)
-    let others = total - heavy;
-    let eps = T::EPSILON;
-    if others <= eps * heavy {
-        // One pair outweighs the rest by more than 1/eps (or is alone). Aligning it exactly
-        // moves the optimum by under eps times the misfit of the rest (the others' torque over
-        // its stiffness), while the fit about its axis would now carry its rounding times the
-        // weight ratio: the rotation about it is fitted to the rest instead.
-        let rotation = constrained(&d, k)?;
-        return Ok(Alignment {
-            rotation,
-            rssd: d.rssd(rotation)?,
-            sensitivity: None,
-        });
-    }
-    let svd = svd3(&bm)?;
+    Ok((k, heavy, total, bm))
+}
+
+/// Solve: the optimum `U V^T` from B's SVD (`svd` carries the sign of `det U V^T`; Markley
+/// 1988), then, when one pair outweighs the rest by over `1 / sqrt(eps)` (`dominant`), the
+/// rotation about the weakest axis exactly.
+fn initial_rotation<T: Real>(
+    d: &Data<'_, T>,
+    svd: &Svd3<T>,
+    dominant: bool,
+) -> Result<UnitQuaternion<T>> {
     let e = svd.u;
     let mut r0 = Matrix3::ZERO;
     for j in 0..3 {
@@ -211,7 +220,7 @@ pub fn align_vectors<T: Real>(
     // axis (e0, B's first left singular vector) exactly: the SVD's error there grows with the
     // weight ratio, and the loss along that circle is C cos phi + S sin phi, maximal at
     // atan2(S, C). (Below that the SVD is within the refinement's reach.)
-    if others < eps.sqrt() * heavy {
+    if dominant {
         let (mut s, mut c) = (T::ZERO, T::ZERO);
         for i in d.used() {
             let (ai, ci, w) = (d.a(i), q * d.b(i), d.w(i));
@@ -220,18 +229,31 @@ pub fn align_vectors<T: Real>(
         }
         q = UnitQuaternion::from_axis_angle(UnitVector3::from_vector(e[0])?, s.atan2(c)) * q;
     }
-    let undetermined = |d: &Data<'_, T>| -> Result<Alignment<T>> {
-        let rotation = UnitQuaternion::from_rotation_arc(d.b(k), d.a(k))?.canonical();
-        Ok(Alignment {
-            rotation,
-            rssd: d.rssd(rotation)?,
-            sensitivity: None,
-        })
-    };
+    Ok(q)
+}
+
+/// Whether B's singular values determine the fit: `s1 + s2` above `8 eps` of `s0 + s1`.
+fn determined_by_svd<T: Real>(svd: &Svd3<T>) -> bool {
+    let (s0, s1, s2) = (svd.s[0], svd.s[1], svd.s[2]);
+    s1 + s2 > T::from_f64(8.0) * T::EPSILON * (s0 + s1)
+}
+
+/// The refined fit, Newton's system at it and whether its Hessian determines the rotation.
+type Refined<T> = (UnitQuaternion<T>, System<T>, bool);
+
+/// The refinement by Newton's method on the loss from `q`: the fit, Newton's system at it and
+/// whether its Hessian determines the rotation; `None` when the rotation is not determined.
+fn refine<T: Real>(
+    d: &Data<'_, T>,
+    mut q: UnitQuaternion<T>,
+    svd: &Svd3<T>,
+) -> Result<Option<Refined<T>>> {
+    let e = svd.u;
+    let eps = T::EPSILON;
     let mut sys = d.newton(q, &e, true);
     if sys.held == T::ZERO {
         // All pairs parallel to the weak axis (to rounding), wherever the iteration stands.
-        return undetermined(&d);
+        return Ok(None);
     }
     // Maximise the gain sum w a.(R b). Along a unit rotation vector n (frame A) it is exactly
     // g0 + sin(t) n.g - (1 - cos(t)) n^T H n, with gradient g = sum w c x a (c = R b) and
@@ -245,7 +267,7 @@ pub fn align_vectors<T: Real>(
     // the Hessian changes sign across it), the noise is judged from B's singular values:
     // eps times the condition (s0 + s1) / (s1 + s2).
     let (s0, s1, s2) = (svd.s[0], svd.s[1], svd.s[2]);
-    let by_svd = s1 + s2 > T::from_f64(8.0) * eps * (s0 + s1);
+    let by_svd = determined_by_svd(svd);
     let floor_svd = T::from_f64(4.0) * eps * (T::ONE + (s0 + s1) / (s1 + s2).max(T::MIN_POSITIVE));
     for _ in 0..STEPS {
         let Some((n_e, floor)) = sys.direction() else {
@@ -281,7 +303,7 @@ pub fn align_vectors<T: Real>(
     // ill-conditioned that the Hessian at it is noise).
     let by_hessian = sys.determined();
     if !by_hessian && !by_svd {
-        return undetermined(&d);
+        return Ok(None);
     }
     if !converged {
         return Err(Error::NotConverged {
@@ -290,7 +312,20 @@ pub fn align_vectors<T: Real>(
             residual: last.to_f64(),
         });
     }
-    let rotation = q.canonical();
+    Ok(Some((q, sys, by_hessian)))
+}
+
+/// Sensitivity: `mean(w) H^-1` in the data's units, or `None` (see [`Alignment::sensitivity`]).
+fn sensitivity<T: Real>(
+    d: &Data<'_, T>,
+    sys: &System<T>,
+    svd: &Svd3<T>,
+    by_hessian: bool,
+) -> Option<Matrix3<T>> {
+    let e = svd.u;
+    let eps = T::EPSILON;
+    let (s0, s1, s2) = (svd.s[0], svd.s[1], svd.s[2]);
+    let by_svd = determined_by_svd(svd);
     // H^-1: from B's singular values (H = U diag(s1 + s2, s0 + s2, s0 + s1) U^T at the
     // optimum; scipy's formula) when they give it well, to eps times a condition number up to
     // 1/sqrt(eps); else at the fit, in the graded basis (accurate for weighted data, whose
@@ -312,9 +347,9 @@ pub fn align_vectors<T: Real>(
     } else {
         None
     };
-    let sensitivity = hinv.and_then(|h| {
+    hinv.and_then(|h| {
         // mean(w) H^-1 in the data's units: H is 2^top times the scaled one.
-        let count = T::from_f64(n as f64);
+        let count = T::from_f64(d.a.len() as f64);
         let mean = d.used().fold(T::ZERO, |acc, i| acc + d.raw_w(i) / count);
         let f = ldexp(mean, -d.top);
         let mut m = Matrix3::ZERO;
@@ -325,11 +360,6 @@ pub fn align_vectors<T: Real>(
             }
         }
         m.is_finite().then_some(m)
-    });
-    Ok(Alignment {
-        rotation,
-        rssd: d.rssd(rotation)?,
-        sensitivity,
     })
 }
 
@@ -388,7 +418,47 @@ struct Data<'x, T: Real> {
     plain: bool,
 }
 
-impl<T: Real> Data<'_, T> {
+impl<'x, T: Real> Data<'x, T> {
+    /// Each pair scaled on its own by exact powers of two: its vectors to a largest entry in
+    /// [1, 2), its weight so that w |a| |b| keeps its ratio to the largest pair's, which is
+    /// brought to [1, 8). The problem is unchanged (each pair enters as w a b^T), and no
+    /// product over- or underflows unless a pair is negligible (2^-1000 of the largest).
+    fn scaled(a: &'x [Vector3<T>], b: &'x [Vector3<T>], weights: Option<&'x [T]>) -> Self {
+        let mut d = Data {
+            a,
+            b,
+            weights,
+            top: 0,
+            plain: false,
+        };
+        // When every magnitude is within 2^+-60 (f64) no product can over- or underflow, not
+        // even the Hessian's determinant (2^+-550 at most), and the scaling is skipped for
+        // speed.
+        let moderate = |e: i32, lim: i32| (-lim..=lim).contains(&e);
+        d.plain = (0..a.len()).all(|i| {
+            let w = d.raw_w(i);
+            w == T::ZERO
+                || (moderate(d.ea(i), 60)
+                    && moderate(d.eb(i), 60)
+                    && (w > T::MAX || moderate(log2_floor(w), 60)))
+        }) && T::MAX > T::from_f64(1e300);
+        if !d.plain {
+            d.top = d.used().map(|i| d.order(i)).max().unwrap_or(0);
+        }
+        d
+    }
+
+    /// Pair `k` aligned exactly and the rotation about it fitted to the rest
+    /// ([`constrained`]), with its residual; no sensitivity.
+    fn exact_pair(&self, k: usize) -> Result<Alignment<T>> {
+        let rotation = constrained(self, k)?;
+        Ok(Alignment {
+            rotation,
+            rssd: self.rssd(rotation)?,
+            sensitivity: None,
+        })
+    }
+
     fn raw_w(&self, i: usize) -> T {
         self.weights.map_or(T::ONE, |w| w[i])
     }
