@@ -313,19 +313,7 @@ impl<T: Real> RotationSpline<T> {
     ) -> Result<Self> {
         super::check_times(times, rotations.len(), 2)?;
         let n = times.len();
-        // A power-of-two time unit in which every step is finite.
-        let all_finite = times.windows(2).all(|w| (w[1] - w[0]).is_finite());
-        let scale = if all_finite { T::ONE } else { T::HALF };
-        let knots: Vec<T> = times.iter().map(|&t| t * scale).collect();
-        let steps: Vec<T> = knots.windows(2).map(|w| w[1] - w[0]).collect();
-        if steps.iter().any(|&h| h <= T::ZERO) {
-            // Halving lost a subnormal step next to a time span beyond the float range.
-            return Err(Error::TooLarge {
-                what: "ratio of the keyframe time span to its shortest step",
-                value: f64::INFINITY,
-                limit: (T::MAX / T::MIN_POSITIVE).to_f64(),
-            });
-        }
+        let (scale, knots, steps) = time_unit(times)?;
         let rot: Vec<UnitQuaternion<T>> = rotations.to_vec();
         let d: Vec<Vector3<T>> = (0..n - 1)
             .map(|i| (rot[i].inverse() * rot[i + 1]).log())
@@ -335,26 +323,7 @@ impl<T: Real> RotationSpline<T> {
             segment_rate(d[i], times[i], times[i + 1])?;
         }
         let chord: Vec<Vector3<T>> = (0..n - 1).map(|i| d[i] / steps[i]).collect();
-
-        let (w, mut seg) = if n == 2 {
-            // Slerp: v(s) = d s.
-            (vec![chord[0], chord[0]], vec![[d[0], d[0], d[0]]])
-        } else {
-            let w = solve_rates(&steps, &d, &chord, ends)?;
-            let seg = (0..n - 1)
-                .map(|i| {
-                    let c = w[i] * steps[i];
-                    let u = right_jacobian_inverse(d[i]) * w[i + 1] * steps[i];
-                    [d[i], c, u]
-                })
-                .collect::<Vec<_>>();
-            (w, seg)
-        };
-        if ends == SplineEnds::Scipy {
-            // The end rates are the chord rates: the end derivatives are d exactly.
-            seg[0][1] = d[0];
-            seg[n - 2][2] = d[n - 2];
-        }
+        let (w, seg) = hermite_segments(&steps, &d, &chord, ends)?;
         let spline = Self {
             times: times.to_vec(),
             scale,
@@ -550,6 +519,59 @@ impl<T: Real> RotationSpline<T> {
     }
 }
 
+// A power-of-two time unit in which every step is finite: the scale (1, or 1/2 when a time
+// step overflows), the times in it (the knots) and their steps.
+fn time_unit<T: Real>(times: &[T]) -> Result<(T, Vec<T>, Vec<T>)> {
+    let all_finite = times.windows(2).all(|w| (w[1] - w[0]).is_finite());
+    let scale = if all_finite { T::ONE } else { T::HALF };
+    let knots: Vec<T> = times.iter().map(|&t| t * scale).collect();
+    let steps: Vec<T> = knots.windows(2).map(|w| w[1] - w[0]).collect();
+    if steps.iter().any(|&h| h <= T::ZERO) {
+        // Halving lost a subnormal step next to a time span beyond the float range.
+        return Err(Error::TooLarge {
+            what: "ratio of the keyframe time span to its shortest step",
+            value: f64::INFINITY,
+            limit: (T::MAX / T::MIN_POSITIVE).to_f64(),
+        });
+    }
+    Ok((scale, knots, steps))
+}
+
+// The body rates at the keyframes, and per segment the Hermite data [d, c, u] (see
+// `RotationSpline::segments`).
+type RatesAndSegments<T> = (Vec<Vector3<T>>, Vec<[Vector3<T>; 3]>);
+
+// The body rates at the keyframes and each segment's Hermite data [d, c, u] (see
+// `RotationSpline`) from the chords `d` and chord rates of the segments.
+fn hermite_segments<T: Real>(
+    steps: &[T],
+    d: &[Vector3<T>],
+    chord: &[Vector3<T>],
+    ends: SplineEnds,
+) -> Result<RatesAndSegments<T>> {
+    let n = steps.len() + 1;
+    let (w, mut seg) = if n == 2 {
+        // Slerp: v(s) = d s.
+        (vec![chord[0], chord[0]], vec![[d[0], d[0], d[0]]])
+    } else {
+        let w = solve_rates(steps, d, chord, ends)?;
+        let seg = (0..n - 1)
+            .map(|i| {
+                let c = w[i] * steps[i];
+                let u = right_jacobian_inverse(d[i]) * w[i + 1] * steps[i];
+                [d[i], c, u]
+            })
+            .collect::<Vec<_>>();
+        (w, seg)
+    };
+    if ends == SplineEnds::Scipy {
+        // The end rates are the chord rates: the end derivatives are d exactly.
+        seg[0][1] = d[0];
+        seg[n - 2][2] = d[n - 2];
+    }
+    Ok((w, seg))
+}
+
 // The body rates at the keyframes (scaled time units): Newton's method on the C2 conditions.
 // Row k, scaled by m = min(dt_k-1, dt_k) with a = m / dt_k-1, b = m / dt_k (a term is absent
 // at an end):
@@ -565,20 +587,63 @@ fn solve_rates<T: Real>(
     ends: SplineEnds,
 ) -> Result<Vec<Vector3<T>>> {
     let n = steps.len() + 1;
-    let jr: Vec<Matrix3<T>> = d.iter().map(|&v| right_jacobian(v)).collect();
-    let ji: Vec<Matrix3<T>> = d.iter().map(|&v| right_jacobian_inverse(v)).collect();
     let (first, last) = match ends {
         SplineEnds::Natural => (0, n - 1),
         SplineEnds::Scipy => (1, n - 2),
+    };
+    let sys = C2System {
+        steps,
+        d,
+        chord,
+        jr: d.iter().map(|&v| right_jacobian(v)).collect(),
+        ji: d.iter().map(|&v| right_jacobian_inverse(v)).collect(),
+        first,
+        last,
     };
     let mut w = vec![Vector3::ZERO; n];
     if ends == SplineEnds::Scipy {
         w[0] = chord[0];
         w[n - 1] = chord[n - 2];
     }
-    let (two, four, six) = (T::TWO, T::from_f64(4.0), T::from_f64(6.0));
+    // From the linear solution; if Newton does not converge from there (a long segment next
+    // to a short one, turning fast), by continuation: the nonlinear term switched on in eight
+    // stages, each started from the last (E. L. Allgower and K. Georg, "Numerical
+    // Continuation Methods", 1990, ch. 1).
+    let failed = |rel: T| Error::NotConverged {
+        what: "spline angular rates (Newton on the C2 conditions, with continuation; the keyframes turn too fast for their time steps)",
+        iterations: NEWTON_CAP,
+        residual: rel.to_f64(),
+    };
+    match sys.newton(w.clone(), T::ONE) {
+        Ok((w, _)) => Ok(w),
+        Err(_) => {
+            let stages = 8;
+            for stage in 1..=stages {
+                let mu = T::from_f64(stage as f64 / stages as f64);
+                w = sys.newton(w, mu).map_err(failed)?.0;
+            }
+            Ok(w)
+        }
+    }
+}
+
+// The C2 conditions of `solve_rates`: the segments' steps, chords `d` and chord rates, the
+// right Jacobians of the chords and their inverses, and the rows solved for (`first..=last`:
+// all for natural ends, the interior for scipy's).
+struct C2System<'x, T: Real> {
+    steps: &'x [T],
+    d: &'x [Vector3<T>],
+    chord: &'x [Vector3<T>],
+    jr: Vec<Matrix3<T>>,
+    ji: Vec<Matrix3<T>>,
+    first: usize,
+    last: usize,
+}
+
+impl<T: Real> C2System<'_, T> {
     // Row weights (a, b, m) of knot k.
-    let weights = |k: usize| -> (T, T, T) {
+    fn weights(&self, k: usize) -> (T, T, T) {
+        let (steps, n) = (self.steps, self.steps.len() + 1);
         let m = match (k > 0, k < n - 1) {
             (true, true) => steps[k - 1].min(steps[k]),
             (true, false) => steps[k - 1],
@@ -587,9 +652,11 @@ fn solve_rates<T: Real>(
         let a = if k > 0 { m / steps[k - 1] } else { T::ZERO };
         let b = if k < n - 1 { m / steps[k] } else { T::ZERO };
         (a, b, m)
-    };
+    }
+
     // The natural size of the rate at knot k, for the convergence test.
-    let size = |k: usize, w: &[Vector3<T>]| -> T {
+    fn size(&self, k: usize, w: &[Vector3<T>]) -> T {
+        let (chord, n) = (self.chord, self.steps.len() + 1);
         let mut s = w[k].max_abs();
         if k > 0 {
             s = s.max(chord[k - 1].max_abs());
@@ -598,10 +665,14 @@ fn solve_rates<T: Real>(
             s = s.max(chord[k].max_abs());
         }
         s
-    };
-    // `mu` scales the nonlinear term (1 for the spline; below 1 on a continuation path).
-    let residual = |k: usize, w: &[Vector3<T>], mu: T| -> Vector3<T> {
-        let (a, b, m) = weights(k);
+    }
+
+    // The residual of row k; `mu` scales the nonlinear term (1 for the spline; below 1 on a
+    // continuation path).
+    fn residual(&self, k: usize, w: &[Vector3<T>], mu: T) -> Vector3<T> {
+        let (jr, ji, d, chord, n) = (&self.jr, &self.ji, self.d, self.chord, self.steps.len() + 1);
+        let (two, four, six) = (T::TWO, T::from_f64(4.0), T::from_f64(6.0));
+        let (a, b, m) = self.weights(k);
         let mut f = Vector3::ZERO;
         if k > 0 {
             let x = ji[k - 1] * w[k] * m;
@@ -612,11 +683,14 @@ fn solve_rates<T: Real>(
             f += w[k] * (four * b) + ji[k] * w[k + 1] * (two * b) - chord[k] * (six * b);
         }
         f
-    };
+    }
+
     // The sum of the sizes of the terms of row k: a residual below a few eps of it is at
     // rounding level (a backward error).
-    let row_size = |k: usize, w: &[Vector3<T>], mu: T| -> T {
-        let (a, b, m) = weights(k);
+    fn row_size(&self, k: usize, w: &[Vector3<T>], mu: T) -> T {
+        let (jr, ji, d, chord, n) = (&self.jr, &self.ji, self.d, self.chord, self.steps.len() + 1);
+        let (two, four, six) = (T::TWO, T::from_f64(4.0), T::from_f64(6.0));
+        let (a, b, m) = self.weights(k);
         let mut t = T::ZERO;
         if k > 0 {
             let x = ji[k - 1] * w[k] * m;
@@ -631,17 +705,26 @@ fn solve_rates<T: Real>(
                 + chord[k].max_abs() * (six * b);
         }
         t
-    };
-    let rows = last + 1 - first;
-    // Converged: each row's residual within 8 eps of the sum of its terms' sizes (a backward
-    // error at rounding level: the terms are formed to a few eps each). Where a fast turn
-    // |x| (radians) on a segment makes the rate term's rounding larger, a step that no longer
-    // halves (Newton's steps shrink quadratically until rounding stops them) with step and
-    // backward error within 64 eps max(1, |x|) is at rounding level too.
-    let base_tol = T::EPSILON * T::from_f64(64.0);
+    }
+
     // Newton's method from `w` on the system with the nonlinear term scaled by `mu`; the last
     // step's size (relative) if it does not reach rounding level.
-    let newton = |mut w: Vec<Vector3<T>>, mu: T| -> core::result::Result<(Vec<Vector3<T>>, T), T> {
+    fn newton(
+        &self,
+        mut w: Vec<Vector3<T>>,
+        mu: T,
+    ) -> core::result::Result<(Vec<Vector3<T>>, T), T> {
+        let (jr, ji, d, n) = (&self.jr, &self.ji, self.d, self.steps.len() + 1);
+        let (first, last) = (self.first, self.last);
+        let (two, four) = (T::TWO, T::from_f64(4.0));
+        let rows = last + 1 - first;
+        // Converged: each row's residual within 8 eps of the sum of its terms' sizes (a
+        // backward error at rounding level: the terms are formed to a few eps each). Where a
+        // fast turn |x| (radians) on a segment makes the rate term's rounding larger, a step
+        // that no longer halves (Newton's steps shrink quadratically until rounding stops
+        // them) with step and backward error within 64 eps max(1, |x|) is at rounding level
+        // too.
+        let base_tol = T::EPSILON * T::from_f64(64.0);
         let mut rel = T::MAX;
         let mut prev = T::MAX;
         for _ in 0..NEWTON_CAP {
@@ -650,7 +733,7 @@ fn solve_rates<T: Real>(
             let mut upper = vec![Matrix3::ZERO; rows];
             let mut rhs = vec![Vector3::ZERO; rows];
             for (r, k) in (first..=last).enumerate() {
-                let (a, b, m) = weights(k);
+                let (a, b, m) = self.weights(k);
                 diag[r] = Matrix3::IDENTITY.scale(four * (a + b));
                 if k > 0 {
                     lower[r] = jr[k - 1].scale(two * a);
@@ -660,7 +743,7 @@ fn solve_rates<T: Real>(
                 if k < n - 1 {
                     upper[r] = ji[k].scale(two * b);
                 }
-                rhs[r] = -residual(k, &w, mu);
+                rhs[r] = -self.residual(k, &w, mu);
             }
             let Some(step) = solve_block_tridiagonal(&lower, &diag, &upper, &rhs) else {
                 return Err(rel);
@@ -669,19 +752,19 @@ fn solve_rates<T: Real>(
             let mut turn = T::ONE;
             for (r, k) in (first..=last).enumerate() {
                 w[k] += step[r];
-                let sz = size(k, &w);
+                let sz = self.size(k, &w);
                 let e = step[r].max_abs();
                 rel = rel.max(if e == T::ZERO { T::ZERO } else { e / sz });
                 if k > 0 {
-                    turn = turn.max((ji[k - 1] * w[k] * weights(k).2).max_abs());
+                    turn = turn.max((ji[k - 1] * w[k] * self.weights(k).2).max_abs());
                 }
             }
             if !(w.iter().all(|&x| finite3(x))) {
                 break;
             }
             let backward = (first..=last).fold(T::ZERO, |m, k| {
-                let sz = row_size(k, &w, mu);
-                let f = residual(k, &w, mu).max_abs();
+                let sz = self.row_size(k, &w, mu);
+                let f = self.residual(k, &w, mu).max_abs();
                 m.max(if f == T::ZERO { T::ZERO } else { f / sz })
             });
             if backward <= T::EPSILON * T::from_f64(8.0)
@@ -692,25 +775,5 @@ fn solve_rates<T: Real>(
             prev = rel;
         }
         Err(rel)
-    };
-    // From the linear solution; if Newton does not converge from there (a long segment next
-    // to a short one, turning fast), by continuation: the nonlinear term switched on in eight
-    // stages, each started from the last (E. L. Allgower and K. Georg, "Numerical
-    // Continuation Methods", 1990, ch. 1).
-    let failed = |rel: T| Error::NotConverged {
-        what: "spline angular rates (Newton on the C2 conditions, with continuation; the keyframes turn too fast for their time steps)",
-        iterations: NEWTON_CAP,
-        residual: rel.to_f64(),
-    };
-    match newton(w.clone(), T::ONE) {
-        Ok((w, _)) => Ok(w),
-        Err(_) => {
-            let stages = 8;
-            for stage in 1..=stages {
-                let mu = T::from_f64(stage as f64 / stages as f64);
-                w = newton(w, mu).map_err(failed)?.0;
-            }
-            Ok(w)
-        }
     }
 }
