@@ -267,9 +267,50 @@ pub enum Error {
 
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        // By group, in the order of the variants; each group writes its own messages.
+        match *self {
+            Error::NotFinite { .. } | Error::ZeroNorm { .. } => self.fmt_input(f),
+            Error::NotOrthonormal { .. }
+            | Error::Reflection { .. }
+            | Error::Singular { .. }
+            | Error::NotHomogeneous { .. } => self.fmt_matrix(f),
+            Error::InvalidSequence { .. }
+            | Error::GimbalLock { .. }
+            | Error::AxesNotOrthogonal { .. } => self.fmt_angles(f),
+            Error::TooFewKeyframes { .. }
+            | Error::UnsortedKeyframes { .. }
+            | Error::EmptyInput { .. } => self.fmt_keyframes(f),
+            Error::BadWeight { .. }
+            | Error::ZeroTotalWeight
+            | Error::MeanNotUnique { .. }
+            | Error::MeanDidNotConverge => self.fmt_means(f),
+            Error::TooLarge { .. } | Error::OutOfRange { .. } | Error::WrongLength { .. } => {
+                self.fmt_parameters(f)
+            }
+            Error::PoleOverflow { .. } | Error::MeanUndefined { .. } => self.fmt_planar(f),
+            Error::NotConverged { .. }
+            | Error::BadTimeStep { .. }
+            | Error::TooFewSamples { .. }
+            | Error::Unsupported { .. } => self.fmt_iteration(f),
+        }
+    }
+}
+
+// The messages, one function per group of variants. Each is called by `fmt` only for its own
+// variants: the last arm is never taken.
+impl Error {
+    /// Bad numbers: non-finite input, zero length.
+    fn fmt_input(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
             Error::NotFinite { what } => write!(f, "{what} contains a non-finite number"),
             Error::ZeroNorm { what } => write!(f, "{what} has zero length; it has no direction"),
+            _ => Ok(()),
+        }
+    }
+
+    /// Matrices: not a rotation, a reflection, singular, not homogeneous.
+    fn fmt_matrix(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
             Error::NotOrthonormal {
                 deviation,
                 tolerance,
@@ -296,6 +337,13 @@ impl fmt::Display for Error {
                 f,
                 "matrix is not homogeneous: its last row differs from (0, .., 0, 1) by {deviation:.3e}"
             ),
+            _ => Ok(()),
+        }
+    }
+
+    /// Euler and Davenport angles.
+    fn fmt_angles(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
             Error::InvalidSequence { reason } => write!(
                 f,
                 "invalid Euler sequence: {reason} (for example \"ZYZ\" intrinsic or \"zyz\" extrinsic)"
@@ -315,6 +363,13 @@ impl fmt::Display for Error {
                 "Davenport axes {first} and {second} must be orthogonal: their dot product is {dot:.3e} \
                  (tolerance {tolerance:.1e})"
             ),
+            _ => Ok(()),
+        }
+    }
+
+    /// Keyframes and data sets: too few, unsorted, empty.
+    fn fmt_keyframes(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
             Error::TooFewKeyframes { got } => {
                 write!(f, "interpolation needs at least 2 keyframes, got {got}")
             }
@@ -328,6 +383,13 @@ impl fmt::Display for Error {
                  not after {previous}"
             ),
             Error::EmptyInput { what } => write!(f, "no {what}: at least one is needed"),
+            _ => Ok(()),
+        }
+    }
+
+    /// Weights and means.
+    fn fmt_means(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
             Error::BadWeight { index, weight } => {
                 write!(
                     f,
@@ -346,6 +408,13 @@ impl fmt::Display for Error {
                 "the iterative mean did not converge: the rotations are spread too widely for a \
                  unique geodesic mean (within pi/2 of one another); use the chordal mean instead"
             ),
+            _ => Ok(()),
+        }
+    }
+
+    /// Parameters and sizes out of range.
+    fn fmt_parameters(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
             Error::TooLarge { what, value, limit } => {
                 write!(f, "{what} {value} is too large (at most {limit})")
             }
@@ -364,6 +433,13 @@ impl fmt::Display for Error {
             } => {
                 write!(f, "{what} needs {expected} numbers, got {got}")
             }
+            _ => Ok(()),
+        }
+    }
+
+    /// Planar: the pole, the circular mean.
+    fn fmt_planar(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
             Error::PoleOverflow { angle, translation } => write!(
                 f,
                 "the fixed center (pole) of a rotation by {angle:e} rad with a translation of length \
@@ -375,6 +451,13 @@ impl fmt::Display for Error {
                 "the mean angle is undefined: the unit vectors (cos, sin) of the angles cancel \
                  (resultant {resultant:.3e} of the total weight), e.g. two angles pi apart"
             ),
+            _ => Ok(()),
+        }
+    }
+
+    /// Iterations, time steps, sample counts, unsupported choices.
+    fn fmt_iteration(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
             Error::NotConverged {
                 what,
                 iterations,
@@ -396,6 +479,7 @@ impl fmt::Display for Error {
                 value,
                 allowed,
             } => write!(f, "{what} {value} is not supported (use {allowed})"),
+            _ => Ok(()),
         }
     }
 }
