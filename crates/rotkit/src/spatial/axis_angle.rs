@@ -1,4 +1,6 @@
-//! [`AxisAngle`]: `rot(n, theta)`, and Rodrigues's formula.
+//! [`AxisAngle`]: `rot(n, theta)`, and Rodrigues's formula (O. Rodrigues, "Des lois
+//! géométriques qui régissent les déplacements d'un système solide dans l'espace", J. Math.
+//! Pures Appl. 5, 1840, pp. 380-440).
 
 use crate::{Real, RotationMatrix, UnitQuaternion, UnitVector3, Vector3};
 

@@ -528,9 +528,10 @@ impl<T: Real> UnitQuaternion<T> {
         ])
     }
 
-    /// The quaternion of a rotation matrix: Shepperd's method (1978), which branches on the
-    /// largest of `tr R, r11, r22, r33` so that the square root is always of a number at
-    /// least 1 and the divisions are well conditioned; renormalised, canonical.
+    /// The quaternion of a rotation matrix: Shepperd's method (S. W. Shepperd, "Quaternion from
+    /// rotation matrix", Journal of Guidance and Control 1(3), 1978, pp. 223-224), which
+    /// branches on the largest of `tr R, r11, r22, r33` so that the square root is always of a
+    /// number at least 1 and the divisions are well conditioned; renormalised, canonical.
     ///
     /// ```
     /// use rotkit::{RotationMatrix, UnitQuaternion};
@@ -643,7 +644,8 @@ impl<T: Real> UnitQuaternion<T> {
 
     /// Spherical linear interpolation from `self` (`t = 0`) to `other` (`t = 1`) the short way,
     /// at constant angular speed; any `t` (outside `[0, 1]` it extrapolates along the same
-    /// great circle).
+    /// great circle). (K. Shoemake, "Animating rotation with quaternion curves", SIGGRAPH
+    /// 1985, Computer Graphics 19(3), pp. 245-254.)
     ///
     /// Computed as `q0 exp(t log(q0^-1 q1))` from the nearer end, with the accurate log and exp
     /// of this crate: no division by `sin` of the angle, so it is as accurate for rotations

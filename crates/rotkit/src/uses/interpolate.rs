@@ -214,8 +214,8 @@ pub struct RotationSpline<T = f64> {
     rate_last: Vector3<T>,
 }
 
-// 3x3 block tridiagonal solve (block Thomas): lower[k] x[k-1] + diag[k] x[k] + upper[k] x[k+1]
-// = rhs[k]. The scaled C2 system is block diagonally dominant (diagonal 4 (a + b), a, b <= 1
+// 3x3 block tridiagonal solve (block Thomas, the block LU factorisation of Golub and Van Loan,
+// Matrix Computations, 4.5): lower[k] x[k-1] + diag[k] x[k] + upper[k] x[k+1] = rhs[k]. The scaled C2 system is block diagonally dominant (diagonal 4 (a + b), a, b <= 1
 // and one of them 1; off-diagonal 2 a |J_r| + 2 b |J_r^-1| <= 2 a + pi b), so no pivoting is
 // needed. `None` if a pivot block is singular or anything overflows.
 fn solve_block_tridiagonal<T: Real>(
