@@ -1,145 +1,12 @@
-//! Interpolation (the lecture's list of uses): slerp, nlerp, powers, and curves through timed
-//! keyframes (piecewise slerp and a C2 spline).
+//! Interpolation (the lecture's list of uses): curves through timed keyframes (piecewise slerp
+//! and a C2 spline). Between two rotations: [`UnitQuaternion::slerp`],
+//! [`UnitQuaternion::nlerp`] and powers, [`UnitQuaternion::powf`] (in the quaternion's file).
 
 use crate::spatial::euler::VelocityFrame;
 use crate::uses::calculus::{right_jacobian, right_jacobian_inverse, right_jacobian_rate_term};
-use crate::{Error, Matrix3, Real, Result, RotationVector, UnitQuaternion, Vector3};
+use crate::{Error, Matrix3, Real, Result, UnitQuaternion, Vector3};
 
 use alloc::{vec, vec::Vec};
-
-fn exp<T: Real>(v: Vector3<T>) -> UnitQuaternion<T> {
-    RotationVector::new_unchecked(v).to_quaternion()
-}
-
-fn log<T: Real>(q: UnitQuaternion<T>) -> Vector3<T> {
-    RotationVector::from_quaternion(q).vector()
-}
-
-// `exp(v s 2^k)` for finite `v` and `s`, never NaN. When the angle `|v| |s| 2^k` is finite it is
-// the plain exp. Beyond the float range the half angle `b = |v| s / 2` is formed at `s 2^-j` (the
-// smallest `j` that keeps it finite) and brought back by `j + k` double-angle steps,
-// `sin 2b = 2 sin b cos b`, `cos 2b = (cos b - sin b)(cos b + sin b)`: for one step (all that
-// `powf` and `slerp` need, since there `|v| <= pi`) that is the rotation by the rounded angle as
-// if the exponent range were wider, each step doubling the earlier rounding of the angle.
-fn exp_scaled<T: Real>(v: Vector3<T>, s: T, k: u32) -> UnitQuaternion<T> {
-    if k == 0 {
-        let p = v * s;
-        if p.x.is_finite() && p.y.is_finite() && p.z.is_finite() && p.norm().is_finite() {
-            return exp(p);
-        }
-    }
-    let theta = v.norm();
-    if theta == T::ZERO || !theta.is_finite() || !s.is_finite() {
-        return UnitQuaternion::IDENTITY;
-    }
-    let n = v / theta;
-    let (mut s, mut j) = (s, k);
-    let mut b = theta * T::HALF * s;
-    // Terminates: each pass halves `s`, and `b` is finite once `|s| <= 1`.
-    while !b.is_finite() {
-        s *= T::HALF;
-        j += 1;
-        b = theta * T::HALF * s;
-    }
-    let (mut sn, mut c) = b.sin_cos();
-    for _ in 0..j {
-        (sn, c) = (T::TWO * sn * c, (c - sn) * (c + sn));
-    }
-    UnitQuaternion::new_normalize(c, sn * n.x, sn * n.y, sn * n.z)
-        .unwrap_or(UnitQuaternion::IDENTITY)
-}
-
-impl<T: Real> UnitQuaternion<T> {
-    /// Spherical linear interpolation from `self` (`t = 0`) to `other` (`t = 1`) the short way,
-    /// at constant angular speed; any `t` (outside `[0, 1]` it extrapolates along the same
-    /// great circle).
-    ///
-    /// Computed as `q0 exp(t log(q0^-1 q1))` from the nearer end, with the accurate log and exp
-    /// of this crate: no division by `sin` of the angle, so it is as accurate for rotations
-    /// 1e-15 apart as for rotations nearly pi apart, and both endpoints are exact. For any
-    /// finite `t` the result is a finite unit quaternion: when `t` times the angle passes the
-    /// largest float, the half angle is formed at `t / 2` and doubled back (`sin 2b = 2 sin b
-    /// cos b`), which gives the rotation by the rounded angle as if the exponent range were
-    /// wider (an angle rounded to a multiple of a power of two far above 2 pi: a valid rotation,
-    /// not a meaningful one).
-    ///
-    /// ```
-    /// use rotkit::{UnitQuaternion, UnitVector3};
-    /// let a: UnitQuaternion = UnitQuaternion::identity();
-    /// let b = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 1.0);
-    /// let m = a.slerp(b, 0.25);
-    /// assert!((m.angle() - 0.25).abs() < 1e-16);
-    /// assert_eq!(a.slerp(b, 1.0), b);
-    /// assert!(a.slerp(b, 1e308).to_wxyz().iter().all(|x| x.is_finite()));
-    /// ```
-    #[must_use]
-    pub fn slerp(self, other: Self, t: T) -> Self {
-        let other = if self.dot(other) < T::ZERO {
-            other.negated()
-        } else {
-            other
-        };
-        if t == T::ZERO {
-            return self;
-        }
-        if t == T::ONE {
-            return other;
-        }
-        if t <= T::HALF {
-            self * exp_scaled(log(self.inverse() * other), t, 0)
-        } else {
-            other * exp_scaled(log(other.inverse() * self), T::ONE - t, 0)
-        }
-    }
-
-    /// Normalised linear interpolation, the short way: cheaper than [`slerp`](Self::slerp),
-    /// the same path, but not at constant speed. Finite for every finite `t`.
-    ///
-    /// ```
-    /// use rotkit::{UnitQuaternion, UnitVector3};
-    /// let a: UnitQuaternion = UnitQuaternion::identity();
-    /// let b = UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), 1.0);
-    /// assert!((a.nlerp(b, 0.5).angle() - 0.5).abs() < 1e-15); // the midpoint is exact
-    /// ```
-    #[must_use]
-    pub fn nlerp(self, other: Self, t: T) -> Self {
-        let other = if self.dot(other) < T::ZERO {
-            other.negated()
-        } else {
-            other
-        };
-        // (1 - t) a + t b, divided by max(1, |t|) (normalisation removes it) so that huge `t`
-        // cannot overflow.
-        let m = T::ONE.max(t.abs());
-        let (s, t) = ((T::ONE - t) / m, t / m);
-        let (a, b) = (self.to_wxyz(), other.to_wxyz());
-        // With aligned signs the combination has length >= 1/sqrt 2 for t in [0, 1]; outside
-        // it cannot vanish either (it is a multiple of q0 only if q1 = q0).
-        Self::new_normalize(
-            s * a[0] + t * b[0],
-            s * a[1] + t * b[1],
-            s * a[2] + t * b[2],
-            s * a[3] + t * b[3],
-        )
-        .unwrap_or(self)
-    }
-
-    /// The rotation scaled by `t`: the same axis, `t` times the angle (`q^t = exp(t log q)`,
-    /// with the angle taken in `[0, pi]`, so `q` and `-q` give the same power). For every
-    /// finite `t` the result is a finite unit quaternion (see [`slerp`](Self::slerp) for
-    /// angles beyond the float range).
-    ///
-    /// ```
-    /// use rotkit::{UnitQuaternion, UnitVector3};
-    /// let q: UnitQuaternion = UnitQuaternion::from_axis_angle(UnitVector3::y_axis(), 0.6);
-    /// assert!((q.powf(0.5).angle() - 0.3).abs() < 1e-16);
-    /// assert!(q.powf(2.0).angle_to(q * q) < 1e-15);
-    /// ```
-    #[must_use]
-    pub fn powf(self, t: T) -> Self {
-        exp_scaled(log(self), t, 0)
-    }
-}
 
 // The segment holding `t`: the last keyframe index i with times[i] <= t, clamped to 0..n-2.
 fn segment<T: Real>(times: &[T], t: T) -> usize {
@@ -225,7 +92,7 @@ impl<T: Real> Slerp<T> {
             }
         }
         let rates = (0..r.len() - 1)
-            .map(|i| segment_rate(log(r[i].inverse() * r[i + 1]), times[i], times[i + 1]))
+            .map(|i| segment_rate((r[i].inverse() * r[i + 1]).log(), times[i], times[i + 1]))
             .collect::<Result<Vec<_>>>()?;
         Ok(Self {
             times: times.to_vec(),
@@ -253,7 +120,7 @@ impl<T: Real> Slerp<T> {
             self.rotations[i].slerp(self.rotations[i + 1], u)
         } else {
             // Far beyond an end: the end segment's rate for the elapsed time (twice its half).
-            self.rotations[i] * exp_scaled(self.rates[i], half_diff(a, t), 1)
+            self.rotations[i] * UnitQuaternion::exp_scaled(self.rates[i], half_diff(a, t), 1)
         }
     }
 
@@ -347,8 +214,8 @@ pub struct RotationSpline<T = f64> {
     rate_last: Vector3<T>,
 }
 
-// 3x3 block tridiagonal solve (block Thomas): lower[k] x[k-1] + diag[k] x[k] + upper[k] x[k+1]
-// = rhs[k]. The scaled C2 system is block diagonally dominant (diagonal 4 (a + b), a, b <= 1
+// 3x3 block tridiagonal solve (block Thomas, the block LU factorisation of Golub and Van Loan,
+// Matrix Computations, 4.5): lower[k] x[k-1] + diag[k] x[k] + upper[k] x[k+1] = rhs[k]. The scaled C2 system is block diagonally dominant (diagonal 4 (a + b), a, b <= 1
 // and one of them 1; off-diagonal 2 a |J_r| + 2 b |J_r^-1| <= 2 a + pi b), so no pivoting is
 // needed. `None` if a pivot block is singular or anything overflows.
 fn solve_block_tridiagonal<T: Real>(
@@ -446,48 +313,17 @@ impl<T: Real> RotationSpline<T> {
     ) -> Result<Self> {
         super::check_times(times, rotations.len(), 2)?;
         let n = times.len();
-        // A power-of-two time unit in which every step is finite.
-        let all_finite = times.windows(2).all(|w| (w[1] - w[0]).is_finite());
-        let scale = if all_finite { T::ONE } else { T::HALF };
-        let knots: Vec<T> = times.iter().map(|&t| t * scale).collect();
-        let steps: Vec<T> = knots.windows(2).map(|w| w[1] - w[0]).collect();
-        if steps.iter().any(|&h| h <= T::ZERO) {
-            // Halving lost a subnormal step next to a time span beyond the float range.
-            return Err(Error::TooLarge {
-                what: "ratio of the keyframe time span to its shortest step",
-                value: f64::INFINITY,
-                limit: (T::MAX / T::MIN_POSITIVE).to_f64(),
-            });
-        }
+        let (scale, knots, steps) = time_unit(times)?;
         let rot: Vec<UnitQuaternion<T>> = rotations.to_vec();
         let d: Vec<Vector3<T>> = (0..n - 1)
-            .map(|i| log(rot[i].inverse() * rot[i + 1]))
+            .map(|i| (rot[i].inverse() * rot[i + 1]).log())
             .collect();
         // Chord (slerp) rates, checked to be floats.
         for i in 0..n - 1 {
             segment_rate(d[i], times[i], times[i + 1])?;
         }
         let chord: Vec<Vector3<T>> = (0..n - 1).map(|i| d[i] / steps[i]).collect();
-
-        let (w, mut seg) = if n == 2 {
-            // Slerp: v(s) = d s.
-            (vec![chord[0], chord[0]], vec![[d[0], d[0], d[0]]])
-        } else {
-            let w = solve_rates(&steps, &d, &chord, ends)?;
-            let seg = (0..n - 1)
-                .map(|i| {
-                    let c = w[i] * steps[i];
-                    let u = right_jacobian_inverse(d[i]) * w[i + 1] * steps[i];
-                    [d[i], c, u]
-                })
-                .collect::<Vec<_>>();
-            (w, seg)
-        };
-        if ends == SplineEnds::Scipy {
-            // The end rates are the chord rates: the end derivatives are d exactly.
-            seg[0][1] = d[0];
-            seg[n - 2][2] = d[n - 2];
-        }
+        let (w, seg) = hermite_segments(&steps, &d, &chord, ends)?;
         let spline = Self {
             times: times.to_vec(),
             scale,
@@ -574,9 +410,10 @@ impl<T: Real> RotationSpline<T> {
             };
             let v = e * s;
             let q = if s.is_finite() && finite3(v) && v.norm().is_finite() {
-                self.rotations[k] * exp(v)
+                self.rotations[k] * UnitQuaternion::exp(v)
             } else {
-                self.rotations[k] * exp_scaled(r * p, half_diff(self.times[k], t), 1)
+                self.rotations[k]
+                    * UnitQuaternion::exp_scaled(r * p, half_diff(self.times[k], t), 1)
             };
             // v is parallel to the rate, so J_r(v) r = r: report v = 0 for the Jacobians.
             return (q, Vector3::ZERO, r * p, Vector3::ZERO);
@@ -609,7 +446,7 @@ impl<T: Real> RotationSpline<T> {
         let q = if t == self.times[n - 1] {
             self.rotations[n - 1]
         } else {
-            self.rotations[i] * exp(v)
+            self.rotations[i] * UnitQuaternion::exp(v)
         };
         (q, v, dv, ddv)
     }
@@ -682,6 +519,59 @@ impl<T: Real> RotationSpline<T> {
     }
 }
 
+// A power-of-two time unit in which every step is finite: the scale (1, or 1/2 when a time
+// step overflows), the times in it (the knots) and their steps.
+fn time_unit<T: Real>(times: &[T]) -> Result<(T, Vec<T>, Vec<T>)> {
+    let all_finite = times.windows(2).all(|w| (w[1] - w[0]).is_finite());
+    let scale = if all_finite { T::ONE } else { T::HALF };
+    let knots: Vec<T> = times.iter().map(|&t| t * scale).collect();
+    let steps: Vec<T> = knots.windows(2).map(|w| w[1] - w[0]).collect();
+    if steps.iter().any(|&h| h <= T::ZERO) {
+        // Halving lost a subnormal step next to a time span beyond the float range.
+        return Err(Error::TooLarge {
+            what: "ratio of the keyframe time span to its shortest step",
+            value: f64::INFINITY,
+            limit: (T::MAX / T::MIN_POSITIVE).to_f64(),
+        });
+    }
+    Ok((scale, knots, steps))
+}
+
+// The body rates at the keyframes, and per segment the Hermite data [d, c, u] (see
+// `RotationSpline::segments`).
+type RatesAndSegments<T> = (Vec<Vector3<T>>, Vec<[Vector3<T>; 3]>);
+
+// The body rates at the keyframes and each segment's Hermite data [d, c, u] (see
+// `RotationSpline`) from the chords `d` and chord rates of the segments.
+fn hermite_segments<T: Real>(
+    steps: &[T],
+    d: &[Vector3<T>],
+    chord: &[Vector3<T>],
+    ends: SplineEnds,
+) -> Result<RatesAndSegments<T>> {
+    let n = steps.len() + 1;
+    let (w, mut seg) = if n == 2 {
+        // Slerp: v(s) = d s.
+        (vec![chord[0], chord[0]], vec![[d[0], d[0], d[0]]])
+    } else {
+        let w = solve_rates(steps, d, chord, ends)?;
+        let seg = (0..n - 1)
+            .map(|i| {
+                let c = w[i] * steps[i];
+                let u = right_jacobian_inverse(d[i]) * w[i + 1] * steps[i];
+                [d[i], c, u]
+            })
+            .collect::<Vec<_>>();
+        (w, seg)
+    };
+    if ends == SplineEnds::Scipy {
+        // The end rates are the chord rates: the end derivatives are d exactly.
+        seg[0][1] = d[0];
+        seg[n - 2][2] = d[n - 2];
+    }
+    Ok((w, seg))
+}
+
 // The body rates at the keyframes (scaled time units): Newton's method on the C2 conditions.
 // Row k, scaled by m = min(dt_k-1, dt_k) with a = m / dt_k-1, b = m / dt_k (a term is absent
 // at an end):
@@ -697,20 +587,63 @@ fn solve_rates<T: Real>(
     ends: SplineEnds,
 ) -> Result<Vec<Vector3<T>>> {
     let n = steps.len() + 1;
-    let jr: Vec<Matrix3<T>> = d.iter().map(|&v| right_jacobian(v)).collect();
-    let ji: Vec<Matrix3<T>> = d.iter().map(|&v| right_jacobian_inverse(v)).collect();
     let (first, last) = match ends {
         SplineEnds::Natural => (0, n - 1),
         SplineEnds::Scipy => (1, n - 2),
+    };
+    let sys = C2System {
+        steps,
+        d,
+        chord,
+        jr: d.iter().map(|&v| right_jacobian(v)).collect(),
+        ji: d.iter().map(|&v| right_jacobian_inverse(v)).collect(),
+        first,
+        last,
     };
     let mut w = vec![Vector3::ZERO; n];
     if ends == SplineEnds::Scipy {
         w[0] = chord[0];
         w[n - 1] = chord[n - 2];
     }
-    let (two, four, six) = (T::TWO, T::from_f64(4.0), T::from_f64(6.0));
+    // From the linear solution; if Newton does not converge from there (a long segment next
+    // to a short one, turning fast), by continuation: the nonlinear term switched on in eight
+    // stages, each started from the last (E. L. Allgower and K. Georg, "Numerical
+    // Continuation Methods", 1990, ch. 1).
+    let failed = |rel: T| Error::NotConverged {
+        what: "spline angular rates (Newton on the C2 conditions, with continuation; the keyframes turn too fast for their time steps)",
+        iterations: NEWTON_CAP,
+        residual: rel.to_f64(),
+    };
+    match sys.newton(w.clone(), T::ONE) {
+        Ok((w, _)) => Ok(w),
+        Err(_) => {
+            let stages = 8;
+            for stage in 1..=stages {
+                let mu = T::from_f64(stage as f64 / stages as f64);
+                w = sys.newton(w, mu).map_err(failed)?.0;
+            }
+            Ok(w)
+        }
+    }
+}
+
+// The C2 conditions of `solve_rates`: the segments' steps, chords `d` and chord rates, the
+// right Jacobians of the chords and their inverses, and the rows solved for (`first..=last`:
+// all for natural ends, the interior for scipy's).
+struct C2System<'x, T: Real> {
+    steps: &'x [T],
+    d: &'x [Vector3<T>],
+    chord: &'x [Vector3<T>],
+    jr: Vec<Matrix3<T>>,
+    ji: Vec<Matrix3<T>>,
+    first: usize,
+    last: usize,
+}
+
+impl<T: Real> C2System<'_, T> {
     // Row weights (a, b, m) of knot k.
-    let weights = |k: usize| -> (T, T, T) {
+    fn weights(&self, k: usize) -> (T, T, T) {
+        let (steps, n) = (self.steps, self.steps.len() + 1);
         let m = match (k > 0, k < n - 1) {
             (true, true) => steps[k - 1].min(steps[k]),
             (true, false) => steps[k - 1],
@@ -719,9 +652,11 @@ fn solve_rates<T: Real>(
         let a = if k > 0 { m / steps[k - 1] } else { T::ZERO };
         let b = if k < n - 1 { m / steps[k] } else { T::ZERO };
         (a, b, m)
-    };
+    }
+
     // The natural size of the rate at knot k, for the convergence test.
-    let size = |k: usize, w: &[Vector3<T>]| -> T {
+    fn size(&self, k: usize, w: &[Vector3<T>]) -> T {
+        let (chord, n) = (self.chord, self.steps.len() + 1);
         let mut s = w[k].max_abs();
         if k > 0 {
             s = s.max(chord[k - 1].max_abs());
@@ -730,10 +665,14 @@ fn solve_rates<T: Real>(
             s = s.max(chord[k].max_abs());
         }
         s
-    };
-    // `mu` scales the nonlinear term (1 for the spline; below 1 on a continuation path).
-    let residual = |k: usize, w: &[Vector3<T>], mu: T| -> Vector3<T> {
-        let (a, b, m) = weights(k);
+    }
+
+    // The residual of row k; `mu` scales the nonlinear term (1 for the spline; below 1 on a
+    // continuation path).
+    fn residual(&self, k: usize, w: &[Vector3<T>], mu: T) -> Vector3<T> {
+        let (jr, ji, d, chord, n) = (&self.jr, &self.ji, self.d, self.chord, self.steps.len() + 1);
+        let (two, four, six) = (T::TWO, T::from_f64(4.0), T::from_f64(6.0));
+        let (a, b, m) = self.weights(k);
         let mut f = Vector3::ZERO;
         if k > 0 {
             let x = ji[k - 1] * w[k] * m;
@@ -744,11 +683,14 @@ fn solve_rates<T: Real>(
             f += w[k] * (four * b) + ji[k] * w[k + 1] * (two * b) - chord[k] * (six * b);
         }
         f
-    };
+    }
+
     // The sum of the sizes of the terms of row k: a residual below a few eps of it is at
     // rounding level (a backward error).
-    let row_size = |k: usize, w: &[Vector3<T>], mu: T| -> T {
-        let (a, b, m) = weights(k);
+    fn row_size(&self, k: usize, w: &[Vector3<T>], mu: T) -> T {
+        let (jr, ji, d, chord, n) = (&self.jr, &self.ji, self.d, self.chord, self.steps.len() + 1);
+        let (two, four, six) = (T::TWO, T::from_f64(4.0), T::from_f64(6.0));
+        let (a, b, m) = self.weights(k);
         let mut t = T::ZERO;
         if k > 0 {
             let x = ji[k - 1] * w[k] * m;
@@ -763,17 +705,26 @@ fn solve_rates<T: Real>(
                 + chord[k].max_abs() * (six * b);
         }
         t
-    };
-    let rows = last + 1 - first;
-    // Converged: each row's residual within 8 eps of the sum of its terms' sizes (a backward
-    // error at rounding level: the terms are formed to a few eps each). Where a fast turn
-    // |x| (radians) on a segment makes the rate term's rounding larger, a step that no longer
-    // halves (Newton's steps shrink quadratically until rounding stops them) with step and
-    // backward error within 64 eps max(1, |x|) is at rounding level too.
-    let base_tol = T::EPSILON * T::from_f64(64.0);
+    }
+
     // Newton's method from `w` on the system with the nonlinear term scaled by `mu`; the last
     // step's size (relative) if it does not reach rounding level.
-    let newton = |mut w: Vec<Vector3<T>>, mu: T| -> core::result::Result<(Vec<Vector3<T>>, T), T> {
+    fn newton(
+        &self,
+        mut w: Vec<Vector3<T>>,
+        mu: T,
+    ) -> core::result::Result<(Vec<Vector3<T>>, T), T> {
+        let (jr, ji, d, n) = (&self.jr, &self.ji, self.d, self.steps.len() + 1);
+        let (first, last) = (self.first, self.last);
+        let (two, four) = (T::TWO, T::from_f64(4.0));
+        let rows = last + 1 - first;
+        // Converged: each row's residual within 8 eps of the sum of its terms' sizes (a
+        // backward error at rounding level: the terms are formed to a few eps each). Where a
+        // fast turn |x| (radians) on a segment makes the rate term's rounding larger, a step
+        // that no longer halves (Newton's steps shrink quadratically until rounding stops
+        // them) with step and backward error within 64 eps max(1, |x|) is at rounding level
+        // too.
+        let base_tol = T::EPSILON * T::from_f64(64.0);
         let mut rel = T::MAX;
         let mut prev = T::MAX;
         for _ in 0..NEWTON_CAP {
@@ -782,7 +733,7 @@ fn solve_rates<T: Real>(
             let mut upper = vec![Matrix3::ZERO; rows];
             let mut rhs = vec![Vector3::ZERO; rows];
             for (r, k) in (first..=last).enumerate() {
-                let (a, b, m) = weights(k);
+                let (a, b, m) = self.weights(k);
                 diag[r] = Matrix3::IDENTITY.scale(four * (a + b));
                 if k > 0 {
                     lower[r] = jr[k - 1].scale(two * a);
@@ -792,7 +743,7 @@ fn solve_rates<T: Real>(
                 if k < n - 1 {
                     upper[r] = ji[k].scale(two * b);
                 }
-                rhs[r] = -residual(k, &w, mu);
+                rhs[r] = -self.residual(k, &w, mu);
             }
             let Some(step) = solve_block_tridiagonal(&lower, &diag, &upper, &rhs) else {
                 return Err(rel);
@@ -801,19 +752,19 @@ fn solve_rates<T: Real>(
             let mut turn = T::ONE;
             for (r, k) in (first..=last).enumerate() {
                 w[k] += step[r];
-                let sz = size(k, &w);
+                let sz = self.size(k, &w);
                 let e = step[r].max_abs();
                 rel = rel.max(if e == T::ZERO { T::ZERO } else { e / sz });
                 if k > 0 {
-                    turn = turn.max((ji[k - 1] * w[k] * weights(k).2).max_abs());
+                    turn = turn.max((ji[k - 1] * w[k] * self.weights(k).2).max_abs());
                 }
             }
             if !(w.iter().all(|&x| finite3(x))) {
                 break;
             }
             let backward = (first..=last).fold(T::ZERO, |m, k| {
-                let sz = row_size(k, &w, mu);
-                let f = residual(k, &w, mu).max_abs();
+                let sz = self.row_size(k, &w, mu);
+                let f = self.residual(k, &w, mu).max_abs();
                 m.max(if f == T::ZERO { T::ZERO } else { f / sz })
             });
             if backward <= T::EPSILON * T::from_f64(8.0)
@@ -824,25 +775,5 @@ fn solve_rates<T: Real>(
             prev = rel;
         }
         Err(rel)
-    };
-    // From the linear solution; if Newton does not converge from there (a long segment next
-    // to a short one, turning fast), by continuation: the nonlinear term switched on in eight
-    // stages, each started from the last (E. L. Allgower and K. Georg, "Numerical
-    // Continuation Methods", 1990, ch. 1).
-    let failed = |rel: T| Error::NotConverged {
-        what: "spline angular rates (Newton on the C2 conditions, with continuation; the keyframes turn too fast for their time steps)",
-        iterations: NEWTON_CAP,
-        residual: rel.to_f64(),
-    };
-    match newton(w.clone(), T::ONE) {
-        Ok((w, _)) => Ok(w),
-        Err(_) => {
-            let stages = 8;
-            for stage in 1..=stages {
-                let mu = T::from_f64(stage as f64 / stages as f64);
-                w = newton(w, mu).map_err(failed)?.0;
-            }
-            Ok(w)
-        }
     }
 }
