@@ -606,3 +606,46 @@ fn interpolate_spline_uneven_times_and_scipy_ends() {
     let o = rot(&["interpolate", "--help"], "");
     assert!(stdout(&o).contains("--ends"), "{}", stdout(&o));
 }
+
+/// `rot smooth --rate --acceleration` prints the local fit's rates: for a turn about z by
+/// 0.25 t^2 the rate is 0.5 t and the acceleration 0.5, which a degree-2 fit follows exactly.
+#[test]
+fn smooth_prints_the_fits_rates() {
+    let input: String = (0..30)
+        .map(|i| {
+            let t = i as f64 * 0.1;
+            format!("{t} 0 0 {}\n", 0.25 * t * t)
+        })
+        .collect();
+    let args = [
+        "smooth",
+        "--from",
+        "rotvec",
+        "--to",
+        "rotvec",
+        "--half-window",
+        "3",
+        "--degree",
+        "2",
+        "--rate",
+        "space",
+        "--acceleration",
+    ];
+    let o = rot(&args, &input);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let rows = rows(&stdout(&o));
+    assert_eq!(rows.len(), 30);
+    for r in &rows {
+        // t, rotvec (3), rate (3), acceleration (3).
+        let t = r[0];
+        assert!((r[6] - 0.5 * t).abs() < 1e-9, "{r:?}");
+        assert!((r[9] - 0.5).abs() < 1e-6, "{r:?}");
+        assert!(r[4].abs() < 1e-12 && r[5].abs() < 1e-12 && r[7].abs() < 1e-12);
+    }
+    // A constant fit has no rate: a clear error, exit 2.
+    let mut bad = args.to_vec();
+    bad[8] = "0";
+    let o = rot(&bad, &input);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--degree 1 or more"), "{}", stderr(&o));
+}

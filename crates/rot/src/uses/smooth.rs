@@ -1,10 +1,11 @@
 //! `rot smooth`: a noisy sequence of timed rotations, smoothed on the tangent space.
 
-use super::common::{OutputArgs, Writer, read_timed, report, too_few};
+use super::common::{OutputArgs, RateFrame, Writer, read_timed, report, too_few};
 use crate::output::Group;
 use crate::records::fail;
 use crate::repr::{ReadOptions, Repr};
 use clap::Args;
+use rotkit::{Vector3, VelocityFrame};
 
 use std::io::{self, Write};
 use std::process::ExitCode;
@@ -26,6 +27,12 @@ pub struct SmoothArgs {
     /// Degree of the local polynomial (below 2 half-window + 1).
     #[arg(long, default_value_t = 2)]
     degree: usize,
+    /// Also print the angular rate of the local fit, in this frame (needs --degree 1 or more).
+    #[arg(long, value_enum)]
+    rate: Option<RateFrame>,
+    /// Also print the angular acceleration of the fit, in the --rate frame (body by default).
+    #[arg(long)]
+    acceleration: bool,
     #[command(flatten)]
     output: OutputArgs,
 }
@@ -60,16 +67,58 @@ pub fn smooth(a: SmoothArgs) -> io::Result<ExitCode> {
     if let Some(code) = too_few(times.len(), width, &why) {
         return Ok(code);
     }
-    let s = match rotkit::uses::smooth::smooth(&times, &qs, a.half_window, a.degree) {
+    let rates = a.rate.is_some() || a.acceleration;
+    if rates && a.degree == 0 {
+        return Ok(fail(
+            "--rate and --acceleration need --degree 1 or more (a constant fit has no rate)",
+        ));
+    }
+    let frame = match a.rate {
+        Some(RateFrame::Space) => VelocityFrame::Space,
+        _ => VelocityFrame::Body,
+    };
+    let s = if rates {
+        rotkit::uses::smooth::smooth_with_rates(&times, &qs, a.half_window, a.degree, frame)
+    } else {
+        rotkit::uses::smooth::smooth(&times, &qs, a.half_window, a.degree).map(|s| {
+            s.into_iter()
+                .map(|rotation| rotkit::uses::smooth::Smoothed {
+                    rotation,
+                    angular_velocity: Vector3::ZERO,
+                    angular_acceleration: Vector3::ZERO,
+                })
+                .collect()
+        })
+    };
+    let s = match s {
         Ok(s) => s,
         Err(e) => return Ok(fail(e)),
     };
-    let mut w = match Writer::new(&a.output, vec![Group::new("t", &["t"])], Vec::new()) {
+    let mut trail = Vec::new();
+    if a.rate.is_some() {
+        trail.push(Group::new("rate", &["x", "y", "z"]));
+    }
+    if a.acceleration {
+        trail.push(Group::new("acceleration", &["x", "y", "z"]));
+    }
+    let mut w = match Writer::new(&a.output, vec![Group::new("t", &["t"])], trail) {
         Ok(w) => w,
         Err(e) => return Ok(fail(e)),
     };
-    for (t, q) in times.iter().zip(s) {
-        w.row(&[*t], q, &[])?;
+    let scale = if a.output.degrees {
+        1f64.to_degrees()
+    } else {
+        1.0
+    };
+    for (t, si) in times.iter().zip(s) {
+        let mut extra = Vec::new();
+        if a.rate.is_some() {
+            extra.extend((si.angular_velocity * scale).to_array());
+        }
+        if a.acceleration {
+            extra.extend((si.angular_acceleration * scale).to_array());
+        }
+        w.row(&[*t], si.rotation, &extra)?;
     }
     w.out.flush()?;
     Ok(ExitCode::SUCCESS)
