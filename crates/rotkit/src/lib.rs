@@ -82,6 +82,7 @@ pub mod degrees;
 pub mod display;
 mod doors;
 pub mod error;
+pub mod frames;
 mod interop;
 mod matrix3;
 pub mod planar;
