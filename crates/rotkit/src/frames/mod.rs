@@ -102,6 +102,11 @@
 //! // `attitude.integrate_space(gyro, 0.01)` would not compile: the gyro's rate is in Body.
 //! ```
 
+// docs/FRAMES.md's examples run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../../../../docs/FRAMES.md")]
+struct FramesDocDoctests;
+
 mod planar;
 mod point;
 mod rotation;
