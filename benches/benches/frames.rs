@@ -89,7 +89,10 @@ impl Inputs {
                 .collect()
         };
         let d = pose(&p, 3.0);
-        let d2 = pose(&p[1..].iter().chain(&p[..1]).copied().collect::<Vec<_>>(), -2.0);
+        let d2 = pose(
+            &p[1..].iter().chain(&p[..1]).copied().collect::<Vec<_>>(),
+            -2.0,
+        );
         let p2: Vec<_> = p.iter().map(|v| Vector2::new(v.z, v.x)).collect();
         Self {
             tq: q.iter().map(|&x| Rot::from_untagged(x)).collect(),

@@ -7,8 +7,8 @@ use rotkit::frames::{
     angular_velocity_space, chordal_mean, geodesic_mean, twists_body, twists_space,
 };
 use rotkit::{
-    AngularVelocity, Displacement2, RotationMatrix, RotationVector, Twist2,
-    UnitQuaternion, UnitVector3, Vector2, Vector3,
+    AngularVelocity, Displacement2, RotationMatrix, RotationVector, Twist2, UnitQuaternion,
+    UnitVector3, Vector2, Vector3,
 };
 
 rotkit::frame!(World, Base, Wrist, Tool, Space, Body);
@@ -164,7 +164,12 @@ fn the_uses_keep_the_frames() {
     let tb: Vec<PlanarTwist<Body>> = twists_body(&samples).unwrap();
     let ts: Vec<PlanarTwist<World>> = twists_space(&samples).unwrap();
     for ((b, s), (_, d)) in tb.iter().zip(&ts).zip(&samples) {
-        assert!((b.into_untagged() - xi).to_array().iter().all(|e| e.abs() < 1e-13));
+        assert!(
+            (b.into_untagged() - xi)
+                .to_array()
+                .iter()
+                .all(|e| e.abs() < 1e-13)
+        );
         let mapped: PlanarTwist<World> = d.transform_twist(*b);
         let diff = (mapped - *s).into_untagged().to_array();
         assert!(diff.iter().all(|e| e.abs() < 1e-12), "{diff:?}");
@@ -200,9 +205,16 @@ fn planar_chain_and_odometry() {
     let xi: PlanarTwist<Body> = PlanarTwist::new(0.1, 0.0, 0.05);
     let by_body = map_robot.integrate_body(xi, 1.0);
     let by_space = map_robot.integrate_space(map_robot.transform_twist(xi), 1.0);
-    let d = (by_body.into_untagged().to_pose(), by_space.into_untagged().to_pose());
-    assert!(d.0.iter().zip(&d.1).all(|(a, b)| (a - b).abs() < 1e-14), "{d:?}");
-    let half: Disp2<Body, Body> = Disp2::from_untagged(Displacement2::from_pose(0.0, 0.0, 1.0).unwrap());
+    let d = (
+        by_body.into_untagged().to_pose(),
+        by_space.into_untagged().to_pose(),
+    );
+    assert!(
+        d.0.iter().zip(&d.1).all(|(a, b)| (a - b).abs() < 1e-14),
+        "{d:?}"
+    );
+    let half: Disp2<Body, Body> =
+        Disp2::from_untagged(Displacement2::from_pose(0.0, 0.0, 1.0).unwrap());
     let in_world: Disp2<World, World> = half.in_frame(map_robot);
     assert_eq!(
         in_world.into_untagged(),
@@ -267,7 +279,8 @@ fn serde_writes_the_untagged_value_and_reads_it_back() {
     assert_eq!(back.into_untagged(), untagged);
     let d: Disp2<World, Body> =
         Disp2::from_untagged(Displacement2::from_pose(1.0, 2.0, 0.5).unwrap());
-    let back: Disp2<World, Body> = serde_json::from_str(&serde_json::to_string(&d).unwrap()).unwrap();
+    let back: Disp2<World, Body> =
+        serde_json::from_str(&serde_json::to_string(&d).unwrap()).unwrap();
     assert_eq!(back, d);
     let w: AngVel<Body> = AngVel::new(1.0, 2.0, 3.0);
     let json = serde_json::to_string(&w).unwrap();
@@ -275,7 +288,10 @@ fn serde_writes_the_untagged_value_and_reads_it_back() {
     assert_eq!(serde_json::from_str::<AngVel<Body>>(&json).unwrap(), w);
     let p: Point3<World> = Point3::new(1.0, 2.0, 3.0);
     let json = serde_json::to_string(&p).unwrap();
-    assert_eq!(json, serde_json::to_string(&Vector3::new(1.0, 2.0, 3.0)).unwrap());
+    assert_eq!(
+        json,
+        serde_json::to_string(&Vector3::new(1.0, 2.0, 3.0)).unwrap()
+    );
     assert_eq!(serde_json::from_str::<Point3<World>>(&json).unwrap(), p);
     // A bad value is refused as the untagged type refuses it.
     let bad = json_of_zero_quaternion();

@@ -2,6 +2,7 @@
 
 use super::{AngVel, Point3, Vec3, tagged_common};
 use crate::spatial::Rotation;
+#[cfg(feature = "alloc")]
 use crate::uses::motion::integrate_constant;
 use crate::{AxisAngle, Mrp, Real, RotationMatrix, RotationVector, UnitQuaternion};
 use core::marker::PhantomData;
@@ -27,12 +28,18 @@ macro_rules! repr {
         }
     )+};
 }
-repr!(UnitQuaternion, RotationMatrix, AxisAngle, RotationVector, Mrp);
+repr!(
+    UnitQuaternion,
+    RotationMatrix,
+    AxisAngle,
+    RotationVector,
+    Mrp
+);
 
 /// The lecture's `^A_B R`: a rotation that maps coordinates in frame `B` to coordinates in
 /// frame `A`, `^A x = ^A_B R ^B x` (equivalently, it rotates frame `A` onto frame `B`). `R` is
 /// the representation, any [`Repr`] (default [`UnitQuaternion`]); the frames are
-/// [`Frame`] markers and cost nothing.
+/// [`Frame`](super::Frame) markers and cost nothing.
 ///
 /// ```
 /// use rotkit::frames::{Point3, Rot};
@@ -229,8 +236,10 @@ impl<A, B, R: Repr> Rot<A, B, R> {
         Rot::from_untagged(R2::from_quaternion(self.inner.to_quaternion()))
     }
 
+    #[cfg(feature = "alloc")]
     /// Spherical linear interpolation between two `A <- B` values (through the quaternion):
-    /// `t = 0` gives `self`, `t = 1` gives `other`; the result is an `A <- B` value.
+    /// `t = 0` gives `self`, `t = 1` gives `other`; the result is an `A <- B` value. Feature
+    /// `alloc`, as the untagged [`UnitQuaternion::slerp`].
     ///
     /// ```
     /// use rotkit::{frames::Rot, UnitQuaternion, UnitVector3};
@@ -244,14 +253,18 @@ impl<A, B, R: Repr> Rot<A, B, R> {
     #[inline]
     #[must_use]
     pub fn slerp(self, other: Self, t: R::Scalar) -> Self {
-        let q = self.inner.to_quaternion().slerp(other.inner.to_quaternion(), t);
+        let q = self
+            .inner
+            .to_quaternion()
+            .slerp(other.inner.to_quaternion(), t);
         Self::from_untagged(R::from_quaternion(q))
     }
 
+    #[cfg(feature = "alloc")]
     /// Integrates a constant angular velocity expressed in the space frame `A` over `dt`:
     /// `exp(^A w dt) ^A_B R` ([`integrate_constant`] with `VelocityFrame::Space`). A rate
     /// expressed in `B` (a gyro's) goes to [`Rot::integrate_body`]; passing it here does not
-    /// compile.
+    /// compile. Feature `alloc`, as [`integrate_constant`].
     ///
     /// ```
     /// use rotkit::frames::{AngVel, Rot};
@@ -271,8 +284,9 @@ impl<A, B, R: Repr> Rot<A, B, R> {
         Self::from_untagged(R::from_quaternion(q))
     }
 
+    #[cfg(feature = "alloc")]
     /// Integrates a constant angular velocity expressed in the body frame `B` over `dt`:
-    /// `^A_B R exp(^B w dt)` ([`integrate_constant`] with `VelocityFrame::Body`).
+    /// `^A_B R exp(^B w dt)` ([`integrate_constant`] with `VelocityFrame::Body`). Feature `alloc`.
     ///
     /// ```
     /// use rotkit::frames::{AngVel, Rot};

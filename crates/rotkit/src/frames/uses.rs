@@ -102,8 +102,7 @@ fn rates<S, B, F, T: Real>(
     frame: VelocityFrame,
 ) -> Result<Vec<AngVel<F, T>>> {
     let w = motion::angular_velocity_from_samples(times, &untag(rotations), order, frame)?;
-    Ok(w
-        .into_iter()
+    Ok(w.into_iter()
         .map(|v| AngVel::from_untagged(AngularVelocity(v)))
         .collect())
 }
@@ -153,7 +152,10 @@ fn twists<S, B, F, T: Real>(
     samples: &[(T, Disp2<S, B, T>)],
     frame: VelocityFrame,
 ) -> Result<Vec<PlanarTwist<F, T>>> {
-    let raw: Vec<_> = samples.iter().map(|&(t, d)| (t, d.into_untagged())).collect();
+    let raw: Vec<_> = samples
+        .iter()
+        .map(|&(t, d)| (t, d.into_untagged()))
+        .collect();
     let mut out = alloc::vec![Twist2::ZERO; raw.len()];
     crate::planar::calculus::differentiate(&raw, frame, &mut out)?;
     Ok(out.into_iter().map(PlanarTwist::from_untagged).collect())
