@@ -6,4 +6,5 @@ fn main() {
     let p: Point3<A> = Point3::new(1.0, 2.0, 3.0);
     let q: Point3<B> = Point3::new(1.0, 2.0, 3.0);
     let _ = p - q;
+    let _ = p + q;
 }
