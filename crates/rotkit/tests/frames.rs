@@ -2,9 +2,12 @@
 //! and the checks that tagging changes nothing (the same numbers, the same size, the same auto
 //! traits, serde the same bytes).
 
+use rotkit::frames::{AngVel, Disp2, Frame, PlanarTwist, Point2, Point3, Rot, Vec2, Vec3};
+// The uses need a heap (feature `alloc`, on with `std`), as their untagged counterparts do.
+#[cfg(feature = "alloc")]
 use rotkit::frames::{
-    AngVel, Disp2, Frame, PlanarTwist, Point2, Point3, Rot, Vec2, Vec3, angular_velocity_body,
-    angular_velocity_space, chordal_mean, geodesic_mean, twists_body, twists_space,
+    angular_velocity_body, angular_velocity_space, chordal_mean, geodesic_mean, twists_body,
+    twists_space,
 };
 use rotkit::{
     AngularVelocity, Displacement2, RotationMatrix, RotationVector, Twist2, UnitQuaternion,
@@ -80,6 +83,7 @@ fn point_and_vector_algebra_within_one_frame() {
     assert_eq!(v2.into_untagged(), Vector2::new(1.0, 1.0));
 }
 
+#[cfg(feature = "alloc")]
 #[test]
 fn body_and_space_rates_integrate_to_the_same_pose() {
     let a_b: Rot<Space, Body> = Rot::from_untagged(q(UnitVector3::x_axis(), 0.4));
@@ -123,6 +127,7 @@ fn in_frame_changes_the_tags_and_agrees_with_the_untagged_method() {
     ));
 }
 
+#[cfg(feature = "alloc")]
 #[test]
 fn the_uses_keep_the_frames() {
     let z = UnitVector3::z_axis();
