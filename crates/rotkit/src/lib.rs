@@ -105,6 +105,7 @@ pub mod degrees;
 pub mod display;
 mod doors;
 pub mod error;
+pub mod frames;
 pub mod group;
 mod interop;
 mod matrix3;
