@@ -4,7 +4,7 @@ mod common;
 use common::Rng;
 
 use rotkit::{
-    Error, EulerAngles, EulerConvention, Frame, GimbalLock, Rotation, RotationMatrix,
+    Error, EulerAngles, EulerConvention, Frame, GimbalLock, LockPolicy, Rotation, RotationMatrix,
     RotationVector, Sequence, UnitQuaternion, Vector3, VelocityFrame,
 };
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -175,7 +175,7 @@ fn random_rotations_every_convention_from_quaternion_and_matrix() {
 }
 
 #[test]
-fn exact_lock_is_reported_and_the_outer_angles_share() {
+fn exact_lock_is_reported_and_the_first_angle_takes_the_combination() {
     for conv in EulerConvention::all() {
         let locks: Vec<f64> = if conv.sequence.is_proper() {
             vec![0.0, PI]
@@ -192,13 +192,17 @@ fn exact_lock_is_reported_and_the_outer_angles_share() {
                 "{conv} {mid}"
             );
             // The rotation is only exactly locked if the f64 middle angle makes it so; when
-            // reported, the split is equal.
+            // reported, the third angle is 0 by default, and split equally on request.
             if let Some(lock) = back.gimbal_lock() {
-                let [a, _, c] = back.angles();
+                assert_eq!(back.angles()[2], 0.0, "{conv}");
+                assert_eq!(back.lock_distance(), 0.0, "{conv}");
+                let split = EulerAngles::from_quaternion_with(q, conv, LockPolicy::Split).unwrap();
+                let [a, _, c] = split.angles();
                 match lock {
                     GimbalLock::Sum => assert!((a - c).abs() < 1e-15, "{conv}: {a} {c}"),
                     GimbalLock::Difference => assert!((a + c).abs() < 1e-15, "{conv}: {a} {c}"),
                 }
+                assert!(split.to_quaternion().angle_to(q) <= 8.0 * EPS, "{conv}");
             }
         }
     }
@@ -209,10 +213,14 @@ fn exact_lock_is_reported_and_the_outer_angles_share() {
         assert_eq!(e.gimbal_lock(), Some(GimbalLock::Sum));
         assert_eq!(e.angles(), [0.0, 0.0, 0.0]);
     }
-    // A quarter turn about z: ZYZ locked, alpha = gamma = pi/4.
+    // A quarter turn about z: ZYZ locked, alpha = pi/2 and gamma = 0 (alpha = gamma = pi/4
+    // when split).
     let q = UnitQuaternion::from_wxyz([1.0, 0.0, 0.0, 1.0]).unwrap();
     let e = EulerAngles::from_quaternion(q, "ZYZ".parse().unwrap());
     assert_eq!(e.gimbal_lock(), Some(GimbalLock::Sum));
+    assert!((e.angles()[0] - PI / 2.0).abs() <= EPS && e.angles()[2] == 0.0);
+    let e =
+        EulerAngles::from_quaternion_with(q, "ZYZ".parse().unwrap(), LockPolicy::Split).unwrap();
     assert!((e.angles()[0] - PI / 4.0).abs() <= EPS && (e.angles()[2] - PI / 4.0).abs() <= EPS);
     // Tait-Bryan ZYX at pitch exactly +pi/2 (quaternion of a quarter turn about y): locked.
     let q = UnitQuaternion::from_wxyz([1.0, 0.0, 1.0, 0.0]).unwrap();

@@ -294,10 +294,54 @@ impl FromStr for EulerConvention {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum GimbalLock {
-    /// Only `first + third` is determined (it is split equally between them).
+    /// Only `first + third` is determined.
     Sum,
-    /// Only `first - third` is determined (split equally: `third = -first`).
+    /// Only `first - third` is determined.
     Difference,
+}
+
+/// How [`EulerAngles::from_quaternion_with`] (and
+/// [`from_rotation_matrix_with`](EulerAngles::from_rotation_matrix_with)) chooses among the
+/// triples that describe the same rotation.
+///
+/// Away from gimbal lock a rotation has two triples, the canonical one (in the documented
+/// ranges) and its [`alternate`](EulerAngles::alternate); at the lock a one-parameter family,
+/// of which only the sum (or difference) of the outer angles is fixed.
+///
+/// ```
+/// use rotkit::{EulerAngles, LockPolicy, UnitQuaternion, UnitVector3};
+/// let q = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 0.5);
+/// let zyz = "ZYZ".parse()?;
+/// // Default (as scipy and glam): all on the first angle.
+/// assert_eq!(EulerAngles::from_quaternion(q, zyz).angles(), [0.5, 0.0, 0.0]);
+/// let split = EulerAngles::from_quaternion_with(q, zyz, LockPolicy::Split)?;
+/// assert_eq!(split.angles(), [0.25, 0.0, 0.25]);
+/// let near = EulerAngles::from_quaternion_with(q, zyz, LockPolicy::Nearest([0.1, 0.0, 0.3]))?;
+/// assert!((near.angles()[0] - 0.15).abs() < 1e-15 && (near.angles()[2] - 0.35).abs() < 1e-15);
+/// # Ok::<(), rotkit::Error>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum LockPolicy<T = f64> {
+    /// At the lock the whole determined sum (or difference) on the first angle, the third 0
+    /// (scipy's `as_euler` and glam do the same). Elsewhere the canonical triple. The default.
+    First,
+    /// At the lock the determined combination split equally between the outer angles
+    /// (`third = first` for a sum, `third = -first` for a difference). Elsewhere the canonical
+    /// triple.
+    Split,
+    /// For joint continuity: the triple nearest a previous one (a hint), each angle compared
+    /// modulo `2 pi`, distance the sum of squares. Away from the lock, the canonical triple or
+    /// its [`alternate`](EulerAngles::alternate), whichever is nearer (ties: the canonical);
+    /// at the lock, the determined combination distributed over the outer angles so that the
+    /// triple is nearest the hint. There is no threshold: next to the lock the two exact
+    /// solutions are chosen between, never replaced.
+    Nearest([T; 3]),
+}
+
+impl<T> Default for LockPolicy<T> {
+    fn default() -> Self {
+        LockPolicy::First
+    }
 }
 
 /// Three Euler angles in a stated convention.
@@ -328,6 +372,9 @@ pub struct EulerAngles<T = f64> {
     angles: [T; 3],
     convention: EulerConvention,
     lock: Option<GimbalLock>,
+    // Radians from the lock; derived (from the quaternion's half-angle components when
+    // extracted, from the middle angle otherwise).
+    distance: T,
 }
 
 impl<T: Real> EulerAngles<T> {
@@ -345,6 +392,7 @@ impl<T: Real> EulerAngles<T> {
             angles,
             convention,
             lock: None,
+            distance: middle_lock_distance(angles[1], convention.sequence.is_proper()),
         }
     }
 
@@ -414,6 +462,7 @@ impl<T: Real> EulerAngles<T> {
     /// assert!(e.to_quaternion().angle_to(q) < 1e-16);
     /// # Ok::<(), rotkit::Error>(())
     /// ```
+    #[doc(alias = "from_euler_angles", alias = "from_euler")]
     #[must_use]
     pub fn to_quaternion(self) -> UnitQuaternion<T> {
         let ax = self.convention.sequence.axes();
@@ -436,6 +485,7 @@ impl<T: Real> EulerAngles<T> {
     /// assert!((r.get(2, 2) - b.cos()).abs() < 1e-16);
     /// # Ok::<(), rotkit::Error>(())
     /// ```
+    #[doc(alias = "from_euler_angles", alias = "from_euler")]
     #[must_use]
     pub fn to_rotation_matrix(self) -> RotationMatrix<T> {
         let ax = self.convention.sequence.axes();
@@ -455,10 +505,13 @@ impl<T: Real> EulerAngles<T> {
     /// quarter turn) into `(a, b, c, d)`, the half sum and half difference of the outer angles
     /// are `atan2(b, a)` and `atan2(d, c)`, and the middle angle is
     /// `2 atan2(|(c, d)|, |(a, b)|)`: every quantity is first order in the components, so there
-    /// is no threshold and no band around the lock. At an exact lock `atan2(0, 0) = 0` makes the
-    /// undetermined half-angle 0, the outer angles share the determined combination equally,
-    /// and [`gimbal_lock`](Self::gimbal_lock) says which. For f32 the computation is done in
-    /// f64 and each angle rounded once (within half an ulp).
+    /// is no threshold and no band around the lock. At an exact lock
+    /// ([`gimbal_lock`](Self::gimbal_lock) says which combination is determined) the whole
+    /// determined sum or difference is put on the first angle and the third is 0, as scipy's
+    /// `as_euler` and glam do; [`from_quaternion_with`](Self::from_quaternion_with) chooses
+    /// otherwise. [`lock_distance`](Self::lock_distance) says how near the lock the rotation
+    /// is. For f32 the computation is done in f64 and each angle rounded once (within half an
+    /// ulp).
     ///
     /// ```
     /// use rotkit::{EulerAngles, UnitQuaternion, UnitVector3};
@@ -467,61 +520,58 @@ impl<T: Real> EulerAngles<T> {
     /// let back = EulerAngles::from_quaternion(e.to_quaternion(), e.convention());
     /// assert!((back.angles()[1] - 1e-12).abs() < 1e-27);
     /// assert_eq!(back.gimbal_lock(), None);
+    /// // At the lock: the sum on the first angle.
+    /// let q = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 0.5);
+    /// assert_eq!(EulerAngles::from_quaternion(q, "ZYZ".parse()?).angles(), [0.5, 0.0, 0.0]);
     /// # Ok::<(), rotkit::Error>(())
     /// ```
+    #[doc(alias = "euler_angles", alias = "as_euler", alias = "to_euler")]
     #[must_use]
     pub fn from_quaternion(q: UnitQuaternion<T>, convention: EulerConvention) -> Self {
+        Self::extract(q, convention, LockPolicy::First)
+    }
+
+    /// As [`from_quaternion`](Self::from_quaternion), with the triple chosen by `policy` (see
+    /// [`LockPolicy`]); an error only if the hint of [`LockPolicy::Nearest`] is not finite.
+    ///
+    /// ```
+    /// use rotkit::{EulerAngles, LockPolicy, UnitQuaternion, UnitVector3};
+    /// // A wrist passing by the lock: keep the joints near their previous values.
+    /// let zyz = "ZYZ".parse()?;
+    /// let prev = [1.0, 0.2, -0.5];
+    /// let q = EulerAngles::new([1.01, -0.01, -0.49], zyz).to_quaternion(); // middle < 0
+    /// let e = EulerAngles::from_quaternion_with(q, zyz, LockPolicy::Nearest(prev))?;
+    /// assert!((e.angles()[1] + 0.01).abs() < 1e-15); // the alternate triple, continuous
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[doc(alias = "euler_angles", alias = "as_euler", alias = "to_euler")]
+    pub fn from_quaternion_with(
+        q: UnitQuaternion<T>,
+        convention: EulerConvention,
+        policy: LockPolicy<T>,
+    ) -> Result<Self> {
+        check_hint(policy)?;
+        Ok(Self::extract(q, convention, policy))
+    }
+
+    // The extraction, for a policy whose hint is finite.
+    fn extract(q: UnitQuaternion<T>, convention: EulerConvention, policy: LockPolicy<T>) -> Self {
         if narrower_than_f64::<T>() {
             // f32 (exactly widened): computed in f64 and rounded once per angle, within half
             // an ulp of each angle, where f32's own atan2 and hypot would add their errors.
             let q64 = UnitQuaternion::from_wxyz_unchecked(q.to_wxyz().map(T::to_f64));
-            return EulerAngles::<f64>::from_quaternion(q64, convention).narrowed();
+            return EulerAngles::<f64>::extract(q64, convention, policy.to_f64()).narrowed();
         }
-        let [i, j, k0] = convention.extrinsic_axes();
-        let proper = i == k0;
-        let k = if proper { 3 - i - j } else { k0 };
-        // +1 for an even permutation (i, j, k) of (0, 1, 2), -1 for odd.
-        let sign = if (i + 1) % 3 == j { T::ONE } else { -T::ONE };
-        let w = q.w();
-        let v = [q.x(), q.y(), q.z()];
-        let (a, b, c, d) = if proper {
-            (w, v[i], v[j], v[k] * sign)
-        } else {
-            // The quarter turn about axis j that makes the sequence proper, applied to q
-            // (scaled by sqrt 2, which atan2 ignores).
-            (w - v[j], v[i] + v[k] * sign, v[j] + w, v[k] * sign - v[i])
-        };
-        let r_ab = a.hypot(b);
-        let r_cd = c.hypot(d);
-        let middle = if proper {
-            T::TWO * r_cd.atan2(r_ab)
-        } else {
-            // 2 atan2(r_cd, r_ab) - pi/2, written without the cancellation.
-            T::TWO * (r_cd - r_ab).atan2(r_cd + r_ab)
-        };
-        let (mut first, mut third, mut lock) = outer_angles(a, b, c, d, false);
-        if !proper && sign < T::ZERO {
-            third = -third;
-            lock = lock.map(|l| match l {
-                GimbalLock::Sum => GimbalLock::Difference,
-                GimbalLock::Difference => GimbalLock::Sum,
-            });
-        }
-        if convention.frame == Frame::Intrinsic {
-            core::mem::swap(&mut first, &mut third);
-        }
-        // An atan2 of (-0, negative) is -pi, a negated pi too: wrap_angle folds both onto pi.
-        Self {
-            angles: [wrap_angle(first), middle, wrap_angle(third)],
-            convention,
-            lock,
-        }
+        Solutions::of_quaternion(q, convention).choose(policy)
     }
 
     /// The outer angles through the quaternion (Shepperd's method): the lecture's sigma/delta
     /// formulas on the matrix entries lose about `eps / sin(middle)` near the lock; the
-    /// quaternion's half-angle forms do not. The middle angle from the matrix entries directly
-    /// (an `atan2` of a sine and a cosine, accurate everywhere).
+    /// quaternion's half-angle forms do not. The middle angle (and the
+    /// [`lock_distance`](Self::lock_distance)) from the matrix entries directly (an `atan2`
+    /// of a sine and a cosine, accurate everywhere). At the lock as
+    /// [`from_quaternion`](Self::from_quaternion): the determined combination on the first
+    /// angle.
     ///
     /// ```
     /// use rotkit::{EulerAngles, RotationMatrix};
@@ -530,15 +580,45 @@ impl<T: Real> EulerAngles<T> {
     /// assert!((e.angles()[0] - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
     /// # Ok::<(), rotkit::Error>(())
     /// ```
+    #[doc(alias = "euler_angles", alias = "as_euler", alias = "to_euler")]
     #[must_use]
     pub fn from_rotation_matrix(r: RotationMatrix<T>, convention: EulerConvention) -> Self {
+        Self::extract_matrix(r, convention, LockPolicy::First)
+    }
+
+    /// As [`from_rotation_matrix`](Self::from_rotation_matrix), with the triple chosen by
+    /// `policy` (see [`LockPolicy`]); an error only if the hint of [`LockPolicy::Nearest`] is
+    /// not finite.
+    ///
+    /// ```
+    /// use rotkit::{EulerAngles, LockPolicy, RotationMatrix};
+    /// let r = RotationMatrix::<f64>::identity();
+    /// let e = EulerAngles::from_rotation_matrix_with(r, "ZYZ".parse()?, LockPolicy::Nearest([0.3, 0.0, -0.3]))?;
+    /// assert_eq!(e.angles(), [0.3, 0.0, -0.3]); // sum 0, as the hint's
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[doc(alias = "euler_angles", alias = "as_euler", alias = "to_euler")]
+    pub fn from_rotation_matrix_with(
+        r: RotationMatrix<T>,
+        convention: EulerConvention,
+        policy: LockPolicy<T>,
+    ) -> Result<Self> {
+        check_hint(policy)?;
+        Ok(Self::extract_matrix(r, convention, policy))
+    }
+
+    fn extract_matrix(
+        r: RotationMatrix<T>,
+        convention: EulerConvention,
+        policy: LockPolicy<T>,
+    ) -> Self {
         if narrower_than_f64::<T>() {
             // As in from_quaternion: through f64, one rounding per angle.
             let m = r.matrix();
             let rows: [[f64; 3]; 3] =
                 core::array::from_fn(|i| core::array::from_fn(|j| m.get(i, j).to_f64()));
             let r64 = RotationMatrix::from_rows_unchecked(rows);
-            return EulerAngles::<f64>::from_rotation_matrix(r64, convention).narrowed();
+            return EulerAngles::<f64>::extract_matrix(r64, convention, policy.to_f64()).narrowed();
         }
         // A matrix is orthonormal only to rounding; one Newton-Schulz step, X = M (3I - M^T M) / 2,
         // takes it to its nearest rotation to second order (the defect is ~eps, so the
@@ -547,22 +627,85 @@ impl<T: Real> EulerAngles<T> {
         let defect = m0.transpose() * m0 - crate::Matrix3::IDENTITY;
         let x = m0 - (m0 * defect).scale(T::HALF);
         let xr = RotationMatrix::from_matrix_unchecked(x);
-        let mut e = Self::from_quaternion(xr.to_quaternion(), convention);
+        let mut s = Solutions::of_quaternion(xr.to_quaternion(), convention);
         // The middle angle straight from the matrix: it is an atan2 of entries (row f of
         // E_f E_s E_t holds its cosine and sine), while through the quaternion the conversion's
         // rounding would be doubled by the half-angle. The outer angles stay with the
         // quaternion, whose half-angle forms are what keeps them accurate near the lock.
         let ext = convention.extrinsic_axes();
-        let (f, s, t) = (ext[2], ext[1], ext[0]);
+        let (f, s_, t) = (ext[2], ext[1], ext[0]);
         let m = |i: usize, j: usize| x.get(i, j);
-        e.angles[1] = if f == t {
-            let o = 3 - f - s;
-            m(f, s).hypot(m(f, o)).atan2(m(f, f))
+        if f == t {
+            let o = 3 - f - s_;
+            let (sin, cos) = (m(f, s_).hypot(m(f, o)), m(f, f));
+            s.angles[1] = sin.atan2(cos);
+            // min(b, pi - b), for sin >= 0.
+            s.distance = sin.atan2(cos.abs());
         } else {
-            let sign = if (f + 1) % 3 == s { T::ONE } else { -T::ONE };
-            (sign * m(f, t)).atan2(m(f, f).hypot(m(f, s)))
+            let sign = if (f + 1) % 3 == s_ { T::ONE } else { -T::ONE };
+            let (sin, cos) = (sign * m(f, t), m(f, f).hypot(m(f, s_)));
+            s.angles[1] = sin.atan2(cos);
+            // pi/2 - |b|, for cos >= 0.
+            s.distance = cos.atan2(sin.abs());
+        }
+        s.choose(policy)
+    }
+
+    /// Radians from gimbal lock: how far the middle angle is from its singular value (0 or pi
+    /// for proper sequences, `+-pi/2` for Tait-Bryan), in `[0, pi/2]`. The outer angles are
+    /// ill-conditioned in proportion to `1 / lock_distance`: pick a threshold for your sensor.
+    ///
+    /// For extracted angles it is computed from the quaternion's half-angle components (or the
+    /// matrix entries), not from the rounded middle angle, so it is accurate relative to its
+    /// own size also next to a lock at `pi` or `+-pi/2` (where `pi - middle` would have lost
+    /// the digits below the ulp of pi). For angles made with [`new`](Self::new), from the
+    /// middle angle, reduced modulo `2 pi`. It is 0 exactly when
+    /// [`gimbal_lock`](Self::gimbal_lock) is `Some` (for extracted angles).
+    ///
+    /// ```
+    /// use rotkit::EulerAngles;
+    /// let zyx = "ZYX".parse()?;
+    /// let q = EulerAngles::new([0.3, std::f64::consts::FRAC_PI_2 - 1e-10, 0.2], zyx).to_quaternion();
+    /// let e = EulerAngles::from_quaternion(q, zyx);
+    /// assert!((e.lock_distance() - 1e-10).abs() < 1e-15);
+    /// assert_eq!(e.gimbal_lock(), None);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[must_use]
+    pub fn lock_distance(self) -> T {
+        self.distance
+    }
+
+    /// The other triple of the same rotation: `(a + pi, -b, c + pi)` for proper sequences and
+    /// `(a + pi, pi - b, c + pi)` for Tait-Bryan, the outer angles wrapped to `(-pi, pi]`.
+    ///
+    /// Its middle angle is outside the canonical range (necessarily: the canonical ranges
+    /// hold one triple per rotation away from the lock): `-b`, in `[-pi, 0]`, for proper
+    /// sequences; `pi - b` wrapped to `(-pi, pi]`, so `|middle| >= pi/2`, for Tait-Bryan.
+    /// At a lock it is another member of the same family (same sum or difference). The
+    /// lock and [`lock_distance`](Self::lock_distance) are those of `self` (the rotation is
+    /// the same).
+    ///
+    /// ```
+    /// use rotkit::{EulerAngles, Rotation};
+    /// let e: EulerAngles = EulerAngles::new([0.1, 0.2, 0.3], "ZYZ".parse()?);
+    /// let f = e.alternate();
+    /// assert!(f.to_quaternion().angle_to(e.to_quaternion()) < 1e-15);
+    /// assert_eq!(f.angles()[1], -0.2);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[must_use]
+    pub fn alternate(self) -> Self {
+        let [a, b, c] = self.angles;
+        let middle = if self.convention.sequence.is_proper() {
+            -b
+        } else {
+            wrap_angle(half_turn_minus(b))
         };
-        e
+        Self {
+            angles: [half_turn_plus(a), middle, half_turn_plus(c)],
+            ..self
+        }
     }
 
     /// The same rotation in another convention.
@@ -691,15 +834,225 @@ pub(crate) fn narrower_than_f64<T: Real>() -> bool {
 }
 
 impl EulerAngles<f64> {
-    /// Rounded to T, each angle once; the outer angles folded into `(-PI, PI]` of T (the f32
-    /// nearest pi is above pi, so an f64 angle near -pi can round to -PI of f32).
+    /// Rounded to T, each angle once; the outer angles (and a Tait-Bryan middle angle, which
+    /// an alternate triple takes near `+-pi`) folded into `(-PI, PI]` of T (the f32 nearest pi
+    /// is above pi, so an f64 angle near -pi can round to -PI of f32).
     fn narrowed<T: Real>(self) -> EulerAngles<T> {
         let [a, b, c] = self.angles.map(T::from_f64);
+        let b = if self.convention.sequence.is_proper() {
+            b
+        } else {
+            wrap_angle(b)
+        };
         EulerAngles {
             angles: [wrap_angle(a), b, wrap_angle(c)],
             convention: self.convention,
             lock: self.lock,
+            distance: T::from_f64(self.distance),
         }
+    }
+}
+
+impl<T: Real> LockPolicy<T> {
+    fn to_f64(self) -> LockPolicy<f64> {
+        match self {
+            LockPolicy::First => LockPolicy::First,
+            LockPolicy::Split => LockPolicy::Split,
+            LockPolicy::Nearest(h) => LockPolicy::Nearest(h.map(T::to_f64)),
+        }
+    }
+}
+
+/// An error unless the hint of [`LockPolicy::Nearest`] is finite (the distance to a
+/// non-finite hint means nothing, and would make the outer angles NaN at a lock).
+fn check_hint<T: Real>(policy: LockPolicy<T>) -> Result<()> {
+    match policy {
+        LockPolicy::Nearest(h) if !h.iter().all(|x| x.is_finite()) => Err(Error::NotFinite {
+            what: "the hint of LockPolicy::Nearest",
+        }),
+        _ => Ok(()),
+    }
+}
+
+/// The solutions of one extraction, before a policy chooses among them.
+struct Solutions<T> {
+    /// The canonical triple (at a lock, the split one).
+    angles: [T; 3],
+    lock: Option<GimbalLock>,
+    distance: T,
+    convention: EulerConvention,
+    /// The proper extrinsic half-angle form `(a, b, c, d)`, for the alternate's outer angles.
+    half: [T; 4],
+    /// Tait-Bryan with an odd permutation: the third angle is negated.
+    negate_third: bool,
+}
+
+impl<T: Real> Solutions<T> {
+    fn of_quaternion(q: UnitQuaternion<T>, convention: EulerConvention) -> Self {
+        let [i, j, k0] = convention.extrinsic_axes();
+        let proper = i == k0;
+        let k = if proper { 3 - i - j } else { k0 };
+        // +1 for an even permutation (i, j, k) of (0, 1, 2), -1 for odd.
+        let sign = if (i + 1) % 3 == j { T::ONE } else { -T::ONE };
+        let w = q.w();
+        let v = [q.x(), q.y(), q.z()];
+        let (a, b, c, d) = if proper {
+            (w, v[i], v[j], v[k] * sign)
+        } else {
+            // The quarter turn about axis j that makes the sequence proper, applied to q
+            // (scaled by sqrt 2, which atan2 ignores). Where a sum cancels (next to the
+            // lock) its terms are within a factor 2 of each other, so it is exact (Sterbenz).
+            (w - v[j], v[i] + v[k] * sign, v[j] + w, v[k] * sign - v[i])
+        };
+        let r_ab = a.hypot(b);
+        let r_cd = c.hypot(d);
+        let middle = if proper {
+            T::TWO * r_cd.atan2(r_ab)
+        } else {
+            // 2 atan2(r_cd, r_ab) - pi/2, written without the cancellation.
+            T::TWO * (r_cd - r_ab).atan2(r_cd + r_ab)
+        };
+        // The lock is at r_cd = 0 or r_ab = 0 (the middle angle of the proper form 0 or pi):
+        // its distance is twice the half-angle of the smaller over the larger, first order in
+        // the small components and so relatively accurate, where pi - middle is not.
+        let distance = T::TWO * r_ab.min(r_cd).atan2(r_ab.max(r_cd));
+        let negate_third = !proper && sign < T::ZERO;
+        let mut s = Self {
+            angles: [T::ZERO, middle, T::ZERO],
+            lock: None,
+            distance,
+            convention,
+            half: [a, b, c, d],
+            negate_third,
+        };
+        let (first, third, lock) = s.outer(false);
+        s.angles = [first, middle, third];
+        s.lock = lock;
+        s
+    }
+
+    /// The outer angles in the convention's order, wrapped; of the alternate with `other`.
+    fn outer(&self, other: bool) -> (T, T, Option<GimbalLock>) {
+        let [a, b, c, d] = self.half;
+        let (mut first, mut third, mut lock) = outer_angles(a, b, c, d, other);
+        if self.negate_third {
+            third = -third;
+            lock = lock.map(|l| match l {
+                GimbalLock::Sum => GimbalLock::Difference,
+                GimbalLock::Difference => GimbalLock::Sum,
+            });
+        }
+        if self.convention.frame == Frame::Intrinsic {
+            core::mem::swap(&mut first, &mut third);
+        }
+        // An atan2 of (-0, negative) is -pi, a negated pi too: wrap_angle folds both onto pi.
+        (wrap_angle(first), wrap_angle(third), lock)
+    }
+
+    /// The alternate triple, its outer angles straight from the half-angle form (no rounding
+    /// of a shift by pi), its middle from the middle angle and the distance.
+    fn alternate(&self) -> [T; 3] {
+        let (first, third, _) = self.outer(true);
+        let b = self.angles[1];
+        let middle = if self.convention.sequence.is_proper() {
+            -b
+        } else {
+            // pi - b wrapped: sign(b) (pi/2 + distance), pi/2 in two parts.
+            let m = T::PI * T::HALF + (self.distance + T::PI_LO * T::HALF);
+            if b < T::ZERO { -m } else { m }
+        };
+        [first, middle, third]
+    }
+
+    fn choose(self, policy: LockPolicy<T>) -> EulerAngles<T> {
+        let [first, middle, _] = self.angles;
+        let angles = match (self.lock, policy) {
+            (_, LockPolicy::Split) | (None, LockPolicy::First) => self.angles,
+            // The split triple has third = +-first, so the determined combination is 2 first.
+            (Some(_), LockPolicy::First) => [wrap_angle(first + first), middle, T::ZERO],
+            (Some(lock), LockPolicy::Nearest(h)) => {
+                // first = h1 + t and third = h3 + s t with first + s third = k (mod 2 pi):
+                // t = (k - h1 - s h3) / 2, reduced so that |t| <= pi/2 (the smallest move).
+                let s = match lock {
+                    GimbalLock::Sum => T::ONE,
+                    GimbalLock::Difference => -T::ONE,
+                };
+                let (h1, h3) = (reduce_angle(h[0]), reduce_angle(h[2]));
+                let t = reduce_angle(first + first - h1 - s * h3) * T::HALF;
+                [reduce_angle(h1 + t), middle, reduce_angle(h3 + s * t)]
+            }
+            (None, LockPolicy::Nearest(h)) => {
+                let alt = self.alternate();
+                if distance2(alt, h) < distance2(self.angles, h) {
+                    alt
+                } else {
+                    self.angles
+                }
+            }
+        };
+        EulerAngles {
+            angles,
+            convention: self.convention,
+            lock: self.lock,
+            distance: self.distance,
+        }
+    }
+}
+
+/// The squared distance between two triples, each angle compared modulo `2 pi`.
+fn distance2<T: Real>(x: [T; 3], h: [T; 3]) -> T {
+    let mut sum = T::ZERO;
+    for (a, b) in x.into_iter().zip(h) {
+        let d = reduce_angle(a - b);
+        sum += d * d;
+    }
+    sum
+}
+
+/// Any finite angle reduced to `(-PI, PI]`: within a turn of the range by
+/// [`wrap_angle`] (one rounding); farther, by the nearest whole number of turns, `2 pi`
+/// taken in two parts (exact while `k 2 PI` is, about `2^50` turns for f64; beyond that an
+/// f64 angle has no meaningful fraction of a turn, and the result is only in range).
+pub(crate) fn reduce_angle<T: Real>(x: T) -> T {
+    let tau = T::PI + T::PI;
+    if x.abs() <= tau + T::PI {
+        return wrap_angle(x);
+    }
+    let k = x.to_f64() / core::f64::consts::TAU;
+    // Round half away from zero; `as` saturates, and the result is clamped below.
+    let k = if k < 0.0 {
+        -((0.5 - k) as i64 as f64)
+    } else {
+        (k + 0.5) as i64 as f64
+    };
+    let k = T::from_f64(k);
+    let r = wrap_angle((x - k * tau) - k * (T::PI_LO + T::PI_LO));
+    if r.abs() <= T::PI { r } else { T::ZERO }
+}
+
+/// `x + pi` reduced to `(-PI, PI]`, pi in two parts (one rounding).
+fn half_turn_plus<T: Real>(x: T) -> T {
+    let x = reduce_angle(x);
+    wrap_angle(if x > T::ZERO {
+        (x - T::PI) - T::PI_LO
+    } else {
+        (x + T::PI) + T::PI_LO
+    })
+}
+
+/// `pi - x` reduced to `(-PI, PI]`.
+fn half_turn_minus<T: Real>(x: T) -> T {
+    half_turn_plus(-x)
+}
+
+/// The distance of a middle angle (any finite value) from the nearest lock: `k pi` for
+/// proper sequences, `pi/2 + k pi` for Tait-Bryan; pi in two parts.
+fn middle_lock_distance<T: Real>(b: T, proper: bool) -> T {
+    let r = reduce_angle(b).abs();
+    if proper {
+        r.min((T::PI - r) + T::PI_LO)
+    } else {
+        ((T::PI * T::HALF - r) + T::PI_LO * T::HALF).abs()
     }
 }
 

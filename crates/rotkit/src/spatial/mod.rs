@@ -21,7 +21,9 @@ pub mod rotation_vector;
 use crate::{Real, Vector3};
 pub use axis_angle::AxisAngle;
 pub use davenport::DavenportAxes;
-pub use euler::{Axis, EulerAngles, EulerConvention, Frame, GimbalLock, Sequence, VelocityFrame};
+pub use euler::{
+    Axis, EulerAngles, EulerConvention, Frame, GimbalLock, LockPolicy, Sequence, VelocityFrame,
+};
 pub use matrix::RotationMatrix;
 pub use mrp::Mrp;
 pub use quaternion::UnitQuaternion;
