@@ -1041,3 +1041,93 @@ fn alternate_is_the_same_rotation_in_its_ranges() {
         }
     }
 }
+
+fn coordinate_axes(c: EulerConvention) -> rotkit::DavenportAxes {
+    let unit = |a: rotkit::Axis| match a {
+        rotkit::Axis::X => rotkit::UnitVector3::x_axis(),
+        rotkit::Axis::Y => rotkit::UnitVector3::y_axis(),
+        rotkit::Axis::Z => rotkit::UnitVector3::z_axis(),
+    };
+    rotkit::DavenportAxes::new(c.sequence.axes().map(unit), c.frame).unwrap()
+}
+
+/// Davenport angles on coordinate axes: the same choice at an exact (proper) lock as Euler
+/// angles (so as scipy's), the same lock distance, and Nearest continuous through the lock.
+#[test]
+fn davenport_follows_the_same_policies() {
+    for (seq, wxyz, scipy) in SCIPY_LOCKS {
+        let c: EulerConvention = seq.parse().unwrap();
+        let q = UnitQuaternion::from_wxyz(*wxyz).unwrap();
+        let axes = coordinate_axes(c);
+        let (a, lock) = axes.from_quaternion(q);
+        assert!(axes.to_quaternion(a).angle_to(q) <= 8.0 * EPS, "{seq}");
+        if !c.sequence.is_proper() {
+            // The turn by -lambda = -+pi/2 that makes the axes proper is rounded (sin and cos
+            // of pi/4), so a Tait-Bryan lock is not exact for Davenport axes.
+            continue;
+        }
+        assert!(lock.is_some(), "{seq}");
+        assert_eq!(a[2], 0.0, "{seq}");
+        for (x, y) in a.iter().zip(scipy) {
+            assert!(
+                wrapped(*x, *y).abs() <= 4.0 * EPS,
+                "{seq}: {a:?} vs scipy {scipy:?}"
+            );
+        }
+        assert_eq!(axes.lock_distance(q), 0.0);
+    }
+    let mut rng = Rng(9);
+    for c in EulerConvention::all() {
+        let axes = coordinate_axes(c);
+        for _ in 0..50 {
+            let q = rng.uniform_quaternion();
+            let d = EulerAngles::from_quaternion(q, c).lock_distance();
+            // Relative for proper axes; absolute where the turn by lambda is rounded.
+            let scale = if c.sequence.is_proper() { d } else { 1.0 };
+            let dd = axes.lock_distance(q);
+            assert!((dd - d).abs() <= 4.0 * EPS * scale, "{c}: {dd} vs {d}");
+            // The alternate through Nearest is a solution.
+            let e = EulerAngles::from_quaternion(q, c).alternate();
+            let (n, _) = axes
+                .from_quaternion_with(q, LockPolicy::Nearest(e.angles()))
+                .unwrap();
+            for (x, y) in n.iter().zip(e.angles()) {
+                assert!(
+                    wrapped(*x, y).abs() <= 1e-12,
+                    "{c}: {n:?} vs {:?}",
+                    e.angles()
+                );
+            }
+        }
+    }
+    // A path through the lock about skew axes.
+    let n1 = rotkit::UnitVector3::new(1.0, 1.0, 0.0).unwrap();
+    let n2 = rotkit::UnitVector3::z_axis();
+    let axes = rotkit::DavenportAxes::new([n1, n2, n1], Frame::Intrinsic).unwrap();
+    let path = |i: i32| {
+        let t = f64::from(i) / 100.0;
+        [0.3 + t, t - 0.5, -0.2 + 2.0 * t]
+    };
+    let mut prev = path(0);
+    for i in 1..=100 {
+        let q = axes.to_quaternion(path(i));
+        let (a, _) = axes
+            .from_quaternion_with(q, LockPolicy::Nearest(prev))
+            .unwrap();
+        let step = a
+            .iter()
+            .zip(prev)
+            .map(|(x, y)| wrapped(*x, y).abs())
+            .fold(0.0, f64::max);
+        assert!(step <= 0.05, "step {i}: {a:?} after {prev:?}");
+        assert!(axes.to_quaternion(a).angle_to(q) <= 8.0 * EPS);
+        prev = a;
+    }
+    assert!(
+        axes.from_quaternion_with(
+            UnitQuaternion::identity(),
+            LockPolicy::Nearest([f64::INFINITY; 3])
+        )
+        .is_err()
+    );
+}

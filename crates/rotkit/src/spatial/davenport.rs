@@ -1,7 +1,10 @@
 //! Davenport angles: rotations about three arbitrary axes, the first and second and the second
 //! and third orthogonal (scipy's `from_davenport` / `as_davenport`).
 
-use crate::spatial::euler::{Frame, GimbalLock, narrower_than_f64, outer_angles, wrap_angle};
+use crate::spatial::euler::{
+    Frame, GimbalLock, LockPolicy, apply_policy, check_hint, narrower_than_f64, outer_angles,
+    wrap_angle,
+};
 use crate::{Error, Real, Result, UnitQuaternion, UnitVector3};
 
 /// Three rotation axes for Davenport angles, with `n1 . n2 = 0` and `n2 . n3 = 0`, and a frame:
@@ -122,7 +125,9 @@ impl<T: Real> DavenportAxes<T> {
     /// `[lambda, lambda + pi]` for `lambda <= 0` and `[lambda - pi, lambda]` for `lambda > 0`
     /// (`lambda` the angle from `n1` to `n3` about `n2`), so that Euler axes give Euler ranges
     /// (`[0, pi]` proper, `[-pi/2, pi/2]` Tait-Bryan); and the gimbal lock if the rotation is
-    /// exactly at one.
+    /// exactly at one (the middle angle at an end of its range). At the lock the whole
+    /// determined sum or difference is on the first angle and the third is 0, as scipy's
+    /// `as_davenport`; [`from_quaternion_with`](Self::from_quaternion_with) chooses otherwise.
     ///
     /// ```
     /// use rotkit::{DavenportAxes, Frame, UnitQuaternion, UnitVector3};
@@ -131,26 +136,57 @@ impl<T: Real> DavenportAxes<T> {
     /// assert_eq!((angles, lock.is_some()), ([0.0, 0.0, 0.0], true));
     /// # Ok::<(), rotkit::Error>(())
     /// ```
+    #[doc(alias = "as_davenport")]
     #[must_use]
     pub fn from_quaternion(self, q: UnitQuaternion<T>) -> ([T; 3], Option<GimbalLock>) {
-        if narrower_than_f64::<T>() {
-            // f32 (exactly widened): computed in f64 and rounded once per angle, as for
-            // Euler angles.
-            // Renormalised in f64: an f32 unit vector is of unit length only to f32 rounding,
-            // which the extraction would otherwise take as a change of frame.
-            let wide = |n: UnitVector3<T>| {
-                let v = crate::Vector3::from_array(n.to_array().map(T::to_f64));
-                UnitVector3::from_vector(v).unwrap_or(UnitVector3::new_unchecked(v))
-            };
-            let axes = DavenportAxes {
-                axes: self.axes.map(wide),
-                frame: self.frame,
-            };
-            let q64 = UnitQuaternion::from_wxyz_unchecked(q.to_wxyz().map(T::to_f64));
-            let (a, lock) = axes.from_quaternion(q64);
-            let [a, b, c] = a.map(T::from_f64);
-            return ([wrap_angle(a), wrap_angle(b), wrap_angle(c)], lock);
-        }
+        self.extract(q, LockPolicy::First)
+    }
+
+    /// As [`from_quaternion`](Self::from_quaternion), with the triple chosen by `policy` (see
+    /// [`LockPolicy`]; the alternate of `(a, b, c)` is `(a + pi, 2 lambda - b, c + pi)`); an
+    /// error only if the hint of [`LockPolicy::Nearest`] is not finite.
+    ///
+    /// ```
+    /// use rotkit::{DavenportAxes, Frame, LockPolicy, UnitQuaternion, UnitVector3};
+    /// let a = [UnitVector3::z_axis(), UnitVector3::y_axis(), UnitVector3::z_axis()];
+    /// let axes = DavenportAxes::new(a, Frame::Intrinsic)?;
+    /// let q = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 0.5);
+    /// let (split, _) = axes.from_quaternion_with(q, LockPolicy::Split)?;
+    /// assert!((split[0] - 0.25).abs() < 1e-15 && (split[2] - 0.25).abs() < 1e-15);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn from_quaternion_with(
+        self,
+        q: UnitQuaternion<T>,
+        policy: LockPolicy<T>,
+    ) -> Result<([T; 3], Option<GimbalLock>)> {
+        check_hint(policy)?;
+        Ok(self.extract(q, policy))
+    }
+
+    /// Radians from gimbal lock (the middle angle's distance from the nearer end of its
+    /// range), in `[0, pi/2]`, from the half-angle components: relatively accurate near the
+    /// lock when `n3 = +-n1` (as [`EulerAngles::lock_distance`](crate::EulerAngles::lock_distance)),
+    /// otherwise within a few eps absolute (the turn by `lambda` that makes the axes proper
+    /// is rounded, and an exact lock about such axes is found only to that rounding).
+    ///
+    /// ```
+    /// use rotkit::{DavenportAxes, Frame, UnitQuaternion, UnitVector3};
+    /// let a = [UnitVector3::z_axis(), UnitVector3::y_axis(), UnitVector3::z_axis()];
+    /// let axes = DavenportAxes::new(a, Frame::Intrinsic)?;
+    /// let q = axes.to_quaternion([0.3, 1e-9, 0.2]);
+    /// assert!((axes.lock_distance(q) - 1e-9).abs() < 1e-22);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[must_use]
+    pub fn lock_distance(self, q: UnitQuaternion<T>) -> T {
+        let h = self.half_angles(q);
+        let (r_ab, r_cd) = (h.a.hypot(h.b), h.c.hypot(h.d));
+        T::TWO * r_ab.min(r_cd).atan2(r_ab.max(r_cd))
+    }
+
+    // The proper half-angle form of the rotation, after the turn by -lambda about n2.
+    fn half_angles(self, q: UnitQuaternion<T>) -> HalfAngles<T> {
         // Work extrinsically: intrinsic (n1, n2, n3; a, b, c) is extrinsic (n3, n2, n1; c, b, a).
         let [n1, n2, n3] = match self.frame {
             Frame::Extrinsic => self.axes,
@@ -167,22 +203,74 @@ impl<T: Real> DavenportAxes<T> {
         let v = q1.vector();
         let u12 = u1.cross(u2);
         // Extrinsic x, y, x on (w, x, y, z): the half-angle form is (a, b, c, d) as is.
-        let (a, b, c, d) = (q1.w(), u1.dot(v), u2.dot(v), u12.dot(v));
+        HalfAngles {
+            a: q1.w(),
+            b: u1.dot(v),
+            c: u2.dot(v),
+            d: u12.dot(v),
+            lambda,
+            sh,
+            ch,
+        }
+    }
+
+    fn extract(self, q: UnitQuaternion<T>, policy: LockPolicy<T>) -> ([T; 3], Option<GimbalLock>) {
+        if narrower_than_f64::<T>() {
+            // f32 (exactly widened): computed in f64 and rounded once per angle, as for
+            // Euler angles.
+            // Renormalised in f64: an f32 unit vector is of unit length only to f32 rounding,
+            // which the extraction would otherwise take as a change of frame.
+            let wide = |n: UnitVector3<T>| {
+                let v = crate::Vector3::from_array(n.to_array().map(T::to_f64));
+                UnitVector3::from_vector(v).unwrap_or(UnitVector3::new_unchecked(v))
+            };
+            let axes = DavenportAxes {
+                axes: self.axes.map(wide),
+                frame: self.frame,
+            };
+            let q64 = UnitQuaternion::from_wxyz_unchecked(q.to_wxyz().map(T::to_f64));
+            let (a, lock) = axes.extract(q64, policy.to_f64());
+            let [a, b, c] = a.map(T::from_f64);
+            return ([wrap_angle(a), wrap_angle(b), wrap_angle(c)], lock);
+        }
+        let h = self.half_angles(q);
+        let (a, b, c, d) = (h.a, h.b, h.c, h.d);
         // For lambda > 0 the other solution, (a + pi, -beta, c + pi), puts the middle angle in
         // [lambda - pi, lambda]: for Euler axes that is [-pi/2, pi/2] as for Tait-Bryan. Taken
         // directly (outer_angles with `other`), so the shift by pi adds no rounding.
-        let other = lambda > T::ZERO;
-        let (first, third, lock) = outer_angles(a, b, c, d, other);
+        let other = h.lambda > T::ZERO;
+        let (r_ab, r_cd) = (a.hypot(b), c.hypot(d));
         // The middle angle beta + lambda (or lambda - beta) as one atan2: its half is the
         // argument of (r_ab +- i r_cd)(ch + i sh), with beta = 2 atan2(r_cd, r_ab).
-        let (r_ab, r_cd) = (a.hypot(b), c.hypot(d));
-        let r_cd = if other { -r_cd } else { r_cd };
-        let middle = T::TWO * (r_ab * sh + r_cd * ch).atan2(r_ab * ch - r_cd * sh);
-        let (a, middle, c) = (wrap_angle(first), wrap_angle(middle), wrap_angle(third));
-        let angles = match self.frame {
-            Frame::Extrinsic => [a, middle, c],
-            Frame::Intrinsic => [c, middle, a],
+        let middle_of = |other: bool| {
+            let r_cd = if other { -r_cd } else { r_cd };
+            wrap_angle(T::TWO * (r_ab * h.sh + r_cd * h.ch).atan2(r_ab * h.ch - r_cd * h.sh))
         };
-        (angles, lock)
+        let order = |(first, third): (T, T), middle: T| {
+            let (a, c) = (wrap_angle(first), wrap_angle(third));
+            match self.frame {
+                Frame::Extrinsic => [a, middle, c],
+                Frame::Intrinsic => [c, middle, a],
+            }
+        };
+        let (first, third, lock) = outer_angles(a, b, c, d, other);
+        let angles = order((first, third), middle_of(other));
+        let alternate = || {
+            let (first, third, _) = outer_angles(a, b, c, d, !other);
+            order((first, third), middle_of(!other))
+        };
+        (apply_policy(angles, lock, policy, alternate), lock)
     }
+}
+
+/// The proper half-angle form `(a, b, c, d)` of a rotation about Davenport axes, with the
+/// angle `lambda` from `n1` to `n3` and its half-angle sine and cosine.
+struct HalfAngles<T> {
+    a: T,
+    b: T,
+    c: T,
+    d: T,
+    lambda: T,
+    sh: T,
+    ch: T,
 }

@@ -854,7 +854,7 @@ impl EulerAngles<f64> {
 }
 
 impl<T: Real> LockPolicy<T> {
-    fn to_f64(self) -> LockPolicy<f64> {
+    pub(crate) fn to_f64(self) -> LockPolicy<f64> {
         match self {
             LockPolicy::First => LockPolicy::First,
             LockPolicy::Split => LockPolicy::Split,
@@ -865,7 +865,7 @@ impl<T: Real> LockPolicy<T> {
 
 /// An error unless the hint of [`LockPolicy::Nearest`] is finite (the distance to a
 /// non-finite hint means nothing, and would make the outer angles NaN at a lock).
-fn check_hint<T: Real>(policy: LockPolicy<T>) -> Result<()> {
+pub(crate) fn check_hint<T: Real>(policy: LockPolicy<T>) -> Result<()> {
     match policy {
         LockPolicy::Nearest(h) if !h.iter().all(|x| x.is_finite()) => Err(Error::NotFinite {
             what: "the hint of LockPolicy::Nearest",
@@ -965,36 +965,47 @@ impl<T: Real> Solutions<T> {
     }
 
     fn choose(self, policy: LockPolicy<T>) -> EulerAngles<T> {
-        let [first, middle, _] = self.angles;
-        let angles = match (self.lock, policy) {
-            (_, LockPolicy::Split) | (None, LockPolicy::First) => self.angles,
-            // The split triple has third = +-first, so the determined combination is 2 first.
-            (Some(_), LockPolicy::First) => [wrap_angle(first + first), middle, T::ZERO],
-            (Some(lock), LockPolicy::Nearest(h)) => {
-                // first = h1 + t and third = h3 + s t with first + s third = k (mod 2 pi):
-                // t = (k - h1 - s h3) / 2, reduced so that |t| <= pi/2 (the smallest move).
-                let s = match lock {
-                    GimbalLock::Sum => T::ONE,
-                    GimbalLock::Difference => -T::ONE,
-                };
-                let (h1, h3) = (reduce_angle(h[0]), reduce_angle(h[2]));
-                let t = reduce_angle(first + first - h1 - s * h3) * T::HALF;
-                [reduce_angle(h1 + t), middle, reduce_angle(h3 + s * t)]
-            }
-            (None, LockPolicy::Nearest(h)) => {
-                let alt = self.alternate();
-                if distance2(alt, h) < distance2(self.angles, h) {
-                    alt
-                } else {
-                    self.angles
-                }
-            }
-        };
+        let angles = apply_policy(self.angles, self.lock, policy, || self.alternate());
         EulerAngles {
             angles,
             convention: self.convention,
             lock: self.lock,
             distance: self.distance,
+        }
+    }
+}
+
+/// The triple `policy` chooses, from the canonical one (split at a lock) and its alternate
+/// (asked for only by [`LockPolicy::Nearest`] away from the lock). The hint is finite.
+pub(crate) fn apply_policy<T: Real>(
+    angles: [T; 3],
+    lock: Option<GimbalLock>,
+    policy: LockPolicy<T>,
+    alternate: impl FnOnce() -> [T; 3],
+) -> [T; 3] {
+    let [first, middle, _] = angles;
+    match (lock, policy) {
+        (_, LockPolicy::Split) | (None, LockPolicy::First) => angles,
+        // The split triple has third = +-first, so the determined combination is 2 first.
+        (Some(_), LockPolicy::First) => [wrap_angle(first + first), middle, T::ZERO],
+        (Some(lock), LockPolicy::Nearest(h)) => {
+            // first = h1 + t and third = h3 + s t with first + s third = k (mod 2 pi):
+            // t = (k - h1 - s h3) / 2, reduced so that |t| <= pi/2 (the smallest move).
+            let s = match lock {
+                GimbalLock::Sum => T::ONE,
+                GimbalLock::Difference => -T::ONE,
+            };
+            let (h1, h3) = (reduce_angle(h[0]), reduce_angle(h[2]));
+            let t = reduce_angle(first + first - h1 - s * h3) * T::HALF;
+            [reduce_angle(h1 + t), middle, reduce_angle(h3 + s * t)]
+        }
+        (None, LockPolicy::Nearest(h)) => {
+            let alt = alternate();
+            if distance2(alt, h) < distance2(angles, h) {
+                alt
+            } else {
+                angles
+            }
         }
     }
 }
