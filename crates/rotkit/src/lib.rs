@@ -92,8 +92,9 @@ pub use planar::{Displacement2, Pole, Rotation2, Twist2, Vector2};
 pub use scalar::Real;
 pub use spatial::differential::AngularVelocity;
 pub use spatial::{
-    Axis, AxisAngle, DavenportAxes, EulerAngles, EulerConvention, Frame, GimbalLock, LockPolicy,
-    Mrp, Rotation, RotationMatrix, RotationVector, Sequence, UnitQuaternion, VelocityFrame,
+    Axis, AxisAngle, DavenportAxes, EulerAngles, EulerAxes, EulerConvention, Frame, GimbalLock,
+    LockPolicy, Mrp, Rotation, RotationMatrix, RotationVector, Sequence, UnitQuaternion,
+    VelocityFrame,
 };
 pub use vector::{UnitVector3, Vector3};
 

@@ -22,7 +22,8 @@ use crate::{Real, Vector3};
 pub use axis_angle::AxisAngle;
 pub use davenport::DavenportAxes;
 pub use euler::{
-    Axis, EulerAngles, EulerConvention, Frame, GimbalLock, LockPolicy, Sequence, VelocityFrame,
+    Axis, EulerAngles, EulerAxes, EulerConvention, Frame, GimbalLock, LockPolicy, Sequence,
+    VelocityFrame,
 };
 pub use matrix::RotationMatrix;
 pub use mrp::Mrp;
