@@ -75,13 +75,15 @@ enum Command {
 #[command(after_long_help = CONVERT_HELP)]
 struct ConvertArgs {
     /// Input representation: quat (w x y z), quat-xyzw (x y z w), matrix (9 numbers,
-    /// row-major), axis-angle (nx ny nz angle), rotvec (3), mrp (3), euler:SEQ (3 angles in
-    /// the order applied; SEQ upper case is intrinsic, e.g. euler:ZYZ, lower case extrinsic,
-    /// e.g. euler:zyx), davenport:intrinsic or davenport:extrinsic (3 angles about --axes).
+    /// row-major), axis-angle (nx ny nz angle), rotvec (3), mrp (3), euler:SEQ (an angle per
+    /// axis in the order applied; SEQ upper case is intrinsic, e.g. euler:ZYZ, lower case
+    /// extrinsic, e.g. euler:zyx; one or two axes too, e.g. euler:z, euler:ZX, as scipy),
+    /// davenport:intrinsic or davenport:extrinsic (3 angles about --axes).
     #[arg(long, value_name = "REPR", value_parser = parse_from)]
     from: Repr,
     /// Output representations, comma-separated, printed in this order; `all` for every one but
-    /// euler, davenport and angle (the rotation's angle in [0, pi], its magnitude).
+    /// euler, davenport, angle (the rotation's angle in [0, pi], its magnitude) and
+    /// lock-distance:SEQ (radians from gimbal lock in that Euler sequence).
     #[arg(long, value_name = "REPR[,REPR...]", value_delimiter = ',', required = true, value_parser = parse_to)]
     to: Vec<ToRepr>,
     /// Angles in degrees (the axis-angle angle, the rotation vector's length, Euler and
@@ -98,6 +100,16 @@ struct ConvertArgs {
     /// Print the inverse rotation (^A_B R for the input ^B_A R: coordinates from B to A).
     #[arg(long)]
     inverse: bool,
+    /// Euler outputs at gimbal lock: `first` puts the determined sum (or difference) of the
+    /// outer angles on the first angle and 0 on the third (the default, as scipy); `split`
+    /// shares it equally.
+    #[arg(long, value_enum, value_name = "POLICY")]
+    lock: Option<repr::LockArg>,
+    /// After each euler:SEQ output, a column with the distance from gimbal lock (radians, or
+    /// degrees with --degrees), in [0, pi/2]: the outer angles are ill-conditioned as
+    /// 1 / distance.
+    #[arg(long)]
+    lock_distance: bool,
     #[command(flatten)]
     axes: AxesArg,
     /// One rotation's numbers; without them, rotations are read from stdin, one per line.
@@ -119,8 +131,10 @@ Non-finite numbers and wrong counts are errors.
 Output: one line per input record, in input order; canonical forms (quaternion w > 0, axis-angle
 angle in [0, pi], |rotvec| <= pi, |mrp| <= 1; Euler angles: first and third in (-pi, pi], middle
 in [0, pi] for proper sequences such as ZYZ and [-pi/2, pi/2] for Tait-Bryan ones such as ZYX).
-At gimbal lock only the sum (or difference) of the outer Euler angles is determined, and it is
-split equally between them. Every number parses back to the same f64.
+At gimbal lock only the sum (or difference) of the outer Euler angles is determined: it is put
+on the first angle and the third is 0, as scipy does (--lock split shares it equally).
+--lock-distance adds the distance from the lock after each Euler output (or name
+lock-distance:SEQ in --to). Every number parses back to the same f64.
 
 Exponential coordinates: `--from rotvec` is the exponential map and `--to rotvec` the logarithm
 (|v| <= pi), so `rot convert` is also `rot exp` and `rot log`.
@@ -128,7 +142,8 @@ Exponential coordinates: `--from rotvec` is the exponential map and `--to rotvec
 Euler sequences: the 12 of ZYZ ZXZ YZY YXY XZX XYX XYZ XZY YXZ YZX ZXY ZYX, upper case for
 intrinsic (moving frame: z, then the new y', then z''), lower case for extrinsic (fixed frame),
 as scipy writes them. Intrinsic ZYZ (a, b, c) is Rz(a) Ry(b) Rz(c); extrinsic zyz (a, b, c) is
-Rz(c) Ry(b) Rz(a).
+Rz(c) Ry(b) Rz(a). As input, one or two axes as well (euler:z, euler:ZX: one angle per axis,
+as scipy's from_euler); output needs three axes (as scipy's as_euler).
 
 Davenport angles: three angles about the axes n1, n2, n3 given once with --axes (n1 . n2 = 0,
 n2 . n3 = 0), per record only the angles: davenport:intrinsic is R = R(n1,a) R(n2,b) R(n3,c),
@@ -163,6 +178,9 @@ pub(crate) fn parse_from(s: &str) -> Result<Repr, String> {
             "'angle' is an output only (an angle alone has no axis); as input use axis-angle or rotvec"
                 .into(),
         ),
+        Repr::LockDistance(_) => {
+            Err("'lock-distance' is an output only (a distance from gimbal lock is no rotation)".into())
+        }
         r => Ok(r),
     }
 }
@@ -171,7 +189,9 @@ pub(crate) fn parse_to(s: &str) -> Result<ToRepr, String> {
     if s == "all" {
         Ok(ToRepr::All)
     } else {
-        repr::parse_with_davenport(s).map(ToRepr::One)
+        repr::parse_with_davenport(s)
+            .and_then(Repr::output)
+            .map(ToRepr::One)
     }
 }
 
@@ -222,6 +242,9 @@ pub(crate) fn expand(to: &[ToRepr]) -> Vec<Repr> {
 
 fn convert(args: ConvertArgs) -> io::Result<ExitCode> {
     let mut reprs = expand(&args.to);
+    if let Err(e) = repr::euler_options(&mut reprs, args.lock, args.lock_distance) {
+        return Ok(records::fail(e));
+    }
     reprs.push(args.from);
     if let Err(e) = args.axes.fill(&mut reprs) {
         return Ok(records::fail(e));

@@ -2,8 +2,8 @@
 
 use rotkit::degrees::radians_to_degrees;
 use rotkit::{
-    AxisAngle, DavenportAxes, Error, EulerAngles, EulerConvention, Frame, Matrix3, Mrp, Rotation,
-    RotationMatrix, RotationVector, UnitQuaternion, UnitVector3, Vector3,
+    AxisAngle, DavenportAxes, Error, EulerAngles, EulerAxes, EulerConvention, Frame, LockPolicy,
+    Matrix3, Mrp, Rotation, RotationMatrix, RotationVector, UnitQuaternion, UnitVector3, Vector3,
 };
 use std::borrow::Cow;
 use std::fmt;
@@ -25,7 +25,17 @@ pub enum Repr {
     /// `mrp`: modified Rodrigues parameters.
     Mrp,
     /// `euler:SEQ`: three Euler angles in the order applied; `ZYZ` intrinsic, `zyz` extrinsic.
+    /// On output, at gimbal lock the determined sum or difference on the first angle.
     Euler(EulerConvention),
+    /// `euler:SEQ` on output under `--lock split`: at gimbal lock the determined combination
+    /// split equally between the outer angles.
+    EulerSplit(EulerConvention),
+    /// `euler:SEQ` with one or two axes (`euler:z`, `euler:ZX`): input only, as scipy's
+    /// `from_euler` (extraction needs three axes, as its `as_euler`).
+    EulerAxes(EulerAxes),
+    /// `lock-distance:SEQ` (or `--lock-distance` after each `euler:SEQ`): radians from gimbal
+    /// lock in that convention, in `[0, pi/2]`; an output only.
+    LockDistance(EulerConvention),
     /// `davenport:intrinsic` or `davenport:extrinsic`: three angles about the axes of `--axes`.
     Davenport(Davenport),
     /// `angle`: the rotation's angle (magnitude) in `[0, pi]`; an output only.
@@ -81,7 +91,9 @@ impl Repr {
             Repr::AxisAngle => "axis-angle",
             Repr::Rotvec => "rotvec",
             Repr::Mrp => "mrp",
-            Repr::Euler(c) => return Cow::Owned(format!("euler:{c}")),
+            Repr::Euler(c) | Repr::EulerSplit(c) => return Cow::Owned(format!("euler:{c}")),
+            Repr::EulerAxes(a) => return Cow::Owned(format!("euler:{a}")),
+            Repr::LockDistance(c) => return Cow::Owned(format!("lock-distance:{c}")),
             Repr::Davenport(d) => d.frame_name(),
             Repr::Angle => "angle",
         })
@@ -98,7 +110,11 @@ impl Repr {
             Repr::AxisAngle => &["nx", "ny", "nz", "angle"],
             Repr::Rotvec => &["x", "y", "z"],
             Repr::Mrp => &["x", "y", "z"],
-            Repr::Euler(_) | Repr::Davenport(_) => &["angle1", "angle2", "angle3"],
+            Repr::Euler(_) | Repr::EulerSplit(_) | Repr::Davenport(_) => {
+                &["angle1", "angle2", "angle3"]
+            }
+            Repr::EulerAxes(a) => &["angle1", "angle2", "angle3"][..a.len()],
+            Repr::LockDistance(_) => &["distance"],
             Repr::Angle => &["angle"],
         }
     }
@@ -107,7 +123,12 @@ impl Repr {
     pub fn is_angle(self, field: usize) -> bool {
         match self {
             Repr::AxisAngle => field == 3,
-            Repr::Euler(_) | Repr::Davenport(_) | Repr::Angle => true,
+            Repr::Euler(_)
+            | Repr::EulerSplit(_)
+            | Repr::EulerAxes(_)
+            | Repr::LockDistance(_)
+            | Repr::Davenport(_)
+            | Repr::Angle => true,
             _ => false,
         }
     }
@@ -136,6 +157,74 @@ impl Repr {
             axes: Some(axes),
         }))
     }
+}
+
+impl Repr {
+    /// The representation as an output; an error for the input-only forms with fewer than
+    /// three Euler axes.
+    pub fn output(self) -> Result<Self, String> {
+        match self {
+            Repr::EulerAxes(a) => Err(format!(
+                "'euler:{a}': Euler angles are extracted in three-axis sequences only (as scipy's \
+                 as_euler; a rotation is in general no product of {} elementary rotations): use \
+                 e.g. euler:{}",
+                a.len(),
+                if a.frame() == Frame::Intrinsic {
+                    "ZXZ"
+                } else {
+                    "zxz"
+                }
+            )),
+            r => Ok(r),
+        }
+    }
+}
+
+/// `--lock`: how Euler outputs choose the outer angles at gimbal lock.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum LockArg {
+    /// The whole determined sum (or difference) on the first angle, the third 0 (as scipy).
+    #[default]
+    First,
+    /// Split equally between the first and third angle.
+    Split,
+}
+
+/// Applies `--lock` and `--lock-distance` to the outputs: Euler outputs take the policy, and
+/// each is followed by its lock distance. An error when either is given and there is no
+/// Euler output.
+pub fn euler_options(
+    reprs: &mut Vec<Repr>,
+    lock: Option<LockArg>,
+    distance: bool,
+) -> Result<(), String> {
+    let any = reprs
+        .iter()
+        .any(|r| matches!(r, Repr::Euler(_) | Repr::EulerSplit(_)));
+    if !any && (lock.is_some() || distance) {
+        let flag = if distance {
+            "--lock-distance"
+        } else {
+            "--lock"
+        };
+        return Err(format!(
+            "{flag} is for Euler outputs: name euler:SEQ (three axes) in --to"
+        ));
+    }
+    let mut out = Vec::with_capacity(reprs.len() * 2);
+    for &r in reprs.iter() {
+        let r = match (r, lock) {
+            (Repr::Euler(c), Some(LockArg::Split)) => Repr::EulerSplit(c),
+            (Repr::EulerSplit(c), Some(LockArg::First)) => Repr::Euler(c),
+            _ => r,
+        };
+        out.push(r);
+        if let (true, Repr::Euler(c) | Repr::EulerSplit(c)) = (distance, r) {
+            out.push(Repr::LockDistance(c));
+        }
+    }
+    *reprs = out;
+    Ok(())
 }
 
 /// The `--axes` option of the commands that read or write Davenport angles.
@@ -224,10 +313,20 @@ impl FromStr for Repr {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {
         if let Some(seq) = s.strip_prefix("euler:") {
-            return seq
-                .parse()
-                .map(Repr::Euler)
-                .map_err(|e| format!("'{s}': {e}"));
+            let axes: EulerAxes = seq.parse().map_err(|e| format!("'{s}': {e}"))?;
+            return Ok(axes.convention().map_or(Repr::EulerAxes(axes), Repr::Euler));
+        }
+        if let Some(seq) = s.strip_prefix("lock-distance:") {
+            return seq.parse().map(Repr::LockDistance).map_err(|e| {
+                format!("'{s}': {e} (lock-distance:SEQ takes a three-axis sequence)")
+            });
+        }
+        if s == "lock-distance" {
+            return Err(
+                "'lock-distance' needs a sequence: lock-distance:ZYZ, or --lock-distance \
+                        for a column after each euler:SEQ output"
+                    .into(),
+            );
         }
         if s.starts_with("davenport") {
             // Only the commands with --axes read this name (`parse_with_davenport`).
@@ -385,14 +484,34 @@ impl Rot {
                 };
                 Rot::Rotvec(RotationVector::new(v).map_err(|e| whole(e.to_string()))?)
             }
-            Repr::Euler(c) if opts.degrees => {
+            Repr::Euler(c) | Repr::EulerSplit(c) if opts.degrees => {
                 let a = [x[0], x[1], x[2]];
                 Rot::Both(
                     UnitQuaternion::from_euler_degrees(a, c),
                     RotationMatrix::from_euler_degrees(a, c),
                 )
             }
-            Repr::Euler(c) => Rot::Euler(EulerAngles::new([x[0], x[1], x[2]], c)),
+            Repr::Euler(c) | Repr::EulerSplit(c) => {
+                Rot::Euler(EulerAngles::new([x[0], x[1], x[2]], c))
+            }
+            Repr::EulerAxes(axes) => {
+                // The three-axis form with zero trailing angles (exactly the same rotation).
+                let e = axes.to_euler_angles(x).map_err(|e| whole(e.to_string()))?;
+                if opts.degrees {
+                    let c = e.convention();
+                    Rot::Both(
+                        UnitQuaternion::from_euler_degrees(e.angles(), c),
+                        RotationMatrix::from_euler_degrees(e.angles(), c),
+                    )
+                } else {
+                    Rot::Euler(e)
+                }
+            }
+            Repr::LockDistance(_) => {
+                return Err(whole(
+                    "a lock distance is not a rotation: `lock-distance` is an output only".into(),
+                ));
+            }
             Repr::Davenport(d) => {
                 let axes = d.axes.ok_or_else(|| {
                     whole("Davenport angles need --axes, which this command does not take".into())
@@ -503,6 +622,19 @@ impl Rot {
                         .map(deg),
                 );
             }
+            Repr::EulerSplit(c) => {
+                // The policy's only error is a non-finite hint; Split has none.
+                let e = EulerAngles::from_quaternion_with(self.quaternion(), c, LockPolicy::Split)
+                    .unwrap_or_else(|_| EulerAngles::from_quaternion(self.quaternion(), c));
+                out.extend(e.angles().map(deg));
+            }
+            Repr::LockDistance(c) => {
+                out.push(deg(
+                    EulerAngles::from_quaternion(self.quaternion(), c).lock_distance()
+                ));
+            }
+            // Not reached (`--to` refuses it, see `Repr::output`); NaN is never printed.
+            Repr::EulerAxes(_) => out.extend([f64::NAN; 3]),
             Repr::Davenport(d) => match d.axes {
                 Some(axes) => out.extend(axes.from_quaternion(self.quaternion()).0.map(deg)),
                 // Not reached (the command line fills the axes in); NaN is never printed.
