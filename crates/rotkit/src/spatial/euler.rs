@@ -543,10 +543,11 @@ pub enum GimbalLock {
 /// assert!((near.angles()[0] - 0.15).abs() < 1e-15 && (near.angles()[2] - 0.35).abs() < 1e-15);
 /// # Ok::<(), rotkit::Error>(())
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub enum LockPolicy<T = f64> {
     /// At the lock the whole determined sum (or difference) on the first angle, the third 0
     /// (scipy's `as_euler` and glam do the same). Elsewhere the canonical triple. The default.
+    #[default]
     First,
     /// At the lock the determined combination split equally between the outer angles
     /// (`third = first` for a sum, `third = -first` for a difference). Elsewhere the canonical
@@ -559,12 +560,6 @@ pub enum LockPolicy<T = f64> {
     /// triple is nearest the hint. There is no threshold: next to the lock the two exact
     /// solutions are chosen between, never replaced.
     Nearest([T; 3]),
-}
-
-impl<T> Default for LockPolicy<T> {
-    fn default() -> Self {
-        LockPolicy::First
-    }
 }
 
 /// Three Euler angles in a stated convention.
