@@ -149,7 +149,7 @@ impl<T: Real> DavenportAxes<T> {
     /// ```
     /// use rotkit::{DavenportAxes, Frame, LockPolicy, UnitQuaternion, UnitVector3};
     /// let a = [UnitVector3::z_axis(), UnitVector3::y_axis(), UnitVector3::z_axis()];
-    /// let axes = DavenportAxes::new(a, Frame::Intrinsic)?;
+    /// let axes: DavenportAxes = DavenportAxes::new(a, Frame::Intrinsic)?;
     /// let q = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 0.5);
     /// let (split, _) = axes.from_quaternion_with(q, LockPolicy::Split)?;
     /// assert!((split[0] - 0.25).abs() < 1e-15 && (split[2] - 0.25).abs() < 1e-15);
@@ -173,7 +173,7 @@ impl<T: Real> DavenportAxes<T> {
     /// ```
     /// use rotkit::{DavenportAxes, Frame, UnitQuaternion, UnitVector3};
     /// let a = [UnitVector3::z_axis(), UnitVector3::y_axis(), UnitVector3::z_axis()];
-    /// let axes = DavenportAxes::new(a, Frame::Intrinsic)?;
+    /// let axes: DavenportAxes = DavenportAxes::new(a, Frame::Intrinsic)?;
     /// let q = axes.to_quaternion([0.3, 1e-9, 0.2]);
     /// assert!((axes.lock_distance(q) - 1e-9).abs() < 1e-22);
     /// # Ok::<(), rotkit::Error>(())

@@ -254,7 +254,7 @@ impl FromStr for EulerConvention {
         let b = s.as_bytes();
         if b.len() != 3 {
             return Err(Error::InvalidSequence {
-                reason: "a sequence is three letters from x, y, z",
+                reason: "a convention is three letters from x, y, z (one or two axes: EulerAxes)",
             });
         }
         let (frame, axes) = parse_letters(b)?;
@@ -539,7 +539,7 @@ pub enum GimbalLock {
 /// assert_eq!(EulerAngles::from_quaternion(q, zyz).angles(), [0.5, 0.0, 0.0]);
 /// let split = EulerAngles::from_quaternion_with(q, zyz, LockPolicy::Split)?;
 /// assert_eq!(split.angles(), [0.25, 0.0, 0.25]);
-/// let near = EulerAngles::from_quaternion_with(q, zyz, LockPolicy::Nearest([0.1, 0.0, 0.3]))?;
+/// let near: EulerAngles = EulerAngles::from_quaternion_with(q, zyz, LockPolicy::Nearest([0.1, 0.0, 0.3]))?;
 /// assert!((near.angles()[0] - 0.15).abs() < 1e-15 && (near.angles()[2] - 0.35).abs() < 1e-15);
 /// # Ok::<(), rotkit::Error>(())
 /// ```
@@ -567,6 +567,10 @@ pub enum LockPolicy<T = f64> {
 /// Angles are radians, in the order the rotations are applied. Output ranges (from
 /// [`from_quaternion`](Self::from_quaternion) and [`from_rotation_matrix`](Self::from_rotation_matrix)):
 /// first and third in `(-pi, pi]`, middle in `[0, pi]` (proper) or `[-pi/2, pi/2]` (Tait-Bryan).
+/// At gimbal lock the determined sum (or difference) of the outer angles is on the first and
+/// the third is 0, as in scipy; [`LockPolicy`] chooses otherwise (the even split, or the
+/// triple nearest a previous one, which may be the [`alternate`](Self::alternate) with its
+/// middle angle outside these ranges).
 ///
 /// The lecture's ZYZ closed form, `^0_3 R = Rz(a) Ry(b) Rz(c)`:
 /// ```text
@@ -656,7 +660,8 @@ impl<T: Real> EulerAngles<T> {
 
     /// For extracted angles: whether the rotation was exactly at gimbal lock (middle angle 0 or
     /// pi for proper sequences, `+-pi/2` for Tait-Bryan), and which outer combination it
-    /// determines. `None` otherwise, and for angles made with [`new`](Self::new).
+    /// determines. `None` otherwise, and for angles made with [`new`](Self::new). How near the
+    /// lock a rotation is (for a threshold of your own) is [`lock_distance`](Self::lock_distance).
     ///
     /// ```
     /// use rotkit::{EulerAngles, GimbalLock, UnitQuaternion};
@@ -758,7 +763,7 @@ impl<T: Real> EulerAngles<T> {
     /// let zyz = "ZYZ".parse()?;
     /// let prev = [1.0, 0.2, -0.5];
     /// let q = EulerAngles::new([1.01, -0.01, -0.49], zyz).to_quaternion(); // middle < 0
-    /// let e = EulerAngles::from_quaternion_with(q, zyz, LockPolicy::Nearest(prev))?;
+    /// let e: EulerAngles = EulerAngles::from_quaternion_with(q, zyz, LockPolicy::Nearest(prev))?;
     /// assert!((e.angles()[1] + 0.01).abs() < 1e-15); // the alternate triple, continuous
     /// # Ok::<(), rotkit::Error>(())
     /// ```
