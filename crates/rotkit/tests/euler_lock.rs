@@ -1262,3 +1262,58 @@ fn one_and_two_axis_sequences_match_scipy() {
     assert_eq!(three.convention(), Some("ZYX".parse().unwrap()));
     assert_eq!(rotkit::EulerAxes::from(three.convention().unwrap()), three);
 }
+
+/// Finite in, finite out: hard quaternions (exact locks, tiny and subnormal components) with
+/// extreme hints give finite triples in range and a distance in [0, pi/2], f64 and f32.
+#[test]
+fn policies_are_finite_on_hard_inputs() {
+    let tiny = [1e-300, 5e-324, 1e-160, 0.0, -0.0, 1e-17, 1.0, -1.0, 0.5];
+    let hints = [
+        [0.0; 3],
+        [f64::MAX, -f64::MAX, 1e300],
+        [1e17, -3.0 * PI, 7.0],
+        [PI, PI, -PI],
+    ];
+    let mut rng = Rng(17);
+    for c in EulerConvention::all() {
+        for _ in 0..40 {
+            let pick = |rng: &mut Rng| tiny[(rng.next() * tiny.len() as f64) as usize % tiny.len()];
+            let raw = [
+                pick(&mut rng),
+                pick(&mut rng),
+                pick(&mut rng),
+                pick(&mut rng),
+            ];
+            let Ok(q) = UnitQuaternion::from_wxyz(raw) else {
+                continue;
+            };
+            for h in hints {
+                for policy in [LockPolicy::First, LockPolicy::Split, LockPolicy::Nearest(h)] {
+                    let e = EulerAngles::from_quaternion_with(q, c, policy).unwrap();
+                    let d = e.lock_distance();
+                    assert!(
+                        e.angles().iter().all(|x| x.is_finite() && x.abs() <= PI),
+                        "{c} {raw:?} {h:?}: {:?}",
+                        e.angles()
+                    );
+                    assert!((0.0..=FRAC_PI_2).contains(&d), "{c} {raw:?}: {d}");
+                    assert!(
+                        e.to_quaternion().angle_to(q) <= 8.0 * EPS,
+                        "{c} {raw:?} {h:?}"
+                    );
+                    let q32 = UnitQuaternion::from_wxyz(raw.map(|x| x as f32));
+                    if let Ok(q32) = q32 {
+                        // f64 hints beyond f32's range become infinite: an error, not NaN.
+                        let h32 = LockPolicy::Nearest(h.map(|x| x as f32));
+                        if let Ok(e) = EulerAngles::from_quaternion_with(q32, c, h32) {
+                            assert!(e.angles().iter().all(|x| x.is_finite()), "{c} f32");
+                            assert!(e.lock_distance().is_finite());
+                        }
+                    }
+                }
+                let a = EulerAngles::from_quaternion(q, c).alternate();
+                assert!(a.angles().iter().all(|x| x.is_finite()));
+            }
+        }
+    }
+}
