@@ -848,7 +848,7 @@ fn rel_err(out: f64, r: &R, eps: f64) -> f64 {
 
 /// The worst relative error of `lock_distance` (in T's eps) over every convention, at 10^-k
 /// (k = 1..17) from every lock, from quaternion and matrix input.
-fn worst_distance<T: Real>(to_t: fn(f64) -> T) -> (f64, f64) {
+fn worst_distance<T: Real>(to_t: fn(f64) -> T, worst_alt: &mut [f64; 2]) -> (f64, f64) {
     let eps = T::EPSILON.to_f64();
     let mut rng = Rng(11);
     let (mut wq, mut wm) = (0.0f64, 0.0f64);
@@ -875,6 +875,22 @@ fn worst_distance<T: Real>(to_t: fn(f64) -> T) -> (f64, f64) {
                     "{c} 1e-{k} from quaternion: {err:.2} eps {wxyz:?}"
                 );
                 wq = wq.max(err);
+                // The alternate, through Nearest (from the half-angle form: within 4 eps) and
+                // by the method (from the rounded angles: one more rounding of each outer
+                // angle plus pi, up to 1 eps each, so 6 eps).
+                let by_method = e.alternate();
+                let hint = LockPolicy::Nearest(by_method.angles());
+                let nearest = EulerAngles::from_quaternion_with(q, c, hint).unwrap();
+                for (i, alt) in [by_method, nearest].into_iter().enumerate() {
+                    let a = alt.angles().map(|x| R::from_f64(x.to_f64()));
+                    let rot = exact_rotation_r(a, c).angle_between(&given).to_f64() / eps;
+                    let bar = [6.0, 4.0][i];
+                    assert!(
+                        rot <= bar,
+                        "{c} 1e-{k} alternate {i}: rotation {rot:.2} eps"
+                    );
+                    worst_alt[i] = worst_alt[i].max(rot);
+                }
                 let r = q.to_rotation_matrix();
                 let rows = r.to_rows().map(|row| row.map(|x| x.to_f64()));
                 let d_ref = exact_distance(&M3::from_rows_f64(rows).polar(), c);
@@ -890,10 +906,20 @@ fn worst_distance<T: Real>(to_t: fn(f64) -> T) -> (f64, f64) {
 
 #[test]
 fn lock_distance_is_relatively_accurate_near_every_lock() {
-    let (q, m) = worst_distance::<f64>(|x| x);
+    let mut alt = [0.0; 2];
+    let (q, m) = worst_distance::<f64>(|x| x, &mut alt);
     println!("f64 lock_distance: quaternion {q:.2} eps, matrix {m:.2} eps (relative)");
-    let (q, m) = worst_distance::<f32>(|x| x as f32);
+    println!(
+        "f64 alternate: alternate() {:.2} eps, Nearest {:.2} eps",
+        alt[0], alt[1]
+    );
+    let mut alt = [0.0; 2];
+    let (q, m) = worst_distance::<f32>(|x| x as f32, &mut alt);
     println!("f32 lock_distance: quaternion {q:.2} eps, matrix {m:.2} eps (relative)");
+    println!(
+        "f32 alternate: alternate() {:.2} eps, Nearest {:.2} eps",
+        alt[0], alt[1]
+    );
 }
 
 #[test]

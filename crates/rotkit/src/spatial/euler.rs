@@ -909,6 +909,10 @@ impl<T: Real> EulerAngles<T> {
     /// lock and [`lock_distance`](Self::lock_distance) are those of `self` (the rotation is
     /// the same).
     ///
+    /// Computed from the angles, so each outer angle plus pi is rounded once more (up to 1
+    /// eps each: measured 4.3 eps of rotation next to a lock, tests/euler_lock.rs). Extracted
+    /// from the rotation with [`LockPolicy::Nearest`] the shift by pi is exact (2.1 eps).
+    ///
     /// ```
     /// use rotkit::{EulerAngles, Rotation};
     /// let e: EulerAngles = EulerAngles::new([0.1, 0.2, 0.3], "ZYZ".parse()?);
@@ -922,8 +926,13 @@ impl<T: Real> EulerAngles<T> {
         let [a, b, c] = self.angles;
         let middle = if self.convention.sequence.is_proper() {
             -b
+        } else if b.abs() <= T::PI * T::HALF {
+            // pi - b = sign(b) (pi/2 + distance): for extracted angles the distance is exact
+            // to its own size, where pi - b would add the rounding of b's complement.
+            let m = T::PI * T::HALF + (self.distance + T::PI_LO * T::HALF);
+            if b < T::ZERO { -m } else { m }
         } else {
-            wrap_angle(half_turn_minus(b))
+            half_turn_minus(b)
         };
         Self {
             angles: [half_turn_plus(a), middle, half_turn_plus(c)],
