@@ -79,7 +79,8 @@ pub const ALL: [Repr; 6] = [
 
 /// The list shown in help and error messages.
 pub const NAMES: &str = "quat, quat-xyzw, matrix, axis-angle, rotvec, mrp, euler:SEQ, \
-                         davenport:intrinsic, davenport:extrinsic, angle (output only)";
+                         davenport:intrinsic, davenport:extrinsic, angle and \
+                         lock-distance:SEQ (output only)";
 
 impl Repr {
     /// The name as written on the command line (and as the JSON key).
