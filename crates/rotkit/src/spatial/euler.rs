@@ -178,7 +178,7 @@ pub enum Frame {
 /// Intrinsic ZYZ `(a, b, c)` is `R = Rz(a) Ry(b) Rz(c)` (rotate `a` about z, then `b` about the
 /// new y', then `c` about z''); extrinsic zyz `(a, b, c)` is `R = Rz(c) Ry(b) Rz(a)` (the lecture:
 /// "switch frames and switch the order"). Parsed from scipy's spelling: upper case intrinsic,
-/// lower case extrinsic.
+/// lower case extrinsic. One- and two-axis sequences (`"z"`, `"zx"`) are [`EulerAxes`].
 ///
 /// ```
 /// use rotkit::{EulerConvention, Frame, Sequence};
@@ -254,7 +254,7 @@ impl FromStr for EulerConvention {
         let b = s.as_bytes();
         if b.len() != 3 {
             return Err(Error::InvalidSequence {
-                reason: "a convention is three letters from x, y, z (one or two axes: EulerAxes)",
+                reason: "a convention is three letters from x, y, z",
             });
         }
         let (frame, axes) = parse_letters(b)?;
