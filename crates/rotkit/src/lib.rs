@@ -125,8 +125,9 @@ pub use planar::{Displacement2, Pole, Rotation2, Twist2, Vector2};
 pub use scalar::Real;
 pub use spatial::differential::AngularVelocity;
 pub use spatial::{
-    Axis, AxisAngle, DavenportAxes, EulerAngles, EulerConvention, Frame, GimbalLock, Mrp, Rotation,
-    RotationMatrix, RotationVector, Sequence, UnitQuaternion, VelocityFrame,
+    Axis, AxisAngle, DavenportAxes, EulerAngles, EulerAxes, EulerConvention, Frame, GimbalLock,
+    LockPolicy, Mrp, Rotation, RotationMatrix, RotationVector, Sequence, UnitQuaternion,
+    VelocityFrame,
 };
 pub use spatial::{Displacement3, Screw, Twist3};
 pub use vector::{UnitVector3, Vector3};
@@ -158,14 +159,16 @@ struct ReadmeDoctests;
 /// ```
 pub mod prelude {
     pub use crate::f64::*;
-    pub use crate::spatial::{Axis, EulerConvention, Frame, GimbalLock, Sequence, VelocityFrame};
+    pub use crate::spatial::{
+        Axis, EulerAxes, EulerConvention, Frame, GimbalLock, LockPolicy, Sequence, VelocityFrame,
+    };
     #[cfg(feature = "alloc")]
     pub use crate::uses::{
         align::align_vectors,
         average::{chordal_mean, geodesic_mean, median},
         interpolate::SplineEnds,
         motion::{angular_velocity_from_samples, integrate_constant, integrate_magnus},
-        smooth::smooth,
+        smooth::{smooth, smooth_with_rates},
     };
     pub use crate::{Error, Real, Result, Rotation};
 }

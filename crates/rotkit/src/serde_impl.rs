@@ -152,7 +152,7 @@ impl<T: Real + Serialize> Serialize for AxisAngle<T> {
     fn serialize<S: Serializer>(&self, s: S) -> core::result::Result<S::Ok, S::Error> {
         let mut st = s.serialize_struct("AxisAngle", 2)?;
         st.serialize_field("axis", &self.axis())?;
-        st.serialize_field("angle", &self.angle())?;
+        st.serialize_field("angle", &self.angle_unwrapped())?;
         st.end()
     }
 }

@@ -103,3 +103,17 @@ fn generic_code_uses_the_root_types() {
     let d: rotkit::f32::Displacement2 = rotkit::Displacement2::identity();
     assert_eq!(d.then_local(d), d);
 }
+
+/// The prelude and the Lie-group trait together: the common names resolve to one method.
+#[test]
+fn prelude_and_lie_group_trait_together() {
+    use rotkit::LieGroup;
+    let q = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 0.5);
+    let i = UnitQuaternion::identity();
+    assert_eq!(q.compose(i), q);
+    assert_eq!(q.inverse().compose(q).angle(), 0.0);
+    let v = LieGroup::log(q);
+    assert!((v.z - 0.5).abs() < 1e-16);
+    let d = Displacement2::identity();
+    assert_eq!(d.then_local(d), d);
+}

@@ -24,7 +24,10 @@ use crate::{Real, Vector3};
 pub use axis_angle::AxisAngle;
 pub use davenport::DavenportAxes;
 pub use displacement3::{Displacement3, Screw};
-pub use euler::{Axis, EulerAngles, EulerConvention, Frame, GimbalLock, Sequence, VelocityFrame};
+pub use euler::{
+    Axis, EulerAngles, EulerAxes, EulerConvention, Frame, GimbalLock, LockPolicy, Sequence,
+    VelocityFrame,
+};
 pub use matrix::RotationMatrix;
 pub use mrp::Mrp;
 pub use quaternion::UnitQuaternion;

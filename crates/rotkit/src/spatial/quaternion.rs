@@ -402,6 +402,22 @@ impl<T: Real> UnitQuaternion<T> {
         self.mul_quat(next)
     }
 
+    /// `self * rhs`: apply `rhs` first, then `self` (the same as the `*` operator; here so that
+    /// the name resolves to one method whichever of the `Rotation` and `LieGroup` traits are
+    /// in scope).
+    ///
+    /// ```
+    /// use rotkit::{UnitQuaternion, UnitVector3};
+    /// let a = UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), 0.5);
+    /// let b = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 1.0);
+    /// assert_eq!(a.compose(b).to_wxyz(), (a * b).to_wxyz());
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn compose(self, rhs: Self) -> Self {
+        self.mul_quat(rhs)
+    }
+
     #[doc(alias("transform_point", "transform_vector"))]
     /// Rotates a point (or free vector): `q p q*`, by `t = 2 v x p`, `p + w t + v x t`
     /// (15 multiply-adds).
