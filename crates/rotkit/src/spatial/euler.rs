@@ -1412,8 +1412,13 @@ mod serde_impl {
             let r = Raw::<T>::deserialize(d)?;
             let e =
                 EulerAngles::try_new(r.angles, r.convention).map_err(serde::de::Error::custom)?;
+            // Derived fields are recomputed, never read: a middle angle exactly at a singular
+            // value is a lock (distance 0), as extraction reports it.
+            let lock = lock_at(r.angles[1], r.convention);
+            let distance = if lock.is_some() { T::ZERO } else { e.distance };
             Ok(EulerAngles {
-                lock: lock_at(r.angles[1], r.convention),
+                lock,
+                distance,
                 ..e
             })
         }
