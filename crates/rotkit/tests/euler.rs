@@ -10,6 +10,10 @@ use rotkit::{
 use std::f64::consts::{FRAC_PI_2, PI};
 
 const EPS: f64 = f64::EPSILON;
+/// The round-trip bound in eps. With `std` the platform's `atan2` is within half an ulp; the
+/// `libm` crate's (no_std builds) within one ulp, which costs up to about one eps per outer
+/// angle of the extraction, so those builds are held to 6 eps (measured 4.0).
+const ROUND_TRIP: f64 = if cfg!(feature = "std") { 4.0 } else { 6.0 };
 
 fn middle_range(c: EulerConvention) -> (f64, f64) {
     if c.sequence.is_proper() {
@@ -409,7 +413,7 @@ fn subnormal_components_round_trip_every_convention() {
     .unwrap();
     let e = EulerAngles::from_quaternion(q, "zxz".parse().unwrap());
     assert!(
-        e.to_quaternion().angle_to(q) <= 4.0 * EPS,
+        e.to_quaternion().angle_to(q) <= ROUND_TRIP * EPS,
         "{:e}",
         e.to_quaternion().angle_to(q)
     );
@@ -425,7 +429,10 @@ fn subnormal_components_round_trip_every_convention() {
                 continue;
             };
             let e = EulerAngles::from_quaternion(q, conv);
-            assert!(e.to_quaternion().angle_to(q) <= 4.0 * EPS, "{conv} {c:?}");
+            assert!(
+                e.to_quaternion().angle_to(q) <= ROUND_TRIP * EPS,
+                "{conv} {c:?}"
+            );
         }
     }
 }
