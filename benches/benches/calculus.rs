@@ -123,7 +123,7 @@ fn ops(c: &mut Criterion) {
     );
 }
 
-/// Wahba's problem on 16 vector pairs: rotkit's q-method beside the SVD (Kabsch) solution a
+/// Wahba's problem on 16 vector pairs: rotkit's fit (SVD, then Newton) beside the SVD (Kabsch) solution a
 /// nalgebra user writes; glam has no decomposition to write it with.
 fn align(c: &mut Criterion) {
     let m = 16;

@@ -304,16 +304,16 @@ const OPS: &[Op] = &[
         group: "align_vectors",
         title: "align 16 vector pairs (Wahba), per set",
         calls: [
-            "`uses::align::align_vectors` (q-method)",
+            "`uses::align::align_vectors` (SVD, Newton on the loss)",
             "(none)",
             "Kabsch with `Matrix3::svd`",
         ],
         candidates: &[],
-        over_note: "rotkit solves the q-method's 4x4 eigenproblem by cyclic Jacobi rotations (exact to \
-             working precision, no special cases) where nalgebra's SVD is tuned, and it also \
-             returns the residual and the 3x3 sensitivity matrix (the nalgebra row computes only the \
-             rotation). A closed-form quartic for the largest eigenvalue (Markley's QUEST/ESOQ) \
-             would be faster but loses digits when the two largest eigenvalues are close.",
+        over_note: "rotkit scales each pair, takes the SVD of B (Markley 1988) and refines by Newton \
+             steps on the loss itself (its gradient from the residuals), which keeps exact fits \
+             exact at every weight ratio and scale and ill-conditioned fits as accurate as the \
+             data allow; it also returns the residual and scipy's 3x3 sensitivity matrix (the \
+             nalgebra row computes only the rotation, by an unscaled SVD of B).",
     },
     Op {
         group: "planar_compose",

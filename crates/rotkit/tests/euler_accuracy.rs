@@ -495,7 +495,7 @@ fn measure_davenport(rng: &mut Rng, scale: usize, failures: &mut Vec<String>) ->
     ]
 }
 
-/// Davenport axes computed in floating point are orthogonal only to a few eps, and the
-/// extraction treats them as exactly orthogonal (each eps of dot product costs about 2 eps of
-/// rotation), besides projecting onto a frame that is orthonormal only to rounding.
-const DAVENPORT_GENERAL_BOUND: f64 = 12.0;
+/// Davenport axes computed in floating point are orthogonal only to a few eps; `new` makes
+/// the first and third orthogonal to the second (to rounding), and the method's frame change
+/// rounds once more: measured 4.49 eps at 20x sampling (before the projection, 9.2).
+const DAVENPORT_GENERAL_BOUND: f64 = 5.0;
