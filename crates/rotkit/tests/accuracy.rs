@@ -1453,7 +1453,8 @@ that function and input class.
 
 Measures (docs/CONVENTIONS.md): quaternion outputs, the smaller over the sign of the largest component
 error; matrix outputs, the largest element error; points, `|x' - x'_ref| / |x|`; rotation vectors
-and MRPs, `|v - v_ref| / |v_ref|`; angles, the absolute error; unit axes, `|n - n_ref|`.
+and MRPs, `|v - v_ref| / |v_ref|`; angles, the absolute error (the quaternions' `angle_to`:
+relative); unit axes, `|n - n_ref|`.
 `A → B` is the conversion `B::from(a)` (the `Rotation` trait's `to_*`).
 
 What the reference takes a stored input to stand for: a quaternion, its normalisation; a matrix,
@@ -1493,12 +1494,21 @@ const REPORT_TAIL: &str = "
   rotation vector or MRP, about 9 eps there, would need triple precision to reach 4.
 - The unwrapped `RotationVector::angle` (`|v|`) and `RotationVector::to_axis_angle` are lengths
   without bound and are measured relatively.
-- Deeper check: `ROTKIT_ACCURACY_SCALE=10` multiplies every random sample (about 40,000 random
-  rotations). At that depth every function stays within 4 eps except `Mrp::compose`, which
-  reaches 4.14 eps (f64) and 4.98 eps (f32 eps) on random pairs whose product passes pi. It
-  goes through three rounded quaternions (each input, the product); a composition directly in
-  MRPs (the unnormalised product `((1 - |a|^2), 2a) ((1 - |b|^2), 2b)` with its known norm) was
-  no better there. Closing it needs a compensated product.
+- Deeper check (`cargo test -p rotkit --all-features --release --test accuracy -- --ignored
+  mrp_compose_deep --nocapture`, 50,000 random pairs): `Mrp::compose`, now the unnormalised
+  quaternion product in compensated arithmetic (Dot2), stays at 2.74 eps (f64) and 2.35 (f32
+  eps; it was 4.14 and 4.98 through rounded unit quaternions); `RotationVector::compose`
+  reaches 4.42 eps (f64) at that depth: its two exponentials round in working precision, which
+  a compensated product alone does not remove. This is the one measured exceedance of the bar.
+- `UnitQuaternion::angle_to` is measured relatively (an absolute measure lets anything in
+  `[0, 2 theta]` pass for tiny angles): 1.5 eps at every angle. The other representations'
+  `angle_to` go through their conversion to a quaternion, whose absolute rounding (about 1 eps)
+  bounds them; they are measured absolutely.
+- no_std builds use the `libm` crate's elementary functions (within 1 ulp where glibc's are
+  within half): the accuracy and round-trip suites run there too (`.ci/run`), with Euler round
+  trips held to 6 eps (measured 4.0) instead of 4; the Euler report run there
+  (`cargo test -p rotkit --no-default-features --features libm --test euler_accuracy`) finds
+  a middle angle 2.09 eps off against its 2 eps bar.
 - Points are measured at norms from 1e-300 to 1e300; points within a factor 4 of `f64::MAX`
   can overflow in the intermediate `2 v x p` of the quaternion rotation.
 ";

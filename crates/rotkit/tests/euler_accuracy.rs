@@ -497,5 +497,5 @@ fn measure_davenport(rng: &mut Rng, scale: usize, failures: &mut Vec<String>) ->
 
 /// Davenport axes computed in floating point are orthogonal only to a few eps; `new` makes
 /// the first and third orthogonal to the second (to rounding), and the method's frame change
-/// rounds once more: measured 4.49 eps at 20x sampling (before the projection, 9.2).
+/// rounds once more: measured 4.26 eps at 20x sampling (before the projection, 9.2).
 const DAVENPORT_GENERAL_BOUND: f64 = 5.0;

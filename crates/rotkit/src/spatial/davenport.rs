@@ -21,7 +21,7 @@ use crate::{Error, Real, Result, UnitQuaternion, UnitVector3};
 /// floating point are orthogonal only to a few eps: [`new`](Self::new) accepts them up to
 /// 4 eps and makes the first and third exactly orthogonal to the second (to rounding), so the
 /// angles and the rotation built from them use the same axes; on such general axes the
-/// measured worst is 4.5 eps (the frame change of the method rounds once more).
+/// measured worst is 4.3 eps (the frame change of the method rounds once more).
 ///
 /// ```
 /// use rotkit::{DavenportAxes, Frame, UnitQuaternion, UnitVector3};
