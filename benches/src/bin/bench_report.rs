@@ -184,7 +184,11 @@ const OPS: &[Op] = &[
             "`UnitQuaternion::to_rotation_matrix`",
         ],
         candidates: &[],
-        over_note: NOISE,
+        over_note: "rotkit evaluates the homogeneous form times 1/|q|^2 (taken as 2 - |q|^2): \
+             exact 0 and 1 where the matrix has them and 1.04 eps from the reference, where \
+             glam's and nalgebra's `1 - 2(y^2 + z^2)` form is 4.3 eps and gives 2.2e-16 for \
+             the exact zeros of (1, 0, 0, 1)/sqrt 2. The four squares and their sum come \
+             before any entry, a longer dependency chain than glam's.",
     },
     Op {
         group: "mat_to_quat",

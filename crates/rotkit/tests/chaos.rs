@@ -31,13 +31,7 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 /// Functions with a known defect in code this test does not own (issue 10), by name: their
 /// checks are counted and reported but do not fail the test unless `CHAOS_STRICT=1`. Remove an
 /// entry once its fix is merged. Every other function is checked strictly.
-const KNOWN_BAD: &[&str] = &[
-    // interpolate.rs: Slerp and RotationSpline rates NaN or infinite for keyframes a subnormal
-    // or near-subnormal time apart (times [0, 2.2e-308]; item 14).
-    "Slerp::angular_velocity",
-    "RotationSpline::angular_velocity",
-    "RotationSpline::angular_acceleration",
-];
+const KNOWN_BAD: &[&str] = &[];
 
 // ---------------------------------------------------------------------------------------------
 // Inputs

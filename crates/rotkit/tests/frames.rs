@@ -309,3 +309,34 @@ fn json_of_zero_quaternion() -> String {
     let json = serde_json::to_string(&UnitQuaternion::<f64>::identity()).unwrap();
     json.replace("1.0", "0.0")
 }
+
+/// Spatial displacements: the chain composes as the lecture's notation reads, and the tags
+/// follow inverse, points, vectors and the rotation part.
+#[test]
+fn spatial_displacement_chain() {
+    use rotkit::frames::{Disp3, Point3, Rot, Vec3};
+    use rotkit::{Displacement3, UnitQuaternion, UnitVector3, Vector3};
+    rotkit::frame!(World, Base, Tool);
+    let q = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 0.3);
+    let world_base: Disp3<World, Base> =
+        Disp3::from_untagged(Displacement3::new(q, Vector3::new(1.0, 2.0, 3.0)));
+    let base_tool: Disp3<Base, Tool> =
+        Disp3::from_untagged(Displacement3::from_translation(Vector3::new(0.5, 0.0, 0.0)));
+    let world_tool: Disp3<World, Tool> = world_base * base_tool;
+    let untagged = world_base.into_untagged() * base_tool.into_untagged();
+    assert_eq!(world_tool.into_untagged(), untagged);
+    let p: Point3<World> = world_tool * Point3::<Tool>::new(0.0, 1.0, 0.0);
+    assert_eq!(p.into_untagged(), untagged.transform_point(Vector3::Y));
+    let v: Vec3<World> = world_tool * Vec3::<Tool>::new(0.0, 1.0, 0.0);
+    assert_eq!(v.into_untagged(), untagged.transform_vector(Vector3::Y));
+    let back: Disp3<Tool, World> = world_tool.inverse();
+    let id = (back * world_tool).into_untagged();
+    assert!(id.angle() < 1e-15 && id.translation().norm() < 1e-15);
+    let r: Rot<World, Base> = world_base.rotation();
+    assert_eq!(r.into_untagged(), q);
+    assert_eq!(world_base.origin(), world_base * Point3::<Base>::origin());
+    let step: Disp3<Base, Base> = Disp3::from_untagged(Displacement3::from_translation(Vector3::X));
+    assert_eq!(world_base.then_local(step), world_base * step);
+    let m: Disp3<World, World> = step.in_frame(world_base);
+    assert_eq!(world_base.then(m), m * world_base);
+}

@@ -851,3 +851,65 @@ fn spline_over_the_whole_float_range() {
         }
     }
 }
+
+/// The chaos test's last finds (finite in, finite out): rates that could not be rotated into
+/// the space frame, steps whose reciprocal is infinite, and accelerations formed from rates
+/// that square past the largest float. Each failed before its fix.
+#[test]
+fn rates_and_accelerations_are_finite_or_refused_at_the_extremes() {
+    let z = UnitVector3::z_axis();
+    let (i, turn) = (
+        UnitQuaternion::identity(),
+        UnitQuaternion::from_axis_angle(z, 3.0),
+    );
+    // Slerp: a rate of 1.5e308 is a float but its space-frame image overflowed (NaN).
+    assert!(matches!(
+        Slerp::new(&[0.0, 1e-308], &[i, turn]),
+        Err(Error::TooLarge { .. })
+    ));
+    let s = Slerp::new(&[0.0, 1e-300], &[i, turn]).unwrap();
+    assert!(finite3(s.angular_velocity(0.5e-300, VelocityFrame::Space)));
+    // A spline step near the subnormals has no finite reciprocal: refused, not NaN.
+    let q = UnitQuaternion::from_wxyz([2.2e-153, 2.2e-153, -4.4e-153, 1.0]).unwrap();
+    assert!(matches!(
+        RotationSpline::new(&[0.0, 2.17972602075707e-309], &[i, q]),
+        Err(Error::TooLarge { .. })
+    ));
+    // Two keyframes 4e-253 apart are slerp: its acceleration is exactly zero, where the rate
+    // squared would overflow.
+    let s = RotationSpline::new(&[0.0, 4.032626748900287e-253], &[i, turn]).unwrap();
+    let a = s.angular_acceleration(1e-253, VelocityFrame::Body);
+    assert_eq!(a.norm(), 0.0);
+    // A long last segment after a fast first one: finite acceleration along it.
+    let keys = [
+        UnitQuaternion::from_wxyz([
+            -0.028747600332273655,
+            -0.5805982471547098,
+            0.0,
+            -0.8136825246224809,
+        ])
+        .unwrap(),
+        i,
+        UnitQuaternion::from_wxyz([-1.0, -0.0, -5.441705674091777e-304, 2.491078523205011e-304])
+            .unwrap(),
+    ];
+    let times = [-1.0, -0.16029905804349098, 2.7423733858957243e193];
+    match RotationSpline::new(&times, &keys) {
+        Ok(s) => {
+            for t in [0.0, 1e100, 1.1490623922194063e193, 2.7e193] {
+                assert!(
+                    finite3(s.angular_acceleration(t, VelocityFrame::Space)),
+                    "{t:e}"
+                );
+                assert!(
+                    finite3(s.angular_velocity(t, VelocityFrame::Space)),
+                    "{t:e}"
+                );
+            }
+        }
+        Err(e) => {
+            assert!(matches!(e, Error::TooLarge { .. }), "{e}");
+            assert!(!e.to_string().contains("NaN"), "{e}");
+        }
+    }
+}

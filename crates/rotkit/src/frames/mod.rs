@@ -112,6 +112,7 @@ mod point;
 mod rotation;
 #[cfg(feature = "serde")]
 mod serde_impls;
+mod spatial;
 #[cfg(feature = "alloc")]
 mod uses;
 mod velocity;
@@ -119,6 +120,7 @@ mod velocity;
 pub use planar::Disp2;
 pub use point::{Point2, Point3, Vec2, Vec3};
 pub use rotation::{Repr, Rot};
+pub use spatial::Disp3;
 #[cfg(feature = "alloc")]
 pub use uses::{
     angular_velocity_body, angular_velocity_space, chordal_mean, geodesic_mean, twists_body,

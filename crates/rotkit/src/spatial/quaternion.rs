@@ -611,13 +611,16 @@ impl<T: Real> UnitQuaternion<T> {
         let Self { w, x, y, z } = self;
         let (ww, xx, yy, zz) = (w * w, x * x, y * y, z * z);
         let r = T::TWO - ((ww + xx) + (yy + zz));
-        let (x2, y2, z2) = (x + x, y + y, z + z);
+        // 2/|q|^2 folded into the doubled components: the off-diagonal products carry it with
+        // no extra multiplication (1.5 eps, as with a separate factor).
+        let tr = r + r;
+        let (x2, y2, z2) = (x * tr, y * tr, z * tr);
         let (xy, xz, yz) = (x * y2, x * z2, y * z2);
         let (wx, wy, wz) = (w * x2, w * y2, w * z2);
         RotationMatrix::from_rows_unchecked([
-            [((ww + xx) - (yy + zz)) * r, (xy - wz) * r, (xz + wy) * r],
-            [(xy + wz) * r, ((ww + yy) - (xx + zz)) * r, (yz - wx) * r],
-            [(xz - wy) * r, (yz + wx) * r, ((ww + zz) - (xx + yy)) * r],
+            [((ww + xx) - (yy + zz)) * r, xy - wz, xz + wy],
+            [xy + wz, ((ww + yy) - (xx + zz)) * r, yz - wx],
+            [xz - wy, yz + wx, ((ww + zz) - (xx + yy)) * r],
         ])
     }
 

@@ -41,13 +41,17 @@ fn fraction<T: Real>(a: T, b: T, t: T) -> T {
 // by `v` in the time step must be a float.
 fn segment_rate<T: Real>(v: Vector3<T>, a: T, b: T) -> Result<Vector3<T>> {
     let w = (v * T::HALF) / half_diff(a, b);
-    if w.x.is_finite() && w.y.is_finite() && w.z.is_finite() && w.norm().is_finite() {
+    // At most MAX / 8, so that the rate can still be rotated into the space frame (the
+    // quaternion action forms `2 v x w`, up to twice the length) without overflowing.
+    let limit = T::MAX / T::from_f64(8.0);
+    let n = w.norm();
+    if w.x.is_finite() && w.y.is_finite() && w.z.is_finite() && n.is_finite() && n <= limit {
         Ok(w)
     } else {
         Err(Error::TooLarge {
             what: "angular rate between keyframes (rad per time unit; the time step is too short for the turn)",
             value: v.norm().to_f64() / (b.to_f64() - a.to_f64()),
-            limit: T::MAX.to_f64(),
+            limit: limit.to_f64(),
         })
     }
 }
@@ -354,16 +358,25 @@ impl<T: Real> RotationSpline<T> {
             let vs = (a3 * three).max_abs() + (a2 * T::TWO).max_abs() + c.max_abs();
             let vss = (a3 * six).max_abs() + (a2 * T::TWO).max_abs();
             let cross = three * (d.cross(c).norm() + d.cross(u).norm() + c.cross(u).norm());
-            let rate = T::TWO * vs / h;
-            let acc = T::TWO * ((vss + vs * cross) / h) / h;
-            let ok = [d, c, u]
-                .iter()
-                .all(|&x| finite3(x) && x.max_abs() <= limit);
+            // In the caller's time unit (the segments are stored in scaled time `t p`), so
+            // that the rates and accelerations `eval` returns are bounded too.
+            let p = self.scale;
+            let rate = (T::TWO * vs / h) * p;
+            let acc = ((T::TWO * ((vss + vs * cross) / h) / h) * p) * p;
+            // `eval` scales by `p / h`, which must stay a float (a step near the subnormals has
+            // no finite reciprocal).
+            let ok = (p / h).is_finite()
+                && [d, c, u]
+                    .iter()
+                    .all(|&x| finite3(x) && x.max_abs() <= limit);
             if !(ok && rate <= limit && acc <= limit) {
                 let s = self.scale.to_f64();
                 return Err(Error::TooLarge {
                     what: "spline angular acceleration (rad per time unit squared; keyframes too close in time for the turn between them)",
-                    value: ((vss + vs * cross).to_f64() / h.to_f64()) / h.to_f64() * s * s,
+                    value: {
+                        let v = ((vss + vs * cross).to_f64() / h.to_f64()) / h.to_f64() * s * s;
+                        if v.is_nan() { f64::INFINITY } else { v }
+                    },
                     limit: limit.to_f64(),
                 });
             }
@@ -380,7 +393,22 @@ impl<T: Real> RotationSpline<T> {
 
     // (R(t), v, v', v'') at time t (derivatives per unit of the caller's time); beyond the ends
     // a constant-rate extension.
-    fn eval(&self, t: T) -> (UnitQuaternion<T>, Vector3<T>, Vector3<T>, Vector3<T>) {
+    // (R(t), v, v_s, v_ss, k): the derivatives in segment units and the factor `k` to the
+    // caller's time unit (v' = v_s k, v'' = v_ss k^2).
+    // The last element says the motion there is a constant rate about a fixed axis (slerp's
+    // segments and the constant-rate extensions), whose acceleration is exactly zero.
+    #[allow(clippy::type_complexity)]
+    fn eval(
+        &self,
+        t: T,
+    ) -> (
+        UnitQuaternion<T>,
+        Vector3<T>,
+        Vector3<T>,
+        Vector3<T>,
+        T,
+        bool,
+    ) {
         let n = self.times.len();
         let p = self.scale;
         let tp = t * p;
@@ -416,7 +444,7 @@ impl<T: Real> RotationSpline<T> {
                     * UnitQuaternion::exp_scaled(r * p, half_diff(self.times[k], t), 1)
             };
             // v is parallel to the rate, so J_r(v) r = r: report v = 0 for the Jacobians.
-            return (q, Vector3::ZERO, r * p, Vector3::ZERO);
+            return (q, Vector3::ZERO, r * p, Vector3::ZERO, T::ONE, true);
         }
         let i = segment(&self.knots, tp);
         let h = self.steps[i];
@@ -441,14 +469,12 @@ impl<T: Real> RotationSpline<T> {
                 d * (six * (r - s)) + c * (two * s - four * r) - u * (two * r - four * s),
             )
         };
-        let dv = vs * (p / h);
-        let ddv = (vss * (p / h)) * (p / h);
         let q = if t == self.times[n - 1] {
             self.rotations[n - 1]
         } else {
             self.rotations[i] * UnitQuaternion::exp(v)
         };
-        (q, v, dv, ddv)
+        (q, v, vs, vss, p / h, c == d && u == d)
     }
 
     /// The rotation at time `t`: each keyframe exactly at its time, and a finite unit
@@ -477,7 +503,8 @@ impl<T: Real> RotationSpline<T> {
     /// ```
     #[must_use]
     pub fn angular_velocity(&self, t: T, frame: VelocityFrame) -> Vector3<T> {
-        let (q, v, dv, _) = self.eval(t);
+        let (q, v, vs, _, k, _) = self.eval(t);
+        let dv = vs * k;
         let body = right_jacobian(v) * dv;
         match frame {
             VelocityFrame::Body => body,
@@ -497,8 +524,11 @@ impl<T: Real> RotationSpline<T> {
     /// ```
     #[must_use]
     pub fn angular_acceleration(&self, t: T, frame: VelocityFrame) -> Vector3<T> {
-        let (q, v, dv, ddv) = self.eval(t);
-        let body = right_jacobian(v) * ddv + right_jacobian_rate_term(v, dv);
+        let (q, v, vs, vss, k, constant_rate) = self.eval(t);
+        if constant_rate {
+            return Vector3::ZERO;
+        }
+        let body = right_jacobian(v) * ((vss * k) * k) + right_jacobian_rate_term(v, vs * k);
         match frame {
             VelocityFrame::Body => body,
             VelocityFrame::Space => q * body,
