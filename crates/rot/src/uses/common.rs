@@ -69,6 +69,25 @@ pub(super) struct Writer {
 }
 
 impl Writer {
+    /// A writer for timed rows (`t`, the rotation, then optional `rate` and `acceleration`
+    /// columns), and the factor that puts rates in the output's angle unit.
+    pub(super) fn timed(
+        o: &OutputArgs,
+        rate: bool,
+        acceleration: bool,
+    ) -> Result<(Self, f64), String> {
+        let mut trail = Vec::new();
+        if rate {
+            trail.push(Group::new("rate", &["x", "y", "z"]));
+        }
+        if acceleration {
+            trail.push(Group::new("acceleration", &["x", "y", "z"]));
+        }
+        let w = Self::new(o, vec![Group::new("t", &["t"])], trail)?;
+        let scale = if o.degrees { 1f64.to_degrees() } else { 1.0 };
+        Ok((w, scale))
+    }
+
     pub(super) fn new(o: &OutputArgs, lead: Vec<Group>, trail: Vec<Group>) -> Result<Self, String> {
         let reprs = expand(&o.to)?;
         let mut groups = lead;

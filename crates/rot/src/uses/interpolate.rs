@@ -1,7 +1,6 @@
 //! `rot interpolate`: a rotation (and its rates) at query times, through timed keyframes.
 
 use super::common::{OutputArgs, RateFrame, Writer, read_all, report};
-use crate::output::Group;
 use crate::records::{fail, number, parse_record};
 use crate::repr::{ReadOptions, Repr};
 use clap::{Args, ValueEnum};
@@ -149,21 +148,9 @@ pub fn interpolate(a: InterpolateArgs) -> io::Result<ExitCode> {
         Some(RateFrame::Space) => VelocityFrame::Space,
         _ => VelocityFrame::Body,
     };
-    let mut trail = Vec::new();
-    if a.rate.is_some() {
-        trail.push(Group::new("rate", &["x", "y", "z"]));
-    }
-    if a.acceleration {
-        trail.push(Group::new("acceleration", &["x", "y", "z"]));
-    }
-    let mut w = match Writer::new(&a.output, vec![Group::new("t", &["t"])], trail) {
+    let (mut w, scale) = match Writer::timed(&a.output, a.rate.is_some(), a.acceleration) {
         Ok(w) => w,
         Err(e) => return Ok(fail(e)),
-    };
-    let scale = if a.output.degrees {
-        1f64.to_degrees()
-    } else {
-        1.0
     };
     for t in times {
         let (q, rate, acc) = match &curve {

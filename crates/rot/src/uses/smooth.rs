@@ -1,7 +1,6 @@
 //! `rot smooth`: a noisy sequence of timed rotations, smoothed on the tangent space.
 
 use super::common::{OutputArgs, RateFrame, Writer, read_timed, report, too_few};
-use crate::output::Group;
 use crate::records::fail;
 use crate::repr::{ReadOptions, Repr};
 use clap::Args;
@@ -94,21 +93,9 @@ pub fn smooth(a: SmoothArgs) -> io::Result<ExitCode> {
         Ok(s) => s,
         Err(e) => return Ok(fail(e)),
     };
-    let mut trail = Vec::new();
-    if a.rate.is_some() {
-        trail.push(Group::new("rate", &["x", "y", "z"]));
-    }
-    if a.acceleration {
-        trail.push(Group::new("acceleration", &["x", "y", "z"]));
-    }
-    let mut w = match Writer::new(&a.output, vec![Group::new("t", &["t"])], trail) {
+    let (mut w, scale) = match Writer::timed(&a.output, a.rate.is_some(), a.acceleration) {
         Ok(w) => w,
         Err(e) => return Ok(fail(e)),
-    };
-    let scale = if a.output.degrees {
-        1f64.to_degrees()
-    } else {
-        1.0
     };
     for (t, si) in times.iter().zip(s) {
         let mut extra = Vec::new();

@@ -80,54 +80,8 @@ pub fn differentiate<T: Real>(
     frame: VelocityFrame,
     out: &mut [Twist2<T>],
 ) -> Result<()> {
-    let n = samples.len();
-    if n < 2 {
-        return Err(Error::WrongLength {
-            what: "timed samples (at least two)",
-            expected: 2,
-            got: n,
-        });
-    }
-    if out.len() != n {
-        return Err(Error::WrongLength {
-            what: "output slice",
-            expected: n,
-            got: out.len(),
-        });
-    }
-    for (i, w) in samples.windows(2).enumerate() {
-        let h = w[1].0 - w[0].0;
-        if !(h.is_finite() && h > T::ZERO) {
-            return Err(Error::BadTimeStep {
-                index: i + 1,
-                step: h.to_f64(),
-            });
-        }
-    }
-    // Interval twists first (out[i] holds xi_{i+1/2} for i < n - 1), then combine in place.
-    for i in 0..n - 1 {
-        let ((t0, d0), (t1, d1)) = (samples[i], samples[i + 1]);
-        out[i] = velocity(d0, d1, t1 - t0, frame)?;
-    }
-    let mut prev = out[0];
-    for i in 1..n - 1 {
-        let (hm, hp) = (
-            samples[i].0 - samples[i - 1].0,
-            samples[i + 1].0 - samples[i].0,
-        );
-        let next = out[i];
-        // The weights hm / (hm + hp), hp / (hm + hp), halved first if the sum overflows.
-        let (hm, hp) = if (hm + hp).is_finite() {
-            (hm, hp)
-        } else {
-            (hm * T::HALF, hp * T::HALF)
-        };
-        let sum = hm + hp;
-        out[i] = next * (hm / sum) + prev * (hp / sum);
-        prev = next;
-    }
-    out[n - 1] = prev;
-    Ok(())
+    // The same mathematics as for every group: written once, over `LieGroup`.
+    crate::group::differentiate(samples, frame, out)
 }
 
 /// The displacement reached from `start` by moving with the constant twist `xi` for
