@@ -7,6 +7,7 @@ mod planar;
 mod plot;
 mod records;
 mod repr;
+mod rigid;
 mod tour;
 mod uses;
 
@@ -65,6 +66,9 @@ enum Command {
     Align(uses::AlignArgs),
     /// Planar displacements: convert between forms, displace points, compose.
     Planar(planar::PlanarArgs),
+    /// Rigid displacements in space: convert between forms, displace points, compose,
+    /// interpolate.
+    Rigid(rigid::RigidArgs),
     /// Draw rotations, Euler decompositions, paths, sample sets and planar displacements as SVG.
     Plot(plot::PlotArgs),
     /// Print the tour: the lecture's example in every representation (also the default).
@@ -203,6 +207,7 @@ fn main() -> ExitCode {
         Some(Command::Compose(args)) => compose::run(args),
         Some(Command::Apply(args)) => apply::run(args),
         Some(Command::Planar(args)) => planar::run(args),
+        Some(Command::Rigid(args)) => rigid::run(args),
         Some(Command::Plot(args)) => plot::run(args),
         Some(Command::Interpolate(args)) => uses::interpolate(args),
         Some(Command::Sample(args)) => uses::sample(args),
