@@ -1,5 +1,6 @@
 //! `rot plot`: pictures, as SVG, of a rotation, an Euler-angle decomposition, a path, a sample
-//! set and a planar displacement. Input rules and errors are those of the other subcommands.
+//! set, a planar displacement and a spatial one. Input rules and errors are those of the other
+//! subcommands.
 //!
 //! The SVG is composed with the `svg` crate (elements, attributes and escaping done for us; it
 //! has no dependencies). Every 3D picture is an orthographic projection along `--view`; the
@@ -9,6 +10,7 @@ mod draw;
 mod euler;
 mod path;
 mod planar;
+mod rigid;
 mod rotation;
 mod samples;
 
@@ -18,6 +20,7 @@ use draw::*;
 use euler::{EulerArgs, euler};
 use path::{PathArgs, path};
 use planar::{PlanarArgs, planar};
+use rigid::{RigidArgs, rigid};
 use rotation::{RotationArgs, rotation};
 use rotkit::Vector3;
 use samples::{SamplesArgs, samples};
@@ -52,7 +55,8 @@ Examples (the README's pictures; docs/img/regenerate.sh makes them):
   rot plot euler --seq ZYZ --degrees --compare 30 45 60 -o euler.svg
   rot plot path --from euler:ZYX --degrees --keyframes docs/img/keyframes.txt -o path.svg
   rot plot samples --method random,super-fibonacci,hopf --level 1 -o samples.svg
-  rot plot planar --from pose --degrees 2 -2 60 -o planar.svg";
+  rot plot planar --from pose --degrees 2 -2 60 -o planar.svg
+  rot plot rigid --from screw --degrees 0 0 1 1 0 0 120 1.5 -o rigid.svg";
 
 #[derive(Subcommand)]
 enum Kind {
@@ -68,6 +72,9 @@ enum Kind {
     Samples(SamplesArgs),
     /// A planar displacement: a shape before and after, with the pole marked.
     Planar(PlanarArgs),
+    /// A spatial displacement: the frame before and after, the screw axis and the helical
+    /// path.
+    Rigid(RigidArgs),
 }
 
 /// `rot plot`.
@@ -78,6 +85,7 @@ pub fn run(args: PlotArgs) -> io::Result<ExitCode> {
         Kind::Path(a) => path(a),
         Kind::Samples(a) => samples(a),
         Kind::Planar(a) => planar(a),
+        Kind::Rigid(a) => rigid(a),
     }
 }
 

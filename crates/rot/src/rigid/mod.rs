@@ -98,7 +98,7 @@ const ALL: [RigidRepr; 5] = [
 const NAMES: &str = "pose, pose-xyzw, matrix, twist, screw, dual-quat";
 
 impl RigidRepr {
-    fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             RigidRepr::Pose => "pose",
             RigidRepr::PoseXyzw => "pose-xyzw",
@@ -357,6 +357,23 @@ fn read_displacement(
         }
         RigidRepr::DualQuat => Displacement3::from_dual_quaternion(arr(8)).map_err(other),
     }
+}
+
+/// Parses one displacement record of `from` (for `rot plot rigid`).
+pub(crate) fn read_record<'a>(
+    from: RigidRepr,
+    degrees: bool,
+    orthonormalize: bool,
+    line: usize,
+    toks: impl Iterator<Item = &'a str>,
+    buf: &mut Vec<f64>,
+) -> Result<Displacement3, RecordError> {
+    let input = InputArgs {
+        from,
+        degrees,
+        orthonormalize,
+    };
+    parse_displacement(input, line, toks, buf)
 }
 
 /// Parses one displacement record.
