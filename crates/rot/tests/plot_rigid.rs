@@ -164,7 +164,7 @@ fn frames_axis_and_helix_are_where_the_displacement_puts_them() {
                 );
             }
         }
-        assert!(svg.contains("Screw motion: rotate"), "{svg}");
+        assert!(svg.contains("Screw: rotate"), "{svg}");
     }
 }
 

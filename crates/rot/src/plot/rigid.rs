@@ -131,7 +131,7 @@ pub(super) fn rigid(a: RigidArgs) -> io::Result<ExitCode> {
             translation,
             ..
         }) => format!(
-            "Screw motion: rotate {} about u = {}, slide {} along it",
+            "Screw: rotate {} about u = {}, slide {}",
             deg(angle),
             vec_label(axis.into_inner()),
             num(translation)
