@@ -884,3 +884,160 @@ fn help_states_the_layouts_and_shows_examples() {
     assert!(h.contains("last row must be 0 0 0 1"), "{h}");
     assert!(h.contains("the twist's wx wy wz"), "{h}");
 }
+
+// ---- streams and random inputs -----------------------------------------------------------
+
+#[test]
+fn invalid_utf8_line_is_consumed_alone_and_numbering_stays_true() {
+    let cases: &[(&[&str], &[u8])] = &[
+        (
+            &["rigid", "convert", "--to", "pose"],
+            b"1 0 0 0 0 0 0\n\xff\nBAD\n1 0 0 0 0 0 0\nBAD2\n",
+        ),
+        (
+            &["rigid", "apply", "1", "0", "0", "0", "0", "0", "0"],
+            b"1 0 0\n\xff\nBAD\n1 0 0\nBAD2\n",
+        ),
+        (
+            &["rigid", "compose", "--running"],
+            b"1 0 0 0 0 0 0\n\xff\nBAD\n1 0 0 0 0 0 0\nBAD2\n",
+        ),
+    ];
+    for (args, input) in cases {
+        let o = common::rot_bytes(args, input);
+        let e = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {e}");
+        assert!(e.contains("line 2: not valid UTF-8"), "{args:?}: {e}");
+        assert!(
+            e.contains("line 3, field 1") && e.contains("'BAD'"),
+            "{args:?}: {e}"
+        );
+        assert!(
+            e.contains("line 5, field 1") && e.contains("'BAD2'"),
+            "{args:?}: {e}"
+        );
+        assert!(!e.contains("line 4"), "{args:?}: {e}");
+        assert_eq!(stdout(&o).lines().count(), 1, "{args:?}");
+    }
+}
+
+/// A small deterministic generator (xorshift), so that failures reproduce.
+struct Gen(u64);
+impl Gen {
+    fn next(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn sym(&mut self) -> f64 {
+        2.0 * self.next() - 1.0
+    }
+}
+
+/// Random displacements: angles from 1e-12 to pi (and pi exactly), translations from 1e-100
+/// to 1e100.
+fn random_cases(n: usize) -> Vec<Displacement3> {
+    let mut g = Gen(0x9e37_79b9_7f4a_7c15);
+    (0..n)
+        .map(|k| {
+            let axis = Vector3::new(g.sym(), g.sym(), g.sym());
+            let axis = axis / axis.norm();
+            let angle = match k % 4 {
+                0 => std::f64::consts::PI * g.next(),
+                1 => 10f64.powf(-12.0 * g.next()),
+                2 => std::f64::consts::PI - 10f64.powf(-12.0 * g.next()),
+                _ => std::f64::consts::PI,
+            };
+            let s = 10f64.powf(200.0 * g.next() - 100.0);
+            let t = Vector3::new(g.sym(), g.sym(), g.sym()) * s;
+            let q = UnitQuaternion::from_axis_angle(
+                rotkit::UnitVector3::from_vector(axis).unwrap(),
+                angle,
+            );
+            Displacement3::from_parts(q, t).unwrap()
+        })
+        .collect()
+}
+
+#[test]
+fn random_displacements_round_trip_through_every_form() {
+    let ds = random_cases(200);
+    let input: String = ds.iter().map(|d| text(&d.to_pose_wxyz()) + "\n").collect();
+    for f in FORMS {
+        let there = rigid(&["convert", "--from", "pose", "--to", f], &input);
+        assert!(there.status.success(), "{f}: {}", stderr(&there));
+        let back = ok(&["convert", "--from", f, "--to", "pose"], &stdout(&there));
+        assert_eq!(back.len(), ds.len(), "{f}: nothing dropped");
+        for (d, b) in ds.iter().zip(&back) {
+            let want = d.to_pose_wxyz();
+            let scale = d.translation().max_abs();
+            // Up to sign: at a half turn q and -q are both canonical (w within rounding of 0).
+            let neg: Vec<f64> = want[..4].iter().map(|x| -x).collect();
+            let rot = max_diff(&b[..4], &want[..4]).min(max_diff(&b[..4], &neg));
+            let tra = max_diff(&b[4..], &want[4..]) / scale;
+            assert!(
+                rot < 4e-16 && tra < 2e-15,
+                "{f} of {want:?}: back as {b:?} ({rot}, {tra})"
+            );
+        }
+    }
+}
+
+#[test]
+fn random_records_never_print_a_non_finite_number() {
+    let mut g = Gen(12345);
+    let pick = |g: &mut Gen| -> String {
+        let r = g.next();
+        let v = if r < 0.1 {
+            0.0
+        } else if r < 0.2 {
+            1.7e308 * g.sym()
+        } else if r < 0.3 {
+            5e-324 * (g.next() * 8.0).floor()
+        } else {
+            g.sym() * 10f64.powf(g.sym() * 20.0)
+        };
+        format!("{v}")
+    };
+    for f in FORMS {
+        let len = match f {
+            "pose" | "pose-xyzw" => 7,
+            "matrix" => 16,
+            "twist" => 6,
+            _ => 8,
+        };
+        for _ in 0..40 {
+            let rec: Vec<String> = (0..len).map(|_| pick(&mut g)).collect();
+            let o = rigid(
+                &[
+                    "convert",
+                    "--from",
+                    f,
+                    "--to",
+                    "all,pose-xyzw",
+                    "--format",
+                    "json",
+                ],
+                &rec.join(" "),
+            );
+            let out = stdout(&o);
+            assert!(
+                !out.contains("NaN") && !out.contains("inf"),
+                "{f} {rec:?}: {out}"
+            );
+            match o.status.code() {
+                Some(0) => {
+                    let v: serde_json::Value = serde_json::from_str(out.trim()).unwrap();
+                    assert!(v.is_object());
+                }
+                Some(2) => assert!(
+                    out.is_empty() && stderr(&o).contains("line 1"),
+                    "{f} {rec:?}: {}",
+                    stderr(&o)
+                ),
+                c => panic!("{f} {rec:?}: status {c:?}: {}", stderr(&o)),
+            }
+        }
+    }
+}

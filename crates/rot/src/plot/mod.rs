@@ -56,7 +56,7 @@ Examples (the README's pictures; docs/img/regenerate.sh makes them):
   rot plot path --from euler:ZYX --degrees --keyframes docs/img/keyframes.txt -o path.svg
   rot plot samples --method random,super-fibonacci,hopf --level 1 -o samples.svg
   rot plot planar --from pose --degrees 2 -2 60 -o planar.svg
-  rot plot rigid --from screw --degrees 0 0 1 1 0 0 120 1.5 -o rigid.svg";
+Also: rot plot rigid --from screw --degrees 0 0 1 1 0 0 120 1.5 -o rigid.svg";
 
 #[derive(Subcommand)]
 enum Kind {
