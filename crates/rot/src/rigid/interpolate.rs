@@ -167,7 +167,7 @@ pub(super) fn run(a: InterpolateArgs) -> io::Result<ExitCode> {
         return Ok(fail(format!("query time {t} is not finite")));
     }
 
-    let mut w = Writer::with_lead(&["t"], expand(&a.to), a.format, input.degrees);
+    let mut w = Writer::with_values(&["t"], expand(&a.to), &[], a.format, input.degrees);
     let mut out = stdout();
     w.header(&mut out)?;
     let n = times.len();
@@ -181,7 +181,7 @@ pub(super) fn run(a: InterpolateArgs) -> io::Result<ExitCode> {
             at(&segments[i], s, a.decoupled)
         };
         let r = if d.is_finite() {
-            w.prepare_with(&[t], &d)
+            w.prepare_with(&[t], &d, &[])
         } else {
             Err("the result overflows (a number is beyond the largest finite f64)".into())
         };

@@ -468,12 +468,13 @@ fn finite(values: &mut [f64]) -> Result<(), String> {
     Ok(())
 }
 
-/// Writes displacements under the requested forms (after optional leading values such as a
-/// time), with reusable buffers.
+/// Writes displacements under the requested forms, after optional leading single values (a
+/// time) and before optional trailing ones (a scale, a residual), with reusable buffers.
 struct Writer {
     to: Vec<RigidRepr>,
     groups: Vec<Group>,
     lead: usize,
+    trail: usize,
     format: Format,
     degrees: bool,
     values: Vec<f64>,
@@ -482,17 +483,26 @@ struct Writer {
 
 impl Writer {
     fn new(to: Vec<RigidRepr>, format: Format, degrees: bool) -> Self {
-        Self::with_lead(&[], to, format, degrees)
+        Self::with_values(&[], to, &[], format, degrees)
     }
 
-    /// A writer whose records start with the single values `lead` (e.g. `t`).
-    fn with_lead(lead: &[&str], to: Vec<RigidRepr>, format: Format, degrees: bool) -> Self {
+    /// A writer whose records start with the single values `lead` (e.g. `t`) and end with the
+    /// single values `trail` (e.g. `rssd`).
+    fn with_values(
+        lead: &[&str],
+        to: Vec<RigidRepr>,
+        trail: &[&str],
+        format: Format,
+        degrees: bool,
+    ) -> Self {
         let mut groups: Vec<Group> = lead.iter().map(|n| Group::new(*n, &[n])).collect();
         groups.extend(to.iter().map(|r| r.group(degrees)));
+        groups.extend(trail.iter().map(|n| Group::new(*n, &[n])));
         Self {
             to,
             groups,
             lead: lead.len(),
+            trail: trail.len(),
             format,
             degrees,
             values: Vec::new(),
@@ -509,18 +519,20 @@ impl Writer {
 
     /// The numbers of one record, or the message of why it cannot be written.
     fn prepare(&mut self, d: &Displacement3) -> Result<(), String> {
-        self.prepare_with(&[], d)
+        self.prepare_with(&[], d, &[])
     }
 
-    /// As [`prepare`](Self::prepare) after the leading values.
-    fn prepare_with(&mut self, lead: &[f64], d: &Displacement3) -> Result<(), String> {
-        debug_assert_eq!(lead.len(), self.lead);
+    /// As [`prepare`](Self::prepare) with the leading and trailing values.
+    fn prepare_with(&mut self, lead: &[f64], d: &Displacement3, trail: &[f64]) -> Result<(), String> {
+        debug_assert_eq!((lead.len(), trail.len()), (self.lead, self.trail));
         self.values.clear();
         self.values.extend(lead.iter().map(|v| v + 0.0));
         for &r in &self.to {
             write_numbers(d, r, self.degrees, &mut self.values)?;
         }
-        Ok(())
+        let start = self.values.len();
+        self.values.extend(trail);
+        finite(&mut self.values[start..])
     }
 
     fn write(&mut self, out: &mut impl Write) -> io::Result<()> {
