@@ -1041,3 +1041,59 @@ fn random_records_never_print_a_non_finite_number() {
         }
     }
 }
+
+#[test]
+fn interpolation_velocities_are_the_derivative_in_the_body_and_space_frames() {
+    let cs = cases();
+    let keys = keyframes(&[(0.0, cs[0]), (2.0, cs[3]), (2.5, cs[1])]);
+    let pose = |r: &[f64]| Displacement3::from_pose_wxyz(r[1..8].try_into().unwrap()).unwrap();
+    let h = 1e-5;
+    for decoupled in [false, true] {
+        for frame in ["body", "space"] {
+            // Central differences about t = 0.3 and 2.1 (error O(h^2)).
+            let at = "0.29999,0.3,0.30001,2.09999,2.1,2.10001";
+            let mut args = vec!["interpolate", "--at", at, "--velocity", frame];
+            if decoupled {
+                args.push("--decoupled");
+            }
+            let out = ok(&args, &keys);
+            for k in [1, 4] {
+                let (dm, d0, dp) = (pose(&out[k - 1]), pose(&out[k]), pose(&out[k + 1]));
+                let fd = if frame == "body" {
+                    (d0.inverse() * dp).log() - (d0.inverse() * dm).log()
+                } else {
+                    (dp * d0.inverse()).log() - (dm * d0.inverse()).log()
+                } * (0.5 / h);
+                let xi = Twist3::from_array(out[k][8..].try_into().unwrap());
+                assert!(
+                    (fd - xi).max_abs() < 1e-6,
+                    "{frame} decoupled={decoupled} at row {k}: {xi:?} vs differences {fd:?}"
+                );
+            }
+            if !decoupled && frame == "body" {
+                // Constant on a segment: log(A^-1 B) / (tb - ta).
+                let want = ((cs[0].inverse() * cs[3]).log() * 0.5).to_array();
+                bits(&out[0][8..], &want, "body velocity of the first segment");
+            }
+        }
+    }
+    // Degrees scale the angular part only; CSV names the columns.
+    let o = rigid(
+        &[
+            "interpolate",
+            "--at",
+            "0.5",
+            "--velocity",
+            "body",
+            "--degrees",
+            "--format",
+            "csv",
+        ],
+        "0 1 0 0 0 0 0 0\n1 0 0 0 1 0 0 3\n",
+    );
+    let s = stdout(&o);
+    let mut l = s.lines();
+    assert!(l.next().unwrap().ends_with("body_velocity_wx_deg,body_velocity_wy_deg,body_velocity_wz_deg,body_velocity_vx,body_velocity_vy,body_velocity_vz"));
+    let r = numbers(l.next().unwrap());
+    assert_eq!(&r[8..11], &[0.0, 0.0, 180.0]);
+}

@@ -2,7 +2,7 @@
 //! point set onto another, from point pairs.
 
 use super::{ToRepr, Writer, expand, parse_to, stdout};
-use crate::output::Format;
+use crate::output::{Format, Group};
 use crate::records::{RecordError, fail, number, read_records, report};
 use clap::Args;
 use rotkit::Vector3;
@@ -116,6 +116,7 @@ pub(super) fn run(a: AlignArgs) -> io::Result<ExitCode> {
         Err(e) => return Ok(fail(format!("point pairs: {e}"))),
     };
     let trail: &[&str] = if a.scale { &["scale", "rssd"] } else { &["rssd"] };
+    let trail = trail.iter().map(|n| Group::new(*n, &[n])).collect();
     let mut w = Writer::with_values(&[], expand(&a.to), trail, a.format, a.degrees);
     let values: Vec<f64> = if a.scale {
         vec![fit.scale, fit.rssd]

@@ -483,26 +483,27 @@ struct Writer {
 
 impl Writer {
     fn new(to: Vec<RigidRepr>, format: Format, degrees: bool) -> Self {
-        Self::with_values(&[], to, &[], format, degrees)
+        Self::with_values(&[], to, Vec::new(), format, degrees)
     }
 
     /// A writer whose records start with the single values `lead` (e.g. `t`) and end with the
-    /// single values `trail` (e.g. `rssd`).
+    /// groups `trail` (e.g. `rssd`, a velocity).
     fn with_values(
         lead: &[&str],
         to: Vec<RigidRepr>,
-        trail: &[&str],
+        trail: Vec<Group>,
         format: Format,
         degrees: bool,
     ) -> Self {
         let mut groups: Vec<Group> = lead.iter().map(|n| Group::new(*n, &[n])).collect();
         groups.extend(to.iter().map(|r| r.group(degrees)));
-        groups.extend(trail.iter().map(|n| Group::new(*n, &[n])));
+        let trail_len = trail.iter().map(Group::len).sum();
+        groups.extend(trail);
         Self {
             to,
             groups,
             lead: lead.len(),
-            trail: trail.len(),
+            trail: trail_len,
             format,
             degrees,
             values: Vec::new(),
@@ -523,7 +524,12 @@ impl Writer {
     }
 
     /// As [`prepare`](Self::prepare) with the leading and trailing values.
-    fn prepare_with(&mut self, lead: &[f64], d: &Displacement3, trail: &[f64]) -> Result<(), String> {
+    fn prepare_with(
+        &mut self,
+        lead: &[f64],
+        d: &Displacement3,
+        trail: &[f64],
+    ) -> Result<(), String> {
         debug_assert_eq!((lead.len(), trail.len()), (self.lead, self.trail));
         self.values.clear();
         self.values.extend(lead.iter().map(|v| v + 0.0));
