@@ -864,7 +864,8 @@ fn help_states_the_layouts_and_shows_examples() {
     for s in [
         "w x y z tx ty tz",
         "x y z w tx ty tz",
-        "16 numbers, row-major",
+        "16 numbers\n",
+        "row-major; its last row 0 0 0 1",
         "wx wy wz vx vy vz",
         "ux uy uz px py pz angle d",
         "rw rx ry rz dw dx dy dz",

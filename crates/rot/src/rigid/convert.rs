@@ -1,8 +1,8 @@
 //! `rot rigid convert`: displacements from one form to others.
 
 use super::{
-    CHECKS_HELP, InputArgs, ToRepr, Writer, expand, parse_displacement, parse_to, record_message,
-    single, stdout,
+    CHECKS_HELP, FORMS, InputArgs, ToRepr, Writer, expand, parse_displacement, parse_to,
+    record_message, single, stdout,
 };
 use crate::output::Format;
 use crate::records::{RecordError, tokens};
@@ -36,11 +36,12 @@ fn help() -> String {
         "\
 Input: numbers on the command line are one displacement. Without them, stdin holds one per line,
 numbers separated by spaces and/or commas; blank lines and lines starting with '#' are skipped.
-The forms and their numbers are listed by `rot rigid --help`.
+
+{FORMS}
 
 {CHECKS_HELP}
 
-Output: one line per input record, in input order, canonical (see `rot rigid --help`). The
+Output: one line per input record, in input order, canonical (as above). The
 screw is accurate however small the angle (its axis is then far away); a screw whose axis point
 would overflow is an error for that record. Every number parses back to the same f64.
 

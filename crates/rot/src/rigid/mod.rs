@@ -22,7 +22,7 @@ use std::str::FromStr;
 
 /// The `rot rigid` subcommands.
 #[derive(Args)]
-#[command(arg_required_else_help = true, after_help = FORMS_HELP)]
+#[command(arg_required_else_help = true, after_help = format!("{FORMS}\n\n{EXAMPLES}"))]
 pub struct RigidArgs {
     #[command(subcommand)]
     command: RigidCommand,
@@ -41,27 +41,30 @@ enum RigidCommand {
     Interpolate(interpolate::InterpolateArgs),
 }
 
-const FORMS_HELP: &str = "\
+/// The forms and their number layouts, for the help texts.
+const FORMS: &str = "\
 A displacement rotates about the origin by R, then translates by t: p' = R p + t.
 
 Forms (REPR) and their numbers, in this order:
-  pose       w x y z tx ty tz         the rotation's unit quaternion (scalar first), then t
-  pose-xyzw  x y z w tx ty tz         the same with the quaternion's scalar last (scipy, glam)
-  matrix     16 numbers, row-major    the homogeneous matrix [[R, t], [0 0 0 1]]
-  twist      wx wy wz vx vy vz        exponential coordinates, angular part first: move with
-                                      angular velocity w and linear velocity v for unit time
+  pose       w x y z tx ty tz           the rotation's unit quaternion (scalar first), then t
+  pose-xyzw  x y z w tx ty tz           the same, the quaternion's scalar last (scipy, glam)
+  matrix     m11 m12 ... m44            the homogeneous matrix [[R, t], [0 0 0 1]], 16 numbers
+                                        row-major; its last row 0 0 0 1
+  twist      wx wy wz vx vy vz          exponential coordinates, angular part first: move with
+                                        angular velocity w and linear velocity v for unit time
   screw      ux uy uz px py pz angle d  Chasles: rotate by angle about the axis through p along
-                                      u, translate by d along u; p is the axis point nearest
-                                      the origin. A pure translation is angle 0, its direction
-                                      as u, d its length and p = 0 0 0 (the identity: all 0)
-  dual-quat  rw rx ry rz dw dx dy dz  the unit dual quaternion q_r + eps q_d, q_d = t q_r / 2
+                                        u, slide d along u; p is the axis point nearest the
+                                        origin. A pure translation is angle 0, its direction as
+                                        u, d its length and p = 0 0 0 (the identity: all 0)
+  dual-quat  rw rx ry rz dw dx dy dz    the unit dual quaternion q_r + eps q_d, q_d = t q_r / 2
 
 Angles are radians, or degrees with --degrees: the twist's angular part wx wy wz (its length
 is the angle) and the screw's angle; no other number changes.
 
 Output is canonical: the quaternion and the dual quaternion's real part with w >= 0, the
-twist's |w| <= pi, the screw's angle in (0, pi] (0 only for a pure translation).
+twist's |w| <= pi, the screw's angle in (0, pi] (0 only for a pure translation).";
 
+const EXAMPLES: &str = "\
 Examples (no input file needed):
   rot rigid convert --from pose --to matrix,screw 0.7071067811865476 0 0 0.7071067811865476 1 2 3
   rot rigid convert --from screw --degrees --to pose,twist 0 0 1 1 0 0 90 0.5
