@@ -44,8 +44,9 @@ line: D in the --to forms, then with --scale the scale s, then the residual rssd
 root of the weighted sum of squared distances).
 
 Errors: every bad line is reported with its line and field, exit status 2, nothing is printed;
-point sets that do not determine the fit (fewer than 3 points not all on one line) are an error
-that says why.
+fewer than 3 pairs, weights summing to zero, or (with --scale) a set with no spread are errors
+that say why. Points all on one line leave the turn about it free: a note on stderr says so,
+and the smallest rotation that fits is printed.
 
 Example:
   printf '0 0 0 1 2 3\\n1 0 0 1 3 3\\n0 1 0 0 2 3\\n0 0 1 1 2 4\\n' | rot rigid align --to pose,screw";
@@ -125,6 +126,13 @@ pub(super) fn run(a: AlignArgs) -> io::Result<ExitCode> {
     };
     if let Err(message) = w.prepare_with(&[], &fit.displacement, &values) {
         return Ok(fail(format!("the fit: {message}")));
+    }
+    if !fit.determined {
+        eprintln!(
+            "rot: the rotation is not determined: the points of a set lie on one line (or at \
+             one point), so any turn about it fits as well; printed is the smallest rotation \
+             that lines up the heaviest point's direction"
+        );
     }
     let mut out = stdout();
     w.header(&mut out)?;
