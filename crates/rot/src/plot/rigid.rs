@@ -242,8 +242,12 @@ pub(super) fn rigid(a: RigidArgs) -> io::Result<ExitCode> {
         "grey dashed: the frame before (at the origin);  coloured: after (at t);  faded: 1/4, 1/2, \
          3/4 of the way"
             .into(),
-        "purple: the screw axis u through p, and the turn;  orange: the origin's helix exp(s log D)"
-            .into(),
+        if near_axis.is_some() {
+            "purple: the screw axis u through p, and the turn;  orange: the origin's helix exp(s log D)"
+                .into()
+        } else {
+            "orange: the origin's path along the screw motion exp(s log D), s from 0 to 1".into()
+        },
         format!("orthographic projection {}", view.describe()),
     ]);
     write_svg(&page.finish("rot plot rigid"), &a.output.output)
