@@ -10,6 +10,7 @@
 //! | SO(3) | [`UnitQuaternion`] | [`Vector3`] (rotation vector) | [`Vector3`] | [`Matrix3`] |
 //! | SO(2) | [`Rotation2`] | `T` (the angle) | [`Vector2`] | `T` (all 1) |
 //! | SE(2) | [`Displacement2`] | [`Twist2`] `(vx, vy, omega)` | [`Vector2`] | [`Matrix3`] on `(vx, vy, omega)` |
+//! | SE(3) | [`Displacement3`](crate::Displacement3) | [`Twist3`](crate::Twist3) `(w, v)` | [`Vector3`] | `[[T; 6]; 6]` by rows on `(w, v)` ([`rigid::group`](crate::rigid::group)) |
 //!
 //! Conventions (docs/CONVENTIONS.md): `a.compose(b)` is `a * b` and applies `b` first;
 //! `exp(v + dv) = exp(v) exp(J_r(v) dv) = exp(J_l(v) dv) exp(v)` to first order;
@@ -19,17 +20,17 @@
 //!
 //! ## The uses, once for every group
 //!
-//! | use | generic (this module) | SO(3) | SO(2) | SE(2) |
-//! |---|---|---|---|---|
-//! | interpolate, `a exp(t log(a^-1 b))` | [`interpolate`] | [`UnitQuaternion::slerp`] | [`Rotation2::slerp`] | [`Displacement2::interpolate`] |
-//! | weighted mean, `sum w_i log(m^-1 g_i) = 0` | [`geodesic_mean`] | [`uses::average::geodesic_mean`](crate::uses::average::geodesic_mean) | [`planar::mean::intrinsic_mean`](crate::planar::mean::intrinsic_mean) | [`planar::mean::group_mean`](crate::planar::mean::group_mean) |
-//! | velocity over one interval | [`velocity`] | [`so3::velocity`] | [`so2::velocity`] | [`planar::calculus::velocity`](crate::planar::calculus::velocity) |
-//! | velocity at every timed sample | [`differentiate`] | [`so3::differentiate`] (and the higher-order [`uses::motion::angular_velocity_from_samples`](crate::uses::motion::angular_velocity_from_samples)) | [`so2::differentiate`] | [`planar::calculus::differentiate`](crate::planar::calculus::differentiate) |
-//! | move with a constant velocity | [`integrate`] | [`uses::motion::integrate_constant`](crate::uses::motion::integrate_constant) | [`so2::integrate`] | [`planar::calculus::integrate`](crate::planar::calculus::integrate) |
-//! | piecewise-constant velocities | [`integrate_steps`] | [`so3::integrate_steps`] | [`so2::integrate_steps`] | [`planar::calculus::integrate_steps`](crate::planar::calculus::integrate_steps) |
-//! | Jacobians of exp | [`LieGroup::right_jacobian`], ... | [`uses::calculus`](crate::uses::calculus) | 1 | [`se2::right_jacobian`], ... |
+//! | use | generic (this module) | SO(3) | SO(2) | SE(2) | SE(3) |
+//! |---|---|---|---|---|---|
+//! | interpolate, `a exp(t log(a^-1 b))` | [`interpolate`] | [`UnitQuaternion::slerp`] | [`Rotation2::slerp`] | [`Displacement2::interpolate`] | [`rigid::interpolate::sclerp`](crate::rigid::interpolate::sclerp) |
+//! | weighted mean, `sum w_i log(m^-1 g_i) = 0` | [`geodesic_mean`] | [`uses::average::geodesic_mean`](crate::uses::average::geodesic_mean) | [`planar::mean::intrinsic_mean`](crate::planar::mean::intrinsic_mean) | [`planar::mean::group_mean`](crate::planar::mean::group_mean) | [`rigid::mean::bi_invariant_mean`](crate::rigid::mean::bi_invariant_mean) |
+//! | velocity over one interval | [`velocity`] | [`so3::velocity`] | [`so2::velocity`] | [`planar::calculus::velocity`](crate::planar::calculus::velocity) | [`rigid::calculus::velocity`](crate::rigid::calculus::velocity) |
+//! | velocity at every timed sample | [`differentiate`] | [`so3::differentiate`] (and the higher-order [`uses::motion::angular_velocity_from_samples`](crate::uses::motion::angular_velocity_from_samples)) | [`so2::differentiate`] | [`planar::calculus::differentiate`](crate::planar::calculus::differentiate) | [`rigid::calculus::differentiate`](crate::rigid::calculus::differentiate) (and the higher-order [`rigid::calculus::twist_from_samples`](crate::rigid::calculus::twist_from_samples)) |
+//! | move with a constant velocity | [`integrate`] | [`uses::motion::integrate_constant`](crate::uses::motion::integrate_constant) | [`so2::integrate`] | [`planar::calculus::integrate`](crate::planar::calculus::integrate) | [`rigid::calculus::integrate`](crate::rigid::calculus::integrate) |
+//! | piecewise-constant velocities | [`integrate_steps`] | [`so3::integrate_steps`] | [`so2::integrate_steps`] | [`planar::calculus::integrate_steps`](crate::planar::calculus::integrate_steps) | [`rigid::calculus::integrate_steps`](crate::rigid::calculus::integrate_steps) |
+//! | Jacobians of exp | [`LieGroup::right_jacobian`], ... | [`uses::calculus`](crate::uses::calculus) | 1 | [`se2::right_jacobian`], ... | [`Twist3::right_jacobian`](crate::Twist3::right_jacobian), ... |
 //!
-//! The modules [`so3`], [`so2`] and [`se2`] hold each group's entry points under the same
+//! The modules [`so3`], [`so2`], [`se2`] and [`se3`] hold each group's entry points under the same
 //! names (`geodesic_mean` and its alias `group_mean`, `interpolate`, `velocity`,
 //! `differentiate`, `integrate`, `integrate_steps`, the Jacobians), each a thin call of the
 //! function in the table. Smoothing differs on purpose: [`uses::smooth`](crate::uses::smooth)
@@ -212,8 +213,8 @@ impl<T: Real> TangentMap<T, Twist2<T>> for Matrix3<T> {
 
 /// A matrix Lie group, with the operations of Sophus and manif under their names.
 ///
-/// Implemented for [`UnitQuaternion`] (SO(3)), [`Rotation2`] (SO(2)) and [`Displacement2`]
-/// (SE(2)); see the [module notes](self) for the conventions and the uses written over it.
+/// Implemented for [`UnitQuaternion`] (SO(3)), [`Rotation2`] (SO(2)), [`Displacement2`]
+/// (SE(2)) and [`Displacement3`](crate::Displacement3) (SE(3), in [`rigid::group`](crate::rigid::group)); see the [module notes](self) for the conventions and the uses written over it.
 ///
 /// ```
 /// use rotkit::group::{LieGroup, TangentMap};
@@ -474,7 +475,7 @@ pub fn interpolate<T: Real, G: LieGroup<T>>(a: G, b: G, t: T) -> G {
 
 // Checked weights: the largest scaled to [1, 2) by a power of two (exact), so that their sum
 // cannot overflow whatever their size, and the total of the scaled weights.
-fn check_weights<T: Real>(n: usize, weights: Option<&[T]>) -> Result<(T, T)> {
+pub(crate) fn check_weights<T: Real>(n: usize, weights: Option<&[T]>) -> Result<(T, T)> {
     if n == 0 {
         return Err(Error::EmptyInput {
             what: "elements to average",
@@ -982,6 +983,8 @@ pub mod so2 {
         super::integrate_steps(start, steps, frame)
     }
 }
+
+pub use crate::rigid::se3;
 
 /// SE(2) ([`Displacement2`]) under the shared names of the [module map](super), and its
 /// Jacobians of exp.

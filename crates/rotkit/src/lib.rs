@@ -110,6 +110,7 @@ pub mod group;
 mod interop;
 mod matrix3;
 pub mod planar;
+pub mod rigid;
 pub mod scalar;
 #[cfg(feature = "serde")]
 mod serde_impl;

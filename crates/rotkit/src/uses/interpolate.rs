@@ -9,7 +9,7 @@ use crate::{Error, Matrix3, Real, Result, UnitQuaternion, Vector3};
 use alloc::{vec, vec::Vec};
 
 // The segment holding `t`: the last keyframe index i with times[i] <= t, clamped to 0..n-2.
-fn segment<T: Real>(times: &[T], t: T) -> usize {
+pub(crate) fn segment<T: Real>(times: &[T], t: T) -> usize {
     let n = times.len();
     let i = times.partition_point(|&x| x <= t);
     i.saturating_sub(1).min(n - 2)
@@ -17,7 +17,7 @@ fn segment<T: Real>(times: &[T], t: T) -> usize {
 
 // `(b - a) / 2`, finite for any finite `a`, `b` (the full difference overflows for times such as
 // -1e308 and 1e308).
-fn half_diff<T: Real>(a: T, b: T) -> T {
+pub(crate) fn half_diff<T: Real>(a: T, b: T) -> T {
     let d = b - a;
     if d.is_finite() {
         d * T::HALF
@@ -28,7 +28,7 @@ fn half_diff<T: Real>(a: T, b: T) -> T {
 
 // `(t - a) / (b - a)` without overflow of either difference; infinite only when the true
 // quotient is beyond the float range.
-fn fraction<T: Real>(a: T, b: T, t: T) -> T {
+pub(crate) fn fraction<T: Real>(a: T, b: T, t: T) -> T {
     let (num, den) = (t - a, b - a);
     if num.is_finite() && den.is_finite() {
         num / den

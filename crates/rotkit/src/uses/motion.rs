@@ -75,7 +75,7 @@ pub fn angular_velocity_from_rate<T: Real>(
 
 // Fornberg's weights for the first derivative at x0 from values at xs ("Generation of finite
 // difference formulas on arbitrarily spaced grids", Math. Comp. 51, 1988).
-fn first_derivative_weights<T: Real>(x0: T, xs: &[T]) -> Vec<T> {
+pub(crate) fn first_derivative_weights<T: Real>(x0: T, xs: &[T]) -> Vec<T> {
     let n = xs.len();
     // c[j][k]: weight of point j for derivative k (k = 0, 1).
     let mut c = alloc::vec![[T::ZERO; 2]; n];
