@@ -60,7 +60,7 @@ pub fn sclerp<T: Real>(a: Displacement3<T>, b: Displacement3<T>, t: T) -> Displa
 ///
 /// ```
 /// use rotkit::{rigid::interpolate::decoupled, Displacement3, UnitQuaternion, UnitVector3, Vector3};
-/// let a = Displacement3::from_translation(Vector3::new(0.0, 0.0, 0.0));
+/// let a: Displacement3 = Displacement3::from_translation(Vector3::new(0.0, 0.0, 0.0));
 /// let b = Displacement3::new(UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 1.0), Vector3::new(4.0, 0.0, 0.0));
 /// let m = decoupled(a, b, 0.25);
 /// assert_eq!(m.translation(), Vector3::new(1.0, 0.0, 0.0));
@@ -367,7 +367,7 @@ pub struct RigidSpline<T = f64> {
     rotation: RotationSpline<T>,
     times: Vec<T>,
     keys: Vec<Displacement3<T>>,
-    // The times times `scale` (1, or 1/2 when a time step overflows) and their steps.
+    // The times times `scale` (a power of two bringing the largest to [1, 2)), their steps.
     scale: T,
     knots: Vec<T>,
     steps: Vec<T>,
@@ -395,13 +395,23 @@ impl<T: Real> RigidSpline<T> {
         crate::uses::check_times(times, displacements.len(), 2)?;
         let rots: Vec<_> = displacements.iter().map(|d| d.rotation()).collect();
         let rotation = RotationSpline::with_ends(times, &rots, SplineEnds::Natural)?;
-        let scale = if times.windows(2).all(|w| (w[1] - w[0]).is_finite()) {
-            T::ONE
-        } else {
-            T::HALF
-        };
+        // A power-of-two time unit (exact) bringing the largest time to [1, 2): the steps are
+        // then at most 4 and the spline's coefficients in range whatever the caller's unit.
+        let scale = times
+            .iter()
+            .fold(T::ZERO, |m, &t| m.max(t.abs()))
+            .pow2_recip();
         let knots: Vec<T> = times.iter().map(|&t| t * scale).collect();
         let steps: Vec<T> = knots.windows(2).map(|w| w[1] - w[0]).collect();
+        if let Some(i) = steps.iter().position(|&h| !(h > T::ZERO)) {
+            // A step below the subnormals in that unit: 2^-1074 of the largest time.
+            return Err(Error::TooLarge {
+                what: "ratio of the largest keyframe time to a time step",
+                value: times[i + 1].to_f64().abs().max(times[i].to_f64().abs())
+                    / (times[i + 1].to_f64() - times[i].to_f64()),
+                limit: 2f64.powi(1074),
+            });
+        }
         let largest = displacements
             .iter()
             .fold(T::ZERO, |m, d| m.max(d.translation().max_abs()));

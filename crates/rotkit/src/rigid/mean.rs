@@ -215,7 +215,7 @@ pub fn bi_invariant_mean<T: Real>(
 ///     Displacement3::new(UnitQuaternion::from_axis_angle(z, 0.2), Vector3::new(0.0, 0.0, 0.0)),
 ///     Displacement3::new(UnitQuaternion::from_axis_angle(z, 0.6), Vector3::new(4.0, 0.0, 0.0)),
 /// ];
-/// let m = decoupled_mean(&d, Some(&[3.0, 1.0]))?;
+/// let m: Displacement3 = decoupled_mean(&d, Some(&[3.0, 1.0]))?;
 /// assert_eq!(m.translation(), Vector3::new(1.0, 0.0, 0.0));
 /// assert!((m.angle() - 0.3).abs() < 1e-3); // the chordal mean: near the weighted angle
 /// # Ok::<(), rotkit::Error>(())

@@ -46,7 +46,7 @@ fn check_extent<T: Real>(what: &'static str, x: T) -> Result<()> {
 /// use rand::{SeedableRng, rngs::StdRng};
 /// use rotkit::{rigid::sample::random_displacement_in_box, Vector3};
 /// let mut rng = StdRng::seed_from_u64(3);
-/// let d = random_displacement_in_box(&mut rng, Vector3::new(1.0, 2.0, 0.0))?;
+/// let d: rotkit::Displacement3 = random_displacement_in_box(&mut rng, Vector3::new(1.0, 2.0, 0.0))?;
 /// let t = d.translation();
 /// assert!(t.x.abs() <= 1.0 && t.y.abs() <= 2.0 && t.z == 0.0);
 /// assert!(random_displacement_in_box(&mut rng, Vector3::new(1.0, -2.0, 0.0)).is_err());
