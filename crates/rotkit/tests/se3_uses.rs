@@ -536,3 +536,45 @@ fn f32_uses_work_from_the_same_definition() {
     let s = RigidSpline::new(&[0.0f32, 1.0, 2.0], &[a, b, a]).unwrap();
     assert_eq!(s.displacement(1.0), b);
 }
+
+// Reference values from crates/rotkit/tests/se3_uses_scipy.py (scipy 1.17 `RigidTransform`);
+// regenerate with
+// `python3 crates/rotkit/tests/se3_uses_scipy.py > crates/rotkit/tests/se3_uses_scipy.in`.
+mod scipy_reference {
+    include!("se3_uses_scipy.in");
+}
+
+#[test]
+fn matches_scipy() {
+    let pose = |p: &[f64; 7]| {
+        D::new(
+            UnitQuaternion::new_normalize(p[0], p[1], p[2], p[3]).unwrap(),
+            Vector3::new(p[4], p[5], p[6]),
+        )
+    };
+    // scipy's `RigidTransform.mean` is the decoupled mean (chordal rotation mean, weighted
+    // translation mean).
+    let mut worst_mean = 0.0f64;
+    for (poses, w, expected) in scipy_reference::MEANS {
+        let ds: Vec<D> = poses.iter().map(pose).collect();
+        let m = decoupled_mean(&ds, Some(w)).unwrap();
+        let e = pose(expected);
+        let err = m.rotation().angle_to(e.rotation()).max(
+            (m.translation() - e.translation()).norm() / e.translation().norm().max(1.0),
+        );
+        worst_mean = worst_mean.max(err);
+    }
+    assert!(worst_mean < 1e-14, "decoupled mean vs scipy: {worst_mean:e}");
+    // scipy has no ScLERP: the screw path from its exp and log.
+    let mut worst_screw = 0.0f64;
+    for (a, b, t, expected) in scipy_reference::SCREWS {
+        let m = sclerp(pose(a), pose(b), *t);
+        let e = pose(expected);
+        let err = m.rotation().angle_to(e.rotation()).max(
+            (m.translation() - e.translation()).norm() / e.translation().norm().max(1.0),
+        );
+        worst_screw = worst_screw.max(err);
+    }
+    assert!(worst_screw < 1e-13, "sclerp vs scipy exp/log: {worst_screw:e}");
+    println!("vs scipy: decoupled mean {worst_mean:e}, sclerp {worst_screw:e}");
+}

@@ -217,7 +217,9 @@ pub fn bi_invariant_mean<T: Real>(
 /// ];
 /// let m: Displacement3 = decoupled_mean(&d, Some(&[3.0, 1.0]))?;
 /// assert_eq!(m.translation(), Vector3::new(1.0, 0.0, 0.0));
-/// assert!((m.angle() - 0.3).abs() < 1e-3); // the chordal mean: near the weighted angle
+/// // The chordal mean about one axis: the angle of the weighted resultant of (cos a, sin a).
+/// let a = (3.0 * 0.2f64.sin() + 0.6f64.sin()).atan2(3.0 * 0.2f64.cos() + 0.6f64.cos());
+/// assert!((m.angle() - a).abs() < 1e-15);
 /// # Ok::<(), rotkit::Error>(())
 /// ```
 #[doc(alias("chordal_mean", "average_pose"))]
