@@ -540,6 +540,7 @@ fn f32_uses_work_from_the_same_definition() {
 // Reference values from crates/rotkit/tests/se3_uses_scipy.py (scipy 1.17 `RigidTransform`);
 // regenerate with
 // `python3 crates/rotkit/tests/se3_uses_scipy.py > crates/rotkit/tests/se3_uses_scipy.in`.
+#[allow(clippy::type_complexity)]
 mod scipy_reference {
     include!("se3_uses_scipy.in");
 }
@@ -559,22 +560,30 @@ fn matches_scipy() {
         let ds: Vec<D> = poses.iter().map(pose).collect();
         let m = decoupled_mean(&ds, Some(w)).unwrap();
         let e = pose(expected);
-        let err = m.rotation().angle_to(e.rotation()).max(
-            (m.translation() - e.translation()).norm() / e.translation().norm().max(1.0),
-        );
+        let err = m
+            .rotation()
+            .angle_to(e.rotation())
+            .max((m.translation() - e.translation()).norm() / e.translation().norm().max(1.0));
         worst_mean = worst_mean.max(err);
     }
-    assert!(worst_mean < 1e-14, "decoupled mean vs scipy: {worst_mean:e}");
+    assert!(
+        worst_mean < 1e-14,
+        "decoupled mean vs scipy: {worst_mean:e}"
+    );
     // scipy has no ScLERP: the screw path from its exp and log.
     let mut worst_screw = 0.0f64;
     for (a, b, t, expected) in scipy_reference::SCREWS {
         let m = sclerp(pose(a), pose(b), *t);
         let e = pose(expected);
-        let err = m.rotation().angle_to(e.rotation()).max(
-            (m.translation() - e.translation()).norm() / e.translation().norm().max(1.0),
-        );
+        let err = m
+            .rotation()
+            .angle_to(e.rotation())
+            .max((m.translation() - e.translation()).norm() / e.translation().norm().max(1.0));
         worst_screw = worst_screw.max(err);
     }
-    assert!(worst_screw < 1e-13, "sclerp vs scipy exp/log: {worst_screw:e}");
+    assert!(
+        worst_screw < 1e-13,
+        "sclerp vs scipy exp/log: {worst_screw:e}"
+    );
     println!("vs scipy: decoupled mean {worst_mean:e}, sclerp {worst_screw:e}");
 }

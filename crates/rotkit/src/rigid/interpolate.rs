@@ -403,7 +403,7 @@ impl<T: Real> RigidSpline<T> {
             .pow2_recip();
         let knots: Vec<T> = times.iter().map(|&t| t * scale).collect();
         let steps: Vec<T> = knots.windows(2).map(|w| w[1] - w[0]).collect();
-        if let Some(i) = steps.iter().position(|&h| !(h > T::ZERO)) {
+        if let Some(i) = steps.iter().position(|&h| h <= T::ZERO) {
             // A step below the subnormals in that unit: 2^-1074 of the largest time.
             return Err(Error::TooLarge {
                 what: "ratio of the largest keyframe time to a time step",
