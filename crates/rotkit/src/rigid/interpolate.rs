@@ -404,12 +404,14 @@ impl<T: Real> RigidSpline<T> {
         let knots: Vec<T> = times.iter().map(|&t| t * scale).collect();
         let steps: Vec<T> = knots.windows(2).map(|w| w[1] - w[0]).collect();
         if let Some(i) = steps.iter().position(|&h| h <= T::ZERO) {
-            // A step below the subnormals in that unit: 2^-1074 of the largest time.
+            // A step below the subnormals in that unit (2^-1074 of the largest time): the
+            // ratio, beyond the float range, in units of 2^1000.
+            let largest = times[i + 1].to_f64().abs().max(times[i].to_f64().abs());
+            const TWO_POW_M1000: f64 = 9.332636185032189e-302;
             return Err(Error::TooLarge {
-                what: "ratio of the largest keyframe time to a time step",
-                value: times[i + 1].to_f64().abs().max(times[i].to_f64().abs())
-                    / (times[i + 1].to_f64() - times[i].to_f64()),
-                limit: 2f64.powi(1074),
+                what: "ratio of the largest keyframe time to a time step, in units of 2^1000,",
+                value: largest * TWO_POW_M1000 / (times[i + 1].to_f64() - times[i].to_f64()),
+                limit: 18889465931478580854784.0, // 2^74
             });
         }
         let largest = displacements
@@ -454,7 +456,8 @@ impl<T: Real> RigidSpline<T> {
                 return Err(Error::TooLarge {
                     what: "spline translation velocity or acceleration (per time unit; keyframes too close in time for the move between them)",
                     value: {
-                        let v = (mm.to_f64() / self.unit.to_f64()) * self.scale.to_f64().powi(2);
+                        let p = self.scale.to_f64();
+                        let v = (mm.to_f64() / self.unit.to_f64()) * p * p;
                         let v = v.max(dy.to_f64() / h.to_f64() / self.unit.to_f64());
                         if v.is_nan() { f64::INFINITY } else { v }
                     },
