@@ -587,3 +587,73 @@ fn matches_scipy() {
     );
     println!("vs scipy: decoupled mean {worst_mean:e}, sclerp {worst_screw:e}");
 }
+
+#[test]
+fn rigid_spline_of_two_keyframes_is_the_decoupled_path_and_any_time_unit_gives_one_curve() {
+    let a = Displacement3::exp(Twist3::from_array([0.3, 0.1, -0.2, 1.0, 2.0, 3.0]));
+    let b = Displacement3::exp(Twist3::from_array([-0.5, 0.4, 0.9, -2.0, 0.5, 1.0]));
+    let s = RigidSpline::new(&[1.0, 3.0], &[a, b]).unwrap();
+    for u in [0.1, 0.5, 0.9] {
+        assert!(
+            dist(s.displacement(1.0 + 2.0 * u), decoupled(a, b, u)) < 1e-14,
+            "{u}"
+        );
+    }
+    // The same keyframes on times in seconds and in units of 1e-150 s (or 1e150 s): one curve,
+    // the twists scaled by the unit.
+    let (times, keys) = spline_keys();
+    let s = RigidSpline::new(&times, &keys).unwrap();
+    for unit in [1e-150, 1e150, 3.0] {
+        let scaled: Vec<f64> = times.iter().map(|t| t * unit).collect();
+        let su = RigidSpline::new(&scaled, &keys).unwrap();
+        for t in [0.2, 1.05, 3.3] {
+            assert!(
+                dist(su.displacement(t * unit), s.displacement(t)) < 1e-13,
+                "{unit} {t}"
+            );
+            let v = su.twist(t * unit, VelocityFrame::Body) * unit;
+            assert!(
+                (v - s.twist(t, VelocityFrame::Body)).max_abs() < 1e-12,
+                "{unit} {t}"
+            );
+        }
+    }
+}
+
+#[test]
+fn fourth_order_twists_converge_at_fourth_order() {
+    // D(t) = exp(t xa) exp(t xb): body twist xb + Ad_{exp(-t xb)} xa, exactly.
+    let xa = Twist3::from_array([0.4, -0.2, 0.3, 1.0, 0.5, -0.5]);
+    let xb = Twist3::from_array([-0.1, 0.5, 0.2, 0.0, 2.0, 1.0]);
+    let at = |t: f64| Displacement3::exp(xa * t) * Displacement3::exp(xb * t);
+    let exact = |t: f64| xb + Displacement3::exp(xb * -t).transform_twist(xa);
+    let worst = |h: f64, order: usize| {
+        // Uneven: steps alternate h and 1.5 h.
+        let mut times = vec![0.0];
+        for i in 0..12 {
+            times.push(times[i] + if i % 2 == 0 { h } else { 1.5 * h });
+        }
+        let ds: Vec<D> = times.iter().map(|&t| at(t)).collect();
+        let rates = twist_from_samples(&times, &ds, order, VelocityFrame::Body).unwrap();
+        let space = twist_from_samples(&times, &ds, order, VelocityFrame::Space).unwrap();
+        let mut e = 0.0f64;
+        for i in 2..times.len() - 2 {
+            e = e.max((rates[i] - exact(times[i])).max_abs());
+            // The space twist is the adjoint of the body twist.
+            assert!((space[i] - ds[i].transform_twist(rates[i])).max_abs() < 1e-12);
+        }
+        e
+    };
+    let (e2, e2h) = (worst(0.02, 2), worst(0.01, 2));
+    let (e4, e4h) = (worst(0.02, 4), worst(0.01, 4));
+    // Halving the step divides the error by about 4 (order 2) and 16 (order 4).
+    assert!(
+        e2 / e2h > 3.0 && e2 / e2h < 5.0,
+        "order 2: {e2:e} -> {e2h:e}"
+    );
+    assert!(
+        e4 / e4h > 10.0 && e4 / e4h < 20.0,
+        "order 4: {e4:e} -> {e4h:e}"
+    );
+    assert!(e4 < e2 / 100.0, "{e4:e} vs {e2:e}");
+}
