@@ -219,7 +219,8 @@ impl<T: Real> RigidSlerp<T> {
     }
 
     /// The displacement at time `t`: each keyframe exactly at its time; beyond the ends, the
-    /// end segments extended.
+    /// end segments extended (there the translation can grow without bound: it is infinite
+    /// only where the exact one is beyond the largest finite number).
     ///
     /// ```
     /// use rotkit::{rigid::interpolate::RigidSlerp, Displacement3, Twist3};
@@ -526,7 +527,9 @@ impl<T: Real> RigidSpline<T> {
         (p, v, a)
     }
 
-    /// The displacement at time `t`: each keyframe exactly at its time.
+    /// The displacement at time `t`: each keyframe exactly at its time (beyond the ends the
+    /// translation grows linearly, infinite only where the exact one is beyond the largest
+    /// finite number).
     ///
     /// ```
     /// use rotkit::{rigid::interpolate::RigidSpline, Displacement3, Twist3};
