@@ -657,3 +657,77 @@ fn fourth_order_twists_converge_at_fourth_order() {
     );
     assert!(e4 < e2 / 100.0, "{e4:e} vs {e2:e}");
 }
+
+#[test]
+fn chaos_finite_in_finite_out_or_an_error() {
+    // Seeded extreme inputs: translations 1e-300..1e300, angles up to pi, times with extreme
+    // spacing. Every Ok is finite; nothing panics.
+    let mut rng = StdRng::seed_from_u64(7);
+    use rand::Rng;
+    let mut pick = |rng: &mut StdRng| {
+        let e: f64 = rng.random_range(-300.0..300.0);
+        let t = Vector3::new(
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+        ) * 10f64.powf(e);
+        let w = Vector3::new(
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+        );
+        let a = if rng.random_bool(0.3) {
+            PI - 10f64.powf(rng.random_range(-17.0..0.0))
+        } else {
+            rng.random_range(0.0..PI)
+        };
+        D::new(UnitQuaternion::exp(w * (a / w.norm())), t)
+    };
+    let mut oks = [0usize; 5];
+    for _ in 0..2000 {
+        let ds: Vec<D> = (0..4).map(|_| pick(&mut rng)).collect();
+        let t: f64 = rng.random_range(-0.5..1.5);
+        assert!(
+            sclerp(ds[0], ds[1], t).is_finite()
+                || (ds[0].translation().max_abs() > 1e290 || ds[1].translation().max_abs() > 1e290)
+        );
+        assert!(decoupled(ds[0], ds[1], t.clamp(0.0, 1.0)).is_finite());
+        if let Ok(m) = bi_invariant_mean(&ds, None) {
+            oks[0] += 1;
+            assert!(m.is_finite());
+        }
+        if let Ok(m) = decoupled_mean(&ds, Some(&[1e308, 1.0, 0.0, 5e-324])) {
+            oks[1] += 1;
+            assert!(m.is_finite());
+        }
+        let mut times = vec![rng.random_range(-1e10..1e10)];
+        for _ in 1..4 {
+            let step = 10f64.powf(rng.random_range(-20.0..20.0));
+            times.push(times.last().unwrap() + step);
+        }
+        for path in [RigidPath::Screw, RigidPath::Decoupled] {
+            if let Ok(s) = RigidSlerp::with_path(&times, &ds, path) {
+                oks[2] += 1;
+                for q in [times[0], (times[1] + times[2]) / 2.0, times[3]] {
+                    assert!(s.displacement(q).is_finite(), "{path:?} {q}");
+                    let _ = s.twist(q, VelocityFrame::Space);
+                }
+            }
+        }
+        if let Ok(s) = RigidSpline::new(&times, &ds) {
+            oks[3] += 1;
+            for q in [times[0], (times[1] + times[2]) / 2.0, times[3]] {
+                assert!(s.displacement(q).is_finite(), "{q}");
+                assert!(s.twist(q, VelocityFrame::Body).is_finite(), "{q}");
+                assert!(s.twist_rate(q, VelocityFrame::Body).is_finite(), "{q}");
+            }
+        }
+        if let Ok(rates) = twist_from_samples(&times, &ds, 2, VelocityFrame::Space) {
+            oks[4] += 1;
+            assert!(rates.iter().all(|r| r.is_finite()));
+        }
+    }
+    // Each branch ran on inputs it accepted (the test sees what it checks).
+    assert!(oks.iter().all(|&k| k >= 200), "{oks:?}");
+    println!("accepted: {oks:?}");
+}
