@@ -325,6 +325,19 @@ fn rigid_slerp_keyframes_twists_and_errors() {
         RigidSpline::new(&[1.0, 0.0], &[d, d]),
         Err(Error::UnsortedKeyframes { .. })
     ));
+    // A long segment after a very short one: the natural spline swings far beyond the keys,
+    // here beyond the largest number for keys near 1e300 (an error), not for keys near 1.
+    let times = [0.0, 1e-10, 1.0];
+    for (size, ok) in [(1.0, true), (1e300, false)] {
+        let keys = [d, D::from_translation(Vector3::new(size, 0.0, 0.0)), d];
+        let s = RigidSpline::new(&times, &keys);
+        assert_eq!(s.is_ok(), ok, "{size}");
+        if let Ok(s) = s {
+            assert!(s.displacement(0.5).translation().x.abs() > 1e8); // the swing
+        } else {
+            assert!(matches!(s, Err(Error::TooLarge { .. })));
+        }
+    }
 }
 
 // Keyframes of a general motion on uneven times.
@@ -664,7 +677,7 @@ fn chaos_finite_in_finite_out_or_an_error() {
     // spacing. Every Ok is finite; nothing panics.
     let mut rng = StdRng::seed_from_u64(7);
     use rand::Rng;
-    let mut pick = |rng: &mut StdRng| {
+    let pick = |rng: &mut StdRng| {
         let e: f64 = rng.random_range(-300.0..300.0);
         let t = Vector3::new(
             rng.random_range(-1.0..1.0),
@@ -717,7 +730,11 @@ fn chaos_finite_in_finite_out_or_an_error() {
         if let Ok(s) = RigidSpline::new(&times, &ds) {
             oks[3] += 1;
             for q in [times[0], (times[1] + times[2]) / 2.0, times[3]] {
-                assert!(s.displacement(q).is_finite(), "{q}");
+                assert!(
+                    s.displacement(q).is_finite(),
+                    "{q} {times:?} {ds:?} {:?}",
+                    s.displacement(q)
+                );
                 assert!(s.twist(q, VelocityFrame::Body).is_finite(), "{q}");
                 assert!(s.twist_rate(q, VelocityFrame::Body).is_finite(), "{q}");
             }

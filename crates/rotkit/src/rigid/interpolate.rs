@@ -443,17 +443,64 @@ impl<T: Real> RigidSpline<T> {
         Ok(spline)
     }
 
-    // Every velocity and acceleration of the translation is a float, in the caller's units:
-    // on a segment |y'| <= |dy| / h + h (|M_i| + |M_i+1|) / 2 and |y''| <= max |M|.
+    // `x scale^k / unit`, the order chosen so that no intermediate over- or underflows where
+    // the result would not (unit >= 1 only for translations below 2).
+    fn caller(&self, x: T, k: usize) -> T {
+        let mut x = if self.unit >= T::ONE {
+            x / self.unit
+        } else {
+            x
+        };
+        for _ in 0..k {
+            x = x * self.scale;
+        }
+        if self.unit >= T::ONE {
+            x
+        } else {
+            x / self.unit
+        }
+    }
+
+    fn caller3(&self, v: Vector3<T>, k: usize) -> Vector3<T> {
+        Vector3::new(
+            self.caller(v.x, k),
+            self.caller(v.y, k),
+            self.caller(v.z, k),
+        )
+    }
+
+    // Every translation, velocity and acceleration of the spline is a float, in the caller's
+    // units. On a segment: |y| <= max(|y_i|, |y_j|) + h^2 (|M_i| + |M_j|) / 15 (the cubic's
+    // part (r^3 - r) h^2 / 6 is at most 0.0642 h^2), |y'| <= |dy| / h + h (|M_i| + |M_j|) / 2
+    // and |y''| <= |M_i| + |M_j|. (Uneven steps make the natural spline overshoot: a long
+    // segment after a very short one can swing far beyond the keyframes.)
     fn check_bounds(&self) -> Result<()> {
         let limit = T::MAX / T::from_f64(64.0);
-        let k = self.scale / self.unit;
+        // The largest translation component in the stored unit (in [1, 2), or 0).
+        let largest = self
+            .y
+            .iter()
+            .fold(T::ZERO, |m, y| m.max(y.max_abs()))
+            .max(T::MIN_POSITIVE);
         for (i, &h) in self.steps.iter().enumerate() {
             let dy = (self.y[i + 1] - self.y[i]).max_abs();
             let mm = self.m[i].max_abs() + self.m[i + 1].max_abs();
-            let vel = (dy / h + h * mm * T::HALF) * k;
-            let acc = mm * k * self.scale;
-            if !(vel.is_finite() && acc.is_finite() && vel <= limit && acc <= limit) {
+            let y = self.y[i].max_abs().max(self.y[i + 1].max_abs());
+            let pos = self.caller(y + h * h * mm / T::from_f64(15.0), 0);
+            let vel = self.caller(dy / h + h * mm * T::HALF, 1);
+            let acc = self.caller(mm, 2);
+            let ok = |x: T| x.is_finite() && x <= limit;
+            if !ok(pos) {
+                return Err(Error::TooLarge {
+                    what: "spline translation between keyframes, in units of the largest keyframe translation component (unevenly spaced keyframes make the natural spline swing beyond them)",
+                    value: {
+                        let v = (y + h * h * mm / T::from_f64(15.0)).to_f64() / largest.to_f64();
+                        if v.is_nan() { f64::INFINITY } else { v }
+                    },
+                    limit: (limit * self.unit / largest).to_f64(),
+                });
+            }
+            if !(ok(vel) && ok(acc)) {
                 return Err(Error::TooLarge {
                     what: "spline translation velocity or acceleration (per time unit; keyframes too close in time for the move between them)",
                     value: {
@@ -472,10 +519,9 @@ impl<T: Real> RigidSpline<T> {
     // The translation and its first two derivatives (caller's units) at time t.
     fn translation(&self, t: T) -> (Vector3<T>, Vector3<T>, Vector3<T>) {
         let n = self.times.len();
-        let back = T::ONE / self.unit;
         let k = self.scale;
         let out = |(p, v, a): (Vector3<T>, Vector3<T>, Vector3<T>)| {
-            (p * back, v * (back * k), a * (back * k * k))
+            (self.caller3(p, 0), self.caller3(v, 1), self.caller3(a, 2))
         };
         // At a keyframe (or beyond an end): the keyframe's own translation, the derivatives
         // from the segment starting there (the last: ending there).
