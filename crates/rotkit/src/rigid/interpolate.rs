@@ -452,7 +452,7 @@ impl<T: Real> RigidSpline<T> {
             x
         };
         for _ in 0..k {
-            x = x * self.scale;
+            x *= self.scale;
         }
         if self.unit >= T::ONE {
             x
