@@ -671,11 +671,10 @@ fn fourth_order_twists_converge_at_fourth_order() {
     assert!(e4 < e2 / 100.0, "{e4:e} vs {e2:e}");
 }
 
-#[test]
-fn chaos_finite_in_finite_out_or_an_error() {
+fn chaos(seed: u64, n: usize) {
     // Seeded extreme inputs: translations 1e-300..1e300, angles up to pi, times with extreme
     // spacing. Every Ok is finite; nothing panics.
-    let mut rng = StdRng::seed_from_u64(7);
+    let mut rng = StdRng::seed_from_u64(seed);
     use rand::Rng;
     let pick = |rng: &mut StdRng| {
         let e: f64 = rng.random_range(-300.0..300.0);
@@ -697,7 +696,7 @@ fn chaos_finite_in_finite_out_or_an_error() {
         D::new(UnitQuaternion::exp(w * (a / w.norm())), t)
     };
     let mut oks = [0usize; 5];
-    for _ in 0..2000 {
+    for _ in 0..n {
         let ds: Vec<D> = (0..4).map(|_| pick(&mut rng)).collect();
         let t: f64 = rng.random_range(-0.5..1.5);
         assert!(
@@ -723,7 +722,9 @@ fn chaos_finite_in_finite_out_or_an_error() {
                 oks[2] += 1;
                 for q in [times[0], (times[1] + times[2]) / 2.0, times[3]] {
                     assert!(s.displacement(q).is_finite(), "{path:?} {q}");
-                    let _ = s.twist(q, VelocityFrame::Space);
+                    for frame in [VelocityFrame::Body, VelocityFrame::Space] {
+                        assert!(s.twist(q, frame).is_finite(), "{path:?} {frame:?} {q}");
+                    }
                 }
             }
         }
@@ -735,8 +736,15 @@ fn chaos_finite_in_finite_out_or_an_error() {
                     "{q} {times:?} {ds:?} {:?}",
                     s.displacement(q)
                 );
-                assert!(s.twist(q, VelocityFrame::Body).is_finite(), "{q}");
-                assert!(s.twist_rate(q, VelocityFrame::Body).is_finite(), "{q}");
+                assert!(
+                    s.twist(q, VelocityFrame::Body).is_finite(),
+                    "{q} {times:?} {ds:?} {:?}",
+                    s.twist(q, VelocityFrame::Body)
+                );
+                for frame in [VelocityFrame::Body, VelocityFrame::Space] {
+                    assert!(s.twist(q, frame).is_finite(), "{frame:?} {q}");
+                    assert!(s.twist_rate(q, frame).is_finite(), "{frame:?} {q}");
+                }
             }
         }
         if let Ok(rates) = twist_from_samples(&times, &ds, 2, VelocityFrame::Space) {
@@ -745,6 +753,20 @@ fn chaos_finite_in_finite_out_or_an_error() {
         }
     }
     // Each branch ran on inputs it accepted (the test sees what it checks).
-    assert!(oks.iter().all(|&k| k >= 200), "{oks:?}");
+    assert!(oks.iter().all(|&k| k >= n / 10), "{oks:?}");
     println!("accepted: {oks:?}");
+}
+
+#[test]
+fn chaos_finite_in_finite_out_or_an_error() {
+    chaos(7, 2000);
+}
+
+/// The long run: `cargo test -p rotkit --all-features --release --test se3_uses -- --ignored chaos_long`.
+#[test]
+#[ignore]
+fn chaos_long() {
+    for seed in 0..50 {
+        chaos(seed, 20_000);
+    }
 }

@@ -205,6 +205,18 @@ impl<T: Real> RigidSlerp<T> {
                         "rate between keyframes (per time unit; the time step is too short for the motion)",
                     )?;
                     let v = finite_twist(Twist3::new(r.angular, r.linear * back))?;
+                    // The space twist p' - w x p(t): p(t) on the segment is at most the
+                    // larger end (in f64, so that the bound itself cannot overflow for f32).
+                    let size = |x: Vector3<T>| x.norm().to_f64();
+                    let worst = size(v.linear) + size(v.angular) * size(p).max(size(q));
+                    let limit = (T::MAX / T::from_f64(8.0)).to_f64();
+                    if !(worst <= limit) {
+                        return Err(Error::TooLarge {
+                            what: "space-frame twist between keyframes, linear part (the translations are too large for the turn rate)",
+                            value: worst,
+                            limit,
+                        });
+                    }
                     (v, v)
                 }
             };
@@ -440,7 +452,57 @@ impl<T: Real> RigidSpline<T> {
             m,
         };
         spline.check_bounds()?;
+        spline.check_twist_bounds()?;
         Ok(spline)
+    }
+
+    // The twists and their rates combine the rotation's rates with the translation and its
+    // derivatives (`w x p`, `w x p'`, `w' x p`): bound them on each segment so that every one
+    // `twist` and `twist_rate` return between the ends is a float. Bounds, in f64 in the
+    // caller's units, from the rotation spline's Hermite form `v(s)` (|d| <= pi, |c| =
+    // |w_i| h, |u| <= (pi/2) |w_i+1| h since |J_r^-1| <= pi/2 up to a half turn):
+    // |w| <= |v_s| / h <= (1.5 pi + |c| + |u|) / h, and
+    // |w'| <= (|v_ss| + 0.34 |v| |v_s|^2) / h^2 with |v_ss| <= 6 pi + 4 |c| + 4 |u| and
+    // |v| <= pi + 4 (|c| + |u|) / 27 (the rate term's factor of `RotationSpline`).
+    fn check_twist_bounds(&self) -> Result<()> {
+        let limit = (T::MAX / T::from_f64(64.0)).to_f64();
+        let pi = core::f64::consts::PI;
+        let n = self.times.len();
+        let rate = |i: usize| {
+            self.rotation
+                .angular_velocity(self.times[i], VelocityFrame::Body)
+                .norm()
+                .to_f64()
+        };
+        for i in 0..n - 1 {
+            let (t0, t1) = (self.times[i].to_f64(), self.times[i + 1].to_f64());
+            let h = (t1 * 0.5 - t0 * 0.5) * 2.0;
+            let (wi, wj) = (rate(i), rate(i + 1));
+            let w = 1.5 * pi / h + wi + 0.5 * pi * wj;
+            let cu = (wi + 0.5 * pi * wj) * h;
+            let v = pi + 4.0 * cu / 27.0;
+            let w_dot = (6.0 * pi / h + 4.0 * wi + 2.0 * pi * wj) / h + 0.34 * v * w * w;
+            let y = self.y[i].max_abs().max(self.y[i + 1].max_abs());
+            let mm = self.m[i].max_abs() + self.m[i + 1].max_abs();
+            let hs = self.steps[i];
+            let dy = (self.y[i + 1] - self.y[i]).max_abs();
+            let sq3 = 1.8; // |x| <= sqrt(3) max|x_k|
+            let p = self
+                .caller(y + hs * hs * mm / T::from_f64(15.0), 0)
+                .to_f64()
+                * sq3;
+            let pv = self.caller(dy / hs + hs * mm * T::HALF, 1).to_f64() * sq3;
+            let pa = self.caller(mm, 2).to_f64() * sq3;
+            let worst = (pv + w * p).max(pa + w * pv).max(pa + w_dot * p + w * pv);
+            if !(worst <= limit) {
+                return Err(Error::TooLarge {
+                    what: "spline twist or its rate, linear part (the translations are too large for the turn rates: their products leave the float range)",
+                    value: if worst.is_nan() { f64::INFINITY } else { worst },
+                    limit,
+                });
+            }
+        }
+        Ok(())
     }
 
     // `x scale^k / unit`, the order chosen so that no intermediate over- or underflows where
