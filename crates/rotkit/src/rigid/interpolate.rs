@@ -210,7 +210,7 @@ impl<T: Real> RigidSlerp<T> {
                     let size = |x: Vector3<T>| x.norm().to_f64();
                     let worst = size(v.linear) + size(v.angular) * size(p).max(size(q));
                     let limit = (T::MAX / T::from_f64(8.0)).to_f64();
-                    if !(worst <= limit) {
+                    if worst.is_nan() || worst > limit {
                         return Err(Error::TooLarge {
                             what: "space-frame twist between keyframes, linear part (the translations are too large for the turn rate)",
                             value: worst,
@@ -494,7 +494,7 @@ impl<T: Real> RigidSpline<T> {
             let pv = self.caller(dy / hs + hs * mm * T::HALF, 1).to_f64() * sq3;
             let pa = self.caller(mm, 2).to_f64() * sq3;
             let worst = (pv + w * p).max(pa + w * pv).max(pa + w_dot * p + w * pv);
-            if !(worst <= limit) {
+            if worst.is_nan() || worst > limit {
                 return Err(Error::TooLarge {
                     what: "spline twist or its rate, linear part (the translations are too large for the turn rates: their products leave the float range)",
                     value: if worst.is_nan() { f64::INFINITY } else { worst },
