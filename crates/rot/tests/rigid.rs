@@ -5,6 +5,7 @@
 mod common;
 use common::{numbers, rot, rows, stderr, stdout};
 
+use rotkit::rigid::interpolate::{RigidSlerp, sclerp};
 use rotkit::{Displacement3, Screw, Twist3, UnitQuaternion, Vector3};
 use std::process::Output;
 
@@ -714,28 +715,42 @@ fn screw_interpolation_is_a_constant_twist_and_hits_the_keyframes() {
     bits(&out[0][1..], &a.to_pose_wxyz(), "at the first keyframe");
     bits(&out[2][1..], &b.to_pose_wxyz(), "at the second keyframe");
     bits(&out[4][1..], &c.to_pose_wxyz(), "at the last keyframe");
+    // Bit for bit the library's curve (rotkit::rigid::interpolate::RigidSlerp, screw path).
+    let curve = RigidSlerp::new(&[0.0, 2.0, 3.0], &[a, b, c]).unwrap();
+    for (k, t) in [0.0, 0.5, 2.0, 2.25, 3.0, 4.0, -1.0]
+        .into_iter()
+        .enumerate()
+    {
+        bits(
+            &out[k][1..],
+            &curve.displacement(t).to_pose_wxyz(),
+            &format!("t = {t}"),
+        );
+    }
+    bits(&out[1][1..], &sclerp(a, b, 0.25).to_pose_wxyz(), "sclerp");
+    // And it is the screw path A (A^-1 B)^s, inside and beyond the ends.
     let rel = a.inverse() * b;
-    bits(
-        &out[1][1..],
-        &(a * rel.powf(0.25)).to_pose_wxyz(),
-        "ScLERP A (A^-1 B)^s",
-    );
-    bits(
+    let near = |row: &[f64], d: Displacement3, what: &str| {
+        let e = (Displacement3::from_pose_wxyz(row.try_into().unwrap())
+            .unwrap()
+            .inverse()
+            * d)
+            .log()
+            .max_abs();
+        assert!(e < 1e-14, "{what}: {e}");
+    };
+    near(&out[1][1..], a * rel.powf(0.25), "ScLERP A (A^-1 B)^s");
+    near(
         &out[3][1..],
-        &(b * (b.inverse() * c).powf(0.25)).to_pose_wxyz(),
+        b * (b.inverse() * c).powf(0.25),
         "second segment",
     );
-    // Beyond the ends the end segments' motion goes on.
-    bits(
+    near(
         &out[5][1..],
-        &(b * (b.inverse() * c).powf(2.0)).to_pose_wxyz(),
+        b * (b.inverse() * c).powf(2.0),
         "after the last",
     );
-    bits(
-        &out[6][1..],
-        &(a * rel.powf(-0.5)).to_pose_wxyz(),
-        "before the first",
-    );
+    near(&out[6][1..], a * rel.powf(-0.5), "before the first");
     // Constant twist: the halfway point of the halfway point is the quarter point.
     let half = a * rel.powf(0.5);
     let q = half.inverse() * (a * rel.powf(0.75));
@@ -1097,4 +1112,167 @@ fn interpolation_velocities_are_the_derivative_in_the_body_and_space_frames() {
     assert!(l.next().unwrap().ends_with("body_velocity_wx_deg,body_velocity_wy_deg,body_velocity_wz_deg,body_velocity_vx,body_velocity_vy,body_velocity_vz"));
     let r = numbers(l.next().unwrap());
     assert_eq!(&r[8..11], &[0.0, 0.0, 180.0]);
+}
+
+#[test]
+fn spline_interpolation_is_the_librarys_c2_curve() {
+    let cs = cases();
+    let (ts, ds) = ([0.0, 1.0, 2.5, 3.0], [cs[0], cs[3], cs[1], cs[8]]);
+    let keys = keyframes(&ts.iter().copied().zip(ds).collect::<Vec<_>>());
+    let at = [-0.5, 0.0, 0.4, 1.0, 1.7, 2.5, 2.9, 3.0, 3.5];
+    let list: Vec<String> = at.iter().map(|t| t.to_string()).collect();
+    // `--at=` because the list starts with a minus sign.
+    let list = format!("--at={}", list.join(","));
+    let spline = rotkit::rigid::interpolate::RigidSpline::new(&ts, &ds).unwrap();
+    for frame in ["body", "space"] {
+        let out = ok(
+            &["interpolate", "--spline", &list, "--velocity", frame],
+            &keys,
+        );
+        let f = if frame == "body" {
+            rotkit::VelocityFrame::Body
+        } else {
+            rotkit::VelocityFrame::Space
+        };
+        for (k, &t) in at.iter().enumerate() {
+            bits(
+                &out[k][1..8],
+                &spline.displacement(t).to_pose_wxyz(),
+                &format!("t = {t}"),
+            );
+            bits(
+                &out[k][8..],
+                &spline.twist(t, f).to_array(),
+                &format!("{frame} twist at {t}"),
+            );
+        }
+        // Keyframes exactly at their times.
+        bits(&out[3][1..8], &ds[1].to_pose_wxyz(), "keyframe 2");
+    }
+    // The velocity is continuous across a keyframe (C2), unlike the piecewise screw path's.
+    let around = "0.9999999,1.0000001";
+    let s = ok(
+        &[
+            "interpolate",
+            "--spline",
+            "--at",
+            around,
+            "--velocity",
+            "body",
+        ],
+        &keys,
+    );
+    assert!(max_diff(&s[0][8..], &s[1][8..]) < 1e-5, "{s:?}");
+    let p = ok(
+        &["interpolate", "--at", around, "--velocity", "body"],
+        &keys,
+    );
+    assert!(max_diff(&p[0][8..], &p[1][8..]) > 0.1, "{p:?}");
+    // --spline is its own path: not with --decoupled.
+    let o = rigid(
+        &["interpolate", "--spline", "--decoupled", "--at", "1"],
+        &keys,
+    );
+    assert_eq!(o.status.code(), Some(2));
+}
+
+// ---- mean --------------------------------------------------------------------------------
+
+#[test]
+fn mean_is_the_librarys_bi_invariant_or_decoupled_mean() {
+    use rotkit::rigid::mean::{bi_invariant_mean, decoupled_mean};
+    let cs = cases();
+    let ds = [cs[0], cs[1], cs[8], cs[6]];
+    let input = "# poses\n".to_string()
+        + &ds
+            .iter()
+            .map(|d| text(&d.to_pose_wxyz()) + "\n")
+            .collect::<String>();
+    let out = ok(&["mean", "--to", "pose,twist"], &input);
+    assert_eq!(out.len(), 1);
+    let m = bi_invariant_mean(&ds, None).unwrap();
+    let mut want = m.to_pose_wxyz().to_vec();
+    want.extend(m.log().to_array());
+    bits(&out[0], &want, "bi-invariant mean");
+    // Bi-invariant: moving every displacement by g on the left and h on the right moves the
+    // mean alike.
+    let (g, h) = (cs[3], cs[2]);
+    let moved: String = ds
+        .iter()
+        .map(|d| text(&(g * *d * h).to_pose_wxyz()) + "\n")
+        .collect();
+    let mm = ok(&["mean"], &moved);
+    let e = (Displacement3::from_pose_wxyz(mm[0][..].try_into().unwrap())
+        .unwrap()
+        .inverse()
+        * (g * m * h))
+        .log()
+        .max_abs();
+    assert!(e < 1e-13, "{e}");
+    // Weighted, from a file; decoupled.
+    let dir = std::env::temp_dir().join(format!("rot-rigid-mean-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let wf = dir.join("w.txt");
+    std::fs::write(&wf, "1\n# c\n2\n0.5\n0\n").unwrap();
+    let wfs = wf.to_str().unwrap();
+    let w = [1.0, 2.0, 0.5, 0.0];
+    let out = ok(&["mean", "--weights", wfs], &input);
+    bits(
+        &out[0],
+        &bi_invariant_mean(&ds, Some(&w)).unwrap().to_pose_wxyz(),
+        "weighted",
+    );
+    let o = rigid(
+        &["mean", "--decoupled", "--weights", wfs, "--format", "json"],
+        &input,
+    );
+    let v: serde_json::Value = serde_json::from_str(stdout(&o).trim()).unwrap();
+    let got: Vec<f64> = v["pose"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    bits(
+        &got,
+        &decoupled_mean(&ds, Some(&w)).unwrap().to_pose_wxyz(),
+        "decoupled",
+    );
+    // Screws in degrees in, screw in degrees out: the mean of two quarter-turn screws about z
+    // through (1, 0, 0) with slides 0 and 2 is ... the same screw with slide 1.
+    let out = ok(
+        &["mean", "--from", "screw", "--degrees", "--to", "screw"],
+        "0 0 1 1 0 0 90 0\n0 0 1 1 0 0 90 2\n",
+    );
+    assert!(
+        max_diff(&out[0], &[0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 90.0, 1.0]) < 1e-13,
+        "{out:?}"
+    );
+    // Errors.
+    std::fs::write(&wf, "1\n-2\n").unwrap();
+    bad(
+        &["mean", "--weights", wfs],
+        &input,
+        "line 2, field 1 (weight): weight -2 is negative",
+    );
+    std::fs::write(&wf, "1\n2\n").unwrap();
+    bad(
+        &["mean", "--weights", wfs],
+        &input,
+        "2 weight(s) for 4 displacement(s)",
+    );
+    let out = bad(
+        &["mean"],
+        "1 0 0 0 0 0 0\n1 0 0 0 0 x 0\n1 0 0\n",
+        "line 2, field 6 (ty)",
+    );
+    assert_eq!(out, "");
+    bad(
+        &["mean"],
+        "1 0 0 0 0 0 0\n1 0 0 0 0 x 0\n1 0 0\n",
+        "line 3: pose needs 7 numbers",
+    );
+    bad(&["mean"], "", "no displacements");
+    bad(&["mean"], "1 0 0 0 0 0 0\n0 0 0 1 2 0 0\n", "not unique");
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -1,12 +1,13 @@
 //! `rot rigid interpolate`: a displacement at query times, through timed keyframes: the screw
-//! motion between consecutive keyframes (ScLERP, a constant twist) or the decoupled motion
-//! (slerp of the rotation, linear translation).
+//! motion between consecutive keyframes (ScLERP, a constant twist), the decoupled motion
+//! (slerp of the rotation, linear translation) or a C2 spline.
 
 use super::{InputArgs, ToRepr, Writer, expand, parse_displacement, parse_to, stdout};
 use crate::output::{Format, Group};
 use crate::records::{RecordError, check_increasing, fail, num_text, number, read_records};
 use clap::{Args, ValueEnum};
-use rotkit::{Displacement3, Twist3, Vector3};
+use rotkit::rigid::interpolate::{RigidPath, RigidSlerp, RigidSpline};
+use rotkit::{Displacement3, Twist3, VelocityFrame};
 use std::io::{self, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -32,8 +33,12 @@ pub(super) struct InterpolateArgs {
     at_file: Option<PathBuf>,
     /// Decoupled interpolation: slerp of the rotation and linear interpolation of the
     /// translation (the origin moves on a straight line), instead of the screw motion.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "spline")]
     decoupled: bool,
+    /// A C2 spline through the keyframes (decoupled form: the rotation spline of `rot
+    /// interpolate` and the natural cubic spline of the translations).
+    #[arg(long)]
+    spline: bool,
     /// Output forms, comma-separated; `all` for pose,matrix,twist,screw,dual-quat.
     #[arg(long, value_name = "REPR[,REPR...]", value_delimiter = ',', default_value = "pose", value_parser = parse_to)]
     to: Vec<ToRepr>,
@@ -56,16 +61,20 @@ degrees per unit time with --degrees).
 
 Between consecutive keyframes A (time ta) and B (time tb) the displacement at t is, with
 s = (t - ta) / (tb - ta):
-  screw motion (ScLERP, the default)  A (A^-1 B)^s = A exp(s log(A^-1 B)): a constant twist in
-                                      A's body frame; every point moves on a helix about the
-                                      screw axis of A^-1 B (the dual-quaternion ScLERP)
+  screw motion (ScLERP, the default)  A (A^-1 B)^s = A exp(s log(A^-1 B)): a constant twist;
+                                      every point moves on a helix about the screw axis of
+                                      A^-1 B (the dual-quaternion ScLERP); the curve does not
+                                      depend on the fixed frame nor on the body's origin
   --decoupled                         rotation slerp(R_A, R_B, s), translation
                                       (1 - s) t_A + s t_B: the origin moves on a straight line
+  --spline                            C2 through all keyframes: the rotation spline of `rot
+                                      interpolate` (natural ends) and the natural cubic spline
+                                      of the translations (the velocity is continuous)
 The screw motion's body velocity is constant on each segment, log(A^-1 B) / (tb - ta); the
-decoupled motion's is (w_b, R^T dt/dt) with w_b = log(R_A^T R_B) / (tb - ta) constant. The
-space velocity is Ad_D of the body one. At a keyframe's time the keyframe is given exactly
-(with the velocity of the segment that starts there; the last one's ends there). Before the first keyframe and after the last
-the motion of the end segment continues (s < 0 or s > 1).
+decoupled motion's angular velocity in the body and the translation's velocity are. The space
+velocity is Ad_D of the body one. At a keyframe's time the keyframe is given exactly (with the
+velocity of the segment that starts there; the last one's ends there). Before the first
+keyframe and after the last the motion of the end segment continues.
 
 Errors: a bad keyframe is reported with its line and field (fields counted with the time as
 field 1), exit status 2, nothing is printed. A query whose result overflows stops the output
@@ -84,57 +93,23 @@ pub(super) enum RateFrame {
     Space,
 }
 
-/// One stretch between consecutive keyframes.
-struct Segment {
-    a: Displacement3,
-    b: Displacement3,
-    /// `A^-1 B`, the relative displacement the screw motion takes fractions of.
-    rel: Displacement3,
-    /// `tb - ta`.
-    dt: f64,
+enum Curve {
+    Slerp(RigidSlerp),
+    Spline(RigidSpline),
 }
 
-/// `s = (t - ta) / (tb - ta)`, halved first where the differences would overflow.
-fn fraction(t: f64, ta: f64, tb: f64) -> f64 {
-    let (num, den) = (t - ta, tb - ta);
-    if num.is_finite() && den.is_finite() {
-        num / den
-    } else {
-        (t * 0.5 - ta * 0.5) / (tb * 0.5 - ta * 0.5)
+impl Curve {
+    fn displacement(&self, t: f64) -> Displacement3 {
+        match self {
+            Curve::Slerp(c) => c.displacement(t),
+            Curve::Spline(c) => c.displacement(t),
+        }
     }
-}
-
-/// The body velocity twist at `d` (reached at fraction `s`) on the segment, per unit time.
-fn body_velocity(seg: &Segment, d: Displacement3, decoupled: bool) -> Twist3 {
-    if decoupled {
-        let w = (seg.a.rotation().inverse() * seg.b.rotation())
-            .canonical()
-            .log()
-            / seg.dt;
-        let v = fraction_of_difference(seg.b.translation(), seg.a.translation(), seg.dt);
-        Twist3::new(w, d.rotation().inverse() * v)
-    } else {
-        seg.rel.log() * (1.0 / seg.dt)
-    }
-}
-
-/// `(b - a) / dt`, halved first where the difference would overflow.
-fn fraction_of_difference(b: Vector3, a: Vector3, dt: f64) -> Vector3 {
-    let d = b - a;
-    if d.is_finite() {
-        d / dt
-    } else {
-        (b * 0.5 - a * 0.5) * (2.0 / dt)
-    }
-}
-
-fn at(seg: &Segment, s: f64, decoupled: bool) -> Displacement3 {
-    if decoupled {
-        let q = seg.a.rotation().slerp(seg.b.rotation(), s);
-        let t: Vector3 = seg.a.translation() * (1.0 - s) + seg.b.translation() * s;
-        Displacement3::new(q, t)
-    } else {
-        seg.a * seg.rel.powf(s)
+    fn twist(&self, t: f64, frame: VelocityFrame) -> Twist3 {
+        match self {
+            Curve::Slerp(c) => c.twist(t, frame),
+            Curve::Spline(c) => c.twist(t, frame),
+        }
     }
 }
 
@@ -178,18 +153,20 @@ pub(super) fn run(a: InterpolateArgs) -> io::Result<ExitCode> {
         ));
     }
     let disps: Vec<Displacement3> = keys.iter().map(|(_, (_, d))| *d).collect();
-    let mut segments: Vec<Segment> = disps
-        .windows(2)
-        .map(|w| Segment {
-            a: w[0],
-            b: w[1],
-            rel: w[0].inverse() * w[1],
-            dt: 0.0,
-        })
-        .collect();
-    for (k, seg) in segments.iter_mut().enumerate() {
-        seg.dt = times[k + 1] - times[k];
-    }
+    let curve = if a.spline {
+        RigidSpline::new(&times, &disps).map(Curve::Spline)
+    } else {
+        let path = if a.decoupled {
+            RigidPath::Decoupled
+        } else {
+            RigidPath::Screw
+        };
+        RigidSlerp::with_path(&times, &disps, path).map(Curve::Slerp)
+    };
+    let curve = match curve {
+        Ok(c) => c,
+        Err(e) => return Ok(fail(format!("keyframes: {e}"))),
+    };
 
     let mut queries = a.at.clone();
     if let Some(p) = &a.at_file {
@@ -233,32 +210,21 @@ pub(super) fn run(a: InterpolateArgs) -> io::Result<ExitCode> {
     let mut w = Writer::with_values(&["t"], expand(&a.to), trail, a.format, input.degrees);
     let mut out = stdout();
     w.header(&mut out)?;
-    let n = times.len();
     for (k, &t) in queries.iter().enumerate() {
-        // The segment whose start is the last keyframe at or before t (the end ones beyond).
-        let i = times.partition_point(|&tk| tk <= t).clamp(1, n - 1) - 1;
-        let d = if let Some(k) = times.iter().position(|&tk| tk == t) {
-            disps[k]
-        } else {
-            at(
-                &segments[i],
-                fraction(t, times[i], times[i + 1]),
-                a.decoupled,
-            )
-        };
+        let d = curve.displacement(t);
         let mut extra = Vec::new();
         if let Some(f) = a.velocity {
-            let body = body_velocity(&segments[i], d, a.decoupled);
-            let xi = match f {
-                RateFrame::Body => body,
-                RateFrame::Space => d.transform_twist(body),
+            let frame = match f {
+                RateFrame::Body => VelocityFrame::Body,
+                RateFrame::Space => VelocityFrame::Space,
             };
-            let k = if input.degrees {
+            let xi = curve.twist(t, frame);
+            let deg = if input.degrees {
                 1f64.to_degrees()
             } else {
                 1.0
             };
-            extra.extend((xi.angular * k).to_array());
+            extra.extend((xi.angular * deg).to_array());
             extra.extend(xi.linear.to_array());
         }
         let r = if d.is_finite() {

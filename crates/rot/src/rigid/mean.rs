@@ -44,7 +44,7 @@ line: the mean.
 Errors: every bad record is reported with its line and field, exit status 2, nothing is printed.
 
 Example:
-  printf '1 0 0 0 0 0 0\\n0 0 0 1 2 0 0\\n' | rot rigid mean --to pose,screw";
+  printf '1 0 0 0 0 0 0\\n0.7071067811865476 0 0 0.7071067811865476 2 0 0\\n' | rot rigid mean --to pose,screw";
 
 pub(super) fn run(a: MeanArgs) -> io::Result<ExitCode> {
     let mut buf = Vec::new();

@@ -6,6 +6,7 @@ mod apply;
 mod compose;
 mod convert;
 mod interpolate;
+mod mean;
 
 use crate::output::{self, Format, Group};
 use crate::records::{RecordError, read_numbers, record_error};
@@ -37,8 +38,10 @@ enum RigidCommand {
     Apply(apply::ApplyArgs),
     /// Compose a sequence of displacements (the lecture's order, or the body frame's).
     Compose(compose::ComposeArgs),
-    /// Interpolate through timed keyframes: screw motion (ScLERP) or decoupled.
+    /// Interpolate through timed keyframes: screw motion (ScLERP), decoupled, or a C2 spline.
     Interpolate(interpolate::InterpolateArgs),
+    /// Average displacements read from stdin: the bi-invariant mean or the decoupled mean.
+    Mean(mean::MeanArgs),
 }
 
 /// The forms and their number layouts, for the help texts.
@@ -580,5 +583,6 @@ pub fn run(args: RigidArgs) -> io::Result<ExitCode> {
         RigidCommand::Apply(a) => apply::run(a),
         RigidCommand::Compose(a) => compose::run(a),
         RigidCommand::Interpolate(a) => interpolate::run(a),
+        RigidCommand::Mean(a) => mean::run(a),
     }
 }
