@@ -95,7 +95,7 @@ pub(super) enum RateFrame {
 
 enum Curve {
     Slerp(RigidSlerp),
-    Spline(RigidSpline),
+    Spline(Box<RigidSpline>),
 }
 
 impl Curve {
@@ -154,7 +154,7 @@ pub(super) fn run(a: InterpolateArgs) -> io::Result<ExitCode> {
     }
     let disps: Vec<Displacement3> = keys.iter().map(|(_, (_, d))| *d).collect();
     let curve = if a.spline {
-        RigidSpline::new(&times, &disps).map(Curve::Spline)
+        RigidSpline::new(&times, &disps).map(|s| Curve::Spline(Box::new(s)))
     } else {
         let path = if a.decoupled {
             RigidPath::Decoupled
