@@ -72,7 +72,8 @@ Examples (no input file needed):
   rot rigid convert --from pose --to matrix,screw 0.7071067811865476 0 0 0.7071067811865476 1 2 3
   rot rigid convert --from screw --degrees --to pose,twist 0 0 1 1 0 0 90 0.5
   rot rigid compose --from twist --degrees 0 0 90 1 0 0 then 0 0 0 0 0 2 --to pose,screw
-  echo 1 0 0 | rot rigid apply --from pose 0 0 0 1 0 0 5";
+  echo 1 0 0 | rot rigid apply --from pose 0 0 0 1 0 0 5
+  printf '0 1 0 0 0 0 0 0\\n1 0 0 0 1 2 0 2\\n' | rot rigid interpolate --at 0.25,0.5 --to pose,screw";
 
 /// A spatial form named on the command line.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
