@@ -268,3 +268,11 @@ fn bad_input_is_named_by_line_and_field() {
         "too large to draw",
     );
 }
+
+#[test]
+fn an_axis_beyond_the_float_range_is_said_so() {
+    let (svg, tree) = plot(&["1", "1e-300", "0", "0", "0", "1e11", "0"], "");
+    assert!(svg.contains("its screw axis is out of range"), "{svg}");
+    assert!(svg.contains("too far away to draw"), "{svg}");
+    assert!(tree.node_by_id("screw-axis").is_none());
+}

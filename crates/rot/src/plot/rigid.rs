@@ -143,7 +143,11 @@ pub(super) fn rigid(a: RigidArgs) -> io::Result<ExitCode> {
             "A pure translation by {}: no screw axis (no rotation)",
             vec_label(v)
         ),
-        Err(ref e) => format!("No screw axis in range: {e}"),
+        Err(_) => format!(
+            "A turn by {} with a translation by {}: its screw axis is out of range",
+            deg(d.angle()),
+            vec_label(t)
+        ),
     }];
     head.push(format!(
         "pose (w, x, y, z; tx, ty, tz) = ({}, {}, {}, {}; {}, {}, {});   p′ = R p + t",
@@ -164,7 +168,10 @@ pub(super) fn rigid(a: RigidArgs) -> io::Result<ExitCode> {
             "the axis is far away (its nearest point to the origin is {} from it): not drawn",
             num(point.norm())
         ),
-        _ => "every point moves by t on a straight line".to_string(),
+        (Ok(Screw::Translation(_)), _) => "every point moves by t on a straight line".to_string(),
+        (Err(_), _) => "the axis is too far away to draw (a tiny turn with a large translation \
+                        across it)"
+            .to_string(),
     });
     page.header(&head);
 
