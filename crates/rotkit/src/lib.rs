@@ -168,6 +168,7 @@ pub mod prelude {
         average::{chordal_mean, geodesic_mean, median},
         interpolate::SplineEnds,
         motion::{angular_velocity_from_samples, integrate_constant, integrate_magnus},
+        register::{Registration, register_rigid, register_similarity},
         smooth::{smooth, smooth_with_rates},
     };
     pub use crate::{Error, Real, Result, Rotation};

@@ -72,6 +72,16 @@ pub fn align_vectors<T: Real>(
     b: &[Vector3<T>],
     weights: Option<&[T]>,
 ) -> Result<Alignment<T>> {
+    align_determined(a, b, weights).map(|(fit, _)| fit)
+}
+
+/// [`align_vectors`] with whether the rotation is determined (`false` on the path that
+/// returns the smallest rotation aligning the heaviest pair); for point-set registration.
+pub(crate) fn align_determined<T: Real>(
+    a: &[Vector3<T>],
+    b: &[Vector3<T>],
+    weights: Option<&[T]>,
+) -> Result<(Alignment<T>, bool)> {
     let infinite = check_input(a, b, weights)?;
     let d = Data::scaled(a, b, weights);
     if let Some(k) = infinite {
@@ -80,7 +90,7 @@ pub fn align_vectors<T: Real>(
                 what: "infinitely weighted vector pair",
             });
         }
-        return d.exact_pair(k);
+        return d.exact_pair(k).map(|f| (f, true));
     }
     let (k, heavy, total, bm) = weight_matrix(&d)?;
     // (Its rounding, eps total, matters only at the switch below, where both ways are good.)
@@ -91,25 +101,27 @@ pub fn align_vectors<T: Real>(
         // moves the optimum by under eps times the misfit of the rest (the others' torque over
         // its stiffness), while the fit about its axis would now carry its rounding times the
         // weight ratio: the rotation about it is fitted to the rest instead.
-        return d.exact_pair(k);
+        return d.exact_pair(k).map(|f| (f, true));
     }
     let svd = svd3(&bm)?;
     let q = initial_rotation(&d, &svd, others < eps.sqrt() * heavy)?;
     let Some((q, sys, by_hessian)) = refine(&d, q, &svd)? else {
         // The smallest rotation aligning the heaviest pair.
         let rotation = UnitQuaternion::from_rotation_arc(d.b(k), d.a(k))?.canonical();
-        return Ok(Alignment {
+        let fit = Alignment {
             rotation,
             rssd: d.rssd(rotation)?,
             sensitivity: None,
-        });
+        };
+        return Ok((fit, false));
     };
     let rotation = q.canonical();
-    Ok(Alignment {
+    let fit = Alignment {
         rotation,
         rssd: d.rssd(rotation)?,
         sensitivity: sensitivity(&d, &sys, &svd, by_hessian),
-    })
+    };
+    Ok((fit, true))
 }
 
 /// The checks of [`align_vectors`]' input, in its order of errors; the index of the pair with
@@ -374,7 +386,7 @@ fn residual<T: Real>(a: Vector3<T>, c: Vector3<T>) -> Vector3<T> {
 }
 
 /// `floor(log2 x)` for finite `x > 0` (0 for 0), exactly, from the bits.
-fn log2_floor<T: Real>(x: T) -> i32 {
+pub(crate) fn log2_floor<T: Real>(x: T) -> i32 {
     let bits = x.to_f64().to_bits();
     let e = ((bits >> 52) & 0x7ff) as i32;
     if e == 0 {
@@ -388,7 +400,7 @@ fn log2_floor<T: Real>(x: T) -> i32 {
 }
 
 /// `x 2^k`, exactly unless the result is subnormal, in steps the scalar can represent.
-fn ldexp<T: Real>(mut x: T, mut k: i32) -> T {
+pub(crate) fn ldexp<T: Real>(mut x: T, mut k: i32) -> T {
     // 2^100 and 2^-100 are normal in f32 and f64 alike.
     let step = 100;
     let up = T::from_f64(f64::from_bits(((step + 1023) as u64) << 52));

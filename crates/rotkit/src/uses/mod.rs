@@ -11,6 +11,7 @@
 //! | calculus | [`calculus`] | exp and log coordinates, boxplus/boxminus, adjoint, Jacobians and their inverses |
 //! | fit | [`align`] | the rotation between two vectors; Wahba's problem for weighted vector pairs |
 //! | repair | [`nearest`] | the nearest rotation to a measured matrix |
+//! | register | [`register`] | the rigid displacement (Kabsch) or similarity (Umeyama) between weighted point sets |
 //!
 //! The planar counterparts are in [`crate::planar`].
 
@@ -25,6 +26,8 @@ pub mod interpolate;
 #[cfg(feature = "alloc")]
 pub mod motion;
 pub mod nearest;
+#[cfg(feature = "alloc")]
+pub mod register;
 #[cfg(feature = "alloc")]
 pub mod sample;
 #[cfg(feature = "alloc")]

@@ -1,0 +1,430 @@
+//! Point-set registration: the rigid displacement (Kabsch) or similarity (Umeyama) that best
+//! maps one weighted point set onto another.
+//!
+//! Both centre the sets on their weighted centroids and fit the rotation of the centred sets
+//! with Wahba's solver ([`crate::uses::align`]: per-pair power-of-two scaling, SVD, Newton
+//! refinement on the loss), so reflections (`det <= 0`) give the best proper rotation and
+//! ill-conditioned sets are fitted to the accuracy of their data. Each set is scaled by a
+//! power of two first (exact), so coordinates anywhere in the finite range work.
+
+use alloc::vec::Vec;
+
+use super::align::{align_determined, ldexp, log2_floor};
+use crate::{Displacement3, Error, Real, Result, UnitQuaternion, Vector3};
+
+/// The result of [`register_rigid`] or [`register_similarity`]: `to_i ~ s R from_i + t`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Registration<T: Real = f64> {
+    /// The rotation `R` and translation `t`.
+    pub displacement: Displacement3<T>,
+    /// The scale `s` (exactly 1 for [`register_rigid`]; positive).
+    pub scale: T,
+    /// `sqrt(sum w_i |s R from_i + t - to_i|^2)` at the fit, summed from the residuals of the
+    /// centred sets (so a translation far larger than the spread costs no accuracy).
+    pub rssd: T,
+    /// Whether the rotation is determined: `false` when the centred points are all on one line
+    /// through the centroid (or all at it) to working precision, in either set. Then the
+    /// rotation about that line is arbitrary: the smallest rotation taking the heaviest point's
+    /// direction in `from` to its direction in `to` is returned (the identity when a set has no
+    /// spread at all), and the translation and scale fit that rotation.
+    pub determined: bool,
+}
+
+impl<T: Real> Registration<T> {
+    /// Maps a point of the `from` set's frame: `s R p + t`.
+    ///
+    /// ```
+    /// use rotkit::{uses::register::register_similarity, Vector3};
+    /// let from = [Vector3::ZERO, Vector3::X, Vector3::Y, Vector3::Z];
+    /// let to = from.map(|p| p * 2.0 + Vector3::new(1.0, 0.0, 0.0));
+    /// let fit = register_similarity(&from, &to, None)?;
+    /// assert!((fit.transform_point(Vector3::Z) - to[3]).norm() < 1e-15);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    #[must_use]
+    pub fn transform_point(self, p: Vector3<T>) -> Vector3<T> {
+        self.displacement.rotation().rotate(p) * self.scale + self.displacement.translation()
+    }
+
+    /// The inverse map, `p -> R^T (p - t) / s`, with its rssd (`rssd / s`: each residual is
+    /// the forward one mapped back). For exact data it is the registration of `to` onto
+    /// `from`; for noisy data a similarity fit is not symmetric (Umeyama's loss is measured in
+    /// `to`), a rigid one is.
+    ///
+    /// Errors: the inverse scale, translation or rssd overflows ([`Error::TooLarge`]).
+    ///
+    /// ```
+    /// use rotkit::{uses::register::register_rigid, Vector3};
+    /// let from = [Vector3::ZERO, Vector3::X, Vector3::Y];
+    /// let to = from.map(|p| p + Vector3::Z);
+    /// let back = register_rigid(&from, &to, None)?.inverse()?;
+    /// assert!((back.transform_point(to[1]) - from[1]).norm() < 1e-15);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn inverse(self) -> Result<Self> {
+        let scale = T::ONE / self.scale;
+        let d = self.displacement.inverse();
+        let t = d.translation() * scale;
+        let rssd = self.rssd * scale;
+        if !(scale.is_finite() && t.is_finite() && rssd.is_finite()) {
+            return Err(Error::TooLarge {
+                what: "inverse of the registration (its scale 1/s)",
+                value: scale.to_f64(),
+                limit: T::MAX.to_f64(),
+            });
+        }
+        Ok(Self {
+            displacement: Displacement3::new(d.rotation(), t),
+            scale,
+            rssd,
+            determined: self.determined,
+        })
+    }
+}
+
+/// The rigid displacement that best maps `from` onto `to` (`to_i ~ R from_i + t`, least
+/// squares, weighted; Kabsch's problem), with `R` a proper rotation.
+///
+/// Method: weighted centroids by compensated sums in two passes (the second recentres the
+/// centred points on their own mean, so each centred point carries only its own rounding);
+/// `R` from Wahba's problem on the centred sets ([`crate::uses::align::align_vectors`],
+/// Markley's SVD with the `det` correction, then Newton refinement on the loss);
+/// `t = c_to - R c_from`. Exact data come back exact to a few eps at any scale and weight
+/// ratio.
+///
+/// Errors: unequal lengths ([`Error::WrongLength`]), fewer than 3 points
+/// ([`Error::TooFewSamples`]), a non-finite coordinate ([`Error::NotFinite`]), a negative,
+/// NaN or infinite weight ([`Error::BadWeight`]), weights summing to zero
+/// ([`Error::ZeroTotalWeight`]), a translation or rssd beyond the largest finite number
+/// ([`Error::TooLarge`]). Points on a line give [`Registration::determined`] `false`.
+///
+/// ```
+/// use rotkit::{uses::register::register_rigid, Displacement3, Twist3, Vector3};
+/// let d = Displacement3::exp(Twist3::from_array([0.1, 0.2, 0.3, 1.0, 2.0, 3.0]));
+/// let from = [Vector3::ZERO, Vector3::X, Vector3::Y, Vector3::new(1.0, 1.0, 1.0)];
+/// let to = from.map(|p| d.transform_point(p));
+/// let fit = register_rigid(&from, &to, None)?;
+/// assert!(fit.displacement.rotation().angle_to(d.rotation()) < 1e-15);
+/// assert!((fit.displacement.translation() - d.translation()).norm() < 1e-15);
+/// assert!(fit.rssd < 1e-15 && fit.scale == 1.0 && fit.determined);
+/// # Ok::<(), rotkit::Error>(())
+/// ```
+pub fn register_rigid<T: Real>(
+    from: &[Vector3<T>],
+    to: &[Vector3<T>],
+    weights: Option<&[T]>,
+) -> Result<Registration<T>> {
+    register(from, to, weights, false)
+}
+
+/// The similarity that best maps `from` onto `to` (`to_i ~ s R from_i + t`, least squares in
+/// `to`, weighted): Umeyama, "Least-squares estimation of transformation parameters between
+/// two point patterns", IEEE PAMI 13(4), 1991.
+///
+/// The rotation is that of [`register_rigid`] (the scale does not change it); the scale is
+/// Umeyama's `tr(D S) / sigma_from^2`, written as `sum w (R a_i).b_i / sum w |a_i|^2` over the
+/// centred points (equal at the optimum, and with no cancellation for data that fit), and
+/// `t = c_to - s R c_from`.
+///
+/// Errors: those of [`register_rigid`], and `from` with no spread (every point at its
+/// centroid: [`Error::ZeroNorm`]) or a scale that is not positive and finite (a `to` with no
+/// spread, or uncorrelated with `from`: [`Error::OutOfRange`]).
+///
+/// ```
+/// use rotkit::{uses::register::register_similarity, UnitQuaternion, UnitVector3, Vector3};
+/// let r: UnitQuaternion = UnitQuaternion::from_axis_angle(UnitVector3::new(1.0, 1.0, 0.0)?, 0.5);
+/// let from = [Vector3::ZERO, Vector3::X, Vector3::Y, Vector3::Z];
+/// let to = from.map(|p| r * p * 3.0 + Vector3::new(0.0, 0.0, 5.0));
+/// let fit = register_similarity(&from, &to, None)?;
+/// assert!((fit.scale - 3.0).abs() < 1e-14 && fit.rssd < 1e-14);
+/// # Ok::<(), rotkit::Error>(())
+/// ```
+pub fn register_similarity<T: Real>(
+    from: &[Vector3<T>],
+    to: &[Vector3<T>],
+    weights: Option<&[T]>,
+) -> Result<Registration<T>> {
+    register(from, to, weights, true)
+}
+
+/// The checks, in the documented order; the weights scaled by a power of two to a largest in
+/// `[1, 2)` (the fit depends only on their ratios), and that power's exponent, made even so
+/// that its square root is exact.
+fn check<T: Real>(
+    from: &[Vector3<T>],
+    to: &[Vector3<T>],
+    weights: Option<&[T]>,
+) -> Result<(Vec<T>, i32)> {
+    let n = from.len();
+    if to.len() != n {
+        return Err(Error::WrongLength {
+            what: "target points",
+            expected: n,
+            got: to.len(),
+        });
+    }
+    if let Some(w) = weights {
+        if w.len() != n {
+            return Err(Error::WrongLength {
+                what: "weights",
+                expected: n,
+                got: w.len(),
+            });
+        }
+    }
+    if n < 3 {
+        return Err(Error::TooFewSamples {
+            what: "point-set registration",
+            needed: 3,
+            got: n,
+        });
+    }
+    if !(from.iter().all(|p| p.is_finite()) && to.iter().all(|p| p.is_finite())) {
+        return Err(Error::NotFinite {
+            what: "points to register",
+        });
+    }
+    let raw = |i: usize| weights.map_or(T::ONE, |w| w[i]);
+    let mut top = T::ZERO;
+    for i in 0..n {
+        let w = raw(i);
+        // (Written to catch NaN too.)
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
+        if !(w >= T::ZERO && w <= T::MAX) {
+            return Err(Error::BadWeight {
+                index: i,
+                weight: w.to_f64(),
+            });
+        }
+        top = top.max(w);
+    }
+    if top == T::ZERO {
+        return Err(Error::ZeroTotalWeight);
+    }
+    let mut ew = log2_floor(top);
+    ew += ew & 1;
+    Ok(((0..n).map(|i| ldexp(raw(i), -ew)).collect(), ew))
+}
+
+/// A compensated sum (Neumaier's variant of Kahan's): the running sum and its error.
+#[derive(Clone, Copy)]
+struct Sum<T: Real>(T, T);
+
+impl<T: Real> Sum<T> {
+    fn add(&mut self, x: T) {
+        let s = self.0 + x;
+        self.1 += if self.0.abs() >= x.abs() {
+            (self.0 - s) + x
+        } else {
+            (x - s) + self.0
+        };
+        self.0 = s;
+    }
+    fn value(self) -> T {
+        self.0 + self.1
+    }
+}
+
+/// Sums of `w_i v_i` (componentwise, compensated) and of `w_i`, over the points of non-zero
+/// weight; `w` is in `[0, 2)` and `v` at most 4 in magnitude, so nothing overflows.
+fn weighted_mean<T: Real>(v: &[Vector3<T>], w: &[T]) -> Vector3<T> {
+    let (mut x, mut y, mut z, mut total) = (
+        Sum(T::ZERO, T::ZERO),
+        Sum(T::ZERO, T::ZERO),
+        Sum(T::ZERO, T::ZERO),
+        Sum(T::ZERO, T::ZERO),
+    );
+    for (p, &wi) in v.iter().zip(w) {
+        if wi != T::ZERO {
+            x.add(wi * p.x);
+            y.add(wi * p.y);
+            z.add(wi * p.z);
+            total.add(wi);
+        }
+    }
+    let total = total.value();
+    Vector3::new(x.value() / total, y.value() / total, z.value() / total)
+}
+
+fn scale_vec<T: Real>(v: Vector3<T>, k: i32) -> Vector3<T> {
+    Vector3::new(ldexp(v.x, k), ldexp(v.y, k), ldexp(v.z, k))
+}
+
+/// The exponent of the largest coordinate over the points of non-zero weight (0 for none).
+fn top_exponent<T: Real>(v: &[Vector3<T>], w: &[T]) -> Option<i32> {
+    let big = v
+        .iter()
+        .zip(w)
+        .filter(|(_, wi)| **wi != T::ZERO)
+        .fold(T::ZERO, |m, (p, _)| m.max(p.max_abs()));
+    (big > T::ZERO).then(|| log2_floor(big))
+}
+
+/// A point set centred on its weighted centroid: `points[i] 2^exp` is the centred point,
+/// `(hi + lo) 2^cexp` the centroid.
+struct Centred<T: Real> {
+    points: Vec<Vector3<T>>,
+    exp: i32,
+    hi: Vector3<T>,
+    lo: Vector3<T>,
+    cexp: i32,
+    /// Some point of non-zero weight is off the centroid.
+    spread: bool,
+}
+
+impl<T: Real> Centred<T> {
+    /// Two passes: the centroid `c1` of the set scaled to a largest coordinate in [1, 2)
+    /// (compensated, so to a few eps of the largest coordinate), the points less `c1` (each
+    /// difference rounded once, relative to itself), then their own centroid `m` (now to a few
+    /// eps of the spread) taken off again. The centred points carry only their own roundings;
+    /// a single pass would shift them all by `c1`'s rounding, which is eps times the distance
+    /// of the set from the origin and can be far above the spread. Finally the centred points
+    /// are rescaled to a largest coordinate in [1, 2).
+    fn new(v: &[Vector3<T>], w: &[T]) -> Self {
+        let cexp = top_exponent(v, w).unwrap_or(0);
+        let scaled: Vec<Vector3<T>> = v.iter().map(|p| scale_vec(*p, -cexp)).collect();
+        let hi = weighted_mean(&scaled, w);
+        let mut points: Vec<Vector3<T>> = scaled.iter().map(|p| *p - hi).collect();
+        let lo = weighted_mean(&points, w);
+        for p in &mut points {
+            *p = *p - lo;
+        }
+        let (exp, spread) = match top_exponent(&points, w) {
+            Some(e) => (e, true),
+            None => (0, false),
+        };
+        for p in &mut points {
+            *p = scale_vec(*p, -exp);
+        }
+        Centred {
+            points,
+            exp: exp + cexp,
+            hi,
+            lo,
+            cexp,
+            spread,
+        }
+    }
+}
+
+fn too_large<T: Real>(what: &'static str, value: T) -> Error {
+    Error::TooLarge {
+        what,
+        value: value.to_f64(),
+        limit: T::MAX.to_f64(),
+    }
+}
+
+fn register<T: Real>(
+    from: &[Vector3<T>],
+    to: &[Vector3<T>],
+    weights: Option<&[T]>,
+    similarity: bool,
+) -> Result<Registration<T>> {
+    let (w, ew) = check(from, to, weights)?;
+    let a = Centred::new(from, &w);
+    let b = Centred::new(to, &w);
+    if similarity && !a.spread {
+        return Err(Error::ZeroNorm {
+            what: "the source points' spread about their centroid (needed for the scale)",
+        });
+    }
+    // The rotation of the centred sets: b_i ~ R a_i (align_vectors fits its first set as R
+    // times its second). Without spread in a set, or with B = sum w b a^T exactly zero (the
+    // sets' nonzero points on disjoint points), every rotation fits equally: identity.
+    let (rotation, mut determined) = if a.spread && b.spread {
+        match align_determined(&b.points, &a.points, Some(&w)) {
+            Ok((fit, det)) => (fit.rotation, det),
+            Err(Error::ZeroNorm { .. }) => (UnitQuaternion::IDENTITY, false),
+            Err(e) => return Err(e),
+        }
+    } else {
+        (UnitQuaternion::IDENTITY, false)
+    };
+    determined &= a.spread && b.spread;
+    let ra: Vec<Vector3<T>> = a.points.iter().map(|p| rotation.rotate(*p)).collect();
+    // The scale in the centred units (b ~ s' R a, s = s' 2^(b.exp - a.exp)), and the exponent
+    // of `s R a` in those units: for the rigid fit s' = 1 with R a in units 2^a.exp.
+    let (s_unit, ra_exp) = if similarity {
+        let (mut num, mut den) = (Sum(T::ZERO, T::ZERO), Sum(T::ZERO, T::ZERO));
+        for i in 0..w.len() {
+            num.add(w[i] * ra[i].dot(b.points[i]));
+            den.add(w[i] * a.points[i].norm_squared());
+        }
+        let s_unit = num.value() / den.value();
+        let scale = ldexp(s_unit, b.exp - a.exp);
+        if !(scale > T::ZERO && scale <= T::MAX) {
+            return Err(Error::OutOfRange {
+                what: if s_unit > T::ZERO {
+                    "fitted scale (beyond the floating-point range)"
+                } else {
+                    "fitted scale (the target points have no spread or do not follow the source)"
+                },
+                value: scale.to_f64(),
+                low: 0.0,
+                high: T::MAX.to_f64(),
+            });
+        }
+        (s_unit, b.exp)
+    } else {
+        (T::ONE, a.exp)
+    };
+    let scale = if similarity {
+        ldexp(s_unit, b.exp - a.exp)
+    } else {
+        T::ONE
+    };
+    // t = c_to - s R c_from, both terms brought to one exponent first (no intermediate over-
+    // or underflow), the centroids' two parts each.
+    let rc_exp = ra_exp - a.exp + a.cexp; // s R c_from = s' R (hi + lo) 2^rc_exp
+    let big = b.cexp.max(rc_exp);
+    let part = |v: Vector3<T>, k: i32| scale_vec(v, k - big);
+    let (rh, rl) = (
+        rotation.rotate(a.hi) * s_unit,
+        rotation.rotate(a.lo) * s_unit,
+    );
+    let t = (part(b.hi, b.cexp) - part(rh, rc_exp)) + (part(b.lo, b.cexp) - part(rl, rc_exp));
+    let translation = scale_vec(t, big);
+    if !translation.is_finite() {
+        return Err(too_large("translation of the registration", translation.max_abs()));
+    }
+    let rssd = rssd(&ra, &b, &w, s_unit, ra_exp, ew)?;
+    Ok(Registration {
+        displacement: Displacement3::new(rotation, translation),
+        scale,
+        rssd,
+        determined,
+    })
+}
+
+/// `sqrt(sum w |s R a_i - b_i|^2)` from the centred residuals (`ra` = `R a_i` in units
+/// `2^ra_exp` after the factor `s_unit`), each term `sqrt(w) |r_i|` at one common exponent,
+/// then their norm relative to the largest (no over- or underflow of the squares).
+fn rssd<T: Real>(
+    ra: &[Vector3<T>],
+    b: &Centred<T>,
+    w: &[T],
+    s_unit: T,
+    ra_exp: i32,
+    ew: i32,
+) -> Result<T> {
+    let e = ra_exp.max(b.exp);
+    let term = |i: usize| {
+        let r = scale_vec(ra[i] * s_unit, ra_exp - e) - scale_vec(b.points[i], b.exp - e);
+        r.norm() * w[i].sqrt()
+    };
+    let big = (0..w.len()).fold(T::ZERO, |m, i| m.max(term(i)));
+    let mut sum = T::ZERO;
+    if big > T::ZERO {
+        for i in 0..w.len() {
+            let x = term(i) / big;
+            sum += x * x;
+        }
+    }
+    let rssd = ldexp(big * sum.sqrt(), e + ew / 2);
+    if rssd.is_finite() {
+        Ok(rssd)
+    } else {
+        Err(too_large("root sum of squared distances", rssd))
+    }
+}
