@@ -442,6 +442,76 @@ impl<T: Real> Displacement3<T> {
     #[must_use]
     pub fn exp(xi: Twist3<T>) -> Self {
         let (w, v) = (xi.angular, xi.linear);
+        let s2 = w.norm_squared();
+        if s2 >= T::MIN_POSITIVE && s2 < T::from_f64(16.0) {
+            // Up to 4 rad (the canonical range and past it), one sin_cos of the half angle
+            // gives both the rotation and V: sin(t) = 2 sh ch, 1 - cos(t) = 2 sh^2.
+            // The rotation is `UnitQuaternion::exp(w)` bit for bit (`RotationVector::
+            // to_quaternion`): the plain length below 2 rad, the double-length one above (a
+            // rounded length is visibly off near pi). Its leading part is the plain length
+            // nearly always, so sin_cos starts on that before the refinement is known.
+            let plain = s2.sqrt();
+            let (sh, ch) = (plain * T::HALF).sin_cos();
+            let (theta, sh, ch, k) = if s2 < T::from_f64(4.0) {
+                (plain, sh, ch, sh / plain)
+            } else {
+                let (theta, lo) = w.norm_dd();
+                let (sh, ch) = if theta == plain {
+                    (sh, ch)
+                } else {
+                    (theta * T::HALF).sin_cos()
+                };
+                // sin and cos of (theta + lo) / 2 to second order in lo (as
+                // `RotationVector::half_angle_dd`), then sin(t/2) / t with t = theta + lo.
+                let h = lo * T::HALF;
+                let h2 = h * h;
+                let (sh, ch) = if h2 < T::EPSILON {
+                    let g = T::ONE - h2 * T::HALF;
+                    (sh * g + ch * h, ch * g - sh * h)
+                } else {
+                    (sh, ch)
+                };
+                let k = sh / theta;
+                (theta, sh, ch, k - k * (lo / theta))
+            };
+            let rotation = UnitQuaternion::from_wxyz_unchecked([ch, w.x * k, w.y * k, w.z * k]);
+            // a = (1 - cos t) / t^2 = 2 (sh / t)^2; b = (t - sin t) / t^3 by its series below
+            // 2 rad ((1 - sinc) / t^2 above, where 1 - sinc > 1/2 does not cancel), and
+            // sinc = 1 - t^2 b below 1 rad (no cancellation: t^2 b <= 1/6), 2 sh ch / t above.
+            // (Every candidate is formed and one selected: the selects compile without
+            // branches, which random angles would mispredict.)
+            let kh = sh / theta;
+            let a = T::TWO * kh * kh;
+            let series = exp_b_series(s2.min(T::from_f64(4.0)));
+            let sinc_half = T::TWO * kh * ch;
+            let sinc = if theta < T::ONE {
+                T::ONE - s2 * series
+            } else {
+                sinc_half
+            };
+            let b = if theta < T::TWO {
+                series
+            } else {
+                (T::ONE - sinc_half) / s2
+            };
+            let apply = |v: Vector3<T>| v * sinc + w.cross(v) * a + w * (b * w.dot(v));
+            let mut t = apply(v);
+            if !t.is_finite() && v.is_finite() {
+                // A partial sum overflows (|v| near the largest number) where |V v| <= |v|
+                // may not: scale v to a largest component in [1, 2) (a power of two, exact
+                // here) and back.
+                let p = v.max_abs().pow2_recip();
+                t = apply(v * p) / p;
+            }
+            return Self::new(rotation, t);
+        }
+        Self::exp_general(w, v)
+    }
+
+    // exp for angles of 0, below sqrt(MIN_POSITIVE) or of 4 rad and more: on the direction
+    // w / |w| above 1 rad (no power of the angle to overflow).
+    #[cold]
+    fn exp_general(w: Vector3<T>, v: Vector3<T>) -> Self {
         let rotation = UnitQuaternion::exp(w);
         let theta = w.norm();
         let apply = |v: Vector3<T>| {
@@ -465,8 +535,6 @@ impl<T: Real> Displacement3<T> {
         };
         let mut t = apply(v);
         if !t.is_finite() && v.is_finite() {
-            // A partial sum overflows (|v| near the largest number) where |V v| <= |v| may not:
-            // scale v to a largest component in [1, 2) (a power of two, exact here) and back.
             let p = v.max_abs().pow2_recip();
             t = apply(v * p) / p;
         }
@@ -491,14 +559,17 @@ impl<T: Real> Displacement3<T> {
     #[must_use]
     pub fn log(self) -> Twist3<T> {
         let q = self.rotation.canonical();
-        let w = q.log();
         let t = self.translation;
-        let theta = w.norm();
-        if theta == T::ZERO {
-            return Twist3::new(w, t);
+        // w = log q as `RotationVector::from_quaternion`, with its half angle kept.
+        let u = q.vector();
+        let s = u.norm();
+        if s == T::ZERO {
+            return Twist3::new(Vector3::ZERO, t);
         }
-        let s = q.vector().norm();
-        let c = theta * T::HALF * (q.w() / s);
+        let half = s.atan2(q.w());
+        let w = u * (T::TWO * half / s);
+        let theta = T::TWO * half;
+        let c = half * (q.w() / s);
         let g = if theta < T::from_f64(2.5) {
             coef_g(theta)
         } else {
@@ -889,10 +960,14 @@ impl<T: Real> Displacement3<T> {
     #[inline]
     #[must_use]
     pub fn inverse(self) -> Self {
-        let r = self.rotation.inverse();
+        // -R^T t by the rotation's formula with the signs folded in (`w (2 u x t) - t -
+        // u x (2 u x t)`, bit for bit `-(q* t q)`): no negations beyond the conjugate's.
+        let (w, u, t) = (self.rotation.w(), self.rotation.vector(), self.translation);
+        let s = u.cross(t);
+        let s = s + s;
         Self {
-            rotation: r,
-            translation: -r.rotate(self.translation),
+            rotation: self.rotation.inverse(),
+            translation: (s * w - t) - u.cross(s),
         }
     }
 
@@ -1003,6 +1078,34 @@ impl<T: Real> Displacement3<T> {
     pub fn cast<U: Real>(self) -> Displacement3<U> {
         Displacement3::new(self.rotation.cast(), self.translation.cast())
     }
+}
+
+/// `b(t) = (t - sin t) / t^3` from `x = t^2 < 4`: its Taylor series
+/// `sum (-1)^k x^k / (2k + 3)!` to `k = 11` (the next term is below `eps b / 100` at `t = 2`),
+/// by Estrin's scheme (independent pairs, a short dependency chain).
+#[inline]
+fn exp_b_series<T: Real>(x: T) -> T {
+    const C: [f64; 12] = [
+        0.166_666_666_666_666_66,
+        -0.008_333_333_333_333_333,
+        0.000_198_412_698_412_698_4,
+        -2.755_731_922_398_589_3e-6,
+        2.505_210_838_544_172e-8,
+        -1.605_904_383_682_161_3e-10,
+        7.647_163_731_819_816e-13,
+        -2.811_457_254_345_520_6e-15,
+        8.220_635_246_624_33e-18,
+        -1.957_294_106_339_126_3e-20,
+        3.868_170_170_630_684e-23,
+        -6.446_950_284_384_474e-26,
+    ];
+    let c = |k: usize| T::from_f64(C[k]);
+    let (x2, x4) = (x * x, x * x * (x * x));
+    let pair = |k: usize| c(k) + c(k + 1) * x;
+    let q0 = pair(0) + pair(2) * x2;
+    let q1 = pair(4) + pair(6) * x2;
+    let q2 = pair(8) + pair(10) * x2;
+    q0 + (q1 + q2 * x4) * x4
 }
 
 // v / |v| for v != 0, also where |v| overflows.
