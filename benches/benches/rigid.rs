@@ -19,7 +19,9 @@ use glam::{DAffine3, DMat3, DQuat, DVec3};
 use nalgebra as na;
 use rotkit::uses::register::register_rigid;
 use rotkit::{Displacement3, Twist3, UnitQuaternion, Vector3};
-use rotkit_benches::{BATCH, SplitMix64, binary, points, quaternions, run_passes, small_group, unary};
+use rotkit_benches::{
+    BATCH, SplitMix64, binary, points, quaternions, run_passes, small_group, unary,
+};
 use std::hint::black_box;
 
 type NaIso = na::Isometry3<f64>;
@@ -60,7 +62,10 @@ fn twists(n: usize, seed: u64) -> Vec<[f64; 6]> {
 }
 
 fn rk(q: [f64; 4], t: [f64; 3]) -> Displacement3 {
-    Displacement3::new(UnitQuaternion::from_wxyz_unchecked(q), Vector3::from_array(t))
+    Displacement3::new(
+        UnitQuaternion::from_wxyz_unchecked(q),
+        Vector3::from_array(t),
+    )
 }
 fn na_iso(q: [f64; 4], t: [f64; 3]) -> NaIso {
     NaIso::from_parts(
@@ -69,7 +74,10 @@ fn na_iso(q: [f64; 4], t: [f64; 3]) -> NaIso {
     )
 }
 fn gl(q: [f64; 4], t: [f64; 3]) -> DAffine3 {
-    DAffine3::from_rotation_translation(DQuat::from_xyzw(q[1], q[2], q[3], q[0]), DVec3::from_array(t))
+    DAffine3::from_rotation_translation(
+        DQuat::from_xyzw(q[1], q[2], q[3], q[0]),
+        DVec3::from_array(t),
+    )
 }
 
 impl Inputs {
@@ -216,8 +224,16 @@ fn small_ops(c: &mut Criterion) {
 #[inline(never)]
 fn na_kabsch(from: &[NaVec], to: &[NaVec], w: &[f64]) -> NaIso {
     let total: f64 = w.iter().sum();
-    let cf = from.iter().zip(w).fold(NaVec::zeros(), |s, (p, w)| s + p * *w) / total;
-    let ct = to.iter().zip(w).fold(NaVec::zeros(), |s, (p, w)| s + p * *w) / total;
+    let cf = from
+        .iter()
+        .zip(w)
+        .fold(NaVec::zeros(), |s, (p, w)| s + p * *w)
+        / total;
+    let ct = to
+        .iter()
+        .zip(w)
+        .fold(NaVec::zeros(), |s, (p, w)| s + p * *w)
+        / total;
     let mut h = na::Matrix3::zeros();
     for ((a, b), wi) in from.iter().zip(to).zip(w) {
         h += (b - ct) * ((a - cf) * *wi).transpose();
@@ -225,14 +241,18 @@ fn na_kabsch(from: &[NaVec], to: &[NaVec], w: &[f64]) -> NaIso {
     let svd = h.svd(true, true);
     let (u, vt) = (svd.u.unwrap(), svd.v_t.unwrap());
     let d = (u * vt).determinant().signum();
-    let r = na::Rotation3::from_matrix_unchecked(u * na::Matrix3::from_diagonal(&NaVec::new(1.0, 1.0, d)) * vt);
+    let r = na::Rotation3::from_matrix_unchecked(
+        u * na::Matrix3::from_diagonal(&NaVec::new(1.0, 1.0, d)) * vt,
+    );
     let q = NaQuat::from_rotation_matrix(&r);
     NaIso::from_parts((ct - q * cf).into(), q)
 }
 
 #[inline(never)]
 fn rk_register(from: &[Vector3], to: &[Vector3], w: &[f64]) -> Option<Displacement3> {
-    register_rigid(from, to, Some(w)).map(|f| f.displacement).ok()
+    register_rigid(from, to, Some(w))
+        .map(|f| f.displacement)
+        .ok()
 }
 
 /// Registration of `sets` sets of `m` weighted points (a random displacement plus noise 0.01).
@@ -245,7 +265,10 @@ fn register(c: &mut Criterion, m: usize, sets: usize, name: &str) {
     let rk_sets: Vec<(Vec<Vector3>, Vec<Vector3>, Vec<f64>)> = (0..sets)
         .map(|s| {
             let d = rk(q[s], t[s]);
-            let from: Vec<Vector3> = p[s * m..(s + 1) * m].iter().map(|&x| Vector3::from_array(x)).collect();
+            let from: Vec<Vector3> = p[s * m..(s + 1) * m]
+                .iter()
+                .map(|&x| Vector3::from_array(x))
+                .collect();
             let to = from
                 .iter()
                 .zip(&noise[s * m..(s + 1) * m])
@@ -259,7 +282,11 @@ fn register(c: &mut Criterion, m: usize, sets: usize, name: &str) {
         .iter()
         .map(|(a, b, w)| {
             let f = |v: &Vector3| NaVec::new(v.x, v.y, v.z);
-            (a.iter().map(f).collect(), b.iter().map(f).collect(), w.clone())
+            (
+                a.iter().map(f).collect(),
+                b.iter().map(f).collect(),
+                w.clone(),
+            )
         })
         .collect();
     let (rk_sets, na_sets) = (&rk_sets, &na_sets);

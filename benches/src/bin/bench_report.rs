@@ -374,7 +374,98 @@ const OPS: &[Op] = &[
         candidates: &[],
         over_note: NOISE,
     },
+    Op {
+        group: "rigid_compose",
+        title: "SE(3): compose",
+        calls: [
+            "`Displacement3 * Displacement3`",
+            "`DAffine3 * DAffine3`",
+            "`Isometry3 * Isometry3`",
+        ],
+        candidates: &[],
+        over_note: NOISE,
+    },
+    Op {
+        group: "rigid_act_point",
+        title: "SE(3): act on a point",
+        calls: [
+            "`Displacement3::transform_point`",
+            "`DAffine3::transform_point3`",
+            "`Isometry3 * Point3`",
+        ],
+        candidates: &[],
+        over_note: RIGID_POINT_NOTE,
+    },
+    Op {
+        group: "rigid_inverse",
+        title: "SE(3): inverse",
+        calls: [
+            "`Displacement3::inverse`",
+            "`DAffine3::inverse`",
+            "`Isometry3::inverse`",
+        ],
+        candidates: &[],
+        over_note: NOISE,
+    },
+    Op {
+        group: "rigid_exp",
+        title: "SE(3): exp of a twist",
+        calls: [
+            "`Displacement3::exp`",
+            "the textbook formula with glam types",
+            "the textbook formula with nalgebra types",
+        ],
+        candidates: &[],
+        over_note: "rotkit's rotation is `UnitQuaternion::exp` bit for bit, which takes the \
+             double-length angle from 2 rad on (a rounded length is visibly off near pi); the \
+             textbook formulas do not.",
+    },
+    Op {
+        group: "rigid_log",
+        title: "SE(3): log",
+        calls: [
+            "`Displacement3::log`",
+            "the textbook formula with glam types",
+            "the textbook formula with nalgebra types",
+        ],
+        candidates: &[],
+        over_note: NOISE,
+    },
+    Op {
+        group: "rigid_register_100",
+        title: "register 100 weighted points (rigid), per set",
+        calls: [
+            "`uses::register::register_rigid`",
+            "(none)",
+            "Kabsch with `Matrix3::svd`",
+        ],
+        candidates: &[],
+        over_note: REGISTER_NOTE,
+    },
+    Op {
+        group: "rigid_register_1000",
+        title: "register 1000 weighted points (rigid), per set",
+        calls: [
+            "`uses::register::register_rigid`",
+            "(none)",
+            "Kabsch with `Matrix3::svd`",
+        ],
+        candidates: &[],
+        over_note: REGISTER_NOTE,
+    },
 ];
+
+const RIGID_POINT_NOTE: &str = "rotkit and nalgebra rotate by the quaternion (`t = 2 v x p`, \
+     `p + w t + v x t`: 15 multiplies and 18 adds a point), glam's `DAffine3` stores the 3x3 matrix \
+     (9 and 9, though 12 numbers to load instead of 7). For many \
+     points by one displacement, convert once to the matrix (`to_homogeneous`) or rotate a slice.";
+
+const REGISTER_NOTE: &str = "rotkit centres each set in two compensated passes, scales each pair \
+     by powers of two, and fits the rotation as `align_vectors` does (SVD of B, then Newton steps \
+     on the loss from the residuals), which keeps exact data exact at every scale and weight \
+     ratio and ill-conditioned sets as accurate as their data allow; it also returns the rssd \
+     from the residuals and whether the rotation is determined. The nalgebra row is the plain \
+     Kabsch: one pass of centroids and covariance, an unscaled SVD, no refinement.";
 
 /// The batch groups: (group, title).
 const BATCHES: &[(&str, &str)] = &[
@@ -523,7 +614,7 @@ fn write_report(out: &Path, rot: Option<PathBuf>) -> Result<(), String> {
         "# Benchmarks\n\n\
          Generated; do not edit by hand. To regenerate (about five minutes):\n\n\
          ```sh\n\
-         cargo bench -p rotkit-benches          # spatial, planar and calculus benches\n\
+         cargo bench -p rotkit-benches          # spatial, planar, calculus, frames and rigid benches\n\
          cargo build --release -p rot        # for the CLI section\n\
          cargo run -p rotkit-benches --release --bin bench_report\n\
          ```\n\n\

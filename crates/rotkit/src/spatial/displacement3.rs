@@ -1251,3 +1251,56 @@ mod approx_impl {
     impl_approx!(f64);
     impl_approx!(f32);
 }
+
+#[cfg(test)]
+mod hot_path_tests {
+    use super::{Displacement3, exp_b_series};
+    use crate::uses::calculus::coef_b;
+    use crate::{Twist3, UnitQuaternion, Vector3};
+
+    /// Angles across exp's branch points (1 and 2 rad, pi, 4 rad), on a few axes.
+    fn twists() -> impl Iterator<Item = Twist3> {
+        let axes = [
+            Vector3::new(0.0, 0.0, 1.0),
+            Vector3::new(-0.6172, 0.3086, 0.7236),
+            Vector3::new(1e-9, -2e-9, 1.0),
+        ];
+        (0..3000).flat_map(move |i| {
+            let angle = 4.5 * f64::from(i) / 3000.0;
+            axes.map(|a| {
+                let w = a * (angle / a.norm());
+                Twist3::new(w, Vector3::new(0.3, -1.2, 0.7) * (1.0 + angle))
+            })
+        })
+    }
+
+    #[test]
+    fn exp_rotation_is_the_quaternion_exp_bit_for_bit() {
+        for xi in twists() {
+            let d = Displacement3::exp(xi);
+            let q = UnitQuaternion::exp(xi.angular);
+            assert_eq!(d.rotation().to_wxyz(), q.to_wxyz(), "{xi:?}");
+        }
+    }
+
+    #[test]
+    fn exp_b_series_is_the_long_series_to_an_eps() {
+        for i in 0..=2000 {
+            let t = 2.0 * f64::from(i) / 2000.0;
+            let (short, long) = (exp_b_series(t * t), coef_b(t));
+            assert!(
+                (short - long).abs() <= f64::EPSILON * long,
+                "{t}: {short} {long}"
+            );
+        }
+    }
+
+    #[test]
+    fn inverse_translation_is_the_conjugate_rotation_negated_bit_for_bit() {
+        for xi in twists() {
+            let d = Displacement3::exp(xi);
+            let r = d.rotation().inverse();
+            assert_eq!(d.inverse().translation(), -r.rotate(d.translation()));
+        }
+    }
+}

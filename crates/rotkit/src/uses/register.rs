@@ -55,7 +55,7 @@ impl<T: Real> Registration<T> {
     ///
     /// ```
     /// use rotkit::{uses::register::register_rigid, Vector3};
-    /// let from = [Vector3::ZERO, Vector3::X, Vector3::Y];
+    /// let from: [Vector3; 3] = [Vector3::ZERO, Vector3::X, Vector3::Y];
     /// let to = from.map(|p| p + Vector3::Z);
     /// let back = register_rigid(&from, &to, None)?.inverse()?;
     /// assert!((back.transform_point(to[1]) - from[1]).norm() < 1e-15);
@@ -206,18 +206,17 @@ fn check<T: Real>(
     Ok(((0..n).map(|i| ldexp(raw(i), -ew)).collect(), ew))
 }
 
-/// A compensated sum (Neumaier's variant of Kahan's): the running sum and its error.
+/// A compensated sum: the running sum and its accumulated error, each addition's error
+/// exact by Knuth's branch-free two-sum (Ogita, Rump, Oishi's Sum2: as accurate as if
+/// computed in twice the precision, then rounded).
 #[derive(Clone, Copy)]
 struct Sum<T: Real>(T, T);
 
 impl<T: Real> Sum<T> {
     fn add(&mut self, x: T) {
         let s = self.0 + x;
-        self.1 += if self.0.abs() >= x.abs() {
-            (self.0 - s) + x
-        } else {
-            (x - s) + self.0
-        };
+        let bb = s - self.0;
+        self.1 += (self.0 - (s - bb)) + (x - bb);
         self.0 = s;
     }
     fn value(self) -> T {
@@ -246,7 +245,15 @@ fn weighted_mean<T: Real>(v: &[Vector3<T>], w: &[T]) -> Vector3<T> {
     Vector3::new(x.value() / total, y.value() / total, z.value() / total)
 }
 
+/// `v 2^k` (exact unless subnormal): one multiplication by the power of two where it is
+/// representable in both f32 and f64 (`|k| <= 100`), else [`ldexp`]'s steps.
 fn scale_vec<T: Real>(v: Vector3<T>, k: i32) -> Vector3<T> {
+    if k == 0 {
+        return v;
+    }
+    if (-100..=100).contains(&k) {
+        return v * T::from_f64(f64::from_bits(((k + 1023) as u64) << 52));
+    }
     Vector3::new(ldexp(v.x, k), ldexp(v.y, k), ldexp(v.z, k))
 }
 
@@ -287,7 +294,7 @@ impl<T: Real> Centred<T> {
         let mut points: Vec<Vector3<T>> = scaled.iter().map(|p| *p - hi).collect();
         let lo = weighted_mean(&points, w);
         for p in &mut points {
-            *p = *p - lo;
+            *p -= lo;
         }
         let (exp, spread) = match top_exponent(&points, w) {
             Some(e) => (e, true),
@@ -386,7 +393,10 @@ fn register<T: Real>(
     let t = (part(b.hi, b.cexp) - part(rh, rc_exp)) + (part(b.lo, b.cexp) - part(rl, rc_exp));
     let translation = scale_vec(t, big);
     if !translation.is_finite() {
-        return Err(too_large("translation of the registration", translation.max_abs()));
+        return Err(too_large(
+            "translation of the registration",
+            translation.max_abs(),
+        ));
     }
     let rssd = rssd(&ra, &b, &w, s_unit, ra_exp, ew)?;
     Ok(Registration {
@@ -409,15 +419,17 @@ fn rssd<T: Real>(
     ew: i32,
 ) -> Result<T> {
     let e = ra_exp.max(b.exp);
-    let term = |i: usize| {
-        let r = scale_vec(ra[i] * s_unit, ra_exp - e) - scale_vec(b.points[i], b.exp - e);
-        r.norm() * w[i].sqrt()
-    };
-    let big = (0..w.len()).fold(T::ZERO, |m, i| m.max(term(i)));
+    let terms: Vec<T> = (0..w.len())
+        .map(|i| {
+            let r = scale_vec(ra[i] * s_unit, ra_exp - e) - scale_vec(b.points[i], b.exp - e);
+            r.norm() * w[i].sqrt()
+        })
+        .collect();
+    let big = terms.iter().fold(T::ZERO, |m, x| m.max(*x));
     let mut sum = T::ZERO;
     if big > T::ZERO {
-        for i in 0..w.len() {
-            let x = term(i) / big;
+        for x in &terms {
+            let x = *x / big;
             sum += x * x;
         }
     }

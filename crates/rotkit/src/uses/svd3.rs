@@ -32,9 +32,10 @@ pub(crate) fn svd3<T: Real>(m: &Matrix3<T>) -> Result<Svd3<T>> {
     let ms = m.scale(p);
     let mut x = [ms.col(0), ms.col(1), ms.col(2)];
     let mut v = [Vector3::X, Vector3::Y, Vector3::Z];
-    // Columns count as orthogonal when their cosine is below eps: a further rotation would
-    // change them by less than their rounding.
-    let tol = T::EPSILON;
+    // Columns count as orthogonal when their cosine is below 4 eps: a further rotation would
+    // change them by less than their rounding. (Not eps: the rotated columns carry up to a
+    // few eps of rounding, so their computed cosine can stay at eps and the sweeps cycle.)
+    let tol = T::from_f64(4.0) * T::EPSILON;
     const SWEEPS: usize = 40;
     let mut converged = false;
     let mut last = T::ZERO;
