@@ -478,8 +478,8 @@ impl<T: Real> Displacement3<T> {
             // a = (1 - cos t) / t^2 = 2 (sh / t)^2; b = (t - sin t) / t^3 by its series below
             // 2 rad ((1 - sinc) / t^2 above, where 1 - sinc > 1/2 does not cancel), and
             // sinc = 1 - t^2 b below 1 rad (no cancellation: t^2 b <= 1/6), 2 sh ch / t above.
-            // (Every candidate is formed and one selected: the selects compile without
-            // branches, which random angles would mispredict.)
+            // (Both sincs are formed and one selected, without a branch, which random angles
+            // would mispredict.)
             let kh = sh / theta;
             let a = T::TWO * kh * kh;
             let series = exp_b_series(s2.min(T::from_f64(4.0)));
