@@ -598,3 +598,53 @@ fn exact_data_that_made_the_svd_cycle() {
         o.cond
     );
 }
+
+#[test]
+fn exact_data_near_the_ends_of_the_range_with_extreme_weights() {
+    // Coordinates near 1e298 and 1e-298 (2^+-990), weights from 1e-300 to 1e300: the centroids'
+    // sums would overflow or underflow unscaled.
+    let (_, m, exact) = rational();
+    let k = [
+        [3.0, -1.0, 2.0],
+        [-4.0, 5.0, 1.0],
+        [2.0, 2.0, -6.0],
+        [-1.0, -3.0, 4.0],
+    ];
+    for e in [-990, -500, 0, 500, 990] {
+        for w in [
+            [1e300, 1e300, 1e300, 1e300],
+            [1e-300, 1e-300, 2e-300, 1e-300],
+            [1e15, 1.0, 3.0, 1e-15],
+        ] {
+            let sc = 2f64.powi(e);
+            let from: Vec<Vector3> = k.iter().map(|v| Vector3::from(*v) * (25.0 * sc)).collect();
+            let t = Vector3::new(7.0, -3.0, 5.0) * (sc * 16.0);
+            let to: Vec<Vector3> = k.iter().map(|v| apply(&m, *v) * sc + t).collect();
+            if e == 990 && w[0] == 1e300 {
+                // The residuals' rounding, eps 1e298, times sqrt(1e300): the rssd itself is
+                // beyond the largest number, and that is the error.
+                let err = register_rigid(&from, &to, Some(&w)).unwrap_err();
+                assert!(
+                    matches!(
+                        err,
+                        Error::TooLarge {
+                            what: "root sum of squared distances",
+                            ..
+                        }
+                    ),
+                    "{err}"
+                );
+                continue;
+            }
+            let fit = register_rigid(&from, &to, Some(&w)).unwrap();
+            let er = angle_err(fit.displacement.rotation(), &exact);
+            let et = (fit.displacement.translation() - t).norm() / (EPS * t.norm());
+            assert!(er <= 4.0 && et <= 4.0, "2^{e}, {w:?}: {er} {et} eps");
+            assert!(
+                fit.determined && fit.rssd <= 64.0 * EPS * sc * 25.0 * 8.0 * w[0].max(1.0).sqrt()
+            );
+            let sim = register_similarity(&from, &to, Some(&w)).unwrap();
+            assert!((sim.scale - 1.0).abs() <= 4.0 * EPS, "{}", sim.scale);
+        }
+    }
+}
