@@ -328,6 +328,17 @@ fn collinear_and_coincident_sets_are_flagged_not_determined() {
         matches!(e, Error::OutOfRange { value, .. } if value == 0.0),
         "{e}"
     );
+    // A point of zero weight takes no part, even far outside the others' range.
+    let tiny = [
+        Vector3::X * 1e-300,
+        Vector3::Y * 1e-300,
+        Vector3::Z * 1e-300,
+        Vector3::X * 1e300,
+    ];
+    let moved = tiny.map(|p| r * p + Vector3::Z * 1e-300);
+    let fit = register_similarity(&tiny, &moved, Some(&[1.0, 1.0, 1.0, 0.0])).unwrap();
+    assert!(fit.displacement.rotation().angle_to(r) < 1e-15 && (fit.scale - 1.0).abs() < 1e-15);
+    assert!(fit.rssd < 1e-314 && fit.determined);
     // Only two points of non-zero weight: a line.
     let fit = register_rigid(&from, &from, Some(&[1.0, 1.0, 0.0])).unwrap();
     assert!(!fit.determined);
@@ -647,4 +658,69 @@ fn exact_data_near_the_ends_of_the_range_with_extreme_weights() {
             assert!((sim.scale - 1.0).abs() <= 4.0 * EPS, "{}", sim.scale);
         }
     }
+}
+
+/// Random hostile input (magnitudes from 1e-300 to 1e300 per point and per weight, zero
+/// weights, coincident points): a finite registration or an error, never NaN or infinity,
+/// never a panic.
+#[test]
+fn hostile_inputs_give_a_finite_fit_or_an_error() {
+    let mut rng = Rng(9);
+    let (mut ok, mut err) = (0, 0);
+    for case in 0..4000 {
+        let n = 3 + case % 6;
+        let mag = |rng: &mut Rng| 10f64.powf(rng.range(-300.0, 300.0));
+        let pt = |rng: &mut Rng| {
+            let m = mag(rng);
+            if rng.next() < 0.1 {
+                Vector3::ZERO
+            } else {
+                rng.vector() * m
+            }
+        };
+        let from: Vec<Vector3> = (0..n).map(|_| pt(&mut rng)).collect();
+        let to: Vec<Vector3> = if case % 3 == 0 {
+            from.iter().map(|p| *p * 3.0 + Vector3::X * 1e200).collect()
+        } else {
+            (0..n).map(|_| pt(&mut rng)).collect()
+        };
+        let w: Vec<f64> = (0..n)
+            .map(|_| if rng.next() < 0.2 { 0.0 } else { mag(&mut rng) })
+            .collect();
+        for sim in [false, true] {
+            let r = if sim {
+                register_similarity(&from, &to, Some(&w))
+            } else {
+                register_rigid(&from, &to, Some(&w))
+            };
+            match r {
+                Ok(f) => {
+                    ok += 1;
+                    assert!(
+                        f.displacement.is_finite() && f.rssd.is_finite() && f.rssd >= 0.0,
+                        "case {case}: {f:?}"
+                    );
+                    assert!(f.scale.is_finite() && f.scale > 0.0, "case {case}: {f:?}");
+                }
+                Err(e) => {
+                    err += 1;
+                    // Results beyond the range, no spread, no weight; and (3 of 8000, weight
+                    // ratios near 1e100) the Newton refinement of the Wahba fit at its cap.
+                    assert!(
+                        matches!(
+                            e,
+                            Error::TooLarge { .. }
+                                | Error::OutOfRange { .. }
+                                | Error::ZeroNorm { .. }
+                                | Error::ZeroTotalWeight
+                                | Error::NotConverged { .. }
+                        ),
+                        "case {case}: {e}"
+                    );
+                }
+            }
+        }
+    }
+    println!("{ok} fits, {err} errors");
+    assert!(ok > 4000, "{ok} fits, {err} errors");
 }

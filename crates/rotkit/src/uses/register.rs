@@ -289,12 +289,28 @@ impl<T: Real> Centred<T> {
     /// are rescaled to a largest coordinate in [1, 2).
     fn new(v: &[Vector3<T>], w: &[T]) -> Self {
         let cexp = top_exponent(v, w).unwrap_or(0);
-        let scaled: Vec<Vector3<T>> = v.iter().map(|p| scale_vec(*p, -cexp)).collect();
+        // (Points of zero weight take no part: zero here, so that one far outside the range
+        // of the others cannot overflow.)
+        let scaled: Vec<Vector3<T>> = v
+            .iter()
+            .zip(w)
+            .map(|(p, wi)| {
+                if *wi == T::ZERO {
+                    Vector3::ZERO
+                } else {
+                    scale_vec(*p, -cexp)
+                }
+            })
+            .collect();
         let hi = weighted_mean(&scaled, w);
         let mut points: Vec<Vector3<T>> = scaled.iter().map(|p| *p - hi).collect();
         let lo = weighted_mean(&points, w);
-        for p in &mut points {
-            *p -= lo;
+        for (p, wi) in points.iter_mut().zip(w) {
+            *p = if *wi == T::ZERO {
+                Vector3::ZERO
+            } else {
+                *p - lo
+            };
         }
         let (exp, spread) = match top_exponent(&points, w) {
             Some(e) => (e, true),
