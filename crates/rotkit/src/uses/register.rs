@@ -13,6 +13,17 @@ use super::align::{align_determined, ldexp, log2_floor};
 use crate::{Displacement3, Error, Real, Result, UnitQuaternion, Vector3};
 
 /// The result of [`register_rigid`] or [`register_similarity`]: `to_i ~ s R from_i + t`.
+///
+/// ```
+/// use rotkit::{uses::register::register_rigid, Vector3};
+/// // Points on a line: the rotation about it is not determined, and the flag says so.
+/// let from: Vec<Vector3> = (0..4).map(|i| Vector3::X * f64::from(i)).collect();
+/// let to: Vec<Vector3> = from.iter().map(|p| *p + Vector3::Y).collect();
+/// let fit = register_rigid(&from, &to, None)?;
+/// assert!(!fit.determined && fit.rssd < 1e-15);
+/// assert!((fit.transform_point(Vector3::X * 2.0) - to[2]).norm() < 1e-15);
+/// # Ok::<(), rotkit::Error>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Registration<T: Real = f64> {
     /// The rotation `R` and translation `t`.
