@@ -1276,3 +1276,118 @@ fn mean_is_the_librarys_bi_invariant_or_decoupled_mean() {
     bad(&["mean"], "1 0 0 0 0 0 0\n0 0 0 1 2 0 0\n", "not unique");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+// ---- align -------------------------------------------------------------------------------
+
+#[test]
+fn align_recovers_a_rigid_displacement_and_a_similarity() {
+    use rotkit::uses::register::{register_rigid, register_similarity};
+    let d = cases()[0];
+    let from = [
+        Vector3::ZERO,
+        Vector3::X,
+        Vector3::new(0.0, 2.0, 0.0),
+        Vector3::new(0.5, -1.0, 3.0),
+        Vector3::new(-2.0, 1.0, 1.0),
+    ];
+    let to: Vec<Vector3> = from.iter().map(|p| d.transform_point(*p)).collect();
+    let pairs: String = from
+        .iter()
+        .zip(&to)
+        .map(|(f, t)| format!("{} {}\n", text(&f.to_array()), text(&t.to_array())))
+        .collect();
+    let out = ok(
+        &["align", "--to", "pose"],
+        &("# pairs\n".to_string() + &pairs),
+    );
+    let fit = register_rigid(&from, &to, None).unwrap();
+    let mut want = fit.displacement.to_pose_wxyz().to_vec();
+    want.push(fit.rssd);
+    bits(&out[0], &want, "rigid fit");
+    assert!(max_diff(&out[0][..7], &d.to_pose_wxyz()) < 1e-14, "{out:?}");
+    assert!(out[0][7] < 1e-14);
+    // A similarity: scale 3; the scale is printed before the rssd.
+    let to3: Vec<Vector3> = from
+        .iter()
+        .map(|p| d.rotation() * (*p * 3.0) + d.translation())
+        .collect();
+    let pairs3: String = from
+        .iter()
+        .zip(&to3)
+        .map(|(f, t)| format!("{} {}\n", text(&f.to_array()), text(&t.to_array())))
+        .collect();
+    let o = rigid(
+        &["align", "--scale", "--to", "pose", "--format", "csv"],
+        &pairs3,
+    );
+    let s = stdout(&o);
+    let mut lines = s.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "pose_w,pose_x,pose_y,pose_z,pose_tx,pose_ty,pose_tz,scale,rssd"
+    );
+    let r = numbers(lines.next().unwrap());
+    let fit = register_similarity(&from, &to3, None).unwrap();
+    assert_eq!(r[7], fit.scale);
+    assert!((r[7] - 3.0).abs() < 1e-14 && r[8] < 1e-13, "{r:?}");
+    // Weights as a 7th column; a zero weight drops the pair (an outlier).
+    let mut weighted: String = from
+        .iter()
+        .zip(&to)
+        .map(|(f, t)| format!("{} {} 1\n", text(&f.to_array()), text(&t.to_array())))
+        .collect();
+    weighted.push_str("9 9 9 -50 40 30 0\n");
+    let out = ok(&["align", "--to", "pose"], &weighted);
+    assert!(max_diff(&out[0][..7], &d.to_pose_wxyz()) < 1e-14, "{out:?}");
+    // From a file, with the output in the other forms and degrees.
+    let dir = std::env::temp_dir().join(format!("rot-rigid-align-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let f = dir.join("pairs.txt");
+    std::fs::write(&f, &pairs).unwrap();
+    let out = ok(
+        &[
+            "align",
+            "--pairs",
+            f.to_str().unwrap(),
+            "--to",
+            "screw",
+            "--degrees",
+        ],
+        "",
+    );
+    let Screw::Rotation { angle, .. } = d.to_screw().unwrap() else {
+        unreachable!()
+    };
+    assert!((out[0][6] - angle.to_degrees()).abs() < 1e-12, "{out:?}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn align_errors() {
+    let out = bad(
+        &["align"],
+        "0 0 0 1 1 1\n1 0 0 2 1 1\n0 1 x 1 2 1\n1 1\n",
+        "line 3, field 3 (fz)",
+    );
+    assert_eq!(out, "");
+    bad(
+        &["align"],
+        "0 0 0 1 1 1\n1 0 0 2 1 1\n0 1 x 1 2 1\n1 1\n",
+        "line 4: a point pair is 6 numbers",
+    );
+    bad(
+        &["align"],
+        "0 0 0 1 1 1 1\n1 0 0 2 1 1\n0 1 0 1 2 1 1\n",
+        "line 2: has no weight but line 1 has one",
+    );
+    bad(
+        &["align"],
+        "0 0 0 1 1 1 -1\n1 0 0 2 1 1 1\n0 1 0 1 2 1 1\n",
+        "line 1, field 7 (w): weight -1 is negative",
+    );
+    bad(&["align"], "0 0 0 1 1 1\n1 0 0 2 1 1\n", "point pairs: ");
+    // Points on a line: a note, and the smallest rotation.
+    let o = rigid(&["align"], "0 0 0 0 0 0\n1 0 0 0 1 0\n2 0 0 0 2 0\n");
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("not determined"), "{}", stderr(&o));
+}

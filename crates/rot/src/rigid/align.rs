@@ -89,8 +89,12 @@ pub(super) fn run(a: AlignArgs) -> io::Result<ExitCode> {
                 line: *line,
                 field: None,
                 message: format!(
-                    "{} a weight but line {first} {}: give a weight on every line or on none",
-                    if weighted { "has no" } else { "has" },
+                    "{} but line {first} {}: give a weight on every line or on none",
+                    if weighted {
+                        "has no weight"
+                    } else {
+                        "has a weight"
+                    },
                     if weighted { "has one" } else { "has none" }
                 ),
             }],
@@ -106,7 +110,8 @@ pub(super) fn run(a: AlignArgs) -> io::Result<ExitCode> {
         .iter()
         .map(|(_, (v, _))| Vector3::new(v[3], v[4], v[5]))
         .collect();
-    let weights: Option<Vec<f64>> = weighted.then(|| pairs.iter().map(|(_, (v, _))| v[6]).collect());
+    let weights: Option<Vec<f64>> =
+        weighted.then(|| pairs.iter().map(|(_, (v, _))| v[6]).collect());
     let fit = if a.scale {
         register_similarity(&from, &to, weights.as_deref())
     } else {
@@ -116,7 +121,11 @@ pub(super) fn run(a: AlignArgs) -> io::Result<ExitCode> {
         Ok(f) => f,
         Err(e) => return Ok(fail(format!("point pairs: {e}"))),
     };
-    let trail: &[&str] = if a.scale { &["scale", "rssd"] } else { &["rssd"] };
+    let trail: &[&str] = if a.scale {
+        &["scale", "rssd"]
+    } else {
+        &["rssd"]
+    };
     let trail = trail.iter().map(|n| Group::new(*n, &[n])).collect();
     let mut w = Writer::with_values(&[], expand(&a.to), trail, a.format, a.degrees);
     let values: Vec<f64> = if a.scale {

@@ -2,6 +2,7 @@
 //! composed, interpolated, averaged and fitted to point pairs. Same input, output, degree,
 //! format and error rules as `rot convert` and `rot planar`.
 
+mod align;
 mod apply;
 mod compose;
 mod convert;
@@ -42,6 +43,9 @@ enum RigidCommand {
     Interpolate(interpolate::InterpolateArgs),
     /// Average displacements read from stdin: the bi-invariant mean or the decoupled mean.
     Mean(mean::MeanArgs),
+    /// The displacement (or similarity, --scale) that best maps one point set onto another,
+    /// from point pairs, with the residual.
+    Align(align::AlignArgs),
 }
 
 /// The forms and their number layouts, for the help texts.
@@ -585,5 +589,6 @@ pub fn run(args: RigidArgs) -> io::Result<ExitCode> {
         RigidCommand::Compose(a) => compose::run(a),
         RigidCommand::Interpolate(a) => interpolate::run(a),
         RigidCommand::Mean(a) => mean::run(a),
+        RigidCommand::Align(a) => align::run(a),
     }
 }
