@@ -38,8 +38,9 @@ Point pairs: one per line, `fx fy fz tx ty tz` (a point of the set to move, then
 should land on) and optionally a weight `w` (non-negative) as a 7th number: every line has a
 weight or none does. Blank and '#' lines skipped.
 
-Finds the displacement D (rotation R, translation t) that minimises the weighted sum of
-|t_i - (R f_i + t)|^2, or with --scale the similarity t_i ~ s R f_i + t (Umeyama). Prints one
+With p_i = (fx, fy, fz) and q_i = (tx, ty, tz), finds the displacement D (rotation R,
+translation t) that minimises sum w_i |q_i - (R p_i + t)|^2 (Kabsch), or with --scale the
+similarity q_i ~ s R p_i + t (Umeyama); R is always a proper rotation. Prints one
 line: D in the --to forms, then with --scale the scale s, then the residual rssd (the square
 root of the weighted sum of squared distances).
 

@@ -18,7 +18,7 @@ pub(super) struct MeanArgs {
     /// File of weights, one non-negative number per line, one per displacement.
     #[arg(long, value_name = "FILE")]
     weights: Option<PathBuf>,
-    /// The decoupled mean: the rotations' mean and the translations' weighted average, apart
+    /// The decoupled mean: the rotations' chordal mean and the translations' weighted mean, apart
     /// (instead of the bi-invariant mean).
     #[arg(long)]
     decoupled: bool,
@@ -38,7 +38,7 @@ line: the mean.
   bi-invariant (the default)  the exponential barycenter M: the weighted sum of log(M^-1 D_i)
                               is zero; unchanged by moving every D_i by the same displacement
                               on either side (a change of world or of body frame)
-  --decoupled                 the rotations' mean and the translations' weighted average,
+  --decoupled                 the rotations' chordal mean and the translations' weighted mean,
                               computed apart (depends on the choice of the origin)
 
 Errors: every bad record is reported with its line and field, exit status 2, nothing is printed.
