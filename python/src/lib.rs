@@ -1,0 +1,769 @@
+//! The Python extension `rotkit._rotkit`: batch functions over flat, C-contiguous float64
+//! buffers (the Python package `rotkit` shapes, broadcasts and checks them), and the keyframe
+//! classes. Quaternions cross the boundary scalar last (`x, y, z, w`), as scipy stores them;
+//! matrices by rows. Every number comes from the `rotkit` library; a rotkit `Error` becomes a
+//! `ValueError` carrying its message and the index of the element it concerns.
+
+use numpy::{PyArray1, PyReadonlyArray1};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use rotkit::f64::{
+    Displacement3, Matrix3, Mrp, RotationMatrix, RotationSpline as RkSpline, RotationVector,
+    Slerp as RkSlerp, Twist3, UnitQuaternion, UnitVector3, Vector3,
+};
+use rotkit::uses::interpolate::SplineEnds;
+use rotkit::{Error, EulerAxes, EulerConvention, Frame, VelocityFrame};
+
+/// Batches at least this long run with the GIL released (below it, releasing costs more than
+/// the work: about a microsecond against tens of nanoseconds per element).
+const DETACH: usize = 2048;
+
+type Arr<'py> = PyReadonlyArray1<'py, f64>;
+type Out<'py> = Bound<'py, PyArray1<f64>>;
+
+fn value_error(e: impl std::fmt::Display) -> PyErr {
+    PyValueError::new_err(e.to_string())
+}
+
+fn slice<'a>(a: &'a Arr<'_>) -> PyResult<&'a [f64]> {
+    a.as_slice()
+        .map_err(|_| value_error("internal: array is not contiguous"))
+}
+
+fn out<'py>(py: Python<'py>, v: Vec<f64>) -> Out<'py> {
+    PyArray1::from_vec(py, v)
+}
+
+fn quat(x: &[f64]) -> UnitQuaternion {
+    // Stored quaternions are unit (made by `from_quat` or by rotkit): no check on the hot path.
+    UnitQuaternion::from_xyzw_unchecked([x[0], x[1], x[2], x[3]])
+}
+
+fn vec3(x: &[f64]) -> Vector3 {
+    Vector3::new(x[0], x[1], x[2])
+}
+
+fn v3(v: Vector3) -> [f64; 3] {
+    [v.x, v.y, v.z]
+}
+
+/// `f` over the `I`-element records of `x`, each giving `O` numbers; the GIL released for long
+/// batches. An error names the record: "`what` k: message".
+fn map<const I: usize, const O: usize, F>(
+    py: Python<'_>,
+    x: &[f64],
+    what: &str,
+    f: F,
+) -> PyResult<Vec<f64>>
+where
+    F: Fn(&[f64]) -> Result<[f64; O], Error> + Sync,
+{
+    let n = x.len() / I;
+    let run = || -> Result<Vec<f64>, (usize, Error)> {
+        let mut o = vec![0.0; n * O];
+        for (k, (xi, oi)) in x.chunks_exact(I).zip(o.chunks_exact_mut(O)).enumerate() {
+            oi.copy_from_slice(&f(xi).map_err(|e| (k, e))?);
+        }
+        Ok(o)
+    };
+    let r = if n >= DETACH { py.detach(run) } else { run() };
+    r.map_err(|(k, e)| value_error(format!("{what} {k}: {e}")))
+}
+
+/// As [`map`] over pairs of records of two equally long batches.
+fn map2<const I: usize, const J: usize, const O: usize, F>(
+    py: Python<'_>,
+    x: &[f64],
+    y: &[f64],
+    f: F,
+) -> PyResult<Vec<f64>>
+where
+    F: Fn(&[f64], &[f64]) -> [f64; O] + Sync,
+{
+    let n = (x.len() / I).min(y.len() / J);
+    let run = || {
+        let mut o = vec![0.0; n * O];
+        for ((xi, yi), oi) in x
+            .chunks_exact(I)
+            .zip(y.chunks_exact(J))
+            .zip(o.chunks_exact_mut(O))
+        {
+            oi.copy_from_slice(&f(xi, yi));
+        }
+        o
+    };
+    Ok(if n >= DETACH { py.detach(run) } else { run() })
+}
+
+fn frame_of(name: &str) -> PyResult<VelocityFrame> {
+    match name {
+        "body" => Ok(VelocityFrame::Body),
+        "space" => Ok(VelocityFrame::Space),
+        _ => Err(value_error(format!(
+            "frame must be 'body' or 'space', got {name:?}"
+        ))),
+    }
+}
+
+fn quats(x: &[f64]) -> Vec<UnitQuaternion> {
+    x.chunks_exact(4).map(quat).collect()
+}
+
+fn flat_quats(q: &[UnitQuaternion]) -> Vec<f64> {
+    q.iter().flat_map(|q| q.to_xyzw()).collect()
+}
+
+fn vecs(x: &[f64]) -> Vec<Vector3> {
+    x.chunks_exact(3).map(vec3).collect()
+}
+
+// ---------------------------------------------------------------- representations
+
+/// Normalised quaternions (x, y, z, w) from raw ones in either order.
+#[pyfunction]
+fn from_quat<'py>(py: Python<'py>, q: Arr<'py>, scalar_first: bool) -> PyResult<Out<'py>> {
+    let v = map::<4, 4, _>(py, slice(&q)?, "quaternion", |x| {
+        let u = if scalar_first {
+            UnitQuaternion::from_wxyz([x[0], x[1], x[2], x[3]])
+        } else {
+            UnitQuaternion::from_xyzw([x[0], x[1], x[2], x[3]])
+        }?;
+        Ok(u.to_xyzw())
+    })?;
+    Ok(out(py, v))
+}
+
+/// The canonical sign (w > 0, or w = 0 and the first non-zero of x, y, z positive).
+#[pyfunction]
+fn canonical<'py>(py: Python<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
+    let v = map::<4, 4, _>(py, slice(&q)?, "quaternion", |x| Ok(quat(x).canonical().to_xyzw()))?;
+    Ok(out(py, v))
+}
+
+/// Rotation matrices, by rows.
+#[pyfunction]
+fn as_matrix<'py>(py: Python<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
+    let v = map::<4, 9, _>(py, slice(&q)?, "quaternion", |x| {
+        let r = quat(x).to_rotation_matrix().to_rows();
+        Ok([
+            r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2],
+        ])
+    })?;
+    Ok(out(py, v))
+}
+
+/// Quaternions of matrices (by rows): of the nearest rotation (the orthogonal polar factor)
+/// unless `assume_valid`.
+#[pyfunction]
+fn from_matrix<'py>(py: Python<'py>, m: Arr<'py>, assume_valid: bool) -> PyResult<Out<'py>> {
+    let v = map::<9, 4, _>(py, slice(&m)?, "rotation matrix", |x| {
+        let rows = [[x[0], x[1], x[2]], [x[3], x[4], x[5]], [x[6], x[7], x[8]]];
+        let r = if assume_valid {
+            if !x.iter().all(|v| v.is_finite()) {
+                return Err(Error::NotFinite { what: "matrix" });
+            }
+            RotationMatrix::from_rows_unchecked(rows)
+        } else {
+            RotationMatrix::from_matrix_nearest(Matrix3::from_rows(rows))?
+        };
+        let q = r.to_quaternion();
+        // An unchecked matrix far from orthonormal gives a quaternion off the unit sphere.
+        Ok(UnitQuaternion::new_normalize(q.w(), q.x(), q.y(), q.z())?.to_xyzw())
+    })?;
+    Ok(out(py, v))
+}
+
+#[pyfunction]
+fn from_rotvec<'py>(py: Python<'py>, v: Arr<'py>) -> PyResult<Out<'py>> {
+    let o = map::<3, 4, _>(py, slice(&v)?, "rotation vector", |x| {
+        Ok(RotationVector::new(vec3(x))?.to_quaternion().to_xyzw())
+    })?;
+    Ok(out(py, o))
+}
+
+#[pyfunction]
+fn as_rotvec<'py>(py: Python<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
+    let o = map::<4, 3, _>(py, slice(&q)?, "quaternion", |x| {
+        Ok(v3(RotationVector::from_quaternion(quat(x)).vector()))
+    })?;
+    Ok(out(py, o))
+}
+
+#[pyfunction]
+fn from_mrp<'py>(py: Python<'py>, v: Arr<'py>) -> PyResult<Out<'py>> {
+    let o = map::<3, 4, _>(py, slice(&v)?, "MRP", |x| {
+        Ok(Mrp::new(vec3(x))?.to_quaternion().to_xyzw())
+    })?;
+    Ok(out(py, o))
+}
+
+#[pyfunction]
+fn as_mrp<'py>(py: Python<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
+    let o = map::<4, 3, _>(py, slice(&q)?, "quaternion", |x| {
+        Ok(v3(Mrp::from_quaternion(quat(x)).vector()))
+    })?;
+    Ok(out(py, o))
+}
+
+/// Quaternions of Euler angles: `seq` one to three letters as scipy spells them, `angles` in
+/// radians, `len(seq)` per rotation.
+#[pyfunction]
+fn from_euler<'py>(py: Python<'py>, seq: &str, angles: Arr<'py>) -> PyResult<Out<'py>> {
+    let axes: EulerAxes = seq.parse().map_err(value_error)?;
+    let a = slice(&angles)?;
+    let o = match axes.len() {
+        1 => map::<1, 4, _>(py, a, "Euler angles", |x| Ok(axes.to_quaternion(x)?.to_xyzw())),
+        2 => map::<2, 4, _>(py, a, "Euler angles", |x| Ok(axes.to_quaternion(x)?.to_xyzw())),
+        _ => map::<3, 4, _>(py, a, "Euler angles", |x| Ok(axes.to_quaternion(x)?.to_xyzw())),
+    }?;
+    Ok(out(py, o))
+}
+
+/// Euler angles of quaternions in a three-axis convention: per rotation the three angles and
+/// the distance from gimbal lock (radians).
+#[pyfunction]
+fn as_euler<'py>(py: Python<'py>, seq: &str, q: Arr<'py>) -> PyResult<Out<'py>> {
+    let c: EulerConvention = seq.parse().map_err(value_error)?;
+    let o = map::<4, 4, _>(py, slice(&q)?, "quaternion", |x| {
+        let e = rotkit::EulerAngles::from_quaternion(quat(x), c);
+        let a = e.angles();
+        Ok([a[0], a[1], a[2], e.lock_distance()])
+    })?;
+    Ok(out(py, o))
+}
+
+fn davenport_axes(axes: &[f64], intrinsic: bool) -> PyResult<rotkit::DavenportAxes> {
+    let unit = |k: usize| {
+        UnitVector3::new(axes[3 * k], axes[3 * k + 1], axes[3 * k + 2]).map_err(value_error)
+    };
+    let frame = if intrinsic {
+        Frame::Intrinsic
+    } else {
+        Frame::Extrinsic
+    };
+    rotkit::DavenportAxes::new([unit(0)?, unit(1)?, unit(2)?], frame).map_err(value_error)
+}
+
+/// Quaternions of Davenport angles about `k` (1 to 3) unit axes (9 numbers, padded).
+#[pyfunction]
+fn from_davenport<'py>(
+    py: Python<'py>,
+    axes: Arr<'py>,
+    k: usize,
+    intrinsic: bool,
+    angles: Arr<'py>,
+) -> PyResult<Out<'py>> {
+    let ax = slice(&axes)?;
+    let a = slice(&angles)?;
+    if k == 3 {
+        let d = davenport_axes(ax, intrinsic)?;
+        let o = map::<3, 4, _>(py, a, "Davenport angles", |x| {
+            if !x.iter().all(|v| v.is_finite()) {
+                return Err(Error::NotFinite {
+                    what: "Davenport angles",
+                });
+            }
+            Ok(d.to_quaternion([x[0], x[1], x[2]]).to_xyzw())
+        })?;
+        return Ok(out(py, o));
+    }
+    // One or two axes: the product of the elementary rotations, in the frame's order.
+    let units: Vec<UnitVector3> = (0..k)
+        .map(|i| UnitVector3::new(ax[3 * i], ax[3 * i + 1], ax[3 * i + 2]))
+        .collect::<Result<_, _>>()
+        .map_err(value_error)?;
+    let f = |x: &[f64]| -> Result<[f64; 4], Error> {
+        let mut q = UnitQuaternion::identity();
+        for (u, &t) in units.iter().zip(x) {
+            if !t.is_finite() {
+                return Err(Error::NotFinite {
+                    what: "Davenport angles",
+                });
+            }
+            let e = UnitQuaternion::from_axis_angle(*u, t);
+            q = if intrinsic { q * e } else { e * q };
+        }
+        Ok(q.to_xyzw())
+    };
+    let o = if k == 1 {
+        map::<1, 4, _>(py, a, "Davenport angles", f)?
+    } else {
+        map::<2, 4, _>(py, a, "Davenport angles", f)?
+    };
+    Ok(out(py, o))
+}
+
+/// Davenport angles (and the distance from gimbal lock) of quaternions about three axes.
+#[pyfunction]
+fn as_davenport<'py>(
+    py: Python<'py>,
+    axes: Arr<'py>,
+    intrinsic: bool,
+    q: Arr<'py>,
+) -> PyResult<Out<'py>> {
+    let d = davenport_axes(slice(&axes)?, intrinsic)?;
+    let o = map::<4, 4, _>(py, slice(&q)?, "quaternion", |x| {
+        let q = quat(x);
+        let (a, _) = d.from_quaternion(q);
+        Ok([a[0], a[1], a[2], d.lock_distance(q)])
+    })?;
+    Ok(out(py, o))
+}
+
+// ---------------------------------------------------------------- operations
+
+/// `p * q` elementwise (q applied first).
+#[pyfunction]
+fn multiply<'py>(py: Python<'py>, p: Arr<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
+    let o = map2::<4, 4, 4, _>(py, slice(&p)?, slice(&q)?, |a, b| {
+        // Renormalised: the product of unit quaternions drifts by about an eps per step.
+        (quat(a) * quat(b)).renormalize().to_xyzw()
+    })?;
+    Ok(out(py, o))
+}
+
+/// Rotated vectors (by the inverse rotations if `inverse`).
+#[pyfunction]
+fn apply<'py>(py: Python<'py>, q: Arr<'py>, v: Arr<'py>, inverse: bool) -> PyResult<Out<'py>> {
+    let o = map2::<4, 3, 3, _>(py, slice(&q)?, slice(&v)?, |a, b| {
+        let r = quat(a);
+        let r = if inverse { r.inverse() } else { r };
+        v3(r.rotate(vec3(b)))
+    })?;
+    Ok(out(py, o))
+}
+
+/// All vectors rotated by one rotation (its matrix formed once).
+#[pyfunction]
+fn apply_one<'py>(py: Python<'py>, q: Arr<'py>, v: Arr<'py>, inverse: bool) -> PyResult<Out<'py>> {
+    let r = quat(slice(&q)?);
+    let r = if inverse { r.inverse() } else { r };
+    let m = r.to_rotation_matrix();
+    let o = map::<3, 3, _>(py, slice(&v)?, "vector", |x| Ok(v3(m.rotate(vec3(x)))))?;
+    Ok(out(py, o))
+}
+
+/// Rotation angles in [0, pi].
+#[pyfunction]
+fn magnitude<'py>(py: Python<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
+    let o = map::<4, 1, _>(py, slice(&q)?, "quaternion", |x| Ok([quat(x).angle()]))?;
+    Ok(out(py, o))
+}
+
+/// Angles between pairs of rotations.
+#[pyfunction]
+fn angle_between<'py>(py: Python<'py>, p: Arr<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
+    let o = map2::<4, 4, 1, _>(py, slice(&p)?, slice(&q)?, |a, b| [quat(a).angle_to(quat(b))])?;
+    Ok(out(py, o))
+}
+
+/// `q^t` elementwise (the rotation about the same axis by t times the angle in (-pi, pi]).
+#[pyfunction]
+fn power<'py>(py: Python<'py>, q: Arr<'py>, t: f64) -> PyResult<Out<'py>> {
+    if !t.is_finite() {
+        return Err(value_error(format!("exponent must be finite, got {t}")));
+    }
+    let o = map::<4, 4, _>(py, slice(&q)?, "quaternion", |x| Ok(quat(x).powf(t).to_xyzw()))?;
+    Ok(out(py, o))
+}
+
+fn weights_of<'a>(w: &'a Option<Arr<'_>>) -> PyResult<Option<&'a [f64]>> {
+    w.as_ref().map(|w| slice(w)).transpose()
+}
+
+/// The chordal L2 mean (scipy's `mean`), weighted.
+#[pyfunction]
+#[pyo3(signature = (q, weights=None))]
+fn mean<'py>(py: Python<'py>, q: Arr<'py>, weights: Option<Arr<'py>>) -> PyResult<Out<'py>> {
+    let qs = quats(slice(&q)?);
+    let w = weights_of(&weights)?;
+    let m = rotkit::uses::average::chordal_mean(&qs, w).map_err(value_error)?;
+    Ok(out(py, m.to_xyzw().to_vec()))
+}
+
+/// The geodesic (Karcher) mean, weighted.
+#[pyfunction]
+#[pyo3(signature = (q, weights=None))]
+fn geodesic_mean<'py>(
+    py: Python<'py>,
+    q: Arr<'py>,
+    weights: Option<Arr<'py>>,
+) -> PyResult<Out<'py>> {
+    let qs = quats(slice(&q)?);
+    let w = weights_of(&weights)?;
+    let m = py
+        .detach(|| rotkit::uses::average::geodesic_mean(&qs, w))
+        .map_err(value_error)?;
+    Ok(out(py, m.to_xyzw().to_vec()))
+}
+
+/// The L1 (geodesic) median, weighted.
+#[pyfunction]
+#[pyo3(signature = (q, weights=None))]
+fn median<'py>(py: Python<'py>, q: Arr<'py>, weights: Option<Arr<'py>>) -> PyResult<Out<'py>> {
+    let qs = quats(slice(&q)?);
+    let w = weights_of(&weights)?;
+    let m = py
+        .detach(|| rotkit::uses::average::median(&qs, w))
+        .map_err(value_error)?;
+    Ok(out(py, m.to_xyzw().to_vec()))
+}
+
+/// Wahba's problem: (quaternion, rssd, sensitivity by rows or None).
+#[pyfunction]
+#[pyo3(signature = (a, b, weights=None))]
+#[allow(clippy::type_complexity)]
+fn align_vectors<'py>(
+    py: Python<'py>,
+    a: Arr<'py>,
+    b: Arr<'py>,
+    weights: Option<Arr<'py>>,
+) -> PyResult<(Out<'py>, f64, Option<Out<'py>>)> {
+    let (va, vb) = (vecs(slice(&a)?), vecs(slice(&b)?));
+    let w = weights_of(&weights)?;
+    let fit = rotkit::uses::align::align_vectors(&va, &vb, w).map_err(value_error)?;
+    let sens = fit.sensitivity.map(|m| {
+        let r = m.to_rows();
+        out(py, r.iter().flatten().copied().collect())
+    });
+    Ok((out(py, fit.rotation.to_xyzw().to_vec()), fit.rssd, sens))
+}
+
+// ---------------------------------------------------------------- keyframes
+
+/// rotkit's slerp through timed keyframes.
+#[pyclass(module = "rotkit._rotkit", frozen)]
+struct SlerpCore(RkSlerp);
+
+#[pymethods]
+impl SlerpCore {
+    #[new]
+    fn new(times: Arr<'_>, q: Arr<'_>) -> PyResult<Self> {
+        let qs = quats(slice(&q)?);
+        RkSlerp::new(slice(&times)?, &qs)
+            .map(Self)
+            .map_err(value_error)
+    }
+
+    /// Rotations at the times.
+    fn rotations<'py>(&self, py: Python<'py>, t: Arr<'py>) -> PyResult<Out<'py>> {
+        let o = map::<1, 4, _>(py, slice(&t)?, "time", |x| {
+            if !x[0].is_finite() {
+                return Err(Error::NotFinite { what: "time" });
+            }
+            Ok(self.0.rotation(x[0]).to_xyzw())
+        })?;
+        Ok(out(py, o))
+    }
+}
+
+/// rotkit's C2 rotation spline (scipy's end conditions, or natural ends).
+#[pyclass(module = "rotkit._rotkit", frozen)]
+struct SplineCore(RkSpline);
+
+#[pymethods]
+impl SplineCore {
+    #[new]
+    fn new(times: Arr<'_>, q: Arr<'_>, natural: bool) -> PyResult<Self> {
+        let qs = quats(slice(&q)?);
+        let ends = if natural {
+            SplineEnds::Natural
+        } else {
+            SplineEnds::Scipy
+        };
+        RkSpline::with_ends(slice(&times)?, &qs, ends)
+            .map(Self)
+            .map_err(value_error)
+    }
+
+    /// Rotations (order 0), angular velocities (1) or accelerations (2) at the times, in the
+    /// given frame.
+    fn evaluate<'py>(
+        &self,
+        py: Python<'py>,
+        t: Arr<'py>,
+        order: usize,
+        frame: &str,
+    ) -> PyResult<Out<'py>> {
+        let fr = frame_of(frame)?;
+        let ts = slice(&t)?;
+        let finite = |x: f64| {
+            if x.is_finite() {
+                Ok(x)
+            } else {
+                Err(Error::NotFinite { what: "time" })
+            }
+        };
+        let o = match order {
+            0 => map::<1, 4, _>(py, ts, "time", |x| {
+                Ok(self.0.rotation(finite(x[0])?).to_xyzw())
+            })?,
+            1 => map::<1, 3, _>(py, ts, "time", |x| {
+                Ok(v3(self.0.angular_velocity(finite(x[0])?, fr)))
+            })?,
+            2 => map::<1, 3, _>(py, ts, "time", |x| {
+                Ok(v3(self.0.angular_acceleration(finite(x[0])?, fr)))
+            })?,
+            _ => return Err(value_error(format!("`order` must be 0, 1 or 2, got {order}"))),
+        };
+        Ok(out(py, o))
+    }
+}
+
+// ---------------------------------------------------------------- rotkit's extras
+
+/// `n` rotations spread evenly (Alexa's super-Fibonacci spirals).
+#[pyfunction]
+fn super_fibonacci<'py>(py: Python<'py>, n: usize) -> Out<'py> {
+    let s = py.detach(|| rotkit::uses::sample::super_fibonacci::<f64>(n));
+    out(py, flat_quats(&s))
+}
+
+/// The Hopf-fibration grid at a resolution level (72 * 8^level rotations).
+#[pyfunction]
+fn hopf_grid<'py>(py: Python<'py>, level: u32) -> PyResult<Out<'py>> {
+    let s = rotkit::uses::sample::hopf_grid::<f64>(level).map_err(value_error)?;
+    Ok(out(py, flat_quats(&s)))
+}
+
+/// The largest angle from a probe to its nearest member of the set.
+#[pyfunction]
+fn covering_radius(py: Python<'_>, set: Arr<'_>, probes: Arr<'_>) -> PyResult<f64> {
+    let (s, p) = (quats(slice(&set)?), quats(slice(&probes)?));
+    py.detach(|| rotkit::uses::sample::covering_radius(&s, &p))
+        .map_err(value_error)
+}
+
+/// The smallest angle between two members of the set.
+#[pyfunction]
+fn min_separation(py: Python<'_>, set: Arr<'_>) -> PyResult<f64> {
+    let s = quats(slice(&set)?);
+    py.detach(|| rotkit::uses::sample::min_separation(&s))
+        .map_err(value_error)
+}
+
+/// Local polynomial smoothing on the group; with `rates`, also the angular velocity and
+/// acceleration per sample (10 numbers each: quaternion, velocity, acceleration).
+#[pyfunction]
+fn smooth<'py>(
+    py: Python<'py>,
+    times: Arr<'py>,
+    q: Arr<'py>,
+    half_window: usize,
+    degree: usize,
+    rates: Option<&str>,
+) -> PyResult<Out<'py>> {
+    let (t, qs) = (slice(&times)?, quats(slice(&q)?));
+    let o = match rates {
+        None => flat_quats(
+            &py.detach(|| rotkit::uses::smooth::smooth(t, &qs, half_window, degree))
+                .map_err(value_error)?,
+        ),
+        Some(f) => {
+            let fr = frame_of(f)?;
+            let s = py
+                .detach(|| {
+                    rotkit::uses::smooth::smooth_with_rates(t, &qs, half_window, degree, fr)
+                })
+                .map_err(value_error)?;
+            s.iter()
+                .flat_map(|s| {
+                    let mut r = s.rotation.to_xyzw().to_vec();
+                    r.extend(v3(s.angular_velocity));
+                    r.extend(v3(s.angular_acceleration));
+                    r
+                })
+                .collect()
+        }
+    };
+    Ok(out(py, o))
+}
+
+/// Angular velocities at the samples, by finite differences on the group (order 2 or 4).
+#[pyfunction]
+fn angular_velocity_from_samples<'py>(
+    py: Python<'py>,
+    times: Arr<'py>,
+    q: Arr<'py>,
+    order: usize,
+    frame: &str,
+) -> PyResult<Out<'py>> {
+    let fr = frame_of(frame)?;
+    let (t, qs) = (slice(&times)?, quats(slice(&q)?));
+    let w = py
+        .detach(|| rotkit::uses::motion::angular_velocity_from_samples(t, &qs, order, fr))
+        .map_err(value_error)?;
+    Ok(out(py, w.into_iter().flat_map(v3).collect()))
+}
+
+/// Fourth-order Magnus integration of sampled angular velocities from `q0`.
+#[pyfunction]
+fn integrate_magnus<'py>(
+    py: Python<'py>,
+    q0: Arr<'py>,
+    times: Arr<'py>,
+    rates: Arr<'py>,
+    frame: &str,
+) -> PyResult<Out<'py>> {
+    let fr = frame_of(frame)?;
+    let q0 = map::<4, 4, _>(py, slice(&q0)?, "quaternion", |x| {
+        Ok(UnitQuaternion::from_xyzw([x[0], x[1], x[2], x[3]])?.to_xyzw())
+    })?;
+    let q0 = quat(&q0);
+    let (t, w) = (slice(&times)?, vecs(slice(&rates)?));
+    let qs = py
+        .detach(|| rotkit::uses::motion::integrate_magnus(q0, t, &w, fr))
+        .map_err(value_error)?;
+    Ok(out(py, flat_quats(&qs)))
+}
+
+// ---------------------------------------------------------------- rigid displacements
+
+fn disp(x: &[f64]) -> Displacement3 {
+    // Stored as (x, y, z, w, tx, ty, tz), the quaternion unit (made by rotkit).
+    Displacement3::new(quat(&x[0..4]), vec3(&x[4..7]))
+}
+
+fn pose(d: Displacement3) -> [f64; 7] {
+    let (q, t) = (d.rotation().to_xyzw(), d.translation());
+    [q[0], q[1], q[2], q[3], t.x, t.y, t.z]
+}
+
+/// Displacements from 4x4 homogeneous matrices (by rows), the rotation part projected to the
+/// nearest rotation; each as (quaternion xyzw, translation).
+#[pyfunction]
+fn rt_from_matrix<'py>(py: Python<'py>, m: Arr<'py>) -> PyResult<Out<'py>> {
+    let o = map::<16, 7, _>(py, slice(&m)?, "matrix", |x| {
+        let rows: [[f64; 4]; 4] = core::array::from_fn(|i| core::array::from_fn(|j| x[4 * i + j]));
+        Ok(pose(Displacement3::from_homogeneous_nearest(rows)?))
+    })?;
+    Ok(out(py, o))
+}
+
+#[pyfunction]
+fn rt_as_matrix<'py>(py: Python<'py>, d: Arr<'py>) -> PyResult<Out<'py>> {
+    let o = map::<7, 16, _>(py, slice(&d)?, "transform", |x| {
+        let h = disp(x).to_homogeneous();
+        Ok(core::array::from_fn(|k| h[k / 4][k % 4]))
+    })?;
+    Ok(out(py, o))
+}
+
+#[pyfunction]
+fn rt_from_exp_coords<'py>(py: Python<'py>, v: Arr<'py>) -> PyResult<Out<'py>> {
+    let o = map::<6, 7, _>(py, slice(&v)?, "exponential coordinates", |x| {
+        if !x.iter().all(|v| v.is_finite()) {
+            return Err(Error::NotFinite {
+                what: "exponential coordinates",
+            });
+        }
+        // scipy's order: rotation vector first, then the translational part.
+        let xi = Twist3::new(vec3(&x[0..3]), vec3(&x[3..6]));
+        Ok(pose(Displacement3::exp(xi)))
+    })?;
+    Ok(out(py, o))
+}
+
+#[pyfunction]
+fn rt_as_exp_coords<'py>(py: Python<'py>, d: Arr<'py>) -> PyResult<Out<'py>> {
+    let o = map::<7, 6, _>(py, slice(&d)?, "transform", |x| {
+        let xi = disp(x).log();
+        let (w, v) = (v3(xi.angular), v3(xi.linear));
+        Ok([w[0], w[1], w[2], v[0], v[1], v[2]])
+    })?;
+    Ok(out(py, o))
+}
+
+/// From unit dual quaternions, scipy's layout: real part then dual part, each (x, y, z, w).
+#[pyfunction]
+fn rt_from_dual_quat<'py>(py: Python<'py>, dq: Arr<'py>) -> PyResult<Out<'py>> {
+    let o = map::<8, 7, _>(py, slice(&dq)?, "dual quaternion", |x| {
+        // rotkit's layout: real (w, x, y, z), dual (w, x, y, z).
+        let r = [x[3], x[0], x[1], x[2], x[7], x[4], x[5], x[6]];
+        Ok(pose(Displacement3::from_dual_quaternion(r)?))
+    })?;
+    Ok(out(py, o))
+}
+
+#[pyfunction]
+fn rt_as_dual_quat<'py>(py: Python<'py>, d: Arr<'py>) -> PyResult<Out<'py>> {
+    let o = map::<7, 8, _>(py, slice(&d)?, "transform", |x| {
+        let r = disp(x).to_dual_quaternion();
+        Ok([r[1], r[2], r[3], r[0], r[5], r[6], r[7], r[4]])
+    })?;
+    Ok(out(py, o))
+}
+
+#[pyfunction]
+fn rt_multiply<'py>(py: Python<'py>, a: Arr<'py>, b: Arr<'py>) -> PyResult<Out<'py>> {
+    let o = map2::<7, 7, 7, _>(py, slice(&a)?, slice(&b)?, |x, y| {
+        pose((disp(x) * disp(y)).renormalize())
+    })?;
+    Ok(out(py, o))
+}
+
+#[pyfunction]
+fn rt_inverse<'py>(py: Python<'py>, d: Arr<'py>) -> PyResult<Out<'py>> {
+    let o = map::<7, 7, _>(py, slice(&d)?, "transform", |x| Ok(pose(disp(x).inverse())))?;
+    Ok(out(py, o))
+}
+
+#[pyfunction]
+fn rt_apply<'py>(py: Python<'py>, d: Arr<'py>, v: Arr<'py>, inverse: bool) -> PyResult<Out<'py>> {
+    let o = map2::<7, 3, 3, _>(py, slice(&d)?, slice(&v)?, |x, p| {
+        let d = disp(x);
+        let p = vec3(p);
+        v3(if inverse {
+            d.inverse_transform_point(p)
+        } else {
+            d.transform_point(p)
+        })
+    })?;
+    Ok(out(py, o))
+}
+
+/// The module.
+#[pymodule]
+fn _rotkit(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(from_quat, m)?)?;
+    m.add_function(wrap_pyfunction!(canonical, m)?)?;
+    m.add_function(wrap_pyfunction!(as_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(from_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(from_rotvec, m)?)?;
+    m.add_function(wrap_pyfunction!(as_rotvec, m)?)?;
+    m.add_function(wrap_pyfunction!(from_mrp, m)?)?;
+    m.add_function(wrap_pyfunction!(as_mrp, m)?)?;
+    m.add_function(wrap_pyfunction!(from_euler, m)?)?;
+    m.add_function(wrap_pyfunction!(as_euler, m)?)?;
+    m.add_function(wrap_pyfunction!(from_davenport, m)?)?;
+    m.add_function(wrap_pyfunction!(as_davenport, m)?)?;
+    m.add_function(wrap_pyfunction!(multiply, m)?)?;
+    m.add_function(wrap_pyfunction!(apply, m)?)?;
+    m.add_function(wrap_pyfunction!(apply_one, m)?)?;
+    m.add_function(wrap_pyfunction!(magnitude, m)?)?;
+    m.add_function(wrap_pyfunction!(angle_between, m)?)?;
+    m.add_function(wrap_pyfunction!(power, m)?)?;
+    m.add_function(wrap_pyfunction!(mean, m)?)?;
+    m.add_function(wrap_pyfunction!(geodesic_mean, m)?)?;
+    m.add_function(wrap_pyfunction!(median, m)?)?;
+    m.add_function(wrap_pyfunction!(align_vectors, m)?)?;
+    m.add_function(wrap_pyfunction!(super_fibonacci, m)?)?;
+    m.add_function(wrap_pyfunction!(hopf_grid, m)?)?;
+    m.add_function(wrap_pyfunction!(covering_radius, m)?)?;
+    m.add_function(wrap_pyfunction!(min_separation, m)?)?;
+    m.add_function(wrap_pyfunction!(smooth, m)?)?;
+    m.add_function(wrap_pyfunction!(angular_velocity_from_samples, m)?)?;
+    m.add_function(wrap_pyfunction!(integrate_magnus, m)?)?;
+    m.add_function(wrap_pyfunction!(rt_from_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(rt_as_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(rt_from_exp_coords, m)?)?;
+    m.add_function(wrap_pyfunction!(rt_as_exp_coords, m)?)?;
+    m.add_function(wrap_pyfunction!(rt_from_dual_quat, m)?)?;
+    m.add_function(wrap_pyfunction!(rt_as_dual_quat, m)?)?;
+    m.add_function(wrap_pyfunction!(rt_multiply, m)?)?;
+    m.add_function(wrap_pyfunction!(rt_inverse, m)?)?;
+    m.add_function(wrap_pyfunction!(rt_apply, m)?)?;
+    m.add_class::<SlerpCore>()?;
+    m.add_class::<SplineCore>()?;
+    Ok(())
+}
