@@ -58,11 +58,24 @@ fn map<const I: usize, const O: usize, F>(
 where
     F: Fn(&[f64]) -> Result<[f64; O], Error> + Sync,
 {
+    map_i::<I, O, _>(py, x, what, |_, r| f(r))
+}
+
+/// As [`map`], `f` also given the record's index.
+fn map_i<const I: usize, const O: usize, F>(
+    py: Python<'_>,
+    x: &[f64],
+    what: &str,
+    f: F,
+) -> PyResult<Vec<f64>>
+where
+    F: Fn(usize, &[f64]) -> Result<[f64; O], Error> + Sync,
+{
     let n = x.len() / I;
     let run = || -> Result<Vec<f64>, (usize, Error)> {
         let mut o = vec![0.0; n * O];
         for (k, (xi, oi)) in x.chunks_exact(I).zip(o.chunks_exact_mut(O)).enumerate() {
-            oi.copy_from_slice(&f(xi).map_err(|e| (k, e))?);
+            oi.copy_from_slice(&f(k, xi).map_err(|e| (k, e))?);
         }
         Ok(o)
     };
@@ -168,9 +181,27 @@ fn from_matrix<'py>(py: Python<'py>, m: Arr<'py>, assume_valid: bool) -> PyResul
         };
         let q = r.to_quaternion();
         // An unchecked matrix far from orthonormal gives a quaternion off the unit sphere.
-        Ok(UnitQuaternion::new_normalize(q.w(), q.x(), q.y(), q.z())?.to_xyzw())
+        Ok(shepperd_sign(UnitQuaternion::new_normalize(
+            q.w(),
+            q.x(),
+            q.y(),
+            q.z(),
+        )?))
     })?;
     Ok(out(py, v))
+}
+
+/// scipy's sign for a quaternion from a matrix (Shepperd's choice): the component of largest
+/// magnitude positive, ties to the first of x, y, z, w. A sign only: the rotation is the same.
+fn shepperd_sign(q: UnitQuaternion) -> [f64; 4] {
+    let v = q.to_xyzw();
+    let mut k = 0;
+    for i in 1..4 {
+        if v[i].abs() > v[k].abs() {
+            k = i;
+        }
+    }
+    if v[k] < 0.0 { v.map(|c| -c) } else { v }
 }
 
 #[pyfunction]
@@ -192,7 +223,16 @@ fn as_rotvec<'py>(py: Python<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
 #[pyfunction]
 fn from_mrp<'py>(py: Python<'py>, v: Arr<'py>) -> PyResult<Out<'py>> {
     let o = map::<3, 4, _>(py, slice(&v)?, "MRP", |x| {
-        Ok(Mrp::new(vec3(x))?.to_quaternion().to_xyzw())
+        let p = Mrp::new(vec3(x))?;
+        let q = p.to_quaternion();
+        // scipy's sign: w = (1 - |p|^2) / (1 + |p|^2), negative beyond |p| = 1 (the shadow).
+        let s = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
+        Ok(if (s > 1.0 && q.w() > 0.0) || (s < 1.0 && q.w() < 0.0) {
+            q.negated()
+        } else {
+            q
+        }
+        .to_xyzw())
     })?;
     Ok(out(py, o))
 }
@@ -232,19 +272,28 @@ fn as_euler<'py>(py: Python<'py>, seq: &str, q: Arr<'py>) -> PyResult<Out<'py>> 
     Ok(out(py, o))
 }
 
-fn davenport_axes(axes: &[f64], intrinsic: bool) -> PyResult<rotkit::DavenportAxes> {
-    let unit = |k: usize| {
-        UnitVector3::new(axes[3 * k], axes[3 * k + 1], axes[3 * k + 2]).map_err(value_error)
-    };
+fn davenport_axes(axes: &[f64], intrinsic: bool) -> Result<rotkit::DavenportAxes, Error> {
+    let unit = |k: usize| UnitVector3::new(axes[3 * k], axes[3 * k + 1], axes[3 * k + 2]);
     let frame = if intrinsic {
         Frame::Intrinsic
     } else {
         Frame::Extrinsic
     };
-    rotkit::DavenportAxes::new([unit(0)?, unit(1)?, unit(2)?], frame).map_err(value_error)
+    rotkit::DavenportAxes::new([unit(0)?, unit(1)?, unit(2)?], frame)
 }
 
-/// Quaternions of Davenport angles about `k` (1 to 3) unit axes (9 numbers, padded).
+fn finite_angles(x: &[f64]) -> Result<(), Error> {
+    if x.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(Error::NotFinite {
+            what: "Davenport angles",
+        })
+    }
+}
+
+/// Quaternions of Davenport angles about `k` (1 to 3) unit axes: `axes` is one set (9
+/// numbers, rows past `k` ignored) for all, or one set per rotation.
 #[pyfunction]
 fn from_davenport<'py>(
     py: Python<'py>,
@@ -255,45 +304,46 @@ fn from_davenport<'py>(
 ) -> PyResult<Out<'py>> {
     let ax = slice(&axes)?;
     let a = slice(&angles)?;
+    let shared = ax.len() == 9;
+    let set = |i: usize| if shared { ax } else { &ax[9 * i..9 * i + 9] };
     if k == 3 {
-        let d = davenport_axes(ax, intrinsic)?;
-        let o = map::<3, 4, _>(py, a, "Davenport angles", |x| {
-            if !x.iter().all(|v| v.is_finite()) {
-                return Err(Error::NotFinite {
-                    what: "Davenport angles",
-                });
-            }
+        let one = if shared {
+            Some(davenport_axes(ax, intrinsic).map_err(value_error)?)
+        } else {
+            None
+        };
+        let o = map_i::<3, 4, _>(py, a, "Davenport angles", |i, x| {
+            finite_angles(x)?;
+            let d = match one {
+                Some(d) => d,
+                None => davenport_axes(set(i), intrinsic)?,
+            };
             Ok(d.to_quaternion([x[0], x[1], x[2]]).to_xyzw())
         })?;
         return Ok(out(py, o));
     }
     // One or two axes: the product of the elementary rotations, in the frame's order.
-    let units: Vec<UnitVector3> = (0..k)
-        .map(|i| UnitVector3::new(ax[3 * i], ax[3 * i + 1], ax[3 * i + 2]))
-        .collect::<Result<_, _>>()
-        .map_err(value_error)?;
-    let f = |x: &[f64]| -> Result<[f64; 4], Error> {
+    let f = |i: usize, x: &[f64]| -> Result<[f64; 4], Error> {
+        finite_angles(x)?;
+        let s = set(i);
         let mut q = UnitQuaternion::identity();
-        for (u, &t) in units.iter().zip(x) {
-            if !t.is_finite() {
-                return Err(Error::NotFinite {
-                    what: "Davenport angles",
-                });
-            }
-            let e = UnitQuaternion::from_axis_angle(*u, t);
+        for (j, &t) in x.iter().enumerate() {
+            let u = UnitVector3::new(s[3 * j], s[3 * j + 1], s[3 * j + 2])?;
+            let e = UnitQuaternion::from_axis_angle(u, t);
             q = if intrinsic { q * e } else { e * q };
         }
         Ok(q.to_xyzw())
     };
     let o = if k == 1 {
-        map::<1, 4, _>(py, a, "Davenport angles", f)?
+        map_i::<1, 4, _>(py, a, "Davenport angles", f)?
     } else {
-        map::<2, 4, _>(py, a, "Davenport angles", f)?
+        map_i::<2, 4, _>(py, a, "Davenport angles", f)?
     };
     Ok(out(py, o))
 }
 
-/// Davenport angles (and the distance from gimbal lock) of quaternions about three axes.
+/// Davenport angles (and the distance from gimbal lock) of quaternions about three axes (one
+/// set for all, or one per rotation).
 #[pyfunction]
 fn as_davenport<'py>(
     py: Python<'py>,
@@ -301,8 +351,17 @@ fn as_davenport<'py>(
     intrinsic: bool,
     q: Arr<'py>,
 ) -> PyResult<Out<'py>> {
-    let d = davenport_axes(slice(&axes)?, intrinsic)?;
-    let o = map::<4, 4, _>(py, slice(&q)?, "quaternion", |x| {
+    let ax = slice(&axes)?;
+    let one = if ax.len() == 9 {
+        Some(davenport_axes(ax, intrinsic).map_err(value_error)?)
+    } else {
+        None
+    };
+    let o = map_i::<4, 4, _>(py, slice(&q)?, "quaternion", |i, x| {
+        let d = match one {
+            Some(d) => d,
+            None => davenport_axes(&ax[9 * i..9 * i + 9], intrinsic)?,
+        };
         let q = quat(x);
         let (a, _) = d.from_quaternion(q);
         Ok([a[0], a[1], a[2], d.lock_distance(q)])
@@ -426,7 +485,8 @@ fn align_vectors<'py>(
         let r = m.to_rows();
         out(py, r.iter().flatten().copied().collect())
     });
-    Ok((out(py, fit.rotation.to_xyzw().to_vec()), fit.rssd, sens))
+    let q = shepperd_sign(fit.rotation).to_vec();
+    Ok((out(py, q), fit.rssd, sens))
 }
 
 // ---------------------------------------------------------------- keyframes

@@ -29,7 +29,7 @@ def _f64(x):
     if a.dtype != _F64 or not a.flags.c_contiguous:
         if a.dtype.kind == "c":
             raise TypeError(f"complex input is not a rotation: got dtype {a.dtype}")
-        a = np.ascontiguousarray(a, dtype=_F64)
+        a = np.asarray(a, dtype=_F64, order="C")
     return a
 
 
@@ -93,6 +93,26 @@ def _warn_lock(dist, suppress):
             "to uniquely determine all angles.",
             stacklevel=3,
         )
+
+
+def _orthogonal_axes(ax, k, signed=False):
+    """Unit axes, consecutive ones orthogonal to within scipy's 1e-7 (else its error), then
+    made orthogonal to rounding (rotkit's extraction needs that): the first and third lose
+    their component along the middle one. Exact axes are unchanged."""
+    ax = ax / np.linalg.norm(ax, axis=-1, keepdims=True)
+    if k < 2:
+        return ax
+    dots = [np.sum(ax[..., i, :] * ax[..., i + 1, :], axis=-1) for i in range(k - 1)]
+    bad = [(d >= 1e-7) if signed else (np.abs(d) > 1e-7) for d in dots]
+    if any(np.any(b) for b in bad):
+        raise ValueError("Consecutive axes must be orthogonal.")
+    ax = ax.copy()
+    for i, d in ((0, dots[0]), (2, dots[1] if k > 2 else None)):
+        if d is None or not np.any(d):
+            continue
+        v = ax[..., i, :] - d[..., None] * ax[..., 1, :]
+        ax[..., i, :] = v / np.linalg.norm(v, axis=-1, keepdims=True)
+    return ax
 
 
 def _shape_arg(num, shape):
@@ -196,14 +216,10 @@ class Rotation:
         if a.ndim == 0:
             a = a.reshape(1)
         if a.shape[-1] != n:
-            # scipy accepts a 1-d array of single-axis angles as a batch.
-            if n == 1 and a.ndim == 1:
-                a = a.reshape(-1, 1)
-            else:
-                raise ValueError(
-                    "Expected last dimension of `angles` to match number of sequence axes "
-                    f"specified, got {a.shape[-1]}."
-                )
+            raise ValueError(
+                "Expected last dimension of `angles` to match number of sequence axes "
+                f"specified, got {a.shape[-1]}."
+            )
         q = _rk.from_euler(seq, _flat(np.ascontiguousarray(a)))
         return Rotation._raw(q.reshape(a.shape[:-1] + (4,)))
 
@@ -217,37 +233,27 @@ class Rotation:
         k = ax.shape[-2]
         if k < 1 or k > 3:
             raise ValueError(f"Expected up to 3 axes, got {k}")
-        if ax.ndim > 2:
-            raise ValueError("rotkit: one set of axes for all the rotations (got a batch of axes)")
-        ax = ax / np.linalg.norm(ax, axis=-1, keepdims=True)
-        for i in range(k - 1):
-            if abs(np.dot(ax[i], ax[i + 1])) > 1e-7:
-                raise ValueError("Consecutive axes must be orthogonal.")
-        if k == 3:
-            # rotkit's extraction needs the pairs orthogonal to rounding: scipy accepts
-            # 1e-7, so project them (Gram-Schmidt on the middle axis, exact for exact input).
-            ax = ax.copy()
-            for i in (0, 2):
-                if ax[i] @ ax[1] != 0.0:
-                    v = ax[i] - (ax[i] @ ax[1]) * ax[1]
-                    ax[i] = v / np.linalg.norm(v)
+        ax = _orthogonal_axes(ax, k)
         a = _f64(angles)
         if degrees:
             a = np.deg2rad(a)
         a = np.atleast_1d(a)
-        if a.shape[-1] != k:
-            if k == 1 and a.ndim == 1:
-                a = a.reshape(-1, 1)
-            else:
-                raise ValueError(
-                    f"Expected `angles` to match number of axes, got {a.shape} angles "
-                    f"and {ax.shape} axes."
-                )
-        a = np.ascontiguousarray(a, dtype=_F64)
-        pad = np.zeros((3, 3))
-        pad[:k] = ax
-        q = _rk.from_davenport(_flat(pad), k, intrinsic, _flat(a))
-        return Rotation._raw(q.reshape(a.shape[:-1] + (4,)))
+        if not _broadcastable(ax.shape[:-1], a.shape) or a.shape[-1] != k:
+            raise ValueError(
+                f"Expected `angles` to match number of axes, got {a.shape} angles "
+                f"and {ax.shape} axes."
+            )
+        pad = np.zeros(ax.shape[:-2] + (3, 3))
+        pad[..., :k, :] = ax
+        if ax.ndim == 2:
+            shape = a.shape[:-1]
+            fa, fx = _flat(np.ascontiguousarray(a)), _flat(pad)
+        else:
+            shape = np.broadcast_shapes(ax.shape[:-2], a.shape[:-1])
+            fa = _flat(np.ascontiguousarray(np.broadcast_to(a, shape + (k,))))
+            fx = _flat(np.ascontiguousarray(np.broadcast_to(pad, shape + (3, 3))))
+        q = _rk.from_davenport(fx, k, intrinsic, fa)
+        return Rotation._raw(q.reshape(shape + (4,)))
 
     @staticmethod
     def identity(num=None, *, shape=None):
@@ -286,6 +292,11 @@ class Rotation:
     def align_vectors(a, b, weights=None, return_sensitivity=False):
         a0, b0 = _f64(a), _f64(b)
         a2, b2 = np.atleast_2d(a0), np.atleast_2d(b0)
+        if a2.ndim > 2 or b2.ndim > 2:
+            raise ValueError(
+                "Expected inputs `a` and `b` to have shape (3,) or (N, 3), got "
+                f"{a0.shape} and {b0.shape} respectively."
+            )
         if a2.ndim != 2 or a2.shape[-1] != 3:
             raise ValueError(f"Expected input `a` to have shape (3,) or (N, 3), got {a0.shape}")
         if b2.ndim != 2 or b2.shape[-1] != 3:
@@ -371,17 +382,20 @@ class Rotation:
             raise ValueError(f"Expected 3 axes, got {ax.shape}.")
         if ax.shape[-1] != 3:
             raise ValueError("Axes must be vectors of length 3.")
-        if ax.ndim > 2:
-            raise ValueError("rotkit: one set of axes for all the rotations (got a batch of axes)")
-        ax = ax / np.linalg.norm(ax, axis=-1, keepdims=True)
-        if ax[0] @ ax[1] >= 1e-7 or ax[1] @ ax[2] >= 1e-7:
-            raise ValueError("Consecutive axes must be orthogonal.")
-        ax = ax.copy()
-        for i in (0, 2):
-            if ax[i] @ ax[1] != 0.0:
-                v = ax[i] - (ax[i] @ ax[1]) * ax[1]
-                ax[i] = v / np.linalg.norm(v)
-        r = self._out(_rk.as_davenport(_flat(ax), intrinsic, _flat(self._quat)), (4,))
+        q = self._quat
+        if not _broadcastable(ax.shape[:-2], q.shape[:-1]):
+            raise ValueError(
+                f"Expected `axes` to match number of rotations, got {ax.shape} axes "
+                f"and {q.shape} rotations."
+            )
+        ax = _orthogonal_axes(ax, 3, signed=True)
+        if ax.ndim == 2:
+            shape, fq, fx = q.shape[:-1], _flat(q), _flat(ax)
+        else:
+            shape = np.broadcast_shapes(ax.shape[:-2], q.shape[:-1])
+            fq = _flat(np.ascontiguousarray(np.broadcast_to(q, shape + (4,))))
+            fx = _flat(np.ascontiguousarray(np.broadcast_to(ax, shape + (3, 3))))
+        r = _rk.as_davenport(fx, intrinsic, fq).reshape(shape + (4,))
         _warn_lock(r[..., 3], suppress_warnings)
         a = np.ascontiguousarray(r[..., :3])
         return np.rad2deg(a) if degrees else a
@@ -637,11 +651,11 @@ class Slerp:
         self._core = _rk.SlerpCore(t, _flat(q))
 
     def __call__(self, times):
-        t = np.ascontiguousarray(times, dtype=_F64)
+        t = np.asarray(times, dtype=_F64)
         if t.ndim > 1:
             raise ValueError("`times` must be at most 1-dimensional.")
         single = t.ndim == 0
-        t = t.reshape(-1)
+        t = np.ascontiguousarray(t.reshape(-1))
         if t.size and (np.any(t < self.times[0]) or np.any(t > self.times[-1]) or np.any(np.isnan(t))):
             raise ValueError(
                 f"Interpolation times must be within the range [{self.times[0]}, "
