@@ -171,22 +171,22 @@ fn as_matrix<'py>(py: Python<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
 fn from_matrix<'py>(py: Python<'py>, m: Arr<'py>, assume_valid: bool) -> PyResult<Out<'py>> {
     let v = map::<9, 4, _>(py, slice(&m)?, "rotation matrix", |x| {
         let rows = [[x[0], x[1], x[2]], [x[3], x[4], x[5]], [x[6], x[7], x[8]]];
-        let r = if assume_valid {
+        if assume_valid {
             if !x.iter().all(|v| v.is_finite()) {
                 return Err(Error::NotFinite { what: "matrix" });
             }
-            RotationMatrix::from_rows_unchecked(rows)
-        } else {
-            RotationMatrix::from_matrix_nearest(Matrix3::from_rows(rows))?
-        };
-        let q = r.to_quaternion();
-        // An unchecked matrix far from orthonormal gives a quaternion off the unit sphere.
-        Ok(shepperd_sign(UnitQuaternion::new_normalize(
-            q.w(),
-            q.x(),
-            q.y(),
-            q.z(),
-        )?))
+            // Unchecked: a matrix far from orthonormal gives a quaternion off the unit
+            // sphere, normalised here.
+            let q = RotationMatrix::from_rows_unchecked(rows).to_quaternion();
+            return Ok(shepperd_sign(UnitQuaternion::new_normalize(
+                q.w(),
+                q.x(),
+                q.y(),
+                q.z(),
+            )?));
+        }
+        let r = RotationMatrix::from_matrix_nearest(Matrix3::from_rows(rows))?;
+        Ok(shepperd_sign(r.to_quaternion()))
     })?;
     Ok(out(py, v))
 }

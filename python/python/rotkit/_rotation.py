@@ -180,7 +180,7 @@ class Rotation:
             q = _rk.from_matrix(_flat(m), bool(assume_valid))
         except ValueError as e:
             det = np.linalg.det(m.reshape(-1, 3, 3)) if m.size else np.empty(0)
-            bad = np.nonzero(~(det > 0))[0]
+            bad = np.nonzero(np.isfinite(det) & (det <= 0))[0]
             if bad.size:
                 k = int(bad[0])
                 raise ValueError(
