@@ -23,9 +23,7 @@ from known_failures import KNOWN  # noqa: E402
 from scipy._lib import _array_api as _aa  # noqa: E402
 
 _PAIRS = [("Rotation", rotkit.Rotation), ("Slerp", rotkit.Slerp),
-          ("RotationSpline", rotkit.RotationSpline)]
-if os.environ.get("ROTKIT_RIGID") == "1":
-    _PAIRS.append(("RigidTransform", rotkit.RigidTransform))
+          ("RotationSpline", rotkit.RotationSpline), ("RigidTransform", rotkit.RigidTransform)]
 for _name, _new in _PAIRS:
     _old = getattr(sst, _name)
     # scipy's tests read the array-API capabilities of the methods they test (for their
@@ -44,6 +42,12 @@ pytest_plugins = ["scipy.conftest"]
 
 
 def pytest_collection_modifyitems(config, items):
+    # The test modules must hold rotkit's classes, not scipy's.
+    for item in items:
+        mod = getattr(item, "module", None)
+        for name, cls in _PAIRS:
+            if mod is not None and hasattr(mod, name) and getattr(mod, name) is not cls:
+                raise RuntimeError(f"{mod.__name__}.{name} is not rotkit's")
     for item in items:
         name = item.nodeid.split("::", 1)[-1]
         file = os.path.basename(item.nodeid.split("::", 1)[0])

@@ -9,7 +9,12 @@ import tempfile
 import pytest
 import scipy.spatial.transform.tests as scipy_tests
 
-FILES = ["test_rotation.py", "test_rotation_spline.py", "test_rotation_groups.py"]
+FILES = [
+    "test_rotation.py",
+    "test_rotation_spline.py",
+    "test_rotation_groups.py",
+    "test_rigid_transform.py",
+]
 
 
 def main(argv):
