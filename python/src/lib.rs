@@ -4,7 +4,9 @@
 //! matrices by rows. Every number comes from the `rotkit` library; a rotkit `Error` becomes a
 //! `ValueError` carrying its message and the index of the element it concerns.
 
-use numpy::{PyArray1, PyReadonlyArray1};
+use std::mem::MaybeUninit;
+
+use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use rotkit::f64::{
@@ -30,8 +32,60 @@ fn slice<'a>(a: &'a Arr<'_>) -> PyResult<&'a [f64]> {
         .map_err(|_| value_error("internal: array is not contiguous"))
 }
 
-fn out<'py>(py: Python<'py>, v: Vec<f64>) -> Out<'py> {
-    PyArray1::from_vec(py, v)
+/// What a batch function returns: a numpy array (made by numpy, whose allocator asks for huge
+/// pages on large arrays: for outputs of megabytes that halves the page-fault cost against a
+/// Rust `Vec` handed over), or a `Vec` handed over.
+trait IntoOut<'py> {
+    fn into_out(self, py: Python<'py>) -> Out<'py>;
+}
+
+impl<'py> IntoOut<'py> for Vec<f64> {
+    fn into_out(self, py: Python<'py>) -> Out<'py> {
+        PyArray1::from_vec(py, self)
+    }
+}
+
+impl<'py> IntoOut<'py> for Out<'py> {
+    fn into_out(self, _py: Python<'py>) -> Out<'py> {
+        self
+    }
+}
+
+fn out<'py>(py: Python<'py>, v: impl IntoOut<'py>) -> Out<'py> {
+    v.into_out(py)
+}
+
+/// A numpy array of `len` numbers, every one written by `fill` on its buffer (with the GIL
+/// released for long batches). Allocated uninitialised, as `np.empty`: zeroing first would
+/// be a second pass over the output (a third of the time of a 1e5 `as_matrix`).
+fn filled<'py, E: Send>(
+    py: Python<'py>,
+    len: usize,
+    long: bool,
+    fill: impl FnOnce(&mut [MaybeUninit<f64>]) -> Result<(), E> + Send,
+) -> PyResult<Result<Out<'py>, E>> {
+    // SAFETY: `new` allocates a fresh C-contiguous array of `len` f64s that no other code has
+    // seen. It is viewed as `MaybeUninit<f64>` (so nothing uninitialised is ever read through a
+    // reference), only written by `fill`, and returned only when `fill` succeeds; every caller
+    // writes all `len` elements on success (its records cover the output exactly). On failure
+    // the array is dropped unread (f64 has no drop glue). An empty array's pointer is not
+    // used.
+    let arr = unsafe { PyArray1::<f64>::new(py, len, false) };
+    let o: &mut [MaybeUninit<f64>] = if len == 0 {
+        &mut []
+    } else {
+        unsafe { std::slice::from_raw_parts_mut(arr.data().cast::<MaybeUninit<f64>>(), len) }
+    };
+    let r = if long { py.detach(|| fill(o)) } else { fill(o) };
+    Ok(r.map(|()| arr))
+}
+
+/// Writes a record into uninitialised output.
+#[inline]
+fn put(o: &mut [MaybeUninit<f64>], v: &[f64]) {
+    for (d, s) in o.iter_mut().zip(v) {
+        d.write(*s);
+    }
 }
 
 fn quat(x: &[f64]) -> UnitQuaternion {
@@ -49,12 +103,12 @@ fn v3(v: Vector3) -> [f64; 3] {
 
 /// `f` over the `I`-element records of `x`, each giving `O` numbers; the GIL released for long
 /// batches. An error names the record: "`what` k: message".
-fn map<const I: usize, const O: usize, F>(
-    py: Python<'_>,
+fn map<'py, const I: usize, const O: usize, F>(
+    py: Python<'py>,
     x: &[f64],
     what: &str,
     f: F,
-) -> PyResult<Vec<f64>>
+) -> PyResult<Out<'py>>
 where
     F: Fn(&[f64]) -> Result<[f64; O], Error> + Sync,
 {
@@ -62,50 +116,66 @@ where
 }
 
 /// As [`map`], `f` also given the record's index.
-fn map_i<const I: usize, const O: usize, F>(
-    py: Python<'_>,
+fn map_i<'py, const I: usize, const O: usize, F>(
+    py: Python<'py>,
     x: &[f64],
     what: &str,
     f: F,
-) -> PyResult<Vec<f64>>
+) -> PyResult<Out<'py>>
 where
     F: Fn(usize, &[f64]) -> Result<[f64; O], Error> + Sync,
 {
     let n = x.len() / I;
-    let run = || -> Result<Vec<f64>, (usize, Error)> {
-        let mut o = vec![0.0; n * O];
+    let r = filled(py, n * O, n >= DETACH, |o| {
         for (k, (xi, oi)) in x.chunks_exact(I).zip(o.chunks_exact_mut(O)).enumerate() {
-            oi.copy_from_slice(&f(k, xi).map_err(|e| (k, e))?);
+            put(oi, &f(k, xi).map_err(|e| (k, e))?);
         }
-        Ok(o)
-    };
-    let r = if n >= DETACH { py.detach(run) } else { run() };
-    r.map_err(|(k, e)| value_error(format!("{what} {k}: {e}")))
+        Ok(())
+    })?;
+    r.map_err(|(k, e): (usize, Error)| value_error(format!("{what} {k}: {e}")))
+}
+
+/// As [`map`] for a function that cannot fail (the loop then has no early exit).
+fn map_ok<'py, const I: usize, const O: usize, F>(
+    py: Python<'py>,
+    x: &[f64],
+    f: F,
+) -> PyResult<Out<'py>>
+where
+    F: Fn(&[f64]) -> [f64; O] + Sync,
+{
+    let n = x.len() / I;
+    let r = filled(py, n * O, n >= DETACH, |o| {
+        for (xi, oi) in x.chunks_exact(I).zip(o.chunks_exact_mut(O)) {
+            put(oi, &f(xi));
+        }
+        Ok::<(), ()>(())
+    })?;
+    r.map_err(|()| value_error("internal"))
 }
 
 /// As [`map`] over pairs of records of two equally long batches.
-fn map2<const I: usize, const J: usize, const O: usize, F>(
-    py: Python<'_>,
+fn map2<'py, const I: usize, const J: usize, const O: usize, F>(
+    py: Python<'py>,
     x: &[f64],
     y: &[f64],
     f: F,
-) -> PyResult<Vec<f64>>
+) -> PyResult<Out<'py>>
 where
     F: Fn(&[f64], &[f64]) -> [f64; O] + Sync,
 {
     let n = (x.len() / I).min(y.len() / J);
-    let run = || {
-        let mut o = vec![0.0; n * O];
+    let r = filled(py, n * O, n >= DETACH, |o| {
         for ((xi, yi), oi) in x
             .chunks_exact(I)
             .zip(y.chunks_exact(J))
             .zip(o.chunks_exact_mut(O))
         {
-            oi.copy_from_slice(&f(xi, yi));
+            put(oi, &f(xi, yi));
         }
-        o
-    };
-    Ok(if n >= DETACH { py.detach(run) } else { run() })
+        Ok::<(), ()>(())
+    })?;
+    r.map_err(|()| value_error("internal"))
 }
 
 fn frame_of(name: &str) -> PyResult<VelocityFrame> {
@@ -149,18 +219,20 @@ fn from_quat<'py>(py: Python<'py>, q: Arr<'py>, scalar_first: bool) -> PyResult<
 /// The canonical sign (w > 0, or w = 0 and the first non-zero of x, y, z positive).
 #[pyfunction]
 fn canonical<'py>(py: Python<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
-    let v = map::<4, 4, _>(py, slice(&q)?, "quaternion", |x| Ok(quat(x).canonical().to_xyzw()))?;
+    let v = map::<4, 4, _>(py, slice(&q)?, "quaternion", |x| {
+        Ok(quat(x).canonical().to_xyzw())
+    })?;
     Ok(out(py, v))
 }
 
 /// Rotation matrices, by rows.
 #[pyfunction]
 fn as_matrix<'py>(py: Python<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
-    let v = map::<4, 9, _>(py, slice(&q)?, "quaternion", |x| {
+    let v = map_ok::<4, 9, _>(py, slice(&q)?, |x| {
         let r = quat(x).to_rotation_matrix().to_rows();
-        Ok([
+        [
             r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2],
-        ])
+        ]
     })?;
     Ok(out(py, v))
 }
@@ -252,22 +324,46 @@ fn from_euler<'py>(py: Python<'py>, seq: &str, angles: Arr<'py>) -> PyResult<Out
     let axes: EulerAxes = seq.parse().map_err(value_error)?;
     let a = slice(&angles)?;
     let o = match axes.len() {
-        1 => map::<1, 4, _>(py, a, "Euler angles", |x| Ok(axes.to_quaternion(x)?.to_xyzw())),
-        2 => map::<2, 4, _>(py, a, "Euler angles", |x| Ok(axes.to_quaternion(x)?.to_xyzw())),
-        _ => map::<3, 4, _>(py, a, "Euler angles", |x| Ok(axes.to_quaternion(x)?.to_xyzw())),
+        1 => map::<1, 4, _>(py, a, "Euler angles", |x| {
+            Ok(axes.to_quaternion(x)?.to_xyzw())
+        }),
+        2 => map::<2, 4, _>(py, a, "Euler angles", |x| {
+            Ok(axes.to_quaternion(x)?.to_xyzw())
+        }),
+        _ => map::<3, 4, _>(py, a, "Euler angles", |x| {
+            Ok(axes.to_quaternion(x)?.to_xyzw())
+        }),
     }?;
     Ok(out(py, o))
 }
 
-/// Euler angles of quaternions in a three-axis convention: per rotation the three angles and
-/// the distance from gimbal lock (radians).
+/// Euler angles of quaternions in a three-axis convention, and the smallest distance from
+/// gimbal lock among them (radians; infinity for none).
 #[pyfunction]
-fn as_euler<'py>(py: Python<'py>, seq: &str, q: Arr<'py>) -> PyResult<Out<'py>> {
+fn as_euler<'py>(py: Python<'py>, seq: &str, q: Arr<'py>) -> PyResult<(Out<'py>, f64)> {
     let c: EulerConvention = seq.parse().map_err(value_error)?;
-    let o = map::<4, 4, _>(py, slice(&q)?, "quaternion", |x| {
-        let e = rotkit::EulerAngles::from_quaternion(quat(x), c);
-        let a = e.angles();
-        Ok([a[0], a[1], a[2], e.lock_distance()])
+    let x = slice(&q)?;
+    let n = x.len() / 4;
+    let mut near = f64::INFINITY;
+    let nr = &mut near;
+    let o = filled(py, 3 * n, n >= DETACH, |o| {
+        for (r, oi) in x.chunks_exact(4).zip(o.chunks_exact_mut(3)) {
+            let e = rotkit::EulerAngles::from_quaternion(quat(r), c);
+            put(oi, &e.angles());
+            *nr = nr.min(e.lock_distance());
+        }
+        Ok::<(), ()>(())
+    })?
+    .map_err(|()| value_error("internal"))?;
+    Ok((o, near))
+}
+
+/// Radians from gimbal lock of each quaternion's Euler angles in a three-axis convention.
+#[pyfunction]
+fn lock_distance<'py>(py: Python<'py>, seq: &str, q: Arr<'py>) -> PyResult<Out<'py>> {
+    let c: EulerConvention = seq.parse().map_err(value_error)?;
+    let o = map::<4, 1, _>(py, slice(&q)?, "quaternion", |x| {
+        Ok([rotkit::EulerAngles::from_quaternion(quat(x), c).lock_distance()])
     })?;
     Ok(out(py, o))
 }
@@ -412,7 +508,9 @@ fn magnitude<'py>(py: Python<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
 /// Angles between pairs of rotations.
 #[pyfunction]
 fn angle_between<'py>(py: Python<'py>, p: Arr<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
-    let o = map2::<4, 4, 1, _>(py, slice(&p)?, slice(&q)?, |a, b| [quat(a).angle_to(quat(b))])?;
+    let o = map2::<4, 4, 1, _>(py, slice(&p)?, slice(&q)?, |a, b| {
+        [quat(a).angle_to(quat(b))]
+    })?;
     Ok(out(py, o))
 }
 
@@ -422,7 +520,9 @@ fn power<'py>(py: Python<'py>, q: Arr<'py>, t: f64) -> PyResult<Out<'py>> {
     if !t.is_finite() {
         return Err(value_error(format!("exponent must be finite, got {t}")));
     }
-    let o = map::<4, 4, _>(py, slice(&q)?, "quaternion", |x| Ok(quat(x).powf(t).to_xyzw()))?;
+    let o = map::<4, 4, _>(py, slice(&q)?, "quaternion", |x| {
+        Ok(quat(x).powf(t).to_xyzw())
+    })?;
     Ok(out(py, o))
 }
 
@@ -483,7 +583,7 @@ fn align_vectors<'py>(
     let fit = rotkit::uses::align::align_vectors(&va, &vb, w).map_err(value_error)?;
     let sens = fit.sensitivity.map(|m| {
         let r = m.to_rows();
-        out(py, r.iter().flatten().copied().collect())
+        out(py, r.iter().flatten().copied().collect::<Vec<f64>>())
     });
     let q = shepperd_sign(fit.rotation).to_vec();
     Ok((out(py, q), fit.rssd, sens))
@@ -564,7 +664,11 @@ impl SplineCore {
             2 => map::<1, 3, _>(py, ts, "time", |x| {
                 Ok(v3(self.0.angular_acceleration(finite(x[0])?, fr)))
             })?,
-            _ => return Err(value_error(format!("`order` must be 0, 1 or 2, got {order}"))),
+            _ => {
+                return Err(value_error(format!(
+                    "`order` must be 0, 1 or 2, got {order}"
+                )));
+            }
         };
         Ok(out(py, o))
     }
@@ -622,9 +726,7 @@ fn smooth<'py>(
         Some(f) => {
             let fr = frame_of(f)?;
             let s = py
-                .detach(|| {
-                    rotkit::uses::smooth::smooth_with_rates(t, &qs, half_window, degree, fr)
-                })
+                .detach(|| rotkit::uses::smooth::smooth_with_rates(t, &qs, half_window, degree, fr))
                 .map_err(value_error)?;
             s.iter()
                 .flat_map(|s| {
@@ -653,7 +755,7 @@ fn angular_velocity_from_samples<'py>(
     let w = py
         .detach(|| rotkit::uses::motion::angular_velocity_from_samples(t, &qs, order, fr))
         .map_err(value_error)?;
-    Ok(out(py, w.into_iter().flat_map(v3).collect()))
+    Ok(out(py, w.into_iter().flat_map(v3).collect::<Vec<f64>>()))
 }
 
 /// Fourth-order Magnus integration of sampled angular velocities from `q0`.
@@ -669,7 +771,7 @@ fn integrate_magnus<'py>(
     let q0 = map::<4, 4, _>(py, slice(&q0)?, "quaternion", |x| {
         Ok(UnitQuaternion::from_xyzw([x[0], x[1], x[2], x[3]])?.to_xyzw())
     })?;
-    let q0 = quat(&q0);
+    let q0 = quat(q0.readonly().as_slice().map_err(value_error)?);
     let (t, w) = (slice(&times)?, vecs(slice(&rates)?));
     let qs = py
         .detach(|| rotkit::uses::motion::integrate_magnus(q0, t, &w, fr))
@@ -795,6 +897,7 @@ fn _rotkit(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(as_mrp, m)?)?;
     m.add_function(wrap_pyfunction!(from_euler, m)?)?;
     m.add_function(wrap_pyfunction!(as_euler, m)?)?;
+    m.add_function(wrap_pyfunction!(lock_distance, m)?)?;
     m.add_function(wrap_pyfunction!(from_davenport, m)?)?;
     m.add_function(wrap_pyfunction!(as_davenport, m)?)?;
     m.add_function(wrap_pyfunction!(multiply, m)?)?;

@@ -86,6 +86,10 @@ def _order(order):
     )
 
 
+# The three-axis sequences already checked (a dozen at most).
+_SEQ3 = set()
+
+
 def _warn_lock(dist, suppress):
     if not suppress and dist.size and np.any(dist <= _LOCK_WARN):
         warnings.warn(
@@ -369,10 +373,15 @@ class Rotation:
         return self._out(_rk.as_mrp(_flat(self._quat)), (3,))
 
     def as_euler(self, seq, degrees=False, *, suppress_warnings=False):
-        _check_seq(seq, True)
-        r = self._out(_rk.as_euler(seq, _flat(self._quat)), (4,))
-        _warn_lock(r[..., 3], suppress_warnings)
-        a = np.ascontiguousarray(r[..., :3])
+        if seq not in _SEQ3:
+            _check_seq(seq, True)
+            _SEQ3.add(seq)
+        q = self._quat
+        a, near = _rk.as_euler(seq, q if q.ndim == 1 else q.reshape(-1))
+        if near <= _LOCK_WARN and not suppress_warnings:
+            _warn_lock(np.zeros(1), False)
+        if q.ndim != 1:
+            a = a.reshape(q.shape[:-1] + (3,))
         return np.rad2deg(a) if degrees else a
 
     def as_davenport(self, axes, order, degrees=False, *, suppress_warnings=False):

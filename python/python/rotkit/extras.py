@@ -128,5 +128,5 @@ def gimbal_lock_distance(rotations, seq):
     from ._rotation import _check_seq
 
     _check_seq(seq, True)
-    d = _rk.as_euler(seq, r._quat.reshape(-1)).reshape(r._quat.shape[:-1] + (4,))[..., 3]
+    d = _rk.lock_distance(seq, r._quat.reshape(-1)).reshape(r._quat.shape[:-1])
     return d[()] if r.single else d
