@@ -9,6 +9,7 @@ use std::mem::MaybeUninit;
 use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use rotkit::degrees::radians_to_degrees;
 use rotkit::f64::{
     Displacement3, Matrix3, Mrp, RotationMatrix, RotationSpline as RkSpline, RotationVector,
     Slerp as RkSlerp, Twist3, UnitQuaternion, UnitVector3, Vector3,
@@ -276,20 +277,46 @@ fn shepperd_sign(q: UnitQuaternion) -> [f64; 4] {
     if v[k] < 0.0 { v.map(|c| -c) } else { v }
 }
 
+/// Quaternions of rotation vectors (radians, or degrees: the length an angle in degrees,
+/// its half-angle sine and cosine reduced exactly, so 90 and 180 give exact components).
 #[pyfunction]
-fn from_rotvec<'py>(py: Python<'py>, v: Arr<'py>) -> PyResult<Out<'py>> {
+fn from_rotvec<'py>(py: Python<'py>, v: Arr<'py>, degrees: bool) -> PyResult<Out<'py>> {
     let o = map::<3, 4, _>(py, slice(&v)?, "rotation vector", |x| {
-        Ok(RotationVector::new(vec3(x))?.to_quaternion().to_xyzw())
+        let r = RotationVector::new(vec3(x))?;
+        if !degrees {
+            return Ok(r.to_quaternion().to_xyzw());
+        }
+        let len = r.length();
+        if len == 0.0 {
+            return Ok([0.0, 0.0, 0.0, 1.0]);
+        }
+        let axis = UnitVector3::new(x[0], x[1], x[2])?;
+        Ok(UnitQuaternion::from_axis_angle_degrees(axis, len).to_xyzw())
     })?;
     Ok(out(py, o))
 }
 
 #[pyfunction]
-fn as_rotvec<'py>(py: Python<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
+fn as_rotvec<'py>(py: Python<'py>, q: Arr<'py>, degrees: bool) -> PyResult<Out<'py>> {
     let o = map::<4, 3, _>(py, slice(&q)?, "quaternion", |x| {
-        Ok(v3(RotationVector::from_quaternion(quat(x)).vector()))
+        let q = quat(x);
+        if !degrees {
+            return Ok(v3(RotationVector::from_quaternion(q).vector()));
+        }
+        // The axis times the angle in degrees (rounded once), so a quarter turn gives 90.
+        let aa = rotkit::AxisAngle::from_quaternion(q);
+        let a = radians_to_degrees(aa.angle());
+        Ok(aa.axis().map_or([0.0; 3], |n| n.to_array().map(|c| c * a)))
     })?;
     Ok(out(py, o))
+}
+
+/// The rotation of Euler angles in degrees about 1 to 3 axes (as the `rot` tool): the
+/// three-axis form with zero trailing angles, each elementary rotation with its half-angle
+/// reduced exactly (multiples of 90 degrees give exact components).
+fn euler_degrees(axes: EulerAxes, x: &[f64]) -> Result<[f64; 4], Error> {
+    let e = axes.to_euler_angles(x)?;
+    Ok(UnitQuaternion::from_euler_degrees(e.angles(), e.convention()).to_xyzw())
 }
 
 #[pyfunction]
@@ -320,19 +347,25 @@ fn as_mrp<'py>(py: Python<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
 /// Quaternions of Euler angles: `seq` one to three letters as scipy spells them, `angles` in
 /// radians, `len(seq)` per rotation.
 #[pyfunction]
-fn from_euler<'py>(py: Python<'py>, seq: &str, angles: Arr<'py>) -> PyResult<Out<'py>> {
+fn from_euler<'py>(
+    py: Python<'py>,
+    seq: &str,
+    angles: Arr<'py>,
+    degrees: bool,
+) -> PyResult<Out<'py>> {
     let axes: EulerAxes = seq.parse().map_err(value_error)?;
     let a = slice(&angles)?;
+    let f = |x: &[f64]| {
+        if degrees {
+            euler_degrees(axes, x)
+        } else {
+            Ok(axes.to_quaternion(x)?.to_xyzw())
+        }
+    };
     let o = match axes.len() {
-        1 => map::<1, 4, _>(py, a, "Euler angles", |x| {
-            Ok(axes.to_quaternion(x)?.to_xyzw())
-        }),
-        2 => map::<2, 4, _>(py, a, "Euler angles", |x| {
-            Ok(axes.to_quaternion(x)?.to_xyzw())
-        }),
-        _ => map::<3, 4, _>(py, a, "Euler angles", |x| {
-            Ok(axes.to_quaternion(x)?.to_xyzw())
-        }),
+        1 => map::<1, 4, _>(py, a, "Euler angles", f),
+        2 => map::<2, 4, _>(py, a, "Euler angles", f),
+        _ => map::<3, 4, _>(py, a, "Euler angles", f),
     }?;
     Ok(out(py, o))
 }
@@ -340,7 +373,12 @@ fn from_euler<'py>(py: Python<'py>, seq: &str, angles: Arr<'py>) -> PyResult<Out
 /// Euler angles of quaternions in a three-axis convention, and the smallest distance from
 /// gimbal lock among them (radians; infinity for none).
 #[pyfunction]
-fn as_euler<'py>(py: Python<'py>, seq: &str, q: Arr<'py>) -> PyResult<(Out<'py>, f64)> {
+fn as_euler<'py>(
+    py: Python<'py>,
+    seq: &str,
+    q: Arr<'py>,
+    degrees: bool,
+) -> PyResult<(Out<'py>, f64)> {
     let c: EulerConvention = seq.parse().map_err(value_error)?;
     let x = slice(&q)?;
     let n = x.len() / 4;
@@ -349,7 +387,15 @@ fn as_euler<'py>(py: Python<'py>, seq: &str, q: Arr<'py>) -> PyResult<(Out<'py>,
     let o = filled(py, 3 * n, n >= DETACH, |o| {
         for (r, oi) in x.chunks_exact(4).zip(o.chunks_exact_mut(3)) {
             let e = rotkit::EulerAngles::from_quaternion(quat(r), c);
-            put(oi, &e.angles());
+            let a = e.angles();
+            put(
+                oi,
+                &if degrees {
+                    a.map(radians_to_degrees)
+                } else {
+                    a
+                },
+            );
             *nr = nr.min(e.lock_distance());
         }
         Ok::<(), ()>(())

@@ -89,3 +89,26 @@ def test_matrix_input_matches_the_cli_bit_for_bit():
     m = m + rng.normal(size=m.shape) * 1e-4  # measured matrices: the nearest rotation
     cli = rot(["--from", "matrix", "--orthonormalize", "--to", "quat-xyzw"], lines(m.reshape(-1, 9)))
     np.testing.assert_array_equal(rotkit.Rotation.from_matrix(m).as_quat(canonical=True), cli)
+
+
+@pytest.mark.parametrize("seq", ["ZYX", "zxz", "XY", "y"])
+def test_degrees_match_the_cli_bit_for_bit(seq):
+    rng = np.random.default_rng(5)
+    a = rng.uniform(-180, 180, size=(20, len(seq))).round(1)
+    a[0] = 90.0
+    a[1] = [180.0, -90.0, 45.0][: len(seq)]
+    cli = rot(["--from", f"euler:{seq}", "--degrees", "--to", "quat-xyzw,rotvec"], lines(a))
+    r = rotkit.Rotation.from_euler(seq, a, degrees=True)
+    py = np.concatenate([r.as_quat(canonical=True), r.as_rotvec(degrees=True)], axis=1)
+    np.testing.assert_array_equal(py, cli)
+    if len(seq) == 3:
+        q = r.as_quat(canonical=True)
+        back = rot(["--from", "quat-xyzw", "--degrees", "--to", f"euler:{seq}"], lines(q))
+        np.testing.assert_array_equal(rotkit.Rotation.from_quat(q).as_euler(seq, degrees=True), back)
+
+
+def test_multiples_of_90_degrees_are_exact():
+    r = rotkit.Rotation.from_euler("ZYX", [90, 0, 0], degrees=True)
+    np.testing.assert_array_equal(r.as_matrix(), [[0, -1, 0], [1, 0, 0], [0, 0, 1]])
+    np.testing.assert_array_equal(r.as_euler("ZYX", degrees=True), [90, 0, 0])
+    np.testing.assert_array_equal(rotkit.Rotation.from_rotvec([0, 180, 0], degrees=True).as_quat(), [0, 1, 0, 0])

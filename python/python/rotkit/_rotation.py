@@ -199,9 +199,8 @@ class Rotation:
         v = _f64(rotvec)
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected `rot_vec` to have shape (..., 3), got {v.shape}")
-        if degrees:
-            v = np.ascontiguousarray(np.deg2rad(v))
-        return Rotation._raw(_rk.from_rotvec(_flat(v)).reshape(v.shape[:-1] + (4,)))
+        q = _rk.from_rotvec(_flat(v), bool(degrees))
+        return Rotation._raw(q.reshape(v.shape[:-1] + (4,)))
 
     @staticmethod
     def from_mrp(mrp):
@@ -214,8 +213,6 @@ class Rotation:
     def from_euler(seq, angles, degrees=False):
         _check_seq(seq, False)
         a = _f64(angles)
-        if degrees:
-            a = np.ascontiguousarray(np.deg2rad(a))
         n = len(seq)
         if a.ndim == 0:
             a = a.reshape(1)
@@ -224,7 +221,7 @@ class Rotation:
                 "Expected last dimension of `angles` to match number of sequence axes "
                 f"specified, got {a.shape[-1]}."
             )
-        q = _rk.from_euler(seq, _flat(np.ascontiguousarray(a)))
+        q = _rk.from_euler(seq, _flat(np.ascontiguousarray(a)), bool(degrees))
         return Rotation._raw(q.reshape(a.shape[:-1] + (4,)))
 
     @staticmethod
@@ -366,8 +363,7 @@ class Rotation:
         return self._out(_rk.as_matrix(_flat(self._quat)), (3, 3))
 
     def as_rotvec(self, degrees=False):
-        v = self._out(_rk.as_rotvec(_flat(self._quat)), (3,))
-        return np.rad2deg(v) if degrees else v
+        return self._out(_rk.as_rotvec(_flat(self._quat), bool(degrees)), (3,))
 
     def as_mrp(self):
         return self._out(_rk.as_mrp(_flat(self._quat)), (3,))
@@ -377,12 +373,12 @@ class Rotation:
             _check_seq(seq, True)
             _SEQ3.add(seq)
         q = self._quat
-        a, near = _rk.as_euler(seq, q if q.ndim == 1 else q.reshape(-1))
+        a, near = _rk.as_euler(seq, q if q.ndim == 1 else q.reshape(-1), bool(degrees))
         if near <= _LOCK_WARN and not suppress_warnings:
             _warn_lock(np.zeros(1), False)
         if q.ndim != 1:
             a = a.reshape(q.shape[:-1] + (3,))
-        return np.rad2deg(a) if degrees else a
+        return a
 
     def as_davenport(self, axes, order, degrees=False, *, suppress_warnings=False):
         intrinsic = _order(order)
