@@ -92,9 +92,12 @@ _SEQ3 = set()
 
 def _warn_lock(dist, suppress):
     if not suppress and dist.size and np.any(dist <= _LOCK_WARN):
+        # scipy's warning and threshold; the text says what rotkit does instead of scipy's
+        # "setting third angle to zero".
         warnings.warn(
-            "Gimbal lock detected. Setting third angle to zero since it is not possible "
-            "to uniquely determine all angles.",
+            "Gimbal lock detected: a middle angle is within 1e-7 rad of its singular value, "
+            "where only the sum (or difference) of the outer angles is well conditioned; "
+            "rotkit returns exact angles (the third angle 0 only exactly at the lock).",
             stacklevel=3,
         )
 
