@@ -116,6 +116,18 @@ where
     map_i::<I, O, _>(py, x, what, |_, r| f(r))
 }
 
+/// The number of `size`-number records in a buffer of `len` numbers; an error if it is not a
+/// whole number (the Python side always passes whole records; a direct caller might not).
+fn records(len: usize, size: usize, what: &str) -> PyResult<usize> {
+    if len % size == 0 {
+        Ok(len / size)
+    } else {
+        Err(value_error(format!(
+            "{len} numbers are not whole records of {size} ({what})"
+        )))
+    }
+}
+
 /// As [`map`], `f` also given the record's index.
 fn map_i<'py, const I: usize, const O: usize, F>(
     py: Python<'py>,
@@ -126,6 +138,7 @@ fn map_i<'py, const I: usize, const O: usize, F>(
 where
     F: Fn(usize, &[f64]) -> Result<[f64; O], Error> + Sync,
 {
+    records(x.len(), I, what)?;
     let n = x.len() / I;
     let r = filled(py, n * O, n >= DETACH, |o| {
         for (k, (xi, oi)) in x.chunks_exact(I).zip(o.chunks_exact_mut(O)).enumerate() {
@@ -145,6 +158,7 @@ fn map_ok<'py, const I: usize, const O: usize, F>(
 where
     F: Fn(&[f64]) -> [f64; O] + Sync,
 {
+    records(x.len(), I, "record")?;
     let n = x.len() / I;
     let r = filled(py, n * O, n >= DETACH, |o| {
         for (xi, oi) in x.chunks_exact(I).zip(o.chunks_exact_mut(O)) {
@@ -160,23 +174,55 @@ fn map2<'py, const I: usize, const J: usize, const O: usize, F>(
     py: Python<'py>,
     x: &[f64],
     y: &[f64],
+    what: &str,
     f: F,
 ) -> PyResult<Out<'py>>
 where
-    F: Fn(&[f64], &[f64]) -> [f64; O] + Sync,
+    F: Fn(&[f64], &[f64]) -> Result<[f64; O], Error> + Sync,
 {
-    let n = (x.len() / I).min(y.len() / J);
+    let n = records(x.len(), I, what)?;
+    if records(y.len(), J, what)? != n {
+        return Err(value_error(format!(
+            "{n} records in the first batch and {} in the second",
+            y.len() / J
+        )));
+    }
     let r = filled(py, n * O, n >= DETACH, |o| {
-        for ((xi, yi), oi) in x
+        for (k, ((xi, yi), oi)) in x
             .chunks_exact(I)
             .zip(y.chunks_exact(J))
             .zip(o.chunks_exact_mut(O))
+            .enumerate()
         {
-            put(oi, &f(xi, yi));
+            put(oi, &f(xi, yi).map_err(|e| (k, e))?);
         }
-        Ok::<(), ()>(())
+        Ok(())
     })?;
-    r.map_err(|()| value_error("internal"))
+    r.map_err(|(k, e): (usize, Error)| value_error(format!("{what} {k}: {e}")))
+}
+
+/// A point given to be mapped: finite, or an error.
+fn point_in(p: &[f64]) -> Result<Vector3, Error> {
+    if p.iter().all(|c| c.is_finite()) {
+        Ok(vec3(p))
+    } else {
+        Err(Error::NotFinite { what: "vector" })
+    }
+}
+
+/// A mapped point: finite, or an error saying it overflows (a rotation keeps the length, but
+/// components near the float range's end can round over it; a translation can add over it).
+fn point_out(p: Vector3, given: &[f64]) -> Result<[f64; 3], Error> {
+    let v = v3(p);
+    if v.iter().all(|c| c.is_finite()) {
+        Ok(v)
+    } else {
+        Err(Error::TooLarge {
+            what: "vector component (its image overflows)",
+            value: given.iter().fold(0.0, |m: f64, c| m.max(c.abs())),
+            limit: f64::MAX,
+        })
+    }
 }
 
 fn frame_of(name: &str) -> PyResult<VelocityFrame> {
@@ -446,7 +492,17 @@ fn from_davenport<'py>(
 ) -> PyResult<Out<'py>> {
     let ax = slice(&axes)?;
     let a = slice(&angles)?;
+    if !(1..=3).contains(&k) {
+        return Err(value_error(format!("Expected up to 3 axes, got {k}")));
+    }
+    let n = records(a.len(), k, "Davenport angles")?;
     let shared = ax.len() == 9;
+    if !shared && ax.len() != 9 * n {
+        return Err(value_error(format!(
+            "{} axis numbers for {n} rotations (9, or 9 per rotation)",
+            ax.len()
+        )));
+    }
     let set = |i: usize| if shared { ax } else { &ax[9 * i..9 * i + 9] };
     if k == 3 {
         let one = if shared {
@@ -494,6 +550,13 @@ fn as_davenport<'py>(
     q: Arr<'py>,
 ) -> PyResult<Out<'py>> {
     let ax = slice(&axes)?;
+    let n = records(slice(&q)?.len(), 4, "quaternions")?;
+    if ax.len() != 9 && ax.len() != 9 * n {
+        return Err(value_error(format!(
+            "{} axis numbers for {n} rotations (9, or 9 per rotation)",
+            ax.len()
+        )));
+    }
     let one = if ax.len() == 9 {
         Some(davenport_axes(ax, intrinsic).map_err(value_error)?)
     } else {
@@ -516,9 +579,9 @@ fn as_davenport<'py>(
 /// `p * q` elementwise (q applied first).
 #[pyfunction]
 fn multiply<'py>(py: Python<'py>, p: Arr<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
-    let o = map2::<4, 4, 4, _>(py, slice(&p)?, slice(&q)?, |a, b| {
+    let o = map2::<4, 4, 4, _>(py, slice(&p)?, slice(&q)?, "quaternion", |a, b| {
         // Renormalised: the product of unit quaternions drifts by about an eps per step.
-        (quat(a) * quat(b)).renormalize().to_xyzw()
+        Ok((quat(a) * quat(b)).renormalize().to_xyzw())
     })?;
     Ok(out(py, o))
 }
@@ -526,10 +589,10 @@ fn multiply<'py>(py: Python<'py>, p: Arr<'py>, q: Arr<'py>) -> PyResult<Out<'py>
 /// Rotated vectors (by the inverse rotations if `inverse`).
 #[pyfunction]
 fn apply<'py>(py: Python<'py>, q: Arr<'py>, v: Arr<'py>, inverse: bool) -> PyResult<Out<'py>> {
-    let o = map2::<4, 3, 3, _>(py, slice(&q)?, slice(&v)?, |a, b| {
+    let o = map2::<4, 3, 3, _>(py, slice(&q)?, slice(&v)?, "vector", |a, b| {
         let r = quat(a);
         let r = if inverse { r.inverse() } else { r };
-        v3(r.rotate(vec3(b)))
+        point_out(r.rotate(point_in(b)?), b)
     })?;
     Ok(out(py, o))
 }
@@ -537,10 +600,16 @@ fn apply<'py>(py: Python<'py>, q: Arr<'py>, v: Arr<'py>, inverse: bool) -> PyRes
 /// All vectors rotated by one rotation (its matrix formed once).
 #[pyfunction]
 fn apply_one<'py>(py: Python<'py>, q: Arr<'py>, v: Arr<'py>, inverse: bool) -> PyResult<Out<'py>> {
-    let r = quat(slice(&q)?);
+    let q = slice(&q)?;
+    if q.len() != 4 {
+        return Err(value_error("apply_one takes one quaternion"));
+    }
+    let r = quat(q);
     let r = if inverse { r.inverse() } else { r };
     let m = r.to_rotation_matrix();
-    let o = map::<3, 3, _>(py, slice(&v)?, "vector", |x| Ok(v3(m.rotate(vec3(x)))))?;
+    let o = map::<3, 3, _>(py, slice(&v)?, "vector", |x| {
+        point_out(m.rotate(point_in(x)?), x)
+    })?;
     Ok(out(py, o))
 }
 
@@ -554,8 +623,8 @@ fn magnitude<'py>(py: Python<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
 /// Angles between pairs of rotations.
 #[pyfunction]
 fn angle_between<'py>(py: Python<'py>, p: Arr<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
-    let o = map2::<4, 4, 1, _>(py, slice(&p)?, slice(&q)?, |a, b| {
-        [quat(a).angle_to(quat(b))]
+    let o = map2::<4, 4, 1, _>(py, slice(&p)?, slice(&q)?, "quaternion", |a, b| {
+        Ok([quat(a).angle_to(quat(b))])
     })?;
     Ok(out(py, o))
 }
@@ -814,6 +883,9 @@ fn integrate_magnus<'py>(
     frame: &str,
 ) -> PyResult<Out<'py>> {
     let fr = frame_of(frame)?;
+    if slice(&q0)?.len() != 4 {
+        return Err(value_error("the initial rotation must be one quaternion"));
+    }
     let q0 = map::<4, 4, _>(py, slice(&q0)?, "quaternion", |x| {
         Ok(UnitQuaternion::from_xyzw([x[0], x[1], x[2], x[3]])?.to_xyzw())
     })?;
@@ -904,28 +976,35 @@ fn rt_as_dual_quat<'py>(py: Python<'py>, d: Arr<'py>) -> PyResult<Out<'py>> {
 
 #[pyfunction]
 fn rt_multiply<'py>(py: Python<'py>, a: Arr<'py>, b: Arr<'py>) -> PyResult<Out<'py>> {
-    let o = map2::<7, 7, 7, _>(py, slice(&a)?, slice(&b)?, |x, y| {
-        pose((disp(x) * disp(y)).renormalize())
+    let o = map2::<7, 7, 7, _>(py, slice(&a)?, slice(&b)?, "transform", |x, y| {
+        let d = (disp(x) * disp(y)).renormalize();
+        point_out(d.translation(), &x[4..7])?;
+        Ok(pose(d))
     })?;
     Ok(out(py, o))
 }
 
 #[pyfunction]
 fn rt_inverse<'py>(py: Python<'py>, d: Arr<'py>) -> PyResult<Out<'py>> {
-    let o = map::<7, 7, _>(py, slice(&d)?, "transform", |x| Ok(pose(disp(x).inverse())))?;
+    let o = map::<7, 7, _>(py, slice(&d)?, "transform", |x| {
+        let d = disp(x).inverse();
+        point_out(d.translation(), &x[4..7])?;
+        Ok(pose(d))
+    })?;
     Ok(out(py, o))
 }
 
 #[pyfunction]
 fn rt_apply<'py>(py: Python<'py>, d: Arr<'py>, v: Arr<'py>, inverse: bool) -> PyResult<Out<'py>> {
-    let o = map2::<7, 3, 3, _>(py, slice(&d)?, slice(&v)?, |x, p| {
+    let o = map2::<7, 3, 3, _>(py, slice(&d)?, slice(&v)?, "vector", |x, p| {
         let d = disp(x);
-        let p = vec3(p);
-        v3(if inverse {
-            d.inverse_transform_point(p)
+        let q = point_in(p)?;
+        let image = if inverse {
+            d.inverse_transform_point(q)
         } else {
-            d.transform_point(p)
-        })
+            d.transform_point(q)
+        };
+        point_out(image, p)
     })?;
     Ok(out(py, o))
 }

@@ -16,6 +16,8 @@ NAN, INF = float("nan"), float("inf")
         (lambda: Rotation.from_quat([[0, 0, 0, 1], [NAN, 0, 0, 1]]), "quaternion 1: .*non-finite"),
         (lambda: Rotation.from_quat([INF, 0, 0, 1]), "non-finite"),
         (lambda: Rotation.from_quat([1, 2, 3]), "shape"),
+        (lambda: Rotation([0, 0, 0, 2.0], normalize=False), r"quaternion 0 has \|q\|\^2 = 4"),
+        (lambda: Rotation([[0, 0, 0, 1.0], [NAN, 0, 0, 1]], normalize=False), "quaternion 1"),
         (lambda: Rotation.from_rotvec([INF, 0, 0]), "rotation vector 0"),
         (lambda: Rotation.from_matrix(np.diag([1e300, 1e300, 1e-300])), "singular"),
         (lambda: Rotation.from_mrp([NAN, 0, 0]), "MRP"),

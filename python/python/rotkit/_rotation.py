@@ -157,6 +157,16 @@ class Rotation:
             elif copy:
                 q = q.copy()
             q = np.ascontiguousarray(q)
+            # Taken as given, so it must be a unit quaternion (to rotkit's default tolerance):
+            # rotkit's operations on stored rotations rely on it (finite in, finite out).
+            n2 = np.einsum("...i,...i", q, q)
+            bad = ~(np.abs(n2 - 1.0) <= 1e-6)
+            if np.any(bad):
+                k = int(np.argmax(bad.reshape(-1)))
+                raise ValueError(
+                    f"normalize=False needs unit quaternions: quaternion {k} has |q|^2 = "
+                    f"{n2.reshape(-1)[k]!r} (accepted: within 1e-6 of 1)"
+                )
         self._quat = q
         self._single = q.ndim == 1
 
