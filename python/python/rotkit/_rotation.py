@@ -165,7 +165,7 @@ class Rotation:
                 k = int(np.argmax(bad.reshape(-1)))
                 raise ValueError(
                     f"normalize=False needs unit quaternions: quaternion {k} has |q|^2 = "
-                    f"{n2.reshape(-1)[k]!r} (accepted: within 1e-6 of 1)"
+                    f"{float(n2.reshape(-1)[k])!r} (accepted: within 1e-6 of 1)"
                 )
         self._quat = q
         self._single = q.ndim == 1
