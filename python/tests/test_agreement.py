@@ -104,7 +104,9 @@ def test_degrees_match_the_cli_bit_for_bit(seq):
     if len(seq) == 3:
         q = r.as_quat(canonical=True)
         back = rot(["--from", "quat-xyzw", "--degrees", "--to", f"euler:{seq}"], lines(q))
-        np.testing.assert_array_equal(rotkit.Rotation.from_quat(q).as_euler(seq, degrees=True), back)
+        np.testing.assert_array_equal(
+            rotkit.Rotation.from_quat(q).as_euler(seq, degrees=True, suppress_warnings=True), back
+        )
 
 
 def test_multiples_of_90_degrees_are_exact():

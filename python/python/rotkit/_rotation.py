@@ -34,7 +34,10 @@ def _f64(x):
 
 
 def _flat(a):
-    return a if a.ndim == 1 else a.reshape(-1)
+    """The numbers of `a` as a 1-d C-contiguous array (a view where it can be)."""
+    if a.ndim == 1 and a.flags.c_contiguous:
+        return a
+    return np.ascontiguousarray(a).reshape(-1)
 
 
 def _broadcastable(s1, s2):
@@ -196,7 +199,8 @@ class Rotation:
         try:
             q = _rk.from_matrix(_flat(m), bool(assume_valid))
         except ValueError as e:
-            det = np.linalg.det(m.reshape(-1, 3, 3)) if m.size else np.empty(0)
+            with np.errstate(invalid="ignore", over="ignore"):
+                det = np.linalg.det(m.reshape(-1, 3, 3)) if m.size else np.empty(0)
             bad = np.nonzero(np.isfinite(det) & (det <= 0))[0]
             if bad.size:
                 k = int(bad[0])
