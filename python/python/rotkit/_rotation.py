@@ -187,10 +187,17 @@ class Rotation:
 
     @staticmethod
     def from_quat(quat, *, scalar_first=False):
+        """Rotations from quaternions (..., 4), scalar last (or first with `scalar_first`),
+        normalised by rotkit; ValueError for a zero or non-finite one.
+        """
         return Rotation(quat, normalize=True, scalar_first=scalar_first)
 
     @staticmethod
     def from_matrix(matrix, *, assume_valid=False):
+        """Rotations from matrices (..., 3, 3): the nearest rotation (rotkit's polar factor) of
+        each, or the matrix as given with `assume_valid`; ValueError for a non-positive
+        determinant or non-finite entries.
+        """
         m = _f64(matrix)
         if m.ndim < 2 or m.shape[-2:] != (3, 3):
             raise ValueError(
@@ -213,6 +220,9 @@ class Rotation:
 
     @staticmethod
     def from_rotvec(rotvec, degrees=False):
+        """Rotations from rotation vectors (..., 3), in radians or `degrees` (reduced exactly:
+        90 and 180 give exact components).
+        """
         v = _f64(rotvec)
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected `rot_vec` to have shape (..., 3), got {v.shape}")
@@ -221,6 +231,7 @@ class Rotation:
 
     @staticmethod
     def from_mrp(mrp):
+        """Rotations from modified Rodrigues parameters (..., 3)."""
         v = _f64(mrp)
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected `mrp` to have shape (..., 3), got {v.shape}")
@@ -228,6 +239,10 @@ class Rotation:
 
     @staticmethod
     def from_euler(seq, angles, degrees=False):
+        """Rotations from Euler angles about 1 to 3 axes: `seq` upper case intrinsic, lower case
+        extrinsic (as scipy), angles (..., len(seq)) in radians or `degrees` (reduced
+        exactly).
+        """
         _check_seq(seq, False)
         a = _f64(angles)
         n = len(seq)
@@ -243,6 +258,9 @@ class Rotation:
 
     @staticmethod
     def from_davenport(axes, order, angles, degrees=False):
+        """Rotations from Davenport angles about 1 to 3 axes (consecutive ones orthogonal to
+        within 1e-7), `order` 'e'/'extrinsic' or 'i'/'intrinsic'.
+        """
         intrinsic = _order(order)
         ax = _f64(axes)
         if ax.shape[-1:] != (3,):
@@ -275,6 +293,7 @@ class Rotation:
 
     @staticmethod
     def identity(num=None, *, shape=None):
+        """The identity (a single one, `num` of them, or a batch of `shape`)."""
         s = _shape_arg(num, shape)
         q = np.zeros((() if s is None else s) + (4,))
         q[..., 3] = 1.0
@@ -282,6 +301,9 @@ class Rotation:
 
     @staticmethod
     def random(num=None, rng=None, *, shape=None, random_state=None):
+        """Uniformly random rotations (scipy's sampling: normal 4-vectors normalised), from
+        `rng` (a seed or a numpy Generator).
+        """
         s = _shape_arg(num, shape)
         if rng is None and random_state is not None:
             rng = random_state
@@ -292,6 +314,7 @@ class Rotation:
 
     @staticmethod
     def concatenate(rotations):
+        """One batch of the given rotations, in order."""
         if isinstance(rotations, Rotation):
             return Rotation(rotations.as_quat(), normalize=False, copy=True)
         rotations = list(rotations)
@@ -302,12 +325,19 @@ class Rotation:
 
     @classmethod
     def create_group(cls, group, axis="Z"):
+        """The finite rotation group `group`: 'I' (60), 'O' (24), 'T' (12), 'Cn' or 'Dn' about
+        `axis`.
+        """
         from ._groups import create_group
 
         return create_group(cls, group, axis=axis)
 
     @staticmethod
     def align_vectors(a, b, weights=None, return_sensitivity=False):
+        """The rotation that best maps vectors `b` onto `a` (Wahba's problem, rotkit's SVD and
+        Newton refinement): (rotation, rssd) or, with `return_sensitivity`, also the
+        sensitivity matrix. An infinite weight aligns its pair exactly.
+        """
         a0, b0 = _f64(a), _f64(b)
         a2, b2 = np.atleast_2d(a0), np.atleast_2d(b0)
         if a2.ndim > 2 or b2.ndim > 2:
@@ -367,6 +397,9 @@ class Rotation:
     # ------------------------------------------------------------ representations
 
     def as_quat(self, canonical=False, *, scalar_first=False):
+        """Quaternions (..., 4), scalar last (or first); `canonical`: w > 0 (or w = 0 and the
+        first non-zero of x, y, z positive).
+        """
         q = self._quat
         if canonical:
             q = self._out(_rk.canonical(_flat(q)), (4,))
@@ -377,15 +410,24 @@ class Rotation:
         return q
 
     def as_matrix(self):
+        """Rotation matrices (..., 3, 3)."""
         return self._out(_rk.as_matrix(_flat(self._quat)), (3, 3))
 
     def as_rotvec(self, degrees=False):
+        """Rotation vectors (..., 3), length in [0, pi] (or degrees)."""
         return self._out(_rk.as_rotvec(_flat(self._quat), bool(degrees)), (3,))
 
     def as_mrp(self):
+        """Modified Rodrigues parameters (..., 3), length at most 1."""
         return self._out(_rk.as_mrp(_flat(self._quat)), (3,))
 
     def as_euler(self, seq, degrees=False, *, suppress_warnings=False):
+        """Euler angles (..., 3) in a three-axis sequence, exact up to and at gimbal lock.
+
+        Warns as scipy does when a middle angle is within 1e-7 rad of the lock; the angles stay
+        exact there (the third is set to 0 only exactly at the lock, the determined sum or
+        difference then on the first).
+        """
         if seq not in _SEQ3:
             _check_seq(seq, True)
             _SEQ3.add(seq)
@@ -398,6 +440,9 @@ class Rotation:
         return a
 
     def as_davenport(self, axes, order, degrees=False, *, suppress_warnings=False):
+        """Davenport angles (..., 3) about three axes (consecutive ones orthogonal), warning
+        near gimbal lock as `as_euler`.
+        """
         intrinsic = _order(order)
         ax = _f64(axes)
         if ax.ndim < 2 or ax.shape[-2] != 3:
@@ -425,6 +470,9 @@ class Rotation:
     # ------------------------------------------------------------ operations
 
     def apply(self, vectors, inverse=False):
+        """The vectors (..., 3) rotated (by the inverse with `inverse`), broadcast against the
+        rotations.
+        """
         v = _f64(vectors)
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected input of shape (..., 3), got {v.shape}.")
@@ -439,6 +487,7 @@ class Rotation:
         return _rk.apply(fq, fv, bool(inverse)).reshape(shape + (3,))
 
     def __mul__(self, other):
+        """The composition `self * other`: `other` applied first (broadcast)."""
         if not isinstance(other, Rotation):
             return NotImplemented
         p, q = self._quat, other._quat
@@ -453,6 +502,7 @@ class Rotation:
         return Rotation._raw(_rk.multiply(fp, fq).reshape(shape + (4,)))
 
     def __pow__(self, n, modulus=None):
+        """The rotation about the same axis by `n` times the angle (in (-pi, pi])."""
         if modulus is not None:
             raise NotImplementedError("modulus not supported")
         if isinstance(n, np.ndarray) or hasattr(n, "__array__") and not np.isscalar(n):
@@ -472,17 +522,22 @@ class Rotation:
         return Rotation._raw(self._out(_rk.power(_flat(q), n), (4,)))
 
     def inv(self):
+        """The inverse rotations."""
         q = self._quat.copy()
         q[..., :3] *= -1.0
         return Rotation._raw(q)
 
     def magnitude(self):
+        """Rotation angles in [0, pi]."""
         m = _rk.magnitude(_flat(self._quat))
         if self._quat.ndim == 1:
             return m[0]
         return m.reshape(self._quat.shape[:-1])
 
     def approx_equal(self, other, atol=None, degrees=False):
+        """Whether each pair is within `atol` (radians, or degrees) of each other (default 1e-8
+        rad).
+        """
         if atol is None:
             if degrees:
                 warnings.warn(
@@ -505,6 +560,9 @@ class Rotation:
         return ang < atol
 
     def mean(self, weights=None, axis=None):
+        """The weighted chordal (L2) mean, scipy's, over `axis` (all by default); rotkit.extras
+        has the geodesic mean and the median.
+        """
         q = np.atleast_2d(self._quat)
         nd = q.ndim - 1
         if q.shape[0] == 0:
@@ -547,6 +605,9 @@ class Rotation:
         return Rotation._raw(res.reshape(kshape + (4,)))
 
     def reduce(self, left=None, right=None, return_indices=False):
+        """Each rotation composed with the elements of `left` and `right` (groups) that minimise
+        its angle; with `return_indices`, also which.
+        """
         if left is None and right is None:
             reduced, li, ri = Rotation._raw(self._quat.copy()), None, None
         else:
