@@ -33,9 +33,8 @@ fn slice<'a>(a: &'a Arr<'_>) -> PyResult<&'a [f64]> {
         .map_err(|_| value_error("internal: array is not contiguous"))
 }
 
-/// What a batch function returns: a numpy array (made by numpy, whose allocator asks for huge
-/// pages on large arrays: for outputs of megabytes that halves the page-fault cost against a
-/// Rust `Vec` handed over), or a `Vec` handed over.
+/// What a batch function returns: a numpy array filled in place ([`filled`]), or a Rust `Vec`
+/// handed over to numpy (for results whose length is known only at the end).
 trait IntoOut<'py> {
     fn into_out(self, py: Python<'py>) -> Out<'py>;
 }
