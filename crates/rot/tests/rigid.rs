@@ -547,19 +547,25 @@ fn apply_displaces_points_and_rotates_vectors() {
         Vector3::new(0.0, 2.0, 0.0),
         Vector3::new(-1.0, 2.0, 3.5),
     ];
+    // The rotation acts as its matrix (exact where the matrix is), within 2 eps of the
+    // quaternion action.
+    let m: rotkit::RotationMatrix = d.rotation_as();
+    let t = d.translation();
     let out = ok(&a, pts);
     for (o, p) in out.iter().zip(p) {
-        bits(o, &d.transform_point(p).to_array(), "point");
+        bits(o, &(m * p + t).to_array(), "point");
+        assert!(max_diff(o, &d.transform_point(p).to_array()) <= 4.0 * f64::EPSILON * 8.0);
     }
     let mut v = a.clone();
     v.push("--vectors");
     for (o, p) in ok(&v, pts).iter().zip(p) {
-        bits(o, &d.transform_vector(p).to_array(), "vector");
+        bits(o, &(m * p).to_array(), "vector");
     }
     let mut i = a.clone();
     i.push("--inverse");
     for (o, p) in ok(&i, pts).iter().zip(p) {
-        bits(o, &d.inverse_transform_point(p).to_array(), "inverse point");
+        bits(o, &(m.inverse() * (p - t)).to_array(), "inverse point");
+        assert!(max_diff(o, &d.inverse_transform_point(p).to_array()) <= 4.0 * f64::EPSILON * 8.0);
     }
     // JSON keys name what was moved.
     let mut j = v.clone();
@@ -584,6 +590,35 @@ fn apply_displaces_points_and_rotates_vectors() {
         "2 0 0\n",
     );
     assert!(max_diff(&out[0], &[1.0, 1.0, 0.0]) < 1e-15, "{out:?}");
+}
+
+#[test]
+fn apply_is_exact_for_quarter_turns() {
+    // A quarter turn about z, given as a matrix or as a screw in degrees: exact images, as
+    // `rot apply` gives for rotations.
+    let m = [
+        "apply", "--from", "matrix", "0", "-1", "0", "1", "1", "0", "0", "2", "0", "0", "1", "3",
+        "0", "0", "0", "1",
+    ];
+    assert_eq!(ok(&m, "1 0 0\n0 1 0\n"), [[1.0, 3.0, 3.0], [0.0, 2.0, 3.0]]);
+    let mut inv = m.to_vec();
+    inv.push("--inverse");
+    assert_eq!(ok(&inv, "1 3 3\n"), [[1.0, 0.0, 0.0]]);
+    let s = [
+        "apply",
+        "--from",
+        "screw",
+        "--degrees",
+        "0",
+        "0",
+        "1",
+        "0",
+        "0",
+        "0",
+        "90",
+        "0",
+    ];
+    assert_eq!(ok(&s, "1 0 0\n"), [[0.0, 1.0, 0.0]]);
 }
 
 #[test]

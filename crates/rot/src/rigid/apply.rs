@@ -4,7 +4,7 @@ use super::{InputArgs, finite, parse_displacement, record_message, stdout};
 use crate::output::{self, Format, Group};
 use crate::records::{read_numbers, tokens};
 use clap::Args;
-use rotkit::Vector3;
+use rotkit::{RotationMatrix, Vector3};
 use std::io::{self, Write};
 use std::process::ExitCode;
 
@@ -58,6 +58,11 @@ pub(super) fn run(a: ApplyArgs) -> io::Result<ExitCode> {
             return Ok(ExitCode::from(2));
         }
     };
+    // The rotation acts as its matrix, made once: exact where the matrix is (quarter turns give
+    // exact 0 and 1, as `rot apply` does), and 9 multiply-adds a point.
+    let m: RotationMatrix<f64> = d.rotation_as();
+    let mt = m.inverse();
+    let t = d.translation();
     const POINT: &[&str] = &["x", "y", "z"];
     let name = if a.vectors { "vector" } else { "point" };
     let groups = [Group::new(name, POINT)];
@@ -73,10 +78,10 @@ pub(super) fn run(a: ApplyArgs) -> io::Result<ExitCode> {
         let p = Vector3::new(buf[0], buf[1], buf[2]);
         // The inverse applied directly (R^T (p - t)), not through an inverted displacement.
         let q = match (a.vectors, a.inverse) {
-            (false, false) => d.transform_point(p),
-            (true, false) => d.transform_vector(p),
-            (false, true) => d.inverse_transform_point(p),
-            (true, true) => d.inverse_transform_vector(p),
+            (false, false) => m * p + t,
+            (true, false) => m * p,
+            (false, true) => mt * (p - t),
+            (true, true) => mt * p,
         };
         let mut v = q.to_array();
         if let Err(message) = finite(&mut v) {
