@@ -219,10 +219,13 @@ fn extreme_inputs_give_finite_output() {
     assert!(d.is_finite() && d.translation().norm() <= 2.0 + 1e-15);
     // Keyframes at the ends of the time range.
     let s = RigidSlerp::new(&[-1e308, 1e308], &[D::identity(), b]).unwrap();
-    assert!(s.displacement(0.0).is_finite());
-    assert!(s.twist(0.0, VelocityFrame::Body).is_finite());
+    assert!(s.displacement(0.0).unwrap().is_finite());
+    assert!(s.twist(0.0, VelocityFrame::Body).unwrap().is_finite());
     let s = RigidSpline::new(&[-1e308, 0.0, 1e308], &[D::identity(), a, b]).unwrap();
-    assert!(s.displacement(1.0).is_finite() && s.twist(1.0, VelocityFrame::Body).is_finite());
+    assert!(
+        s.displacement(1.0).unwrap().is_finite()
+            && s.twist(1.0, VelocityFrame::Body).unwrap().is_finite()
+    );
 }
 
 #[test]
@@ -275,29 +278,32 @@ fn rigid_slerp_keyframes_twists_and_errors() {
     for path in [RigidPath::Screw, RigidPath::Decoupled] {
         let s = RigidSlerp::with_path(&times, &keys, path).unwrap();
         for (t, k) in times.iter().zip(&keys) {
-            assert_eq!(s.displacement(*t), *k, "{path:?}");
+            assert_eq!(s.displacement(*t).unwrap(), *k, "{path:?}");
         }
         // The twist is the derivative of the curve (central difference inside a segment).
         for t in [0.2, 1.3, 2.05] {
             let h = 1e-6;
-            let (a, b) = (s.displacement(t - h), s.displacement(t + h));
+            let (a, b) = (
+                s.displacement(t - h).unwrap(),
+                s.displacement(t + h).unwrap(),
+            );
             let body = (a.inverse() * b).log() * (0.5 / h);
             let space = (b * a.inverse()).log() * (0.5 / h);
             assert!(
-                (body - s.twist(t, VelocityFrame::Body)).max_abs() < 1e-7,
+                (body - s.twist(t, VelocityFrame::Body).unwrap()).max_abs() < 1e-7,
                 "{path:?} {t}"
             );
             assert!(
-                (space - s.twist(t, VelocityFrame::Space)).max_abs() < 1e-7,
+                (space - s.twist(t, VelocityFrame::Space).unwrap()).max_abs() < 1e-7,
                 "{path:?} {t}"
             );
         }
     }
     // On a constant-twist motion the screw path is that motion.
     let s = RigidSlerp::new(&times, &keys).unwrap();
-    assert!(dist(s.displacement(1.7), Displacement3::exp(xi * 1.7)) < 1e-14);
-    assert!((s.twist(1.7, VelocityFrame::Body) - xi).max_abs() < 1e-14);
-    assert!((s.twist(1.7, VelocityFrame::Space) - xi).max_abs() < 1e-14);
+    assert!(dist(s.displacement(1.7).unwrap(), Displacement3::exp(xi * 1.7)) < 1e-14);
+    assert!((s.twist(1.7, VelocityFrame::Body).unwrap() - xi).max_abs() < 1e-14);
+    assert!((s.twist(1.7, VelocityFrame::Space).unwrap() - xi).max_abs() < 1e-14);
     // Errors.
     let d = D::identity();
     assert!(matches!(
@@ -333,7 +339,7 @@ fn rigid_slerp_keyframes_twists_and_errors() {
         let s = RigidSpline::new(&times, &keys);
         assert_eq!(s.is_ok(), ok, "{size}");
         if let Ok(s) = s {
-            assert!(s.displacement(0.5).translation().x.abs() > 1e8); // the swing
+            assert!(s.displacement(0.5).unwrap().translation().x.abs() > 1e8); // the swing
         } else {
             assert!(matches!(s, Err(Error::TooLarge { .. })));
         }
@@ -365,20 +371,24 @@ fn rigid_spline_is_c2_through_uneven_keyframes() {
     let s = RigidSpline::new(&times, &keys).unwrap();
     let slerp = RigidSlerp::new(&times, &keys).unwrap();
     for (t, k) in times.iter().zip(&keys) {
-        assert_eq!(s.displacement(*t), *k);
+        assert_eq!(s.displacement(*t).unwrap(), *k);
     }
     let h = 1e-7;
     for frame in [VelocityFrame::Body, VelocityFrame::Space] {
         let mut slerp_jump = 0.0f64;
         for &t in &times[1..times.len() - 1] {
-            let jump_v = (s.twist(t + h, frame) - s.twist(t - h, frame)).max_abs();
-            let jump_a = (s.twist_rate(t + h, frame) - s.twist_rate(t - h, frame)).max_abs();
+            let jump_v =
+                (s.twist(t + h, frame).unwrap() - s.twist(t - h, frame).unwrap()).max_abs();
+            let jump_a = (s.twist_rate(t + h, frame).unwrap()
+                - s.twist_rate(t - h, frame).unwrap())
+            .max_abs();
             assert!(
                 jump_v < 1e-5 && jump_a < 1e-4,
                 "{frame:?} at {t}: {jump_v} {jump_a}"
             );
-            slerp_jump =
-                slerp_jump.max((slerp.twist(t + h, frame) - slerp.twist(t - h, frame)).max_abs());
+            slerp_jump = slerp_jump.max(
+                (slerp.twist(t + h, frame).unwrap() - slerp.twist(t - h, frame).unwrap()).max_abs(),
+            );
         }
         // The same measure sees the piecewise curve's jumps: the test can fail.
         assert!(slerp_jump > 0.1, "{slerp_jump}");
@@ -386,29 +396,33 @@ fn rigid_spline_is_c2_through_uneven_keyframes() {
     // The twist is the derivative of the displacement, the twist rate that of the twist.
     for t in [0.1, 0.7, 1.05, 2.0, 3.9] {
         let hh = 1e-5;
-        let (a, b) = (s.displacement(t - hh), s.displacement(t + hh));
+        let (a, b) = (
+            s.displacement(t - hh).unwrap(),
+            s.displacement(t + hh).unwrap(),
+        );
         let body = (a.inverse() * b).log() * (0.5 / hh);
         assert!(
-            (body - s.twist(t, VelocityFrame::Body)).max_abs() < 1e-7,
+            (body - s.twist(t, VelocityFrame::Body).unwrap()).max_abs() < 1e-7,
             "{t}"
         );
         let space = (b * a.inverse()).log() * (0.5 / hh);
         assert!(
-            (space - s.twist(t, VelocityFrame::Space)).max_abs() < 1e-7,
+            (space - s.twist(t, VelocityFrame::Space).unwrap()).max_abs() < 1e-7,
             "{t}"
         );
         for frame in [VelocityFrame::Body, VelocityFrame::Space] {
-            let d = (s.twist(t + hh, frame) - s.twist(t - hh, frame)) * (0.5 / hh);
+            let d =
+                (s.twist(t + hh, frame).unwrap() - s.twist(t - hh, frame).unwrap()) * (0.5 / hh);
             assert!(
-                (d - s.twist_rate(t, frame)).max_abs() < 1e-6,
+                (d - s.twist_rate(t, frame).unwrap()).max_abs() < 1e-6,
                 "{frame:?} {t}"
             );
         }
     }
     // Beyond the ends: constant angular and translation velocity, continuous.
     let end = *times.last().unwrap();
-    let w0 = s.twist(end, VelocityFrame::Space);
-    let w1 = s.twist(end + 1e-9, VelocityFrame::Space);
+    let w0 = s.twist(end, VelocityFrame::Space).unwrap();
+    let w1 = s.twist(end + 1e-9, VelocityFrame::Space).unwrap();
     assert!((w0 - w1).max_abs() < 1e-6);
 }
 
@@ -427,8 +441,8 @@ fn rigid_spline_reproduces_a_steady_turn_with_a_straight_move() {
     let keys: Vec<D> = times.iter().map(|&t| at(t)).collect();
     let s = RigidSpline::new(&times, &keys).unwrap();
     for t in [0.2, 0.9, 1.7, 2.9, 3.5, -0.5] {
-        assert!(dist(s.displacement(t), at(t)) < 1e-14, "{t}");
-        let v = s.twist(t, VelocityFrame::Body);
+        assert!(dist(s.displacement(t).unwrap(), at(t)) < 1e-14, "{t}");
+        let v = s.twist(t, VelocityFrame::Body).unwrap();
         assert!(
             (v.angular - Vector3::new(0.0, 0.0, 0.7)).norm() < 1e-14,
             "{t}"
@@ -547,7 +561,7 @@ fn f32_uses_work_from_the_same_definition() {
     let mid = sclerp(a, b, 0.5f32);
     assert!((m.inverse() * mid).log().max_abs() < 1e-5);
     let s = RigidSpline::new(&[0.0f32, 1.0, 2.0], &[a, b, a]).unwrap();
-    assert_eq!(s.displacement(1.0), b);
+    assert_eq!(s.displacement(1.0).unwrap(), b);
 }
 
 // Reference values from crates/rotkit/tests/se3_uses_scipy.py (scipy 1.17 `RigidTransform`);
@@ -608,7 +622,7 @@ fn rigid_spline_of_two_keyframes_is_the_decoupled_path_and_any_time_unit_gives_o
     let s = RigidSpline::new(&[1.0, 3.0], &[a, b]).unwrap();
     for u in [0.1, 0.5, 0.9] {
         assert!(
-            dist(s.displacement(1.0 + 2.0 * u), decoupled(a, b, u)) < 1e-14,
+            dist(s.displacement(1.0 + 2.0 * u).unwrap(), decoupled(a, b, u)) < 1e-14,
             "{u}"
         );
     }
@@ -621,12 +635,15 @@ fn rigid_spline_of_two_keyframes_is_the_decoupled_path_and_any_time_unit_gives_o
         let su = RigidSpline::new(&scaled, &keys).unwrap();
         for t in [0.2, 1.05, 3.3] {
             assert!(
-                dist(su.displacement(t * unit), s.displacement(t)) < 1e-13,
+                dist(
+                    su.displacement(t * unit).unwrap(),
+                    s.displacement(t).unwrap()
+                ) < 1e-13,
                 "{unit} {t}"
             );
-            let v = su.twist(t * unit, VelocityFrame::Body) * unit;
+            let v = su.twist(t * unit, VelocityFrame::Body).unwrap() * unit;
             assert!(
-                (v - s.twist(t, VelocityFrame::Body)).max_abs() < 1e-12,
+                (v - s.twist(t, VelocityFrame::Body).unwrap()).max_abs() < 1e-12,
                 "{unit} {t}"
             );
         }
@@ -721,9 +738,12 @@ fn chaos(seed: u64, n: usize) {
             if let Ok(s) = RigidSlerp::with_path(&times, &ds, path) {
                 oks[2] += 1;
                 for q in [times[0], (times[1] + times[2]) / 2.0, times[3]] {
-                    assert!(s.displacement(q).is_finite(), "{path:?} {q}");
+                    assert!(s.displacement(q).unwrap().is_finite(), "{path:?} {q}");
                     for frame in [VelocityFrame::Body, VelocityFrame::Space] {
-                        assert!(s.twist(q, frame).is_finite(), "{path:?} {frame:?} {q}");
+                        assert!(
+                            s.twist(q, frame).unwrap().is_finite(),
+                            "{path:?} {frame:?} {q}"
+                        );
                     }
                 }
             }
@@ -732,18 +752,18 @@ fn chaos(seed: u64, n: usize) {
             oks[3] += 1;
             for q in [times[0], (times[1] + times[2]) / 2.0, times[3]] {
                 assert!(
-                    s.displacement(q).is_finite(),
+                    s.displacement(q).unwrap().is_finite(),
                     "{q} {times:?} {ds:?} {:?}",
-                    s.displacement(q)
+                    s.displacement(q).unwrap()
                 );
                 assert!(
-                    s.twist(q, VelocityFrame::Body).is_finite(),
+                    s.twist(q, VelocityFrame::Body).unwrap().is_finite(),
                     "{q} {times:?} {ds:?} {:?}",
-                    s.twist(q, VelocityFrame::Body)
+                    s.twist(q, VelocityFrame::Body).unwrap()
                 );
                 for frame in [VelocityFrame::Body, VelocityFrame::Space] {
-                    assert!(s.twist(q, frame).is_finite(), "{frame:?} {q}");
-                    assert!(s.twist_rate(q, frame).is_finite(), "{frame:?} {q}");
+                    assert!(s.twist(q, frame).unwrap().is_finite(), "{frame:?} {q}");
+                    assert!(s.twist_rate(q, frame).unwrap().is_finite(), "{frame:?} {q}");
                 }
             }
         }

@@ -120,6 +120,33 @@ fn finite_twist<T: Real>(xi: Twist3<T>) -> Result<Twist3<T>> {
     }
 }
 
+// Beyond the keyframes the translation grows without bound (the end segment extended): the
+// error when a value there is not a float. `value`: the time past the nearest end keyframe;
+// `limit`: the elapsed time up to which `start + speed * elapsed`, times `factor`, stays below
+// the largest float (a sufficient bound: `|exp(s xi)|`'s translation is at most `s |v|`).
+fn beyond_ends<T: Real>(
+    what: &'static str,
+    times: &[T],
+    t: T,
+    start: Vector3<T>,
+    speed: T,
+    factor: f64,
+) -> Error {
+    let n = times.len();
+    let end = if t < times[0] { times[0] } else { times[n - 1] };
+    let elapsed = (half_diff(end, t).to_f64() * 2.0).abs();
+    let max = T::MAX.to_f64() / factor.max(1.0);
+    let limit = ((max - start.norm().to_f64()) / speed.to_f64()).max(0.0);
+    Error::TooLarge {
+        what,
+        value: elapsed,
+        limit: if limit.is_nan() { 0.0 } else { limit },
+    }
+}
+
+const PAST_END: &str = "time past the end keyframe (the translation extended beyond the keyframes would leave the float range)";
+const PAST_END_TWIST: &str = "time past the end keyframe (the space-frame twist's linear part, the turn rate times the translation extended beyond the keyframes, would leave the float range)";
+
 /// Piecewise interpolation through timed keyframes, mirroring
 /// [`Slerp`](crate::uses::interpolate::Slerp): on each segment the screw path (constant twist)
 /// or the decoupled path ([`RigidPath`]); continuous displacement, twist jumping at the
@@ -129,8 +156,8 @@ fn finite_twist<T: Real>(xi: Twist3<T>) -> Result<Twist3<T>> {
 /// use rotkit::{rigid::interpolate::RigidSlerp, Displacement3, Vector3, VelocityFrame};
 /// let keys = [Displacement3::identity(), Displacement3::from_translation(Vector3::new(2.0, 0.0, 0.0))];
 /// let s = RigidSlerp::new(&[0.0, 4.0], &keys)?;
-/// assert_eq!(s.displacement(1.0).translation(), Vector3::new(0.5, 0.0, 0.0));
-/// assert_eq!(s.twist(3.0, VelocityFrame::Body).linear, Vector3::new(0.5, 0.0, 0.0));
+/// assert_eq!(s.displacement(1.0)?.translation(), Vector3::new(0.5, 0.0, 0.0));
+/// assert_eq!(s.twist(3.0, VelocityFrame::Body)?.linear, Vector3::new(0.5, 0.0, 0.0));
 /// # Ok::<(), rotkit::Error>(())
 /// ```
 #[derive(Clone, Debug)]
@@ -231,19 +258,45 @@ impl<T: Real> RigidSlerp<T> {
     }
 
     /// The displacement at time `t`: each keyframe exactly at its time; beyond the ends, the
-    /// end segments extended (there the translation can grow without bound: it is infinite
-    /// only where the exact one is beyond the largest finite number).
+    /// end segments extended (as [`Slerp`](crate::uses::interpolate::Slerp) does).
+    ///
+    /// Between the keyframes it is always `Ok` (the rates are bounded at construction). Beyond
+    /// them the translation grows without bound (linearly in the time past the end): where it
+    /// would leave the float range, [`Error::TooLarge`] with the time past the end and a time
+    /// up to which it is certainly a float.
     ///
     /// ```
-    /// use rotkit::{rigid::interpolate::RigidSlerp, Displacement3, Twist3};
+    /// use rotkit::{rigid::interpolate::RigidSlerp, Displacement3, Error, Twist3, Vector3};
     /// let keys = [Displacement3::identity(), Displacement3::exp(Twist3::from_array([0.0, 0.0, 1.0, 1.0, 0.0, 0.0]))];
     /// let s = RigidSlerp::new(&[0.0, 1.0], &keys)?;
-    /// assert_eq!(s.displacement(1.0), keys[1]);
-    /// assert!((s.displacement(2.0).log() - Twist3::from_array([0.0, 0.0, 2.0, 2.0, 0.0, 0.0])).max_abs() < 1e-15);
+    /// assert_eq!(s.displacement(1.0)?, keys[1]);
+    /// assert!((s.displacement(2.0)?.log() - Twist3::from_array([0.0, 0.0, 2.0, 2.0, 0.0, 0.0])).max_abs() < 1e-15);
+    /// // A move of 1e300 per time unit, extended 1e300 time units past the end.
+    /// let far = Displacement3::from_translation(Vector3::new(1e300, 0.0, 0.0));
+    /// let s = RigidSlerp::new(&[0.0, 1.0], &[Displacement3::identity(), far])?;
+    /// assert!(matches!(s.displacement(1e300), Err(Error::TooLarge { .. })));
     /// # Ok::<(), rotkit::Error>(())
     /// ```
-    #[must_use]
-    pub fn displacement(&self, t: T) -> Displacement3<T> {
+    pub fn displacement(&self, t: T) -> Result<Displacement3<T>> {
+        let d = self.eval(t);
+        if d.is_finite() {
+            return Ok(d);
+        }
+        let (body, _) = self.rates[segment(&self.times, t)];
+        let n = self.keys.len();
+        let key = if t < self.times[0] { 0 } else { n - 1 };
+        Err(beyond_ends(
+            PAST_END,
+            &self.times,
+            t,
+            self.keys[key].translation(),
+            body.linear.norm(),
+            1.0,
+        ))
+    }
+
+    // The displacement at `t`, infinite translations included (beyond the ends).
+    fn eval(&self, t: T) -> Displacement3<T> {
         let i = segment(&self.times, t);
         let (a, b) = (self.times[i], self.times[i + 1]);
         let u = fraction(a, b, t);
@@ -285,23 +338,42 @@ impl<T: Real> RigidSlerp<T> {
     /// segment; on the decoupled path the body angular velocity and the translation's velocity
     /// are.
     ///
+    /// Always `Ok` except on the decoupled path in the space frame beyond the ends: its linear
+    /// part `p' - w x p` grows with the translation `p`, and where it would leave the float
+    /// range, [`Error::TooLarge`] as for [`displacement`](Self::displacement).
+    ///
     /// ```
     /// use rotkit::{rigid::interpolate::RigidSlerp, Displacement3, Twist3, VelocityFrame};
     /// let xi = Twist3::from_array([0.0, 0.0, 1.0, 1.0, 0.0, 0.0]);
     /// let s = RigidSlerp::new(&[0.0, 0.5], &[Displacement3::identity(), Displacement3::exp(xi * 0.5)])?;
-    /// assert!((s.twist(0.2, VelocityFrame::Space) - xi).max_abs() < 1e-15);
+    /// assert!((s.twist(0.2, VelocityFrame::Space)? - xi).max_abs() < 1e-15);
     /// # Ok::<(), rotkit::Error>(())
     /// ```
-    #[must_use]
-    pub fn twist(&self, t: T, frame: VelocityFrame) -> Twist3<T> {
+    pub fn twist(&self, t: T, frame: VelocityFrame) -> Result<Twist3<T>> {
         let i = segment(&self.times, t);
         let (body, space) = self.rates[i];
         match (self.path, frame) {
-            (RigidPath::Screw, VelocityFrame::Body) => body,
-            (RigidPath::Screw, VelocityFrame::Space) => space,
+            (RigidPath::Screw, VelocityFrame::Body) => Ok(body),
+            (RigidPath::Screw, VelocityFrame::Space) => Ok(space),
             (RigidPath::Decoupled, _) => {
-                let d = self.displacement(t);
-                decoupled_twist(d, body.angular, body.linear, frame)
+                let d = self.eval(t);
+                let xi = decoupled_twist(d, body.angular, body.linear, frame);
+                if xi.is_finite() {
+                    return Ok(xi);
+                }
+                let key = if t < self.times[0] {
+                    0
+                } else {
+                    self.keys.len() - 1
+                };
+                Err(beyond_ends(
+                    PAST_END_TWIST,
+                    &self.times,
+                    t,
+                    self.keys[key].translation(),
+                    body.linear.norm(),
+                    body.angular.norm().to_f64(),
+                ))
             }
         }
     }
@@ -346,6 +418,10 @@ fn decoupled_twist<T: Real>(
         VelocityFrame::Body => Twist3::new(w_body, r.inverse().rotate(p_dot)),
         VelocityFrame::Space => {
             let w = r.rotate(w_body);
+            // Not turning: `w x p` is exactly zero, whatever the (possibly infinite) `p`.
+            if w == Vector3::ZERO {
+                return Twist3::new(w, p_dot);
+            }
             Twist3::new(w, p_dot - w.cross(d.translation()))
         }
     }
@@ -371,8 +447,8 @@ fn decoupled_twist<T: Real>(
 /// let times = [0.0, 1.0, 2.0, 3.0];
 /// let keys = times.map(|t: f64| Displacement3::from_translation(Vector3::new(t * t, 0.0, 0.0)));
 /// let s = RigidSpline::new(&times, &keys)?;
-/// assert_eq!(s.displacement(2.0), keys[2]);
-/// assert!((s.displacement(1.5).translation().x - 2.25).abs() < 0.1);
+/// assert_eq!(s.displacement(2.0)?, keys[2]);
+/// assert!((s.displacement(1.5)?.translation().x - 2.25).abs() < 0.1);
 /// # Ok::<(), rotkit::Error>(())
 /// ```
 #[derive(Clone, Debug)]
@@ -635,61 +711,91 @@ impl<T: Real> RigidSpline<T> {
         (p, v, a)
     }
 
-    /// The displacement at time `t`: each keyframe exactly at its time (beyond the ends the
-    /// translation grows linearly, infinite only where the exact one is beyond the largest
-    /// finite number).
+    /// The displacement at time `t`: each keyframe exactly at its time.
+    ///
+    /// Between the keyframes it is always `Ok` (the spline is bounded at construction). Beyond
+    /// them the translation grows linearly in the time past the end: where it would leave the
+    /// float range, [`Error::TooLarge`] with the time past the end and a time up to which it
+    /// is certainly a float.
     ///
     /// ```
-    /// use rotkit::{rigid::interpolate::RigidSpline, Displacement3, Twist3};
+    /// use rotkit::{rigid::interpolate::RigidSpline, Displacement3, Error, Twist3, Vector3};
     /// let keys: Vec<_> = (0..4).map(|i| Displacement3::exp(Twist3::from_array([0.0, 0.0, 0.3, 1.0, 0.0, 0.0]) * i as f64)).collect();
     /// let s = RigidSpline::new(&[0.0, 1.0, 2.5, 3.0], &keys)?;
-    /// assert_eq!(s.displacement(2.5), keys[2]);
+    /// assert_eq!(s.displacement(2.5)?, keys[2]);
+    /// let far = [0.0, 1e300].map(|x| Displacement3::from_translation(Vector3::new(x, 0.0, 0.0)));
+    /// let s = RigidSpline::new(&[0.0, 1.0], &far)?;
+    /// assert!(matches!(s.displacement(1e300), Err(Error::TooLarge { .. })));
     /// # Ok::<(), rotkit::Error>(())
     /// ```
-    #[must_use]
-    pub fn displacement(&self, t: T) -> Displacement3<T> {
+    pub fn displacement(&self, t: T) -> Result<Displacement3<T>> {
         if let Ok(j) = self
             .times
             .binary_search_by(|x| x.partial_cmp(&t).unwrap_or(core::cmp::Ordering::Greater))
         {
-            return self.keys[j];
+            return Ok(self.keys[j]);
         }
-        Displacement3::new(self.rotation.rotation(t), self.translation(t).0)
+        let (p, v, _) = self.translation(t);
+        if p.is_finite() {
+            return Ok(Displacement3::new(self.rotation.rotation(t), p));
+        }
+        Err(self.beyond(PAST_END, t, v, 1.0))
+    }
+
+    // The error beyond the ends, at speed `|v|` from the nearest end keyframe.
+    fn beyond(&self, what: &'static str, t: T, v: Vector3<T>, factor: f64) -> Error {
+        let n = self.keys.len();
+        let key = if t < self.times[0] { 0 } else { n - 1 };
+        beyond_ends(
+            what,
+            &self.times,
+            t,
+            self.keys[key].translation(),
+            v.norm(),
+            factor,
+        )
     }
 
     /// The twist at time `t`, body `(w_b, R^T p')` or space `(w_s, p' - w_s x p)`.
     ///
-    /// ```
-    /// use rotkit::{rigid::interpolate::RigidSpline, Displacement3, Vector3, VelocityFrame};
-    /// let keys = [0.0, 1.0, 2.0].map(|x| Displacement3::from_translation(Vector3::new(x, 0.0, 0.0)));
-    /// let s = RigidSpline::new(&[0.0, 1.0, 2.0], &keys)?;
-    /// assert!((s.twist(0.7, VelocityFrame::Body).linear - Vector3::X).norm() < 1e-15);
-    /// # Ok::<(), rotkit::Error>(())
-    /// ```
-    #[must_use]
-    pub fn twist(&self, t: T, frame: VelocityFrame) -> Twist3<T> {
-        let (p, v, _) = self.translation(t);
-        let w = self.rotation.angular_velocity(t, VelocityFrame::Body);
-        let d = Displacement3::new(self.rotation.rotation(t), p);
-        decoupled_twist(d, w, v, frame)
-    }
-
-    /// The time derivative of the [twist](Self::twist) in the same frame: body
-    /// `(w_b', R^T p'' - w_b x R^T p')`, space `(w_s', p'' - w_s' x p - w_s x p')`. Continuous
-    /// (the spline is C2).
+    /// Always `Ok` except in the space frame beyond the ends, where `w_s x p` grows with the
+    /// translation: where it would leave the float range, [`Error::TooLarge`] as for
+    /// [`displacement`](Self::displacement).
     ///
     /// ```
     /// use rotkit::{rigid::interpolate::RigidSpline, Displacement3, Vector3, VelocityFrame};
     /// let keys = [0.0, 1.0, 2.0].map(|x| Displacement3::from_translation(Vector3::new(x, 0.0, 0.0)));
     /// let s = RigidSpline::new(&[0.0, 1.0, 2.0], &keys)?;
-    /// assert!(s.twist_rate(0.7, VelocityFrame::Space).max_abs() < 1e-15);
+    /// assert!((s.twist(0.7, VelocityFrame::Body)?.linear - Vector3::X).norm() < 1e-15);
     /// # Ok::<(), rotkit::Error>(())
     /// ```
-    #[must_use]
-    pub fn twist_rate(&self, t: T, frame: VelocityFrame) -> Twist3<T> {
+    pub fn twist(&self, t: T, frame: VelocityFrame) -> Result<Twist3<T>> {
+        let (p, v, _) = self.translation(t);
+        let w = self.rotation.angular_velocity(t, VelocityFrame::Body);
+        let d = Displacement3::new(self.rotation.rotation(t), p);
+        let xi = decoupled_twist(d, w, v, frame);
+        if xi.is_finite() {
+            return Ok(xi);
+        }
+        Err(self.beyond(PAST_END_TWIST, t, v, w.norm().to_f64()))
+    }
+
+    /// The time derivative of the [twist](Self::twist) in the same frame: body
+    /// `(w_b', R^T p'' - w_b x R^T p')`, space `(w_s', p'' - w_s' x p - w_s x p')`. Continuous
+    /// (the spline is C2). Always `Ok`: beyond the ends the motion has a constant angular
+    /// velocity (`w_s' = 0`, so the term in `p` vanishes) and a constant translation velocity.
+    ///
+    /// ```
+    /// use rotkit::{rigid::interpolate::RigidSpline, Displacement3, Vector3, VelocityFrame};
+    /// let keys = [0.0, 1.0, 2.0].map(|x| Displacement3::from_translation(Vector3::new(x, 0.0, 0.0)));
+    /// let s = RigidSpline::new(&[0.0, 1.0, 2.0], &keys)?;
+    /// assert!(s.twist_rate(0.7, VelocityFrame::Space)?.max_abs() < 1e-15);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn twist_rate(&self, t: T, frame: VelocityFrame) -> Result<Twist3<T>> {
         let (p, v, a) = self.translation(t);
         let q = self.rotation.rotation(t);
-        match frame {
+        let rate = match frame {
             VelocityFrame::Body => {
                 let w = self.rotation.angular_velocity(t, VelocityFrame::Body);
                 let dw = self.rotation.angular_acceleration(t, VelocityFrame::Body);
@@ -699,9 +805,20 @@ impl<T: Real> RigidSpline<T> {
             VelocityFrame::Space => {
                 let w = self.rotation.angular_velocity(t, VelocityFrame::Space);
                 let dw = self.rotation.angular_acceleration(t, VelocityFrame::Space);
-                Twist3::new(dw, a - dw.cross(p) - w.cross(v))
+                // Exactly zero beyond the ends (constant rate), whatever the size of `p`.
+                let turn = if dw == Vector3::ZERO {
+                    Vector3::ZERO
+                } else {
+                    dw.cross(p)
+                };
+                Twist3::new(dw, a - turn - w.cross(v))
             }
+        };
+        if rate.is_finite() {
+            return Ok(rate);
         }
+        // Not reached: bounded between the ends at construction, and free of `p` beyond.
+        Err(self.beyond(PAST_END_TWIST, t, v, 1.0))
     }
 
     /// The keyframe times.
