@@ -20,10 +20,11 @@ mod reference;
 #[path = "reference/se3.rs"]
 mod se3_ref;
 
-use reference::{M3, Q, R, V3, quat_err};
+use reference::{Q, R, V3, quat_err};
 use rotkit::rigid::interpolate::sclerp;
 use rotkit::rigid::mean::bi_invariant_mean;
 use rotkit::{Displacement3, Real, Twist3, UnitQuaternion, Vector3};
+use se3_ref::{mean_ref, sclerp_ref};
 use std::f64::consts::PI;
 
 fn v3<T: Real>(v: Vector3<T>) -> V3 {
@@ -40,66 +41,6 @@ fn q_arr<T: Real>(q: UnitQuaternion<T>) -> [f64; 4] {
 
 fn vt<T: Real>(x: f64, y: f64, z: f64) -> Vector3<T> {
     Vector3::new(T::from_f64(x), T::from_f64(y), T::from_f64(z))
-}
-
-/// The reference `a exp(t log(a^-1 b))`: rotation and translation.
-fn sclerp_ref<T: Real>(a: Displacement3<T>, b: Displacement3<T>, t: T) -> (Q, V3) {
-    let (qa, qb) = (q_ref(a.rotation()), q_ref(b.rotation()));
-    let (ta, tb) = (v3(a.translation()), v3(b.translation()));
-    let qi = qa.conj();
-    let q_rel = qi.mul(&qb);
-    let t_rel = qi.rotate(&tb.sub(&ta));
-    let w = q_rel.log();
-    let v = se3_ref::log_linear(&w, &t_rel);
-    let s = R::from_f64(t.to_f64());
-    let (ws, vs) = (w.scale(&s), v.scale(&s));
-    let q_s = Q::from_rotation_vector(&ws);
-    let t_s = se3_ref::exp_translation(&ws, &vs);
-    (qa.mul(&q_s), qa.rotate(&t_s).add(&ta))
-}
-
-/// The reference exponential barycenter: the rotations' Karcher mean by the fixed point
-/// `m <- m exp(sum w_i log(m^-1 q_i) / W)` from rotkit's answer (it converges linearly at a
-/// rate of the data's spread squared, at most about 0.1 here: 60 steps are beyond 192 bits), then the
-/// linear system `sum w_i V^-1(phi_i) (R^T t_i - u) = 0` solved by Cramer's rule.
-fn mean_ref<T: Real>(ds: &[Displacement3<T>], w: &[T], start: UnitQuaternion<T>) -> (Q, V3) {
-    let qs: Vec<Q> = ds.iter().map(|d| q_ref(d.rotation())).collect();
-    let ws: Vec<R> = w.iter().map(|&x| R::from_f64(x.to_f64())).collect();
-    let total = ws.iter().fold(R::zero(), |s, x| s + x);
-    let mut m = q_ref(start);
-    for _ in 0..60 {
-        let mi = m.conj();
-        let mut step = V3::zero();
-        for (q, wi) in qs.iter().zip(&ws) {
-            step = step.add(&mi.mul(q).log().scale(wi));
-        }
-        let step = step.scale(&(R::one() / &total));
-        m = m.mul(&Q::from_rotation_vector(&step)).normalized();
-    }
-    let mi = m.conj();
-    let mut a = M3::from_fn(|_, _| R::zero());
-    let mut b = V3::zero();
-    for ((d, q), wi) in ds.iter().zip(&qs).zip(&ws) {
-        let phi = mi.mul(q).log();
-        let cols: Vec<V3> = (0..3)
-            .map(|j| se3_ref::log_linear(&phi, &V3::axis(j)))
-            .collect();
-        let vi = M3::from_fn(|r, c| {
-            let col = &cols[c];
-            [col.x(), col.y(), col.z()][r].clone()
-        });
-        a = a.add(&vi.scale(wi));
-        let u = mi.rotate(&v3(d.translation()));
-        b = b.add(&se3_ref::log_linear(&phi, &u).scale(wi));
-    }
-    // u = A^-1 b = cofactor(A)^T b / det(A).
-    let u = a
-        .cofactor()
-        .transpose()
-        .mul_vec(&b)
-        .scale(&(R::one() / a.det()));
-    let t = m.rotate(&u);
-    (m, t)
 }
 
 fn err_over<T: Real>(out: Vector3<T>, r: &V3, scale: &R, eps: f64) -> f64 {

@@ -518,6 +518,13 @@ impl<T: Real> Displacement3<T> {
     /// `exp(s log D)`: the fraction `s` of this displacement along its constant-twist screw
     /// path.
     ///
+    /// The translation is `s V(s w) V(w)^-1 t` in closed form, not through the twist: on the
+    /// axis `n` it is `s (n . t)`, across it (`W` acts there as `i theta`) the factor
+    /// `(e^(i s theta) - 1) / (e^(i theta) - 1)`, that is a turn by `(s - 1) theta / 2` and the
+    /// scale `sin(s theta / 2) / sin(theta / 2)`, with `sin(theta / 2) = |q_v|` read off the
+    /// quaternion. Going through `v = V^-1 t` would carry `v`'s rounding (it is up to
+    /// `pi/2 |t|`) into a result that can be smaller (near pi, by about 4.4 eps at `s = 1.5`).
+    ///
     /// ```
     /// use rotkit::{Displacement3, Twist3};
     /// let d = Displacement3::exp(Twist3::from_array([0.1, 0.2, 0.3, 1.0, 0.0, 0.0]));
@@ -526,7 +533,33 @@ impl<T: Real> Displacement3<T> {
     /// ```
     #[must_use]
     pub fn powf(self, s: T) -> Self {
-        Self::exp(self.log() * s)
+        let q = self.rotation.canonical();
+        let rotation = UnitQuaternion::exp(q.log() * s);
+        let t = self.translation;
+        let qv = q.vector();
+        let sh = qv.norm();
+        if sh == T::ZERO {
+            return Self::new(rotation, t * s);
+        }
+        let n = qv / sh;
+        // theta / 2 in [0, pi/2].
+        let h = sh.atan2(q.w());
+        let rho = (s * h).sin() / sh;
+        let (sp, cp) = ((s - T::ONE) * h).sin_cos();
+        let apply = |t: Vector3<T>| {
+            let along = n.dot(t);
+            let perp = t - n * along;
+            n * (along * s) + (perp * cp + n.cross(t) * sp) * rho
+        };
+        let mut out = apply(t);
+        if !out.is_finite() && t.is_finite() {
+            // A partial sum overflows (components near the largest number) where the result
+            // may not: scale t to a largest component in [1, 2) (a power of two, exact) and
+            // back.
+            let p = t.max_abs().pow2_recip();
+            out = apply(t * p) / p;
+        }
+        Self::new(rotation, out)
     }
 
     /// The screw form (Chasles's theorem; Murray, Li, Sastry 1994, section 2.2): a rotation by

@@ -6,9 +6,12 @@ use crate::reference::{Q, R, V3};
 /// `(sinc t, (1 - cos t) / t^2, (t - sin t) / t^3)` exactly (`t > 0`; 192 bits leave more than
 /// 70 after the cancellation of `t - sin t` for `t >= 1e-17`).
 fn v_coefficients(t: &R) -> (R, R, R) {
-    let (s, c) = (t.sin(), t.cos());
+    let s = t.sin();
     let t2 = t.sq();
-    (&s / t, (R::one() - c) / &t2, (t - &s) / (t2 * t))
+    // 1 - cos t = 2 sin^2(t/2): no cancellation (the central differences below step the
+    // angle by 1e-25 and need every digit of (1 - cos t) / t^2 near t = 1e-17).
+    let sh = (t * 0.5).sin();
+    (&s / t, sh.sq() * 2.0 / &t2, (t - &s) / (t2 * t))
 }
 
 /// The translation of `exp(w, v)`: `V v = sinc v + a (w x v) + b (w . v) w`.
@@ -177,4 +180,296 @@ pub fn left_jacobian_inverse(w: &V3, v: &V3) -> [[R; 6]; 6] {
             (false, false) => ji.get(i - 3, k - 3).clone(),
         })
     })
+}
+
+/// A displacement at 192 bits: `p' = q p q* + t`.
+#[derive(Clone)]
+pub struct D3 {
+    pub q: Q,
+    pub t: V3,
+}
+
+impl D3 {
+    pub fn exp(w: &V3, v: &V3) -> D3 {
+        D3 {
+            q: Q::from_rotation_vector(w),
+            t: exp_translation(w, v),
+        }
+    }
+    pub fn mul(&self, o: &D3) -> D3 {
+        D3 {
+            q: self.q.mul(&o.q),
+            t: self.q.rotate(&o.t).add(&self.t),
+        }
+    }
+    pub fn inv(&self) -> D3 {
+        let qi = self.q.conj();
+        D3 {
+            t: qi.rotate(&self.t).neg(),
+            q: qi,
+        }
+    }
+    /// The logarithm with `|w| <= pi` (canonical sign).
+    pub fn log(&self) -> (V3, V3) {
+        let w = self.q.normalized().log();
+        let v = log_linear(&w, &self.t);
+        (w, v)
+    }
+}
+
+/// A 6x6 matrix at 192 bits, by rows.
+pub type M6 = [[R; 6]; 6];
+
+/// The SE(3) Jacobian by 192-bit central differences (an independent check of the closed
+/// forms): left `d/dd log(exp(xi + d) exp(xi)^-1)`, right `d/dd log(exp(xi)^-1 exp(xi + d))`,
+/// at d = 0. Steps `h = 1e-25` on the angular part and `h max(1, |v|)` on the linear part
+/// (the translation is linear in `v`): truncation `h^2 = 1e-50`, rounding `2^-192 / h`, about
+/// 1e-33, relative to the entries' scale.
+pub fn jacobian_fd(w: &V3, v: &V3, left: bool) -> M6 {
+    let h = R::from_f64(1e-25);
+    let e = D3::exp(w, v);
+    let ei = e.inv();
+    let vn = v.norm().max(R::one());
+    let mut cols: Vec<[R; 6]> = Vec::new();
+    for k in 0..6 {
+        let s = if k < 3 { h.clone() } else { &h * &vn };
+        let at = |sign: f64| {
+            let d = V3::axis(k % 3).scale(&(&s * sign));
+            let (wp, vp) = if k < 3 {
+                (w.add(&d), v.clone())
+            } else {
+                (w.clone(), v.add(&d))
+            };
+            let x = D3::exp(&wp, &vp);
+            let rel = if left { x.mul(&ei) } else { ei.mul(&x) };
+            rel.log()
+        };
+        let ((wp, vp), (wm, vm)) = (at(1.0), at(-1.0));
+        let k2 = R::one() / (&s * 2.0);
+        let dw = wp.sub(&wm).scale(&k2);
+        let dv = vp.sub(&vm).scale(&k2);
+        cols.push([
+            dw.x().clone(),
+            dw.y().clone(),
+            dw.z().clone(),
+            dv.x().clone(),
+            dv.y().clone(),
+            dv.z().clone(),
+        ]);
+    }
+    core::array::from_fn(|i| core::array::from_fn(|k| cols[k][i].clone()))
+}
+
+fn inv3(m: &crate::reference::M3) -> crate::reference::M3 {
+    m.cofactor().transpose().scale(&(R::one() / m.det()))
+}
+
+/// The inverse of a block lower-triangular 6x6 `[[A, 0], [B, C]]` (the Jacobians' form):
+/// `[[A^-1, 0], [-C^-1 B A^-1, C^-1]]`; the upper-right block is taken as zero.
+pub fn inv6_lower(m: &M6) -> M6 {
+    use crate::reference::M3;
+    let a = M3::from_fn(|i, k| m[i][k].clone());
+    let b = M3::from_fn(|i, k| m[i + 3][k].clone());
+    let c = M3::from_fn(|i, k| m[i + 3][k + 3].clone());
+    let (ai, ci) = (inv3(&a), inv3(&c));
+    let bb = ci.mul(&b).mul(&ai);
+    core::array::from_fn(|i| {
+        core::array::from_fn(|k| match (i < 3, k < 3) {
+            (true, true) => ai.get(i, k).clone(),
+            (true, false) => R::zero(),
+            (false, true) => -bb.get(i - 3, k),
+            (false, false) => ci.get(i - 3, k - 3).clone(),
+        })
+    })
+}
+
+/// A planar displacement at 192 bits: the angle (exact sums) and the translation.
+#[derive(Clone)]
+pub struct D2 {
+    pub a: R,
+    pub t: [R; 2],
+}
+
+impl D2 {
+    fn rot(a: &R, p: &[R; 2]) -> [R; 2] {
+        let (s, c) = (a.sin(), a.cos());
+        [&c * &p[0] - &s * &p[1], &s * &p[0] + &c * &p[1]]
+    }
+    /// `exp(vx, vy, omega)`: `t = V v`, `V = [[s, -(1 - c)], [1 - c, s]] / omega`, with
+    /// `1 - c = 2 sin^2(omega / 2)`.
+    pub fn exp(x: &[R; 3]) -> D2 {
+        let om = &x[2];
+        if om.is_zero() {
+            return D2 {
+                a: R::zero(),
+                t: [x[0].clone(), x[1].clone()],
+            };
+        }
+        let s = om.sin() / om;
+        let c1 = (om * 0.5).sin().sq() * 2.0 / om;
+        D2 {
+            a: om.clone(),
+            t: [&s * &x[0] - &c1 * &x[1], &c1 * &x[0] + &s * &x[1]],
+        }
+    }
+    pub fn mul(&self, o: &D2) -> D2 {
+        let r = D2::rot(&self.a, &o.t);
+        D2 {
+            a: &self.a + &o.a,
+            t: [&r[0] + &self.t[0], &r[1] + &self.t[1]],
+        }
+    }
+    pub fn inv(&self) -> D2 {
+        let a = -&self.a;
+        let r = D2::rot(&a, &self.t);
+        D2 {
+            a,
+            t: [-&r[0], -&r[1]],
+        }
+    }
+    /// The logarithm (of a displacement whose angle is within pi of 0):
+    /// `v = [[k, om/2], [-om/2, k]] t`, `k = (om/2) cot(om/2)`.
+    pub fn log(&self) -> [R; 3] {
+        let om = self.a.sin().atan2(&self.a.cos());
+        let h = &om * 0.5;
+        let k = if om.is_zero() {
+            R::one()
+        } else {
+            &h * h.cos() / h.sin()
+        };
+        [
+            &k * &self.t[0] + &h * &self.t[1],
+            -(&h * &self.t[0]) + &k * &self.t[1],
+            om,
+        ]
+    }
+}
+
+/// The SE(2) Jacobian on `(vx, vy, omega)` by 192-bit central differences, as
+/// [`jacobian_fd`].
+pub fn jacobian2_fd(x: &[R; 3], left: bool) -> [[R; 3]; 3] {
+    let h = R::from_f64(1e-25);
+    let e = D2::exp(x);
+    let ei = e.inv();
+    let vn = (x[0].sq() + x[1].sq()).sqrt().max(R::one());
+    let mut cols: Vec<[R; 3]> = Vec::new();
+    for k in 0..3 {
+        let s = if k == 2 { h.clone() } else { &h * &vn };
+        let at = |sign: f64| {
+            let mut y = x.clone();
+            y[k] = &y[k] + &(&s * sign);
+            let d = D2::exp(&y);
+            let rel = if left { d.mul(&ei) } else { ei.mul(&d) };
+            rel.log()
+        };
+        let (p, m) = (at(1.0), at(-1.0));
+        let k2 = R::one() / (&s * 2.0);
+        cols.push(core::array::from_fn(|i| (&p[i] - &m[i]) * &k2));
+    }
+    core::array::from_fn(|i| core::array::from_fn(|k| cols[k][i].clone()))
+}
+
+/// The inverse of a 3x3 at 192 bits.
+pub fn inverse3(m: &[[R; 3]; 3]) -> [[R; 3]; 3] {
+    let m = crate::reference::M3::from_fn(|i, k| m[i][k].clone());
+    let i = inv3(&m);
+    core::array::from_fn(|r| core::array::from_fn(|c| i.get(r, c).clone()))
+}
+
+// ---- The uses' references, from rotkit's rounded inputs (their exact bits).
+
+use rotkit::{Displacement3, Real, UnitQuaternion, Vector3};
+
+fn v3_of<T: Real>(v: Vector3<T>) -> V3 {
+    V3::from_f64(v.to_array().map(|x| x.to_f64()))
+}
+
+fn q_of<T: Real>(q: UnitQuaternion<T>) -> Q {
+    Q::from_wxyz_f64(q.to_wxyz().map(|x| x.to_f64())).normalized()
+}
+
+/// The reference `a exp(t log(a^-1 b))`: rotation and translation.
+pub fn sclerp_ref<T: Real>(a: Displacement3<T>, b: Displacement3<T>, t: T) -> (Q, V3) {
+    let (qa, qb) = (q_of(a.rotation()), q_of(b.rotation()));
+    let (ta, tb) = (v3_of(a.translation()), v3_of(b.translation()));
+    let qi = qa.conj();
+    let q_rel = qi.mul(&qb);
+    let t_rel = qi.rotate(&tb.sub(&ta));
+    let w = q_rel.log();
+    let v = log_linear(&w, &t_rel);
+    let s = R::from_f64(t.to_f64());
+    let (ws, vs) = (w.scale(&s), v.scale(&s));
+    let q_s = Q::from_rotation_vector(&ws);
+    let t_s = exp_translation(&ws, &vs);
+    (qa.mul(&q_s), qa.rotate(&t_s).add(&ta))
+}
+
+/// The reference exponential barycenter: the rotations' Karcher mean by the fixed point
+/// `m <- m exp(sum w_i log(m^-1 q_i) / W)` from rotkit's answer (it converges linearly at a
+/// rate of the data's spread squared, at most about 0.1 here: 60 steps are beyond 192 bits), then the
+/// linear system `sum w_i V^-1(phi_i) (R^T t_i - u) = 0` solved by Cramer's rule.
+pub fn mean_ref<T: Real>(ds: &[Displacement3<T>], w: &[T], start: UnitQuaternion<T>) -> (Q, V3) {
+    let qs: Vec<Q> = ds.iter().map(|d| q_of(d.rotation())).collect();
+    let ws: Vec<R> = w.iter().map(|&x| R::from_f64(x.to_f64())).collect();
+    let total = ws.iter().fold(R::zero(), |s, x| s + x);
+    let mut m = q_of(start);
+    for _ in 0..60 {
+        let mi = m.conj();
+        let mut step = V3::zero();
+        for (q, wi) in qs.iter().zip(&ws) {
+            step = step.add(&mi.mul(q).log().scale(wi));
+        }
+        let step = step.scale(&(R::one() / &total));
+        m = m.mul(&Q::from_rotation_vector(&step)).normalized();
+    }
+    let mi = m.conj();
+    let mut a = crate::reference::M3::from_fn(|_, _| R::zero());
+    let mut b = V3::zero();
+    for ((d, q), wi) in ds.iter().zip(&qs).zip(&ws) {
+        let phi = mi.mul(q).log();
+        let cols: Vec<V3> = (0..3).map(|j| log_linear(&phi, &V3::axis(j))).collect();
+        let vi = crate::reference::M3::from_fn(|r, c| {
+            let col = &cols[c];
+            [col.x(), col.y(), col.z()][r].clone()
+        });
+        a = a.add(&vi.scale(wi));
+        let u = mi.rotate(&v3_of(d.translation()));
+        b = b.add(&log_linear(&phi, &u).scale(wi));
+    }
+    // u = A^-1 b = cofactor(A)^T b / det(A).
+    let u = a
+        .cofactor()
+        .transpose()
+        .mul_vec(&b)
+        .scale(&(R::one() / a.det()));
+    let t = m.rotate(&u);
+    (m, t)
+}
+
+/// The reference chordal mean (the top eigenvector of the weighted scatter `sum w_i q_i q_i^T`)
+/// by power iteration from rotkit's answer (the ratio of the two largest eigenvalues is about
+/// the data's spread squared, at most about 0.3 here: 120 steps are beyond 2^-192), and the
+/// weighted mean of the translations.
+pub fn decoupled_mean_ref<T: Real>(
+    ds: &[Displacement3<T>],
+    w: &[T],
+    start: UnitQuaternion<T>,
+) -> (Q, V3) {
+    let qs: Vec<Q> = ds.iter().map(|d| q_of(d.rotation())).collect();
+    let ws: Vec<R> = w.iter().map(|&x| R::from_f64(x.to_f64())).collect();
+    let mut m = q_of(start);
+    for _ in 0..120 {
+        let mut acc = Q::new(R::zero(), V3::zero());
+        for (q, wi) in qs.iter().zip(&ws) {
+            let k = q.dot(&m) * wi;
+            acc = Q::new(&acc.w + &(&q.w * &k), acc.v.add(&q.v.scale(&k)));
+        }
+        m = acc.normalized();
+    }
+    let total = ws.iter().fold(R::zero(), |s, x| s + x);
+    let mut t = V3::zero();
+    for (d, wi) in ds.iter().zip(&ws) {
+        t = t.add(&v3_of(d.translation()).scale(wi));
+    }
+    (m, t.scale(&(R::one() / total)))
 }
