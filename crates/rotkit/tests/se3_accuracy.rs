@@ -9,10 +9,10 @@
 //! Measures (units of eps = 2^-52 for f64, 2^-23 for f32; bound 4 everywhere):
 //! - rotations (quaternions): the largest component error, over the sign; rotation matrices
 //!   (the homogeneous block, `rotation_as`): the largest element error;
-//! - rotation vectors `w`, translations, twists' linear parts, screw points:
-//!   `|x - x_ref| / |x_ref|`;
+//! - rotation vectors `w`, translations, twists' linear parts: `|x - x_ref| / |x_ref|`;
 //! - screw axes: `|n - n_ref|`; angles: the absolute error; the translation along the axis:
-//!   the error over `|t|` (it is `n . t`, conditioned by `|t|`);
+//!   the error over `|t|` (it is `n . t`, conditioned by `|t|`); the point over the size of
+//!   its terms, `|t| (1 + |cot(angle/2)|) / 2`;
 //! - dual parts: the largest component error over `|q_d|`;
 //! - Jacobians, their inverses and the adjoint (elements): the blocks of entries of order 1
 //!   absolute, the blocks linear in `v` (or `t`) over `|v|`;
@@ -572,7 +572,18 @@ fn measure<T: Real>(tally: &mut Tally, inp: &Input, eps: f64, jacobians: bool) {
                     abs_err(angle.to_f64(), &ar, eps),
                     &input,
                 );
-                tally.add("to_screw: point", c, rel_err(arr(point), &pr, eps), &input);
+                // The point over the size of its terms, |t| (1 + |cot(angle/2)|) / 2: the
+                // perpendicular part t - n (n . t) cancels when t is nearly along the axis,
+                // and the exact point then moves with the last bits of the axis (by up to
+                // |t| eps per eps of n), so |p| itself is no scale for it.
+                let cot = (&qe.canonical().w / qe.v.norm()).abs();
+                let sc = vr.norm() * (cot + R::one()) * 0.5;
+                tally.add(
+                    "to_screw: point",
+                    c,
+                    scaled_err(arr(point), &pr, &sc, eps),
+                    &input,
+                );
                 tally.add("to_screw: translation along axis", c, ed, &input);
                 // And back: from the (rounded) screw, against (I - R) p + d n from its bits.
                 let back = Displacement3::from_screw(Screw::Rotation {
@@ -1090,6 +1101,16 @@ fn reference_jacobians_agree() {
     }
 }
 
+/// Why the rows over the bar are there (checked by hand on their worst inputs).
+const EXCEEDANCES: &str = "\nCause: these inputs' quaternions come from \
+`UnitQuaternion::from_axis_angle` on an axis normalised in floating point, and are off unit \
+length by about 1 eps (`|q|^2 - 1` up to 2 eps on the worst inputs); the rotation of a point \
+(`q p q*`, as in `UnitQuaternion::rotate`) takes `q` as exactly unit, so its result carries \
+that norm error (about 2 eps) on top of the rotation's own rounding (up to 2.5 eps in \
+docs/ACCURACY.md). The reference takes the stored quaternion to stand for its normalisation. \
+The fix belongs to the quaternion (a unit-length correction in `rotate`, or a \
+`from_axis_angle` accurate to unit length), not to the displacement.\n\n";
+
 /// Regenerates docs/ACCURACY_SE3.md (and asserts nothing: the tests above do):
 /// `cargo test -p rotkit --all-features --release --test se3_accuracy -- --ignored write_se3_report`.
 #[test]
@@ -1111,8 +1132,10 @@ fn write_se3_report() {
         doc,
         "Measures: quaternions, the smaller over the sign of the largest component error; \
          rotation matrices, the largest element error; translations, rotation vectors, twists' \
-         linear parts, screw points, `|x - x_ref| / |x_ref|`; screw axes `|n - n_ref|`, angles \
-         the absolute error, the translation along the axis over `|t|`; dual parts over \
+         linear parts, `|x - x_ref| / |x_ref|`; screw axes `|n - n_ref|`, angles the absolute \
+         error, the translation along the axis over `|t|`, the point over the size of its \
+         terms `|t| (1 + |cot(angle/2)|) / 2` (its part `t - n (n . t)` cancels when `t` is \
+         nearly along the axis, where the exact point moves with the last bits of the axis); dual parts over \
          `|q_d|`; points displaced, compositions, sclerp's translation over the size of the \
          terms added (`|R p| + |t|`); the means' translations over the largest input \
          translation; Jacobians, their inverses and the adjoint, elementwise: the blocks of \
@@ -1142,6 +1165,7 @@ fn write_se3_report() {
             let _ = writeln!(doc, "\nNo measurement exceeds {BOUND} eps.\n");
         } else {
             let _ = writeln!(doc, "\nOver {BOUND} eps:\n\n{bad}");
+            doc.push_str(EXCEEDANCES);
         }
     }
     doc.push_str("## Input classes\n\n");
@@ -1155,4 +1179,42 @@ fn write_se3_report() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/ACCURACY_SE3.md");
     std::fs::write(path, &doc).expect("write docs/ACCURACY_SE3.md");
     println!("{doc}");
+}
+
+// powf's closed-form translation against the twist route, and the group law of powers.
+proptest::proptest! {
+    #[test]
+    fn powf_is_exp_of_scaled_log(
+        w in proptest::array::uniform3(-1.8f64..1.8),
+        v in proptest::array::uniform3(-10.0f64..10.0),
+        s in -2.0f64..2.0,
+        r in -1.0f64..1.0,
+    ) {
+        let d = Displacement3::exp(Twist3::new(Vector3::from(w), Vector3::from(v)));
+        let twist_route = Displacement3::exp(d.log() * s);
+        let p = d.powf(s);
+        let tol = 1e-13 * (1.0 + Vector3::from(v).norm());
+        proptest::prop_assert!((p.translation() - twist_route.translation()).norm() < tol);
+        proptest::prop_assert!(p.rotation().angle_to(twist_route.rotation()) < 1e-14);
+        // D^s D^r = D^(s + r) (one screw, one axis).
+        let sum = d.powf(s) * d.powf(r);
+        let direct = d.powf(s + r);
+        proptest::prop_assert!((sum.translation() - direct.translation()).norm() < 4.0 * tol);
+    }
+}
+
+#[test]
+fn powf_at_the_largest_translations_is_finite() {
+    let q = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 2.0);
+    let d = Displacement3::new(q, Vector3::new(f64::MAX, -f64::MAX, f64::MAX / 2.0));
+    // Across the axis the factor sin(s h) / sin(h) is below 1 here: no overflow for s = 0.5.
+    let p = d.powf(0.5);
+    assert!(p.is_finite(), "{p:?}");
+    assert_eq!(d.powf(1.0).rotation(), d.rotation().canonical());
+    assert_eq!(
+        Displacement3::<f64>::from_translation(Vector3::X)
+            .powf(3.0)
+            .translation(),
+        Vector3::new(3.0, 0.0, 0.0)
+    );
 }

@@ -20,7 +20,7 @@ mod reference;
 #[path = "reference/se3.rs"]
 mod se3_ref;
 
-use reference::{Q, R, V3, quat_err};
+use reference::{R, V3, quat_err};
 use rotkit::rigid::interpolate::sclerp;
 use rotkit::rigid::mean::bi_invariant_mean;
 use rotkit::{Displacement3, Real, Twist3, UnitQuaternion, Vector3};
@@ -29,10 +29,6 @@ use std::f64::consts::PI;
 
 fn v3<T: Real>(v: Vector3<T>) -> V3 {
     V3::from_f64(v.to_array().map(|x| x.to_f64()))
-}
-
-fn q_ref<T: Real>(q: UnitQuaternion<T>) -> Q {
-    Q::from_wxyz_f64(q.to_wxyz().map(|x| x.to_f64())).normalized()
 }
 
 fn q_arr<T: Real>(q: UnitQuaternion<T>) -> [f64; 4] {
