@@ -1107,7 +1107,9 @@ const EXCEEDANCES: &str = "\nCause: these inputs' quaternions come from \
 length by about 1 eps (`|q|^2 - 1` up to 2 eps on the worst inputs); the rotation of a point \
 (`q p q*`, as in `UnitQuaternion::rotate`) takes `q` as exactly unit, so its result carries \
 that norm error (about 2 eps) on top of the rotation's own rounding (up to 2.5 eps in \
-docs/ACCURACY.md). The reference takes the stored quaternion to stand for its normalisation. \
+docs/ACCURACY.md). The reference takes the stored quaternion to stand for its normalisation; \
+against `q p q*` of the stored quaternion as given (its norm included), the two worst f64 \
+inputs (`transform_vector`, `inverse`) give 2.92 and 2.48 eps instead of 4.09 and 4.28. \
 The fix belongs to the quaternion (a unit-length correction in `rotate`, or a \
 `from_axis_angle` accurate to unit length), not to the displacement.\n\n";
 
