@@ -99,7 +99,8 @@ impl Class {
             Class::Pi => "rotation angle exactly the float nearest pi, about the same axes",
             Class::Scale => {
                 "every angle above with translations of norm 1e±10, 1e±30, 1e±150 (f32: to \
-                 1e±30)"
+                 1e±30); registration: exact data with coordinates 2^-660 .. 2^660 (about \
+                 1e±200; f32 2^±90) and power-of-two weights over 2^20 (below 2^40: class random)"
             }
             Class::Pure => {
                 "nearly pure translations: angles 1e-9, 1e-12, 1e-15 with translations of norm \
@@ -107,7 +108,9 @@ impl Class {
             }
             Class::Noise => {
                 "homogeneous matrices: a rounded rotation block plus uniform noise of size \
-                 1e-12 .. 1e-3 (reference: the polar factor of the noisy block)"
+                 1e-12 .. 1e-3 (reference: the polar factor of the noisy block); registration: \
+                 5 to 10 well-spread weighted points displaced (and scaled), with noise 1e-9 .. \
+                 0.1 (reference: the 192-bit optimum, Newton's iteration on Wahba's problem)"
             }
         }
     }
@@ -1039,6 +1042,211 @@ fn mean_suite<T: Real>(tally: &mut Tally, eps: f64, max_k: i32, max_exp: i32) {
     }
 }
 
+/// Point-set registration: exact data (the rational rotation q = (1, 2, 2, 4) / 5, whose
+/// matrix is M / 25 with integer M, so that `from = 25 k 2^ea` and `to = M k 2^eb + t` are
+/// exact) at scales 2^-660..2^660 (1e-200..1e200; f32 2^-90..2^90), fits of condition
+/// number at most 30, and noisy well-spread
+/// sets against the 192-bit optimum. Rotations: the angle to the reference; translations:
+/// the error over the size of the terms of `t = c_to - s R c_from` (`|c_to| + s |c_from|`);
+/// scales: relative.
+fn register_suite<T: Real>(tally: &mut Tally, eps: f64, n_cases: usize) {
+    use rotkit::uses::register::{register_rigid, register_similarity};
+    let max_e = if eps > 1e-10 { 90.0 } else { 660.0 };
+    let qr = Q::from_wxyz_f64([1.0, 2.0, 2.0, 4.0]).normalized();
+    let m = qr
+        .to_matrix()
+        .to_rows_f64()
+        .map(|r| r.map(|x| (x * 25.0).round()));
+    let apply = |v: [f64; 3]| m.map(|r| r[0] * v[0] + r[1] * v[1] + r[2] * v[2]);
+    let mut rng = Rng(0x7e9);
+    let to_t = |v: [f64; 3]| vec_t::<T>(v);
+    let angle_of = |q: UnitQuaternion<T>, r: &Q| q_ref(q).angle_between(r).to_f64() / eps;
+    let t_err = |fit: &rotkit::uses::register::Registration<T>,
+                 t: &V3,
+                 from: &[[f64; 3]],
+                 to: &[[f64; 3]],
+                 w: &[f64]| {
+        let total = w.iter().fold(R::zero(), |s, x| s + R::from_f64(*x));
+        let c = |p: &[[f64; 3]]| {
+            let mut c = V3::zero();
+            for (x, wi) in p.iter().zip(w) {
+                c = c.add(&V3::from_f64(*x).scale(&R::from_f64(*wi)));
+            }
+            c.scale(&(R::one() / &total)).norm()
+        };
+        let scale = c(to) + c(from) * R::from_f64(fit.scale.to_f64());
+        scaled_err(arr(fit.displacement.translation()), t, &scale, eps)
+    };
+    for case in 0..n_cases {
+        let n = 4 + case % 5;
+        let k: Vec<[f64; 3]> = (0..n)
+            .map(|_| [0, 1, 2].map(|_| rng.range(-20.0, 20.0).round()))
+            .collect();
+        // Well spread (no three-point degeneracy): the fit is well conditioned.
+        let c0 = Vector3::from(k[0]);
+        let spread = k
+            .iter()
+            .map(|v| {
+                (Vector3::from(*v) - c0)
+                    .cross(Vector3::from(k[1]) - c0)
+                    .norm()
+            })
+            .fold(0.0, f64::max);
+        if spread == 0.0 {
+            continue;
+        }
+        let ea = rng.range(-max_e, max_e) as i32;
+        let sim = case % 2 == 1;
+        let eb = if sim {
+            (ea + rng.range(-60.0, 60.0) as i32).clamp(-max_e as i32, max_e as i32)
+        } else {
+            ea
+        };
+        let tk = [0, 1, 2].map(|_| rng.range(-8.0, 8.0).round());
+        let t = tk.map(|x| x * 2f64.powi(eb));
+        let from: Vec<[f64; 3]> = k
+            .iter()
+            .map(|v| v.map(|x| x * 25.0 * 2f64.powi(ea)))
+            .collect();
+        let to: Vec<[f64; 3]> = k
+            .iter()
+            .map(|v| {
+                let r = apply(*v);
+                [0, 1, 2].map(|i| r[i] * 2f64.powi(eb) + t[i])
+            })
+            .collect();
+        let w: Vec<f64> = (0..n)
+            .map(|_| 2f64.powi(rng.range(0.0, 20.0) as i32))
+            .collect();
+        let (fv, tv): (Vec<Vector3<T>>, Vec<Vector3<T>>) = (
+            from.iter().map(|p| to_t(*p)).collect(),
+            to.iter().map(|p| to_t(*p)).collect(),
+        );
+        let wt: Vec<T> = w.iter().map(|x| T::from_f64(*x)).collect();
+        // The data must be exact in T (f32: 24 bits hold the integer products).
+        if fv.iter().zip(&from).any(|(a, b)| arr(*a) != *b)
+            || tv.iter().zip(&to).any(|(a, b)| arr(*a) != *b)
+        {
+            continue;
+        }
+        let class = if ea.abs() < 40 {
+            Class::Random
+        } else {
+            Class::Scale
+        };
+        let input = (case, ea, eb);
+        let fit = if sim {
+            register_similarity(&fv, &tv, Some(&wt))
+        } else {
+            register_rigid(&fv, &tv, Some(&wt))
+        };
+        let Ok(fit) = fit else {
+            tally.add(
+                "register (exact data): rotation",
+                class,
+                f64::INFINITY,
+                &input,
+            );
+            continue;
+        };
+        // Well-conditioned fits only (as tests/register.rs): the exact data's centred points
+        // round, and a fit's error is that rounding times its condition number, whatever the
+        // method.
+        let (_, _, _, cond) =
+            se3_ref::register_optimum(&from, &to, &w, q_arr(fit.displacement.rotation()), sim);
+        if cond > 30.0 {
+            continue;
+        }
+        tally.add(
+            "register (exact data): rotation",
+            class,
+            angle_of(fit.displacement.rotation(), &qr),
+            &input,
+        );
+        tally.add(
+            "register (exact data): translation",
+            class,
+            t_err(&fit, &V3::from_f64(t), &from, &to, &w),
+            &input,
+        );
+        if sim {
+            let s = 2f64.powi(eb - ea);
+            tally.add(
+                "register_similarity (exact data): scale",
+                class,
+                ((fit.scale.to_f64() / s) - 1.0).abs() / eps,
+                &input,
+            );
+        }
+    }
+    // Noisy, well-spread sets against the optimum.
+    for case in 0..n_cases {
+        let n = 5 + case % 6;
+        let q = UnitQuaternion::<T>::from_axis_angle(
+            vec_t::<T>(rng.direction()).normalize().unwrap(),
+            T::from_f64(rng.range(0.0, PI)),
+        );
+        let d = Displacement3::new(
+            q,
+            vec_t::<T>(scaled(rng.direction(), 10f64.powf(rng.range(-2.0, 3.0)))),
+        );
+        let noise = [1e-9, 1e-5, 1e-3, 0.1][case % 4];
+        let sim = case % 2 == 1;
+        let s = if sim { rng.range(0.2, 5.0) } else { 1.0 };
+        let from: Vec<[f64; 3]> = (0..n)
+            .map(|_| [0, 1, 2].map(|_| T::from_f64(rng.range(-1.0, 1.0)).to_f64()))
+            .collect();
+        let to: Vec<[f64; 3]> = from
+            .iter()
+            .map(|p| {
+                let x = d.transform_point(to_t(*p)) * T::from_f64(s);
+                let e = [0, 1, 2].map(|_| rng.range(-noise, noise));
+                arr(x + to_t(e))
+            })
+            .collect();
+        let w: Vec<f64> = (0..n)
+            .map(|_| T::from_f64(rng.range(0.2, 3.0)).to_f64())
+            .collect();
+        let (fv, tv): (Vec<Vector3<T>>, Vec<Vector3<T>>) = (
+            from.iter().map(|p| to_t(*p)).collect(),
+            to.iter().map(|p| to_t(*p)).collect(),
+        );
+        let wt: Vec<T> = w.iter().map(|x| T::from_f64(*x)).collect();
+        let fit = if sim {
+            register_similarity(&fv, &tv, Some(&wt))
+        } else {
+            register_rigid(&fv, &tv, Some(&wt))
+        }
+        .unwrap();
+        let (oq, os, ot, cond) =
+            se3_ref::register_optimum(&from, &to, &w, q_arr(fit.displacement.rotation()), sim);
+        let input = (case, noise, cond);
+        tally.add(
+            "register (noisy, vs the optimum): rotation",
+            Class::Noise,
+            angle_of(fit.displacement.rotation(), &oq),
+            &input,
+        );
+        tally.add(
+            "register (noisy, vs the optimum): translation",
+            Class::Noise,
+            t_err(&fit, &ot, &from, &to, &w),
+            &input,
+        );
+        if sim {
+            tally.add(
+                "register_similarity (noisy, vs the optimum): scale",
+                Class::Noise,
+                ((R::from_f64(fit.scale.to_f64()) / &os) - R::one())
+                    .abs()
+                    .to_f64()
+                    / eps,
+                &input,
+            );
+        }
+    }
+}
+
 /// Everything, in `T`: `n_random` random inputs; every `stride`-th structured input (a
 /// stride prime to the 22 translations per angle and axis, so every class is visited); the
 /// Jacobians on every `jac_every`-th of those.
@@ -1053,17 +1261,18 @@ fn run<T: Real>(n_random: usize, stride: usize, jac_every: usize) -> Tally {
     noise_suite::<T>(&mut tally, eps, 0xa11, n_random.max(50));
     sclerp_suite::<T>(&mut tally, eps, max_exp);
     mean_suite::<T>(&mut tally, eps, if eps > 1e-10 { 7 } else { 17 }, max_exp);
+    register_suite::<T>(&mut tally, eps, (n_random / 4).max(20));
     tally
 }
 
 #[test]
 fn f64_within_4_eps() {
-    run::<f64>(30, 5, 3).assert_within_bound();
+    run::<f64>(30, 7, 3).assert_within_bound();
 }
 
 #[test]
 fn f32_within_4_eps() {
-    run::<f32>(30, 5, 3).assert_within_bound();
+    run::<f32>(30, 7, 3).assert_within_bound();
 }
 
 /// The finite differences agree with the closed forms (a check of the reference itself: the
@@ -1152,7 +1361,12 @@ fn write_se3_report() {
          (`reference_jacobians_agree`). SE(2) (`group::se2`, on `(vx, vy, omega)`): the \
          translation and angle of each input (about z). `compose` rows: the product with a \
          fixed second displacement, by `*` and by `then`. Powers `powf(s)` for s = 0.3, 0.5, \
-         -0.5, 1.5.\n"
+         -0.5, 1.5. Registration (`uses::register`, rigid and similarity): rotations the angle \
+         to the reference, translations over `|c_to| + s |c_from|` (the terms of \
+         `t = c_to - s R c_from`), scales relative; exact data use the rational rotation \
+         (1, 2, 2, 4) / 5, whose matrix is an integer matrix over 25, on sets whose fit has \
+         a condition number of at most 30 (the rounding of the centred points times the \
+         condition bounds any method).\n"
     );
     for (name, t) in [("f64", &f64s), ("f32", &f32s)] {
         let _ = writeln!(
@@ -1174,10 +1388,6 @@ fn write_se3_report() {
     for c in Class::ALL {
         let _ = writeln!(doc, "- **{}**: {}.", c.label(), c.describe());
     }
-    doc.push_str(
-        "\nNot yet measured here: point-set registration (not on main when this report was \
-         written).\n",
-    );
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/ACCURACY_SE3.md");
     std::fs::write(path, &doc).expect("write docs/ACCURACY_SE3.md");
     println!("{doc}");

@@ -473,3 +473,72 @@ pub fn decoupled_mean_ref<T: Real>(
     }
     (m, t.scale(&(R::one() / total)))
 }
+
+/// The registration optimum at 192 bits (as in tests/register.rs): exact weighted centroids,
+/// Wahba's problem on the exactly centred sets by Newton's iteration from `start` (a
+/// positive definite Hessian at the end makes it the global optimum), Umeyama's scale and the
+/// translation. Returns `(q, scale, t, condition number of the rotation's fit)`.
+pub fn register_optimum(
+    from: &[[f64; 3]],
+    to: &[[f64; 3]],
+    w: &[f64],
+    start: [f64; 4],
+    sim: bool,
+) -> (Q, R, V3, f64) {
+    use crate::reference::M3;
+    let wr: Vec<R> = w.iter().map(|x| R::from_f64(*x)).collect();
+    let total = wr.iter().fold(R::zero(), |s, x| &s + x);
+    let centroid = |p: &[[f64; 3]]| {
+        let mut c = V3::zero();
+        for (pi, wi) in p.iter().zip(&wr) {
+            c = c.add(&V3::from_f64(*pi).scale(wi));
+        }
+        c.scale(&(R::one() / &total))
+    };
+    let (ca, cb) = (centroid(from), centroid(to));
+    let a: Vec<V3> = from.iter().map(|p| V3::from_f64(*p).sub(&ca)).collect();
+    let b: Vec<V3> = to.iter().map(|p| V3::from_f64(*p).sub(&cb)).collect();
+    let mut bm = M3::from_fn(|_, _| R::zero());
+    for i in 0..a.len() {
+        bm = bm.add(&M3::from_fn(|r, c| &(&b[i].0[r] * &a[i].0[c]) * &wr[i]));
+    }
+    let mut q = Q::from_wxyz_f64(start).normalized();
+    let tol = R::from_f64(2f64.powi(-120));
+    let mut cond = f64::INFINITY;
+    for _ in 0..60 {
+        let s = bm.mul(&q.to_matrix().transpose());
+        let g = V3([
+            s.get(2, 1) - s.get(1, 2),
+            s.get(0, 2) - s.get(2, 0),
+            s.get(1, 0) - s.get(0, 1),
+        ]);
+        let tr = s.get(0, 0) + s.get(1, 1) + s.get(2, 2);
+        let h = M3::from_fn(|r, c| {
+            let sym = (s.get(r, c) + s.get(c, r)) * 0.5;
+            if r == c { &tr - &sym } else { -sym }
+        });
+        let det = h.det();
+        assert!(det.is_positive(), "reference Hessian not positive definite");
+        let inv = h.cofactor().transpose().scale(&(R::one() / &det));
+        let d = inv.mul_vec(&g);
+        q = Q::from_rotation_vector(&d).mul(&q).normalized();
+        if d.norm() < tol {
+            cond = (h.frobenius2() * inv.frobenius2()).sqrt().to_f64();
+            break;
+        }
+    }
+    assert!(cond.is_finite(), "reference fit did not converge");
+    let m = q.to_matrix();
+    let scale = if sim {
+        let (mut num, mut den) = (R::zero(), R::zero());
+        for i in 0..a.len() {
+            num = &num + &(&m.mul_vec(&a[i]).dot(&b[i]) * &wr[i]);
+            den = &den + &(&a[i].norm2() * &wr[i]);
+        }
+        &num / &den
+    } else {
+        R::one()
+    };
+    let t = cb.sub(&m.mul_vec(&ca).scale(&scale));
+    (q, scale, t, cond)
+}
