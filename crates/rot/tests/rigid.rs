@@ -758,7 +758,7 @@ fn screw_interpolation_is_a_constant_twist_and_hits_the_keyframes() {
     {
         bits(
             &out[k][1..],
-            &curve.displacement(t).to_pose_wxyz(),
+            &curve.displacement(t).unwrap().to_pose_wxyz(),
             &format!("t = {t}"),
         );
     }
@@ -1172,12 +1172,12 @@ fn spline_interpolation_is_the_librarys_c2_curve() {
         for (k, &t) in at.iter().enumerate() {
             bits(
                 &out[k][1..8],
-                &spline.displacement(t).to_pose_wxyz(),
+                &spline.displacement(t).unwrap().to_pose_wxyz(),
                 &format!("t = {t}"),
             );
             bits(
                 &out[k][8..],
-                &spline.twist(t, f).to_array(),
+                &spline.twist(t, f).unwrap().to_array(),
                 &format!("{frame} twist at {t}"),
             );
         }

@@ -99,13 +99,15 @@ enum Curve {
 }
 
 impl Curve {
-    fn displacement(&self, t: f64) -> Displacement3 {
+    // Beyond the keyframes the translation can leave the float range: an error that says by
+    // how much (the time past the end).
+    fn displacement(&self, t: f64) -> rotkit::Result<Displacement3> {
         match self {
             Curve::Slerp(c) => c.displacement(t),
             Curve::Spline(c) => c.displacement(t),
         }
     }
-    fn twist(&self, t: f64, frame: VelocityFrame) -> Twist3 {
+    fn twist(&self, t: f64, frame: VelocityFrame) -> rotkit::Result<Twist3> {
         match self {
             Curve::Slerp(c) => c.twist(t, frame),
             Curve::Spline(c) => c.twist(t, frame),
@@ -213,24 +215,32 @@ pub(super) fn run(a: InterpolateArgs) -> io::Result<ExitCode> {
     for (k, &t) in queries.iter().enumerate() {
         let d = curve.displacement(t);
         let mut extra = Vec::new();
+        let mut twist_err = None;
         if let Some(f) = a.velocity {
             let frame = match f {
                 RateFrame::Body => VelocityFrame::Body,
                 RateFrame::Space => VelocityFrame::Space,
             };
-            let xi = curve.twist(t, frame);
-            let deg = if input.degrees {
-                1f64.to_degrees()
-            } else {
-                1.0
-            };
-            extra.extend((xi.angular * deg).to_array());
-            extra.extend(xi.linear.to_array());
+            match curve.twist(t, frame) {
+                Ok(xi) => {
+                    let deg = if input.degrees {
+                        1f64.to_degrees()
+                    } else {
+                        1.0
+                    };
+                    extra.extend((xi.angular * deg).to_array());
+                    extra.extend(xi.linear.to_array());
+                }
+                Err(e) => twist_err = Some(e.to_string()),
+            }
         }
-        let r = if d.is_finite() {
-            w.prepare_with(&[t], &d, &extra)
-        } else {
-            Err("the result overflows (a number is beyond the largest finite f64)".into())
+        let r = match (d, twist_err) {
+            (Err(e), _) => Err(e.to_string()),
+            (Ok(_), Some(e)) => Err(e),
+            (Ok(d), None) if d.is_finite() => w.prepare_with(&[t], &d, &extra),
+            (Ok(_), None) => {
+                Err("the result overflows (a number is beyond the largest finite f64)".into())
+            }
         };
         if let Err(message) = r {
             out.flush()?;
