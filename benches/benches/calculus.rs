@@ -9,7 +9,9 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use glam::{DQuat, DVec3};
 use nalgebra as na;
 use rotkit::uses::align::align_vectors;
+use rotkit::uses::average::chordal_mean;
 use rotkit::uses::calculus::right_jacobian;
+use rotkit::uses::interpolate::RotationSpline;
 use rotkit::{Matrix3, UnitQuaternion, Vector3};
 use rotkit_benches::{
     BATCH, SplitMix64, binary, points, quaternions, run_passes, small_group, unary,
@@ -174,5 +176,144 @@ fn align(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, ops, align);
+/// The chordal mean of 1000 rotations (the top eigenvector of `sum q q^T`): nalgebra's
+/// `SymmetricEigen` of the same 4x4 sum is what a nalgebra user writes; glam has no
+/// eigensolver.
+fn chordal(c: &mut Criterion) {
+    let n = 1000;
+    // Rotations scattered about one mean (within about 0.5 rad), with both signs.
+    let base = UnitQuaternion::from_wxyz_unchecked(quaternions(1, 0x5eed_0301)[0]);
+    let off = rotvecs(n, 0x5eed_0302);
+    let rk: Vec<UnitQuaternion> = off
+        .iter()
+        .enumerate()
+        .map(|(k, v)| {
+            let q =
+                base * UnitQuaternion::exp(Vector3::from_array(*v) * (0.5 / std::f64::consts::PI));
+            if k % 2 == 0 { q } else { q.negated() }
+        })
+        .collect();
+    let na_q: Vec<na::Vector4<f64>> = rk
+        .iter()
+        .map(|q| na::Vector4::new(q.w(), q.x(), q.y(), q.z()))
+        .collect();
+    let mut g = small_group(c, "chordal_mean_1000", 1);
+    g.bench_function("rotkit", |bench| {
+        bench.iter(|| black_box(chordal_mean(black_box(&rk), None).ok()));
+    });
+    g.bench_function("nalgebra", |bench| {
+        bench.iter(|| {
+            let mut m = na::Matrix4::<f64>::zeros();
+            for q in black_box(&na_q) {
+                m += q * q.transpose();
+            }
+            let e = m.symmetric_eigen();
+            let k = e.eigenvalues.imax();
+            let v = e.eigenvectors.column(k).into_owned();
+            black_box(NaQuat::new_normalize(na::Quaternion::new(
+                v[0], v[1], v[2], v[3],
+            )))
+        });
+    });
+    g.finish();
+}
+
+/// Squad (Shoemake's spherical quadrangle curve) with precomputed inner points: the C1 curve a
+/// glam or nalgebra user writes from three slerps per evaluation (neither has a rotation
+/// spline; rotkit's is C2, scipy's `RotationSpline`).
+struct Squad<Q> {
+    keys: Vec<Q>,
+    inner: Vec<Q>,
+}
+
+fn gl_squad(keys: &[DQuat]) -> Squad<DQuat> {
+    let n = keys.len();
+    let inner = (0..n)
+        .map(|i| {
+            let q = keys[i];
+            let (p, r) = (keys[i.saturating_sub(1)], keys[(i + 1).min(n - 1)]);
+            let lp = (q.inverse() * p).to_scaled_axis();
+            let lr = (q.inverse() * r).to_scaled_axis();
+            q * DQuat::from_scaled_axis(-(lp + lr) * 0.25)
+        })
+        .collect();
+    Squad {
+        keys: keys.to_vec(),
+        inner,
+    }
+}
+
+fn na_squad(keys: &[NaQuat]) -> Squad<NaQuat> {
+    let n = keys.len();
+    let inner = (0..n)
+        .map(|i| {
+            let q = keys[i];
+            let (p, r) = (keys[i.saturating_sub(1)], keys[(i + 1).min(n - 1)]);
+            let lp = (q.inverse() * p).scaled_axis();
+            let lr = (q.inverse() * r).scaled_axis();
+            q * NaQuat::from_scaled_axis(-(lp + lr) * 0.25)
+        })
+        .collect();
+    Squad {
+        keys: keys.to_vec(),
+        inner,
+    }
+}
+
+/// Evaluation of a rotation spline through 32 keyframes (one per unit of time) at 1024 times.
+fn spline(c: &mut Criterion) {
+    let k = 32;
+    let times: Vec<f64> = (0..k).map(|i| i as f64).collect();
+    let steps = rotvecs(k, 0x5eed_0401);
+    let mut q = UnitQuaternion::IDENTITY;
+    let rk_keys: Vec<UnitQuaternion> = steps
+        .iter()
+        .map(|v| {
+            q = q * UnitQuaternion::exp(Vector3::from_array(*v) * 0.3);
+            q
+        })
+        .collect();
+    let rk = RotationSpline::new(&times, &rk_keys).unwrap();
+    let gl = gl_squad(
+        &rk_keys
+            .iter()
+            .map(|q| {
+                let [w, x, y, z] = q.to_wxyz();
+                DQuat::from_xyzw(x, y, z, w)
+            })
+            .collect::<Vec<_>>(),
+    );
+    let na = na_squad(
+        &rk_keys
+            .iter()
+            .map(|q| {
+                let [w, x, y, z] = q.to_wxyz();
+                NaQuat::new_unchecked(na::Quaternion::new(w, x, y, z))
+            })
+            .collect::<Vec<_>>(),
+    );
+    let mut r = SplitMix64::new(0x5eed_0402);
+    let at: Vec<f64> = (0..BATCH).map(|_| r.range(0.0, (k - 1) as f64)).collect();
+    let seg = |t: f64| ((t as usize).min(k - 2), t - t.floor());
+    run_passes(
+        small_group(c, "spline_eval", BATCH),
+        vec![
+            unary("rotkit", &at, |t| rk.rotation(t)),
+            unary("glam", &at, |t| {
+                let (i, u) = seg(t);
+                let a = gl.keys[i].slerp(gl.keys[i + 1], u);
+                let b = gl.inner[i].slerp(gl.inner[i + 1], u);
+                a.slerp(b, 2.0 * u * (1.0 - u))
+            }),
+            unary("nalgebra", &at, |t| {
+                let (i, u) = seg(t);
+                let a = na.keys[i].slerp(&na.keys[i + 1], u);
+                let b = na.inner[i].slerp(&na.inner[i + 1], u);
+                a.slerp(&b, 2.0 * u * (1.0 - u))
+            }),
+        ],
+    );
+}
+
+criterion_group!(benches, ops, align, chordal, spline);
 criterion_main!(benches);

@@ -12,9 +12,12 @@
 //! `cargo run -p rotkit-benches --release --bin bench_report` writes docs/BENCHMARKS.md.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use glam::{DMat3, DQuat, DVec3};
+use glam::{DMat3, DQuat, DVec3, EulerRot};
 use nalgebra as na;
-use rotkit::{AxisAngle, RotationMatrix, RotationVector, UnitQuaternion, UnitVector3, Vector3};
+use rotkit::{
+    AxisAngle, DavenportAxes, EulerAngles, EulerConvention, Frame, Mrp, RotationMatrix,
+    RotationVector, UnitQuaternion, UnitVector3, Vector3,
+};
 use rotkit_benches::{
     BATCH, Job, UNPREDICTABLE, axis_angles, binary, candidates, matrix_rows, points, quaternions,
     run_passes, small_group, unary,
@@ -330,5 +333,191 @@ fn batch_ops(c: &mut Criterion) {
     batch(c, 10_000_000, "batch_rotate_into_1e7", false, 10, 4);
 }
 
-criterion_group!(benches, small_ops, branchy_ops, batch_ops);
+/// Triples of angles uniform in `[-pi, pi)`.
+fn angle_triples(n: usize, seed: u64) -> Vec<[f64; 3]> {
+    let mut g = rotkit_benches::SplitMix64::new(seed);
+    let pi = std::f64::consts::PI;
+    (0..n)
+        .map(|_| [g.range(-pi, pi), g.range(-pi, pi), g.range(-pi, pi)])
+        .collect()
+}
+
+/// MRPs from a quaternion by the textbook `v / (1 + w)` with the sign `w >= 0`, and back by
+/// `((1 - |p|^2), 2 p) / (1 + |p|^2)`: what a glam or nalgebra user writes (neither has MRPs).
+fn gl_to_mrp(q: DQuat) -> DVec3 {
+    let q = if q.w < 0.0 { -q } else { q };
+    DVec3::new(q.x, q.y, q.z) / (1.0 + q.w)
+}
+fn gl_from_mrp(p: DVec3) -> DQuat {
+    let n2 = p.length_squared();
+    let d = 1.0 + n2;
+    let v = p * (2.0 / d);
+    DQuat::from_xyzw(v.x, v.y, v.z, (1.0 - n2) / d)
+}
+fn na_to_mrp(q: NaQuat) -> NaVec {
+    let q = if q.w < 0.0 {
+        -q.into_inner()
+    } else {
+        q.into_inner()
+    };
+    q.imag() / (1.0 + q.w)
+}
+fn na_from_mrp(p: NaVec) -> NaQuat {
+    let n2 = p.norm_squared();
+    let d = 1.0 + n2;
+    let v = p * (2.0 / d);
+    NaQuat::new_unchecked(na::Quaternion::new((1.0 - n2) / d, v.x, v.y, v.z))
+}
+
+/// Interpolation, angles, Euler angles of the four convention shapes (Tait-Bryan and proper,
+/// intrinsic and extrinsic), MRPs and Davenport angles.
+fn more_ops(c: &mut Criterion) {
+    let i = Inputs::new(BATCH);
+    let n = BATCH;
+
+    let t = 0.3;
+    let jobs = vec![
+        binary("rotkit", &i.rk_q, &i.rk_q2, move |a, b| a.slerp(b, t)),
+        binary("glam", &i.gl_q, &i.gl_q2, move |a, b| a.slerp(b, t)),
+        binary("nalgebra", &i.na_q, &i.na_q2, move |a, b| a.slerp(&b, t)),
+    ];
+    run_passes(small_group(c, "slerp", n), jobs);
+
+    let jobs = vec![
+        binary("rotkit", &i.rk_q, &i.rk_q2, UnitQuaternion::angle_to),
+        binary("glam", &i.gl_q, &i.gl_q2, DQuat::angle_between),
+        binary("nalgebra", &i.na_q, &i.na_q2, |a, b| a.angle_to(&b)),
+    ];
+    run_passes(small_group(c, "angle_to", n), jobs);
+
+    let jobs = vec![
+        unary("rotkit", &i.rk_q, UnitQuaternion::angle),
+        unary("glam", &i.gl_q, |q| q.to_axis_angle().1),
+        unary("nalgebra", &i.na_q, |q| q.angle()),
+    ];
+    run_passes(small_group(c, "angle", n), jobs);
+
+    let e = angle_triples(n, 0x5eed_0007);
+    // (group suffix, rotkit convention, glam's, nalgebra's angle order if it has the shape:
+    // nalgebra's only sequence is roll-pitch-yaw, `Rz(yaw) Ry(pitch) Rx(roll)`.)
+    type NaOrder = Option<fn([f64; 3]) -> (f64, f64, f64)>;
+    let shapes: [(&str, &str, EulerRot, NaOrder); 4] = [
+        ("zyx", "ZYX", EulerRot::ZYX, Some(|a| (a[2], a[1], a[0]))),
+        (
+            "xyz_ex",
+            "xyz",
+            EulerRot::XYZEx,
+            Some(|a| (a[0], a[1], a[2])),
+        ),
+        ("zyz", "ZYZ", EulerRot::ZYZ, None),
+        ("zxz_ex", "zxz", EulerRot::ZXZEx, None),
+    ];
+    for (suffix, conv, rot, na_order) in shapes {
+        let conv: EulerConvention = conv.parse().unwrap();
+        let mut jobs = vec![
+            unary("rotkit", &e, move |a| {
+                EulerAngles::new(a, conv).to_quaternion()
+            }),
+            unary("glam", &e, move |a| {
+                DQuat::from_euler(rot, a[0], a[1], a[2])
+            }),
+        ];
+        if let Some(order) = na_order {
+            jobs.push(unary("nalgebra", &e, move |a| {
+                let (r, p, y) = order(a);
+                NaQuat::from_euler_angles(r, p, y)
+            }));
+        }
+        run_passes(small_group(c, &format!("euler_to_quat_{suffix}"), n), jobs);
+
+        let mut jobs = vec![
+            unary("rotkit", &i.rk_q, move |q| {
+                EulerAngles::from_quaternion(q, conv).angles()
+            }),
+            unary("glam", &i.gl_q, move |q| {
+                let (a, b, c) = q.to_euler(rot);
+                [a, b, c]
+            }),
+        ];
+        if let Some(order) = na_order {
+            // The same triple back in rotkit's order (the map is its own inverse).
+            jobs.push(unary("nalgebra", &i.na_q, move |q| {
+                let (r, p, y) = q.euler_angles();
+                let (a, b, c) = order([r, p, y]);
+                [a, b, c]
+            }));
+        }
+        run_passes(small_group(c, &format!("quat_to_euler_{suffix}"), n), jobs);
+    }
+
+    let rk_p: Vec<Mrp> = i.rk_q.iter().map(|&q| Mrp::from_quaternion(q)).collect();
+    let gl_p: Vec<DVec3> = i.gl_q.iter().map(|&q| gl_to_mrp(q)).collect();
+    let na_p: Vec<NaVec> = i.na_q.iter().map(|&q| na_to_mrp(q)).collect();
+    let jobs = vec![
+        unary("rotkit", &i.rk_q, Mrp::from_quaternion),
+        unary("glam", &i.gl_q, gl_to_mrp),
+        unary("nalgebra", &i.na_q, na_to_mrp),
+    ];
+    run_passes(small_group(c, "quat_to_mrp", n), jobs);
+    let jobs = vec![
+        unary("rotkit", &rk_p, Mrp::to_quaternion),
+        unary("glam", &gl_p, gl_from_mrp),
+        unary("nalgebra", &na_p, na_from_mrp),
+    ];
+    run_passes(small_group(c, "mrp_to_quat", n), jobs);
+
+    // Davenport angles about axes that are no Euler axes (the first and third 45 degrees
+    // apart, each orthogonal to the middle one): the peers' product of three axis-angle
+    // rotations.
+    let h = 0.5f64.sqrt();
+    let (a0, a1, a2) = ([0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [h, 0.0, h]);
+    let uv = |a: [f64; 3]| UnitVector3::new_unchecked(Vector3::from_array(a));
+    let dav = DavenportAxes::new([uv(a0), uv(a1), uv(a2)], Frame::Intrinsic).unwrap();
+    let (g0, g1, g2) = (
+        DVec3::from_array(a0),
+        DVec3::from_array(a1),
+        DVec3::from_array(a2),
+    );
+    let nu = |a: [f64; 3]| na::Unit::new_unchecked(NaVec::new(a[0], a[1], a[2]));
+    let (n0, n1, n2) = (nu(a0), nu(a1), nu(a2));
+    let jobs = vec![
+        unary("rotkit", &e, move |a| dav.to_quaternion(a)),
+        unary("glam", &e, move |a| {
+            DQuat::from_axis_angle(g0, a[0])
+                * DQuat::from_axis_angle(g1, a[1])
+                * DQuat::from_axis_angle(g2, a[2])
+        }),
+        unary("nalgebra", &e, move |a| {
+            NaQuat::from_axis_angle(&n0, a[0])
+                * NaQuat::from_axis_angle(&n1, a[1])
+                * NaQuat::from_axis_angle(&n2, a[2])
+        }),
+    ];
+    run_passes(small_group(c, "davenport_to_quat", n), jobs);
+    // From a quaternion: neither peer extracts about general axes, so the axes here are z, y, x
+    // (intrinsic), the peers' ZYX extraction, and rotkit's general Davenport algorithm.
+    let zyx = DavenportAxes::new(
+        [
+            UnitVector3::z_axis(),
+            UnitVector3::y_axis(),
+            UnitVector3::x_axis(),
+        ],
+        Frame::Intrinsic,
+    )
+    .unwrap();
+    let jobs = vec![
+        unary("rotkit", &i.rk_q, move |q| zyx.from_quaternion(q).0),
+        unary("glam", &i.gl_q, |q| {
+            let (a, b, c) = q.to_euler(EulerRot::ZYX);
+            [a, b, c]
+        }),
+        unary("nalgebra", &i.na_q, |q| {
+            let (r, p, y) = q.euler_angles();
+            [y, p, r]
+        }),
+    ];
+    run_passes(small_group(c, "davenport_from_quat", n), jobs);
+}
+
+criterion_group!(benches, small_ops, more_ops, branchy_ops, batch_ops);
 criterion_main!(benches);

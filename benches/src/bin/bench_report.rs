@@ -128,6 +128,14 @@ const ROTVEC_NOTE: &str = "the three are dominated by one `atan2` (a libm call),
      than on the mixed ones glam passes. On mixed-sign data, rotkit's branch on the sign of `w` also \
      mispredicts. See recommendation 2 and the `candidate` row.";
 
+const EULER_TO_NOTE: &str = "all three are three `sin_cos` (libm calls) and the products of \
+     the half-angle phasors; rotkit writes the product out per shape (Tait-Bryan or proper) in the \
+     right-handed frame of the convention's axes, the convention read by one `match`.";
+
+const EULER_FROM_NOTE: &str = "rotkit's extraction (Bernardes and Viollet) is exact at and next to \
+     the lock (no threshold), returns the lock and its distance (one more `atan2`), and folds the \
+     outer angles into (-pi, pi] without a second rounding; its `atan2` is the crate's own.";
+
 const OPS: &[Op] = &[
     Op {
         group: "quat_mul_vec",
@@ -320,6 +328,206 @@ const OPS: &[Op] = &[
              nalgebra row computes only the rotation, by an unscaled SVD of B).",
     },
     Op {
+        group: "slerp",
+        title: "slerp, t = 0.3",
+        calls: [
+            "`UnitQuaternion::slerp`",
+            "`DQuat::slerp`",
+            "`UnitQuaternion::slerp`",
+        ],
+        candidates: &[],
+        over_note: "rotkit's slerp is one `atan2`, one `sin_cos` and one division from the nearer \
+             end, as accurate for rotations 1e-15 apart as for nearly opposite ones; glam and \
+             nalgebra take `acos` of the dot product (1e8 eps off for nearby rotations) and \
+             divide by `sin` of the angle.",
+    },
+    Op {
+        group: "angle_to",
+        title: "angle between two quaternions",
+        calls: [
+            "`UnitQuaternion::angle_to`",
+            "`DQuat::angle_between`",
+            "`UnitQuaternion::angle_to`",
+        ],
+        candidates: &[],
+        over_note: "glam's angle is `2 acos(|a . b|)`, which for rotations 1e-8 apart is off by \
+             1e8 eps (all of it rounding of the dot product); rotkit's is `2 atan2(|v|, |w|)` of \
+             the relative rotation with `v` formed from the difference of the inputs, relatively \
+             accurate at every angle. Its `atan2` is the crate's own (fdlibm's polynomial, \
+             reductions by selects), not glibc's.",
+    },
+    Op {
+        group: "angle",
+        title: "rotation angle of a quaternion",
+        calls: [
+            "`UnitQuaternion::angle`",
+            "`DQuat::to_axis_angle().1`",
+            "`UnitQuaternion::angle`",
+        ],
+        candidates: &[],
+        over_note: "glam and nalgebra take `2 acos(w)`, which loses half the digits near angle 0; \
+             rotkit takes `2 atan2(|v|, |w|)`.",
+    },
+    Op {
+        group: "euler_to_quat_zyx",
+        title: "Euler to quaternion, Tait-Bryan intrinsic (ZYX)",
+        calls: [
+            "`EulerAngles::to_quaternion` (\"ZYX\")",
+            "`DQuat::from_euler(EulerRot::ZYX, ..)`",
+            "`UnitQuaternion::from_euler_angles` (roll, pitch, yaw)",
+        ],
+        candidates: &[],
+        over_note: EULER_TO_NOTE,
+    },
+    Op {
+        group: "euler_to_quat_xyz_ex",
+        title: "Euler to quaternion, Tait-Bryan extrinsic (xyz)",
+        calls: [
+            "`EulerAngles::to_quaternion` (\"xyz\")",
+            "`DQuat::from_euler(EulerRot::XYZEx, ..)`",
+            "`UnitQuaternion::from_euler_angles`",
+        ],
+        candidates: &[],
+        over_note: EULER_TO_NOTE,
+    },
+    Op {
+        group: "euler_to_quat_zyz",
+        title: "Euler to quaternion, proper intrinsic (ZYZ)",
+        calls: [
+            "`EulerAngles::to_quaternion` (\"ZYZ\")",
+            "`DQuat::from_euler(EulerRot::ZYZ, ..)`",
+            "(none)",
+        ],
+        candidates: &[],
+        over_note: EULER_TO_NOTE,
+    },
+    Op {
+        group: "euler_to_quat_zxz_ex",
+        title: "Euler to quaternion, proper extrinsic (zxz)",
+        calls: [
+            "`EulerAngles::to_quaternion` (\"zxz\")",
+            "`DQuat::from_euler(EulerRot::ZXZEx, ..)`",
+            "(none)",
+        ],
+        candidates: &[],
+        over_note: EULER_TO_NOTE,
+    },
+    Op {
+        group: "quat_to_euler_zyx",
+        title: "quaternion to Euler, Tait-Bryan intrinsic (ZYX)",
+        calls: [
+            "`EulerAngles::from_quaternion` (\"ZYX\")",
+            "`DQuat::to_euler(EulerRot::ZYX)`",
+            "`UnitQuaternion::euler_angles`",
+        ],
+        candidates: &[],
+        over_note: EULER_FROM_NOTE,
+    },
+    Op {
+        group: "quat_to_euler_xyz_ex",
+        title: "quaternion to Euler, Tait-Bryan extrinsic (xyz)",
+        calls: [
+            "`EulerAngles::from_quaternion` (\"xyz\")",
+            "`DQuat::to_euler(EulerRot::XYZEx)`",
+            "`UnitQuaternion::euler_angles`",
+        ],
+        candidates: &[],
+        over_note: EULER_FROM_NOTE,
+    },
+    Op {
+        group: "quat_to_euler_zyz",
+        title: "quaternion to Euler, proper intrinsic (ZYZ)",
+        calls: [
+            "`EulerAngles::from_quaternion` (\"ZYZ\")",
+            "`DQuat::to_euler(EulerRot::ZYZ)`",
+            "(none)",
+        ],
+        candidates: &[],
+        over_note: EULER_FROM_NOTE,
+    },
+    Op {
+        group: "quat_to_euler_zxz_ex",
+        title: "quaternion to Euler, proper extrinsic (zxz)",
+        calls: [
+            "`EulerAngles::from_quaternion` (\"zxz\")",
+            "`DQuat::to_euler(EulerRot::ZXZEx)`",
+            "(none)",
+        ],
+        candidates: &[],
+        over_note: EULER_FROM_NOTE,
+    },
+    Op {
+        group: "quat_to_mrp",
+        title: "quaternion to MRP",
+        calls: [
+            "`Mrp::from_quaternion`",
+            "the textbook `v / (1 + w)`, `w >= 0`, with glam types",
+            "the same with nalgebra types",
+        ],
+        candidates: &[],
+        over_note: NOISE,
+    },
+    Op {
+        group: "mrp_to_quat",
+        title: "MRP to quaternion",
+        calls: [
+            "`Mrp::to_quaternion`",
+            "the textbook `(1 - |p|^2, 2 p) / (1 + |p|^2)` with glam types",
+            "the same with nalgebra types",
+        ],
+        candidates: &[],
+        over_note: "rotkit forms `|p|^2` to twice the working precision (Dekker's products), so \
+             that `1 - |p|^2` keeps its digits near `|p| = 1` (half turns), where the textbook \
+             form loses up to 1e16 eps relative in `w`; and it returns the shadow's quaternion \
+             (`w >= 0`) for `|p| > 1`. The exact square sum is the gap.",
+    },
+    Op {
+        group: "davenport_to_quat",
+        title: "Davenport angles to quaternion (axes z, y, (x + z)/sqrt 2)",
+        calls: [
+            "`DavenportAxes::to_quaternion`",
+            "three `DQuat::from_axis_angle` multiplied",
+            "three `UnitQuaternion::from_axis_angle` multiplied",
+        ],
+        candidates: &[],
+        over_note: NOISE,
+    },
+    Op {
+        group: "davenport_from_quat",
+        title: "quaternion to Davenport angles (axes z, y, x)",
+        calls: [
+            "`DavenportAxes::from_quaternion` (general axes)",
+            "`DQuat::to_euler(EulerRot::ZYX)` (neither peer extracts about general axes)",
+            "`UnitQuaternion::euler_angles`",
+        ],
+        candidates: &[],
+        over_note: "rotkit's general-axes algorithm first turns the rotation by the angle lambda \
+             between the outer axes (one more `atan2`, `sin_cos` and quaternion product than an \
+             Euler extraction) and then extracts as for proper Euler angles.",
+    },
+    Op {
+        group: "chordal_mean_1000",
+        title: "chordal mean of 1000 rotations",
+        calls: [
+            "`uses::average::chordal_mean`",
+            "(none)",
+            "`Matrix4::symmetric_eigen` of the sum of `q q^T`",
+        ],
+        candidates: &[],
+        over_note: NOISE,
+    },
+    Op {
+        group: "spline_eval",
+        title: "rotation spline evaluation (32 keyframes)",
+        calls: [
+            "`RotationSpline::rotation` (C2, scipy's spline)",
+            "squad (three `DQuat::slerp`, C1)",
+            "squad (three `UnitQuaternion::slerp`, C1)",
+        ],
+        candidates: &[],
+        over_note: NOISE,
+    },
+    Op {
         group: "planar_compose",
         title: "planar: compose",
         calls: [
@@ -391,6 +599,153 @@ const BATCHES: &[(&str, &str)] = &[
         "10^7 points into another slice, 480 MB moved (past the caches)",
     ),
 ];
+
+/// Where a row's accuracy (the f64 worst case, eps = 2^-52) is read from: a function of
+/// docs/ACCURACY.md's f64 table, an Euler column of docs/ACCURACY_EULER.md (the worst over the
+/// six conventions of the row's shape), or a note naming the test that asserts it.
+enum Acc {
+    Row(&'static str),
+    Euler(&'static str, [&'static str; 6]),
+    Note(&'static str),
+}
+
+const TB_INTRINSIC: [&str; 6] = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"];
+const TB_EXTRINSIC: [&str; 6] = ["xyz", "xzy", "yxz", "yzx", "zxy", "zyx"];
+const PROPER_INTRINSIC: [&str; 6] = ["XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"];
+const PROPER_EXTRINSIC: [&str; 6] = ["xyx", "xzx", "yxy", "yzy", "zxz", "zyz"];
+
+/// The accuracy each group keeps (groups not listed show "-").
+const ACCURACY: &[(&str, Acc)] = &[
+    ("quat_mul_vec", Acc::Row("UnitQuaternion::rotate")),
+    ("mat_mul_vec", Acc::Row("RotationMatrix::rotate")),
+    ("quat_mul_quat", Acc::Row("UnitQuaternion * UnitQuaternion")),
+    ("mat_mul_mat", Acc::Row("RotationMatrix * RotationMatrix")),
+    ("quat_to_mat", Acc::Row("UnitQuaternion → RotationMatrix")),
+    ("mat_to_quat", Acc::Row("RotationMatrix → UnitQuaternion")),
+    (
+        "mat_to_quat_64k",
+        Acc::Row("RotationMatrix → UnitQuaternion"),
+    ),
+    ("axis_angle_to_quat", Acc::Row("AxisAngle → UnitQuaternion")),
+    (
+        "quat_to_rotvec",
+        Acc::Row("UnitQuaternion → RotationVector"),
+    ),
+    (
+        "quat_to_rotvec_64k",
+        Acc::Row("UnitQuaternion → RotationVector"),
+    ),
+    ("log", Acc::Row("UnitQuaternion → RotationVector")),
+    ("exp", Acc::Row("RotationVector → UnitQuaternion")),
+    (
+        "integrate_step",
+        Acc::Row("RotationVector → UnitQuaternion"),
+    ),
+    ("angle_to", Acc::Row("UnitQuaternion::angle_to")),
+    ("angle", Acc::Row("UnitQuaternion::angle")),
+    ("quat_to_mrp", Acc::Row("UnitQuaternion → Mrp")),
+    ("mrp_to_quat", Acc::Row("Mrp → UnitQuaternion")),
+    (
+        "euler_to_quat_zyx",
+        Acc::Euler("to quaternion", TB_INTRINSIC),
+    ),
+    (
+        "euler_to_quat_xyz_ex",
+        Acc::Euler("to quaternion", TB_EXTRINSIC),
+    ),
+    (
+        "euler_to_quat_zyz",
+        Acc::Euler("to quaternion", PROPER_INTRINSIC),
+    ),
+    (
+        "euler_to_quat_zxz_ex",
+        Acc::Euler("to quaternion", PROPER_EXTRINSIC),
+    ),
+    (
+        "quat_to_euler_zyx",
+        Acc::Euler("rotation (quat in)", TB_INTRINSIC),
+    ),
+    (
+        "quat_to_euler_xyz_ex",
+        Acc::Euler("rotation (quat in)", TB_EXTRINSIC),
+    ),
+    (
+        "quat_to_euler_zyz",
+        Acc::Euler("rotation (quat in)", PROPER_INTRINSIC),
+    ),
+    (
+        "quat_to_euler_zxz_ex",
+        Acc::Euler("rotation (quat in)", PROPER_EXTRINSIC),
+    ),
+    (
+        "slerp",
+        Acc::Note("4 (asserted on hard pairs, tests/interpolate.rs)"),
+    ),
+    (
+        "right_jacobian",
+        Acc::Note("1.63 (tests/calculus.rs, asserted at 4)"),
+    ),
+    (
+        "davenport_to_quat",
+        Acc::Note("4 (asserted, tests/euler_accuracy.rs)"),
+    ),
+    (
+        "davenport_from_quat",
+        Acc::Note("2.80 (docs/ACCURACY_EULER.md, orthogonal axes)"),
+    ),
+    (
+        "align_vectors",
+        Acc::Note("exact fits exact (tests/align.rs)"),
+    ),
+];
+
+/// The cells of one table row `| label | ... |` of `text` after the heading starting with
+/// `section`, up to the next heading.
+fn table_row(text: &str, section: &str, label: &str) -> Option<Vec<String>> {
+    let start = text.find(section)?;
+    let body = &text[start + section.len()..];
+    let body = &body[..body.find("\n## ").unwrap_or(body.len())];
+    body.lines().find_map(|l| {
+        let cells: Vec<String> = l
+            .trim()
+            .trim_matches('|')
+            .split('|')
+            .map(|c| c.trim().trim_matches('*').trim_matches('`').to_string())
+            .collect();
+        (cells.first().map(String::as_str) == Some(label)).then_some(cells)
+    })
+}
+
+fn accuracy(group: &str) -> String {
+    let read = |f: &str| fs::read_to_string(workspace().join("docs").join(f)).unwrap_or_default();
+    let Some((_, acc)) = ACCURACY.iter().find(|(g, _)| *g == group) else {
+        return "-".into();
+    };
+    match acc {
+        Acc::Row(label) => table_row(&read("ACCURACY.md"), "## f64", label)
+            .and_then(|c| c.get(1).cloned())
+            .map_or_else(|| "-".into(), |v| format!("{v} eps")),
+        Acc::Euler(column, conventions) => {
+            let text = read("ACCURACY_EULER.md");
+            let Some(head) = table_row(&text, "## f64", "convention") else {
+                return "-".into();
+            };
+            let Some(k) = head.iter().position(|h| h == column) else {
+                return "-".into();
+            };
+            let worst = conventions
+                .iter()
+                .filter_map(|c| table_row(&text, "## f64", c)?.get(k)?.parse::<f64>().ok())
+                .fold(f64::NAN, f64::max);
+            if worst.is_nan() {
+                "-".into()
+            } else {
+                format!("{worst:.2} eps")
+            }
+        }
+        Acc::Note(n) => format!("{n} eps"),
+    }
+}
 
 /// Above this, a ratio is counted as over the bar (not noise).
 const NOISE_LIMIT: f64 = 1.05;
@@ -554,21 +909,22 @@ fn write_report(out: &Path, rot: Option<PathBuf>) -> Result<(), String> {
     let _ = writeln!(doc, "## Summary, worst ratio first\n");
     let _ = writeln!(
         doc,
-        "| operation | rotkit ns/op | rotkit / glam | rotkit / nalgebra | rotkit / faster | (medians) | status |\n\
-         |---|---:|---:|---:|---:|---:|---|"
+        "| operation | rotkit ns/op | rotkit / glam | rotkit / nalgebra | rotkit / faster | (medians) | status | accuracy kept (f64) |\n\
+         |---|---:|---:|---:|---:|---:|---|---|"
     );
     for m in &order {
         let r = &m.rotkit;
         let _ = writeln!(
             doc,
-            "| {} | {:.2} | {:.2} | {:.2} | {:.2} | ({:.2}) | {} |",
+            "| {} | {:.2} | {:.2} | {:.2} | {:.2} | ({:.2}) | {} | {} |",
             m.op.title,
             r.ns,
             r.gl,
             r.na,
             r.faster,
             r.faster_median,
-            status(r.faster)
+            status(r.faster),
+            accuracy(m.op.group)
         );
     }
     let over: Vec<&str> = order

@@ -230,7 +230,7 @@ impl<T: Real> Rotation2<T> {
     #[must_use]
     pub fn angle(self) -> T {
         // `+ 0` turns a sine of -0 into +0, so that exactly -1 + 0i gives +pi, not -pi.
-        (self.sin + T::ZERO).atan2(self.cos)
+        crate::spatial::atan::atan2(self.sin + T::ZERO, self.cos)
     }
 
     /// The logarithm into `so(2)`: the angle in `(-pi, pi]`, as [`angle`](Self::angle).

@@ -1,6 +1,7 @@
 //! Davenport angles: rotations about three arbitrary axes, the first and second and the second
 //! and third orthogonal (scipy's `from_davenport` / `as_davenport`).
 
+use crate::spatial::atan::{atan2, hypot};
 use crate::spatial::euler::{
     Frame, GimbalLock, LockPolicy, apply_policy, check_hint, narrower_than_f64, outer_angles,
     wrap_angle,
@@ -38,6 +39,9 @@ use crate::{Error, Real, Result, UnitQuaternion, UnitVector3};
 pub struct DavenportAxes<T = f64> {
     axes: [UnitVector3<T>; 3],
     frame: Frame,
+    // (lambda, sin, cos(lambda / 2)) of the extrinsic order: derived from the axes once, not
+    // at every extraction (an atan2 and a sin_cos).
+    turn: [T; 3],
 }
 
 impl<T: Real> DavenportAxes<T> {
@@ -90,7 +94,23 @@ impl<T: Real> DavenportAxes<T> {
             UnitVector3::from_vector(v - n2 * d).unwrap_or(n)
         };
         let axes = [project(axes[0]), axes[1], project(axes[2])];
-        Ok(Self { axes, frame })
+        Ok(Self::with_turn(axes, frame))
+    }
+
+    // The axes with their turn lambda (the angle from n1 to n3 about n2, extrinsic order).
+    fn with_turn(axes: [UnitVector3<T>; 3], frame: Frame) -> Self {
+        let [n1, n2, n3] = match frame {
+            Frame::Extrinsic => axes,
+            Frame::Intrinsic => [axes[2], axes[1], axes[0]],
+        };
+        let (u1, u2, u3) = (n1.into_inner(), n2.into_inner(), n3.into_inner());
+        let lambda = atan2(u1.cross(u3).dot(u2), u1.dot(u3));
+        let (sh, ch) = (lambda * T::HALF).sin_cos();
+        Self {
+            axes,
+            frame,
+            turn: [lambda, sh, ch],
+        }
     }
 
     /// The axes `[n1, n2, n3]`.
@@ -130,6 +150,7 @@ impl<T: Real> DavenportAxes<T> {
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     #[must_use]
+    #[inline]
     pub fn to_quaternion(self, angles: [T; 3]) -> UnitQuaternion<T> {
         let e = |i: usize| UnitQuaternion::from_axis_angle(self.axes[i], angles[i]);
         match self.frame {
@@ -198,23 +219,22 @@ impl<T: Real> DavenportAxes<T> {
     #[must_use]
     pub fn lock_distance(self, q: UnitQuaternion<T>) -> T {
         let h = self.half_angles(q);
-        let (r_ab, r_cd) = (h.a.hypot(h.b), h.c.hypot(h.d));
-        T::TWO * r_ab.min(r_cd).atan2(r_ab.max(r_cd))
+        let (r_ab, r_cd) = (hypot(h.a, h.b), hypot(h.c, h.d));
+        T::TWO * atan2(r_ab.min(r_cd), r_ab.max(r_cd))
     }
 
     // The proper half-angle form of the rotation, after the turn by -lambda about n2.
     fn half_angles(self, q: UnitQuaternion<T>) -> HalfAngles<T> {
         // Work extrinsically: intrinsic (n1, n2, n3; a, b, c) is extrinsic (n3, n2, n1; c, b, a).
-        let [n1, n2, n3] = match self.frame {
-            Frame::Extrinsic => self.axes,
-            Frame::Intrinsic => [self.axes[2], self.axes[1], self.axes[0]],
+        let [n1, n2] = match self.frame {
+            Frame::Extrinsic => [self.axes[0], self.axes[1]],
+            Frame::Intrinsic => [self.axes[2], self.axes[1]],
         };
-        let (u1, u2, u3) = (n1.into_inner(), n2.into_inner(), n3.into_inner());
-        let lambda = u1.cross(u3).dot(u2).atan2(u1.dot(u3));
+        let (u1, u2) = (n1.into_inner(), n2.into_inner());
         // R(n2, -lambda) R, written in the frame whose x, y axes are n1, n2. The half-angle
         // pair (cos, sin)(lambda / 2) is kept: adding lambda back through the same pair
         // undoes exactly the rotation applied, not the slightly different one of lambda.
-        let (sh, ch) = (lambda * T::HALF).sin_cos();
+        let [lambda, sh, ch] = self.turn;
         let pre = UnitQuaternion::from_wxyz_unchecked([ch, -sh * u2.x, -sh * u2.y, -sh * u2.z]);
         let q1 = pre * q;
         let v = q1.vector();
@@ -241,10 +261,7 @@ impl<T: Real> DavenportAxes<T> {
                 let v = crate::Vector3::from_array(n.to_array().map(T::to_f64));
                 UnitVector3::from_vector(v).unwrap_or(UnitVector3::new_unchecked(v))
             };
-            let axes = DavenportAxes {
-                axes: self.axes.map(wide),
-                frame: self.frame,
-            };
+            let axes = DavenportAxes::with_turn(self.axes.map(wide), self.frame);
             let q64 = UnitQuaternion::from_wxyz_unchecked(q.to_wxyz().map(T::to_f64));
             let (a, lock) = axes.extract(q64, policy.to_f64());
             let [a, b, c] = a.map(T::from_f64);
@@ -256,12 +273,12 @@ impl<T: Real> DavenportAxes<T> {
         // [lambda - pi, lambda]: for Euler axes that is [-pi/2, pi/2] as for Tait-Bryan. Taken
         // directly (outer_angles with `other`), so the shift by pi adds no rounding.
         let other = h.lambda > T::ZERO;
-        let (r_ab, r_cd) = (a.hypot(b), c.hypot(d));
+        let (r_ab, r_cd) = (hypot(a, b), hypot(c, d));
         // The middle angle beta + lambda (or lambda - beta) as one atan2: its half is the
         // argument of (r_ab +- i r_cd)(ch + i sh), with beta = 2 atan2(r_cd, r_ab).
         let middle_of = |other: bool| {
             let r_cd = if other { -r_cd } else { r_cd };
-            wrap_angle(T::TWO * (r_ab * h.sh + r_cd * h.ch).atan2(r_ab * h.ch - r_cd * h.sh))
+            wrap_angle(T::TWO * atan2(r_ab * h.sh + r_cd * h.ch, r_ab * h.ch - r_cd * h.sh))
         };
         let order = |(first, third): (T, T), middle: T| {
             let (a, c) = (wrap_angle(first), wrap_angle(third));

@@ -9,6 +9,7 @@
 //! | rotation matrix | [`RotationMatrix`] | operating on points, composition, analytical insight |
 //! | unit quaternion | [`UnitQuaternion`] | composition, analytical insight, sampling |
 
+pub(crate) mod atan;
 pub mod axis_angle;
 pub mod davenport;
 pub mod differential;

@@ -106,16 +106,12 @@ impl<T: Real> Mrp<T> {
         // without rounding the shadow: ((|p|^2 - 1), -2p) / (1 + |p|^2).
         let d = T::ONE + n2;
         let w = ((T::ONE - n2) - n2_lo) / d;
-        let two_p = self.0 + self.0;
-        if w < T::ZERO {
-            return UnitQuaternion::from_wxyz_unchecked([
-                -w,
-                -two_p.x / d,
-                -two_p.y / d,
-                -two_p.z / d,
-            ]);
-        }
-        UnitQuaternion::from_wxyz_unchecked([w, two_p.x / d, two_p.y / d, two_p.z / d])
+        // The sign (w >= 0) as a factor, not a branch on the data; the vector part by one
+        // reciprocal, 2 s / d, and three products (half an ulp more than three divisions).
+        let s = if w < T::ZERO { -T::ONE } else { T::ONE };
+        let k = (T::TWO * s) / d;
+        let p = self.0;
+        UnitQuaternion::from_wxyz_unchecked([w * s, p.x * k, p.y * k, p.z * k])
     }
 
     /// `self * rhs` (apply `rhs` first), without normalising in between: each MRP stands for
@@ -251,8 +247,16 @@ impl<T: Real> Mrp<T> {
     #[must_use]
     #[inline]
     pub fn from_quaternion(q: UnitQuaternion<T>) -> Self {
-        let q = q.canonical();
-        Self(q.vector() / (T::ONE + q.w()))
+        if q.w() == T::ZERO {
+            // A half turn: |p| = 1 either way; the canonical sign decides (rare, predictable).
+            let q = q.canonical();
+            return Self(q.vector() / (T::ONE + q.w()));
+        }
+        // The canonical sign folded into one reciprocal, sign(w) / (1 + |w|), and three
+        // products: no branch on the data, half an ulp more than three divisions.
+        let s = if q.w() < T::ZERO { -T::ONE } else { T::ONE };
+        let k = s / (T::ONE + q.w().abs());
+        Self(q.vector() * k)
     }
 
     #[doc(alias = "inv")]

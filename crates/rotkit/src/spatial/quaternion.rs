@@ -476,7 +476,7 @@ impl<T: Real> UnitQuaternion<T> {
     #[inline]
     #[must_use]
     pub fn angle(self) -> T {
-        T::TWO * self.vector().norm().atan2(self.w.abs())
+        T::TWO * super::atan::atan2(self.vector().norm(), self.w.abs())
     }
 
     #[doc(alias = "approx_equal")]
@@ -500,15 +500,13 @@ impl<T: Real> UnitQuaternion<T> {
     #[must_use]
     #[inline]
     pub fn angle_to(self, other: Self) -> T {
+        // The shorter way: `other` times the sign of the dot product (exact), a select
+        // rather than a branch on random data.
         let dot = self.dot(other);
-        let (o, w) = if dot < T::ZERO {
-            (other.negated(), -dot)
-        } else {
-            (other, dot)
-        };
-        let (dw, dv) = (o.w - self.w, o.vector() - self.vector());
+        let sg = if dot < T::ZERO { -T::ONE } else { T::ONE };
+        let (dw, dv) = (other.w * sg - self.w, other.vector() * sg - self.vector());
         let v = dv * self.w - self.vector() * dw - self.vector().cross(dv);
-        T::TWO * v.norm().atan2(w)
+        T::TWO * super::atan::atan2(v.norm(), dot * sg)
     }
 
     /// The same rotation expressed in another frame: with `self` the rotation `^B R` written in
@@ -648,14 +646,16 @@ impl<T: Real> UnitQuaternion<T> {
         // and the renormalisation are one, and all four components share its rounding, so
         // their ratios (which fix every angle) are free of it: the lecture's example gives
         // exactly equal w and x.
-        let a: [T; 4] = if m11 + m22 + m33 >= m11.max(m22).max(m33) {
+        // Plain comparisons combined with `&` (no NaN-aware `max` chain, no short circuit).
+        let tr = m11 + m22 + m33;
+        let a: [T; 4] = if (tr >= m11) & (tr >= m22) & (tr >= m33) {
             [
                 one + m11 + m22 + m33,
                 m[2][1] - m[1][2],
                 m[0][2] - m[2][0],
                 m[1][0] - m[0][1],
             ]
-        } else if m11 >= m22 && m11 >= m33 {
+        } else if (m11 >= m22) & (m11 >= m33) {
             [
                 m[2][1] - m[1][2],
                 one + m11 - m22 - m33,
@@ -688,15 +688,15 @@ impl<T: Real> UnitQuaternion<T> {
             }
             .canonical();
         }
-        // The canonical sign (w > 0) folded into the divisor, not a branch on the result;
-        // `+ 0` turns -0 into +0.
-        let n = if a[0] < T::ZERO { -n } else { n };
+        // The canonical sign (w > 0) folded into one reciprocal, not a branch on the result,
+        // and four products (half an ulp more than four divisions); `+ 0` turns -0 into +0.
+        let k = if a[0] < T::ZERO { -T::ONE } else { T::ONE } / n;
         let z = T::ZERO;
         Self {
-            w: a[0] / n + z,
-            x: a[1] / n + z,
-            y: a[2] / n + z,
-            z: a[3] / n + z,
+            w: a[0] * k + z,
+            x: a[1] * k + z,
+            y: a[2] * k + z,
+            z: a[3] * k + z,
         }
     }
 }
@@ -743,14 +743,19 @@ impl<T: Real> UnitQuaternion<T> {
     /// great circle). (K. Shoemake, "Animating rotation with quaternion curves", SIGGRAPH
     /// 1985, Computer Graphics 19(3), pp. 245-254.)
     ///
-    /// Computed as `q0 exp(t log(q0^-1 q1))` from the nearer end, with the accurate log and exp
-    /// of this crate: no division by `sin` of the angle, so it is as accurate for rotations
-    /// 1e-15 apart as for rotations nearly pi apart, and both endpoints are exact. For any
-    /// finite `t` the result is a finite unit quaternion: when `t` times the angle passes the
-    /// largest float, the half angle is formed at `t / 2` and doubled back (`sin 2b = 2 sin b
-    /// cos b`), which gives the rotation by the rounded angle as if the exponent range were
-    /// wider (an angle rounded to a multiple of a power of two far above 2 pi: a valid rotation,
-    /// not a meaningful one).
+    /// Written out without quaternion products: with `h` the angle between `q0` and `q1` as
+    /// 4-vectors (half the rotation angle between them), taken as `2 atan2(|q1 - q0|,
+    /// |q1 + q0|)` (Kahan's form, accurate at every angle) and `sin h = |q1 - q0| |q1 + q0| / 2`,
+    /// the result is `(cos(t h) - cos(h) k) q0 + k q1` with `k = sin(t h) / sin h` (Shoemake's
+    /// `sin((1 - t) h) / sin h` expanded, so one `sin_cos`): one `atan2`, one `sin_cos`, one
+    /// division. Both lengths are first order in the data, so the division loses nothing and
+    /// the result is as accurate for rotations 1e-15 apart as for rotations nearly pi apart;
+    /// both endpoints are exact. Outside `(0, 1)`, `q0 (q0^-1 q1)^t` (one `atan2` and one
+    /// `sin_cos` too), which stays unit however far it extrapolates. For any finite `t` the
+    /// result is a finite unit quaternion: when `t` times the angle passes the largest float, the half angle is formed at `t / 2` and
+    /// doubled back (`sin 2b = 2 sin b cos b`), which gives the rotation by the rounded angle as
+    /// if the exponent range were wider (an angle rounded to a multiple of a power of two far
+    /// above 2 pi: a valid rotation, not a meaningful one).
     ///
     /// ```
     /// use rotkit::{UnitQuaternion, UnitVector3};
@@ -762,23 +767,73 @@ impl<T: Real> UnitQuaternion<T> {
     /// assert!(a.slerp(b, 1e308).to_wxyz().iter().all(|x| x.is_finite()));
     /// ```
     #[must_use]
+    #[inline]
     pub fn slerp(self, other: Self, t: T) -> Self {
-        let other = if self.dot(other) < T::ZERO {
-            other.negated()
-        } else {
-            other
-        };
+        // The short way: `other` times the sign of the dot product (exact; a select, not a
+        // branch on the data).
+        let d = self.dot(other);
+        let sg = if d < T::ZERO { -T::ONE } else { T::ONE };
+        let (p, q) = (self.to_wxyz(), other.to_wxyz().map(|c| c * sg));
         if t == T::ZERO {
             return self;
         }
         if t == T::ONE {
-            return other;
+            return Self::from_wxyz_unchecked(q);
         }
-        if t <= T::HALF {
-            self * Self::exp_scaled((self.inverse() * other).log(), t, 0)
+        if !(t > T::ZERO && t < T::ONE) {
+            // Extrapolation: k below grows as |t| / sin h, and the sum would lose the unit
+            // length in proportion; q0 (q0^-1 q1)^t stays unit for every t.
+            return self * (self.inverse() * Self::from_wxyz_unchecked(q)).power_short(t);
+        }
+        let (mut a2, mut b2) = (T::ZERO, T::ZERO);
+        for i in 0..4 {
+            let (m, s) = (q[i] - p[i], q[i] + p[i]);
+            a2 += m * m;
+            b2 += s * s;
+        }
+        // |q1 - q0| <= sqrt 2 <= |q1 + q0| <= 2: no overflow; an underflowing a2 is a pair
+        // within 1e-154 of each other, for which the result is q0 to rounding (k = t below).
+        let (a, b) = (a2.sqrt(), b2.sqrt());
+        // t in (0, 1): t h <= pi/2 and k <= 1.
+        let h = T::TWO * super::atan::atan2(a, b);
+        let (st, ct) = (t * h).sin_cos();
+        let sin_h = a * b * T::HALF;
+        let k = if sin_h > T::ZERO { st / sin_h } else { t };
+        let k0 = ct - d * sg * k;
+        Self::from_wxyz_unchecked(core::array::from_fn(|i| p[i] * k0 + q[i] * k))
+    }
+
+    // `self^s` for `w >= 0` (the angle in [0, pi]): `(cos(s h), (sin(s h) / |v|) v)` with
+    // `h = atan2(|v|, w)`; through `exp_scaled` (its doubling steps) when `s h` overflows.
+    #[inline]
+    fn power_short(self, s: T) -> Self {
+        // A half turn (w = 0): q and -q are both "short"; the canonical one, so that the
+        // result does not depend on the sign given (a rare, predictable branch).
+        let q = if self.w == T::ZERO {
+            self.canonical()
         } else {
-            other * Self::exp_scaled((other.inverse() * self).log(), T::ONE - t, 0)
+            self
+        };
+        let v = q.vector();
+        let n = v.norm();
+        let b = s * super::atan::atan2(n, q.w);
+        if !b.is_finite() {
+            return Self::power_huge(q, s);
         }
+        let (sn, c) = b.sin_cos();
+        // |v| = 0: the identity (sn = 0 too), k = 0 / 1.
+        let k = sn / if n > T::ZERO { n } else { T::ONE };
+        Self {
+            w: c,
+            x: v.x * k,
+            y: v.y * k,
+            z: v.z * k,
+        }
+    }
+
+    #[cold]
+    fn power_huge(self, s: T) -> Self {
+        Self::exp_scaled(self.log(), s, 0)
     }
 
     /// Normalised linear interpolation, the short way: cheaper than [`slerp`](Self::slerp),
@@ -826,7 +881,14 @@ impl<T: Real> UnitQuaternion<T> {
     /// ```
     #[must_use]
     pub fn powf(self, t: T) -> Self {
-        Self::exp_scaled(self.log(), t, 0)
+        let sg = if self.w < T::ZERO { -T::ONE } else { T::ONE };
+        let q = Self {
+            w: self.w * sg,
+            x: self.x * sg,
+            y: self.y * sg,
+            z: self.z * sg,
+        };
+        q.power_short(t)
     }
 
     /// The smallest rotation taking the direction of `from` to the direction of `to`.

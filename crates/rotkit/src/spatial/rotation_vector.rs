@@ -127,14 +127,18 @@ impl<T: Real> RotationVector<T> {
     #[must_use]
     #[inline]
     pub fn to_quaternion(self) -> UnitQuaternion<T> {
-        // Below |v| = 2 the plain length is accurate enough (its rounding moves the rotation by
-        // well under an eps there) and twice as fast; near pi and beyond, where a rounded length
-        // is visibly off, the double-length one.
+        // Up to |v| = 3.2 (every canonical rotation vector) the plain length is accurate
+        // enough (its rounding moves the rotation by at most an eps there, docs/ACCURACY.md's
+        // "pi - 1e-k" and "float pi" columns) and twice as fast; beyond, where the rounding of
+        // a long length grows with it, the double-length one.
         let s2 = self.0.norm_squared();
-        if s2 < T::from_f64(4.0) && s2 >= T::MIN_POSITIVE {
+        if s2 < T::from_f64(10.24) && s2 >= T::MIN_POSITIVE {
             let t = s2.sqrt();
+            // 1 / t before the sin_cos call, so that the division runs beside it rather than
+            // after it (one more rounding of the vector part, half an ulp).
+            let r = T::ONE / t;
             let (s, c) = (t * T::HALF).sin_cos();
-            let v = self.0 * (s / t);
+            let v = self.0 * (s * r);
             return UnitQuaternion::from_wxyz_unchecked([c, v.x, v.y, v.z]);
         }
         let (t, t_lo, s, c) = self.half_angle_dd();
@@ -186,15 +190,25 @@ impl<T: Real> RotationVector<T> {
     #[must_use]
     #[inline]
     pub fn from_quaternion(q: UnitQuaternion<T>) -> Self {
-        let q = q.canonical();
-        let u = q.vector();
+        let w = q.w();
+        if w == T::ZERO {
+            // A half turn: the canonical sign is that of the first non-zero of x, y, z (rare,
+            // predictable).
+            let u = q.canonical().vector();
+            return Self(u * (T::PI / u.norm()));
+        }
+        // The canonical sign (w > 0) folded into the scale: no branch on the sign of w, which
+        // random data would mispredict half the time; `+ 0` turns -0 into +0.
+        let sg = if w < T::ZERO { -T::ONE } else { T::ONE };
+        let (u, aw) = (q.vector(), w.abs());
         let n = u.norm();
         let k = if n == T::ZERO {
-            T::TWO / q.w()
+            T::TWO / aw
         } else {
-            T::TWO * n.atan2(q.w()) / n
+            T::TWO * super::atan::atan2(n, aw) / n
         };
-        Self(u * k)
+        let v = u * (k * sg);
+        Self(Vector3::new(v.x + T::ZERO, v.y + T::ZERO, v.z + T::ZERO))
     }
 
     /// `self * rhs` (apply `rhs` first): the product of the two exponentials with each

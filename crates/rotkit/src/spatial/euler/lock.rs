@@ -110,18 +110,19 @@ impl<T: Real> Solutions<T> {
             // lock) its terms are within a factor 2 of each other, so it is exact (Sterbenz).
             (w - v[j], v[i] + v[k] * sign, v[j] + w, v[k] * sign - v[i])
         };
-        let r_ab = a.hypot(b);
-        let r_cd = c.hypot(d);
+        use crate::spatial::atan::{atan2, hypot};
+        let r_ab = hypot(a, b);
+        let r_cd = hypot(c, d);
         let middle = if proper {
-            T::TWO * r_cd.atan2(r_ab)
+            T::TWO * atan2(r_cd, r_ab)
         } else {
             // 2 atan2(r_cd, r_ab) - pi/2, written without the cancellation.
-            T::TWO * (r_cd - r_ab).atan2(r_cd + r_ab)
+            T::TWO * atan2(r_cd - r_ab, r_cd + r_ab)
         };
         // The lock is at r_cd = 0 or r_ab = 0 (the middle angle of the proper form 0 or pi):
         // its distance is twice the half-angle of the smaller over the larger, first order in
         // the small components and so relatively accurate, where pi - middle is not.
-        let distance = T::TWO * r_ab.min(r_cd).atan2(r_ab.max(r_cd));
+        let distance = T::TWO * atan2(r_ab.min(r_cd), r_ab.max(r_cd));
         let negate_third = !proper && sign < T::ZERO;
         let mut s = Self {
             angles: [T::ZERO, middle, T::ZERO],

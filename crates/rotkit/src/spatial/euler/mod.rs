@@ -125,7 +125,9 @@ impl<T: Real> EulerAngles<T> {
     }
 
     /// The unit quaternion: the product of the three elementary rotations, in the order the
-    /// convention states (intrinsic `q1 q2 q3`, extrinsic `q3 q2 q1`).
+    /// convention states (intrinsic `q1 q2 q3`, extrinsic `q3 q2 q1`), written out as the
+    /// product of the three half-angle phasors `(cos, sin)(angle / 2)` (one `sin_cos` each) for
+    /// the convention's shape (Tait-Bryan or proper), in the right-handed frame of its axes.
     ///
     /// ```
     /// use rotkit::{EulerAngles, UnitQuaternion, UnitVector3};
@@ -136,13 +138,43 @@ impl<T: Real> EulerAngles<T> {
     /// ```
     #[doc(alias = "from_euler_angles", alias = "from_euler")]
     #[must_use]
+    #[inline]
     pub fn to_quaternion(self) -> UnitQuaternion<T> {
         let ax = self.convention.sequence.axes();
-        let e = |i: usize| elementary_quaternion(ax[i].index(), self.angles[i]);
-        match self.convention.frame {
-            Frame::Intrinsic => e(0) * e(1) * e(2),
-            Frame::Extrinsic => e(2) * e(1) * e(0),
-        }
+        let [a0, a1, a2] = self.angles;
+        // As the intrinsic product e_i(a) e_j(b) e_k(c): extrinsic is the reverse order.
+        let (i, j, k, a, b, c) = match self.convention.frame {
+            Frame::Intrinsic => (ax[0].index(), ax[1].index(), ax[2].index(), a0, a1, a2),
+            Frame::Extrinsic => (ax[2].index(), ax[1].index(), ax[0].index(), a2, a1, a0),
+        };
+        let half = |t: T| (t * T::HALF).sin_cos();
+        let ((sa, ca), (sb, cb), (sc, cc)) = (half(a), half(b), half(c));
+        // In the frame u1 = e_i, u2 = e_j, u3 = s e_m (m the axis that is neither, s = +-1 the
+        // parity of (i, j, m)), which is right-handed: u1 u2 = u3 as quaternions.
+        let m = 3 - i - j;
+        let s = if (i + 1) % 3 == j { T::ONE } else { -T::ONE };
+        let (w, x, y, z) = if i == k {
+            // q_x(a) q_y(b) q_x(c) = (cb cos(a+c)/2, cb sin(a+c)/2, sb cos(a-c)/2, sb sin(a-c)/2),
+            // the sum and difference phasors as products of the half-angle ones.
+            let (cp, sp) = (ca * cc - sa * sc, ca * sc + sa * cc);
+            let (cm, sm) = (ca * cc + sa * sc, sa * cc - ca * sc);
+            (cb * cp, cb * sp, sb * cm, sb * sm)
+        } else {
+            // q_x(a) q_y(b) q_z(s c), e_k = s u3.
+            let sc = sc * s;
+            let (cacb, sasb, sacb, casb) = (ca * cb, sa * sb, sa * cb, ca * sb);
+            (
+                cacb * cc - sasb * sc,
+                sacb * cc + casb * sc,
+                casb * cc - sacb * sc,
+                cacb * sc + sasb * cc,
+            )
+        };
+        let mut v = [T::ZERO; 3];
+        v[i] = x;
+        v[j] = y;
+        v[m] = z * s;
+        UnitQuaternion::from_wxyz_unchecked([w, v[0], v[1], v[2]])
     }
 
     /// The rotation matrix: the product of the three elementary rotation matrices, in the order
@@ -545,6 +577,7 @@ pub(crate) fn outer_angles<T: Real>(
     d: T,
     other: bool,
 ) -> (T, T, Option<GimbalLock>) {
+    use crate::spatial::atan::atan2;
     let flip = |x: T| if other { -x } else { x };
     // The outer angles are half_sum -+ half_diff with half_sum = atan2(b, a) and
     // half_diff = atan2(d, c). Each is taken as one atan2 of the product
@@ -553,12 +586,12 @@ pub(crate) fn outer_angles<T: Real>(
     // product says nothing, so the determined half-angle is used alone (atan2(0, 0) = 0
     // for the other, as the lecture says).
     if c == T::ZERO && d == T::ZERO {
-        let hs = flip(b).atan2(flip(a));
+        let hs = atan2(flip(b), flip(a));
         (hs, hs, Some(GimbalLock::Sum))
     } else if a == T::ZERO && b == T::ZERO {
         // -hd, hd; the other solution pi - hd, hd + pi.
-        let first = if other { d.atan2(-c) } else { -d.atan2(c) };
-        (first, flip(d).atan2(flip(c)), Some(GimbalLock::Difference))
+        let first = if other { atan2(d, -c) } else { -atan2(d, c) };
+        (first, atan2(flip(d), flip(c)), Some(GimbalLock::Difference))
     } else {
         // Each pair scaled by a power of two (exact) to a largest component in [1, 2):
         // atan2 ignores the scale, and the products then cannot underflow, which for
@@ -567,8 +600,8 @@ pub(crate) fn outer_angles<T: Real>(
         let s_cd = c.abs().max(d.abs()).pow2_recip();
         let (a, b, c, d) = (a * s_ab, b * s_ab, c * s_cd, d * s_cd);
         (
-            flip(b * c - a * d).atan2(flip(a * c + b * d)),
-            flip(b * c + a * d).atan2(flip(a * c - b * d)),
+            atan2(flip(b * c - a * d), flip(a * c + b * d)),
+            atan2(flip(b * c + a * d), flip(a * c - b * d)),
             None,
         )
     }
@@ -590,13 +623,6 @@ pub(crate) fn wrap_angle<T: Real>(angle: T) -> T {
     // below pi, as for f64). Both are the half turn: PI is the nearest value in range, and
     // moves the angle by at most 2 |pi - PI| (1.1 eps for f64, 1.5 for f32).
     if r > T::PI || r <= -T::PI { T::PI } else { r }
-}
-
-fn elementary_quaternion<T: Real>(axis: usize, angle: T) -> UnitQuaternion<T> {
-    let (s, c) = (angle * T::HALF).sin_cos();
-    let mut q = [c, T::ZERO, T::ZERO, T::ZERO];
-    q[axis + 1] = s;
-    UnitQuaternion::from_wxyz_unchecked(q)
 }
 
 fn elementary_matrix<T: Real>(axis: usize, angle: T) -> Matrix3<T> {

@@ -1,0 +1,186 @@
+//! A fast `atan2`: the half-angle of every rotation conversion (angles, log,
+//! slerp, Euler extraction). glibc's `atan2` is the single largest cost of those conversions
+//! and takes its slow first-quadrant path for the canonical (`w >= 0`) arguments they pass.
+
+use crate::Real;
+
+// fdlibm's `atan` (Sun Microsystems, s_atan.c, 1993; also FreeBSD's msun): the odd polynomial
+// atan(t) = t - t (s1 + s2) on |t| <= 7/16, with its coefficients, and its reductions
+// atan(r) = atan(1/2) + atan((2r - 1) / (2 + r)) on [7/16, 11/16) and
+// pi/4 + atan((r - 1) / (r + 1)) on [11/16, 1]. The coefficients as fdlibm gives them.
+const AT: [f64; 11] = [
+    3.333_333_333_333_293_18e-1,
+    -1.999_999_999_987_648_32e-1,
+    1.428_571_427_250_346_64e-1,
+    -1.111_111_040_546_235_58e-1,
+    9.090_887_133_436_506_56e-2,
+    -7.691_876_205_044_829_99e-2,
+    6.661_073_137_387_531_21e-2,
+    -5.833_570_133_790_573_49e-2,
+    4.976_877_994_615_932_36e-2,
+    -3.653_157_274_421_691_55e-2,
+    1.628_582_011_536_578_24e-2,
+];
+
+// The base angles in two parts (hi the nearest double, lo the rest; from mpmath at 200 bits),
+// indexed by the reduction: [t = n/d, the atan(1/2) one, the pi/4 one], then the same three
+// above the diagonal (pi/2 minus each); the second row for x < 0 (pi minus each).
+const BASE: [[(f64, f64); 6]; 2] = [
+    [
+        (0.0, 0.0),
+        (0.463_647_609_000_806_1, 2.269_877_745_296_168_7e-17),
+        (0.785_398_163_397_448_3, 3.061_616_997_868_383e-17),
+        (1.570_796_326_794_896_6, 6.123_233_995_736_766e-17),
+        (1.107_148_717_794_090_4, 9.404_471_373_566_38e-17),
+        (0.785_398_163_397_448_3, 3.061_616_997_868_383e-17),
+    ],
+    [
+        (3.141_592_653_589_793, 1.224_646_799_147_353_2e-16),
+        (2.677_945_044_588_987, 1.552_770_536_930_314_7e-16),
+        (2.356_194_490_192_345, 9.184_850_993_605_148e-17),
+        (1.570_796_326_794_896_6, 6.123_233_995_736_766e-17),
+        (2.034_443_935_795_702_7, 2.841_996_617_907_152e-17),
+        (2.356_194_490_192_345, 9.184_850_993_605_148e-17),
+    ],
+];
+
+// (a, b, c, e) of t = (n a + d b) / (n c + d e): n / d, (2n - d) / (n + 2d), (n - d) / (n + d).
+const REDUCTION: [[f64; 4]; 3] = [
+    [1.0, 0.0, 0.0, 1.0],
+    [2.0, -1.0, 1.0, 2.0],
+    [1.0, -1.0, 1.0, 1.0],
+];
+const SIGN: [f64; 2] = [1.0, -1.0];
+
+/// `atan2(y, x)` in `[-pi, pi]`, as libm's (signed zeros included: `atan2(+-0, -0) = +-pi`),
+/// within 1.5 ulp (0.75 eps absolute in the first quadrant; the unit test checks it against
+/// libm on hard and random arguments, and the accuracy suites check every conversion built on
+/// it against the 192-bit reference). For f64 the quadrant and octant are folded into
+/// fdlibm's reductions by table lookups and selects, not branches on the data: one division
+/// and the polynomial. f32 keeps its libm `atan2` (already within half an ulp).
+#[inline]
+pub(crate) fn atan2<T: Real>(y: T, x: T) -> T {
+    if T::EPSILON.to_f64() > f64::EPSILON {
+        return y.atan2(x);
+    }
+    T::from_f64(atan2_f64(y.to_f64(), x.to_f64()))
+}
+
+#[inline]
+fn atan2_f64(y: f64, x: f64) -> f64 {
+    let (ay, ax) = (y.abs(), x.abs());
+    if !(ay.is_finite() && ax.is_finite()) {
+        return y.atan2(x);
+    }
+    let swap = ay > ax;
+    let (n, d) = if swap { (ax, ay) } else { (ay, ax) };
+    // (0, 0): t = 0 / 1, so the base angle alone (0 or pi, signed as y), as libm's. Near the
+    // top of the range both scaled down by 2^-8 (exact), so that 2n and n + 2d stay finite.
+    let d = if d == 0.0 { 1.0 } else { d };
+    let k = if d > 1e300 { 2f64.powi(-8) } else { 1.0 };
+    let (n, d) = (n * k, d * k);
+    // t = (n - d) / (n + d), (2n - d) / (2d + n) or n / d: each numerator is exact (Sterbenz,
+    // its terms within a factor 2), so t has two roundings at most.
+    let hi = n >= 0.6875 * d;
+    let mid = n >= 0.4375 * d;
+    let j = usize::from(hi) + usize::from(mid);
+    // The numerator and denominator as n a + d b and n c + d e with the reduction's small
+    // integer coefficients (exact products), looked up rather than branched on: random
+    // arguments would mispredict a branch a third of the time.
+    let [ka, kb, kc, ke] = REDUCTION[j];
+    let (c_hi, c_lo) = BASE[usize::from(x.is_sign_negative())][j + 3 * usize::from(swap)];
+    // pi/2 - a above the diagonal, pi - a for x < 0, -a for y < 0: t's sign flips with each
+    // (atan is odd and the polynomial is in t^2), the base's only with y's.
+    let flip = swap ^ x.is_sign_negative() ^ y.is_sign_negative();
+    let sf = SIGN[usize::from(flip)];
+    let sy = SIGN[usize::from(y.is_sign_negative())];
+    let num = (n * ka + d * kb) * sf;
+    let den = n * kc + d * ke;
+    let (c_hi, c_lo) = (c_hi * sy, c_lo * sy);
+    let t = num / den;
+    let z = t * t;
+    let w = z * z;
+    // fdlibm's split of the polynomial into even and odd powers of w (two shorter chains).
+    let s1 = z * (AT[0] + w * (AT[2] + w * (AT[4] + w * (AT[6] + w * (AT[8] + w * AT[10])))));
+    let s2 = w * (AT[1] + w * (AT[3] + w * (AT[5] + w * (AT[7] + w * AT[9]))));
+    // c + atan(t), the small parts first (fdlibm's order).
+    c_hi - ((t * (s1 + s2) - c_lo) - t)
+}
+
+/// `sqrt(a^2 + b^2)` without libm's `hypot` (four times the cost of a square root): the
+/// plain form, within 1 ulp, where the sum of squares is a normal float; `hypot` (which
+/// scales) only where it would under- or overflow.
+#[inline]
+pub(crate) fn hypot<T: Real>(a: T, b: T) -> T {
+    let s = a * a + b * b;
+    if s >= T::MIN_POSITIVE && s.is_finite() {
+        s.sqrt()
+    } else {
+        a.hypot(b)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::atan2_f64;
+
+    #[test]
+    fn agrees_with_libm_on_every_octant_and_the_signed_zeros() {
+        let z = [0.0, -0.0];
+        for y in z {
+            for x in z {
+                let (a, b) = (atan2_f64(y, x), y.atan2(x));
+                assert_eq!(
+                    (a, a.is_sign_negative()),
+                    (b, b.is_sign_negative()),
+                    "{y} {x}"
+                );
+            }
+        }
+        let m = f64::MAX;
+        for (y, x) in [
+            (1.0, -0.0),
+            (-1.0, 0.0),
+            (0.0, -1.0),
+            (-0.0, -1.0),
+            (-0.0, 1.0),
+            (m, m),
+            (-m, 0.5 * m),
+            (0.7 * m, -m),
+            (1e-310, 3e-310),
+        ] {
+            assert_eq!(atan2_f64(y, x), y.atan2(x), "{y} {x}");
+        }
+        let mut s = 0x1234_5678_9abc_def0_u64;
+        let mut next = || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut worst = 0.0_f64;
+        for k in 0..200_000 {
+            let (mut y, mut x) = (next(), next());
+            match k % 4 {
+                // Near the reduction boundaries 7/16, 11/16 and the diagonal.
+                0 => y = x * [0.4375, 0.6875, 1.0][k % 3] * (1.0 + (next() - 0.5) * 1e-12),
+                1 => y *= 1e-9,
+                2 => x *= 1e-300,
+                _ => {}
+            }
+            if k & 8 != 0 {
+                y = -y;
+            }
+            if k & 16 != 0 {
+                x = -x;
+            }
+            let (a, b) = (atan2_f64(y, x), y.atan2(x));
+            let u = (a - b).abs() / (b.abs() * f64::EPSILON).max(f64::MIN_POSITIVE);
+            worst = worst.max(u);
+            // 1.5 ulp from the exact value (measured: 1.45) and libm's own 0.5: 2 ulp, i.e.
+            // at most 2 eps relative.
+            assert!(u <= 2.0, "atan2({y}, {x}) = {a}, libm {b}: {u}");
+        }
+        assert!(worst > 0.0);
+    }
+}
