@@ -269,7 +269,7 @@ fn spline(c: &mut Criterion) {
     let rk_keys: Vec<UnitQuaternion> = steps
         .iter()
         .map(|v| {
-            q = q * UnitQuaternion::exp(Vector3::from_array(*v) * 0.3);
+            q *= UnitQuaternion::exp(Vector3::from_array(*v) * 0.3);
             q
         })
         .collect();

@@ -48,8 +48,8 @@ pub fn mat_to_quat_branchless<T: Real>(r: &RotationMatrix<T>) -> UnitQuaternion<
 /// Quaternion to rotation vector with the canonical sign folded into the scale:
 /// `k = 2 atan2(|u|, |w|) / |u|` (`2 / |w|` at `|u| = 0`), `v = +-k u`, instead of negating the
 /// quaternion behind a branch on the sign of `w`. The library's path is kept for `w == 0`
-/// exactly. Bit for bit the library's value. Faster when the sign of `w` is random, slower
-/// when it is predictable (docs/BENCHMARKS.md, recommendation 2), so the library keeps its branch.
+/// exactly. The library now does the same with its own `atan2`; this one calls libm's (glibc's),
+/// so the row beside it measures that `atan2` alone (docs/BENCHMARKS.md, recommendation 2).
 #[inline]
 #[must_use]
 pub fn quat_to_rotvec<T: Real>(q: UnitQuaternion<T>) -> RotationVector<T> {
@@ -161,7 +161,7 @@ mod tests {
     }
 
     #[test]
-    fn quat_to_rotvec_candidate_equals_the_library() {
+    fn quat_to_rotvec_candidate_agrees_with_the_library() {
         let mut qs: Vec<UnitQuaternion> = quaternions(20_000, 12)
             .into_iter()
             .map(UnitQuaternion::from_wxyz_unchecked)
@@ -179,9 +179,15 @@ mod tests {
                 RotationVector::from_quaternion(q).vector(),
                 quat_to_rotvec(q).vector(),
             );
-            // Bit for bit: the same arithmetic with the sign applied to the scale.
-            let bits = |v: rotkit::Vector3| v.to_array().map(f64::to_bits);
-            assert_eq!(bits(a), bits(b), "{q:?}: {a:?} vs {b:?}");
+            // The same arithmetic, but for the library's own atan2 (within 1.5 ulp, libm's
+            // within 0.5), whose difference the division and the product after it may each
+            // round apart by one more ulp: 4 eps relative, and the same signs (the canonical
+            // form).
+            for (x, y) in a.to_array().into_iter().zip(b.to_array()) {
+                let rel = (x - y).abs() / (f64::EPSILON * x.abs().max(f64::MIN_POSITIVE));
+                assert!(rel <= 4.0, "{q:?}: {a:?} vs {b:?}");
+                assert_eq!(x.is_sign_negative(), y.is_sign_negative(), "{q:?}");
+            }
         }
     }
 }

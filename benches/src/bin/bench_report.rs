@@ -115,18 +115,19 @@ const MAT_TO_QUAT_CANDIDATES: &[(&str, &str)] = &[(
     "`candidates::mat_to_quat_branchless`: the same with selects instead of branches; the loop vectorises",
 )];
 
-const MAT_TO_QUAT_NOTE: &str = "rotkit renormalises and gives the canonical sign, which docs/CONVENTIONS.md \
-     requires (unit output, w > 0) and glam and nalgebra do not: Shepperd's branch forms \
-     a = 4 q_k q from sums of entries, and q = a / |a| costs one square root and four divisions, \
-     where glam and nalgebra take one square root and one division and return the unnormalised \
-     result. The four divisions are kept (multiplying by 1 / |a| would add a rounding to every \
-     component); the branch on the largest diagonal term is Shepperd's and mispredicts on random \
-     data for all three libraries.";
+const MAT_TO_QUAT_NOTE: &str = "rotkit renormalises and gives the canonical sign, which \
+     docs/CONVENTIONS.md requires (unit output, w > 0) and glam and nalgebra do not: Shepperd's \
+     branch forms a = 4 q_k q from sums of entries, and q = a / |a| costs the sum of four squares, \
+     one square root, one reciprocal (the sign folded in) and four products, where glam and \
+     nalgebra take the square root of one diagonal sum and return the unnormalised result. The \
+     branch on the largest diagonal term is Shepperd's and mispredicts on random data for all \
+     three libraries.";
 
-const ROTVEC_NOTE: &str = "the three are dominated by one `atan2` (a libm call), and glibc's `atan2` is \
-     slower on the first-quadrant arguments that rotkit's canonical form (`|v| <= pi`) always passes \
-     than on the mixed ones glam passes. On mixed-sign data, rotkit's branch on the sign of `w` also \
-     mispredicts. See recommendation 2 and the `candidate` row.";
+const ROTVEC_NOTE: &str = "the three are dominated by one `atan2`. rotkit's is its own \
+     (fdlibm's polynomial with the reductions taken by table lookups, no branch on the data), and \
+     the canonical sign is folded into the scale; what is left is the length of the vector part \
+     and the division by it, which glam replaces by `2 acos(w)` and `1 / sqrt(1 - w^2)`: half the \
+     digits lost at small angles, where rotkit's form is accurate to the last bit.";
 
 const EULER_TO_NOTE: &str = "all three are three `sin_cos` (libm calls) and the products of \
      the half-angle phasors; rotkit writes the product out per shape (Tait-Bryan or proper) in the \
@@ -269,12 +270,11 @@ const OPS: &[Op] = &[
             "`UnitQuaternion::from_scaled_axis`",
         ],
         candidates: &[],
-        over_note: "the inputs' lengths are uniform in [0, pi]. Below |v| = 2 rotkit does what glam \
-             does (and the integration step below, whose vectors are short, runs at 0.99 of glam); \
-             above it rotkit takes the length to twice the working precision (Dekker products) and \
-             corrects sin and cos of t/2 for it, because a rounded length is visibly off near pi and \
-             beyond (the rotation's error would reach 10 eps there, docs/ACCURACY.md). That half of \
-             the inputs is the whole gap.",
+        over_note: "the inputs' lengths are uniform in [0, pi]. Up to |v| = 3.2 (every canonical \
+             rotation vector) rotkit does what glam does (a square root, one reciprocal taken \
+             beside the `sin_cos` call, three products); beyond, it takes the length to twice \
+             the working precision (Dekker's products), because the rounding of a long length \
+             grows with it. A ratio this close to 1 is noise.",
     },
     Op {
         group: "log",
@@ -490,7 +490,8 @@ const OPS: &[Op] = &[
             "three `UnitQuaternion::from_axis_angle` multiplied",
         ],
         candidates: &[],
-        over_note: NOISE,
+        over_note: "all three are three `sin_cos` and two quaternion products of the axis-angle \
+             rotations; rotkit's frame `match` and the axes loaded from the struct are the rest",
     },
     Op {
         group: "davenport_from_quat",
@@ -514,7 +515,10 @@ const OPS: &[Op] = &[
             "`Matrix4::symmetric_eigen` of the sum of `q q^T`",
         ],
         candidates: &[],
-        over_note: NOISE,
+        over_note: "rotkit accumulates the 4x4 sum in f64 with per-rotation weights checked, scales it, \
+             and finds the top eigenvector by cyclic Jacobi to rounding level, then checks that \
+             the two largest eigenvalues are apart (an error, not an arbitrary mean, when they \
+             tie); nalgebra's row is its symmetric eigensolver on the same sum, with no check",
     },
     Op {
         group: "spline_eval",
@@ -525,7 +529,9 @@ const OPS: &[Op] = &[
             "squad (three `UnitQuaternion::slerp`, C1)",
         ],
         candidates: &[],
-        over_note: NOISE,
+        over_note: "rotkit's spline is C2 (scipy's `RotationSpline`), a cubic in the rotation vector \
+             of each segment and its exponential; the peers' squad is a different, C1 curve \
+             (three slerps), the nearest thing a glam or nalgebra user has",
     },
     Op {
         group: "planar_compose",
@@ -580,7 +586,11 @@ const OPS: &[Op] = &[
             "the textbook formula with nalgebra types",
         ],
         candidates: &[],
-        over_note: NOISE,
+        over_note: "rotkit's log takes `alpha = (omega/2) cot(omega/2)` in a cancellation-free form \
+             with exact limits, `(omega / sin)(1 + cos)/2` or `(omega/2) sin / (1 - cos)` by the \
+             sign of `cos`: a branch that random angles mispredict half the time. The textbook \
+             form divides by `1 - cos` throughout (digits lost near `omega = 0`, where it switches \
+             to a series)",
     },
 ];
 
@@ -1244,38 +1254,39 @@ fn recommendations(doc: &mut String, measured: &[Measured]) {
          and permutation cases: the matrix conversions agree to 2 ulp with the same canonical sign,\n\
          and the rotation vector is bit for bit the same. They cover those\n\
          cases only; the library's own accuracy harness is the judge (see below).\n\n\
-         1. **Matrix to quaternion (`UnitQuaternion::from_rotation_matrix`): done.** The body now\n   \
-            forms `a = 4 q_k q` in Shepperd's chosen branch (for the trace branch\n   \
-            `a = [1 + tr, r32 - r23, r13 - r31, r21 - r12]`) and returns `a / |a|`, the canonical\n   \
-            sign folded into the divisor: one `sqrt` instead of two and no branch on the result,\n   \
-            which took it from 7.5x glam's time to the ratio above. All four components share the\n   \
-            rounding of `|a|`, so their ratios, which fix every derived angle, are free of it: the\n   \
-            lecture's example gives `w = x` exactly, and the accuracy report improved (matrix to\n   \
-            quaternion 1.43 to 0.93 eps, to rotation vector 2.23 to 2.17). What is left is the\n   \
-            renormalisation (four correctly rounded divisions, which docs/CONVENTIONS.md's unit output needs)\n   \
-            and Shepperd's four-way branch. A variant without branches (`candidate_branchless`: all\n   \
-            ten sums formed, the chosen four taken by selects) lets a loop vectorise and does not\n   \
-            depend on the data: {} on random matrices, but {} on learnable ones. It suits a batch\n   \
-            function rather than the scalar conversion.\n\
-         2. **Quaternion to rotation vector (`RotationVector::from_quaternion`): no change\n   \
-            recommended.** The gap is glibc's `atan2`, which all three libraries call. Its speed\n   \
-            depends on its arguments. The canonical form (`|v| <= pi`, which rotkit's conventions require)\n   \
-            always asks for the first quadrant, while glam, which does not canonicalise, asks for\n   \
-            both. In a separate loop that calls only `atan2` on the same kind of data, the\n   \
-            first-quadrant calls were about 10% slower when the branch outcomes could be learned,\n   \
-            which is the whole gap on 1024 inputs. Computing `pi - atan2(|u|, w)` for `w < 0` instead\n   \
-            would lose relative accuracy at small angles. On random signs, the branch on the sign of\n   \
-            `w` in `canonical()` also mispredicts. The `candidate` row (`candidates::quat_to_rotvec`)\n   \
-            folds the sign into the scale instead: it negates `k = 2 atan2(|u|, |w|) / |u|` when\n   \
-            `w < 0`, which gives the bit-for-bit same value. Measured: {} on 1024 inputs; {} on\n   \
-            65536 random ones. It trades about 10% on data whose sign is predictable (the usual\n   \
-            case: a stream of canonical quaternions, or a continuous trajectory) for about 13% on\n   \
-            random signs. Several branch-free arrangements were timed in the scratch harness, with\n   \
-            the sign taken by a select, by `w / |w|`, or applied before or after the call. None\n   \
-            wins both cases, and LLVM turns a plain select back into the branch. So the scalar\n   \
-            function should stay as it is; a batch function for mixed-sign data could use the\n   \
-            candidate.\n\
-         3. **Batches past the caches** are limited by the write-allocate traffic, not by the\n   \
+         1. **Matrix to quaternion (`UnitQuaternion::from_rotation_matrix`).** The body forms\n   \
+            `a = 4 q_k q` in Shepperd's chosen branch (for the trace branch\n   \
+            `a = [1 + tr, r32 - r23, r13 - r31, r21 - r12]`) and returns `a / |a|` as `a` times one\n   \
+            reciprocal with the canonical sign folded in (four divisions before: half an ulp more\n   \
+            per component, within the 4 eps bar, see the accuracy column), the branch condition by\n   \
+            plain comparisons instead of a NaN-aware `max` chain. All four components share the\n   \
+            rounding of `|a|`, so their ratios, which fix every derived angle, are free of it. What\n   \
+            is left is the renormalisation (the sum of four squares and its square root, which\n   \
+            docs/CONVENTIONS.md's unit output needs) and Shepperd's four-way branch. A variant\n   \
+            without branches (`candidate_branchless`: all ten sums formed, the chosen four taken by\n   \
+            selects) lets a loop vectorise and does not depend on the data: {} on random matrices,\n   \
+            but {} on learnable ones. It suits a batch function rather than the scalar conversion.\n\
+         2. **`atan2`: done.** glibc's `atan2` was the largest cost of the angle, the log, slerp and\n   \
+            the Euler extraction, and slower still on the first-quadrant arguments of canonical\n   \
+            quaternions. rotkit now has its own (crates/rotkit/src/spatial/atan.rs): fdlibm's odd\n   \
+            polynomial for `atan` on `|t| <= 7/16` with fdlibm's reductions, the quadrant, octant and\n   \
+            reduction chosen by table lookups and sign factors instead of branches, one division;\n   \
+            within 1.5 ulp (libm's is within 0.5), and every conversion built on it stays within the\n   \
+            4 eps bar of docs/ACCURACY.md. The canonical sign of the log is folded into the scale (the\n   \
+            former recommendation, whose `candidate` row still calls glibc's `atan2`: {} on 1024\n   \
+            inputs; {} on 65536 random ones).\n\
+         3. **Rows that stay over the bar, and why.** Each buys accuracy or output the peers do not\n   \
+            give: the angle between two quaternions (glam's `2 acos(|a . b|)` is 1e8 eps off for\n   \
+            rotations 1e-8 apart; rotkit's needs the relative rotation's vector part, a square root\n   \
+            and an `atan2`); quaternion to matrix (the homogeneous form over `|q|^2`, 1.04 eps where\n   \
+            the peers' `1 - 2(y^2 + z^2)` form is 4.3 eps, over the bar); MRP to quaternion (`|p|^2`\n   \
+            to twice the working precision, so that `w = (1 - |p|^2) / (1 + |p|^2)` keeps its\n   \
+            relative accuracy at half turns); matrix to quaternion (unit, canonical output); the\n   \
+            Davenport extraction (general axes: a turn by lambda before the Euler extraction); and\n   \
+            Wahba's problem (rotkit scales every pair, takes the SVD, refines by Newton steps on\n   \
+            the loss, and returns the residual and the sensitivity matrix, where the nalgebra row\n   \
+            computes one SVD and the rotation).\n\
+         4. **Batches past the caches** are limited by the write-allocate traffic, not by the\n   \
             arithmetic (see the batch section). There is nothing to change in safe Rust.\n\n\
          The other operations compute the same formulas as glam does (the products and the rotations\n\
          of points compile to the same instructions, checked in the assembly), so their ratios are\n\

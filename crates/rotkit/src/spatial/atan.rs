@@ -3,23 +3,25 @@
 //! and takes its slow first-quadrant path for the canonical (`w >= 0`) arguments they pass.
 
 use crate::Real;
+use core::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
 // fdlibm's `atan` (Sun Microsystems, s_atan.c, 1993; also FreeBSD's msun): the odd polynomial
 // atan(t) = t - t (s1 + s2) on |t| <= 7/16, with its coefficients, and its reductions
 // atan(r) = atan(1/2) + atan((2r - 1) / (2 + r)) on [7/16, 11/16) and
-// pi/4 + atan((r - 1) / (r + 1)) on [11/16, 1]. The coefficients as fdlibm gives them.
+// pi/4 + atan((r - 1) / (r + 1)) on [11/16, 1]. fdlibm's coefficients, in the shortest
+// digits that round to the same doubles.
 const AT: [f64; 11] = [
-    3.333_333_333_333_293_18e-1,
-    -1.999_999_999_987_648_32e-1,
-    1.428_571_427_250_346_64e-1,
-    -1.111_111_040_546_235_58e-1,
-    9.090_887_133_436_506_56e-2,
-    -7.691_876_205_044_829_99e-2,
-    6.661_073_137_387_531_21e-2,
-    -5.833_570_133_790_573_49e-2,
-    4.976_877_994_615_932_36e-2,
-    -3.653_157_274_421_691_55e-2,
-    1.628_582_011_536_578_24e-2,
+    0.3333333333333293,
+    -0.19999999999876483,
+    0.14285714272503466,
+    -0.11111110405462356,
+    0.09090887133436507,
+    -0.0769187620504483,
+    0.06661073137387531,
+    -0.058335701337905735,
+    0.049768779946159324,
+    -0.036531572744216916,
+    0.016285820115365782,
 ];
 
 // The base angles in two parts (hi the nearest double, lo the rest; from mpmath at 200 bits),
@@ -29,16 +31,16 @@ const BASE: [[(f64, f64); 6]; 2] = [
     [
         (0.0, 0.0),
         (0.463_647_609_000_806_1, 2.269_877_745_296_168_7e-17),
-        (0.785_398_163_397_448_3, 3.061_616_997_868_383e-17),
-        (1.570_796_326_794_896_6, 6.123_233_995_736_766e-17),
+        (FRAC_PI_4, 3.061_616_997_868_383e-17),
+        (FRAC_PI_2, 6.123_233_995_736_766e-17),
         (1.107_148_717_794_090_4, 9.404_471_373_566_38e-17),
-        (0.785_398_163_397_448_3, 3.061_616_997_868_383e-17),
+        (FRAC_PI_4, 3.061_616_997_868_383e-17),
     ],
     [
-        (3.141_592_653_589_793, 1.224_646_799_147_353_2e-16),
+        (PI, 1.224_646_799_147_353_2e-16),
         (2.677_945_044_588_987, 1.552_770_536_930_314_7e-16),
         (2.356_194_490_192_345, 9.184_850_993_605_148e-17),
-        (1.570_796_326_794_896_6, 6.123_233_995_736_766e-17),
+        (FRAC_PI_2, 6.123_233_995_736_766e-17),
         (2.034_443_935_795_702_7, 2.841_996_617_907_152e-17),
         (2.356_194_490_192_345, 9.184_850_993_605_148e-17),
     ],
@@ -58,7 +60,9 @@ const SIGN: [f64; 2] = [1.0, -1.0];
 /// it against the 192-bit reference). For f64 the quadrant and octant are folded into
 /// fdlibm's reductions by table lookups and selects, not branches on the data: one division
 /// and the polynomial. f32 keeps its libm `atan2` (already within half an ulp).
-#[inline]
+// Always inlined: with two call sites in one function (slerp) LLVM kept it out of line, and the
+// call spills the caller's live registers around it.
+#[inline(always)]
 pub(crate) fn atan2<T: Real>(y: T, x: T) -> T {
     if T::EPSILON.to_f64() > f64::EPSILON {
         return y.atan2(x);
@@ -66,18 +70,19 @@ pub(crate) fn atan2<T: Real>(y: T, x: T) -> T {
     T::from_f64(atan2_f64(y.to_f64(), x.to_f64()))
 }
 
-#[inline]
+#[inline(always)]
 fn atan2_f64(y: f64, x: f64) -> f64 {
-    let (ay, ax) = (y.abs(), x.abs());
+    // Through `Real`, so that a no_std build takes libm's.
+    let (ay, ax) = (Real::abs(y), Real::abs(x));
     if !(ay.is_finite() && ax.is_finite()) {
-        return y.atan2(x);
+        return Real::atan2(y, x);
     }
     let swap = ay > ax;
     let (n, d) = if swap { (ax, ay) } else { (ay, ax) };
     // (0, 0): t = 0 / 1, so the base angle alone (0 or pi, signed as y), as libm's. Near the
     // top of the range both scaled down by 2^-8 (exact), so that 2n and n + 2d stay finite.
     let d = if d == 0.0 { 1.0 } else { d };
-    let k = if d > 1e300 { 2f64.powi(-8) } else { 1.0 };
+    let k = if d > 1e300 { 0.003_906_25 } else { 1.0 };
     let (n, d) = (n * k, d * k);
     // t = (n - d) / (n + d), (2n - d) / (2d + n) or n / d: each numerator is exact (Sterbenz,
     // its terms within a factor 2), so t has two roundings at most.
@@ -123,13 +128,14 @@ pub(crate) fn hypot<T: Real>(a: T, b: T) -> T {
 #[cfg(test)]
 mod tests {
     use super::atan2_f64;
+    use crate::Real;
 
     #[test]
     fn agrees_with_libm_on_every_octant_and_the_signed_zeros() {
         let z = [0.0, -0.0];
         for y in z {
             for x in z {
-                let (a, b) = (atan2_f64(y, x), y.atan2(x));
+                let (a, b) = (atan2_f64(y, x), Real::atan2(y, x));
                 assert_eq!(
                     (a, a.is_sign_negative()),
                     (b, b.is_sign_negative()),
@@ -149,7 +155,7 @@ mod tests {
             (0.7 * m, -m),
             (1e-310, 3e-310),
         ] {
-            assert_eq!(atan2_f64(y, x), y.atan2(x), "{y} {x}");
+            assert_eq!(atan2_f64(y, x), Real::atan2(y, x), "{y} {x}");
         }
         let mut s = 0x1234_5678_9abc_def0_u64;
         let mut next = || {
@@ -174,8 +180,8 @@ mod tests {
             if k & 16 != 0 {
                 x = -x;
             }
-            let (a, b) = (atan2_f64(y, x), y.atan2(x));
-            let u = (a - b).abs() / (b.abs() * f64::EPSILON).max(f64::MIN_POSITIVE);
+            let (a, b) = (atan2_f64(y, x), Real::atan2(y, x));
+            let u = Real::abs(a - b) / (Real::abs(b) * f64::EPSILON).max(f64::MIN_POSITIVE);
             worst = worst.max(u);
             // 1.5 ulp from the exact value (measured: 1.45) and libm's own 0.5: 2 ulp, i.e.
             // at most 2 eps relative.

@@ -104,7 +104,8 @@ impl<T: Real> DavenportAxes<T> {
             Frame::Intrinsic => [axes[2], axes[1], axes[0]],
         };
         let (u1, u2, u3) = (n1.into_inner(), n2.into_inner(), n3.into_inner());
-        let lambda = atan2(u1.cross(u3).dot(u2), u1.dot(u3));
+        // Once per set of axes, so libm's atan2 (half an ulp).
+        let lambda = u1.cross(u3).dot(u2).atan2(u1.dot(u3));
         let (sh, ch) = (lambda * T::HALF).sin_cos();
         Self {
             axes,
@@ -273,12 +274,14 @@ impl<T: Real> DavenportAxes<T> {
         // [lambda - pi, lambda]: for Euler axes that is [-pi/2, pi/2] as for Tait-Bryan. Taken
         // directly (outer_angles with `other`), so the shift by pi adds no rounding.
         let other = h.lambda > T::ZERO;
-        let (r_ab, r_cd) = (hypot(a, b), hypot(c, d));
+        // libm's hypot and atan2 for the middle angle (half an ulp each): the general-axes
+        // bound has the least room (4.5 of 5 eps measured with the crate's faster pair).
+        let (r_ab, r_cd) = (a.hypot(b), c.hypot(d));
         // The middle angle beta + lambda (or lambda - beta) as one atan2: its half is the
         // argument of (r_ab +- i r_cd)(ch + i sh), with beta = 2 atan2(r_cd, r_ab).
         let middle_of = |other: bool| {
             let r_cd = if other { -r_cd } else { r_cd };
-            wrap_angle(T::TWO * atan2(r_ab * h.sh + r_cd * h.ch, r_ab * h.ch - r_cd * h.sh))
+            wrap_angle(T::TWO * (r_ab * h.sh + r_cd * h.ch).atan2(r_ab * h.ch - r_cd * h.sh))
         };
         let order = |(first, third): (T, T), middle: T| {
             let (a, c) = (wrap_angle(first), wrap_angle(third));

@@ -110,19 +110,22 @@ impl<T: Real> Solutions<T> {
             // lock) its terms are within a factor 2 of each other, so it is exact (Sterbenz).
             (w - v[j], v[i] + v[k] * sign, v[j] + w, v[k] * sign - v[i])
         };
-        use crate::spatial::atan::{atan2, hypot};
-        let r_ab = hypot(a, b);
-        let r_cd = hypot(c, d);
+        // The middle angle with libm's hypot and atan2 (within half an ulp each): its bound,
+        // 2 eps, is tighter than the rotation's, and the crate's faster atan2 (1.5 ulp) with a
+        // plain square root exceeds it (measured 2.08 eps). The distance and the outer
+        // angles, bounded through the rotation (4 eps), take the fast one.
+        let r_ab = a.hypot(b);
+        let r_cd = c.hypot(d);
         let middle = if proper {
-            T::TWO * atan2(r_cd, r_ab)
+            T::TWO * r_cd.atan2(r_ab)
         } else {
             // 2 atan2(r_cd, r_ab) - pi/2, written without the cancellation.
-            T::TWO * atan2(r_cd - r_ab, r_cd + r_ab)
+            T::TWO * (r_cd - r_ab).atan2(r_cd + r_ab)
         };
         // The lock is at r_cd = 0 or r_ab = 0 (the middle angle of the proper form 0 or pi):
         // its distance is twice the half-angle of the smaller over the larger, first order in
         // the small components and so relatively accurate, where pi - middle is not.
-        let distance = T::TWO * atan2(r_ab.min(r_cd), r_ab.max(r_cd));
+        let distance = T::TWO * crate::spatial::atan::atan2(r_ab.min(r_cd), r_ab.max(r_cd));
         let negate_third = !proper && sign < T::ZERO;
         let mut s = Self {
             angles: [T::ZERO, middle, T::ZERO],
