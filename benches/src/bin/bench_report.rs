@@ -124,7 +124,7 @@ const MAT_TO_QUAT_NOTE: &str = "rotkit renormalises and gives the canonical sign
      three libraries.";
 
 const ROTVEC_NOTE: &str = "the three are dominated by one `atan2`. rotkit's is its own \
-     (fdlibm's polynomial with the reductions taken by table lookups, no branch on the data), and \
+     (fdlibm's polynomial and reductions inlined, no libm call), and \
      the canonical sign is folded into the scale; what is left is the length of the vector part \
      and the division by it, which glam replaces by `2 acos(w)` and `1 / sqrt(1 - w^2)`: half the \
      digits lost at small angles, where rotkit's form is accurate to the last bit.";
@@ -354,7 +354,7 @@ const OPS: &[Op] = &[
              1e8 eps (all of it rounding of the dot product); rotkit's is `2 atan2(|v|, |w|)` of \
              the relative rotation with `v` formed from the difference of the inputs, relatively \
              accurate at every angle. Its `atan2` is the crate's own (fdlibm's polynomial, \
-             reductions by selects), not glibc's.",
+             inlined), not glibc's. The rest of the cost is that accurate formula.",
     },
     Op {
         group: "angle",
@@ -1269,8 +1269,8 @@ fn recommendations(doc: &mut String, measured: &[Measured]) {
          2. **`atan2`: done.** glibc's `atan2` was the largest cost of the angle, the log, slerp and\n   \
             the Euler extraction, and slower still on the first-quadrant arguments of canonical\n   \
             quaternions. rotkit now has its own (crates/rotkit/src/spatial/atan.rs): fdlibm's odd\n   \
-            polynomial for `atan` on `|t| <= 7/16` with fdlibm's reductions, the quadrant, octant and\n   \
-            reduction chosen by table lookups and sign factors instead of branches, one division;\n   \
+            polynomial for `atan` on `|t| <= 7/16` with fdlibm's reductions, the base angle from a\n   \
+            table and the signs as factors, one division, inlined;\n   \
             within 1.5 ulp (libm's is within 0.5), and every conversion built on it stays within the\n   \
             4 eps bar of docs/ACCURACY.md. The canonical sign of the log is folded into the scale (the\n   \
             former recommendation, whose `candidate` row still calls glibc's `atan2`: {} on 1024\n   \

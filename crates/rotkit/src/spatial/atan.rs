@@ -1,6 +1,6 @@
-//! A fast `atan2`: the half-angle of every rotation conversion (angles, log,
-//! slerp, Euler extraction). glibc's `atan2` is the single largest cost of those conversions
-//! and takes its slow first-quadrant path for the canonical (`w >= 0`) arguments they pass.
+//! A fast `atan2`: the half-angle of the rotation conversions (angles, log, slerp, Euler
+//! outer angles). glibc's `atan2` was the largest cost of those conversions, and slower still
+//! on the first-quadrant arguments of canonical (`w >= 0`) quaternions.
 
 use crate::Real;
 use core::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
@@ -46,20 +46,20 @@ const BASE: [[(f64, f64); 6]; 2] = [
     ],
 ];
 
-// (a, b, c, e) of t = (n a + d b) / (n c + d e): n / d, (2n - d) / (n + 2d), (n - d) / (n + d).
-const REDUCTION: [[f64; 4]; 3] = [
-    [1.0, 0.0, 0.0, 1.0],
-    [2.0, -1.0, 1.0, 2.0],
-    [1.0, -1.0, 1.0, 1.0],
-];
-const SIGN: [f64; 2] = [1.0, -1.0];
+// `if c { a } else { b }` on values already computed. On SSE2 LLVM may still lower it to a
+// branch (measured: it does for the reductions below; a bit-mask form is turned back into the
+// same select, and `core::hint::select_unpredictable` is newer than the crate's MSRV).
+#[inline(always)]
+fn select(c: bool, a: f64, b: f64) -> f64 {
+    if c { a } else { b }
+}
 
 /// `atan2(y, x)` in `[-pi, pi]`, as libm's (signed zeros included: `atan2(+-0, -0) = +-pi`),
 /// within 1.5 ulp (0.75 eps absolute in the first quadrant; the unit test checks it against
 /// libm on hard and random arguments, and the accuracy suites check every conversion built on
 /// it against the 192-bit reference). For f64 the quadrant and octant are folded into
-/// fdlibm's reductions by table lookups and selects, not branches on the data: one division
-/// and the polynomial. f32 keeps its libm `atan2` (already within half an ulp).
+/// fdlibm's reductions (the base angle from a table, the signs as factors): one division and
+/// the polynomial, no libm call. f32 keeps its libm `atan2` (already within half an ulp).
 // Always inlined: with two call sites in one function (slerp) LLVM kept it out of line, and the
 // call spills the caller's live registers around it.
 #[inline(always)]
@@ -78,29 +78,29 @@ fn atan2_f64(y: f64, x: f64) -> f64 {
         return Real::atan2(y, x);
     }
     let swap = ay > ax;
-    let (n, d) = if swap { (ax, ay) } else { (ay, ax) };
+    let (n, d) = (select(swap, ax, ay), select(swap, ay, ax));
     // (0, 0): t = 0 / 1, so the base angle alone (0 or pi, signed as y), as libm's. Near the
     // top of the range both scaled down by 2^-8 (exact), so that 2n and n + 2d stay finite.
-    let d = if d == 0.0 { 1.0 } else { d };
-    let k = if d > 1e300 { 0.003_906_25 } else { 1.0 };
+    let d = select(d == 0.0, 1.0, d);
+    let k = select(d > 1e300, 0.003_906_25, 1.0);
     let (n, d) = (n * k, d * k);
     // t = (n - d) / (n + d), (2n - d) / (2d + n) or n / d: each numerator is exact (Sterbenz,
     // its terms within a factor 2), so t has two roundings at most.
     let hi = n >= 0.6875 * d;
     let mid = n >= 0.4375 * d;
     let j = usize::from(hi) + usize::from(mid);
-    // The numerator and denominator as n a + d b and n c + d e with the reduction's small
-    // integer coefficients (exact products), looked up rather than branched on: random
-    // arguments would mispredict a branch a third of the time.
-    let [ka, kb, kc, ke] = REDUCTION[j];
+    // All three reductions formed (four additions), then chosen: no table load before the
+    // division (a coefficient table measured slower on learnable data).
+    let (num_hi, den_hi) = (n - d, n + d);
+    let (num_mid, den_mid) = ((n + n) - d, (d + d) + n);
+    let num = select(mid, select(hi, num_hi, num_mid), n);
+    let den = select(mid, select(hi, den_hi, den_mid), d);
     let (c_hi, c_lo) = BASE[usize::from(x.is_sign_negative())][j + 3 * usize::from(swap)];
     // pi/2 - a above the diagonal, pi - a for x < 0, -a for y < 0: t's sign flips with each
     // (atan is odd and the polynomial is in t^2), the base's only with y's.
     let flip = swap ^ x.is_sign_negative() ^ y.is_sign_negative();
-    let sf = SIGN[usize::from(flip)];
-    let sy = SIGN[usize::from(y.is_sign_negative())];
-    let num = (n * ka + d * kb) * sf;
-    let den = n * kc + d * ke;
+    let num = select(flip, -num, num);
+    let sy = select(y.is_sign_negative(), -1.0, 1.0);
     let (c_hi, c_lo) = (c_hi * sy, c_lo * sy);
     let t = num / den;
     let z = t * t;
