@@ -689,19 +689,17 @@ const ACCURACY: &[(&str, Acc)] = &[
     ),
     (
         "slerp",
-        Acc::Note("4 (asserted on hard pairs, tests/interpolate.rs)"),
+        Acc::Note(
+            "2.41 eps (tests/interpolate.rs: 1.46 on hard pairs, 2.41 with w < 0; asserted at 4)",
+        ),
     ),
     (
         "right_jacobian",
-        Acc::Note("1.63 (tests/calculus.rs, asserted at 4)"),
-    ),
-    (
-        "davenport_to_quat",
-        Acc::Note("4 (asserted, tests/euler_accuracy.rs)"),
+        Acc::Note("1.63 eps (tests/calculus.rs, asserted at 4)"),
     ),
     (
         "davenport_from_quat",
-        Acc::Note("2.80 (docs/ACCURACY_EULER.md, orthogonal axes)"),
+        Acc::Note("2.80 eps (docs/ACCURACY_EULER.md, orthogonal axes; asserted at 4)"),
     ),
     (
         "align_vectors",
@@ -753,7 +751,7 @@ fn accuracy(group: &str) -> String {
                 format!("{worst:.2} eps")
             }
         }
-        Acc::Note(n) => format!("{n} eps"),
+        Acc::Note(n) => (*n).to_string(),
     }
 }
 
