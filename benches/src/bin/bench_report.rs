@@ -135,7 +135,9 @@ const EULER_TO_NOTE: &str = "all three are three `sin_cos` (libm calls) and the 
 
 const EULER_FROM_NOTE: &str = "rotkit's extraction (Bernardes and Viollet) is exact at and next to \
      the lock (no threshold), returns the lock and its distance (one more `atan2`), and folds the \
-     outer angles into (-pi, pi] without a second rounding; its `atan2` is the crate's own.";
+     outer angles into (-pi, pi] without a second rounding. The outer angles and the distance use \
+     the crate's own `atan2`; the middle angle keeps libm's `hypot` and `atan2` (half an ulp \
+     each), because its bound is 2 eps and the faster pair measured 2.08.";
 
 const OPS: &[Op] = &[
     Op {
@@ -274,7 +276,8 @@ const OPS: &[Op] = &[
              rotation vector) rotkit does what glam does (a square root, one reciprocal taken \
              beside the `sin_cos` call, three products); beyond, it takes the length to twice \
              the working precision (Dekker's products), because the rounding of a long length \
-             grows with it. A ratio this close to 1 is noise.",
+             grows with it. On the loaded machine of this work the ratio moved between 1.0 and \
+             1.2 from run to run.",
     },
     Op {
         group: "log",
@@ -503,8 +506,10 @@ const OPS: &[Op] = &[
         ],
         candidates: &[],
         over_note: "rotkit's general-axes algorithm first turns the rotation by the angle lambda \
-             between the outer axes (one more `atan2`, `sin_cos` and quaternion product than an \
-             Euler extraction) and then extracts as for proper Euler angles.",
+             between the outer axes (a quaternion product more than an Euler extraction; lambda \
+             and its half-angle phasor are computed once, with the axes) and then extracts as for \
+             proper Euler angles, the middle angle with libm's `hypot` and `atan2` (the general \
+             axes' bound has the least room).",
     },
     Op {
         group: "chordal_mean_1000",
