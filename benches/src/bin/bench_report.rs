@@ -115,18 +115,29 @@ const MAT_TO_QUAT_CANDIDATES: &[(&str, &str)] = &[(
     "`candidates::mat_to_quat_branchless`: the same with selects instead of branches; the loop vectorises",
 )];
 
-const MAT_TO_QUAT_NOTE: &str = "rotkit renormalises and gives the canonical sign, which docs/CONVENTIONS.md \
-     requires (unit output, w > 0) and glam and nalgebra do not: Shepperd's branch forms \
-     a = 4 q_k q from sums of entries, and q = a / |a| costs one square root and four divisions, \
-     where glam and nalgebra take one square root and one division and return the unnormalised \
-     result. The four divisions are kept (multiplying by 1 / |a| would add a rounding to every \
-     component); the branch on the largest diagonal term is Shepperd's and mispredicts on random \
-     data for all three libraries.";
+const MAT_TO_QUAT_NOTE: &str = "rotkit renormalises and gives the canonical sign, which \
+     docs/CONVENTIONS.md requires (unit output, w > 0) and glam and nalgebra do not: Shepperd's \
+     branch forms a = 4 q_k q from sums of entries, and q = a / |a| costs the sum of four squares, \
+     one square root, one reciprocal (the sign folded in) and four products, where glam and \
+     nalgebra take the square root of one diagonal sum and return the unnormalised result. The \
+     branch on the largest diagonal term is Shepperd's and mispredicts on random data for all \
+     three libraries.";
 
-const ROTVEC_NOTE: &str = "the three are dominated by one `atan2` (a libm call), and glibc's `atan2` is \
-     slower on the first-quadrant arguments that rotkit's canonical form (`|v| <= pi`) always passes \
-     than on the mixed ones glam passes. On mixed-sign data, rotkit's branch on the sign of `w` also \
-     mispredicts. See recommendation 2 and the `candidate` row.";
+const ROTVEC_NOTE: &str = "the three are dominated by one `atan2`. rotkit's is its own \
+     (fdlibm's polynomial and reductions inlined, no libm call), and \
+     the canonical sign is folded into the scale; what is left is the length of the vector part \
+     and the division by it, which glam replaces by `2 acos(w)` and `1 / sqrt(1 - w^2)`: half the \
+     digits lost at small angles, where rotkit's form is accurate to the last bit.";
+
+const EULER_TO_NOTE: &str = "all three are three `sin_cos` (libm calls) and the products of \
+     the half-angle phasors; rotkit writes the product out per shape (Tait-Bryan or proper) in the \
+     right-handed frame of the convention's axes, the convention read by one `match`.";
+
+const EULER_FROM_NOTE: &str = "rotkit's extraction (Bernardes and Viollet) is exact at and next to \
+     the lock (no threshold), returns the lock and its distance (one more `atan2`), and folds the \
+     outer angles into (-pi, pi] without a second rounding. The outer angles and the distance use \
+     the crate's own `atan2`; the middle angle keeps libm's `hypot` and `atan2` (half an ulp \
+     each), because its bound is 2 eps and the faster pair measured 2.08.";
 
 const OPS: &[Op] = &[
     Op {
@@ -261,12 +272,12 @@ const OPS: &[Op] = &[
             "`UnitQuaternion::from_scaled_axis`",
         ],
         candidates: &[],
-        over_note: "the inputs' lengths are uniform in [0, pi]. Below |v| = 2 rotkit does what glam \
-             does (and the integration step below, whose vectors are short, runs at 0.99 of glam); \
-             above it rotkit takes the length to twice the working precision (Dekker products) and \
-             corrects sin and cos of t/2 for it, because a rounded length is visibly off near pi and \
-             beyond (the rotation's error would reach 10 eps there, docs/ACCURACY.md). That half of \
-             the inputs is the whole gap.",
+        over_note: "the inputs' lengths are uniform in [0, pi]. Up to |v| = 3.2 (every canonical \
+             rotation vector) rotkit does what glam does (a square root, one reciprocal taken \
+             beside the `sin_cos` call, three products); beyond, it takes the length to twice \
+             the working precision (Dekker's products), because the rounding of a long length \
+             grows with it. On the loaded machine of this work the ratio moved between 1.0 and \
+             1.2 from run to run.",
     },
     Op {
         group: "log",
@@ -318,6 +329,214 @@ const OPS: &[Op] = &[
              exact at every weight ratio and scale and ill-conditioned fits as accurate as the \
              data allow; it also returns the residual and scipy's 3x3 sensitivity matrix (the \
              nalgebra row computes only the rotation, by an unscaled SVD of B).",
+    },
+    Op {
+        group: "slerp",
+        title: "slerp, t = 0.3",
+        calls: [
+            "`UnitQuaternion::slerp`",
+            "`DQuat::slerp`",
+            "`UnitQuaternion::slerp`",
+        ],
+        candidates: &[],
+        over_note: "rotkit's slerp is one `atan2`, one `sin_cos` and one division from the nearer \
+             end, as accurate for rotations 1e-15 apart as for nearly opposite ones; glam and \
+             nalgebra take `acos` of the dot product (1e8 eps off for nearby rotations) and \
+             divide by `sin` of the angle.",
+    },
+    Op {
+        group: "angle_to",
+        title: "angle between two quaternions",
+        calls: [
+            "`UnitQuaternion::angle_to`",
+            "`DQuat::angle_between`",
+            "`UnitQuaternion::angle_to`",
+        ],
+        candidates: &[],
+        over_note: "glam's angle is `2 acos(|a . b|)`, which for rotations 1e-8 apart is off by \
+             1e8 eps (all of it rounding of the dot product); rotkit's is `2 atan2(|v|, |w|)` of \
+             the relative rotation with `v` formed from the difference of the inputs, relatively \
+             accurate at every angle. Its `atan2` is the crate's own (fdlibm's polynomial, \
+             inlined), not glibc's. The rest of the cost is that accurate formula.",
+    },
+    Op {
+        group: "angle",
+        title: "rotation angle of a quaternion",
+        calls: [
+            "`UnitQuaternion::angle`",
+            "`DQuat::to_axis_angle().1`",
+            "`UnitQuaternion::angle`",
+        ],
+        candidates: &[],
+        over_note: "glam and nalgebra take `2 acos(w)`, which loses half the digits near angle 0; \
+             rotkit takes `2 atan2(|v|, |w|)`.",
+    },
+    Op {
+        group: "euler_to_quat_zyx",
+        title: "Euler to quaternion, Tait-Bryan intrinsic (ZYX)",
+        calls: [
+            "`EulerAngles::to_quaternion` (\"ZYX\")",
+            "`DQuat::from_euler(EulerRot::ZYX, ..)`",
+            "`UnitQuaternion::from_euler_angles` (roll, pitch, yaw)",
+        ],
+        candidates: &[],
+        over_note: EULER_TO_NOTE,
+    },
+    Op {
+        group: "euler_to_quat_xyz_ex",
+        title: "Euler to quaternion, Tait-Bryan extrinsic (xyz)",
+        calls: [
+            "`EulerAngles::to_quaternion` (\"xyz\")",
+            "`DQuat::from_euler(EulerRot::XYZEx, ..)`",
+            "`UnitQuaternion::from_euler_angles`",
+        ],
+        candidates: &[],
+        over_note: EULER_TO_NOTE,
+    },
+    Op {
+        group: "euler_to_quat_zyz",
+        title: "Euler to quaternion, proper intrinsic (ZYZ)",
+        calls: [
+            "`EulerAngles::to_quaternion` (\"ZYZ\")",
+            "`DQuat::from_euler(EulerRot::ZYZ, ..)`",
+            "(none)",
+        ],
+        candidates: &[],
+        over_note: EULER_TO_NOTE,
+    },
+    Op {
+        group: "euler_to_quat_zxz_ex",
+        title: "Euler to quaternion, proper extrinsic (zxz)",
+        calls: [
+            "`EulerAngles::to_quaternion` (\"zxz\")",
+            "`DQuat::from_euler(EulerRot::ZXZEx, ..)`",
+            "(none)",
+        ],
+        candidates: &[],
+        over_note: EULER_TO_NOTE,
+    },
+    Op {
+        group: "quat_to_euler_zyx",
+        title: "quaternion to Euler, Tait-Bryan intrinsic (ZYX)",
+        calls: [
+            "`EulerAngles::from_quaternion` (\"ZYX\")",
+            "`DQuat::to_euler(EulerRot::ZYX)`",
+            "`UnitQuaternion::euler_angles`",
+        ],
+        candidates: &[],
+        over_note: EULER_FROM_NOTE,
+    },
+    Op {
+        group: "quat_to_euler_xyz_ex",
+        title: "quaternion to Euler, Tait-Bryan extrinsic (xyz)",
+        calls: [
+            "`EulerAngles::from_quaternion` (\"xyz\")",
+            "`DQuat::to_euler(EulerRot::XYZEx)`",
+            "`UnitQuaternion::euler_angles`",
+        ],
+        candidates: &[],
+        over_note: EULER_FROM_NOTE,
+    },
+    Op {
+        group: "quat_to_euler_zyz",
+        title: "quaternion to Euler, proper intrinsic (ZYZ)",
+        calls: [
+            "`EulerAngles::from_quaternion` (\"ZYZ\")",
+            "`DQuat::to_euler(EulerRot::ZYZ)`",
+            "(none)",
+        ],
+        candidates: &[],
+        over_note: EULER_FROM_NOTE,
+    },
+    Op {
+        group: "quat_to_euler_zxz_ex",
+        title: "quaternion to Euler, proper extrinsic (zxz)",
+        calls: [
+            "`EulerAngles::from_quaternion` (\"zxz\")",
+            "`DQuat::to_euler(EulerRot::ZXZEx)`",
+            "(none)",
+        ],
+        candidates: &[],
+        over_note: EULER_FROM_NOTE,
+    },
+    Op {
+        group: "quat_to_mrp",
+        title: "quaternion to MRP",
+        calls: [
+            "`Mrp::from_quaternion`",
+            "the textbook `v / (1 + w)`, `w >= 0`, with glam types",
+            "the same with nalgebra types",
+        ],
+        candidates: &[],
+        over_note: NOISE,
+    },
+    Op {
+        group: "mrp_to_quat",
+        title: "MRP to quaternion",
+        calls: [
+            "`Mrp::to_quaternion`",
+            "the textbook `(1 - |p|^2, 2 p) / (1 + |p|^2)` with glam types",
+            "the same with nalgebra types",
+        ],
+        candidates: &[],
+        over_note: "rotkit forms `|p|^2` to twice the working precision (Dekker's products), so \
+             that `1 - |p|^2` keeps its digits near `|p| = 1` (half turns), where the textbook \
+             form loses up to 1e16 eps relative in `w`; and it returns the shadow's quaternion \
+             (`w >= 0`) for `|p| > 1`. The exact square sum is the gap.",
+    },
+    Op {
+        group: "davenport_to_quat",
+        title: "Davenport angles to quaternion (axes z, y, (x + z)/sqrt 2)",
+        calls: [
+            "`DavenportAxes::to_quaternion`",
+            "three `DQuat::from_axis_angle` multiplied",
+            "three `UnitQuaternion::from_axis_angle` multiplied",
+        ],
+        candidates: &[],
+        over_note: "all three are three `sin_cos` and two quaternion products of the axis-angle \
+             rotations; rotkit's frame `match` and the axes loaded from the struct are the rest",
+    },
+    Op {
+        group: "davenport_from_quat",
+        title: "quaternion to Davenport angles (axes z, y, x)",
+        calls: [
+            "`DavenportAxes::from_quaternion` (general axes)",
+            "`DQuat::to_euler(EulerRot::ZYX)` (neither peer extracts about general axes)",
+            "`UnitQuaternion::euler_angles`",
+        ],
+        candidates: &[],
+        over_note: "rotkit's general-axes algorithm first turns the rotation by the angle lambda \
+             between the outer axes (a quaternion product more than an Euler extraction; lambda \
+             and its half-angle phasor are computed once, with the axes) and then extracts as for \
+             proper Euler angles, the middle angle with libm's `hypot` and `atan2` (the general \
+             axes' bound has the least room).",
+    },
+    Op {
+        group: "chordal_mean_1000",
+        title: "chordal mean of 1000 rotations",
+        calls: [
+            "`uses::average::chordal_mean`",
+            "(none)",
+            "`Matrix4::symmetric_eigen` of the sum of `q q^T`",
+        ],
+        candidates: &[],
+        over_note: "rotkit accumulates the 4x4 sum in f64 with per-rotation weights checked, scales it, \
+             and finds the top eigenvector by cyclic Jacobi to rounding level, then checks that \
+             the two largest eigenvalues are apart (an error, not an arbitrary mean, when they \
+             tie); nalgebra's row is its symmetric eigensolver on the same sum, with no check",
+    },
+    Op {
+        group: "spline_eval",
+        title: "rotation spline evaluation (32 keyframes)",
+        calls: [
+            "`RotationSpline::rotation` (C2, scipy's spline)",
+            "squad (three `DQuat::slerp`, C1)",
+            "squad (three `UnitQuaternion::slerp`, C1)",
+        ],
+        candidates: &[],
+        over_note: "rotkit's spline is C2 (scipy's `RotationSpline`), a cubic in the rotation vector \
+             of each segment and its exponential; the peers' squad is a different, C1 curve \
+             (three slerps), the nearest thing a glam or nalgebra user has",
     },
     Op {
         group: "planar_compose",
@@ -372,7 +591,11 @@ const OPS: &[Op] = &[
             "the textbook formula with nalgebra types",
         ],
         candidates: &[],
-        over_note: NOISE,
+        over_note: "rotkit's log takes `alpha = (omega/2) cot(omega/2)` in a cancellation-free form \
+             with exact limits, `(omega / sin)(1 + cos)/2` or `(omega/2) sin / (1 - cos)` by the \
+             sign of `cos`: a branch that random angles mispredict half the time. The textbook \
+             form divides by `1 - cos` throughout (digits lost near `omega = 0`, where it switches \
+             to a series)",
     },
     Op {
         group: "rigid_compose",
@@ -482,6 +705,151 @@ const BATCHES: &[(&str, &str)] = &[
         "10^7 points into another slice, 480 MB moved (past the caches)",
     ),
 ];
+
+/// Where a row's accuracy (the f64 worst case, eps = 2^-52) is read from: a function of
+/// docs/ACCURACY.md's f64 table, an Euler column of docs/ACCURACY_EULER.md (the worst over the
+/// six conventions of the row's shape), or a note naming the test that asserts it.
+enum Acc {
+    Row(&'static str),
+    Euler(&'static str, [&'static str; 6]),
+    Note(&'static str),
+}
+
+const TB_INTRINSIC: [&str; 6] = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"];
+const TB_EXTRINSIC: [&str; 6] = ["xyz", "xzy", "yxz", "yzx", "zxy", "zyx"];
+const PROPER_INTRINSIC: [&str; 6] = ["XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"];
+const PROPER_EXTRINSIC: [&str; 6] = ["xyx", "xzx", "yxy", "yzy", "zxz", "zyz"];
+
+/// The accuracy each group keeps (groups not listed show "-").
+const ACCURACY: &[(&str, Acc)] = &[
+    ("quat_mul_vec", Acc::Row("UnitQuaternion::rotate")),
+    ("mat_mul_vec", Acc::Row("RotationMatrix::rotate")),
+    ("quat_mul_quat", Acc::Row("UnitQuaternion * UnitQuaternion")),
+    ("mat_mul_mat", Acc::Row("RotationMatrix * RotationMatrix")),
+    ("quat_to_mat", Acc::Row("UnitQuaternion → RotationMatrix")),
+    ("mat_to_quat", Acc::Row("RotationMatrix → UnitQuaternion")),
+    (
+        "mat_to_quat_64k",
+        Acc::Row("RotationMatrix → UnitQuaternion"),
+    ),
+    ("axis_angle_to_quat", Acc::Row("AxisAngle → UnitQuaternion")),
+    (
+        "quat_to_rotvec",
+        Acc::Row("UnitQuaternion → RotationVector"),
+    ),
+    (
+        "quat_to_rotvec_64k",
+        Acc::Row("UnitQuaternion → RotationVector"),
+    ),
+    ("log", Acc::Row("UnitQuaternion → RotationVector")),
+    ("exp", Acc::Row("RotationVector → UnitQuaternion")),
+    (
+        "integrate_step",
+        Acc::Row("RotationVector → UnitQuaternion"),
+    ),
+    ("angle_to", Acc::Row("UnitQuaternion::angle_to")),
+    ("angle", Acc::Row("UnitQuaternion::angle")),
+    ("quat_to_mrp", Acc::Row("UnitQuaternion → Mrp")),
+    ("mrp_to_quat", Acc::Row("Mrp → UnitQuaternion")),
+    (
+        "euler_to_quat_zyx",
+        Acc::Euler("to quaternion", TB_INTRINSIC),
+    ),
+    (
+        "euler_to_quat_xyz_ex",
+        Acc::Euler("to quaternion", TB_EXTRINSIC),
+    ),
+    (
+        "euler_to_quat_zyz",
+        Acc::Euler("to quaternion", PROPER_INTRINSIC),
+    ),
+    (
+        "euler_to_quat_zxz_ex",
+        Acc::Euler("to quaternion", PROPER_EXTRINSIC),
+    ),
+    (
+        "quat_to_euler_zyx",
+        Acc::Euler("rotation (quat in)", TB_INTRINSIC),
+    ),
+    (
+        "quat_to_euler_xyz_ex",
+        Acc::Euler("rotation (quat in)", TB_EXTRINSIC),
+    ),
+    (
+        "quat_to_euler_zyz",
+        Acc::Euler("rotation (quat in)", PROPER_INTRINSIC),
+    ),
+    (
+        "quat_to_euler_zxz_ex",
+        Acc::Euler("rotation (quat in)", PROPER_EXTRINSIC),
+    ),
+    (
+        "slerp",
+        Acc::Note(
+            "2.41 eps (tests/interpolate.rs: 1.46 on hard pairs, 2.41 with w < 0; asserted at 4)",
+        ),
+    ),
+    (
+        "right_jacobian",
+        Acc::Note("1.63 eps (tests/calculus.rs, asserted at 4)"),
+    ),
+    (
+        "davenport_from_quat",
+        Acc::Note("2.80 eps (docs/ACCURACY_EULER.md, orthogonal axes; asserted at 4)"),
+    ),
+    (
+        "align_vectors",
+        Acc::Note("exact fits exact (tests/align.rs)"),
+    ),
+];
+
+/// The cells of one table row `| label | ... |` of `text` after the heading starting with
+/// `section`, up to the next heading.
+fn table_row(text: &str, section: &str, label: &str) -> Option<Vec<String>> {
+    let start = text.find(section)?;
+    let body = &text[start + section.len()..];
+    let body = &body[..body.find("\n## ").unwrap_or(body.len())];
+    body.lines().find_map(|l| {
+        let cells: Vec<String> = l
+            .trim()
+            .trim_matches('|')
+            .split('|')
+            .map(|c| c.trim().trim_matches('*').trim_matches('`').to_string())
+            .collect();
+        (cells.first().map(String::as_str) == Some(label)).then_some(cells)
+    })
+}
+
+fn accuracy(group: &str) -> String {
+    let read = |f: &str| fs::read_to_string(workspace().join("docs").join(f)).unwrap_or_default();
+    let Some((_, acc)) = ACCURACY.iter().find(|(g, _)| *g == group) else {
+        return "-".into();
+    };
+    match acc {
+        Acc::Row(label) => table_row(&read("ACCURACY.md"), "## f64", label)
+            .and_then(|c| c.get(1).cloned())
+            .map_or_else(|| "-".into(), |v| format!("{v} eps")),
+        Acc::Euler(column, conventions) => {
+            let text = read("ACCURACY_EULER.md");
+            let Some(head) = table_row(&text, "## f64", "convention") else {
+                return "-".into();
+            };
+            let Some(k) = head.iter().position(|h| h == column) else {
+                return "-".into();
+            };
+            let worst = conventions
+                .iter()
+                .filter_map(|c| table_row(&text, "## f64", c)?.get(k)?.parse::<f64>().ok())
+                .fold(f64::NAN, f64::max);
+            if worst.is_nan() {
+                "-".into()
+            } else {
+                format!("{worst:.2} eps")
+            }
+        }
+        Acc::Note(n) => (*n).to_string(),
+    }
+}
 
 /// Above this, a ratio is counted as over the bar (not noise).
 const NOISE_LIMIT: f64 = 1.05;
@@ -645,21 +1013,22 @@ fn write_report(out: &Path, rot: Option<PathBuf>) -> Result<(), String> {
     let _ = writeln!(doc, "## Summary, worst ratio first\n");
     let _ = writeln!(
         doc,
-        "| operation | rotkit ns/op | rotkit / glam | rotkit / nalgebra | rotkit / faster | (medians) | status |\n\
-         |---|---:|---:|---:|---:|---:|---|"
+        "| operation | rotkit ns/op | rotkit / glam | rotkit / nalgebra | rotkit / faster | (medians) | status | accuracy kept (f64) |\n\
+         |---|---:|---:|---:|---:|---:|---|---|"
     );
     for m in &order {
         let r = &m.rotkit;
         let _ = writeln!(
             doc,
-            "| {} | {:.2} | {:.2} | {:.2} | {:.2} | ({:.2}) | {} |",
+            "| {} | {:.2} | {:.2} | {:.2} | {:.2} | ({:.2}) | {} | {} |",
             m.op.title,
             r.ns,
             r.gl,
             r.na,
             r.faster,
             r.faster_median,
-            status(r.faster)
+            status(r.faster),
+            accuracy(m.op.group)
         );
     }
     let over: Vec<&str> = order
@@ -979,38 +1348,39 @@ fn recommendations(doc: &mut String, measured: &[Measured]) {
          and permutation cases: the matrix conversions agree to 2 ulp with the same canonical sign,\n\
          and the rotation vector is bit for bit the same. They cover those\n\
          cases only; the library's own accuracy harness is the judge (see below).\n\n\
-         1. **Matrix to quaternion (`UnitQuaternion::from_rotation_matrix`): done.** The body now\n   \
-            forms `a = 4 q_k q` in Shepperd's chosen branch (for the trace branch\n   \
-            `a = [1 + tr, r32 - r23, r13 - r31, r21 - r12]`) and returns `a / |a|`, the canonical\n   \
-            sign folded into the divisor: one `sqrt` instead of two and no branch on the result,\n   \
-            which took it from 7.5x glam's time to the ratio above. All four components share the\n   \
-            rounding of `|a|`, so their ratios, which fix every derived angle, are free of it: the\n   \
-            lecture's example gives `w = x` exactly, and the accuracy report improved (matrix to\n   \
-            quaternion 1.43 to 0.93 eps, to rotation vector 2.23 to 2.17). What is left is the\n   \
-            renormalisation (four correctly rounded divisions, which docs/CONVENTIONS.md's unit output needs)\n   \
-            and Shepperd's four-way branch. A variant without branches (`candidate_branchless`: all\n   \
-            ten sums formed, the chosen four taken by selects) lets a loop vectorise and does not\n   \
-            depend on the data: {} on random matrices, but {} on learnable ones. It suits a batch\n   \
-            function rather than the scalar conversion.\n\
-         2. **Quaternion to rotation vector (`RotationVector::from_quaternion`): no change\n   \
-            recommended.** The gap is glibc's `atan2`, which all three libraries call. Its speed\n   \
-            depends on its arguments. The canonical form (`|v| <= pi`, which rotkit's conventions require)\n   \
-            always asks for the first quadrant, while glam, which does not canonicalise, asks for\n   \
-            both. In a separate loop that calls only `atan2` on the same kind of data, the\n   \
-            first-quadrant calls were about 10% slower when the branch outcomes could be learned,\n   \
-            which is the whole gap on 1024 inputs. Computing `pi - atan2(|u|, w)` for `w < 0` instead\n   \
-            would lose relative accuracy at small angles. On random signs, the branch on the sign of\n   \
-            `w` in `canonical()` also mispredicts. The `candidate` row (`candidates::quat_to_rotvec`)\n   \
-            folds the sign into the scale instead: it negates `k = 2 atan2(|u|, |w|) / |u|` when\n   \
-            `w < 0`, which gives the bit-for-bit same value. Measured: {} on 1024 inputs; {} on\n   \
-            65536 random ones. It trades about 10% on data whose sign is predictable (the usual\n   \
-            case: a stream of canonical quaternions, or a continuous trajectory) for about 13% on\n   \
-            random signs. Several branch-free arrangements were timed in the scratch harness, with\n   \
-            the sign taken by a select, by `w / |w|`, or applied before or after the call. None\n   \
-            wins both cases, and LLVM turns a plain select back into the branch. So the scalar\n   \
-            function should stay as it is; a batch function for mixed-sign data could use the\n   \
-            candidate.\n\
-         3. **Batches past the caches** are limited by the write-allocate traffic, not by the\n   \
+         1. **Matrix to quaternion (`UnitQuaternion::from_rotation_matrix`).** The body forms\n   \
+            `a = 4 q_k q` in Shepperd's chosen branch (for the trace branch\n   \
+            `a = [1 + tr, r32 - r23, r13 - r31, r21 - r12]`) and returns `a / |a|` as `a` times one\n   \
+            reciprocal with the canonical sign folded in (four divisions before: half an ulp more\n   \
+            per component, within the 4 eps bar, see the accuracy column), the branch condition by\n   \
+            plain comparisons instead of a NaN-aware `max` chain. All four components share the\n   \
+            rounding of `|a|`, so their ratios, which fix every derived angle, are free of it. What\n   \
+            is left is the renormalisation (the sum of four squares and its square root, which\n   \
+            docs/CONVENTIONS.md's unit output needs) and Shepperd's four-way branch. A variant\n   \
+            without branches (`candidate_branchless`: all ten sums formed, the chosen four taken by\n   \
+            selects) lets a loop vectorise and does not depend on the data: {} on random matrices,\n   \
+            but {} on learnable ones. It suits a batch function rather than the scalar conversion.\n\
+         2. **`atan2`: done.** glibc's `atan2` was the largest cost of the angle, the log, slerp and\n   \
+            the Euler extraction, and slower still on the first-quadrant arguments of canonical\n   \
+            quaternions. rotkit now has its own (crates/rotkit/src/spatial/atan.rs): fdlibm's odd\n   \
+            polynomial for `atan` on `|t| <= 7/16` with fdlibm's reductions, the base angle from a\n   \
+            table and the signs as factors, one division, inlined;\n   \
+            within 1.5 ulp (libm's is within 0.5), and every conversion built on it stays within the\n   \
+            4 eps bar of docs/ACCURACY.md. The canonical sign of the log is folded into the scale (the\n   \
+            former recommendation, whose `candidate` row still calls glibc's `atan2`: {} on 1024\n   \
+            inputs; {} on 65536 random ones).\n\
+         3. **Rows that stay over the bar, and why.** Each buys accuracy or output the peers do not\n   \
+            give: the angle between two quaternions (glam's `2 acos(|a . b|)` is 1e8 eps off for\n   \
+            rotations 1e-8 apart; rotkit's needs the relative rotation's vector part, a square root\n   \
+            and an `atan2`); quaternion to matrix (the homogeneous form over `|q|^2`, 1.04 eps where\n   \
+            the peers' `1 - 2(y^2 + z^2)` form is 4.3 eps, over the bar); MRP to quaternion (`|p|^2`\n   \
+            to twice the working precision, so that `w = (1 - |p|^2) / (1 + |p|^2)` keeps its\n   \
+            relative accuracy at half turns); matrix to quaternion (unit, canonical output); the\n   \
+            Davenport extraction (general axes: a turn by lambda before the Euler extraction); and\n   \
+            Wahba's problem (rotkit scales every pair, takes the SVD, refines by Newton steps on\n   \
+            the loss, and returns the residual and the sensitivity matrix, where the nalgebra row\n   \
+            computes one SVD and the rotation).\n\
+         4. **Batches past the caches** are limited by the write-allocate traffic, not by the\n   \
             arithmetic (see the batch section). There is nothing to change in safe Rust.\n\n\
          The other operations compute the same formulas as glam does (the products and the rotations\n\
          of points compile to the same instructions, checked in the assembly), so their ratios are\n\
