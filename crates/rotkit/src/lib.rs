@@ -90,7 +90,9 @@
 //! `std` (default; without it enable `libm`), `serde`, `approx`, `mint`, `nalgebra`, `glam`.
 
 #![cfg_attr(not(feature = "std"), no_std)]
-#![forbid(unsafe_code)]
+// `deny`, not `forbid`: the one exception is `batch::x86` (calls of `#[target_feature]`
+// kernels after run-time detection, each with its proof).
+#![deny(unsafe_code)]
 #![warn(missing_docs)]
 
 #[cfg(feature = "alloc")]
@@ -101,6 +103,7 @@ compile_error!(
     "rotkit needs either the `std` feature (default) or the `libm` feature for its maths"
 );
 
+pub mod batch;
 pub mod degrees;
 pub mod display;
 mod doors;

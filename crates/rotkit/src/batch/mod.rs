@@ -1,0 +1,495 @@
+//! Batch kernels: the common operations over whole slices, with SIMD where it pays.
+//!
+//! Every kernel is a method of [`Isa`], the instruction set to use: [`Isa::best`] picks the
+//! fastest one the running CPU has (AVX2 with FMA on x86_64 with the `std` feature, checked
+//! once at run time), [`Isa::Portable`] forces the portable path (which LLVM vectorises with
+//! the compile-time target's baseline). A requested set the CPU lacks falls back to the
+//! portable path, so any `Isa` is safe to pass anywhere.
+//!
+//! | kernel | what | SIMD | equals |
+//! |---|---|---|---|
+//! | [`rotate_points_quat`](Isa::rotate_points_quat) | many points by one quaternion (through its matrix) | yes | `q.to_rotation_matrix() * p` |
+//! | [`rotate_points_matrix`](Isa::rotate_points_matrix) | many points by one matrix | yes | `r * p` |
+//! | [`rotate_points_soa`](Isa::rotate_points_soa) | the same on x, y, z arrays | yes | `r * p` |
+//! | [`rotate_each`](Isa::rotate_each) | each point by its own quaternion | yes | `q.rotate(p)` |
+//! | [`compose`](Isa::compose) | elementwise products | yes | `a * b` |
+//! | [`quat_to_matrix`](Isa::quat_to_matrix) | quaternions to matrices | yes | `q.to_rotation_matrix()` |
+//! | [`matrix_to_quat`](Isa::matrix_to_quat) | matrices to quaternions | scalar loop | `r.to_quaternion()` |
+//! | [`exp`](Isa::exp), [`log`](Isa::log) | rotation vectors to and from quaternions | scalar loop | `UnitQuaternion::exp`, `log` |
+//! | [`euler_from_quat`](Isa::euler_from_quat), [`euler_to_quat`](Isa::euler_to_quat) | Euler angles, any of the 24 conventions | scalar loop | `EulerAngles` |
+//! | [`slerp`](Isa::slerp) | one pair at many times | scalar loop, the log hoisted | `a.slerp(b, t)` |
+//! | [`outer_product_sum`](Isa::outer_product_sum) | `sum w q q^T` (the chordal mean's matrix) | yes | compensated sum |
+//!
+//! **Accuracy.** The SIMD kernels run the scalar functions' own operations in their order
+//! lane by lane (Rust never fuses `a * b + c` into one rounding), so they are bit-for-bit the
+//! scalar results on both paths, and the scalar functions' bounds (4 eps, measured against
+//! the reference in docs/ACCURACY.md) carry over; tests/batch.rs checks the equality and
+//! tests/batch_accuracy.rs the bounds on the batch path. The transcendental kernels (exp, log,
+//! Euler, slerp) call the scalar functions per element: no vectorised `sin`/`atan2` (which would
+//! need their own proven bounds) yet. [`slerp`](Isa::slerp) computes the two logarithms of the
+//! pair once and then per time one `exp` and one product, the scalar `slerp`'s own steps. The
+//! outer-product sum is compensated (TwoSum per lane, then across the lanes): within 2 eps
+//! of the exact sum of the rounded terms plus `O(n eps^2)` of the terms' magnitudes, as the
+//! scalar chordal mean's Neumaier sum; it differs from that sum in the last bits only.
+//!
+//! **Lengths.** Inputs and outputs must have equal lengths; otherwise nothing is written and
+//! the error ([`Error::WrongLength`]) says both lengths.
+//!
+//! ```
+//! use rotkit::batch::Isa;
+//! use rotkit::{UnitQuaternion, UnitVector3, Vector3};
+//! let q = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), std::f64::consts::FRAC_PI_2);
+//! let pts = vec![Vector3::X; 1000];
+//! let mut out = vec![Vector3::ZERO; 1000];
+//! Isa::best().rotate_points_quat(q, &pts, &mut out)?;
+//! assert!(out.iter().all(|p| (*p - Vector3::Y).norm() < 1e-15));
+//! # Ok::<(), rotkit::Error>(())
+//! ```
+
+mod kernels;
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
+mod x86;
+
+use crate::{
+    Error, EulerAngles, EulerConvention, Real, Result, RotationMatrix, UnitQuaternion, Vector3,
+};
+
+/// An instruction set for the batch kernels.
+///
+/// ```
+/// use rotkit::batch::Isa;
+/// let isa = Isa::best();
+/// assert!(isa.is_available());
+/// assert!(Isa::Portable.is_available());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Isa {
+    /// Plain Rust that LLVM vectorises for the compile-time target; everywhere, also no_std.
+    Portable,
+    /// AVX2 and FMA (x86_64 with the `std` feature, detected at run time).
+    Avx2Fma,
+}
+
+fn check_len(expected: usize, got: usize) -> Result<()> {
+    if expected == got {
+        Ok(())
+    } else {
+        Err(Error::WrongLength {
+            what: "batch output or second input (counted in elements)",
+            expected,
+            got,
+        })
+    }
+}
+
+impl Isa {
+    /// The fastest instruction set of the running CPU.
+    ///
+    /// ```
+    /// let isa = rotkit::batch::Isa::best();
+    /// assert_eq!(isa.active(), isa);
+    /// ```
+    #[must_use]
+    pub fn best() -> Self {
+        if Isa::Avx2Fma.is_available() {
+            Isa::Avx2Fma
+        } else {
+            Isa::Portable
+        }
+    }
+
+    /// Whether this CPU (and build) can run the instruction set.
+    ///
+    /// ```
+    /// assert!(rotkit::batch::Isa::Portable.is_available());
+    /// ```
+    #[must_use]
+    pub fn is_available(self) -> bool {
+        match self {
+            Isa::Portable => true,
+            #[cfg(all(feature = "std", target_arch = "x86_64"))]
+            Isa::Avx2Fma => x86::Avx2::detect().is_some(),
+            #[cfg(not(all(feature = "std", target_arch = "x86_64")))]
+            Isa::Avx2Fma => false,
+        }
+    }
+
+    /// The instruction set the kernels will actually use for `self`: itself if available,
+    /// else [`Isa::Portable`].
+    ///
+    /// ```
+    /// assert_eq!(rotkit::batch::Isa::Portable.active(), rotkit::batch::Isa::Portable);
+    /// ```
+    #[must_use]
+    pub fn active(self) -> Self {
+        if self.is_available() {
+            self
+        } else {
+            Isa::Portable
+        }
+    }
+
+    #[cfg(all(feature = "std", target_arch = "x86_64"))]
+    #[inline]
+    fn avx2(self) -> Option<x86::Avx2> {
+        match self {
+            Isa::Avx2Fma => x86::Avx2::detect(),
+            Isa::Portable => None,
+        }
+    }
+
+    /// `dst[i] = q src[i]`, through the matrix of `q` (9 multiply-adds a point once 27 are
+    /// paid; the same as `q.rotate_slice`).
+    ///
+    /// ```
+    /// use rotkit::{batch::Isa, UnitQuaternion, Vector3};
+    /// let q: UnitQuaternion = UnitQuaternion::from_wxyz([0.0, 0.0, 0.0, 1.0])?;
+    /// let mut out = [Vector3::ZERO; 3];
+    /// Isa::best().rotate_points_quat(q, &[Vector3::X; 3], &mut out)?;
+    /// assert_eq!(out, [-Vector3::X; 3]);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn rotate_points_quat<T: Real>(
+        self,
+        q: UnitQuaternion<T>,
+        src: &[Vector3<T>],
+        dst: &mut [Vector3<T>],
+    ) -> Result<()> {
+        self.rotate_points_matrix(q.to_rotation_matrix(), src, dst)
+    }
+
+    /// `dst[i] = r src[i]`.
+    ///
+    /// ```
+    /// use rotkit::{batch::Isa, RotationMatrix, Vector3};
+    /// let r = RotationMatrix::from_rows([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])?;
+    /// let mut out = [Vector3::ZERO; 2];
+    /// Isa::best().rotate_points_matrix(r, &[Vector3::X, Vector3::Y], &mut out)?;
+    /// assert_eq!(out, [Vector3::Y, -Vector3::X]);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn rotate_points_matrix<T: Real>(
+        self,
+        r: RotationMatrix<T>,
+        src: &[Vector3<T>],
+        dst: &mut [Vector3<T>],
+    ) -> Result<()> {
+        check_len(src.len(), dst.len())?;
+        #[cfg(all(feature = "std", target_arch = "x86_64"))]
+        if let Some(t) = self.avx2() {
+            t.rotate_points(r, src, dst);
+            return Ok(());
+        }
+        kernels::map_points(src, dst, |p| r * p);
+        Ok(())
+    }
+
+    /// `dst[i] = r src[i]` on points stored as three coordinate arrays `[x, y, z]`
+    /// (structure of arrays: no gathering, the fastest form). All six lengths must be equal.
+    ///
+    /// ```
+    /// use rotkit::{batch::Isa, RotationMatrix};
+    /// let r = RotationMatrix::from_rows([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])?;
+    /// let (x, y, z) = ([1.0, 0.0], [0.0, 1.0], [0.0, 0.0]);
+    /// let (mut a, mut b, mut c) = ([0.0; 2], [0.0; 2], [0.0; 2]);
+    /// Isa::best().rotate_points_soa(r, [&x, &y, &z], [&mut a, &mut b, &mut c])?;
+    /// assert_eq!((a, b), ([0.0, -1.0], [1.0, 0.0]));
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn rotate_points_soa<T: Real>(
+        self,
+        r: RotationMatrix<T>,
+        src: [&[T]; 3],
+        dst: [&mut [T]; 3],
+    ) -> Result<()> {
+        let n = src[0].len();
+        for s in &src[1..] {
+            check_len(n, s.len())?;
+        }
+        for d in &dst {
+            check_len(n, d.len())?;
+        }
+        #[cfg(all(feature = "std", target_arch = "x86_64"))]
+        if let Some(t) = self.avx2() {
+            t.rotate_soa(r, src, dst);
+            return Ok(());
+        }
+        kernels::rotate_soa(r, src, dst);
+        Ok(())
+    }
+
+    /// `dst[i] = qs[i] src[i]`: each point by its own rotation (`q.rotate`, 15 multiply-adds).
+    ///
+    /// ```
+    /// use rotkit::{batch::Isa, UnitQuaternion, Vector3};
+    /// let q: UnitQuaternion = UnitQuaternion::from_wxyz([0.0, 1.0, 0.0, 0.0])?;
+    /// let mut out = [Vector3::ZERO; 2];
+    /// Isa::best().rotate_each(&[q, UnitQuaternion::IDENTITY], &[Vector3::Y; 2], &mut out)?;
+    /// assert_eq!(out, [-Vector3::Y, Vector3::Y]);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn rotate_each<T: Real>(
+        self,
+        qs: &[UnitQuaternion<T>],
+        src: &[Vector3<T>],
+        dst: &mut [Vector3<T>],
+    ) -> Result<()> {
+        check_len(qs.len(), src.len())?;
+        check_len(qs.len(), dst.len())?;
+        #[cfg(all(feature = "std", target_arch = "x86_64"))]
+        if let Some(t) = self.avx2() {
+            t.rotate_each(qs, src, dst);
+            return Ok(());
+        }
+        kernels::rotate_each(qs, src, dst);
+        Ok(())
+    }
+
+    /// `out[i] = a[i] * b[i]`: `b[i]` first, then `a[i]` (the Hamilton product, signs kept).
+    ///
+    /// ```
+    /// use rotkit::{batch::Isa, UnitQuaternion};
+    /// let i: UnitQuaternion = UnitQuaternion::from_wxyz([0.0, 1.0, 0.0, 0.0])?;
+    /// let j = UnitQuaternion::from_wxyz([0.0, 0.0, 1.0, 0.0])?;
+    /// let mut out = [UnitQuaternion::IDENTITY; 1];
+    /// Isa::best().compose(&[i], &[j], &mut out)?;
+    /// assert_eq!(out[0].to_wxyz(), [0.0, 0.0, 0.0, 1.0]); // ij = k
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn compose<T: Real>(
+        self,
+        a: &[UnitQuaternion<T>],
+        b: &[UnitQuaternion<T>],
+        out: &mut [UnitQuaternion<T>],
+    ) -> Result<()> {
+        check_len(a.len(), b.len())?;
+        check_len(a.len(), out.len())?;
+        #[cfg(all(feature = "std", target_arch = "x86_64"))]
+        if let Some(t) = self.avx2() {
+            t.compose(a, b, out);
+            return Ok(());
+        }
+        kernels::compose(a, b, out);
+        Ok(())
+    }
+
+    /// `out[i] = qs[i].to_rotation_matrix()`.
+    ///
+    /// ```
+    /// use rotkit::{batch::Isa, RotationMatrix, UnitQuaternion};
+    /// let h = std::f64::consts::FRAC_1_SQRT_2;
+    /// let q = UnitQuaternion::from_wxyz([h, h, 0.0, 0.0])?;
+    /// let mut out = [RotationMatrix::identity(); 1];
+    /// Isa::best().quat_to_matrix(&[q], &mut out)?;
+    /// assert_eq!(out[0].to_rows(), [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]]);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn quat_to_matrix<T: Real>(
+        self,
+        qs: &[UnitQuaternion<T>],
+        out: &mut [RotationMatrix<T>],
+    ) -> Result<()> {
+        check_len(qs.len(), out.len())?;
+        #[cfg(all(feature = "std", target_arch = "x86_64"))]
+        if let Some(t) = self.avx2() {
+            t.quat_to_matrix(qs, out);
+            return Ok(());
+        }
+        kernels::quat_to_matrix(qs, out);
+        Ok(())
+    }
+
+    /// `out[i] = rs[i].to_quaternion()` (Shepperd's method, canonical): a scalar loop (its
+    /// four-way branch does not vectorise without a blend of all four candidates).
+    ///
+    /// ```
+    /// use rotkit::{batch::Isa, RotationMatrix, UnitQuaternion};
+    /// let r = RotationMatrix::from_rows([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])?;
+    /// let mut out = [UnitQuaternion::IDENTITY; 1];
+    /// Isa::best().matrix_to_quat(&[r], &mut out)?;
+    /// assert_eq!(out[0].to_wxyz(), r.to_quaternion().to_wxyz());
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn matrix_to_quat<T: Real>(
+        self,
+        rs: &[RotationMatrix<T>],
+        out: &mut [UnitQuaternion<T>],
+    ) -> Result<()> {
+        check_len(rs.len(), out.len())?;
+        for (o, r) in out.iter_mut().zip(rs) {
+            *o = r.to_quaternion();
+        }
+        Ok(())
+    }
+
+    /// `out[i] = UnitQuaternion::exp(vs[i])`: rotation vectors to quaternions (a scalar loop).
+    ///
+    /// ```
+    /// use rotkit::{batch::Isa, UnitQuaternion, Vector3};
+    /// let v = Vector3::new(0.0, 0.0, 0.5);
+    /// let mut out = [UnitQuaternion::IDENTITY; 1];
+    /// Isa::best().exp(&[v], &mut out)?;
+    /// assert_eq!(out[0].to_wxyz(), UnitQuaternion::exp(v).to_wxyz());
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn exp<T: Real>(self, vs: &[Vector3<T>], out: &mut [UnitQuaternion<T>]) -> Result<()> {
+        check_len(vs.len(), out.len())?;
+        for (o, v) in out.iter_mut().zip(vs) {
+            *o = UnitQuaternion::exp(*v);
+        }
+        Ok(())
+    }
+
+    /// `out[i] = qs[i].log()`: quaternions to rotation vectors, `|v| <= pi` (a scalar loop).
+    ///
+    /// ```
+    /// use rotkit::{batch::Isa, UnitQuaternion, Vector3};
+    /// let mut out = [Vector3::X; 1];
+    /// Isa::best().log(&[UnitQuaternion::<f64>::IDENTITY], &mut out)?;
+    /// assert_eq!(out[0], Vector3::ZERO);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn log<T: Real>(self, qs: &[UnitQuaternion<T>], out: &mut [Vector3<T>]) -> Result<()> {
+        check_len(qs.len(), out.len())?;
+        for (o, q) in out.iter_mut().zip(qs) {
+            *o = q.log();
+        }
+        Ok(())
+    }
+
+    /// The Euler angles of each quaternion in `convention` (any of the 24, Tait-Bryan or
+    /// proper, intrinsic or extrinsic), as `EulerAngles::from_quaternion` (a scalar loop).
+    ///
+    /// ```
+    /// use rotkit::{batch::Isa, EulerAngles, UnitQuaternion};
+    /// let zyx = "ZYX".parse()?;
+    /// let q = EulerAngles::new([0.1, 0.2, 0.3], zyx).to_quaternion();
+    /// let mut out = [[0.0; 3]; 1];
+    /// Isa::best().euler_from_quat(&[q], zyx, &mut out)?;
+    /// assert!((out[0][1] - 0.2).abs() < 1e-15);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn euler_from_quat<T: Real>(
+        self,
+        qs: &[UnitQuaternion<T>],
+        convention: EulerConvention,
+        out: &mut [[T; 3]],
+    ) -> Result<()> {
+        check_len(qs.len(), out.len())?;
+        for (o, q) in out.iter_mut().zip(qs) {
+            *o = EulerAngles::from_quaternion(*q, convention).angles();
+        }
+        Ok(())
+    }
+
+    /// The quaternion of each angle triple in `convention`, as `EulerAngles::to_quaternion`
+    /// (a scalar loop).
+    ///
+    /// ```
+    /// use rotkit::{batch::Isa, EulerAngles, UnitQuaternion};
+    /// let zyz = "ZYZ".parse()?;
+    /// let mut out = [UnitQuaternion::IDENTITY; 1];
+    /// Isa::best().euler_to_quat(&[[0.1, 0.2, 0.3]], zyz, &mut out)?;
+    /// let q = EulerAngles::new([0.1, 0.2, 0.3], zyz).to_quaternion();
+    /// assert_eq!(out[0].to_wxyz(), q.to_wxyz());
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn euler_to_quat<T: Real>(
+        self,
+        angles: &[[T; 3]],
+        convention: EulerConvention,
+        out: &mut [UnitQuaternion<T>],
+    ) -> Result<()> {
+        check_len(angles.len(), out.len())?;
+        for (o, a) in out.iter_mut().zip(angles) {
+            *o = EulerAngles::new(*a, convention).to_quaternion();
+        }
+        Ok(())
+    }
+
+    /// `out[i] = a.slerp(b, ts[i])`: one pair at many times. The two logarithms
+    /// `log(a^-1 b)` and `log(b^-1 a)` (slerp works from the nearer end) are computed once;
+    /// each time then costs one `exp` and one product, the same steps as the scalar `slerp`
+    /// (which it calls for times whose angle would overflow).
+    ///
+    /// ```
+    /// use rotkit::{batch::Isa, UnitQuaternion, UnitVector3};
+    /// let a: UnitQuaternion = UnitQuaternion::identity();
+    /// let b = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 1.0);
+    /// let mut out = [a; 3];
+    /// Isa::best().slerp(a, b, &[0.0, 0.25, 1.0], &mut out)?;
+    /// assert!((out[1].angle() - 0.25).abs() < 1e-16);
+    /// assert_eq!(out[2].to_wxyz(), b.to_wxyz());
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn slerp<T: Real>(
+        self,
+        a: UnitQuaternion<T>,
+        b: UnitQuaternion<T>,
+        ts: &[T],
+        out: &mut [UnitQuaternion<T>],
+    ) -> Result<()> {
+        check_len(ts.len(), out.len())?;
+        let near = if a.dot(b) < T::ZERO { b.negated() } else { b };
+        let va = (a.inverse() * near).log();
+        let vb = (near.inverse() * a).log();
+        let finite = |p: Vector3<T>| p.is_finite() && p.norm().is_finite();
+        for (o, &t) in out.iter_mut().zip(ts) {
+            *o = if t == T::ZERO {
+                a
+            } else if t == T::ONE {
+                near
+            } else if t <= T::HALF {
+                let p = va * t;
+                if finite(p) {
+                    a * UnitQuaternion::exp(p)
+                } else {
+                    a.slerp(b, t)
+                }
+            } else {
+                let p = vb * (T::ONE - t);
+                if finite(p) {
+                    near * UnitQuaternion::exp(p)
+                } else {
+                    a.slerp(b, t)
+                }
+            };
+        }
+        Ok(())
+    }
+
+    /// The weighted sum of outer products `M = sum w_i q_i q_i^T` (all weights 1 if `None`):
+    /// the symmetric 4x4 matrix (order w, x, y, z) whose top eigenvector is the chordal mean.
+    /// Compensated: within 2 eps of the exact sum of the rounded terms plus `O(n eps^2)` of
+    /// their magnitudes. Weights are used as given (finite; the caller normalises).
+    ///
+    /// ```
+    /// use rotkit::{batch::Isa, UnitQuaternion};
+    /// let q: UnitQuaternion = UnitQuaternion::from_wxyz([0.6, 0.8, 0.0, 0.0])?;
+    /// let m = Isa::best().outer_product_sum(&[q; 3], None)?;
+    /// assert!((m[0][1] - 3.0 * 0.48).abs() < 1e-15 && m[1][0] == m[0][1]);
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn outer_product_sum<T: Real>(
+        self,
+        qs: &[UnitQuaternion<T>],
+        weights: Option<&[T]>,
+    ) -> Result<[[T; 4]; 4]> {
+        if let Some(w) = weights {
+            check_len(qs.len(), w.len())?;
+        }
+        #[cfg(all(feature = "std", target_arch = "x86_64"))]
+        let u = match self.avx2() {
+            Some(t) => t.outer_sum(qs, weights),
+            None => kernels::outer_sum(qs, weights),
+        };
+        #[cfg(not(all(feature = "std", target_arch = "x86_64")))]
+        let u = kernels::outer_sum(qs, weights);
+        Ok([
+            [u[0], u[1], u[2], u[3]],
+            [u[1], u[4], u[5], u[6]],
+            [u[2], u[5], u[7], u[8]],
+            [u[3], u[6], u[8], u[9]],
+        ])
+    }
+}

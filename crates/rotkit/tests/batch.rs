@@ -1,0 +1,377 @@
+//! The batch kernels equal the scalar functions bit for bit, on both instruction sets
+//! (`Isa::Portable` forced, and `Isa::best()`, AVX2 + FMA on a CPU that has it), f64 and f32,
+//! at lengths that exercise the chunk tails, on random and adversarial inputs.
+
+use proptest::prelude::*;
+use rand::rngs::StdRng;
+use rand::{Rng, SeedableRng};
+use rotkit::batch::Isa;
+use rotkit::{
+    Error, EulerAngles, EulerConvention, Real, RotationMatrix, UnitQuaternion, UnitVector3, Vector3,
+};
+
+const LENGTHS: [usize; 8] = [0, 1, 3, 7, 8, 9, 17, 1025];
+
+fn isas() -> Vec<Isa> {
+    let mut v = vec![Isa::Portable];
+    if Isa::Avx2Fma.is_available() {
+        v.push(Isa::Avx2Fma);
+    }
+    v
+}
+
+fn t<T: Real>(x: f64) -> T {
+    T::from_f64(x)
+}
+
+// Random and adversarial quaternions: exact quarter and half turns, tiny and near-pi angles,
+// w = 0, negative w (non-canonical sign), subnormal components, slightly non-unit storage.
+fn quats<T: Real>(rng: &mut StdRng, n: usize) -> Vec<UnitQuaternion<T>> {
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    let special: [[f64; 4]; 10] = [
+        [1.0, 0.0, 0.0, 0.0],
+        [-1.0, 0.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0, 0.0],
+        [0.0, 0.0, -1.0, 0.0],
+        [h, h, 0.0, 0.0],
+        [h, 0.0, 0.0, -h],
+        [1.0, 1e-300, -1e-310, 5e-324],
+        [1e-17, 0.6, 0.0, -0.8],
+        [-0.5, 0.5, -0.5, 0.5],
+        [1.0 + 4.0 * f64::EPSILON, 0.0, 0.0, 0.0],
+    ];
+    (0..n)
+        .map(|i| {
+            let c = if i % 5 == 4 {
+                special[(i / 5) % special.len()]
+            } else {
+                let mut c = [0.0f64; 4];
+                for x in &mut c {
+                    *x = rng.random_range(-1.0..1.0);
+                }
+                let s = c.iter().map(|x| x * x).sum::<f64>().sqrt();
+                c.map(|x| x / s)
+            };
+            UnitQuaternion::from_wxyz_unchecked(c.map(t::<T>))
+        })
+        .collect()
+}
+
+fn points<T: Real>(rng: &mut StdRng, n: usize) -> Vec<Vector3<T>> {
+    (0..n)
+        .map(|i| {
+            let scale = match i % 7 {
+                0 => 1e-300,
+                1 => 1e30,
+                2 => 0.0,
+                _ => 1.0,
+            };
+            let c = [(); 3].map(|_| rng.random_range(-1.0..1.0) * scale);
+            Vector3::new(t(c[0]), t(c[1]), t(c[2]))
+        })
+        .collect()
+}
+
+fn bits3<T: Real>(v: Vector3<T>) -> [u64; 3] {
+    v.to_array().map(|x| x.to_f64().to_bits())
+}
+
+fn bits4<T: Real>(q: UnitQuaternion<T>) -> [u64; 4] {
+    q.to_wxyz().map(|x| x.to_f64().to_bits())
+}
+
+fn bits9<T: Real>(r: RotationMatrix<T>) -> [[u64; 3]; 3] {
+    r.to_rows().map(|row| row.map(|x| x.to_f64().to_bits()))
+}
+
+fn check_arithmetic<T: Real>(seed: u64) {
+    let mut rng = StdRng::seed_from_u64(seed);
+    for &n in &LENGTHS {
+        let qs = quats::<T>(&mut rng, n);
+        let qs2 = quats::<T>(&mut rng, n);
+        let ps = points::<T>(&mut rng, n);
+        let q = qs.get(n / 2).copied().unwrap_or(UnitQuaternion::IDENTITY);
+        let r = q.to_rotation_matrix();
+        for isa in isas() {
+            let ctx = |k: &str, i: usize| format!("{k}, {isa:?}, n = {n}, element {i}");
+            let mut out = vec![Vector3::ZERO; n];
+            isa.rotate_points_quat(q, &ps, &mut out).unwrap();
+            for (i, (o, p)) in out.iter().zip(&ps).enumerate() {
+                assert_eq!(bits3(*o), bits3(r * *p), "{}", ctx("rotate_points_quat", i));
+            }
+            let mut out = vec![Vector3::ZERO; n];
+            isa.rotate_points_matrix(r, &ps, &mut out).unwrap();
+            for (i, (o, p)) in out.iter().zip(&ps).enumerate() {
+                assert_eq!(
+                    bits3(*o),
+                    bits3(r.rotate(*p)),
+                    "{}",
+                    ctx("rotate_points", i)
+                );
+            }
+            let (x, y, z): (Vec<T>, Vec<T>, Vec<T>) = (
+                ps.iter().map(|p| p.x).collect(),
+                ps.iter().map(|p| p.y).collect(),
+                ps.iter().map(|p| p.z).collect(),
+            );
+            let (mut a, mut b, mut c) = (vec![T::ZERO; n], vec![T::ZERO; n], vec![T::ZERO; n]);
+            isa.rotate_points_soa(r, [&x, &y, &z], [&mut a, &mut b, &mut c])
+                .unwrap();
+            for (i, p) in ps.iter().enumerate() {
+                let o = Vector3::new(a[i], b[i], c[i]);
+                assert_eq!(bits3(o), bits3(r * *p), "{}", ctx("rotate_points_soa", i));
+            }
+            let mut out = vec![Vector3::ZERO; n];
+            isa.rotate_each(&qs, &ps, &mut out).unwrap();
+            for (i, o) in out.iter().enumerate() {
+                assert_eq!(
+                    bits3(*o),
+                    bits3(qs[i].rotate(ps[i])),
+                    "{}",
+                    ctx("rotate_each", i)
+                );
+            }
+            let mut out = vec![UnitQuaternion::IDENTITY; n];
+            isa.compose(&qs, &qs2, &mut out).unwrap();
+            for (i, o) in out.iter().enumerate() {
+                assert_eq!(bits4(*o), bits4(qs[i] * qs2[i]), "{}", ctx("compose", i));
+            }
+            let mut out = vec![RotationMatrix::identity(); n];
+            isa.quat_to_matrix(&qs, &mut out).unwrap();
+            for (i, o) in out.iter().enumerate() {
+                assert_eq!(
+                    bits9(*o),
+                    bits9(qs[i].to_rotation_matrix()),
+                    "{}",
+                    ctx("quat_to_matrix", i)
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn arithmetic_kernels_equal_scalar_f64() {
+    check_arithmetic::<f64>(1);
+}
+
+#[test]
+fn arithmetic_kernels_equal_scalar_f32() {
+    check_arithmetic::<f32>(2);
+}
+
+#[test]
+fn the_simd_path_is_exercised_where_the_cpu_has_it() {
+    // On x86_64 with AVX2 and FMA the best set is that one (so the tests above ran both).
+    #[cfg(target_arch = "x86_64")]
+    if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+        assert_eq!(Isa::best(), Isa::Avx2Fma);
+    }
+    assert!(Isa::best().is_available());
+    assert_eq!(Isa::Portable.active(), Isa::Portable);
+}
+
+fn conventions() -> Vec<EulerConvention> {
+    // Tait-Bryan and proper, intrinsic and extrinsic.
+    ["ZYX", "xyz", "ZYZ", "xzx", "YXZ", "zxz"]
+        .iter()
+        .map(|s| s.parse().unwrap())
+        .collect()
+}
+
+fn check_transcendental<T: Real>(seed: u64) {
+    let mut rng = StdRng::seed_from_u64(seed);
+    for &n in &LENGTHS {
+        let qs = quats::<T>(&mut rng, n);
+        let ps = points::<T>(&mut rng, n);
+        let rs: Vec<_> = qs.iter().map(|q| q.to_rotation_matrix()).collect();
+        for isa in isas() {
+            let mut out = vec![UnitQuaternion::IDENTITY; n];
+            isa.matrix_to_quat(&rs, &mut out).unwrap();
+            for (o, r) in out.iter().zip(&rs) {
+                assert_eq!(bits4(*o), bits4(r.to_quaternion()));
+            }
+            let mut out = vec![UnitQuaternion::IDENTITY; n];
+            isa.exp(&ps, &mut out).unwrap();
+            for (o, v) in out.iter().zip(&ps) {
+                assert_eq!(bits4(*o), bits4(UnitQuaternion::exp(*v)));
+            }
+            let mut out = vec![Vector3::ZERO; n];
+            isa.log(&qs, &mut out).unwrap();
+            for (o, q) in out.iter().zip(&qs) {
+                assert_eq!(bits3(*o), bits3(q.log()));
+            }
+            for c in conventions() {
+                let mut angles = vec![[T::ZERO; 3]; n];
+                isa.euler_from_quat(&qs, c, &mut angles).unwrap();
+                let mut back = vec![UnitQuaternion::IDENTITY; n];
+                isa.euler_to_quat(&angles, c, &mut back).unwrap();
+                for i in 0..n {
+                    let e = EulerAngles::from_quaternion(qs[i], c);
+                    assert_eq!(
+                        angles[i].map(|x| x.to_f64().to_bits()),
+                        e.angles().map(|x| x.to_f64().to_bits())
+                    );
+                    assert_eq!(bits4(back[i]), bits4(e.to_quaternion()));
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn transcendental_kernels_equal_scalar() {
+    check_transcendental::<f64>(3);
+    check_transcendental::<f32>(4);
+}
+
+// The batch slerp hoists the logarithms; it follows the scalar slerp's steps, so it agrees with
+// it to the last bits (asserted within 2 eps per component, so that a rewrite of the scalar
+// formula with a different rounding still passes while a wrong one fails), and exactly at the
+// ends.
+fn check_slerp<T: Real>(seed: u64) {
+    let mut rng = StdRng::seed_from_u64(seed);
+    let eps = T::EPSILON.to_f64();
+    for &n in &LENGTHS {
+        let qs = quats::<T>(&mut rng, 6);
+        let mut ts: Vec<T> = (0..n)
+            .map(|i| match i % 9 {
+                0 => T::ZERO,
+                1 => T::ONE,
+                2 => T::HALF,
+                3 => t(-3.5),
+                4 => t(1e300_f64.min(T::MAX.to_f64())),
+                5 => t(0.5 + 1e-9),
+                _ => t(rng.random_range(-0.5..1.5)),
+            })
+            .collect();
+        ts.reverse();
+        for w in qs.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            for isa in isas() {
+                let mut out = vec![UnitQuaternion::IDENTITY; n];
+                isa.slerp(a, b, &ts, &mut out).unwrap();
+                for (o, &ti) in out.iter().zip(&ts) {
+                    let s = a.slerp(b, ti);
+                    let d = o
+                        .to_wxyz()
+                        .iter()
+                        .zip(s.to_wxyz())
+                        .map(|(x, y)| (x.to_f64() - y.to_f64()).abs())
+                        .fold(0.0, f64::max);
+                    assert!(d <= 2.0 * eps, "slerp t = {ti}: {d:e} from the scalar");
+                    if ti == T::ZERO || ti == T::ONE {
+                        assert_eq!(bits4(*o), bits4(s));
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn slerp_many_times_equals_scalar() {
+    check_slerp::<f64>(5);
+    check_slerp::<f32>(6);
+}
+
+// The outer-product sum against the same sum in a wider type (f32 inputs summed in f64 is
+// exact to about 2^-50 relative of the terms): within 2 eps of the result plus n eps^2 of the
+// terms, the compensated bound.
+#[test]
+fn outer_product_sum_is_compensated() {
+    let mut rng = StdRng::seed_from_u64(7);
+    for &n in &LENGTHS {
+        let qs = quats::<f32>(&mut rng, n);
+        let w: Vec<f32> = (0..n).map(|_| rng.random_range(0.0..3.0)).collect();
+        for weights in [None, Some(&w[..])] {
+            let mut exact = [[0.0f64; 4]; 4];
+            let mut mag = [[0.0f64; 4]; 4];
+            for (k, q) in qs.iter().enumerate() {
+                let a = q.to_wxyz();
+                let wk = weights.map_or(1.0, |w| w[k]);
+                for i in 0..4 {
+                    for j in 0..4 {
+                        // The rounded f32 term, as the kernel forms it, then summed exactly.
+                        let term = wk * a[i.min(j)] * a[i.max(j)];
+                        exact[i][j] += f64::from(term);
+                        mag[i][j] += f64::from(term).abs();
+                    }
+                }
+            }
+            let eps = f64::from(f32::EPSILON);
+            let mut results = Vec::new();
+            for isa in isas() {
+                let m = isa.outer_product_sum(&qs, weights).unwrap();
+                for i in 0..4 {
+                    for j in 0..4 {
+                        let d = (f64::from(m[i][j]) - exact[i][j]).abs();
+                        let bound = 2.0 * eps * exact[i][j].abs()
+                            + 4.0 * (n as f64) * eps * eps * mag[i][j]
+                            + 1e-40;
+                        assert!(d <= bound, "{isa:?} n = {n} [{i}][{j}]: {d:e} > {bound:e}");
+                        assert_eq!(m[i][j], m[j][i]);
+                    }
+                }
+                results.push(m);
+            }
+            // Both instruction sets run the same operations: the same bits.
+            assert!(results.windows(2).all(|w| w[0] == w[1]));
+        }
+    }
+}
+
+#[test]
+fn lengths_must_match() {
+    let q = UnitQuaternion::<f64>::IDENTITY;
+    let mut out = vec![Vector3::ZERO; 2];
+    for isa in isas() {
+        let e = isa
+            .rotate_points_quat(q, &[Vector3::X; 3], &mut out)
+            .unwrap_err();
+        assert_eq!(
+            e,
+            Error::WrongLength {
+                what: "batch output or second input (counted in elements)",
+                expected: 3,
+                got: 2
+            }
+        );
+        assert!(isa.compose(&[q; 2], &[q; 3], &mut [q; 2]).is_err());
+        assert!(
+            isa.rotate_each(&[q; 2], &[Vector3::X; 2], &mut [Vector3::X; 1])
+                .is_err()
+        );
+        assert!(isa.outer_product_sum(&[q; 2], Some(&[1.0])).is_err());
+        let (a, b) = ([0.0; 2], [0.0; 3]);
+        let (mut c, mut d, mut e) = ([0.0; 2], [0.0; 2], [0.0; 2]);
+        let r = RotationMatrix::identity();
+        assert!(
+            isa.rotate_points_soa(r, [&a, &a, &b], [&mut c, &mut d, &mut e])
+                .is_err()
+        );
+        assert_eq!(out, vec![Vector3::ZERO; 2], "nothing written on an error");
+    }
+}
+
+proptest! {
+    // Any rotation, any points, any length: the batch rotation is the scalar one, and rotating
+    // back with the inverse batch recovers the points to a few eps.
+    #[test]
+    fn batch_rotation_round_trip(
+        axis in prop::array::uniform3(-1.0f64..1.0),
+        angle in -10.0f64..10.0,
+        pts in prop::collection::vec(prop::array::uniform3(-1e3f64..1e3), 0..40),
+    ) {
+        let Ok(u) = UnitVector3::new(axis[0], axis[1], axis[2]) else { return Ok(()); };
+        let q = UnitQuaternion::from_axis_angle(u, angle);
+        let ps: Vec<Vector3> = pts.iter().map(|p| Vector3::from_array(*p)).collect();
+        let mut a = vec![Vector3::ZERO; ps.len()];
+        let mut b = vec![Vector3::ZERO; ps.len()];
+        Isa::best().rotate_points_quat(q, &ps, &mut a).unwrap();
+        Isa::Portable.rotate_points_quat(q.inverse(), &a, &mut b).unwrap();
+        for (p, back) in ps.iter().zip(&b) {
+            prop_assert!((*p - *back).norm() <= 8.0 * f64::EPSILON * p.norm().max(1e-300));
+        }
+    }
+}
