@@ -276,16 +276,21 @@ fn convert(args: ConvertArgs) -> io::Result<ExitCode> {
         });
     }
 
+    // Records are converted in chunks through the batch kernels (`Converter::push`), in order;
+    // a chunk is written before any later record's error is reported.
     let bad = records::each_stdin_record(|line, toks, writing| {
         if writing {
-            return conv.record(line, toks, &mut out);
+            return conv.push(line, toks, &mut out);
         }
         // Past a bad record nothing more is written; keep checking to report every error.
         Ok(parse_record(conv.from, line, toks, conv.opts, &mut conv.numbers).map(|_| ()))
     })?;
+    if let Err(e) = conv.flush(&mut out)? {
+        records::report_one(&mut conv.late_bad, &e);
+    }
     out.flush()?;
     Ok(records::finish(
-        bad,
+        bad + conv.late_bad,
         "output stops before the first bad record",
     ))
 }
@@ -302,7 +307,20 @@ struct Converter {
     numbers: Vec<f64>,
     values: Vec<f64>,
     ryu: ryu::Buffer,
+    /// Parsed records not yet written (at most `CHUNK`), with their lines.
+    pending: Vec<(usize, repr::Rot)>,
+    quats: Vec<rotkit::UnitQuaternion>,
+    mats: Vec<rotkit::RotationMatrix>,
+    angles: Vec<[f64; 3]>,
+    /// The numbers of each output repr for the whole chunk, and where each record's start
+    /// (`n + 1` offsets).
+    columns: Vec<(Vec<f64>, Vec<usize>)>,
+    /// Records found bad when a chunk was converted (not counted by the record reader).
+    late_bad: usize,
 }
+
+/// Records per batch: large enough for the kernels' loops, small enough to stay in L1/L2.
+const CHUNK: usize = 1024;
 
 impl Converter {
     fn new(from: Repr, to: Vec<Repr>, opts: ReadOptions, format: Format, degrees: bool) -> Self {
@@ -321,7 +339,117 @@ impl Converter {
             numbers: Vec::new(),
             values: Vec::new(),
             ryu: ryu::Buffer::new(),
+            pending: Vec::with_capacity(CHUNK),
+            quats: Vec::new(),
+            mats: Vec::new(),
+            angles: Vec::new(),
+            columns: Vec::new(),
+            late_bad: 0,
         }
+    }
+
+    /// Parses one record into the pending chunk, converting and writing the chunk when full.
+    /// A bad record first writes the records before it (an error among those is reported
+    /// first, so the errors keep their order), then is returned.
+    fn push<'a>(
+        &mut self,
+        line: usize,
+        toks: impl Iterator<Item = &'a str>,
+        out: &mut impl Write,
+    ) -> io::Result<Result<(), RecordError>> {
+        match parse_record(self.from, line, toks, self.opts, &mut self.numbers) {
+            Ok(rot) => {
+                let rot = if self.inverse { rot.inverse() } else { rot };
+                self.pending.push((line, rot));
+                if self.pending.len() >= CHUNK {
+                    return self.flush(out);
+                }
+                Ok(Ok(()))
+            }
+            Err(e) => {
+                if let Err(earlier) = self.flush(out)? {
+                    records::report_one(&mut self.late_bad, &earlier);
+                }
+                Ok(Err(e))
+            }
+        }
+    }
+
+    /// Converts and writes the pending records in order. The quaternion-to-matrix and
+    /// quaternion-to-Euler columns go through `rotkit::batch` (bit-for-bit the scalar
+    /// conversions, so the output is the per-record one); other columns per record. At the
+    /// first record whose output is not finite, nothing more is written and its error returned.
+    fn flush(&mut self, out: &mut impl Write) -> io::Result<Result<(), RecordError>> {
+        use repr::Rot;
+        use rotkit::degrees::radians_to_degrees;
+        let n = self.pending.len();
+        if n == 0 {
+            return Ok(Ok(()));
+        }
+        let isa = rotkit::batch::Isa::best();
+        let all_quat = self.pending.iter().all(|(_, r)| matches!(r, Rot::Quat(_)));
+        self.quats.clear();
+        self.quats
+            .extend(self.pending.iter().map(|(_, r)| r.quaternion()));
+        self.columns.resize_with(self.to.len(), Default::default);
+        let deg = |a: f64| if self.degrees { radians_to_degrees(a) } else { a };
+        for (k, &r) in self.to.iter().enumerate() {
+            let (col, offs) = &mut self.columns[k];
+            col.clear();
+            offs.clear();
+            // Length mismatches cannot happen (the outputs are sized to the chunk); if one
+            // did, the per-record path below gives the same numbers.
+            let batched = match r {
+                Repr::Matrix if all_quat => {
+                    self.mats.resize(n, rotkit::RotationMatrix::identity());
+                    isa.quat_to_matrix(&self.quats, &mut self.mats).is_ok() && {
+                        col.extend(self.mats.iter().flat_map(|m| m.to_rows().into_iter().flatten()));
+                        true
+                    }
+                }
+                Repr::Euler(c) => {
+                    self.angles.resize(n, [0.0; 3]);
+                    isa.euler_from_quat(&self.quats, c, &mut self.angles).is_ok() && {
+                        col.extend(self.angles.iter().flat_map(|a| a.map(deg)));
+                        true
+                    }
+                }
+                _ => false,
+            };
+            if batched {
+                // As `Rot::write_numbers`: never "-0".
+                for v in col.iter_mut() {
+                    *v += 0.0;
+                }
+                let w = col.len() / n;
+                offs.extend((0..=n).map(|i| i * w));
+            } else {
+                col.clear();
+                offs.push(0);
+                for (_, rot) in &self.pending {
+                    rot.write_numbers(r, self.degrees, col);
+                    offs.push(col.len());
+                }
+            }
+        }
+        let mut result = Ok(());
+        for (i, (line, _)) in self.pending.iter().enumerate() {
+            self.values.clear();
+            for (col, offs) in &self.columns {
+                self.values.extend_from_slice(&col[offs[i]..offs[i + 1]]);
+            }
+            if let Err(e) = output::check_finite(&self.groups, &self.values) {
+                result = Err(RecordError {
+                    line: *line,
+                    field: None,
+                    message: e.to_string(),
+                });
+                break;
+            }
+            output::write_record(out, self.format, &self.groups, &self.values, &mut self.ryu)?;
+        }
+        self.pending.clear();
+        Ok(result)
     }
 
     /// Converts and writes one record; the outer error is I/O, the inner a bad record.

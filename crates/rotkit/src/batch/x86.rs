@@ -60,20 +60,328 @@ macro_rules! avx2_kernels {
 avx2_kernels! {
     /// Points by one matrix.
     fn rotate_points<T>(r: RotationMatrix<T>, src: &[Vector3<T>], dst: &mut [Vector3<T>])
-        => kernels::map_points(src, dst, |p| r * p);
+        => if let (Some(s), Some(d)) = (vecs_f64(src), vecs_f64_mut(&mut *dst)) {
+            let r = RotationMatrix::from_cols_unchecked(r.to_cols().map(|c| c.map(T::to_f64)));
+            // SAFETY: this function has the features that the f64 kernel needs.
+            unsafe { rotate_points_f64(r, s, d) }
+        } else {
+            kernels::map_points(src, dst, |p| r * p)
+        };
     /// Points by one matrix, SoA.
     fn rotate_soa<T>(r: RotationMatrix<T>, src: [&[T]; 3], dst: [&mut [T]; 3])
         => kernels::rotate_soa(r, src, dst);
     /// Each point by its own quaternion.
     fn rotate_each<T>(qs: &[UnitQuaternion<T>], src: &[Vector3<T>], dst: &mut [Vector3<T>])
-        => kernels::rotate_each(qs, src, dst);
+        => if let (Some(q), Some(s), Some(d)) =
+            (quats_f64(qs), vecs_f64(src), vecs_f64_mut(&mut *dst))
+        {
+            // SAFETY: this function has the features that the f64 kernel needs.
+            unsafe { rotate_each_f64(q, s, d) }
+        } else {
+            kernels::rotate_each(qs, src, dst)
+        };
     /// Elementwise products.
     fn compose<T>(a: &[UnitQuaternion<T>], b: &[UnitQuaternion<T>], out: &mut [UnitQuaternion<T>])
-        => kernels::compose(a, b, out);
+        => if let (Some(x), Some(y), Some(o)) =
+            (quats_f64(a), quats_f64(b), quats_f64_mut(&mut *out))
+        {
+            // SAFETY: this function has the features that the f64 kernel needs.
+            unsafe { compose_f64(x, y, o) }
+        } else {
+            kernels::compose(a, b, out)
+        };
     /// Quaternions to matrices.
     fn quat_to_matrix<T>(qs: &[UnitQuaternion<T>], out: &mut [RotationMatrix<T>])
-        => kernels::quat_to_matrix(qs, out);
+        => if let (Some(q), Some(o)) = (quats_f64(qs), mats_f64_mut(&mut *out)) {
+            // SAFETY: this function has the features that the f64 kernel needs.
+            unsafe { quat_to_matrix_f64(q, o) }
+        } else {
+            kernels::quat_to_matrix(qs, out)
+        };
     /// The outer-product sum.
     fn outer_sum<T>(qs: &[UnitQuaternion<T>], w: Option<&[T]>) -> [T; 10]
         => kernels::outer_sum(qs, w);
+}
+
+// ---- Hand-written f64 kernels for the array-of-structures layouts ----
+//
+// LLVM does not vectorise the stride-3 and stride-4 gathers of the portable kernels well (it
+// was slower than the plain scalar loop, measured in benches/benches/batch.rs), so for f64 the
+// points and quaternions are loaded four at a time with whole-register loads and transposed
+// in registers. The arithmetic is the scalar functions' own, operation for operation and in
+// their order, with separate multiplies and adds (no FMA: a fused multiply-add rounds once
+// where the scalar code rounds twice, and these AoS kernels are bound by the shuffle port,
+// not by the arithmetic), so the results stay bit-for-bit the scalar ones.
+
+use core::any::TypeId;
+use core::arch::x86_64::{
+    __m256d, _mm256_add_pd, _mm256_blend_pd, _mm256_loadu_pd, _mm256_mul_pd,
+    _mm256_permute2f128_pd, _mm256_set1_pd, _mm256_shuffle_pd, _mm256_storeu_pd, _mm256_sub_pd,
+    _mm256_unpackhi_pd, _mm256_unpacklo_pd,
+};
+
+fn is_f64<T: Real>() -> bool {
+    TypeId::of::<T>() == TypeId::of::<f64>()
+}
+
+macro_rules! cast_f64 {
+    ($name:ident, $name_mut:ident, $ty:ident) => {
+        /// The slice at f64, if `T` is f64.
+        #[inline(always)]
+        pub(super) fn $name<T: Real>(s: &[$ty<T>]) -> Option<&[$ty<f64>]> {
+            // SAFETY: `T` is `f64` (same TypeId), so `$ty<T>` and `$ty<f64>` are one type: the
+            // cast changes nothing but the name (same length, layout and lifetime).
+            is_f64::<T>().then(|| unsafe { &*(s as *const [$ty<T>] as *const [$ty<f64>]) })
+        }
+        /// The mutable slice at f64, if `T` is f64.
+        #[inline(always)]
+        pub(super) fn $name_mut<T: Real>(s: &mut [$ty<T>]) -> Option<&mut [$ty<f64>]> {
+            // SAFETY: as above; the unique borrow is moved into the result.
+            is_f64::<T>().then(|| unsafe { &mut *(s as *mut [$ty<T>] as *mut [$ty<f64>]) })
+        }
+    };
+}
+cast_f64!(vecs_f64, vecs_f64_mut, Vector3);
+cast_f64!(quats_f64, quats_f64_mut, UnitQuaternion);
+cast_f64!(_mats_f64, mats_f64_mut, RotationMatrix);
+
+// Four points (12 doubles: a = x0 y0 z0 x1, b = y1 z1 x2 y2, c = z2 x3 y3 z3) to x, y, z lanes.
+//
+// The helpers below are `#[target_feature]` functions too (so that they inline into the
+// kernels, which have the same features, and so are safe to call there); only the loads and
+// stores through raw pointers are `unsafe`.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn deinterleave3(a: __m256d, b: __m256d, c: __m256d) -> [__m256d; 3] {
+    let t0 = _mm256_permute2f128_pd::<0x30>(a, b); // x0 y0 | x2 y2
+    let t1 = _mm256_permute2f128_pd::<0x21>(a, c); // z0 x1 | z2 x3
+    let t2 = _mm256_permute2f128_pd::<0x30>(b, c); // y1 z1 | y3 z3
+    [
+        _mm256_blend_pd::<0b1010>(t0, t1),
+        _mm256_shuffle_pd::<0b0101>(t0, t2),
+        _mm256_blend_pd::<0b1010>(t1, t2),
+    ]
+}
+
+// The inverse of `deinterleave3`.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn interleave3(x: __m256d, y: __m256d, z: __m256d) -> [__m256d; 3] {
+    let t0 = _mm256_unpacklo_pd(x, y); // x0 y0 | x2 y2
+    let t1 = _mm256_blend_pd::<0b1010>(z, x); // z0 x1 | z2 x3
+    let t2 = _mm256_unpackhi_pd(y, z); // y1 z1 | y3 z3
+    [
+        _mm256_permute2f128_pd::<0x20>(t0, t1),
+        _mm256_permute2f128_pd::<0x30>(t2, t0),
+        _mm256_permute2f128_pd::<0x31>(t1, t2),
+    ]
+}
+
+// A 4x4 transpose: four quaternions (w x y z each) to w, x, y, z lanes, and back.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn transpose4(r: [__m256d; 4]) -> [__m256d; 4] {
+    let t0 = _mm256_unpacklo_pd(r[0], r[1]);
+    let t1 = _mm256_unpackhi_pd(r[0], r[1]);
+    let t2 = _mm256_unpacklo_pd(r[2], r[3]);
+    let t3 = _mm256_unpackhi_pd(r[2], r[3]);
+    [
+        _mm256_permute2f128_pd::<0x20>(t0, t2),
+        _mm256_permute2f128_pd::<0x20>(t1, t3),
+        _mm256_permute2f128_pd::<0x31>(t0, t2),
+        _mm256_permute2f128_pd::<0x31>(t1, t3),
+    ]
+}
+
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn add(a: __m256d, b: __m256d) -> __m256d {
+    _mm256_add_pd(a, b)
+}
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn sub(a: __m256d, b: __m256d) -> __m256d {
+    _mm256_sub_pd(a, b)
+}
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn mul(a: __m256d, b: __m256d) -> __m256d {
+    _mm256_mul_pd(a, b)
+}
+
+// Loads of `k`-th group of four elements of `n` doubles each from `p`: in bounds when the
+// slice holds at least `4 (k + 1)` elements (the callers loop `k < len / 4`).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn load(p: *const f64, at: usize) -> __m256d {
+    // SAFETY: the caller guarantees `p + at .. p + at + 4` is inside one slice.
+    unsafe { _mm256_loadu_pd(p.add(at)) }
+}
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn store(p: *mut f64, at: usize, v: __m256d) {
+    // SAFETY: the caller guarantees `p + at .. p + at + 4` is inside one slice it may write.
+    unsafe { _mm256_storeu_pd(p.add(at), v) }
+}
+
+/// Points by one matrix, f64: `(c0 x + c1 y) + c2 z` per coordinate, as `Matrix3 * Vector3`.
+#[target_feature(enable = "avx2,fma")]
+pub(super) unsafe fn rotate_points_f64(
+    r: RotationMatrix<f64>,
+    src: &[Vector3<f64>],
+    dst: &mut [Vector3<f64>],
+) {
+    let n = src.len().min(dst.len());
+    let c = r.to_cols();
+    let m = [0, 1, 2].map(|j| [0, 1, 2].map(|i| _mm256_set1_pd(c[j][i])));
+    let (sp, dp) = (src.as_ptr().cast::<f64>(), dst.as_mut_ptr().cast::<f64>());
+    for k in 0..n / 4 {
+        let at = 12 * k;
+        // SAFETY: `Vector3<f64>` is `repr(C)` of three f64 (24 bytes, no padding), so both
+        // slices are `3 n` contiguous doubles; `at + 12 <= 12 (n / 4) <= 3 n`, so the three
+        // 4-double loads and stores at `at`, `at + 4`, `at + 8` are in bounds. `dst` is a
+        // unique borrow, so the stores alias nothing else.
+        unsafe {
+            let [x, y, z] = deinterleave3(load(sp, at), load(sp, at + 4), load(sp, at + 8));
+            let mut o = [x; 3];
+            for (i, v) in o.iter_mut().enumerate() {
+                *v = add(add(mul(m[0][i], x), mul(m[1][i], y)), mul(m[2][i], z));
+            }
+            let [a, b, cc] = interleave3(o[0], o[1], o[2]);
+            store(dp, at, a);
+            store(dp, at + 4, b);
+            store(dp, at + 8, cc);
+        }
+    }
+    for i in 4 * (n / 4)..n {
+        dst[i] = r * src[i];
+    }
+}
+
+/// Each point by its own quaternion, f64: `t = 2 (v x p)`, `p + w t + v x t`, as
+/// `UnitQuaternion::rotate`.
+#[target_feature(enable = "avx2,fma")]
+pub(super) unsafe fn rotate_each_f64(
+    qs: &[UnitQuaternion<f64>],
+    src: &[Vector3<f64>],
+    dst: &mut [Vector3<f64>],
+) {
+    let n = qs.len().min(src.len()).min(dst.len());
+    let qp = qs.as_ptr().cast::<f64>();
+    let (sp, dp) = (src.as_ptr().cast::<f64>(), dst.as_mut_ptr().cast::<f64>());
+    for k in 0..n / 4 {
+        let (aq, ap) = (16 * k, 12 * k);
+        // SAFETY: `UnitQuaternion<f64>` is `repr(C)` of four f64 (32 bytes) and `Vector3<f64>`
+        // of three: `aq + 16 <= 4 n` and `ap + 12 <= 3 n`, so every load and store is in
+        // bounds; `dst` is a unique borrow.
+        unsafe {
+            let [w, qx, qy, qz] = transpose4([
+                load(qp, aq),
+                load(qp, aq + 4),
+                load(qp, aq + 8),
+                load(qp, aq + 12),
+            ]);
+            let [px, py, pz] = deinterleave3(load(sp, ap), load(sp, ap + 4), load(sp, ap + 8));
+            let tx = sub(mul(qy, pz), mul(qz, py));
+            let ty = sub(mul(qz, px), mul(qx, pz));
+            let tz = sub(mul(qx, py), mul(qy, px));
+            let (tx, ty, tz) = (add(tx, tx), add(ty, ty), add(tz, tz));
+            let ox = add(add(px, mul(tx, w)), sub(mul(qy, tz), mul(qz, ty)));
+            let oy = add(add(py, mul(ty, w)), sub(mul(qz, tx), mul(qx, tz)));
+            let oz = add(add(pz, mul(tz, w)), sub(mul(qx, ty), mul(qy, tx)));
+            let [a, b, c] = interleave3(ox, oy, oz);
+            store(dp, ap, a);
+            store(dp, ap + 4, b);
+            store(dp, ap + 8, c);
+        }
+    }
+    for i in 4 * (n / 4)..n {
+        dst[i] = qs[i].rotate(src[i]);
+    }
+}
+
+/// Elementwise Hamilton products, f64, as `UnitQuaternion::mul_quat`.
+#[target_feature(enable = "avx2,fma")]
+pub(super) unsafe fn compose_f64(
+    a: &[UnitQuaternion<f64>],
+    b: &[UnitQuaternion<f64>],
+    out: &mut [UnitQuaternion<f64>],
+) {
+    let n = a.len().min(b.len()).min(out.len());
+    let (ap, bp, op) = (
+        a.as_ptr().cast::<f64>(),
+        b.as_ptr().cast::<f64>(),
+        out.as_mut_ptr().cast::<f64>(),
+    );
+    for k in 0..n / 4 {
+        let at = 16 * k;
+        // SAFETY: `UnitQuaternion<f64>` is `repr(C)` of four f64; `at + 16 <= 4 n`, so every
+        // load and store is in bounds; `out` is a unique borrow.
+        unsafe {
+            let [qw, qx, qy, qz] =
+                transpose4([load(ap, at), load(ap, at + 4), load(ap, at + 8), load(ap, at + 12)]);
+            let [rw, rx, ry, rz] =
+                transpose4([load(bp, at), load(bp, at + 4), load(bp, at + 8), load(bp, at + 12)]);
+            let w = sub(sub(sub(mul(qw, rw), mul(qx, rx)), mul(qy, ry)), mul(qz, rz));
+            let x = sub(add(add(mul(qw, rx), mul(qx, rw)), mul(qy, rz)), mul(qz, ry));
+            let y = add(add(sub(mul(qw, ry), mul(qx, rz)), mul(qy, rw)), mul(qz, rx));
+            let z = add(sub(add(mul(qw, rz), mul(qx, ry)), mul(qy, rx)), mul(qz, rw));
+            let o = transpose4([w, x, y, z]);
+            for (j, v) in o.into_iter().enumerate() {
+                store(op, at + 4 * j, v);
+            }
+        }
+    }
+    for i in 4 * (n / 4)..n {
+        out[i] = a[i].mul_quat(b[i]);
+    }
+}
+
+/// Quaternions to matrices, f64, as `UnitQuaternion::to_rotation_matrix` (the `2/|q|^2` folded
+/// into the doubled components).
+#[target_feature(enable = "avx2,fma")]
+pub(super) unsafe fn quat_to_matrix_f64(qs: &[UnitQuaternion<f64>], out: &mut [RotationMatrix<f64>]) {
+    let n = qs.len().min(out.len());
+    let (qp, op) = (qs.as_ptr().cast::<f64>(), out.as_mut_ptr().cast::<f64>());
+    let two = _mm256_set1_pd(2.0);
+    for k in 0..n / 4 {
+        let (aq, am) = (16 * k, 36 * k);
+        // SAFETY: `UnitQuaternion<f64>` is `repr(C)` of four f64; `RotationMatrix<f64>` is
+        // `repr(transparent)` over `Matrix3<f64>`, `repr(C)` of three `Vector3<f64>` columns:
+        // nine contiguous f64, column-major. `aq + 16 <= 4 n`; the stores at `am + 9 i` (4
+        // doubles) and `am + 9 i + 8` (the ninth entry, one double) for
+        // `i < 4` end at `am + 36 <= 9 n`. `out` is a unique borrow.
+        unsafe {
+            let [w, x, y, z] = transpose4([
+                load(qp, aq),
+                load(qp, aq + 4),
+                load(qp, aq + 8),
+                load(qp, aq + 12),
+            ]);
+            let (ww, xx, yy, zz) = (mul(w, w), mul(x, x), mul(y, y), mul(z, z));
+            let r = sub(two, add(add(ww, xx), add(yy, zz)));
+            let tr = add(r, r);
+            let (x2, y2, z2) = (mul(x, tr), mul(y, tr), mul(z, tr));
+            let (xy, xz, yz) = (mul(x, y2), mul(x, z2), mul(y, z2));
+            let (wx, wy, wz) = (mul(w, x2), mul(w, y2), mul(w, z2));
+            let m00 = mul(sub(add(ww, xx), add(yy, zz)), r);
+            let m11 = mul(sub(add(ww, yy), add(xx, zz)), r);
+            let m22 = mul(sub(add(ww, zz), add(xx, yy)), r);
+            // Column-major: m00 m10 m20 m01 | m11 m21 m02 m12 | m22.
+            let lo = transpose4([m00, add(xy, wz), sub(xz, wy), sub(xy, wz)]);
+            let hi = transpose4([m11, add(yz, wx), add(xz, wy), sub(yz, wx)]);
+            let mut last = [0.0f64; 4];
+            _mm256_storeu_pd(last.as_mut_ptr(), m22);
+            for i in 0..4 {
+                store(op, am + 9 * i, lo[i]);
+                store(op, am + 9 * i + 4, hi[i]);
+            }
+            for (i, v) in last.into_iter().enumerate() {
+                *op.add(am + 9 * i + 8) = v;
+            }
+        }
+    }
+    for i in 4 * (n / 4)..n {
+        out[i] = qs[i].to_rotation_matrix();
+    }
 }
