@@ -201,22 +201,25 @@ fn two_sum<T: Real>(a: T, b: T) -> (T, T) {
     (s, (a - (s - bb)) + (b - bb))
 }
 
+/// The pairs `(i, j)`, `i <= j`, of the outer-product sum, in its output order.
+pub(crate) const IJ: [(usize, usize); 10] = [
+    (0, 0),
+    (0, 1),
+    (0, 2),
+    (0, 3),
+    (1, 1),
+    (1, 2),
+    (1, 3),
+    (2, 2),
+    (2, 3),
+    (3, 3),
+];
+
 /// The weighted sum of outer products `sum w_i q_i q_i^T` (upper triangle, row-major order
-/// `ww, wx, wy, wz, xx, xy, xz, yy, yz, zz`), compensated per lane.
+/// `ww, wx, wy, wz, xx, xy, xz, yy, yz, zz`), compensated per lane: element `i` of the full
+/// chunks goes to lane `i mod L`.
 #[inline(always)]
 pub(crate) fn outer_sum<T: Real>(qs: &[UnitQuaternion<T>], w: Option<&[T]>) -> [T; 10] {
-    const IJ: [(usize, usize); 10] = [
-        (0, 0),
-        (0, 1),
-        (0, 2),
-        (0, 3),
-        (1, 1),
-        (1, 2),
-        (1, 3),
-        (2, 2),
-        (2, 3),
-        (3, 3),
-    ];
     let mut s = [[T::ZERO; L]; 10];
     let mut c = [[T::ZERO; L]; 10];
     let ones = [T::ONE; L];
@@ -227,7 +230,7 @@ pub(crate) fn outer_sum<T: Real>(qs: &[UnitQuaternion<T>], w: Option<&[T]>) -> [
         let wl: [T; L] = match w {
             Some(w) => {
                 let mut x = [T::ZERO; L];
-                for (l, v) in w[k..k + L].iter().enumerate() {
+                for (l, v) in w.iter().skip(k).take(L).enumerate() {
                     x[l] = *v;
                 }
                 x
@@ -244,7 +247,18 @@ pub(crate) fn outer_sum<T: Real>(qs: &[UnitQuaternion<T>], w: Option<&[T]>) -> [
         }
         k += L;
     }
-    // The tail and the lanes: one compensated sum each (lanes first, then the tail's terms).
+    outer_finish(&s, &c, qi.remainder(), w.map(|w| w.get(k..).unwrap_or(&[])))
+}
+
+/// The end of [`outer_sum`] (shared with the AVX2 kernel, so both give the same bits): the
+/// lanes in order, then the tail's terms, one compensated sum per entry.
+#[inline(always)]
+pub(crate) fn outer_finish<T: Real>(
+    s: &[[T; L]; 10],
+    c: &[[T; L]; 10],
+    tail: &[UnitQuaternion<T>],
+    tail_w: Option<&[T]>,
+) -> [T; 10] {
     let mut out = [T::ZERO; 10];
     for (e, &(i, j)) in IJ.iter().enumerate() {
         let (mut sum, mut comp) = (T::ZERO, T::ZERO);
@@ -253,9 +267,9 @@ pub(crate) fn outer_sum<T: Real>(qs: &[UnitQuaternion<T>], w: Option<&[T]>) -> [
             sum = t;
             comp += err + c[e][l];
         }
-        for (m, q) in qi.remainder().iter().enumerate() {
+        for (m, q) in tail.iter().enumerate() {
             let a = q.to_wxyz();
-            let wm = w.map_or(T::ONE, |w| w[k + m]);
+            let wm = tail_w.and_then(|w| w.get(m).copied()).unwrap_or(T::ONE);
             let (t, err) = two_sum(sum, wm * a[i] * a[j]);
             sum = t;
             comp += err;

@@ -100,7 +100,12 @@ avx2_kernels! {
         };
     /// The outer-product sum.
     fn outer_sum<T>(qs: &[UnitQuaternion<T>], w: Option<&[T]>) -> [T; 10]
-        => kernels::outer_sum(qs, w);
+        => match (quats_f64(qs), w.map(reals_f64)) {
+            // SAFETY: this function has the features that the f64 kernel needs.
+            (Some(q), None) => cast_back(unsafe { outer_sum_f64(q, None) }),
+            (Some(q), Some(Some(w))) => cast_back(unsafe { outer_sum_f64(q, Some(w)) }),
+            _ => kernels::outer_sum(qs, w),
+        };
 }
 
 // ---- Hand-written f64 kernels for the array-of-structures layouts ----
@@ -142,6 +147,19 @@ macro_rules! cast_f64 {
     };
 }
 cast_f64!(vecs_f64, vecs_f64_mut, Vector3);
+
+/// The scalars at f64, if `T` is f64.
+#[inline(always)]
+fn reals_f64<T: Real>(s: &[T]) -> Option<&[f64]> {
+    // SAFETY: `T` is `f64` (same TypeId): the same type, so the cast only renames it.
+    is_f64::<T>().then(|| unsafe { &*(s as *const [T] as *const [f64]) })
+}
+
+/// f64 results back at `T` (only called when `T` is f64, where `from_f64` is the identity).
+#[inline(always)]
+fn cast_back<T: Real>(x: [f64; 10]) -> [T; 10] {
+    x.map(T::from_f64)
+}
 cast_f64!(quats_f64, quats_f64_mut, UnitQuaternion);
 cast_f64!(_mats_f64, mats_f64_mut, RotationMatrix);
 
@@ -384,4 +402,64 @@ pub(super) unsafe fn quat_to_matrix_f64(qs: &[UnitQuaternion<f64>], out: &mut [R
     for i in 4 * (n / 4)..n {
         out[i] = qs[i].to_rotation_matrix();
     }
+}
+
+/// The outer-product sum, f64: the portable kernel's lanes (element `i` of the full chunks of
+/// eight in lane `i mod 8`, as two registers of four), its TwoSum steps in its order, and its
+/// end (`kernels::outer_finish`), so the same bits.
+#[target_feature(enable = "avx2,fma")]
+pub(super) unsafe fn outer_sum_f64(qs: &[UnitQuaternion<f64>], w: Option<&[f64]>) -> [f64; 10] {
+    use kernels::{IJ, L};
+    let n = match w {
+        Some(w) => qs.len().min(w.len()),
+        None => qs.len(),
+    };
+    let zero = _mm256_set1_pd(0.0);
+    let mut s = [[zero; 2]; 10];
+    let mut c = [[zero; 2]; 10];
+    let qp = qs.as_ptr().cast::<f64>();
+    for k in 0..n / L {
+        for h in 0..2 {
+            let at = 4 * (L * k + 4 * h);
+            // SAFETY: `UnitQuaternion<f64>` is `repr(C)` of four f64; the quaternions
+            // `8 k + 4 h .. 8 k + 4 h + 4` are below `8 (n / 8) <= n`, so the loads at
+            // `at .. at + 16 <= 4 n` are in bounds, and so are the weights' `8 k + 4 h .. + 4`.
+            let (a, wv) = unsafe {
+                let a =
+                    transpose4([load(qp, at), load(qp, at + 4), load(qp, at + 8), load(qp, at + 12)]);
+                (a, w.map(|w| load(w.as_ptr(), L * k + 4 * h)))
+            };
+            for (e, &(i, j)) in IJ.iter().enumerate() {
+                let t = match wv {
+                    Some(wv) => mul(mul(wv, a[i]), a[j]),
+                    // `1 * a_i` is `a_i` exactly, as in the portable kernel's `ones`.
+                    None => mul(a[i], a[j]),
+                };
+                let sum = add(s[e][h], t);
+                let bb = sub(sum, s[e][h]);
+                let err = add(sub(s[e][h], sub(sum, bb)), sub(t, bb));
+                s[e][h] = sum;
+                c[e][h] = add(c[e][h], err);
+            }
+        }
+    }
+    let lanes = |v: &[[__m256d; 2]; 10]| {
+        let mut o = [[0.0f64; L]; 10];
+        for (e, r) in v.iter().enumerate() {
+            for (h, x) in r.iter().enumerate() {
+                let mut q = [0.0f64; 4];
+                // SAFETY: `q` holds four doubles.
+                unsafe { _mm256_storeu_pd(q.as_mut_ptr(), *x) };
+                o[e][4 * h..4 * h + 4].copy_from_slice(&q);
+            }
+        }
+        o
+    };
+    let done = L * (n / L);
+    kernels::outer_finish(
+        &lanes(&s),
+        &lanes(&c),
+        qs.get(done..n).unwrap_or(&[]),
+        w.map(|w| w.get(done..n).unwrap_or(&[])),
+    )
 }
