@@ -157,7 +157,9 @@ fn kernels(c: &mut Criterion, n: usize) {
                 best.rotate_points_quat(q, black_box(&i.p), o).unwrap();
             }),
             job("portable", n, p0, |o| {
-                Isa::Portable.rotate_points_quat(q, black_box(&i.p), o).unwrap();
+                Isa::Portable
+                    .rotate_points_quat(q, black_box(&i.p), o)
+                    .unwrap();
             }),
             (
                 "batch_soa",
@@ -288,14 +290,18 @@ fn kernels(c: &mut Criterion, n: usize) {
     run_passes(
         group(c, "euler_to_quat_zyx", n),
         vec![
-            job("batch", n, q0, |o| best.euler_to_quat(&i.e, zyx, o).unwrap()),
+            job("batch", n, q0, |o| {
+                best.euler_to_quat(&i.e, zyx, o).unwrap()
+            }),
             unary("scalar", &i.e, move |e| {
                 rotkit::EulerAngles::new(e, zyx).to_quaternion()
             }),
             unary("glam", &i.e, |e| {
                 DQuat::from_euler(EulerRot::ZYX, e[0], e[1], e[2])
             }),
-            unary("nalgebra", &i.e, |e| NaQuat::from_euler_angles(e[2], e[1], e[0])),
+            unary("nalgebra", &i.e, |e| {
+                NaQuat::from_euler_angles(e[2], e[1], e[0])
+            }),
         ],
     );
 

@@ -392,7 +392,13 @@ impl Converter {
         self.quats
             .extend(self.pending.iter().map(|(_, r)| r.quaternion()));
         self.columns.resize_with(self.to.len(), Default::default);
-        let deg = |a: f64| if self.degrees { radians_to_degrees(a) } else { a };
+        let deg = |a: f64| {
+            if self.degrees {
+                radians_to_degrees(a)
+            } else {
+                a
+            }
+        };
         for (k, &r) in self.to.iter().enumerate() {
             let (col, offs) = &mut self.columns[k];
             col.clear();
@@ -403,16 +409,22 @@ impl Converter {
                 Repr::Matrix if all_quat => {
                     self.mats.resize(n, rotkit::RotationMatrix::identity());
                     isa.quat_to_matrix(&self.quats, &mut self.mats).is_ok() && {
-                        col.extend(self.mats.iter().flat_map(|m| m.to_rows().into_iter().flatten()));
+                        col.extend(
+                            self.mats
+                                .iter()
+                                .flat_map(|m| m.to_rows().into_iter().flatten()),
+                        );
                         true
                     }
                 }
                 Repr::Euler(c) => {
                     self.angles.resize(n, [0.0; 3]);
-                    isa.euler_from_quat(&self.quats, c, &mut self.angles).is_ok() && {
-                        col.extend(self.angles.iter().flat_map(|a| a.map(deg)));
-                        true
-                    }
+                    isa.euler_from_quat(&self.quats, c, &mut self.angles)
+                        .is_ok()
+                        && {
+                            col.extend(self.angles.iter().flat_map(|a| a.map(deg)));
+                            true
+                        }
                 }
                 _ => false,
             };

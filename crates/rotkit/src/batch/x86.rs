@@ -336,10 +336,18 @@ pub(super) unsafe fn compose_f64(
         // SAFETY: `UnitQuaternion<f64>` is `repr(C)` of four f64; `at + 16 <= 4 n`, so every
         // load and store is in bounds; `out` is a unique borrow.
         unsafe {
-            let [qw, qx, qy, qz] =
-                transpose4([load(ap, at), load(ap, at + 4), load(ap, at + 8), load(ap, at + 12)]);
-            let [rw, rx, ry, rz] =
-                transpose4([load(bp, at), load(bp, at + 4), load(bp, at + 8), load(bp, at + 12)]);
+            let [qw, qx, qy, qz] = transpose4([
+                load(ap, at),
+                load(ap, at + 4),
+                load(ap, at + 8),
+                load(ap, at + 12),
+            ]);
+            let [rw, rx, ry, rz] = transpose4([
+                load(bp, at),
+                load(bp, at + 4),
+                load(bp, at + 8),
+                load(bp, at + 12),
+            ]);
             let w = sub(sub(sub(mul(qw, rw), mul(qx, rx)), mul(qy, ry)), mul(qz, rz));
             let x = sub(add(add(mul(qw, rx), mul(qx, rw)), mul(qy, rz)), mul(qz, ry));
             let y = add(add(sub(mul(qw, ry), mul(qx, rz)), mul(qy, rw)), mul(qz, rx));
@@ -358,7 +366,10 @@ pub(super) unsafe fn compose_f64(
 /// Quaternions to matrices, f64, as `UnitQuaternion::to_rotation_matrix` (the `2/|q|^2` folded
 /// into the doubled components).
 #[target_feature(enable = "avx2,fma")]
-pub(super) unsafe fn quat_to_matrix_f64(qs: &[UnitQuaternion<f64>], out: &mut [RotationMatrix<f64>]) {
+pub(super) unsafe fn quat_to_matrix_f64(
+    qs: &[UnitQuaternion<f64>],
+    out: &mut [RotationMatrix<f64>],
+) {
     let n = qs.len().min(out.len());
     let (qp, op) = (qs.as_ptr().cast::<f64>(), out.as_mut_ptr().cast::<f64>());
     let two = _mm256_set1_pd(2.0);
@@ -425,8 +436,12 @@ pub(super) unsafe fn outer_sum_f64(qs: &[UnitQuaternion<f64>], w: Option<&[f64]>
             // `8 k + 4 h .. 8 k + 4 h + 4` are below `8 (n / 8) <= n`, so the loads at
             // `at .. at + 16 <= 4 n` are in bounds, and so are the weights' `8 k + 4 h .. + 4`.
             let (a, wv) = unsafe {
-                let a =
-                    transpose4([load(qp, at), load(qp, at + 4), load(qp, at + 8), load(qp, at + 12)]);
+                let a = transpose4([
+                    load(qp, at),
+                    load(qp, at + 4),
+                    load(qp, at + 8),
+                    load(qp, at + 12),
+                ]);
                 (a, w.map(|w| load(w.as_ptr(), L * k + 4 * h)))
             };
             for (e, &(i, j)) in IJ.iter().enumerate() {
