@@ -626,6 +626,7 @@ fn write_report(out: &Path, rot: Option<PathBuf>) -> Result<(), String> {
 
     batch_section(&mut doc);
     cli_section(&mut doc, rot);
+    batch_kernels_section(&mut doc);
     recommendations(&mut doc, &measured);
 
     if let Some(dir) = out.parent() {
@@ -970,4 +971,79 @@ fn main() {
         eprintln!("bench_report: {e}");
         std::process::exit(1);
     }
+}
+
+// ---- The batch kernels (`rotkit::batch`, benches/benches/batch.rs) ----
+
+/// The kernels of benches/benches/batch.rs: (group stem, title, FMAs per element of the
+/// FMA-count limit where one is stated).
+const BATCH_KERNELS: &[(&str, &str, Option<f64>)] = &[
+    ("rotate_points", "many points by one rotation (through its matrix)", Some(9.0)),
+    ("rotate_each", "each point by its own quaternion", Some(15.0)),
+    ("compose", "elementwise quaternion products", Some(16.0)),
+    ("quat_to_matrix", "quaternion to matrix", None),
+    ("outer_product_sum", "sum q q^T (chordal mean), compensated", None),
+    ("matrix_to_quat", "matrix to quaternion (scalar loop)", None),
+    ("exp", "rotation vector to quaternion (scalar loop)", None),
+    ("log", "quaternion to rotation vector (scalar loop)", None),
+    ("euler_from_quat_zyx", "quaternion to Euler ZYX (scalar loop)", None),
+    ("euler_from_quat_zyz", "quaternion to Euler ZYZ (scalar loop)", None),
+    ("euler_to_quat_zyx", "Euler ZYX to quaternion (scalar loop)", None),
+    ("slerp", "slerp of one pair at many times (logs hoisted)", None),
+];
+
+fn batch_kernels_section(doc: &mut String) {
+    let per = |g: &str, f: &str, n: f64| measure(g, f).ok().map(|m| m.fastest / n);
+    let lane_fma = per("fma_peak", "lane_fma", 4096.0 * 32.0);
+    let _ = writeln!(
+        doc,
+        "## Batch kernels (`rotkit::batch`)\n\n\
+         Each kernel over a slice against the per-element loops of glam, nalgebra and rotkit's own\n\
+         scalar function, all f64, in one run of `cargo bench -p rotkit-benches --bench batch`.\n\
+         ns per element from the fastest samples. \"batch\" is `Isa::best()` (AVX2 + FMA here),\n\
+         \"portable\" `Isa::Portable`, \"soa\" the structure-of-arrays variant. \"x peer\" is the\n\
+         faster peer's time over the batch kernel's (above 1: faster than both); \"of copy\" is\n\
+         a plain copy of the bytes the kernel reads and writes over the kernel's time; \"of FMA\n\
+         limit\" the time of the element's FMA count at the measured FMA peak (`fma_peak`,\n\
+         {} ns per lane-FMA) over the kernel's time (1.00: at the limit). Every kernel gives\n\
+         the scalar function's bits (tests/batch.rs) and stays within 4 eps of the reference\n\
+         (tests/batch_accuracy.rs).\n\n\
+         | kernel | n | batch | soa | portable | scalar | glam | nalgebra | x peer | of copy | of FMA limit |\n\
+         |---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        lane_fma.map_or("n/a".to_string(), |x| format!("{x:.4}"))
+    );
+    let cell = |x: Option<f64>| x.map_or("".to_string(), |x| format!("{x:.2}"));
+    for (stem, title, fmas) in BATCH_KERNELS {
+        for n in [1024usize, 1_000_000] {
+            let g = format!("batch_{stem}_{n}");
+            let nf = n as f64;
+            let Some(b) = per(&g, "batch", nf) else {
+                continue;
+            };
+            let (gl, na) = (per(&g, "glam", nf), per(&g, "nalgebra", nf));
+            let peer = match (gl, na) {
+                (Some(a), Some(c)) => Some(a.min(c)),
+                (a, c) => a.or(c),
+            };
+            let _ = writeln!(
+                doc,
+                "| {title} | {n} | {:.2} | {} | {} | {} | {} | {} | {} | {} | {} |",
+                b,
+                cell(per(&g, "batch_soa", nf)),
+                cell(per(&g, "portable", nf)),
+                cell(per(&g, "scalar", nf)),
+                cell(gl),
+                cell(na),
+                cell(peer.map(|p| p / b)),
+                cell(per(&g, "copy", nf).map(|c| c / b)),
+                cell(fmas.zip(lane_fma).map(|(f, l)| f * l / b)),
+            );
+        }
+    }
+    let _ = writeln!(
+        doc,
+        "\nThe `rot convert` lines per second against a numpy/scipy pipeline (`np.loadtxt`,\n\
+         `Rotation.from_quat(..., scalar_first=True).as_matrix()` or `.as_euler(\"ZYX\")`, `np.savetxt`\n\
+         with `%.17g`) on the same file of 10^6 quaternions, CPU time: `cargo build -p rot --release && python3 benches/scipy_convert.py`.\n"
+    );
 }

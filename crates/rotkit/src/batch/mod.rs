@@ -20,9 +20,16 @@
 //! | [`slerp`](Isa::slerp) | one pair at many times | scalar loop, the log hoisted | `a.slerp(b, t)` |
 //! | [`outer_product_sum`](Isa::outer_product_sum) | `sum w q q^T` (the chordal mean's matrix) | yes | compensated sum |
 //!
+//! "yes" under SIMD: with AVX2, f64 by hand-written `core::arch` kernels (four elements a
+//! register, transposed in registers), f32 by LLVM's vectorisation of the portable kernels
+//! compiled for AVX2; without it, the portable kernels at the target's baseline.
+//!
 //! **Accuracy.** The SIMD kernels run the scalar functions' own operations in their order
-//! lane by lane (Rust never fuses `a * b + c` into one rounding), so they are bit-for-bit the
-//! scalar results on both paths, and the scalar functions' bounds (4 eps, measured against
+//! lane by lane, with separate multiplies and adds (Rust never fuses `a * b + c` into one
+//! rounding, and the hand-written kernels do not use FMA instructions: an FMA rounds once where
+//! the scalar code rounds twice, which would change last bits for no speed, since these
+//! array-of-structures kernels are bound by the register shuffles, not by the arithmetic), so
+//! they are bit-for-bit the scalar results on both paths, and the scalar functions' bounds (4 eps, measured against
 //! the reference in docs/ACCURACY.md) carry over; tests/batch.rs checks the equality and
 //! tests/batch_accuracy.rs the bounds on the batch path. The transcendental kernels (exp, log,
 //! Euler, slerp) call the scalar functions per element: no vectorised `sin`/`atan2` (which would

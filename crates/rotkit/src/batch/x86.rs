@@ -1,14 +1,20 @@
-//! The AVX2 + FMA path: the portable kernels compiled under
-//! `#[target_feature(enable = "avx2,fma")]`, so that LLVM vectorises their lane loops with
-//! 256-bit registers (4 f64 or 8 f32 per instruction) instead of the baseline SSE2. The
-//! arithmetic is unchanged (Rust does not contract `a * b + c` into an FMA), so the results
-//! stay bit-for-bit those of the scalar functions.
+//! The AVX2 + FMA path. For f64 the array-of-structures kernels (points by one matrix, each
+//! point by its own quaternion, products, quaternion to matrix, the outer-product sum) are
+//! written with `core::arch` intrinsics: four elements loaded with whole-register loads and
+//! transposed in registers. Everything else (f32, the structure-of-arrays rotation) is the
+//! portable kernels compiled under `#[target_feature(enable = "avx2,fma")]`, so that LLVM
+//! vectorises their lane loops with 256-bit registers. Either way the arithmetic is the
+//! scalar functions' own, operation for operation (Rust does not contract `a * b + c` into an
+//! FMA, and the hand-written kernels use separate multiplies and adds), so the results stay
+//! bit-for-bit those of the scalar functions.
 //!
-//! The only `unsafe` in rotkit is here: calling a `#[target_feature]` function is sound only on
-//! a CPU that has the features. [`Avx2`] is a proof token: the one way to make it,
-//! [`Avx2::detect`], runs `is_x86_feature_detected!` for both features, so every method of an
-//! existing token calls its kernel on a CPU that has them. The kernels themselves are safe
-//! code (slice iterators; no raw loads or stores), so there is no bounds proof to make.
+//! This is the one module of rotkit with `unsafe`, for three things, each with its proof:
+//! calling a `#[target_feature]` function, which is sound only on a CPU that has the features
+//! ([`Avx2`] is a proof token: the one way to make it, [`Avx2::detect`], runs
+//! `is_x86_feature_detected!` for both, so every method of a token runs on a CPU that has
+//! them); the raw-pointer loads and stores of the f64 kernels (in bounds by the layout of the
+//! `repr(C)` types and the loop bounds, stated at each); and renaming `[X<T>]` as `[X<f64>]`
+//! once `TypeId` has shown that `T` is `f64`.
 #![allow(unsafe_code)]
 
 use super::kernels;
@@ -120,9 +126,9 @@ avx2_kernels! {
 
 use core::any::TypeId;
 use core::arch::x86_64::{
-    __m256d, _mm256_add_pd, _mm256_blend_pd, _mm256_loadu_pd, _mm256_mul_pd,
-    _mm256_permute2f128_pd, _mm256_set1_pd, _mm256_shuffle_pd, _mm256_storeu_pd, _mm256_sub_pd,
-    _mm256_unpackhi_pd, _mm256_unpacklo_pd,
+    __m256d, _mm256_add_pd, _mm256_blend_pd, _mm256_loadu_pd, _mm256_loadu2_m128d,
+    _mm256_mul_pd, _mm256_set1_pd, _mm256_shuffle_pd, _mm256_storeu_pd, _mm256_storeu2_m128d,
+    _mm256_sub_pd, _mm256_unpackhi_pd, _mm256_unpacklo_pd,
 };
 
 fn is_f64<T: Real>() -> bool {
@@ -163,17 +169,21 @@ fn cast_back<T: Real>(x: [f64; 10]) -> [T; 10] {
 cast_f64!(quats_f64, quats_f64_mut, UnitQuaternion);
 cast_f64!(_mats_f64, mats_f64_mut, RotationMatrix);
 
-// Four points (12 doubles: a = x0 y0 z0 x1, b = y1 z1 x2 y2, c = z2 x3 y3 z3) to x, y, z lanes.
-//
-// The helpers below are `#[target_feature]` functions too (so that they inline into the
-// kernels, which have the same features, and so are safe to call there); only the loads and
-// stores through raw pointers are `unsafe`.
+// Four points (12 doubles x0 y0 z0 x1 y1 z1 x2 y2 z2 x3 y3 z3 at `p + at`) as x, y, z lanes.
+// Each register is loaded from two 16-byte halves (`vinsertf128` from memory: no lane-crossing
+// shuffle), then one blend or in-lane shuffle per coordinate: the shuffle port, which bounds
+// these kernels, is hardly used.
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-fn deinterleave3(a: __m256d, b: __m256d, c: __m256d) -> [__m256d; 3] {
-    let t0 = _mm256_permute2f128_pd::<0x30>(a, b); // x0 y0 | x2 y2
-    let t1 = _mm256_permute2f128_pd::<0x21>(a, c); // z0 x1 | z2 x3
-    let t2 = _mm256_permute2f128_pd::<0x30>(b, c); // y1 z1 | y3 z3
+unsafe fn load_points4(p: *const f64, at: usize) -> [__m256d; 3] {
+    // SAFETY: the caller guarantees `p + at .. p + at + 12` is inside one slice.
+    let (t0, t1, t2) = unsafe {
+        (
+            _mm256_loadu2_m128d(p.add(at + 6), p.add(at)), // x0 y0 | x2 y2
+            _mm256_loadu2_m128d(p.add(at + 8), p.add(at + 2)), // z0 x1 | z2 x3
+            _mm256_loadu2_m128d(p.add(at + 10), p.add(at + 4)), // y1 z1 | y3 z3
+        )
+    };
     [
         _mm256_blend_pd::<0b1010>(t0, t1),
         _mm256_shuffle_pd::<0b0101>(t0, t2),
@@ -181,34 +191,74 @@ fn deinterleave3(a: __m256d, b: __m256d, c: __m256d) -> [__m256d; 3] {
     ]
 }
 
-// The inverse of `deinterleave3`.
+// The inverse of `load_points4`: stores four points at `p + at`.
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-fn interleave3(x: __m256d, y: __m256d, z: __m256d) -> [__m256d; 3] {
+unsafe fn store_points4(p: *mut f64, at: usize, [x, y, z]: [__m256d; 3]) {
     let t0 = _mm256_unpacklo_pd(x, y); // x0 y0 | x2 y2
     let t1 = _mm256_blend_pd::<0b1010>(z, x); // z0 x1 | z2 x3
     let t2 = _mm256_unpackhi_pd(y, z); // y1 z1 | y3 z3
+    // SAFETY: the caller guarantees `p + at .. p + at + 12` is inside one slice it may write.
+    unsafe {
+        _mm256_storeu2_m128d(p.add(at + 6), p.add(at), t0);
+        _mm256_storeu2_m128d(p.add(at + 8), p.add(at + 2), t1);
+        _mm256_storeu2_m128d(p.add(at + 10), p.add(at + 4), t2);
+    }
+}
+
+// Four quaternions (16 doubles, w x y z each, at `p + at`) as w, x, y, z lanes: halves
+// loaded as (q0, q2) and (q1, q3) pairs, then in-lane unpacks.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn load_quats4(p: *const f64, at: usize) -> [__m256d; 4] {
+    // SAFETY: the caller guarantees `p + at .. p + at + 16` is inside one slice.
+    let (a, b, c, d) = unsafe {
+        (
+            _mm256_loadu2_m128d(p.add(at + 8), p.add(at)), // w0 x0 | w2 x2
+            _mm256_loadu2_m128d(p.add(at + 12), p.add(at + 4)), // w1 x1 | w3 x3
+            _mm256_loadu2_m128d(p.add(at + 10), p.add(at + 2)), // y0 z0 | y2 z2
+            _mm256_loadu2_m128d(p.add(at + 14), p.add(at + 6)), // y1 z1 | y3 z3
+        )
+    };
     [
-        _mm256_permute2f128_pd::<0x20>(t0, t1),
-        _mm256_permute2f128_pd::<0x30>(t2, t0),
-        _mm256_permute2f128_pd::<0x31>(t1, t2),
+        _mm256_unpacklo_pd(a, b),
+        _mm256_unpackhi_pd(a, b),
+        _mm256_unpacklo_pd(c, d),
+        _mm256_unpackhi_pd(c, d),
     ]
 }
 
-// A 4x4 transpose: four quaternions (w x y z each) to w, x, y, z lanes, and back.
+// The inverse of `load_quats4`.
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-fn transpose4(r: [__m256d; 4]) -> [__m256d; 4] {
-    let t0 = _mm256_unpacklo_pd(r[0], r[1]);
-    let t1 = _mm256_unpackhi_pd(r[0], r[1]);
-    let t2 = _mm256_unpacklo_pd(r[2], r[3]);
-    let t3 = _mm256_unpackhi_pd(r[2], r[3]);
-    [
-        _mm256_permute2f128_pd::<0x20>(t0, t2),
-        _mm256_permute2f128_pd::<0x20>(t1, t3),
-        _mm256_permute2f128_pd::<0x31>(t0, t2),
-        _mm256_permute2f128_pd::<0x31>(t1, t3),
-    ]
+unsafe fn store_quats4(p: *mut f64, at: usize, [w, x, y, z]: [__m256d; 4]) {
+    // SAFETY: the caller guarantees `p + at .. p + at + 16` is inside one slice it may write.
+    unsafe {
+        _mm256_storeu2_m128d(p.add(at + 8), p.add(at), _mm256_unpacklo_pd(w, x));
+        _mm256_storeu2_m128d(p.add(at + 12), p.add(at + 4), _mm256_unpackhi_pd(w, x));
+        _mm256_storeu2_m128d(p.add(at + 10), p.add(at + 2), _mm256_unpacklo_pd(y, z));
+        _mm256_storeu2_m128d(p.add(at + 14), p.add(at + 6), _mm256_unpackhi_pd(y, z));
+    }
+}
+
+// Four entries `e[0..4]` of four matrices (stride 9 doubles) at `p + at + off`: entry `k` of
+// matrix `i` to `p + at + 9 i + off + k`.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn store_entries4(p: *mut f64, at: usize, off: usize, e: [__m256d; 4]) {
+    let a = _mm256_unpacklo_pd(e[0], e[1]); // e0 e1 of matrices 0 | 2
+    let b = _mm256_unpacklo_pd(e[2], e[3]);
+    let c = _mm256_unpackhi_pd(e[0], e[1]); // of matrices 1 | 3
+    let d = _mm256_unpackhi_pd(e[2], e[3]);
+    let q = at + off;
+    // SAFETY: the caller guarantees `p + at .. p + at + 36` is inside one slice it may write
+    // and `off + 4 <= 9`, so every 2-double store (at `q + 9 i + {0, 2}`, `i < 4`) is inside.
+    unsafe {
+        _mm256_storeu2_m128d(p.add(q + 18), p.add(q), a);
+        _mm256_storeu2_m128d(p.add(q + 20), p.add(q + 2), b);
+        _mm256_storeu2_m128d(p.add(q + 27), p.add(q + 9), c);
+        _mm256_storeu2_m128d(p.add(q + 29), p.add(q + 11), d);
+    }
 }
 
 #[inline]
@@ -225,21 +275,6 @@ fn sub(a: __m256d, b: __m256d) -> __m256d {
 #[target_feature(enable = "avx2,fma")]
 fn mul(a: __m256d, b: __m256d) -> __m256d {
     _mm256_mul_pd(a, b)
-}
-
-// Loads of `k`-th group of four elements of `n` doubles each from `p`: in bounds when the
-// slice holds at least `4 (k + 1)` elements (the callers loop `k < len / 4`).
-#[inline]
-#[target_feature(enable = "avx2,fma")]
-unsafe fn load(p: *const f64, at: usize) -> __m256d {
-    // SAFETY: the caller guarantees `p + at .. p + at + 4` is inside one slice.
-    unsafe { _mm256_loadu_pd(p.add(at)) }
-}
-#[inline]
-#[target_feature(enable = "avx2,fma")]
-unsafe fn store(p: *mut f64, at: usize, v: __m256d) {
-    // SAFETY: the caller guarantees `p + at .. p + at + 4` is inside one slice it may write.
-    unsafe { _mm256_storeu_pd(p.add(at), v) }
 }
 
 /// Points by one matrix, f64: `(c0 x + c1 y) + c2 z` per coordinate, as `Matrix3 * Vector3`.
@@ -260,15 +295,12 @@ pub(super) unsafe fn rotate_points_f64(
         // 4-double loads and stores at `at`, `at + 4`, `at + 8` are in bounds. `dst` is a
         // unique borrow, so the stores alias nothing else.
         unsafe {
-            let [x, y, z] = deinterleave3(load(sp, at), load(sp, at + 4), load(sp, at + 8));
+            let [x, y, z] = load_points4(sp, at);
             let mut o = [x; 3];
             for (i, v) in o.iter_mut().enumerate() {
                 *v = add(add(mul(m[0][i], x), mul(m[1][i], y)), mul(m[2][i], z));
             }
-            let [a, b, cc] = interleave3(o[0], o[1], o[2]);
-            store(dp, at, a);
-            store(dp, at + 4, b);
-            store(dp, at + 8, cc);
+            store_points4(dp, at, o);
         }
     }
     for i in 4 * (n / 4)..n {
@@ -293,13 +325,8 @@ pub(super) unsafe fn rotate_each_f64(
         // of three: `aq + 16 <= 4 n` and `ap + 12 <= 3 n`, so every load and store is in
         // bounds; `dst` is a unique borrow.
         unsafe {
-            let [w, qx, qy, qz] = transpose4([
-                load(qp, aq),
-                load(qp, aq + 4),
-                load(qp, aq + 8),
-                load(qp, aq + 12),
-            ]);
-            let [px, py, pz] = deinterleave3(load(sp, ap), load(sp, ap + 4), load(sp, ap + 8));
+            let [w, qx, qy, qz] = load_quats4(qp, aq);
+            let [px, py, pz] = load_points4(sp, ap);
             let tx = sub(mul(qy, pz), mul(qz, py));
             let ty = sub(mul(qz, px), mul(qx, pz));
             let tz = sub(mul(qx, py), mul(qy, px));
@@ -307,10 +334,7 @@ pub(super) unsafe fn rotate_each_f64(
             let ox = add(add(px, mul(tx, w)), sub(mul(qy, tz), mul(qz, ty)));
             let oy = add(add(py, mul(ty, w)), sub(mul(qz, tx), mul(qx, tz)));
             let oz = add(add(pz, mul(tz, w)), sub(mul(qx, ty), mul(qy, tx)));
-            let [a, b, c] = interleave3(ox, oy, oz);
-            store(dp, ap, a);
-            store(dp, ap + 4, b);
-            store(dp, ap + 8, c);
+            store_points4(dp, ap, [ox, oy, oz]);
         }
     }
     for i in 4 * (n / 4)..n {
@@ -336,26 +360,13 @@ pub(super) unsafe fn compose_f64(
         // SAFETY: `UnitQuaternion<f64>` is `repr(C)` of four f64; `at + 16 <= 4 n`, so every
         // load and store is in bounds; `out` is a unique borrow.
         unsafe {
-            let [qw, qx, qy, qz] = transpose4([
-                load(ap, at),
-                load(ap, at + 4),
-                load(ap, at + 8),
-                load(ap, at + 12),
-            ]);
-            let [rw, rx, ry, rz] = transpose4([
-                load(bp, at),
-                load(bp, at + 4),
-                load(bp, at + 8),
-                load(bp, at + 12),
-            ]);
+            let [qw, qx, qy, qz] = load_quats4(ap, at);
+            let [rw, rx, ry, rz] = load_quats4(bp, at);
             let w = sub(sub(sub(mul(qw, rw), mul(qx, rx)), mul(qy, ry)), mul(qz, rz));
             let x = sub(add(add(mul(qw, rx), mul(qx, rw)), mul(qy, rz)), mul(qz, ry));
             let y = add(add(sub(mul(qw, ry), mul(qx, rz)), mul(qy, rw)), mul(qz, rx));
             let z = add(sub(add(mul(qw, rz), mul(qx, ry)), mul(qy, rx)), mul(qz, rw));
-            let o = transpose4([w, x, y, z]);
-            for (j, v) in o.into_iter().enumerate() {
-                store(op, at + 4 * j, v);
-            }
+            store_quats4(op, at, [w, x, y, z]);
         }
     }
     for i in 4 * (n / 4)..n {
@@ -381,12 +392,7 @@ pub(super) unsafe fn quat_to_matrix_f64(
         // doubles) and `am + 9 i + 8` (the ninth entry, one double) for
         // `i < 4` end at `am + 36 <= 9 n`. `out` is a unique borrow.
         unsafe {
-            let [w, x, y, z] = transpose4([
-                load(qp, aq),
-                load(qp, aq + 4),
-                load(qp, aq + 8),
-                load(qp, aq + 12),
-            ]);
+            let [w, x, y, z] = load_quats4(qp, aq);
             let (ww, xx, yy, zz) = (mul(w, w), mul(x, x), mul(y, y), mul(z, z));
             let r = sub(two, add(add(ww, xx), add(yy, zz)));
             let tr = add(r, r);
@@ -397,14 +403,10 @@ pub(super) unsafe fn quat_to_matrix_f64(
             let m11 = mul(sub(add(ww, yy), add(xx, zz)), r);
             let m22 = mul(sub(add(ww, zz), add(xx, yy)), r);
             // Column-major: m00 m10 m20 m01 | m11 m21 m02 m12 | m22.
-            let lo = transpose4([m00, add(xy, wz), sub(xz, wy), sub(xy, wz)]);
-            let hi = transpose4([m11, add(yz, wx), add(xz, wy), sub(yz, wx)]);
+            store_entries4(op, am, 0, [m00, add(xy, wz), sub(xz, wy), sub(xy, wz)]);
+            store_entries4(op, am, 4, [m11, add(yz, wx), add(xz, wy), sub(yz, wx)]);
             let mut last = [0.0f64; 4];
             _mm256_storeu_pd(last.as_mut_ptr(), m22);
-            for i in 0..4 {
-                store(op, am + 9 * i, lo[i]);
-                store(op, am + 9 * i + 4, hi[i]);
-            }
             for (i, v) in last.into_iter().enumerate() {
                 *op.add(am + 9 * i + 8) = v;
             }
@@ -436,13 +438,8 @@ pub(super) unsafe fn outer_sum_f64(qs: &[UnitQuaternion<f64>], w: Option<&[f64]>
             // `8 k + 4 h .. 8 k + 4 h + 4` are below `8 (n / 8) <= n`, so the loads at
             // `at .. at + 16 <= 4 n` are in bounds, and so are the weights' `8 k + 4 h .. + 4`.
             let (a, wv) = unsafe {
-                let a = transpose4([
-                    load(qp, at),
-                    load(qp, at + 4),
-                    load(qp, at + 8),
-                    load(qp, at + 12),
-                ]);
-                (a, w.map(|w| load(w.as_ptr(), L * k + 4 * h)))
+                let a = load_quats4(qp, at);
+                (a, w.map(|w| _mm256_loadu_pd(w.as_ptr().add(L * k + 4 * h))))
             };
             for (e, &(i, j)) in IJ.iter().enumerate() {
                 let t = match wv {
