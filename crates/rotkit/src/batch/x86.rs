@@ -68,8 +68,15 @@ avx2_kernels! {
     fn rotate_points<T>(r: RotationMatrix<T>, src: &[Vector3<T>], dst: &mut [Vector3<T>])
         => if let (Some(s), Some(d)) = (vecs_f64(src), vecs_f64_mut(&mut *dst)) {
             let r = RotationMatrix::from_cols_unchecked(r.to_cols().map(|c| c.map(T::to_f64)));
-            // SAFETY: this function has the features that the f64 kernel needs.
-            unsafe { rotate_points_f64(r, s, d) }
+            // SAFETY: this function has the features that the kernel needs.
+            unsafe { rotate_points_simd::<__m256d>(r, s, d) }
+        } else if let (Some(s), Some(d)) = (vecs_f32(src), vecs_f32_mut(&mut *dst)) {
+            // `T` is f32: `to_f64` then `as f32` is the identity.
+            let r = RotationMatrix::from_cols_unchecked(
+                r.to_cols().map(|c| c.map(|x| x.to_f64() as f32)),
+            );
+            // SAFETY: this function has the features that the kernel needs.
+            unsafe { rotate_points_simd::<__m256>(r, s, d) }
         } else {
             kernels::map_points(src, dst, |p| r * p)
         };
@@ -81,8 +88,13 @@ avx2_kernels! {
         => if let (Some(q), Some(s), Some(d)) =
             (quats_f64(qs), vecs_f64(src), vecs_f64_mut(&mut *dst))
         {
-            // SAFETY: this function has the features that the f64 kernel needs.
-            unsafe { rotate_each_f64(q, s, d) }
+            // SAFETY: this function has the features that the kernel needs.
+            unsafe { rotate_each_simd::<__m256d>(q, s, d) }
+        } else if let (Some(q), Some(s), Some(d)) =
+            (quats_f32(qs), vecs_f32(src), vecs_f32_mut(&mut *dst))
+        {
+            // SAFETY: this function has the features that the kernel needs.
+            unsafe { rotate_each_simd::<__m256>(q, s, d) }
         } else {
             kernels::rotate_each(qs, src, dst)
         };
@@ -91,8 +103,13 @@ avx2_kernels! {
         => if let (Some(x), Some(y), Some(o)) =
             (quats_f64(a), quats_f64(b), quats_f64_mut(&mut *out))
         {
-            // SAFETY: this function has the features that the f64 kernel needs.
-            unsafe { compose_f64(x, y, o) }
+            // SAFETY: this function has the features that the kernel needs.
+            unsafe { compose_simd::<__m256d>(x, y, o) }
+        } else if let (Some(x), Some(y), Some(o)) =
+            (quats_f32(a), quats_f32(b), quats_f32_mut(&mut *out))
+        {
+            // SAFETY: this function has the features that the kernel needs.
+            unsafe { compose_simd::<__m256>(x, y, o) }
         } else {
             kernels::compose(a, b, out)
         };
@@ -126,33 +143,47 @@ avx2_kernels! {
 
 use core::any::TypeId;
 use core::arch::x86_64::{
-    __m256d, _mm256_add_pd, _mm256_blend_pd, _mm256_loadu_pd, _mm256_loadu2_m128d,
+    __m256, __m256d, _mm256_add_pd, _mm256_add_ps, _mm256_blend_ps, _mm256_loadu2_m128,
+    _mm256_mul_ps, _mm256_permute_ps, _mm256_set1_ps, _mm256_shuffle_ps, _mm256_storeu2_m128,
+    _mm256_sub_ps, _mm256_unpackhi_ps, _mm256_unpacklo_ps, _mm256_blend_pd, _mm256_loadu_pd, _mm256_loadu2_m128d,
     _mm256_mul_pd, _mm256_set1_pd, _mm256_shuffle_pd, _mm256_storeu_pd, _mm256_storeu2_m128d,
     _mm256_sub_pd, _mm256_unpackhi_pd, _mm256_unpacklo_pd,
 };
 
-fn is_f64<T: Real>() -> bool {
-    TypeId::of::<T>() == TypeId::of::<f64>()
+fn is_type<T: Real, U: 'static>() -> bool {
+    TypeId::of::<T>() == TypeId::of::<U>()
 }
 
-macro_rules! cast_f64 {
-    ($name:ident, $name_mut:ident, $ty:ident) => {
-        /// The slice at f64, if `T` is f64.
+fn is_f64<T: Real>() -> bool {
+    is_type::<T, f64>()
+}
+
+macro_rules! cast_to {
+    ($f:ident, $name:ident, $name_mut:ident, $ty:ident) => {
+        /// The slice at the concrete type, if `T` is it.
         #[inline(always)]
-        pub(super) fn $name<T: Real>(s: &[$ty<T>]) -> Option<&[$ty<f64>]> {
-            // SAFETY: `T` is `f64` (same TypeId), so `$ty<T>` and `$ty<f64>` are one type: the
+        pub(super) fn $name<T: Real>(s: &[$ty<T>]) -> Option<&[$ty<$f>]> {
+            // SAFETY: `T` is `$f` (same TypeId), so `$ty<T>` and `$ty<$f>` are one type: the
             // cast changes nothing but the name (same length, layout and lifetime).
-            is_f64::<T>().then(|| unsafe { &*(s as *const [$ty<T>] as *const [$ty<f64>]) })
+            is_type::<T, $f>().then(|| unsafe { &*(s as *const [$ty<T>] as *const [$ty<$f>]) })
         }
-        /// The mutable slice at f64, if `T` is f64.
+        /// The mutable slice at the concrete type, if `T` is it.
         #[inline(always)]
-        pub(super) fn $name_mut<T: Real>(s: &mut [$ty<T>]) -> Option<&mut [$ty<f64>]> {
+        pub(super) fn $name_mut<T: Real>(s: &mut [$ty<T>]) -> Option<&mut [$ty<$f>]> {
             // SAFETY: as above; the unique borrow is moved into the result.
-            is_f64::<T>().then(|| unsafe { &mut *(s as *mut [$ty<T>] as *mut [$ty<f64>]) })
+            is_type::<T, $f>()
+                .then(|| unsafe { &mut *(s as *mut [$ty<T>] as *mut [$ty<$f>]) })
         }
     };
 }
+macro_rules! cast_f64 {
+    ($name:ident, $name_mut:ident, $ty:ident) => {
+        cast_to!(f64, $name, $name_mut, $ty);
+    };
+}
 cast_f64!(vecs_f64, vecs_f64_mut, Vector3);
+cast_to!(f32, vecs_f32, vecs_f32_mut, Vector3);
+cast_to!(f32, quats_f32, quats_f32_mut, UnitQuaternion);
 
 /// The scalars at f64, if `T` is f64.
 #[inline(always)]
@@ -277,103 +308,6 @@ fn mul(a: __m256d, b: __m256d) -> __m256d {
     _mm256_mul_pd(a, b)
 }
 
-/// Points by one matrix, f64: `(c0 x + c1 y) + c2 z` per coordinate, as `Matrix3 * Vector3`.
-#[target_feature(enable = "avx2,fma")]
-pub(super) unsafe fn rotate_points_f64(
-    r: RotationMatrix<f64>,
-    src: &[Vector3<f64>],
-    dst: &mut [Vector3<f64>],
-) {
-    let n = src.len().min(dst.len());
-    let c = r.to_cols();
-    let m = [0, 1, 2].map(|j| [0, 1, 2].map(|i| _mm256_set1_pd(c[j][i])));
-    let (sp, dp) = (src.as_ptr().cast::<f64>(), dst.as_mut_ptr().cast::<f64>());
-    for k in 0..n / 4 {
-        let at = 12 * k;
-        // SAFETY: `Vector3<f64>` is `repr(C)` of three f64 (24 bytes, no padding), so both
-        // slices are `3 n` contiguous doubles; `at + 12 <= 12 (n / 4) <= 3 n`, so the three
-        // 4-double loads and stores at `at`, `at + 4`, `at + 8` are in bounds. `dst` is a
-        // unique borrow, so the stores alias nothing else.
-        unsafe {
-            let [x, y, z] = load_points4(sp, at);
-            let mut o = [x; 3];
-            for (i, v) in o.iter_mut().enumerate() {
-                *v = add(add(mul(m[0][i], x), mul(m[1][i], y)), mul(m[2][i], z));
-            }
-            store_points4(dp, at, o);
-        }
-    }
-    for i in 4 * (n / 4)..n {
-        dst[i] = r * src[i];
-    }
-}
-
-/// Each point by its own quaternion, f64: `t = 2 (v x p)`, `p + w t + v x t`, as
-/// `UnitQuaternion::rotate`.
-#[target_feature(enable = "avx2,fma")]
-pub(super) unsafe fn rotate_each_f64(
-    qs: &[UnitQuaternion<f64>],
-    src: &[Vector3<f64>],
-    dst: &mut [Vector3<f64>],
-) {
-    let n = qs.len().min(src.len()).min(dst.len());
-    let qp = qs.as_ptr().cast::<f64>();
-    let (sp, dp) = (src.as_ptr().cast::<f64>(), dst.as_mut_ptr().cast::<f64>());
-    for k in 0..n / 4 {
-        let (aq, ap) = (16 * k, 12 * k);
-        // SAFETY: `UnitQuaternion<f64>` is `repr(C)` of four f64 (32 bytes) and `Vector3<f64>`
-        // of three: `aq + 16 <= 4 n` and `ap + 12 <= 3 n`, so every load and store is in
-        // bounds; `dst` is a unique borrow.
-        unsafe {
-            let [w, qx, qy, qz] = load_quats4(qp, aq);
-            let [px, py, pz] = load_points4(sp, ap);
-            let tx = sub(mul(qy, pz), mul(qz, py));
-            let ty = sub(mul(qz, px), mul(qx, pz));
-            let tz = sub(mul(qx, py), mul(qy, px));
-            let (tx, ty, tz) = (add(tx, tx), add(ty, ty), add(tz, tz));
-            let ox = add(add(px, mul(tx, w)), sub(mul(qy, tz), mul(qz, ty)));
-            let oy = add(add(py, mul(ty, w)), sub(mul(qz, tx), mul(qx, tz)));
-            let oz = add(add(pz, mul(tz, w)), sub(mul(qx, ty), mul(qy, tx)));
-            store_points4(dp, ap, [ox, oy, oz]);
-        }
-    }
-    for i in 4 * (n / 4)..n {
-        dst[i] = qs[i].rotate(src[i]);
-    }
-}
-
-/// Elementwise Hamilton products, f64, as `UnitQuaternion::mul_quat`.
-#[target_feature(enable = "avx2,fma")]
-pub(super) unsafe fn compose_f64(
-    a: &[UnitQuaternion<f64>],
-    b: &[UnitQuaternion<f64>],
-    out: &mut [UnitQuaternion<f64>],
-) {
-    let n = a.len().min(b.len()).min(out.len());
-    let (ap, bp, op) = (
-        a.as_ptr().cast::<f64>(),
-        b.as_ptr().cast::<f64>(),
-        out.as_mut_ptr().cast::<f64>(),
-    );
-    for k in 0..n / 4 {
-        let at = 16 * k;
-        // SAFETY: `UnitQuaternion<f64>` is `repr(C)` of four f64; `at + 16 <= 4 n`, so every
-        // load and store is in bounds; `out` is a unique borrow.
-        unsafe {
-            let [qw, qx, qy, qz] = load_quats4(ap, at);
-            let [rw, rx, ry, rz] = load_quats4(bp, at);
-            let w = sub(sub(sub(mul(qw, rw), mul(qx, rx)), mul(qy, ry)), mul(qz, rz));
-            let x = sub(add(add(mul(qw, rx), mul(qx, rw)), mul(qy, rz)), mul(qz, ry));
-            let y = add(add(sub(mul(qw, ry), mul(qx, rz)), mul(qy, rw)), mul(qz, rx));
-            let z = add(sub(add(mul(qw, rz), mul(qx, ry)), mul(qy, rx)), mul(qz, rw));
-            store_quats4(op, at, [w, x, y, z]);
-        }
-    }
-    for i in 4 * (n / 4)..n {
-        out[i] = a[i].mul_quat(b[i]);
-    }
-}
-
 /// Quaternions to matrices, f64, as `UnitQuaternion::to_rotation_matrix` (the `2/|q|^2` folded
 /// into the doubled components).
 #[target_feature(enable = "avx2,fma")]
@@ -474,4 +408,274 @@ pub(super) unsafe fn outer_sum_f64(qs: &[UnitQuaternion<f64>], w: Option<&[f64]>
         qs.get(done..n).unwrap_or(&[]),
         w.map(|w| w.get(done..n).unwrap_or(&[])),
     )
+}
+
+/// One register of lanes, f64 (4) or f32 (8), with the loads and stores of four or eight
+/// points or quaternions. Every method needs AVX2 (the reason it is `unsafe`); the loads and
+/// stores also need `p + at ..` plus `3 N` (points) or `4 N` (quaternions) scalars inside one
+/// slice (that they may write, for stores).
+trait Lanes: Copy {
+    type E: Real;
+    const N: usize;
+    unsafe fn splat(x: Self::E) -> Self;
+    unsafe fn add(a: Self, b: Self) -> Self;
+    unsafe fn sub(a: Self, b: Self) -> Self;
+    unsafe fn mul(a: Self, b: Self) -> Self;
+    unsafe fn load_points(p: *const Self::E, at: usize) -> [Self; 3];
+    unsafe fn store_points(p: *mut Self::E, at: usize, v: [Self; 3]);
+    unsafe fn load_quats(p: *const Self::E, at: usize) -> [Self; 4];
+    unsafe fn store_quats(p: *mut Self::E, at: usize, v: [Self; 4]);
+}
+
+impl Lanes for __m256d {
+    type E = f64;
+    const N: usize = 4;
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn splat(x: f64) -> Self {
+        _mm256_set1_pd(x)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn add(a: Self, b: Self) -> Self {
+        _mm256_add_pd(a, b)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn sub(a: Self, b: Self) -> Self {
+        _mm256_sub_pd(a, b)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn mul(a: Self, b: Self) -> Self {
+        _mm256_mul_pd(a, b)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn load_points(p: *const f64, at: usize) -> [Self; 3] {
+        // SAFETY: the trait's contract (12 doubles at `p + at`).
+        unsafe { load_points4(p, at) }
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn store_points(p: *mut f64, at: usize, v: [Self; 3]) {
+        // SAFETY: the trait's contract.
+        unsafe { store_points4(p, at, v) }
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn load_quats(p: *const f64, at: usize) -> [Self; 4] {
+        // SAFETY: the trait's contract (16 doubles at `p + at`).
+        unsafe { load_quats4(p, at) }
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn store_quats(p: *mut f64, at: usize, v: [Self; 4]) {
+        // SAFETY: the trait's contract.
+        unsafe { store_quats4(p, at, v) }
+    }
+}
+
+// f32: lane 0 of a register holds elements 0-3, lane 1 elements 4-7; within each 128-bit lane
+// the classic 4-point deinterleave (two blends and one in-lane permute per coordinate) and the
+// 4x4 transpose (unpacks and in-lane shuffles).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn transpose4_ps(r: [__m256; 4]) -> [__m256; 4] {
+    let t0 = _mm256_unpacklo_ps(r[0], r[1]); // a0 b0 a1 b1
+    let t1 = _mm256_unpacklo_ps(r[2], r[3]); // c0 d0 c1 d1
+    let t2 = _mm256_unpackhi_ps(r[0], r[1]); // a2 b2 a3 b3
+    let t3 = _mm256_unpackhi_ps(r[2], r[3]); // c2 d2 c3 d3
+    [
+        _mm256_shuffle_ps::<0x44>(t0, t1),
+        _mm256_shuffle_ps::<0xEE>(t0, t1),
+        _mm256_shuffle_ps::<0x44>(t2, t3),
+        _mm256_shuffle_ps::<0xEE>(t2, t3),
+    ]
+}
+
+impl Lanes for __m256 {
+    type E = f32;
+    const N: usize = 8;
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn splat(x: f32) -> Self {
+        _mm256_set1_ps(x)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn add(a: Self, b: Self) -> Self {
+        _mm256_add_ps(a, b)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn sub(a: Self, b: Self) -> Self {
+        _mm256_sub_ps(a, b)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn mul(a: Self, b: Self) -> Self {
+        _mm256_mul_ps(a, b)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn load_points(p: *const f32, at: usize) -> [Self; 3] {
+        // SAFETY: the trait's contract: 24 floats at `p + at`.
+        let (a, b, c) = unsafe {
+            (
+                _mm256_loadu2_m128(p.add(at + 12), p.add(at)), // x0 y0 z0 x1 per lane
+                _mm256_loadu2_m128(p.add(at + 16), p.add(at + 4)), // y1 z1 x2 y2
+                _mm256_loadu2_m128(p.add(at + 20), p.add(at + 8)), // z2 x3 y3 z3
+            )
+        };
+        let x = _mm256_blend_ps::<0x22>(_mm256_blend_ps::<0x44>(a, b), c); // a0 c1 b2 a3
+        let y = _mm256_blend_ps::<0x44>(_mm256_blend_ps::<0x99>(a, b), c); // b0 a1 c2 b3
+        let z = _mm256_blend_ps::<0x99>(_mm256_blend_ps::<0x22>(a, b), c); // c0 b1 a2 c3
+        [
+            _mm256_permute_ps::<0x6C>(x),
+            _mm256_permute_ps::<0xB1>(y),
+            _mm256_permute_ps::<0xC6>(z),
+        ]
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn store_points(p: *mut f32, at: usize, [x, y, z]: [Self; 3]) {
+        // The permutes are involutions: back to a0 c1 b2 a3, b0 a1 c2 b3, c0 b1 a2 c3.
+        let (x, y, z) = (
+            _mm256_permute_ps::<0x6C>(x),
+            _mm256_permute_ps::<0xB1>(y),
+            _mm256_permute_ps::<0xC6>(z),
+        );
+        let a = _mm256_blend_ps::<0x44>(_mm256_blend_ps::<0x22>(x, y), z);
+        let b = _mm256_blend_ps::<0x44>(_mm256_blend_ps::<0x22>(y, z), x);
+        let c = _mm256_blend_ps::<0x44>(_mm256_blend_ps::<0x22>(z, x), y);
+        // SAFETY: the trait's contract: 24 floats at `p + at` that may be written.
+        unsafe {
+            _mm256_storeu2_m128(p.add(at + 12), p.add(at), a);
+            _mm256_storeu2_m128(p.add(at + 16), p.add(at + 4), b);
+            _mm256_storeu2_m128(p.add(at + 20), p.add(at + 8), c);
+        }
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn load_quats(p: *const f32, at: usize) -> [Self; 4] {
+        // SAFETY: the trait's contract: 32 floats at `p + at`; quaternion k in lane 0, k + 4
+        // in lane 1.
+        let r = unsafe {
+            [0, 1, 2, 3].map(|k| _mm256_loadu2_m128(p.add(at + 16 + 4 * k), p.add(at + 4 * k)))
+        };
+        transpose4_ps(r)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn store_quats(p: *mut f32, at: usize, v: [Self; 4]) {
+        let r = transpose4_ps(v);
+        // SAFETY: the trait's contract: 32 floats at `p + at` that may be written.
+        unsafe {
+            for (k, x) in r.into_iter().enumerate() {
+                _mm256_storeu2_m128(p.add(at + 16 + 4 * k), p.add(at + 4 * k), x);
+            }
+        }
+    }
+}
+
+/// Points by one matrix: `(c0 x + c1 y) + c2 z` per coordinate, as `Matrix3 * Vector3`.
+#[target_feature(enable = "avx2,fma")]
+unsafe fn rotate_points_simd<V: Lanes>(
+    r: RotationMatrix<V::E>,
+    src: &[Vector3<V::E>],
+    dst: &mut [Vector3<V::E>],
+) {
+    let n = src.len().min(dst.len());
+    let c = r.to_cols();
+    let (sp, dp) = (src.as_ptr().cast::<V::E>(), dst.as_mut_ptr().cast::<V::E>());
+    // SAFETY: AVX2 is enabled here (all the `Lanes` methods need). `Vector3<E>` is `repr(C)` of
+    // three `E` (no padding), so both slices are `3 n` contiguous scalars; group `k < n / N`
+    // covers `3 N k .. 3 N (k + 1) <= 3 n`: the loads and stores are in bounds. `dst` is a
+    // unique borrow, so the stores alias nothing else.
+    unsafe {
+        let m = [0, 1, 2].map(|j| [0, 1, 2].map(|i| V::splat(c[j][i])));
+        for k in 0..n / V::N {
+            let at = 3 * V::N * k;
+            let [x, y, z] = V::load_points(sp, at);
+            let mut o = [x; 3];
+            for (i, v) in o.iter_mut().enumerate() {
+                *v = V::add(
+                    V::add(V::mul(m[0][i], x), V::mul(m[1][i], y)),
+                    V::mul(m[2][i], z),
+                );
+            }
+            V::store_points(dp, at, o);
+        }
+    }
+    for i in V::N * (n / V::N)..n {
+        dst[i] = r * src[i];
+    }
+}
+
+/// Each point by its own quaternion: `t = 2 (v x p)`, `p + w t + v x t`, as
+/// `UnitQuaternion::rotate`.
+#[target_feature(enable = "avx2,fma")]
+unsafe fn rotate_each_simd<V: Lanes>(
+    qs: &[UnitQuaternion<V::E>],
+    src: &[Vector3<V::E>],
+    dst: &mut [Vector3<V::E>],
+) {
+    let n = qs.len().min(src.len()).min(dst.len());
+    let qp = qs.as_ptr().cast::<V::E>();
+    let (sp, dp) = (src.as_ptr().cast::<V::E>(), dst.as_mut_ptr().cast::<V::E>());
+    // SAFETY: AVX2 is enabled here. `UnitQuaternion<E>` is `repr(C)` of four `E`, `Vector3<E>`
+    // of three: group `k < n / N` reads `4 N k .. 4 N (k + 1) <= 4 n` quaternion scalars and
+    // `3 N k .. 3 N (k + 1) <= 3 n` point scalars; `dst` is a unique borrow.
+    unsafe {
+        let (add, sub, mul) = (V::add, V::sub, V::mul);
+        for k in 0..n / V::N {
+            let [w, qx, qy, qz] = V::load_quats(qp, 4 * V::N * k);
+            let [px, py, pz] = V::load_points(sp, 3 * V::N * k);
+            let tx = sub(mul(qy, pz), mul(qz, py));
+            let ty = sub(mul(qz, px), mul(qx, pz));
+            let tz = sub(mul(qx, py), mul(qy, px));
+            let (tx, ty, tz) = (add(tx, tx), add(ty, ty), add(tz, tz));
+            let ox = add(add(px, mul(tx, w)), sub(mul(qy, tz), mul(qz, ty)));
+            let oy = add(add(py, mul(ty, w)), sub(mul(qz, tx), mul(qx, tz)));
+            let oz = add(add(pz, mul(tz, w)), sub(mul(qx, ty), mul(qy, tx)));
+            V::store_points(dp, 3 * V::N * k, [ox, oy, oz]);
+        }
+    }
+    for i in V::N * (n / V::N)..n {
+        dst[i] = qs[i].rotate(src[i]);
+    }
+}
+
+/// Elementwise Hamilton products, as `UnitQuaternion::mul_quat`.
+#[target_feature(enable = "avx2,fma")]
+unsafe fn compose_simd<V: Lanes>(
+    a: &[UnitQuaternion<V::E>],
+    b: &[UnitQuaternion<V::E>],
+    out: &mut [UnitQuaternion<V::E>],
+) {
+    let n = a.len().min(b.len()).min(out.len());
+    let (ap, bp, op) = (
+        a.as_ptr().cast::<V::E>(),
+        b.as_ptr().cast::<V::E>(),
+        out.as_mut_ptr().cast::<V::E>(),
+    );
+    // SAFETY: AVX2 is enabled here. `UnitQuaternion<E>` is `repr(C)` of four `E`: group
+    // `k < n / N` covers `4 N k .. 4 N (k + 1) <= 4 n` in each slice; `out` is a unique borrow.
+    unsafe {
+        let (add, sub, mul) = (V::add, V::sub, V::mul);
+        for k in 0..n / V::N {
+            let at = 4 * V::N * k;
+            let [qw, qx, qy, qz] = V::load_quats(ap, at);
+            let [rw, rx, ry, rz] = V::load_quats(bp, at);
+            let w = sub(sub(sub(mul(qw, rw), mul(qx, rx)), mul(qy, ry)), mul(qz, rz));
+            let x = sub(add(add(mul(qw, rx), mul(qx, rw)), mul(qy, rz)), mul(qz, ry));
+            let y = add(add(sub(mul(qw, ry), mul(qx, rz)), mul(qy, rw)), mul(qz, rx));
+            let z = add(sub(add(mul(qw, rz), mul(qx, ry)), mul(qy, rx)), mul(qz, rw));
+            V::store_quats(op, at, [w, x, y, z]);
+        }
+    }
+    for i in V::N * (n / V::N)..n {
+        out[i] = a[i].mul_quat(b[i]);
+    }
 }
