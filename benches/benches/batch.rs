@@ -417,12 +417,110 @@ fn fma_peak(c: &mut Criterion) {
     }
 }
 
+/// The f32 kernels beside glam's SIMD f32 types (`Mat3A`, `Vec3A`, `Quat`) and nalgebra's f32.
+fn kernels_f32(c: &mut Criterion, n: usize) {
+    let best = Isa::best();
+    let qa = quaternions(n, 0xba7c_0011);
+    let qb = quaternions(n, 0xba7c_0012);
+    let pa = points(n, 0xba7c_0013);
+    let f = |x: f64| x as f32;
+    let q: Vec<UnitQuaternion<f32>> = qa
+        .iter()
+        .map(|c| UnitQuaternion::from_wxyz_unchecked(c.map(f)))
+        .collect();
+    let q2: Vec<UnitQuaternion<f32>> = qb
+        .iter()
+        .map(|c| UnitQuaternion::from_wxyz_unchecked(c.map(f)))
+        .collect();
+    let p: Vec<Vector3<f32>> = pa.iter().map(|p| Vector3::from_array(p.map(f))).collect();
+    let gq: Vec<glam::Quat> = qa
+        .iter()
+        .map(|c| glam::Quat::from_xyzw(f(c[1]), f(c[2]), f(c[3]), f(c[0])))
+        .collect();
+    let gq2: Vec<glam::Quat> = qb
+        .iter()
+        .map(|c| glam::Quat::from_xyzw(f(c[1]), f(c[2]), f(c[3]), f(c[0])))
+        .collect();
+    let gp: Vec<glam::Vec3A> = pa
+        .iter()
+        .map(|p| glam::Vec3A::new(f(p[0]), f(p[1]), f(p[2])))
+        .collect();
+    let np: Vec<na::Vector3<f32>> = pa
+        .iter()
+        .map(|p| na::Vector3::new(f(p[0]), f(p[1]), f(p[2])))
+        .collect();
+    let nq: Vec<na::UnitQuaternion<f32>> = qa
+        .iter()
+        .map(|c| {
+            na::UnitQuaternion::new_unchecked(na::Quaternion::new(
+                f(c[0]),
+                f(c[1]),
+                f(c[2]),
+                f(c[3]),
+            ))
+        })
+        .collect();
+    let nq2: Vec<na::UnitQuaternion<f32>> = qb
+        .iter()
+        .map(|c| {
+            na::UnitQuaternion::new_unchecked(na::Quaternion::new(
+                f(c[0]),
+                f(c[1]),
+                f(c[2]),
+                f(c[3]),
+            ))
+        })
+        .collect();
+    let r = q[0].to_rotation_matrix();
+    let gm = glam::Mat3A::from_quat(gq[0]);
+    let nm = nq[0].to_rotation_matrix();
+    let p0 = Vector3::<f32>::ZERO;
+    run_passes(
+        group(c, "rotate_points_f32", n),
+        vec![
+            job("batch", n, p0, |o| {
+                best.rotate_points_quat(q[0], &p, o).unwrap()
+            }),
+            job("portable", n, p0, |o| {
+                Isa::Portable.rotate_points_quat(q[0], &p, o).unwrap();
+            }),
+            unary("scalar", &p, move |x| r * x),
+            unary("glam", &gp, move |x| gm * x),
+            unary("nalgebra", &np, move |x| nm * x),
+            copy_job(2 * 12 * n),
+        ],
+    );
+    run_passes(
+        group(c, "rotate_each_f32", n),
+        vec![
+            job("batch", n, p0, |o| best.rotate_each(&q, &p, o).unwrap()),
+            binary("scalar", &q, &p, |a, x| a.rotate(x)),
+            binary("glam", &gq, &gp, |a, x| a * x),
+            binary("nalgebra", &nq, &np, |a, x| a * x),
+            copy_job(16 * n + 2 * 12 * n),
+        ],
+    );
+    let q0 = UnitQuaternion::<f32>::IDENTITY;
+    run_passes(
+        group(c, "compose_f32", n),
+        vec![
+            job("batch", n, q0, |o| best.compose(&q, &q2, o).unwrap()),
+            binary("scalar", &q, &q2, |a, b| a * b),
+            binary("glam", &gq, &gq2, |a, b| a * b),
+            binary("nalgebra", &nq, &nq2, |a, b| a * b),
+            copy_job(3 * 16 * n),
+        ],
+    );
+}
+
 fn small(c: &mut Criterion) {
     kernels(c, 1024);
+    kernels_f32(c, 1024);
 }
 
 fn large(c: &mut Criterion) {
     kernels(c, 1_000_000);
+    kernels_f32(c, 1_000_000);
 }
 
 criterion_group!(benches, fma_peak, small, large);

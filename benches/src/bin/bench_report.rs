@@ -978,28 +978,74 @@ fn main() {
 /// The kernels of benches/benches/batch.rs: (group stem, title, FMAs per element of the
 /// FMA-count limit where one is stated).
 const BATCH_KERNELS: &[(&str, &str, Option<f64>)] = &[
-    ("rotate_points", "many points by one rotation (through its matrix)", Some(9.0)),
-    ("rotate_each", "each point by its own quaternion", Some(15.0)),
+    (
+        "rotate_points",
+        "many points by one rotation (through its matrix)",
+        Some(9.0),
+    ),
+    (
+        "rotate_each",
+        "each point by its own quaternion",
+        Some(15.0),
+    ),
     ("compose", "elementwise quaternion products", Some(16.0)),
     ("quat_to_matrix", "quaternion to matrix", None),
-    ("outer_product_sum", "sum q q^T (chordal mean), compensated", None),
+    (
+        "outer_product_sum",
+        "sum q q^T (chordal mean), compensated",
+        None,
+    ),
     ("matrix_to_quat", "matrix to quaternion (scalar loop)", None),
     ("exp", "rotation vector to quaternion (scalar loop)", None),
     ("log", "quaternion to rotation vector (scalar loop)", None),
-    ("euler_from_quat_zyx", "quaternion to Euler ZYX (scalar loop)", None),
-    ("euler_from_quat_zyz", "quaternion to Euler ZYZ (scalar loop)", None),
-    ("euler_to_quat_zyx", "Euler ZYX to quaternion (scalar loop)", None),
-    ("slerp", "slerp of one pair at many times (logs hoisted)", None),
+    (
+        "euler_from_quat_zyx",
+        "quaternion to Euler ZYX (scalar loop)",
+        None,
+    ),
+    (
+        "euler_from_quat_zyz",
+        "quaternion to Euler ZYZ (scalar loop)",
+        None,
+    ),
+    (
+        "euler_to_quat_zyx",
+        "Euler ZYX to quaternion (scalar loop)",
+        None,
+    ),
+    (
+        "slerp",
+        "slerp of one pair at many times (logs hoisted)",
+        None,
+    ),
+    (
+        "rotate_points_f32",
+        "f32: many points by one rotation",
+        Some(9.0),
+    ),
+    (
+        "rotate_each_f32",
+        "f32: each point by its own quaternion",
+        Some(15.0),
+    ),
+    (
+        "compose_f32",
+        "f32: elementwise quaternion products",
+        Some(16.0),
+    ),
 ];
 
 fn batch_kernels_section(doc: &mut String) {
     let per = |g: &str, f: &str, n: f64| measure(g, f).ok().map(|m| m.fastest / n);
     let lane_fma = per("fma_peak", "lane_fma", 4096.0 * 32.0);
+    // f32 registers hold twice the lanes: half the time per lane-FMA.
+    let lane_fma_of =
+        |stem: &str| lane_fma.map(|l| if stem.ends_with("_f32") { l / 2.0 } else { l });
     let _ = writeln!(
         doc,
         "## Batch kernels (`rotkit::batch`)\n\n\
          Each kernel over a slice against the per-element loops of glam, nalgebra and rotkit's own\n\
-         scalar function, all f64, in one run of `cargo bench -p rotkit-benches --bench batch`.\n\
+         scalar function, f64 (and f32 where named), in one run of `cargo bench -p rotkit-benches --bench batch`.\n\
          ns per element from the fastest samples. \"batch\" is `Isa::best()` (AVX2 + FMA here),\n\
          \"portable\" `Isa::Portable`, \"soa\" the structure-of-arrays variant. \"x peer\" is the\n\
          faster peer's time over the batch kernel's (above 1: faster than both); \"of copy\" is\n\
@@ -1036,7 +1082,7 @@ fn batch_kernels_section(doc: &mut String) {
                 cell(na),
                 cell(peer.map(|p| p / b)),
                 cell(per(&g, "copy", nf).map(|c| c / b)),
-                cell(fmas.zip(lane_fma).map(|(f, l)| f * l / b)),
+                cell(fmas.zip(lane_fma_of(stem)).map(|(f, l)| f * l / b)),
             );
         }
     }

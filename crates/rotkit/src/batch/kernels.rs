@@ -6,6 +6,9 @@
 //! multiply-add, so every lane computes exactly the scalar function's operations in its order:
 //! the results are bit-for-bit those of the scalar functions.
 
+// The lane loops index several arrays at one lane index: the shape LLVM vectorises.
+#![allow(clippy::needless_range_loop)]
+
 use crate::{Real, RotationMatrix, UnitQuaternion, Vector3};
 
 /// Elements per chunk: two AVX2 registers of f64, one of f32.
