@@ -143,11 +143,11 @@ avx2_kernels! {
 
 use core::any::TypeId;
 use core::arch::x86_64::{
-    __m256, __m256d, _mm256_add_pd, _mm256_add_ps, _mm256_blend_ps, _mm256_loadu2_m128,
-    _mm256_mul_ps, _mm256_permute_ps, _mm256_set1_ps, _mm256_shuffle_ps, _mm256_storeu2_m128,
-    _mm256_sub_ps, _mm256_unpackhi_ps, _mm256_unpacklo_ps, _mm256_blend_pd, _mm256_loadu_pd, _mm256_loadu2_m128d,
-    _mm256_mul_pd, _mm256_set1_pd, _mm256_shuffle_pd, _mm256_storeu_pd, _mm256_storeu2_m128d,
-    _mm256_sub_pd, _mm256_unpackhi_pd, _mm256_unpacklo_pd,
+    __m256, __m256d, _mm256_add_pd, _mm256_add_ps, _mm256_blend_pd, _mm256_blend_ps,
+    _mm256_loadu_pd, _mm256_loadu2_m128, _mm256_loadu2_m128d, _mm256_mul_pd, _mm256_mul_ps,
+    _mm256_permute_ps, _mm256_set1_pd, _mm256_set1_ps, _mm256_shuffle_pd, _mm256_shuffle_ps,
+    _mm256_storeu_pd, _mm256_storeu2_m128, _mm256_storeu2_m128d, _mm256_sub_pd, _mm256_sub_ps,
+    _mm256_unpackhi_pd, _mm256_unpackhi_ps, _mm256_unpacklo_pd, _mm256_unpacklo_ps,
 };
 
 fn is_type<T: Real, U: 'static>() -> bool {
@@ -171,8 +171,7 @@ macro_rules! cast_to {
         #[inline(always)]
         pub(super) fn $name_mut<T: Real>(s: &mut [$ty<T>]) -> Option<&mut [$ty<$f>]> {
             // SAFETY: as above; the unique borrow is moved into the result.
-            is_type::<T, $f>()
-                .then(|| unsafe { &mut *(s as *mut [$ty<T>] as *mut [$ty<$f>]) })
+            is_type::<T, $f>().then(|| unsafe { &mut *(s as *mut [$ty<T>] as *mut [$ty<$f>]) })
         }
     };
 }
