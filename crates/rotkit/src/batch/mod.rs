@@ -371,7 +371,7 @@ impl Isa {
     /// use rotkit::{batch::Isa, EulerAngles, UnitQuaternion};
     /// let zyx = "ZYX".parse()?;
     /// let q = EulerAngles::new([0.1, 0.2, 0.3], zyx).to_quaternion();
-    /// let mut out = [[0.0; 3]; 1];
+    /// let mut out = [[0.0f64; 3]; 1];
     /// Isa::best().euler_from_quat(&[q], zyx, &mut out)?;
     /// assert!((out[0][1] - 0.2).abs() < 1e-15);
     /// # Ok::<(), rotkit::Error>(())
