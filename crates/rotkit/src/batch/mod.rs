@@ -27,9 +27,9 @@
 //! **Accuracy.** The SIMD kernels run the scalar functions' own operations in their order
 //! lane by lane, with separate multiplies and adds (Rust never fuses `a * b + c` into one
 //! rounding, and the hand-written kernels do not use FMA instructions: an FMA rounds once where
-//! the scalar code rounds twice, which would change last bits for no speed, since these
-//! array-of-structures kernels are bound by the register shuffles, not by the arithmetic), so
-//! they are bit-for-bit the scalar results on both paths, and the scalar functions' bounds (4 eps, measured against
+//! the scalar code rounds twice, which changes last bits, and an FMA version of the point
+//! rotation measured no faster, since these kernels are bound by loads, stores and shuffles,
+//! not by the arithmetic), so they are bit-for-bit the scalar results on both paths, and the scalar functions' bounds (4 eps, measured against
 //! the reference in docs/ACCURACY.md) carry over; tests/batch.rs checks the equality and
 //! tests/batch_accuracy.rs the bounds on the batch path. The transcendental kernels (exp, log,
 //! Euler, slerp) call the scalar functions per element: no vectorised `sin`/`atan2` (which would
