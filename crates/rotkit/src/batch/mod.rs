@@ -70,6 +70,7 @@ use crate::{
 /// assert!(Isa::Portable.is_available());
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
 pub enum Isa {
     /// Plain Rust that LLVM vectorises for the compile-time target; everywhere, also no_std.
     Portable,
