@@ -138,14 +138,15 @@ avx2_kernels! {
 // points and quaternions are loaded four at a time with whole-register loads and transposed
 // in registers. The arithmetic is the scalar functions' own, operation for operation and in
 // their order, with separate multiplies and adds (no FMA: a fused multiply-add rounds once
-// where the scalar code rounds twice, and these AoS kernels are bound by the shuffle port,
-// not by the arithmetic), so the results stay bit-for-bit the scalar ones.
+// where the scalar code rounds twice, and an FMA point rotation measured no faster: these
+// kernels are bound by loads, stores and shuffles), so the results stay bit-for-bit the scalar
+// ones.
 
 use core::any::TypeId;
 use core::arch::x86_64::{
     __m256, __m256d, _mm256_add_pd, _mm256_add_ps, _mm256_blend_pd, _mm256_blend_ps,
     _mm256_loadu_pd, _mm256_loadu2_m128, _mm256_loadu2_m128d, _mm256_mul_pd, _mm256_mul_ps,
-    _mm256_permute_ps, _mm256_set1_pd, _mm256_set1_ps, _mm256_shuffle_pd, _mm256_shuffle_ps,
+    _mm256_permute_ps, _mm256_permute2f128_pd, _mm256_set1_pd, _mm256_set1_ps, _mm256_shuffle_pd, _mm256_shuffle_ps,
     _mm256_storeu_pd, _mm256_storeu2_m128, _mm256_storeu2_m128d, _mm256_sub_pd, _mm256_sub_ps,
     _mm256_unpackhi_pd, _mm256_unpackhi_ps, _mm256_unpacklo_pd, _mm256_unpacklo_ps,
 };
@@ -221,7 +222,8 @@ unsafe fn load_points4(p: *const f64, at: usize) -> [__m256d; 3] {
     ]
 }
 
-// The inverse of `load_points4`: stores four points at `p + at`.
+// The inverse of `load_points4`: stores four points at `p + at` with three whole-register
+// stores (three lane-crossing permutes: fewer instructions than six half stores).
 #[inline]
 #[target_feature(enable = "avx2,fma")]
 unsafe fn store_points4(p: *mut f64, at: usize, [x, y, z]: [__m256d; 3]) {
@@ -230,9 +232,9 @@ unsafe fn store_points4(p: *mut f64, at: usize, [x, y, z]: [__m256d; 3]) {
     let t2 = _mm256_unpackhi_pd(y, z); // y1 z1 | y3 z3
     // SAFETY: the caller guarantees `p + at .. p + at + 12` is inside one slice it may write.
     unsafe {
-        _mm256_storeu2_m128d(p.add(at + 6), p.add(at), t0);
-        _mm256_storeu2_m128d(p.add(at + 8), p.add(at + 2), t1);
-        _mm256_storeu2_m128d(p.add(at + 10), p.add(at + 4), t2);
+        _mm256_storeu_pd(p.add(at), _mm256_permute2f128_pd::<0x20>(t0, t1));
+        _mm256_storeu_pd(p.add(at + 4), _mm256_permute2f128_pd::<0x30>(t2, t0));
+        _mm256_storeu_pd(p.add(at + 8), _mm256_permute2f128_pd::<0x31>(t1, t2));
     }
 }
 
