@@ -90,8 +90,9 @@
 //! `std` (default; without it enable `libm`), `serde`, `approx`, `mint`, `nalgebra`, `glam`.
 
 #![cfg_attr(not(feature = "std"), no_std)]
-// `deny`, not `forbid`: the one exception is `batch::x86` (calls of `#[target_feature]`
-// kernels after run-time detection, each with its proof).
+// `deny`, not `forbid`: the one exception is `batch::x86` (AVX2 kernels called after run-time
+// detection, their raw loads and stores, slices renamed after a TypeId check; each with its
+// proof).
 #![deny(unsafe_code)]
 #![warn(missing_docs)]
 
