@@ -318,20 +318,25 @@ fn kernels(c: &mut Criterion, n: usize) {
         ],
     );
 
-    // The chordal mean's accumulation: sum q q^T (unweighted), a reduction.
+    // The chordal mean's accumulation: sum q q^T (unweighted), a reduction; every entry is
+    // passed to `black_box`, so that no loop computes only the entry it returns.
     run_passes(
         group(c, "outer_product_sum", n),
         vec![
             red(
                 "batch",
-                Box::new(|| best.outer_product_sum(black_box(&i.q), None).unwrap()[0][1]),
+                Box::new(|| {
+                    black_box(best.outer_product_sum(black_box(&i.q), None).unwrap())[0][1]
+                }),
             ),
             red(
                 "portable",
                 Box::new(|| {
-                    Isa::Portable
-                        .outer_product_sum(black_box(&i.q), None)
-                        .unwrap()[0][1]
+                    black_box(
+                        Isa::Portable
+                            .outer_product_sum(black_box(&i.q), None)
+                            .unwrap(),
+                    )[0][1]
                 }),
             ),
             red(
@@ -355,6 +360,8 @@ fn kernels(c: &mut Criterion, n: usize) {
                             }
                         }
                     }
+                    // Every entry is used (else the loop computes only the returned one).
+                    black_box((&s, &comp));
                     s[0][1] + comp[0][1]
                 }),
             ),
@@ -366,6 +373,7 @@ fn kernels(c: &mut Criterion, n: usize) {
                         let v = DVec4::new(q.w, q.x, q.y, q.z);
                         m += DMat4::from_cols(v * v.x, v * v.y, v * v.z, v * v.w);
                     }
+                    black_box(&m);
                     m.x_axis.y
                 }),
             ),
@@ -377,6 +385,7 @@ fn kernels(c: &mut Criterion, n: usize) {
                         let v = q.coords;
                         m += v * v.transpose();
                     }
+                    black_box(&m);
                     m[(0, 1)]
                 }),
             ),
