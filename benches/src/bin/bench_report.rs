@@ -992,7 +992,7 @@ const BATCH_KERNELS: &[(&str, &str, Option<f64>)] = &[
     ("quat_to_matrix", "quaternion to matrix", None),
     (
         "outer_product_sum",
-        "sum q q^T (chordal mean), compensated",
+        "sum q q^T (chordal mean), compensated (the peers: plain sums)",
         None,
     ),
     ("matrix_to_quat", "matrix to quaternion (scalar loop)", None),
