@@ -1,0 +1,682 @@
+//! The AVX2 + FMA path. For f64 the array-of-structures kernels (points by one matrix, each
+//! point by its own quaternion, products, quaternion to matrix, the outer-product sum) are
+//! written with `core::arch` intrinsics: four elements loaded with whole-register loads and
+//! transposed in registers. Everything else (f32, the structure-of-arrays rotation) is the
+//! portable kernels compiled under `#[target_feature(enable = "avx2,fma")]`, so that LLVM
+//! vectorises their lane loops with 256-bit registers. Either way the arithmetic is the
+//! scalar functions' own, operation for operation (Rust does not contract `a * b + c` into an
+//! FMA, and the hand-written kernels use separate multiplies and adds), so the results stay
+//! bit-for-bit those of the scalar functions.
+//!
+//! This is the one module of rotkit with `unsafe`, for three things, each with its proof:
+//! calling a `#[target_feature]` function, which is sound only on a CPU that has the features
+//! ([`Avx2`] is a proof token: the one way to make it, [`Avx2::detect`], runs
+//! `is_x86_feature_detected!` for both, so every method of a token runs on a CPU that has
+//! them); the raw-pointer loads and stores of the f64 kernels (in bounds by the layout of the
+//! `repr(C)` types and the loop bounds, stated at each); and renaming `[X<T>]` as `[X<f64>]`
+//! once `TypeId` has shown that `T` is `f64`.
+#![allow(unsafe_code)]
+
+use super::kernels;
+use crate::{Real, RotationMatrix, UnitQuaternion, Vector3};
+
+/// Proof that the running CPU has AVX2 and FMA (see the module docs).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Avx2(());
+
+impl Avx2 {
+    /// The token, if the CPU has both features (the check is cached by std).
+    #[inline]
+    pub(crate) fn detect() -> Option<Self> {
+        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+            Some(Avx2(()))
+        } else {
+            None
+        }
+    }
+}
+
+macro_rules! avx2_kernels {
+    ($( $(#[$doc:meta])* fn $name:ident<T>($($arg:ident: $ty:ty),*) $(-> $ret:ty)? => $body:expr; )*) => {
+        mod imp {
+            #[allow(unused_imports)]
+            use super::*;
+            $(
+                #[target_feature(enable = "avx2,fma")]
+                pub(super) unsafe fn $name<T: Real>($($arg: $ty),*) $(-> $ret)? {
+                    $body
+                }
+            )*
+        }
+        impl Avx2 {
+            $(
+                $(#[$doc])*
+                #[inline]
+                pub(crate) fn $name<T: Real>(self, $($arg: $ty),*) $(-> $ret)? {
+                    // SAFETY: `self` exists only if `Avx2::detect` found AVX2 and FMA on this
+                    // CPU, which is all the `#[target_feature]` function requires; its body
+                    // is safe code.
+                    unsafe { imp::$name($($arg),*) }
+                }
+            )*
+        }
+    };
+}
+
+avx2_kernels! {
+    /// Points by one matrix.
+    fn rotate_points<T>(r: RotationMatrix<T>, src: &[Vector3<T>], dst: &mut [Vector3<T>])
+        => if let (Some(s), Some(d)) = (vecs_f64(src), vecs_f64_mut(&mut *dst)) {
+            let r = RotationMatrix::from_cols_unchecked(r.to_cols().map(|c| c.map(T::to_f64)));
+            // SAFETY: this function has the features that the kernel needs.
+            unsafe { rotate_points_simd::<__m256d>(r, s, d) }
+        } else if let (Some(s), Some(d)) = (vecs_f32(src), vecs_f32_mut(&mut *dst)) {
+            // `T` is f32: `to_f64` then `as f32` is the identity.
+            let r = RotationMatrix::from_cols_unchecked(
+                r.to_cols().map(|c| c.map(|x| x.to_f64() as f32)),
+            );
+            // SAFETY: this function has the features that the kernel needs.
+            unsafe { rotate_points_simd::<__m256>(r, s, d) }
+        } else {
+            kernels::map_points(src, dst, |p| r * p)
+        };
+    /// Points by one matrix, SoA.
+    fn rotate_soa<T>(r: RotationMatrix<T>, src: [&[T]; 3], dst: [&mut [T]; 3])
+        => kernels::rotate_soa(r, src, dst);
+    /// Each point by its own quaternion.
+    fn rotate_each<T>(qs: &[UnitQuaternion<T>], src: &[Vector3<T>], dst: &mut [Vector3<T>])
+        => if let (Some(q), Some(s), Some(d)) =
+            (quats_f64(qs), vecs_f64(src), vecs_f64_mut(&mut *dst))
+        {
+            // SAFETY: this function has the features that the kernel needs.
+            unsafe { rotate_each_simd::<__m256d>(q, s, d) }
+        } else if let (Some(q), Some(s), Some(d)) =
+            (quats_f32(qs), vecs_f32(src), vecs_f32_mut(&mut *dst))
+        {
+            // SAFETY: this function has the features that the kernel needs.
+            unsafe { rotate_each_simd::<__m256>(q, s, d) }
+        } else {
+            kernels::rotate_each(qs, src, dst)
+        };
+    /// Elementwise products.
+    fn compose<T>(a: &[UnitQuaternion<T>], b: &[UnitQuaternion<T>], out: &mut [UnitQuaternion<T>])
+        => if let (Some(x), Some(y), Some(o)) =
+            (quats_f64(a), quats_f64(b), quats_f64_mut(&mut *out))
+        {
+            // SAFETY: this function has the features that the kernel needs.
+            unsafe { compose_simd::<__m256d>(x, y, o) }
+        } else if let (Some(x), Some(y), Some(o)) =
+            (quats_f32(a), quats_f32(b), quats_f32_mut(&mut *out))
+        {
+            // SAFETY: this function has the features that the kernel needs.
+            unsafe { compose_simd::<__m256>(x, y, o) }
+        } else {
+            kernels::compose(a, b, out)
+        };
+    /// Quaternions to matrices.
+    fn quat_to_matrix<T>(qs: &[UnitQuaternion<T>], out: &mut [RotationMatrix<T>])
+        => if let (Some(q), Some(o)) = (quats_f64(qs), mats_f64_mut(&mut *out)) {
+            // SAFETY: this function has the features that the f64 kernel needs.
+            unsafe { quat_to_matrix_f64(q, o) }
+        } else {
+            kernels::quat_to_matrix(qs, out)
+        };
+    /// The outer-product sum.
+    fn outer_sum<T>(qs: &[UnitQuaternion<T>], w: Option<&[T]>) -> [T; 10]
+        => match (quats_f64(qs), w.map(reals_f64)) {
+            // SAFETY: this function has the features that the f64 kernel needs.
+            (Some(q), None) => cast_back(unsafe { outer_sum_f64(q, None) }),
+            (Some(q), Some(Some(w))) => cast_back(unsafe { outer_sum_f64(q, Some(w)) }),
+            _ => kernels::outer_sum(qs, w),
+        };
+}
+
+// ---- Hand-written f64 kernels for the array-of-structures layouts ----
+//
+// LLVM does not vectorise the stride-3 and stride-4 gathers of the portable kernels well (it
+// was slower than the plain scalar loop, measured in benches/benches/batch.rs), so for f64 the
+// points and quaternions are loaded four at a time with whole-register loads and transposed
+// in registers. The arithmetic is the scalar functions' own, operation for operation and in
+// their order, with separate multiplies and adds (no FMA: a fused multiply-add rounds once
+// where the scalar code rounds twice, and an FMA point rotation measured no faster: these
+// kernels are bound by loads, stores and shuffles), so the results stay bit-for-bit the scalar
+// ones.
+
+use core::any::TypeId;
+use core::arch::x86_64::{
+    __m256, __m256d, _mm256_add_pd, _mm256_add_ps, _mm256_blend_pd, _mm256_blend_ps,
+    _mm256_loadu_pd, _mm256_loadu2_m128, _mm256_loadu2_m128d, _mm256_mul_pd, _mm256_mul_ps,
+    _mm256_permute_ps, _mm256_permute2f128_pd, _mm256_set1_pd, _mm256_set1_ps, _mm256_shuffle_pd,
+    _mm256_shuffle_ps, _mm256_storeu_pd, _mm256_storeu2_m128, _mm256_storeu2_m128d, _mm256_sub_pd,
+    _mm256_sub_ps, _mm256_unpackhi_pd, _mm256_unpackhi_ps, _mm256_unpacklo_pd, _mm256_unpacklo_ps,
+};
+
+fn is_type<T: Real, U: 'static>() -> bool {
+    TypeId::of::<T>() == TypeId::of::<U>()
+}
+
+fn is_f64<T: Real>() -> bool {
+    is_type::<T, f64>()
+}
+
+macro_rules! cast_to {
+    ($f:ident, $name:ident, $name_mut:ident, $ty:ident) => {
+        /// The slice at the concrete type, if `T` is it.
+        #[inline(always)]
+        pub(super) fn $name<T: Real>(s: &[$ty<T>]) -> Option<&[$ty<$f>]> {
+            // SAFETY: `T` is `$f` (same TypeId), so `$ty<T>` and `$ty<$f>` are one type: the
+            // cast changes nothing but the name (same length, layout and lifetime).
+            is_type::<T, $f>().then(|| unsafe { &*(s as *const [$ty<T>] as *const [$ty<$f>]) })
+        }
+        /// The mutable slice at the concrete type, if `T` is it.
+        #[inline(always)]
+        pub(super) fn $name_mut<T: Real>(s: &mut [$ty<T>]) -> Option<&mut [$ty<$f>]> {
+            // SAFETY: as above; the unique borrow is moved into the result.
+            is_type::<T, $f>().then(|| unsafe { &mut *(s as *mut [$ty<T>] as *mut [$ty<$f>]) })
+        }
+    };
+}
+macro_rules! cast_f64 {
+    ($name:ident, $name_mut:ident, $ty:ident) => {
+        cast_to!(f64, $name, $name_mut, $ty);
+    };
+}
+cast_f64!(vecs_f64, vecs_f64_mut, Vector3);
+cast_to!(f32, vecs_f32, vecs_f32_mut, Vector3);
+cast_to!(f32, quats_f32, quats_f32_mut, UnitQuaternion);
+
+/// The scalars at f64, if `T` is f64.
+#[inline(always)]
+fn reals_f64<T: Real>(s: &[T]) -> Option<&[f64]> {
+    // SAFETY: `T` is `f64` (same TypeId): the same type, so the cast only renames it.
+    is_f64::<T>().then(|| unsafe { &*(s as *const [T] as *const [f64]) })
+}
+
+/// f64 results back at `T` (only called when `T` is f64, where `from_f64` is the identity).
+#[inline(always)]
+fn cast_back<T: Real>(x: [f64; 10]) -> [T; 10] {
+    x.map(T::from_f64)
+}
+cast_f64!(quats_f64, quats_f64_mut, UnitQuaternion);
+cast_f64!(_mats_f64, mats_f64_mut, RotationMatrix);
+
+// Four points (12 doubles x0 y0 z0 x1 y1 z1 x2 y2 z2 x3 y3 z3 at `p + at`) as x, y, z lanes.
+// Each register is loaded from two 16-byte halves (`vinsertf128` from memory: no lane-crossing
+// shuffle), then one blend or in-lane shuffle per coordinate: the shuffle port, which bounds
+// these kernels, is hardly used.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn load_points4(p: *const f64, at: usize) -> [__m256d; 3] {
+    // SAFETY: the caller guarantees `p + at .. p + at + 12` is inside one slice.
+    let (t0, t1, t2) = unsafe {
+        (
+            _mm256_loadu2_m128d(p.add(at + 6), p.add(at)), // x0 y0 | x2 y2
+            _mm256_loadu2_m128d(p.add(at + 8), p.add(at + 2)), // z0 x1 | z2 x3
+            _mm256_loadu2_m128d(p.add(at + 10), p.add(at + 4)), // y1 z1 | y3 z3
+        )
+    };
+    [
+        _mm256_blend_pd::<0b1010>(t0, t1),
+        _mm256_shuffle_pd::<0b0101>(t0, t2),
+        _mm256_blend_pd::<0b1010>(t1, t2),
+    ]
+}
+
+// The inverse of `load_points4`: stores four points at `p + at` with three whole-register
+// stores (three lane-crossing permutes: fewer instructions than six half stores).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn store_points4(p: *mut f64, at: usize, [x, y, z]: [__m256d; 3]) {
+    let t0 = _mm256_unpacklo_pd(x, y); // x0 y0 | x2 y2
+    let t1 = _mm256_blend_pd::<0b1010>(z, x); // z0 x1 | z2 x3
+    let t2 = _mm256_unpackhi_pd(y, z); // y1 z1 | y3 z3
+    // SAFETY: the caller guarantees `p + at .. p + at + 12` is inside one slice it may write.
+    unsafe {
+        _mm256_storeu_pd(p.add(at), _mm256_permute2f128_pd::<0x20>(t0, t1));
+        _mm256_storeu_pd(p.add(at + 4), _mm256_permute2f128_pd::<0x30>(t2, t0));
+        _mm256_storeu_pd(p.add(at + 8), _mm256_permute2f128_pd::<0x31>(t1, t2));
+    }
+}
+
+// Four quaternions (16 doubles, w x y z each, at `p + at`) as w, x, y, z lanes: halves
+// loaded as (q0, q2) and (q1, q3) pairs, then in-lane unpacks.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn load_quats4(p: *const f64, at: usize) -> [__m256d; 4] {
+    // SAFETY: the caller guarantees `p + at .. p + at + 16` is inside one slice.
+    let (a, b, c, d) = unsafe {
+        (
+            _mm256_loadu2_m128d(p.add(at + 8), p.add(at)), // w0 x0 | w2 x2
+            _mm256_loadu2_m128d(p.add(at + 12), p.add(at + 4)), // w1 x1 | w3 x3
+            _mm256_loadu2_m128d(p.add(at + 10), p.add(at + 2)), // y0 z0 | y2 z2
+            _mm256_loadu2_m128d(p.add(at + 14), p.add(at + 6)), // y1 z1 | y3 z3
+        )
+    };
+    [
+        _mm256_unpacklo_pd(a, b),
+        _mm256_unpackhi_pd(a, b),
+        _mm256_unpacklo_pd(c, d),
+        _mm256_unpackhi_pd(c, d),
+    ]
+}
+
+// The inverse of `load_quats4`.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn store_quats4(p: *mut f64, at: usize, [w, x, y, z]: [__m256d; 4]) {
+    // SAFETY: the caller guarantees `p + at .. p + at + 16` is inside one slice it may write.
+    unsafe {
+        _mm256_storeu2_m128d(p.add(at + 8), p.add(at), _mm256_unpacklo_pd(w, x));
+        _mm256_storeu2_m128d(p.add(at + 12), p.add(at + 4), _mm256_unpackhi_pd(w, x));
+        _mm256_storeu2_m128d(p.add(at + 10), p.add(at + 2), _mm256_unpacklo_pd(y, z));
+        _mm256_storeu2_m128d(p.add(at + 14), p.add(at + 6), _mm256_unpackhi_pd(y, z));
+    }
+}
+
+// Four entries `e[0..4]` of four matrices (stride 9 doubles) at `p + at + off`: entry `k` of
+// matrix `i` to `p + at + 9 i + off + k`.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn store_entries4(p: *mut f64, at: usize, off: usize, e: [__m256d; 4]) {
+    let a = _mm256_unpacklo_pd(e[0], e[1]); // e0 e1 of matrices 0 | 2
+    let b = _mm256_unpacklo_pd(e[2], e[3]);
+    let c = _mm256_unpackhi_pd(e[0], e[1]); // of matrices 1 | 3
+    let d = _mm256_unpackhi_pd(e[2], e[3]);
+    let q = at + off;
+    // SAFETY: the caller guarantees `p + at .. p + at + 36` is inside one slice it may write
+    // and `off + 4 <= 9`, so every 2-double store (at `q + 9 i + {0, 2}`, `i < 4`) is inside.
+    unsafe {
+        _mm256_storeu2_m128d(p.add(q + 18), p.add(q), a);
+        _mm256_storeu2_m128d(p.add(q + 20), p.add(q + 2), b);
+        _mm256_storeu2_m128d(p.add(q + 27), p.add(q + 9), c);
+        _mm256_storeu2_m128d(p.add(q + 29), p.add(q + 11), d);
+    }
+}
+
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn add(a: __m256d, b: __m256d) -> __m256d {
+    _mm256_add_pd(a, b)
+}
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn sub(a: __m256d, b: __m256d) -> __m256d {
+    _mm256_sub_pd(a, b)
+}
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn mul(a: __m256d, b: __m256d) -> __m256d {
+    _mm256_mul_pd(a, b)
+}
+
+/// Quaternions to matrices, f64, as `UnitQuaternion::to_rotation_matrix` (the `2/|q|^2` folded
+/// into the doubled components).
+#[target_feature(enable = "avx2,fma")]
+pub(super) unsafe fn quat_to_matrix_f64(
+    qs: &[UnitQuaternion<f64>],
+    out: &mut [RotationMatrix<f64>],
+) {
+    let n = qs.len().min(out.len());
+    let (qp, op) = (qs.as_ptr().cast::<f64>(), out.as_mut_ptr().cast::<f64>());
+    let two = _mm256_set1_pd(2.0);
+    for k in 0..n / 4 {
+        let (aq, am) = (16 * k, 36 * k);
+        // SAFETY: `UnitQuaternion<f64>` is `repr(C)` of four f64; `RotationMatrix<f64>` is
+        // `repr(transparent)` over `Matrix3<f64>`, `repr(C)` of three `Vector3<f64>` columns:
+        // nine contiguous f64, column-major. `aq + 16 <= 4 n`; the stores at `am + 9 i` (4
+        // doubles) and `am + 9 i + 8` (the ninth entry, one double) for
+        // `i < 4` end at `am + 36 <= 9 n`. `out` is a unique borrow.
+        unsafe {
+            let [w, x, y, z] = load_quats4(qp, aq);
+            let (ww, xx, yy, zz) = (mul(w, w), mul(x, x), mul(y, y), mul(z, z));
+            let r = sub(two, add(add(ww, xx), add(yy, zz)));
+            let tr = add(r, r);
+            let (x2, y2, z2) = (mul(x, tr), mul(y, tr), mul(z, tr));
+            let (xy, xz, yz) = (mul(x, y2), mul(x, z2), mul(y, z2));
+            let (wx, wy, wz) = (mul(w, x2), mul(w, y2), mul(w, z2));
+            let m00 = mul(sub(add(ww, xx), add(yy, zz)), r);
+            let m11 = mul(sub(add(ww, yy), add(xx, zz)), r);
+            let m22 = mul(sub(add(ww, zz), add(xx, yy)), r);
+            // Column-major: m00 m10 m20 m01 | m11 m21 m02 m12 | m22.
+            store_entries4(op, am, 0, [m00, add(xy, wz), sub(xz, wy), sub(xy, wz)]);
+            store_entries4(op, am, 4, [m11, add(yz, wx), add(xz, wy), sub(yz, wx)]);
+            let mut last = [0.0f64; 4];
+            _mm256_storeu_pd(last.as_mut_ptr(), m22);
+            for (i, v) in last.into_iter().enumerate() {
+                *op.add(am + 9 * i + 8) = v;
+            }
+        }
+    }
+    for i in 4 * (n / 4)..n {
+        out[i] = qs[i].to_rotation_matrix();
+    }
+}
+
+/// The outer-product sum, f64: the portable kernel's lanes (element `i` of the full chunks of
+/// eight in lane `i mod 8`, as two registers of four), its TwoSum steps in its order, and its
+/// end (`kernels::outer_finish`), so the same bits.
+#[target_feature(enable = "avx2,fma")]
+pub(super) unsafe fn outer_sum_f64(qs: &[UnitQuaternion<f64>], w: Option<&[f64]>) -> [f64; 10] {
+    use kernels::{IJ, L};
+    let n = match w {
+        Some(w) => qs.len().min(w.len()),
+        None => qs.len(),
+    };
+    let zero = _mm256_set1_pd(0.0);
+    let mut s = [[zero; 2]; 10];
+    let mut c = [[zero; 2]; 10];
+    let qp = qs.as_ptr().cast::<f64>();
+    for k in 0..n / L {
+        for h in 0..2 {
+            let at = 4 * (L * k + 4 * h);
+            // SAFETY: `UnitQuaternion<f64>` is `repr(C)` of four f64; the quaternions
+            // `8 k + 4 h .. 8 k + 4 h + 4` are below `8 (n / 8) <= n`, so the loads at
+            // `at .. at + 16 <= 4 n` are in bounds, and so are the weights' `8 k + 4 h .. + 4`.
+            let (a, wv) = unsafe {
+                let a = load_quats4(qp, at);
+                (a, w.map(|w| _mm256_loadu_pd(w.as_ptr().add(L * k + 4 * h))))
+            };
+            for (e, &(i, j)) in IJ.iter().enumerate() {
+                let t = match wv {
+                    Some(wv) => mul(mul(wv, a[i]), a[j]),
+                    // `1 * a_i` is `a_i` exactly, as in the portable kernel's `ones`.
+                    None => mul(a[i], a[j]),
+                };
+                let sum = add(s[e][h], t);
+                let bb = sub(sum, s[e][h]);
+                let err = add(sub(s[e][h], sub(sum, bb)), sub(t, bb));
+                s[e][h] = sum;
+                c[e][h] = add(c[e][h], err);
+            }
+        }
+    }
+    let lanes = |v: &[[__m256d; 2]; 10]| {
+        let mut o = [[0.0f64; L]; 10];
+        for (e, r) in v.iter().enumerate() {
+            for (h, x) in r.iter().enumerate() {
+                let mut q = [0.0f64; 4];
+                // SAFETY: `q` holds four doubles.
+                unsafe { _mm256_storeu_pd(q.as_mut_ptr(), *x) };
+                o[e][4 * h..4 * h + 4].copy_from_slice(&q);
+            }
+        }
+        o
+    };
+    let done = L * (n / L);
+    kernels::outer_finish(
+        &lanes(&s),
+        &lanes(&c),
+        qs.get(done..n).unwrap_or(&[]),
+        w.map(|w| w.get(done..n).unwrap_or(&[])),
+    )
+}
+
+/// One register of lanes, f64 (4) or f32 (8), with the loads and stores of four or eight
+/// points or quaternions. Every method needs AVX2 (the reason it is `unsafe`); the loads and
+/// stores also need `p + at ..` plus `3 N` (points) or `4 N` (quaternions) scalars inside one
+/// slice (that they may write, for stores).
+trait Lanes: Copy {
+    type E: Real;
+    const N: usize;
+    unsafe fn splat(x: Self::E) -> Self;
+    unsafe fn add(a: Self, b: Self) -> Self;
+    unsafe fn sub(a: Self, b: Self) -> Self;
+    unsafe fn mul(a: Self, b: Self) -> Self;
+    unsafe fn load_points(p: *const Self::E, at: usize) -> [Self; 3];
+    unsafe fn store_points(p: *mut Self::E, at: usize, v: [Self; 3]);
+    unsafe fn load_quats(p: *const Self::E, at: usize) -> [Self; 4];
+    unsafe fn store_quats(p: *mut Self::E, at: usize, v: [Self; 4]);
+}
+
+impl Lanes for __m256d {
+    type E = f64;
+    const N: usize = 4;
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn splat(x: f64) -> Self {
+        _mm256_set1_pd(x)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn add(a: Self, b: Self) -> Self {
+        _mm256_add_pd(a, b)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn sub(a: Self, b: Self) -> Self {
+        _mm256_sub_pd(a, b)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn mul(a: Self, b: Self) -> Self {
+        _mm256_mul_pd(a, b)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn load_points(p: *const f64, at: usize) -> [Self; 3] {
+        // SAFETY: the trait's contract (12 doubles at `p + at`).
+        unsafe { load_points4(p, at) }
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn store_points(p: *mut f64, at: usize, v: [Self; 3]) {
+        // SAFETY: the trait's contract.
+        unsafe { store_points4(p, at, v) }
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn load_quats(p: *const f64, at: usize) -> [Self; 4] {
+        // SAFETY: the trait's contract (16 doubles at `p + at`).
+        unsafe { load_quats4(p, at) }
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn store_quats(p: *mut f64, at: usize, v: [Self; 4]) {
+        // SAFETY: the trait's contract.
+        unsafe { store_quats4(p, at, v) }
+    }
+}
+
+// f32: lane 0 of a register holds elements 0-3, lane 1 elements 4-7; within each 128-bit lane
+// the classic 4-point deinterleave (two blends and one in-lane permute per coordinate) and the
+// 4x4 transpose (unpacks and in-lane shuffles).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn transpose4_ps(r: [__m256; 4]) -> [__m256; 4] {
+    let t0 = _mm256_unpacklo_ps(r[0], r[1]); // a0 b0 a1 b1
+    let t1 = _mm256_unpacklo_ps(r[2], r[3]); // c0 d0 c1 d1
+    let t2 = _mm256_unpackhi_ps(r[0], r[1]); // a2 b2 a3 b3
+    let t3 = _mm256_unpackhi_ps(r[2], r[3]); // c2 d2 c3 d3
+    [
+        _mm256_shuffle_ps::<0x44>(t0, t1),
+        _mm256_shuffle_ps::<0xEE>(t0, t1),
+        _mm256_shuffle_ps::<0x44>(t2, t3),
+        _mm256_shuffle_ps::<0xEE>(t2, t3),
+    ]
+}
+
+impl Lanes for __m256 {
+    type E = f32;
+    const N: usize = 8;
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn splat(x: f32) -> Self {
+        _mm256_set1_ps(x)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn add(a: Self, b: Self) -> Self {
+        _mm256_add_ps(a, b)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn sub(a: Self, b: Self) -> Self {
+        _mm256_sub_ps(a, b)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn mul(a: Self, b: Self) -> Self {
+        _mm256_mul_ps(a, b)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn load_points(p: *const f32, at: usize) -> [Self; 3] {
+        // SAFETY: the trait's contract: 24 floats at `p + at`.
+        let (a, b, c) = unsafe {
+            (
+                _mm256_loadu2_m128(p.add(at + 12), p.add(at)), // x0 y0 z0 x1 per lane
+                _mm256_loadu2_m128(p.add(at + 16), p.add(at + 4)), // y1 z1 x2 y2
+                _mm256_loadu2_m128(p.add(at + 20), p.add(at + 8)), // z2 x3 y3 z3
+            )
+        };
+        let x = _mm256_blend_ps::<0x22>(_mm256_blend_ps::<0x44>(a, b), c); // a0 c1 b2 a3
+        let y = _mm256_blend_ps::<0x44>(_mm256_blend_ps::<0x99>(a, b), c); // b0 a1 c2 b3
+        let z = _mm256_blend_ps::<0x99>(_mm256_blend_ps::<0x22>(a, b), c); // c0 b1 a2 c3
+        [
+            _mm256_permute_ps::<0x6C>(x),
+            _mm256_permute_ps::<0xB1>(y),
+            _mm256_permute_ps::<0xC6>(z),
+        ]
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn store_points(p: *mut f32, at: usize, [x, y, z]: [Self; 3]) {
+        // The permutes are involutions: back to a0 c1 b2 a3, b0 a1 c2 b3, c0 b1 a2 c3.
+        let (x, y, z) = (
+            _mm256_permute_ps::<0x6C>(x),
+            _mm256_permute_ps::<0xB1>(y),
+            _mm256_permute_ps::<0xC6>(z),
+        );
+        let a = _mm256_blend_ps::<0x44>(_mm256_blend_ps::<0x22>(x, y), z);
+        let b = _mm256_blend_ps::<0x44>(_mm256_blend_ps::<0x22>(y, z), x);
+        let c = _mm256_blend_ps::<0x44>(_mm256_blend_ps::<0x22>(z, x), y);
+        // SAFETY: the trait's contract: 24 floats at `p + at` that may be written.
+        unsafe {
+            _mm256_storeu2_m128(p.add(at + 12), p.add(at), a);
+            _mm256_storeu2_m128(p.add(at + 16), p.add(at + 4), b);
+            _mm256_storeu2_m128(p.add(at + 20), p.add(at + 8), c);
+        }
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn load_quats(p: *const f32, at: usize) -> [Self; 4] {
+        // SAFETY: the trait's contract: 32 floats at `p + at`; quaternion k in lane 0, k + 4
+        // in lane 1.
+        let r = unsafe {
+            [0, 1, 2, 3].map(|k| _mm256_loadu2_m128(p.add(at + 16 + 4 * k), p.add(at + 4 * k)))
+        };
+        transpose4_ps(r)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn store_quats(p: *mut f32, at: usize, v: [Self; 4]) {
+        let r = transpose4_ps(v);
+        // SAFETY: the trait's contract: 32 floats at `p + at` that may be written.
+        unsafe {
+            for (k, x) in r.into_iter().enumerate() {
+                _mm256_storeu2_m128(p.add(at + 16 + 4 * k), p.add(at + 4 * k), x);
+            }
+        }
+    }
+}
+
+/// Points by one matrix: `(c0 x + c1 y) + c2 z` per coordinate, as `Matrix3 * Vector3`.
+#[target_feature(enable = "avx2,fma")]
+unsafe fn rotate_points_simd<V: Lanes>(
+    r: RotationMatrix<V::E>,
+    src: &[Vector3<V::E>],
+    dst: &mut [Vector3<V::E>],
+) {
+    let n = src.len().min(dst.len());
+    let c = r.to_cols();
+    let (sp, dp) = (src.as_ptr().cast::<V::E>(), dst.as_mut_ptr().cast::<V::E>());
+    // SAFETY: AVX2 is enabled here (all the `Lanes` methods need). `Vector3<E>` is `repr(C)` of
+    // three `E` (no padding), so both slices are `3 n` contiguous scalars; group `k < n / N`
+    // covers `3 N k .. 3 N (k + 1) <= 3 n`: the loads and stores are in bounds. `dst` is a
+    // unique borrow, so the stores alias nothing else.
+    unsafe {
+        let m = [0, 1, 2].map(|j| [0, 1, 2].map(|i| V::splat(c[j][i])));
+        for k in 0..n / V::N {
+            let at = 3 * V::N * k;
+            let [x, y, z] = V::load_points(sp, at);
+            let mut o = [x; 3];
+            for (i, v) in o.iter_mut().enumerate() {
+                *v = V::add(
+                    V::add(V::mul(m[0][i], x), V::mul(m[1][i], y)),
+                    V::mul(m[2][i], z),
+                );
+            }
+            V::store_points(dp, at, o);
+        }
+    }
+    for i in V::N * (n / V::N)..n {
+        dst[i] = r * src[i];
+    }
+}
+
+/// Each point by its own quaternion: `t = 2 (v x p)`, `p + w t + v x t`, as
+/// `UnitQuaternion::rotate`.
+#[target_feature(enable = "avx2,fma")]
+unsafe fn rotate_each_simd<V: Lanes>(
+    qs: &[UnitQuaternion<V::E>],
+    src: &[Vector3<V::E>],
+    dst: &mut [Vector3<V::E>],
+) {
+    let n = qs.len().min(src.len()).min(dst.len());
+    let qp = qs.as_ptr().cast::<V::E>();
+    let (sp, dp) = (src.as_ptr().cast::<V::E>(), dst.as_mut_ptr().cast::<V::E>());
+    // SAFETY: AVX2 is enabled here. `UnitQuaternion<E>` is `repr(C)` of four `E`, `Vector3<E>`
+    // of three: group `k < n / N` reads `4 N k .. 4 N (k + 1) <= 4 n` quaternion scalars and
+    // `3 N k .. 3 N (k + 1) <= 3 n` point scalars; `dst` is a unique borrow.
+    unsafe {
+        let (add, sub, mul) = (V::add, V::sub, V::mul);
+        for k in 0..n / V::N {
+            let [w, qx, qy, qz] = V::load_quats(qp, 4 * V::N * k);
+            let [px, py, pz] = V::load_points(sp, 3 * V::N * k);
+            let tx = sub(mul(qy, pz), mul(qz, py));
+            let ty = sub(mul(qz, px), mul(qx, pz));
+            let tz = sub(mul(qx, py), mul(qy, px));
+            let (tx, ty, tz) = (add(tx, tx), add(ty, ty), add(tz, tz));
+            let ox = add(add(px, mul(tx, w)), sub(mul(qy, tz), mul(qz, ty)));
+            let oy = add(add(py, mul(ty, w)), sub(mul(qz, tx), mul(qx, tz)));
+            let oz = add(add(pz, mul(tz, w)), sub(mul(qx, ty), mul(qy, tx)));
+            V::store_points(dp, 3 * V::N * k, [ox, oy, oz]);
+        }
+    }
+    for i in V::N * (n / V::N)..n {
+        dst[i] = qs[i].rotate(src[i]);
+    }
+}
+
+/// Elementwise Hamilton products, as `UnitQuaternion::mul_quat`.
+#[target_feature(enable = "avx2,fma")]
+unsafe fn compose_simd<V: Lanes>(
+    a: &[UnitQuaternion<V::E>],
+    b: &[UnitQuaternion<V::E>],
+    out: &mut [UnitQuaternion<V::E>],
+) {
+    let n = a.len().min(b.len()).min(out.len());
+    let (ap, bp, op) = (
+        a.as_ptr().cast::<V::E>(),
+        b.as_ptr().cast::<V::E>(),
+        out.as_mut_ptr().cast::<V::E>(),
+    );
+    // SAFETY: AVX2 is enabled here. `UnitQuaternion<E>` is `repr(C)` of four `E`: group
+    // `k < n / N` covers `4 N k .. 4 N (k + 1) <= 4 n` in each slice; `out` is a unique borrow.
+    unsafe {
+        let (add, sub, mul) = (V::add, V::sub, V::mul);
+        for k in 0..n / V::N {
+            let at = 4 * V::N * k;
+            let [qw, qx, qy, qz] = V::load_quats(ap, at);
+            let [rw, rx, ry, rz] = V::load_quats(bp, at);
+            let w = sub(sub(sub(mul(qw, rw), mul(qx, rx)), mul(qy, ry)), mul(qz, rz));
+            let x = sub(add(add(mul(qw, rx), mul(qx, rw)), mul(qy, rz)), mul(qz, ry));
+            let y = add(add(sub(mul(qw, ry), mul(qx, rz)), mul(qy, rw)), mul(qz, rx));
+            let z = add(sub(add(mul(qw, rz), mul(qx, ry)), mul(qy, rx)), mul(qz, rw));
+            V::store_quats(op, at, [w, x, y, z]);
+        }
+    }
+    for i in V::N * (n / V::N)..n {
+        out[i] = a[i].mul_quat(b[i]);
+    }
+}
