@@ -415,10 +415,11 @@ impl Isa {
         Ok(())
     }
 
-    /// `out[i] = a.slerp(b, ts[i])`: one pair at many times. The two logarithms
-    /// `log(a^-1 b)` and `log(b^-1 a)` (slerp works from the nearer end) are computed once;
-    /// each time then costs one `exp` and one product, the same steps as the scalar `slerp`
-    /// (which it calls for times whose angle would overflow).
+    /// `out[i] = a.slerp(b, ts[i])`: one pair at many times. What depends only on the pair
+    /// (the short-way sign, the half angle `h` between them, `sin h`) is computed once; each
+    /// time in `(0, 1)` then costs one `sin_cos` and eight multiply-adds, the same operations
+    /// as the scalar [`UnitQuaternion::slerp`] in the same order, so the results are its bits.
+    /// Times outside `(0, 1)` (extrapolation) call the scalar function.
     ///
     /// ```
     /// use rotkit::{batch::Isa, UnitQuaternion, UnitVector3};
@@ -438,29 +439,28 @@ impl Isa {
         out: &mut [UnitQuaternion<T>],
     ) -> Result<()> {
         check_len(ts.len(), out.len())?;
-        let near = if a.dot(b) < T::ZERO { b.negated() } else { b };
-        let va = (a.inverse() * near).log();
-        let vb = (near.inverse() * a).log();
-        let finite = |p: Vector3<T>| p.is_finite() && p.norm().is_finite();
+        // The scalar slerp's pair terms (quaternion.rs), hoisted out of the loop.
+        let d = a.dot(b);
+        let sg = if d < T::ZERO { -T::ONE } else { T::ONE };
+        let (p, q) = (a.to_wxyz(), b.to_wxyz().map(|c| c * sg));
+        let (mut a2, mut b2) = (T::ZERO, T::ZERO);
+        for i in 0..4 {
+            let (m, s) = (q[i] - p[i], q[i] + p[i]);
+            a2 += m * m;
+            b2 += s * s;
+        }
+        let (sa, sb) = (a2.sqrt(), b2.sqrt());
+        let h = T::TWO * crate::spatial::atan::atan2(sa, sb);
+        let sin_h = sa * sb * T::HALF;
+        let dsg = d * sg;
         for (o, &t) in out.iter_mut().zip(ts) {
-            *o = if t == T::ZERO {
-                a
-            } else if t == T::ONE {
-                near
-            } else if t <= T::HALF {
-                let p = va * t;
-                if finite(p) {
-                    a * UnitQuaternion::exp(p)
-                } else {
-                    a.slerp(b, t)
-                }
+            *o = if t > T::ZERO && t < T::ONE {
+                let (st, ct) = (t * h).sin_cos();
+                let k = if sin_h > T::ZERO { st / sin_h } else { t };
+                let k0 = ct - dsg * k;
+                UnitQuaternion::from_wxyz_unchecked(core::array::from_fn(|i| p[i] * k0 + q[i] * k))
             } else {
-                let p = vb * (T::ONE - t);
-                if finite(p) {
-                    near * UnitQuaternion::exp(p)
-                } else {
-                    a.slerp(b, t)
-                }
+                a.slerp(b, t)
             };
         }
         Ok(())
