@@ -447,13 +447,13 @@ impl<T: Real> Displacement3<T> {
             // Up to 4 rad (the canonical range and past it), one sin_cos of the half angle
             // gives both the rotation and V: sin(t) = 2 sh ch, 1 - cos(t) = 2 sh^2.
             // The rotation is `UnitQuaternion::exp(w)` bit for bit (`RotationVector::
-            // to_quaternion`): the plain length below 2 rad, the double-length one above (a
-            // rounded length is visibly off near pi). Its leading part is the plain length
+            // to_quaternion`): the plain length below 3.2 rad (times its reciprocal), the
+            // double-length one above. Its leading part is the plain length
             // nearly always, so sin_cos starts on that before the refinement is known.
             let plain = s2.sqrt();
             let (sh, ch) = (plain * T::HALF).sin_cos();
-            let (theta, sh, ch, k) = if s2 < T::from_f64(4.0) {
-                (plain, sh, ch, sh / plain)
+            let (theta, sh, ch, k) = if s2 < T::from_f64(10.24) {
+                (plain, sh, ch, sh * (T::ONE / plain))
             } else {
                 let (theta, lo) = w.norm_dd();
                 let (sh, ch) = if theta == plain {
