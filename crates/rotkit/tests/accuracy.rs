@@ -1109,7 +1109,7 @@ fn normalise_suite<T: Real>(t: &mut Tally, n_random: usize, seed: u64) {
         let q = [0; 4].map(|_| rng.range(-2.0, 2.0));
         quats.push((Class::Random, q));
         vecs.push((Class::Random, [0; 3].map(|_| rng.range(-2.0, 2.0))));
-        if quats.len() % 4 == 0 {
+        if quats.len().is_multiple_of(4) {
             for &s in &scales {
                 quats.push((Class::Scale, q.map(|c| c * s)));
                 vecs.push((Class::Scale, [q[0] * s, q[1] * s, q[2] * s]));

@@ -1256,7 +1256,7 @@ fn run<T: Real>(n_random: usize, stride: usize, jac_every: usize) -> Tally {
     let mut tally = Tally::default();
     let all = inputs(max_exp, n_random, 0x5e3);
     for (i, inp) in all.iter().enumerate().filter(|(i, _)| i % stride == 0) {
-        measure::<T>(&mut tally, inp, eps, (i / stride) % jac_every == 0);
+        measure::<T>(&mut tally, inp, eps, (i / stride).is_multiple_of(jac_every));
     }
     noise_suite::<T>(&mut tally, eps, 0xa11, n_random.max(50));
     sclerp_suite::<T>(&mut tally, eps, max_exp);
