@@ -295,7 +295,10 @@ fn convert_inverse_and_angle() {
         "0.1 -0.2 0.3\n",
     );
     let r = numbers(stdout(&o).trim());
-    assert_eq!(&r[..3], &[-0.1, 0.2, -0.3]);
+    // Through the quaternion and back: within a few ulps of the negation.
+    for (a, b) in r[..3].iter().zip([-0.1, 0.2, -0.3]) {
+        assert!((a - b).abs() <= 4.0 * f64::EPSILON * 0.3, "{a} against {b}");
+    }
     assert!((r[3] - 0.14f64.sqrt()).abs() < 1e-16);
     // --to angle: the magnitude in [0, pi], in degrees with --degrees; CSV and JSON names.
     let o = rot(
