@@ -20,9 +20,10 @@ use rotkit::planar::calculus as pcalc;
 use rotkit::planar::mean as pmean;
 use rotkit::uses::{align, average, calculus, motion, nearest, sample, smooth};
 use rotkit::{
-    AngularVelocity, AxisAngle, DavenportAxes, Displacement2, Error, EulerAngles, EulerConvention,
-    Frame, Matrix3, Mrp, Pole, Real, Rotation2, RotationMatrix, RotationVector, Twist2,
-    UnitQuaternion, UnitVector3, Vector2, Vector3, VelocityFrame,
+    AngularVelocity, AxisAngle, DavenportAxes, Displacement2, Displacement3, Error, EulerAngles,
+    EulerConvention, Frame, LieGroup, Matrix3, Mrp, Pole, Real, Rotation2, RotationMatrix,
+    RotationVector, Screw, Twist2, Twist3, UnitQuaternion, UnitVector3, Vector2, Vector3,
+    VelocityFrame,
 };
 use std::collections::BTreeMap;
 use std::f64::consts::FRAC_PI_2;
@@ -31,7 +32,15 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 /// Functions with a known defect in code this test does not own (issue 10), by name: their
 /// checks are counted and reported but do not fail the test unless `CHAOS_STRICT=1`. Remove an
 /// entry once its fix is merged. Every other function is checked strictly.
-const KNOWN_BAD: &[&str] = &[];
+const KNOWN_BAD: &[&str] = &[
+    // Issue 12: the keyframe curves extrapolate beyond their keyframes, and overflow there; they
+    // are being changed to return an error beyond the keyframes (rigid/interpolate.rs).
+    "RigidSlerp::displacement beyond the keyframes",
+    "RigidSlerp::twist beyond the keyframes",
+    "RigidSpline::displacement beyond the keyframes",
+    "RigidSpline::twist beyond the keyframes",
+    "RigidSpline::twist_rate beyond the keyframes",
+];
 
 // ---------------------------------------------------------------------------------------------
 // Inputs
@@ -1727,6 +1736,912 @@ fn interop(g: &mut Gen, c: &mut Ctx) {
     }
 }
 
+// ---------------------------------------------------------------------------------------------
+// Spatial displacements (SE(3), issue 12).
+
+/// The translations and linear parts below this are far enough from the largest number that a
+/// composition, an inverse or an action (at most a few sums of rotated vectors) cannot overflow.
+fn small<T: Real>(v: Vector3<T>) -> bool {
+    v.is_finite() && v.max_abs().to_f64() <= T::MAX.to_f64() / 16.0
+}
+
+fn finite6<T: Real>(m: &[[T; 6]; 6]) -> bool {
+    m.iter().all(|r| r.iter().all(|x| x.is_finite()))
+}
+
+/// A displacement's checks: its rotation unit, its translation finite.
+fn check_disp<T: Real>(
+    c: &mut Ctx,
+    func: &'static str,
+    d: Displacement3<T>,
+    input: &dyn Fn() -> String,
+) {
+    check_unit(c, func, d.rotation(), input);
+    c.check(func, finite3(d.translation()), || {
+        format!("translation {:?} from {}", d.translation(), input())
+    });
+}
+
+/// `|a - b|` of two translations, against `k` eps of the larger plus the smallest normal.
+fn close3<T: Real>(a: Vector3<T>, b: Vector3<T>, k: f64) -> bool {
+    let (a, b) = (a.cast::<f64>(), b.cast::<f64>());
+    let e = (a - b).max_abs();
+    e <= k * eps::<T>() * a.max_abs().max(b.max_abs()) + k * T::MIN_POSITIVE.to_f64()
+}
+
+/// A displacement from the generator: a chaos rotation and translation, mostly valid.
+fn gen_disp<T: Real>(g: &mut Gen) -> Displacement3<T> {
+    let q: UnitQuaternion<T> = g.quat();
+    let t = if g.bool() {
+        g.vec3()
+    } else {
+        Vector3::new(g.mostly(), g.mostly(), g.mostly())
+    }
+    .cast::<T>();
+    let t = if t.is_finite() { t } else { Vector3::ZERO };
+    Displacement3::new(q, t)
+}
+
+/// A twist from the generator.
+fn gen_twist<T: Real>(g: &mut Gen) -> Twist3<T> {
+    let w = match g.below(3) {
+        0 => g.vec3(),
+        1 => Vector3::new(g.mostly(), g.mostly(), g.mostly()),
+        _ => Vector3::new(g.range(-3.2, 3.2), 0.0, g.mostly()),
+    };
+    let v = if g.bool() {
+        g.vec3()
+    } else {
+        Vector3::new(g.mostly(), g.mostly(), g.mostly())
+    };
+    Twist3::new(w.cast::<T>(), v.cast::<T>())
+}
+
+/// Rotation angles near pi or 0, chaos translations.
+fn gen_disp_hard<T: Real>(g: &mut Gen) -> Displacement3<T> {
+    let axis =
+        UnitVector3::new(g.mostly(), g.mostly(), g.mostly()).unwrap_or(UnitVector3::x_axis());
+    let a = match g.below(3) {
+        0 => std::f64::consts::PI - 10f64.powf(-g.range(0.0, 17.0)),
+        1 => 10f64.powf(-g.range(0.0, 320.0)),
+        _ => g.mostly(),
+    };
+    let q = UnitQuaternion::from_axis_angle(axis, a);
+    let q = UnitQuaternion::from_wxyz(q.to_wxyz().map(T::from_f64))
+        .unwrap_or(UnitQuaternion::identity());
+    let t = g.vec3().cast::<T>();
+    let t = if t.is_finite() { t } else { Vector3::ZERO };
+    Displacement3::new(q, t)
+}
+
+fn spatial_displacements<T: Real>(g: &mut Gen, c: &mut Ctx) {
+    // Poses from 7 numbers.
+    let q4 = g.quat4().map(T::from_f64);
+    let t3 = if g.bool() {
+        g.vec3()
+    } else {
+        Vector3::new(g.mostly(), g.mostly(), g.mostly())
+    }
+    .cast::<T>();
+    let p = [q4[0], q4[1], q4[2], q4[3], t3.x, t3.y, t3.z];
+    let input = || format!("pose {p:?}");
+    let r = Displacement3::from_pose_wxyz(p);
+    c.result(&r);
+    let ok = q4.iter().all(|x| x.is_finite()) && q4.iter().any(|x| *x != T::ZERO) && t3.is_finite();
+    c.check("Displacement3::from_pose_wxyz", r.is_ok() == ok, || {
+        format!("{r:?} for {}", input())
+    });
+    let rx = Displacement3::from_pose_xyzw([p[1], p[2], p[3], p[0], p[4], p[5], p[6]]);
+    c.check("Displacement3::from_pose_xyzw", rx == r, || {
+        format!("{rx:?} vs {r:?}")
+    });
+    let rp = Displacement3::from_parts(g.quat::<T>().to_rotation_matrix(), t3);
+    c.check(
+        "Displacement3::from_parts",
+        rp.is_ok() == t3.is_finite(),
+        || format!("{rp:?} for translation {t3:?}"),
+    );
+    let d = match r {
+        Ok(d) => {
+            check_disp(c, "Displacement3::from_pose_wxyz", d, &input);
+            let back = d.to_pose_wxyz();
+            c.check(
+                "Displacement3::to_pose_wxyz",
+                back[4..] == p[4..] && back.iter().all(|x| x.is_finite()),
+                || format!("{back:?} for {}", input()),
+            );
+            let xyzw = d.to_pose_xyzw();
+            c.check(
+                "Displacement3::to_pose_xyzw",
+                xyzw[3] == back[0] && xyzw[..3] == back[1..4] && xyzw[4..] == back[4..],
+                || format!("{xyzw:?} vs {back:?}"),
+            );
+            d
+        }
+        Err(_) => {
+            if g.bool() {
+                gen_disp_hard(g)
+            } else {
+                gen_disp(g)
+            }
+        }
+    };
+    let input = || format!("{:?}", d.to_pose_wxyz());
+    let t = d.translation();
+    let bounded = small(t);
+
+    // Homogeneous matrices: exact translation, rotation round trip; perturbed, Ok means valid.
+    let h = d.to_homogeneous();
+    c.check(
+        "Displacement3::to_homogeneous",
+        h.iter().all(|r| r.iter().all(|x| x.is_finite()))
+            && h[3] == [T::ZERO, T::ZERO, T::ZERO, T::ONE],
+        || format!("{h:?} for {}", input()),
+    );
+    match Displacement3::from_homogeneous(h) {
+        Ok(e) => {
+            check_round_trip(
+                c,
+                "Displacement3::from_homogeneous",
+                d.rotation(),
+                e.rotation(),
+                &input,
+            );
+            c.check(
+                "Displacement3::from_homogeneous",
+                e.translation() == t,
+                || format!("{:?} for {}", e.translation(), input()),
+            );
+        }
+        Err(e) => c.fail(
+            "Displacement3::from_homogeneous",
+            format!("{e} for the matrix of {}", input()),
+        ),
+    }
+    let mut hb = h;
+    for _ in 0..=g.below(3) {
+        let (i, j) = (g.below(4) as usize, g.below(4) as usize);
+        hb[i][j] = if g.bool() {
+            T::from_f64(g.num())
+        } else {
+            hb[i][j] + T::from_f64(g.sign() * 10f64.powf(-g.range(3.0, 17.0)))
+        };
+    }
+    let hinput = || format!("{hb:?}");
+    let all_finite = hb.iter().all(|r| r.iter().all(|x| x.is_finite()));
+    for (name, r) in [
+        (
+            "Displacement3::from_homogeneous",
+            Displacement3::from_homogeneous(hb),
+        ),
+        (
+            "Displacement3::from_homogeneous_with_tolerance",
+            Displacement3::from_homogeneous_with_tolerance(hb, T::from_f64(g.num())),
+        ),
+        (
+            "Displacement3::from_homogeneous_nearest",
+            Displacement3::from_homogeneous_nearest(hb),
+        ),
+    ] {
+        c.result(&r);
+        match r {
+            Ok(e) => {
+                c.check(name, all_finite, || format!("Ok for {}", hinput()));
+                check_disp(c, name, e, &hinput);
+            }
+            Err(_) => {}
+        }
+    }
+
+    // exp / log: the twist's linear part is at most (pi/2) |t|.
+    let xi = d.log();
+    if bounded {
+        c.check(
+            "Displacement3::log",
+            xi.is_finite()
+                && xi.angular.cast::<f64>().norm()
+                    <= std::f64::consts::PI * (1.0 + 4.0 * eps::<T>()),
+            || format!("{xi:?} for {}", input()),
+        );
+        let e = Displacement3::exp(xi);
+        check_round_trip(c, "Displacement3::exp", d.rotation(), e.rotation(), &input);
+        c.check(
+            "Displacement3::exp",
+            close3(e.translation(), t, 32.0),
+            || format!("exp(log) = {:?} for {}", e.to_pose_wxyz(), input()),
+        );
+        let e2 = xi.exp();
+        c.check("Twist3::exp", e2 == e, || format!("{e2:?} vs {e:?}"));
+        let s = T::from_f64(g.mostly());
+        if s.is_finite() && s.abs() <= T::ONE {
+            let ps = d.powf(s);
+            check_disp(c, "Displacement3::powf", ps, &|| {
+                format!("{} at {s}", input())
+            });
+        }
+        // Inverse, composition, actions.
+        let inv = d.inverse();
+        check_disp(c, "Displacement3::inverse", inv, &input);
+        let id = d * inv;
+        check_unit(c, "Displacement3::mul", id.rotation(), &input);
+        c.check(
+            "Displacement3::inverse",
+            dist(id.rotation(), UnitQuaternion::identity()) <= 8.0 * eps::<T>()
+                && id.translation().cast::<f64>().max_abs()
+                    <= 32.0 * eps::<T>() * t.cast::<f64>().max_abs() + T::MIN_POSITIVE.to_f64(),
+            || format!("d * d^-1 = {:?} for {}", id.to_pose_wxyz(), input()),
+        );
+        let o = gen_disp::<T>(g);
+        if small(o.translation()) {
+            for (name, m) in [
+                ("Displacement3::mul", d * o),
+                ("Displacement3::mul_displacement", d.mul_displacement(o)),
+                ("Displacement3::then", d.then(o)),
+                ("Displacement3::then_local", d.then_local(o)),
+                ("Displacement3::in_frame", d.in_frame(o)),
+            ] {
+                check_disp(c, name, m, &|| {
+                    format!("{} and {:?}", input(), o.to_pose_wxyz())
+                });
+            }
+            c.check("Displacement3::then", d.then(o) == o * d, input);
+        }
+        let x = g.vec3().cast::<T>();
+        if small(x) {
+            let y = d.transform_point(x);
+            c.check(
+                "Displacement3::transform_point",
+                finite3(y) && d * x == y,
+                || format!("{x:?} -> {y:?} by {}", input()),
+            );
+            let back = d.inverse_transform_point(y);
+            c.check(
+                "Displacement3::inverse_transform_point",
+                finite3(back),
+                || format!("{y:?} -> {back:?} by {}", input()),
+            );
+            let v = d.transform_vector(x);
+            let vb = d.inverse_transform_vector(v);
+            c.check(
+                "Displacement3::transform_vector",
+                finite3(v) && finite3(vb) && close3(vb, x, 8.0),
+                || format!("{x:?} -> {v:?} -> {vb:?} by {}", input()),
+            );
+            let lg = <Displacement3<T> as LieGroup<T>>::act(d, x);
+            c.check("LieGroup::act", lg == y, || format!("{lg:?} vs {y:?}"));
+        }
+        let ad = d.adjoint();
+        c.check("Displacement3::adjoint", finite6(&ad), || {
+            format!("{ad:?} for {}", input())
+        });
+        let tw = gen_twist::<T>(g);
+        if tw.is_finite()
+            && small(tw.linear)
+            && small(tw.angular)
+            && tw.angular.max_abs().to_f64() * t.cast::<f64>().max_abs() <= T::MAX.to_f64() / 16.0
+        {
+            let mt = d.transform_twist(tw);
+            c.check("Displacement3::transform_twist", mt.is_finite(), || {
+                format!("{mt:?} of {tw:?} by {}", input())
+            });
+        }
+        check_disp(c, "Displacement3::renormalize", d.renormalize(), &input);
+        // The LieGroup surface.
+        let lx = <Displacement3<T> as LieGroup<T>>::log(d);
+        c.check("LieGroup::log", lx == xi, || format!("{lx:?} vs {xi:?}"));
+        check_disp(
+            c,
+            "LieGroup::compose",
+            <Displacement3<T> as LieGroup<T>>::compose(d, inv),
+            &input,
+        );
+        check_disp(
+            c,
+            "LieGroup::inverse",
+            <Displacement3<T> as LieGroup<T>>::inverse(d),
+            &input,
+        );
+        check_disp(
+            c,
+            "LieGroup::exp",
+            <Displacement3<T> as LieGroup<T>>::exp(xi),
+            &input,
+        );
+        let s = T::from_f64(g.mostly());
+        if s.is_finite() && s.abs() <= T::ONE {
+            check_disp(
+                c,
+                "LieGroup::exp_scaled",
+                <Displacement3<T> as LieGroup<T>>::exp_scaled(xi, s),
+                &input,
+            );
+        }
+    }
+
+    // Screws.
+    match d.to_screw() {
+        Ok(sc) => {
+            if let Screw::Rotation {
+                axis,
+                point,
+                angle,
+                translation,
+            } = sc
+            {
+                let pd = point
+                    .cast::<f64>()
+                    .dot(axis.into_inner().cast::<f64>())
+                    .abs();
+                c.check(
+                    "Displacement3::to_screw",
+                    point.is_finite()
+                        && translation.is_finite()
+                        && angle > T::ZERO
+                        && angle <= T::PI
+                        && pd
+                            <= 8.0 * eps::<T>() * point.cast::<f64>().max_abs()
+                                + T::MIN_POSITIVE.to_f64(),
+                    || format!("{sc:?} for {}", input()),
+                );
+            } else {
+                c.check("Displacement3::to_screw", d.is_translation(), || {
+                    format!("{sc:?} for {}", input())
+                });
+            }
+            match Displacement3::from_screw(sc) {
+                Ok(e) => {
+                    check_disp(c, "Displacement3::from_screw", e, &input);
+                    if bounded {
+                        check_round_trip(
+                            c,
+                            "Displacement3::from_screw",
+                            d.rotation(),
+                            e.rotation(),
+                            &input,
+                        );
+                    }
+                }
+                Err(e) => c.check("Displacement3::from_screw", !bounded, || {
+                    format!("{e} for {sc:?} of {}", input())
+                }),
+            }
+        }
+        Err(e) => {
+            // Only a point beyond the largest number: |t_perp| / (2 sin(angle / 2)).
+            let far = t.cast::<f64>().max_abs() / d.angle().to_f64() > T::MAX.to_f64() / 64.0;
+            c.check("Displacement3::to_screw", far, || {
+                format!("{e} for {}", input())
+            });
+        }
+    }
+    let axis = UnitVector3::new(g.num(), g.num(), g.num()).unwrap_or(UnitVector3::z_axis());
+    let sc = Screw::Rotation {
+        axis: UnitVector3::new(
+            T::from_f64(axis.x()),
+            T::from_f64(axis.y()),
+            T::from_f64(axis.z()),
+        )
+        .unwrap_or(UnitVector3::z_axis()),
+        point: g.vec3().cast::<T>(),
+        angle: T::from_f64(g.num()),
+        translation: T::from_f64(g.num()),
+    };
+    let r = Displacement3::from_screw(sc);
+    c.result(&r);
+    if let Ok(e) = r {
+        check_disp(c, "Displacement3::from_screw", e, &|| format!("{sc:?}"));
+    }
+    let st = g.vec3().cast::<T>();
+    let r = Displacement3::from_screw(Screw::Translation(st));
+    c.check(
+        "Displacement3::from_screw",
+        r.is_ok() == st.is_finite(),
+        || format!("{r:?} for {st:?}"),
+    );
+
+    // Dual quaternions.
+    let dq = d.to_dual_quaternion();
+    if bounded {
+        c.check(
+            "Displacement3::to_dual_quaternion",
+            dq.iter().all(|x| x.is_finite()),
+            || format!("{dq:?} for {}", input()),
+        );
+        match Displacement3::from_dual_quaternion(dq) {
+            Ok(e) => {
+                check_round_trip(
+                    c,
+                    "Displacement3::from_dual_quaternion",
+                    d.rotation(),
+                    e.rotation(),
+                    &input,
+                );
+                c.check(
+                    "Displacement3::from_dual_quaternion",
+                    close3(e.translation(), t, 16.0),
+                    || format!("{:?} for {}", e.translation(), input()),
+                );
+            }
+            Err(e) => c.fail(
+                "Displacement3::from_dual_quaternion",
+                format!("{e} for {}", input()),
+            ),
+        }
+    }
+    let mut dqb = dq;
+    for _ in 0..=g.below(3) {
+        let i = g.below(8) as usize;
+        dqb[i] = if g.bool() {
+            T::from_f64(g.num())
+        } else {
+            dqb[i] + T::from_f64(g.sign() * 10f64.powf(-g.range(3.0, 17.0)))
+        };
+    }
+    for (name, r) in [
+        (
+            "Displacement3::from_dual_quaternion",
+            Displacement3::from_dual_quaternion(dqb),
+        ),
+        (
+            "Displacement3::from_dual_quaternion_with_tolerance",
+            Displacement3::from_dual_quaternion_with_tolerance(dqb, T::from_f64(g.num())),
+        ),
+    ] {
+        c.result(&r);
+        if let Ok(e) = r {
+            c.check(name, dqb.iter().all(|x| x.is_finite()), || {
+                format!("Ok for {dqb:?}")
+            });
+            check_disp(c, name, e, &|| format!("{dqb:?}"));
+        }
+    }
+    let _ = d.cast::<f32>().is_finite();
+}
+
+/// Twists: construction, exp on any finite twist, the bracket, the Jacobians and their inverses.
+fn twists<T: Real>(g: &mut Gen, c: &mut Ctx) {
+    let xi = gen_twist::<T>(g);
+    let input = || format!("{:?}", xi.to_array());
+    let r = Twist3::try_new(xi.angular, xi.linear);
+    c.result(&r);
+    c.check("Twist3::try_new", r.is_ok() == xi.is_finite(), || {
+        format!("{r:?} for {}", input())
+    });
+    c.check(
+        "Twist3::from_array",
+        Twist3::from_array(xi.to_array()) == xi || !xi.is_finite(),
+        input,
+    );
+    if !xi.is_finite() {
+        return;
+    }
+    // |V v| <= |v|: the translation of exp is finite when v is well below the largest number.
+    let e = Displacement3::exp(xi);
+    check_unit(c, "Displacement3::exp", e.rotation(), &input);
+    if small(xi.linear) {
+        c.check("Displacement3::exp", finite3(e.translation()), || {
+            format!("{:?} for {}", e.to_pose_wxyz(), input())
+        });
+    }
+    let (w, v) = (xi.angular.cast::<f64>(), xi.linear.cast::<f64>());
+    let (nw, nv) = (w.max_abs(), v.max_abs());
+    let lim = T::MAX.to_f64() / 64.0;
+    let h = xi.to_homogeneous();
+    c.check(
+        "Twist3::to_homogeneous",
+        h.iter().all(|r| r.iter().all(|x| x.is_finite())),
+        input,
+    );
+    let p = g.vec3().cast::<T>();
+    if small(p) && nw * p.cast::<f64>().max_abs() <= lim && nv <= lim {
+        let pv = xi.point_velocity(p);
+        c.check("Twist3::point_velocity", finite3(pv), || {
+            format!("{pv:?} at {p:?} for {}", input())
+        });
+    }
+    let o = gen_twist::<T>(g);
+    if o.is_finite() && nw.max(nv) * o.max_abs().to_f64() <= lim {
+        let b = xi.bracket(o);
+        c.check("Twist3::bracket", b.is_finite(), || {
+            format!("{b:?} with {o:?} for {}", input())
+        });
+    }
+    // Jacobians: finite (the coupling block is at most of the size of v), J(xi) xi = xi.
+    if nv <= lim {
+        let jl = xi.left_jacobian();
+        let jr = xi.right_jacobian();
+        c.check("Twist3::left_jacobian", finite6(&jl), || {
+            format!("{jl:?} for {}", input())
+        });
+        c.check("Twist3::right_jacobian", finite6(&jr), || {
+            format!("{jr:?} for {}", input())
+        });
+        c.check(
+            "se3::left_jacobian",
+            rotkit::rigid::se3::left_jacobian(xi) == jl,
+            input,
+        );
+        c.check(
+            "LieGroup::right_jacobian",
+            <Displacement3<T> as LieGroup<T>>::right_jacobian(xi) == jr,
+            input,
+        );
+        if nw <= 3.1 && nv <= 1e100 {
+            let a = xi.to_array().map(|x| x.to_f64());
+            let scale = a.iter().fold(0.0f64, |m, x| m.max(x.abs())).max(1e-300);
+            for (name, j) in [
+                ("Twist3::left_jacobian", jl),
+                ("Twist3::right_jacobian", jr),
+            ] {
+                let ja: Vec<f64> = (0..6)
+                    .map(|i| (0..6).map(|k| j[i][k].to_f64() * a[k]).sum::<f64>())
+                    .collect();
+                let e = (0..6).map(|i| (ja[i] - a[i]).abs()).fold(0.0, f64::max);
+                c.check(name, e <= 64.0 * eps::<T>() * scale * (1.0 + nw), || {
+                    format!("J xi - xi off by {e:e} for {}", input())
+                });
+            }
+            let jli = xi.left_jacobian_inverse();
+            let jri = xi.right_jacobian_inverse();
+            for (name, j, ji) in [
+                ("Twist3::left_jacobian_inverse", jl, jli),
+                ("Twist3::right_jacobian_inverse", jr, jri),
+            ] {
+                c.check(name, finite6(&ji), || format!("{ji:?} for {}", input()));
+                // Conditioning: the rotation block's inverse grows as 1 / (2 pi - |w|) ~ 1 / (pi - |w|/2).
+                let cond =
+                    1.0 + nv.max(1.0) / (2.0 * std::f64::consts::PI - nw * 3f64.sqrt()).max(1e-3);
+                let mut worst = 0.0f64;
+                for i in 0..6 {
+                    for k in 0..6 {
+                        let pk: f64 = (0..6).map(|m| j[i][m].to_f64() * ji[m][k].to_f64()).sum();
+                        let e = (pk - if i == k { 1.0 } else { 0.0 }).abs();
+                        worst = worst.max(if e.is_nan() { f64::INFINITY } else { e });
+                    }
+                }
+                c.check(
+                    name,
+                    worst <= 256.0 * eps::<T>() * cond * cond * (1.0 + nv),
+                    || format!("|J J^-1 - I| = {worst:e} for {}", input()),
+                );
+            }
+        }
+    }
+}
+
+/// The keyframe curves' results, as a `Result` whether they return one or not (their signature
+/// is changing to return an error beyond the keyframes).
+trait AsResult<X> {
+    fn as_result(self) -> Result<X, Error>;
+}
+macro_rules! as_result {
+    ($($x:ty),*) => {$(
+        impl AsResult<$x> for $x {
+            fn as_result(self) -> Result<$x, Error> {
+                Ok(self)
+            }
+        }
+        #[allow(dead_code)]
+        impl AsResult<$x> for Result<$x, Error> {
+            fn as_result(self) -> Result<$x, Error> {
+                self
+            }
+        }
+    )*};
+}
+as_result!(Displacement3, Twist3);
+
+fn disp_input(ds: &[Displacement3]) -> String {
+    format!(
+        "{:?}",
+        ds.iter().map(|d| d.to_pose_wxyz()).collect::<Vec<_>>()
+    )
+}
+
+/// The uses: screw and decoupled interpolation, the keyframe curves, the means, sampling, the
+/// calculus and registration.
+fn rigid_uses(g: &mut Gen, c: &mut Ctx) {
+    use rotkit::rigid::{calculus as rc, interpolate as ri, mean as rm};
+    let n = 1 + g.below(5) as usize;
+    let ds: Vec<Displacement3> = (0..n)
+        .map(|_| {
+            if g.bool() {
+                gen_disp(g)
+            } else {
+                gen_disp_hard(g)
+            }
+        })
+        .collect();
+    let input = || disp_input(&ds);
+    let bounded = ds.iter().all(|d| small(d.translation()));
+    let (a, b) = (ds[0], ds[n - 1]);
+    let s = g.mostly();
+    if bounded && s.is_finite() && s.abs() <= 2.0 {
+        let m = ri::sclerp(a, b, s);
+        check_disp(c, "sclerp", m, &|| format!("{} at {s}", input()));
+        let m = ri::decoupled(a, b, s);
+        check_disp(c, "decoupled", m, &|| format!("{} at {s}", input()));
+        let m = rotkit::rigid::se3::interpolate(a, b, s);
+        check_disp(c, "se3::interpolate", m, &|| format!("{} at {s}", input()));
+    }
+    // Keyframe curves.
+    let times = g.times(n);
+    let tin = || format!("times {times:?}, {}", input());
+    let tq = if g.bool() { g.mostly() } else { g.num() };
+    let sorted = times.windows(2).all(|w| w[0] < w[1]) && times.iter().all(|x| x.is_finite());
+    let beyond = !(sorted && tq >= times[0] && tq <= times[n - 1]);
+    // Beyond the keyframes the curves extrapolate (being changed to an error there): their
+    // names carry "beyond", listed in KNOWN_BAD until that lands.
+    let nm = |inside: &'static str, outside: &'static str| if beyond { outside } else { inside };
+    let frame = if g.bool() {
+        VelocityFrame::Body
+    } else {
+        VelocityFrame::Space
+    };
+    for path in [ri::RigidPath::Screw, ri::RigidPath::Decoupled] {
+        let r = ri::RigidSlerp::with_path(&times, &ds, path);
+        c.result(&r);
+        if let Ok(sl) = r {
+            if tq.is_finite() {
+                if let Ok(d) = sl.displacement(tq).as_result() {
+                    check_disp(
+                        c,
+                        nm(
+                            "RigidSlerp::displacement",
+                            "RigidSlerp::displacement beyond the keyframes",
+                        ),
+                        d,
+                        &|| format!("{} at {tq}", tin()),
+                    );
+                }
+                if let Ok(w) = sl.twist(tq, frame).as_result() {
+                    c.check(
+                        nm(
+                            "RigidSlerp::twist",
+                            "RigidSlerp::twist beyond the keyframes",
+                        ),
+                        w.is_finite(),
+                        || format!("{w:?} at {tq} for {}", tin()),
+                    );
+                }
+            }
+        }
+    }
+    let r = ri::RigidSlerp::new(&times, &ds);
+    c.result(&r);
+    let r = ri::RigidSpline::new(&times, &ds);
+    c.result(&r);
+    if let Ok(sp) = r {
+        for (i, (&ti, di)) in times.iter().zip(&ds).enumerate() {
+            if let Ok(d) = sp.displacement(ti).as_result() {
+                check_disp(c, "RigidSpline::displacement", d, &|| {
+                    format!("keyframe {i} of {}", tin())
+                });
+                if bounded {
+                    check_round_trip(
+                        c,
+                        "RigidSpline::displacement",
+                        di.rotation(),
+                        d.rotation(),
+                        &|| format!("keyframe {i} of {}", tin()),
+                    );
+                }
+            }
+        }
+        if tq.is_finite() {
+            if let Ok(d) = sp.displacement(tq).as_result() {
+                check_disp(
+                    c,
+                    nm(
+                        "RigidSpline::displacement",
+                        "RigidSpline::displacement beyond the keyframes",
+                    ),
+                    d,
+                    &|| format!("{} at {tq}", tin()),
+                );
+            }
+            if let Ok(w) = sp.twist(tq, frame).as_result() {
+                c.check(
+                    nm(
+                        "RigidSpline::twist",
+                        "RigidSpline::twist beyond the keyframes",
+                    ),
+                    w.is_finite(),
+                    || format!("{w:?} at {tq} for {}", tin()),
+                );
+            }
+            if let Ok(w) = sp.twist_rate(tq, frame).as_result() {
+                c.check(
+                    nm(
+                        "RigidSpline::twist_rate",
+                        "RigidSpline::twist_rate beyond the keyframes",
+                    ),
+                    w.is_finite(),
+                    || format!("{w:?} at {tq} for {}", tin()),
+                );
+            }
+        }
+    }
+    // Means.
+    let w = weights(g, n);
+    for (name, r) in [
+        (
+            "bi_invariant_mean",
+            rm::bi_invariant_mean(&ds, w.as_deref()),
+        ),
+        ("decoupled_mean", rm::decoupled_mean(&ds, w.as_deref())),
+        (
+            "se3::geodesic_mean",
+            rotkit::rigid::se3::geodesic_mean(&ds, w.as_deref()),
+        ),
+    ] {
+        c.result(&r);
+        match r {
+            Ok(m) => {
+                c.check(name, good_weights(&w, n), || {
+                    format!("Ok for weights {w:?}")
+                });
+                check_disp(c, name, m, &|| format!("{} weights {w:?}", input()));
+            }
+            Err(e) => c.check(
+                name,
+                !good_weights(&w, n)
+                    || !matches!(
+                        e,
+                        Error::BadWeight { .. }
+                            | Error::ZeroTotalWeight
+                            | Error::WrongLength { .. }
+                    ),
+                || format!("{e} for good weights {w:?} of {}", input()),
+            ),
+        }
+    }
+    // Sampling.
+    {
+        use rand::SeedableRng;
+        let mut rng = rand::rngs::StdRng::seed_from_u64(g.u64());
+        let hx = Vector3::new(g.num(), g.num(), g.num());
+        let ok = [hx.x, hx.y, hx.z]
+            .iter()
+            .all(|x| *x >= 0.0 && x.is_finite());
+        let r = rotkit::rigid::sample::random_displacement_in_box(&mut rng, hx);
+        c.check("random_displacement_in_box", r.is_ok() == ok, || {
+            format!("{r:?} for {hx:?}")
+        });
+        if let Ok(d) = r {
+            check_disp(c, "random_displacement_in_box", d, &|| format!("{hx:?}"));
+            let tt = d.translation();
+            c.check(
+                "random_displacement_in_box",
+                tt.x.abs() <= hx.x && tt.y.abs() <= hx.y && tt.z.abs() <= hx.z,
+                || format!("{tt:?} in {hx:?}"),
+            );
+        }
+        let rad = g.num();
+        let r = rotkit::rigid::sample::random_displacement_in_ball(&mut rng, rad);
+        c.check(
+            "random_displacement_in_ball",
+            r.is_ok() == (rad >= 0.0 && rad.is_finite()),
+            || format!("{r:?} for {rad}"),
+        );
+        if let Ok(d) = r {
+            check_disp(c, "random_displacement_in_ball", d, &|| format!("{rad}"));
+        }
+    }
+    // Calculus.
+    let dt = g.num();
+    let r = rc::velocity(a, b, dt, frame);
+    c.result(&r);
+    if let Ok(w) = r {
+        c.check("rigid::calculus::velocity", w.is_finite(), || {
+            format!("{w:?} over {dt} for {}", input())
+        });
+    }
+    let samples: Vec<(f64, Displacement3)> =
+        times.iter().copied().zip(ds.iter().copied()).collect();
+    let mut out = vec![Twist3::ZERO; n];
+    let r = rc::differentiate(&samples, frame, &mut out);
+    c.result(&r);
+    if r.is_ok() {
+        c.check(
+            "rigid::calculus::differentiate",
+            out.iter().all(|w| w.is_finite()),
+            || format!("{out:?} for {}", tin()),
+        );
+    }
+    let order = if g.bool() { 2 } else { 4 };
+    let r = rc::twist_from_samples(&times, &ds, order, frame);
+    c.result(&r);
+    if let Ok(ws) = r {
+        c.check(
+            "rigid::calculus::twist_from_samples",
+            ws.len() == n && ws.iter().all(|w| w.is_finite()),
+            || format!("{ws:?} for {}", tin()),
+        );
+    }
+    let xi = gen_twist::<f64>(g);
+    let dur = g.num();
+    let r = rc::integrate(a, xi, dur, frame);
+    c.result(&r);
+    if let Ok(d) = r {
+        check_disp(c, "rigid::calculus::integrate", d, &|| {
+            format!("{xi:?} for {dur} from {}", input())
+        });
+    }
+    let steps: Vec<(f64, Twist3)> = (0..n).map(|_| (g.num(), gen_twist::<f64>(g))).collect();
+    let r = rc::integrate_steps(a, &steps, frame);
+    c.result(&r);
+    if let Ok(d) = r {
+        check_disp(c, "rigid::calculus::integrate_steps", d, &|| {
+            format!("{steps:?} from {}", input())
+        });
+    }
+    // Registration: points at hostile scales, the target mostly a displaced copy.
+    let m = 1 + g.below(6) as usize;
+    let scale = 10f64.powf(g.range(-150.0, 150.0));
+    let from: Vec<Vector3> = (0..m)
+        .map(|_| {
+            if g.below(4) == 0 {
+                g.vec3()
+            } else {
+                Vector3::new(g.mostly(), g.mostly(), g.mostly()) * scale
+            }
+        })
+        .collect();
+    let to: Vec<Vector3> = from
+        .iter()
+        .map(|p| {
+            if g.below(6) == 0 {
+                g.vec3()
+            } else {
+                a.transform_point(*p)
+            }
+        })
+        .collect();
+    let wr = weights(g, m);
+    let rin = || format!("{from:?} -> {to:?} weights {wr:?}");
+    for (name, r) in [
+        (
+            "register_rigid",
+            rotkit::uses::register::register_rigid(&from, &to, wr.as_deref()),
+        ),
+        (
+            "register_similarity",
+            rotkit::uses::register::register_similarity(&from, &to, wr.as_deref()),
+        ),
+    ] {
+        c.result(&r);
+        if let Ok(f) = r {
+            check_disp(c, name, f.displacement, &rin);
+            c.check(
+                name,
+                f.scale.is_finite() && f.scale > 0.0 && f.rssd.is_finite() && f.rssd >= 0.0,
+                || format!("scale {}, rssd {} for {}", f.scale, f.rssd, rin()),
+            );
+            if name == "register_rigid" {
+                c.check(name, f.scale == 1.0, || format!("scale {}", f.scale));
+            }
+            if let Ok(i) = f.inverse() {
+                check_disp(c, "Registration::inverse", i.displacement, &rin);
+                c.check(
+                    "Registration::inverse",
+                    i.scale.is_finite() && i.rssd.is_finite(),
+                    || format!("{i:?} for {}", rin()),
+                );
+            }
+            let p = from[0];
+            if small(p) && small(f.displacement.translation()) && f.scale <= 1e10 {
+                let y = f.transform_point(p);
+                c.check(
+                    "Registration::transform_point",
+                    finite3(y) || p.max_abs() * f.scale > 1e290,
+                    || format!("{y:?} for {}", rin()),
+                );
+            }
+        }
+    }
+}
+
 type Family = fn(&mut Gen, &mut Ctx);
 
 const FAMILIES: &[(&str, Family)] = &[
@@ -1747,6 +2662,11 @@ const FAMILIES: &[(&str, Family)] = &[
     ("planar displacements", planar_displacements),
     ("more surface", more_surface),
     ("interop", interop),
+    ("spatial displacements f64", spatial_displacements::<f64>),
+    ("spatial displacements f32", spatial_displacements::<f32>),
+    ("twists f64", twists::<f64>),
+    ("twists f32", twists::<f32>),
+    ("rigid uses", rigid_uses),
 ];
 
 fn env(name: &str) -> Option<u64> {
@@ -2064,4 +2984,52 @@ fn planar_group_mean_near_the_largest_number() {
     let mut out = [Displacement2::identity(); 3];
     pmean::smooth(&ds, usize::MAX, &mut out).unwrap();
     assert!(out.iter().all(|&o| o == big), "{out:?}");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Pinned cases the chaos run found in the spatial displacements (issue 12).
+
+#[test]
+fn spatial_log_of_a_rotation_below_one_over_the_largest_number() {
+    // |q_v| = 2.6e-43 in f32 (and 2e-308 in f64): q_w / |q_v| overflowed, and the twist's
+    // linear part came out NaN (also in exp(s log), sclerp and powf).
+    let q = UnitQuaternion::<f32>::from_wxyz([1.0, -2.38e-43, -1.89e-43, 7.8e-44]).unwrap();
+    let d = Displacement3::new(q, Vector3::ZERO);
+    let xi = d.log();
+    assert!(xi.is_finite() && xi.linear == Vector3::ZERO, "{xi:?}");
+    let q = UnitQuaternion::from_wxyz([0.0298, 0.176, 0.984, -2.0e-308]).unwrap();
+    let t = Vector3::new(0.0, 0.0, 1e-310);
+    let d = Displacement3::new(
+        UnitQuaternion::from_wxyz([1.0, 2e-309, 0.0, 0.0]).unwrap(),
+        t,
+    );
+    let xi = d.log();
+    assert!(xi.is_finite(), "{xi:?}");
+    assert!(((Displacement3::exp(xi).translation() - t).max_abs()) <= 1e-323);
+    let a = Displacement3::new(q, Vector3::new(1.65, -8.88e300, -1.0));
+    let m = rotkit::rigid::interpolate::sclerp(a, a * d, 1.7);
+    assert!(m.is_finite(), "{m:?}");
+}
+
+#[test]
+fn dual_quaternion_with_a_subnormal_dual_part_round_trips() {
+    // The dual part's entries subnormal: their rounding (absolute, MIN_POSITIVE eps) made
+    // q_r . q_d / (|q_r| |q_d|) 3.4e-5, past the 1e-6 tolerance, for the image of a valid pose.
+    let q = UnitQuaternion::from_wxyz([
+        7.738866805036913e-13,
+        0.16924191865394647,
+        0.9802826913974501,
+        0.10199518575355697,
+    ])
+    .unwrap();
+    let d = Displacement3::new(q, Vector3::new(-2.8933e-319, -5e-324, 0.0));
+    let e = Displacement3::from_dual_quaternion(d.to_dual_quaternion()).unwrap();
+    assert!(
+        (e.translation() - d.translation()).max_abs() <= 4e-323,
+        "{e:?}"
+    );
+    // A normal dual part off by the same cosine is still refused.
+    let mut dq = Displacement3::new(q, Vector3::new(1.0, 2.0, 3.0)).to_dual_quaternion();
+    dq[4] += 1e-3;
+    assert!(Displacement3::from_dual_quaternion(dq).is_err());
 }

@@ -569,7 +569,8 @@ impl<T: Real> Displacement3<T> {
         let half = s.atan2(q.w());
         let w = u * (T::TWO * half / s);
         let theta = T::TWO * half;
-        let c = half * (q.w() / s);
+        // half / s (near 1) first: q_w / s overflows for an |q_v| below 1 / MAX (subnormal in f32).
+        let c = (half / s) * q.w();
         let g = if theta < T::from_f64(2.5) {
             coef_g(theta)
         } else {
@@ -823,8 +824,12 @@ impl<T: Real> Displacement3<T> {
         let (w, v) = (qr.w(), qr.vector());
         if nd > T::ZERO {
             let (dw, dv) = (d[0], Vector3::new(d[1], d[2], d[3]));
-            let cos = (w * dw + v.dot(dv)) / (nd / nr);
-            if !within_tolerance(cos.abs(), tolerance)? {
+            let dot = w * dw + v.dot(dv);
+            let cos = dot / (nd / nr);
+            // A subnormal dual part carries absolute rounding errors of the smallest
+            // subnormal (MIN_POSITIVE eps) per entry, whatever its cosine: 16 of them allowed.
+            let floor = T::from_f64(16.0) * T::MIN_POSITIVE * T::EPSILON;
+            if !within_tolerance(cos.abs(), tolerance)? && dot.abs() > floor {
                 return Err(Error::OutOfRange {
                     what: "q_r . q_d / (|q_r| |q_d|) of the dual quaternion",
                     value: cos.to_f64(),
