@@ -3030,6 +3030,8 @@ fn dual_quaternion_with_a_subnormal_dual_part_round_trips() {
     );
     // A normal dual part off by the same cosine is still refused.
     let mut dq = Displacement3::new(q, Vector3::new(1.0, 2.0, 3.0)).to_dual_quaternion();
-    dq[4] += 1e-3;
+    for i in 0..4 {
+        dq[4 + i] += 1e-3 * dq[i];
+    }
     assert!(Displacement3::from_dual_quaternion(dq).is_err());
 }
