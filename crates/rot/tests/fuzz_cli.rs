@@ -117,6 +117,33 @@ const TO: &[&str] = &[
     "all",
 ];
 
+/// The `rot rigid` forms and their number counts.
+const RIGID: &[(&str, usize)] = &[
+    ("pose", 7),
+    ("pose-xyzw", 7),
+    ("matrix", 16),
+    ("twist", 6),
+    ("screw", 8),
+    ("dual-quat", 8),
+];
+
+fn rigid_to(g: &mut Gen) -> String {
+    (0..g.rng.random_range(1..4))
+        .map(|_| {
+            g.pick(&[
+                "pose",
+                "pose-xyzw",
+                "matrix",
+                "twist",
+                "screw",
+                "dual-quat",
+                "all",
+            ])
+        })
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
 const PLANAR: &[(&str, usize)] = &[
     ("pose", 3),
     ("pole", 3),
@@ -229,6 +256,73 @@ impl Gen {
         out
     }
 
+    /// A displacement valid in the `rot rigid` form `form` (so that records reach the
+    /// computations), or random numbers.
+    fn rigid_record(&mut self, form: &str, n: usize) -> Vec<String> {
+        let mut count = n;
+        if self.chance(0.08) {
+            count = [0, n.saturating_sub(1), n + 1][self.rng.random_range(0..3)];
+        }
+        if self.chance(0.75) && count == n {
+            let mut v: Vec<String> = match form {
+                "pose" | "pose-xyzw" | "dual-quat" => {
+                    let mut q = self.record("quat", 4);
+                    q.truncate(4);
+                    while q.len() < 4 {
+                        q.push("0".into());
+                    }
+                    let m = if form == "dual-quat" { 4 } else { 3 };
+                    q.extend((0..m).map(|_| self.small_or_number()));
+                    q
+                }
+                "matrix" => {
+                    let r = self.record("matrix", 9);
+                    let t: Vec<String> = (0..3).map(|_| self.small_or_number()).collect();
+                    let mut v = Vec::new();
+                    for i in 0..3 {
+                        v.extend(r.iter().skip(3 * i).take(3).cloned());
+                        v.push(t[i].clone());
+                    }
+                    v.extend(s(&["0", "0", "0", "1"]));
+                    v
+                }
+                _ => (0..n).map(|_| self.small_or_number()).collect(),
+            };
+            v.truncate(n);
+            while v.len() < n {
+                v.push(self.number());
+            }
+            return v;
+        }
+        (0..count).map(|_| self.number()).collect()
+    }
+
+    fn small_or_number(&mut self) -> String {
+        if self.chance(0.8) {
+            format!("{}", self.rng.random_range(-5.0..5.0f64))
+        } else {
+            self.number()
+        }
+    }
+
+    fn rigid_timed(&mut self, form: &str, n: usize, lines: usize) -> Vec<u8> {
+        let mut t = self.rng.random_range(-3.0..3.0f64);
+        self.lines(lines, |g| {
+            t += if g.chance(0.9) {
+                g.rng.random_range(0.01..2.0)
+            } else {
+                g.number().parse::<f64>().unwrap_or(1.0)
+            };
+            let mut v = vec![if g.chance(0.93) {
+                format!("{t}")
+            } else {
+                g.number()
+            }];
+            v.extend(g.rigid_record(form, n));
+            v
+        })
+    }
+
     fn timed(&mut self, repr: &str, n: usize, lines: usize) -> Vec<u8> {
         let mut t = self.rng.random_range(-3.0..3.0f64);
         self.lines(lines, |g| {
@@ -319,7 +413,7 @@ fn case(g: &mut Gen) -> Case {
     let mut args;
     let mut stdin = Vec::new();
     let out;
-    match g.rng.random_range(0..19) {
+    match g.rng.random_range(0..23) {
         0 | 1 => {
             let to = if g.chance(0.3) {
                 "quat".to_string()
@@ -734,6 +828,175 @@ fn case(g: &mut Gen) -> Case {
                 rows: None,
                 streaming: true,
             };
+        }
+        19 | 20 => {
+            // rot rigid convert / apply / compose (streaming, or one record).
+            let (form, m) = RIGID[g.rng.random_range(0..RIGID.len())];
+            let sub = g.pick(&["convert", "apply", "compose", "compose-running"]);
+            args = s(&["rigid", &sub[..sub.find('-').unwrap_or(sub.len())]]);
+            args.extend(s(&["--from", form]));
+            if degrees {
+                args.push("--degrees".into());
+            }
+            if g.chance(0.2) {
+                args.push("--orthonormalize".into());
+            }
+            output_format(g, &mut args);
+            match sub {
+                "convert" => {
+                    args.extend(s(&["--to", &rigid_to(g)]));
+                    if g.chance(0.3) {
+                        args.push("--inverse".into());
+                    }
+                    stdin = g.lines(lines, |g| g.rigid_record(form, m));
+                    out = Out::Records {
+                        rows: None,
+                        streaming: true,
+                    };
+                }
+                "apply" => {
+                    if g.chance(0.3) {
+                        args.push("--vectors".into());
+                    }
+                    if g.chance(0.3) {
+                        args.push("--inverse".into());
+                    }
+                    args.push("--".into());
+                    args.extend(g.rigid_record(form, m));
+                    stdin = g.lines(lines, |g| (0..3).map(|_| g.number()).collect());
+                    out = Out::Records {
+                        rows: None,
+                        streaming: true,
+                    };
+                }
+                _ => {
+                    args.extend(s(&["--to", &rigid_to(g)]));
+                    if g.chance(0.5) {
+                        args.extend(s(&["--order", g.pick(&["fixed", "body"])]));
+                    }
+                    let running = sub == "compose-running";
+                    if running {
+                        args.push("--running".into());
+                    }
+                    stdin = g.lines(lines, |g| g.rigid_record(form, m));
+                    out = Out::Records {
+                        rows: (!running).then_some(1),
+                        streaming: running,
+                    };
+                }
+            }
+        }
+        21 => {
+            // rot rigid interpolate, mean, align: whole-input commands.
+            let (form, m) = RIGID[g.rng.random_range(0..RIGID.len())];
+            match g.rng.random_range(0..3) {
+                0 => {
+                    args = s(&["rigid", "interpolate", "--from", form]);
+                    let k = g.rng.random_range(1..6);
+                    let at: Vec<String> = (0..k).map(|_| g.number()).collect();
+                    args.push(format!("--at={}", at.join(",")));
+                    let mut rows = k;
+                    if g.chance(0.3) {
+                        let t = g.lines(lines, |g| vec![g.number()]);
+                        rows += record_lines(&t).len();
+                        files.push(("t.txt", t));
+                        args.push("--at-file=t.txt".into());
+                    }
+                    match g.rng.random_range(0..3) {
+                        0 => args.push("--decoupled".into()),
+                        1 => args.push("--spline".into()),
+                        _ => {}
+                    }
+                    if g.chance(0.4) {
+                        args.extend(s(&["--velocity", g.pick(&["body", "space"])]));
+                    }
+                    args.extend(s(&["--to", &rigid_to(g)]));
+                    let keys = g.rigid_timed(form, m, lines);
+                    if g.chance(0.3) {
+                        files.push(("k.txt", keys));
+                        args.push("--keyframes=k.txt".into());
+                    } else {
+                        stdin = keys;
+                    }
+                    out = Out::Records {
+                        rows: Some(rows),
+                        streaming: false,
+                    };
+                }
+                1 => {
+                    args = s(&["rigid", "mean", "--from", form]);
+                    if g.chance(0.4) {
+                        args.push("--decoupled".into());
+                    }
+                    if g.chance(0.3) {
+                        let w = g.lines(lines, |g| {
+                            vec![if g.chance(0.8) {
+                                format!("{}", g.rng.random_range(0.0..2.0f64))
+                            } else {
+                                g.number()
+                            }]
+                        });
+                        files.push(("w.txt", w));
+                        args.push("--weights=w.txt".into());
+                    }
+                    args.extend(s(&["--to", &rigid_to(g)]));
+                    stdin = g.lines(lines, |g| g.rigid_record(form, m));
+                    out = Out::Records {
+                        rows: Some(1),
+                        streaming: false,
+                    };
+                }
+                _ => {
+                    args = s(&["rigid", "align"]);
+                    if g.chance(0.4) {
+                        args.push("--scale".into());
+                    }
+                    args.extend(s(&["--to", &rigid_to(g)]));
+                    let weighted = g.chance(0.3);
+                    let pairs = g.lines(lines, |g| {
+                        let k = if weighted { 7 } else { 6 };
+                        (0..k)
+                            .map(|i| {
+                                if i == 6 && g.chance(0.8) {
+                                    format!("{}", g.rng.random_range(0.0..2.0f64))
+                                } else {
+                                    g.small_or_number()
+                                }
+                            })
+                            .collect()
+                    });
+                    if g.chance(0.3) {
+                        files.push(("p.txt", pairs));
+                        args.push("--pairs=p.txt".into());
+                    } else {
+                        stdin = pairs;
+                    }
+                    out = Out::Records {
+                        rows: Some(1),
+                        streaming: false,
+                    };
+                }
+            }
+            if degrees {
+                args.push("--degrees".into());
+            }
+            output_format(g, &mut args);
+        }
+        22 => {
+            let (form, m) = RIGID[g.rng.random_range(0..RIGID.len())];
+            args = s(&["plot", "rigid", "--from", form]);
+            if g.chance(0.2) {
+                args.push("--orthonormalize".into());
+            }
+            view(g, &mut args);
+            if g.chance(0.5) {
+                args.push("--".into());
+                args.extend(g.rigid_record(form, m));
+            } else {
+                let k = g.rng.random_range(0..3);
+                stdin = g.lines(k, |g| g.rigid_record(form, m));
+            }
+            out = Out::Svg;
         }
         _ => {
             args = if g.chance(0.5) {
