@@ -265,6 +265,30 @@ impl Gen {
         }
         if self.chance(0.75) && count == n {
             let mut v: Vec<String> = match form {
+                "dual-quat" if self.chance(0.8) => {
+                    // A unit dual quaternion: q and (0, t) q / 2.
+                    let q: [f64; 4] = std::array::from_fn(|_| self.rng.random_range(-1.0..1.0));
+                    let n = q.iter().map(|x| x * x).sum::<f64>().sqrt().max(1e-3);
+                    let [w, x, y, z] = q.map(|c| c / n);
+                    let [a, b, c]: [f64; 3] =
+                        std::array::from_fn(|_| self.rng.random_range(-5.0..5.0));
+                    let d = [
+                        -(a * x + b * y + c * z) / 2.0,
+                        (a * w + b * z - c * y) / 2.0,
+                        (b * w + c * x - a * z) / 2.0,
+                        (c * w + a * y - b * x) / 2.0,
+                    ];
+                    let mut v: Vec<String> = [w, x, y, z]
+                        .iter()
+                        .chain(&d)
+                        .map(|x| format!("{x}"))
+                        .collect();
+                    if self.chance(0.1) {
+                        let i = self.rng.random_range(0..8);
+                        v[i] = self.number();
+                    }
+                    v
+                }
                 "pose" | "pose-xyzw" | "dual-quat" => {
                     let mut q = self.record("quat", 4);
                     q.truncate(4);
@@ -298,7 +322,8 @@ impl Gen {
     }
 
     fn small_or_number(&mut self) -> String {
-        if self.chance(0.8) {
+        // Mostly ordinary: a record has up to 16 fields, and one hostile field stops it.
+        if self.chance(0.97) {
             format!("{}", self.rng.random_range(-5.0..5.0f64))
         } else {
             self.number()
@@ -893,7 +918,15 @@ fn case(g: &mut Gen) -> Case {
                 0 => {
                     args = s(&["rigid", "interpolate", "--from", form]);
                     let k = g.rng.random_range(1..6);
-                    let at: Vec<String> = (0..k).map(|_| g.number()).collect();
+                    let at: Vec<String> = (0..k)
+                        .map(|_| {
+                            if g.chance(0.7) {
+                                format!("{}", g.rng.random_range(-3.0..9.0f64))
+                            } else {
+                                g.number()
+                            }
+                        })
+                        .collect();
                     args.push(format!("--at={}", at.join(",")));
                     let mut rows = k;
                     if g.chance(0.3) {
