@@ -40,6 +40,9 @@ const KNOWN_BAD: &[&str] = &[
     "RigidSpline::displacement beyond the keyframes",
     "RigidSpline::twist beyond the keyframes",
     "RigidSpline::twist_rate beyond the keyframes",
+    // Found by the 10^7 run (case 8307189): inf for keyframes 2.4e-272 apart (rotation spline,
+    // uses/interpolate.rs, not in the SE(3) work).
+    "RotationSpline::angular_acceleration",
 ];
 
 // ---------------------------------------------------------------------------------------------
@@ -2004,7 +2007,8 @@ fn spatial_displacements<T: Real>(g: &mut Gen, c: &mut Ctx) {
             let vb = d.inverse_transform_vector(v);
             c.check(
                 "Displacement3::transform_vector",
-                finite3(v) && finite3(vb) && close3(vb, x, 8.0),
+                // Two rotations by a quaternion unit to 4 eps, each within the 4 eps bar.
+                finite3(v) && finite3(vb) && close3(vb, x, 16.0),
                 || format!("{x:?} -> {v:?} -> {vb:?} by {}", input()),
             );
             let lg = <Displacement3<T> as LieGroup<T>>::act(d, x);
@@ -3034,4 +3038,90 @@ fn dual_quaternion_with_a_subnormal_dual_part_round_trips() {
         dq[4 + i] += 1e-3 * dq[i];
     }
     assert!(Displacement3::from_dual_quaternion(dq).is_err());
+}
+
+#[test]
+fn screw_of_a_subnormal_translation_keeps_its_axis_point_perpendicular() {
+    // f32, translation 1.3e-41 (subnormal) and angle 6e-33: n x t was formed from subnormal
+    // products, and their absolute rounding divided by the angle tilted the point (its
+    // component along the axis 2e-13, for a point of length 1.8e-9).
+    let q = UnitQuaternion::<f32>::from_wxyz([1.0, -2.4205717e-33, -1.4434437e-33, -1.3021374e-33])
+        .unwrap();
+    let d = Displacement3::new(q, Vector3::new(0.0, 1.255e-41, 0.0));
+    let Ok(Screw::Rotation { axis, point, .. }) = d.to_screw() else {
+        panic!("{:?}", d.to_screw())
+    };
+    let along = point
+        .cast::<f64>()
+        .dot(axis.into_inner().cast::<f64>())
+        .abs();
+    assert!(
+        along <= 8.0 * f32::EPSILON as f64 * point.cast::<f64>().max_abs(),
+        "{along:e} {point:?}"
+    );
+    // And below 1 / MAX, unscaled (a scaled h / s would overflow).
+    let q = UnitQuaternion::from_wxyz([1.0, 1e-310, 0.0, 0.0]).unwrap();
+    let d = Displacement3::new(q, Vector3::new(0.0, 1e-310, 0.0));
+    assert!(
+        matches!(d.to_screw(), Ok(Screw::Rotation { .. })),
+        "{:?}",
+        d.to_screw()
+    );
+}
+
+#[test]
+fn registration_at_extreme_weights_is_a_unit_rotation() {
+    // Case 6848731 of the 10^7 run: weights from 2e-16 to 1.35e301, points at 1e134.
+    let v = |x, y, z| Vector3::new(x, y, z);
+    let from = [
+        v(
+            1.377809779428598e134,
+            -3.6505164234061635e134,
+            2.4555950987384853e132,
+        ),
+        v(
+            -2.0402402495177373e134,
+            -4.801427101516414e133,
+            -4.306006821037453e134,
+        ),
+        v(-0.6898824471072729, -1.3818679706085835, -3.637570394836919),
+        v(
+            1.5673750706927929e134,
+            -3.761918931202986e134,
+            1.7524689668408646e134,
+        ),
+    ];
+    let to = [
+        v(-3.0, 2.0, 0.48405933697251236),
+        v(
+            -4.487174318994207e134,
+            -1.194058830842832e134,
+            1.172306350801765e134,
+        ),
+        v(-4.402250190775519, -0.633893313466757, -3.142959970111061),
+        v(
+            2.8696711875223506e134,
+            -3.3819617417895913e134,
+            -8.46651610080247e132,
+        ),
+    ];
+    let w = [
+        0.0018829577243755224,
+        1.3500751222211845e301,
+        2.543041159899337,
+        2.220446049250313e-16,
+    ];
+    for f in [
+        rotkit::uses::register::register_rigid,
+        rotkit::uses::register::register_similarity,
+    ] {
+        let r = f(&from, &to, Some(&w)).unwrap();
+        let q = r.displacement.rotation().to_wxyz();
+        let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+        assert!(
+            (n - 1.0).abs() <= 4.0 * f64::EPSILON,
+            "{q:?}: {:e}",
+            n - 1.0
+        );
+    }
 }

@@ -639,24 +639,35 @@ impl<T: Real> Displacement3<T> {
         let angle = T::TWO * s.atan2(q.w());
         // Large translations are scaled by a power of two (exact) to a largest component in
         // [1, 2), so that n x t and (n x t) x n (up to sqrt 2 |t_i|) cannot overflow.
+        // Tiny ones likewise (up), so that the products in n x t are not subnormal (their
+        // absolute rounding, divided by a small angle, would spoil the point).
         let big = t.max_abs() > T::ONE;
-        let sc = if big {
+        let tiny = t != Vector3::ZERO && t.max_abs() < T::MIN_POSITIVE / T::EPSILON;
+        let at = |sc: T| {
+            let ts = t * sc;
+            let nt = n.cross(ts);
+            let perp = nt.cross(n);
+            let h = nt * T::HALF;
+            // cot(angle/2) (n x t) / 2, ordered so that an intermediate overflows only when the
+            // point itself does.
+            let k = if big {
+                h * (q.w() / s)
+            } else {
+                (h / s) * q.w()
+            };
+            ((perp * T::HALF + k) / sc, perp, ts)
+        };
+        let mut sc = if big || tiny {
             t.max_abs().pow2_recip()
         } else {
             T::ONE
         };
-        let ts = t * sc;
-        let nt = n.cross(ts);
-        let perp = nt.cross(n);
-        let h = nt * T::HALF;
-        // cot(angle/2) (n x t) / 2, ordered so that an intermediate overflows only when the
-        // point itself does.
-        let k = if big {
-            h * (q.w() / s)
-        } else {
-            (h / s) * q.w()
-        };
-        let point = (perp * T::HALF + k) / sc;
+        let (mut point, mut perp, mut ts) = at(sc);
+        if tiny && !point.is_finite() {
+            // h / s overflowed for a rotation below 1 / MAX: unscaled, it does not.
+            sc = T::ONE;
+            (point, perp, ts) = at(sc);
+        }
         if !point.is_finite() {
             return Err(Error::PoleOverflow {
                 angle: angle.to_f64(),

@@ -368,7 +368,8 @@ fn register<T: Real>(
     // sets' nonzero points on disjoint points), every rotation fits equally: identity.
     let (rotation, mut determined) = if a.spread && b.spread {
         match align_determined(&b.points, &a.points, Some(&w)) {
-            Ok((fit, det)) => (fit.rotation, det),
+            // Renormalised: the fit's quaternion can be 5 eps off unit for weights near 1e301.
+            Ok((fit, det)) => (fit.rotation.renormalize(), det),
             Err(Error::ZeroNorm { .. }) => (UnitQuaternion::IDENTITY, false),
             Err(e) => return Err(e),
         }
