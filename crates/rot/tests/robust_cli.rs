@@ -27,10 +27,26 @@ fn invalid_utf8_line_is_consumed_alone_and_numbering_stays_true() {
             &["planar", "compose", "--running"],
             b"1 0 0\n\xff\nBAD\n1 0 0\nBAD2\n",
         ),
+        (
+            &["rigid", "convert", "--to", "pose"],
+            b"1 0 0 0 0 0 0\n\xff\nBAD\n1 0 0 0 0 0 0\nBAD2\n",
+        ),
+        (
+            &["rigid", "apply", "1", "0", "0", "0", "0", "0", "0"],
+            b"1 0 0\n\xff\nBAD\n1 0 0\nBAD2\n",
+        ),
+        (
+            &["rigid", "compose", "--running"],
+            b"1 0 0 0 0 0 0\n\xff\nBAD\n1 0 0 0 0 0 0\nBAD2\n",
+        ),
         // The commands that read everything first, for comparison.
         (
             &["mean", "--from", "quat"],
             b"1 0 0 0\n\xff\nBAD\n1 0 0 0\nBAD2\n",
+        ),
+        (
+            &["rigid", "mean"],
+            b"1 0 0 0 0 0 0\n\xff\nBAD\n1 0 0 0 0 0 0\nBAD2\n",
         ),
     ];
     for (args, input) in cases {
@@ -437,4 +453,133 @@ fn exit_statuses_are_documented_and_true() {
             .unwrap();
         assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     }
+}
+
+/// `rot rigid`: a result beyond the largest number is an error naming its line (never `inf`
+/// printed), the records before it are printed, and the whole-input commands print nothing.
+#[test]
+fn rigid_results_that_overflow_are_errors_named_by_line() {
+    let big = "1 0 0 0 1.7e308 0 0";
+    let streaming: &[(&[&str], String)] = &[
+        // The twist's linear part is V^-1 t: 1.57 |t| for a half turn.
+        (
+            &["rigid", "convert", "--from", "pose", "--to", "twist"],
+            "1 0 0 0 1 2 3\n0 1 0 0 1.7e308 1.7e308 0\n".to_string(),
+        ),
+        (
+            &["rigid", "apply", "1", "0", "0", "0", "1.7e308", "0", "0"],
+            "1 0 0\n1.7e308 0 0\n".to_string(),
+        ),
+        (
+            &["rigid", "compose", "--running", "--to", "pose,screw"],
+            format!("{big}\n{big}\n"),
+        ),
+    ];
+    for (args, input) in streaming {
+        let o = rot(args, input);
+        let (out, e) = (stdout(&o), stderr(&o));
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {out}{e}");
+        assert_eq!(out.lines().count(), 1, "{args:?}: {out}");
+        assert!(
+            !out.contains("inf") && !out.contains("NaN"),
+            "{args:?}: {out}"
+        );
+        assert!(e.contains("line 2: the result overflows"), "{args:?}: {e}");
+    }
+    let o = rot(
+        &["rigid", "compose", "--to", "pose"],
+        &format!("{big}\n{big}\n"),
+    );
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert_eq!(stdout(&o), "");
+    assert!(stderr(&o).contains("overflows"), "{}", stderr(&o));
+    // A translation past the largest number from a dual quaternion: refused, not printed.
+    let o = rot(
+        &["rigid", "convert", "--from", "dual-quat", "--to", "twist"],
+        "1 0 0 0 0 1e308 1e308 1e308\n",
+    );
+    assert_eq!(o.status.code(), Some(2), "{}", stdout(&o));
+    assert_eq!(stdout(&o), "");
+    assert!(stderr(&o).contains("line 1"), "{}", stderr(&o));
+    // A picture that cannot be drawn: status 2 and no SVG.
+    let o = rot(
+        &["plot", "rigid", "1", "0", "0", "0", "1e308", "0", "0"],
+        "",
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(stdout(&o), "");
+    assert!(stderr(&o).contains("too large to draw"), "{}", stderr(&o));
+    // A huge turn is drawn (reduced), with no NaN or inf in the picture.
+    let o = rot(
+        &[
+            "plot", "rigid", "--from", "twist", "0", "0", "1e300", "0", "0", "0",
+        ],
+        "",
+    );
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let svg = stdout(&o);
+    assert!(svg.contains("</svg>") && !svg.contains("NaN") && !svg.contains("inf"));
+}
+
+/// `rot rigid`'s exit statuses: 0, 2 for bad input and usage, 1 for a file that cannot be read.
+#[test]
+fn rigid_exit_statuses_are_true() {
+    let code = |args: &[&str], input: &str| rot(args, input).status.code();
+    let id = ["1", "0", "0", "0", "0", "0", "0"];
+    let with = |pre: &[&'static str]| pre.iter().copied().chain(id).collect::<Vec<&str>>();
+    assert_eq!(
+        code(&with(&["rigid", "convert", "--to", "all"]), ""),
+        Some(0)
+    );
+    assert_eq!(
+        code(
+            &with(&["rigid", "convert", "--degrees", "--to", "screw"]),
+            ""
+        ),
+        Some(0)
+    );
+    assert_eq!(code(&with(&["plot", "rigid"]), ""), Some(0));
+    assert_eq!(
+        code(&["rigid", "convert", "--from", "nope", "--to", "pose"], ""),
+        Some(2)
+    );
+    assert_eq!(
+        code(&["rigid", "convert", "--to", "nope", "1"], ""),
+        Some(2)
+    );
+    assert_eq!(code(&["rigid", "mean"], ""), Some(2));
+    assert_eq!(code(&["rigid", "align"], "0 0 0 1 1 1\n"), Some(2));
+    assert_eq!(
+        code(&["rigid", "interpolate", "--at", "0"], "0 1 0 0 0 0 0 0\n"),
+        Some(2)
+    );
+    // The matrix's last row must be 0 0 0 1, with or without --orthonormalize.
+    let m = "1 0 0 0 0 1 0 0 0 0 1 0 0.5 0 0 1";
+    for extra in [&[][..], &["--orthonormalize"][..]] {
+        let mut args = vec!["rigid", "convert", "--from", "matrix", "--to", "pose"];
+        args.extend(extra);
+        let o = rot(&args, &format!("{m}\n"));
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(stderr(&o).contains("line 1"), "{}", stderr(&o));
+    }
+    let missing = "/nonexistent-rot-dir/keys.txt";
+    assert_eq!(
+        code(
+            &["rigid", "interpolate", "--at", "0", "--keyframes", missing],
+            ""
+        ),
+        Some(1)
+    );
+    assert_eq!(
+        code(&["rigid", "mean", "--weights", missing], "1 0 0 0 0 0 0\n"),
+        Some(1)
+    );
+    assert_eq!(code(&["rigid", "align", "--pairs", missing], ""), Some(1));
+    assert_eq!(
+        code(
+            &with(&["plot", "rigid", "-o", "/nonexistent-rot-dir/x.svg"]),
+            ""
+        ),
+        Some(1)
+    );
 }
