@@ -509,6 +509,20 @@ fn rigid_results_that_overflow_are_errors_named_by_line() {
     assert_eq!(o.status.code(), Some(2));
     assert_eq!(stdout(&o), "");
     assert!(stderr(&o).contains("too large to draw"), "{}", stderr(&o));
+    // An axis whose nearest point has finite components but a length beyond the largest
+    // number (fuzz run 19752, seed 7): its distance was printed as 'inf', and nothing drawn.
+    let o = rot(
+        &["plot", "rigid", "--from", "pose"],
+        "-1e308 5.97e-201 1.5707963267948966 -0.3474233588495568 4.33 2.3 3.57\n",
+    );
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let svg = stdout(&o);
+    assert!(
+        svg.contains("</svg>") && !svg.contains("inf"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(svg.contains("more than 1.8e308"));
     // A huge turn is drawn (reduced), with no NaN or inf in the picture.
     let o = rot(
         &[

@@ -166,7 +166,12 @@ pub(super) fn rigid(a: RigidArgs) -> io::Result<ExitCode> {
         ),
         (Ok(Screw::Rotation { point, .. }), None) => format!(
             "the axis is far away (its nearest point to the origin is {} from it): not drawn",
-            num(point.norm())
+            // Each component finite, the length may not be (1.3e308 twice).
+            if point.norm().is_finite() {
+                num(point.norm())
+            } else {
+                "more than 1.8e308".to_string()
+            }
         ),
         (Ok(Screw::Translation(_)), _) => "every point moves by t on a straight line".to_string(),
         (Err(_), _) => "the axis is too far away to draw (a tiny turn with a large translation \
