@@ -303,9 +303,9 @@ impl Gen {
                     let r = self.record("matrix", 9);
                     let t: Vec<String> = (0..3).map(|_| self.small_or_number()).collect();
                     let mut v = Vec::new();
-                    for i in 0..3 {
+                    for (i, ti) in t.into_iter().enumerate() {
                         v.extend(r.iter().skip(3 * i).take(3).cloned());
-                        v.push(t[i].clone());
+                        v.push(ti);
                     }
                     v.extend(s(&["0", "0", "0", "1"]));
                     v

@@ -1927,12 +1927,9 @@ fn spatial_displacements<T: Real>(g: &mut Gen, c: &mut Ctx) {
         ),
     ] {
         c.result(&r);
-        match r {
-            Ok(e) => {
-                c.check(name, all_finite, || format!("Ok for {}", hinput()));
-                check_disp(c, name, e, &hinput);
-            }
-            Err(_) => {}
+        if let Ok(e) = r {
+            c.check(name, all_finite, || format!("Ok for {}", hinput()));
+            check_disp(c, name, e, &hinput);
         }
     }
 
@@ -2292,10 +2289,12 @@ fn twists<T: Real>(g: &mut Gen, c: &mut Ctx) {
                 ("Twist3::right_jacobian_inverse", jr, jri),
             ] {
                 c.check(name, finite6(&ji), || format!("{ji:?} for {}", input()));
-                // Conditioning: the rotation block's inverse grows as 1 / (2 pi - |w|) ~ 1 / (pi - |w|/2).
+                // Conditioning: the rotation block's inverse grows as 1 / (2 pi - |w|), with
+                // |w| at most sqrt(3) times its largest component.
                 let cond =
                     1.0 + nv.max(1.0) / (2.0 * std::f64::consts::PI - nw * 3f64.sqrt()).max(1e-3);
                 let mut worst = 0.0f64;
+                #[allow(clippy::needless_range_loop)]
                 for i in 0..6 {
                     for k in 0..6 {
                         let pk: f64 = (0..6).map(|m| j[i][m].to_f64() * ji[m][k].to_f64()).sum();
@@ -2315,25 +2314,25 @@ fn twists<T: Real>(g: &mut Gen, c: &mut Ctx) {
 
 /// The keyframe curves' results, as a `Result` whether they return one or not (their signature
 /// is changing to return an error beyond the keyframes).
-trait AsResult<X> {
-    fn as_result(self) -> Result<X, Error>;
+trait IntoResult<X> {
+    fn into_result(self) -> Result<X, Error>;
 }
-macro_rules! as_result {
+macro_rules! into_result {
     ($($x:ty),*) => {$(
-        impl AsResult<$x> for $x {
-            fn as_result(self) -> Result<$x, Error> {
+        impl IntoResult<$x> for $x {
+            fn into_result(self) -> Result<$x, Error> {
                 Ok(self)
             }
         }
         #[allow(dead_code)]
-        impl AsResult<$x> for Result<$x, Error> {
-            fn as_result(self) -> Result<$x, Error> {
+        impl IntoResult<$x> for Result<$x, Error> {
+            fn into_result(self) -> Result<$x, Error> {
                 self
             }
         }
     )*};
 }
-as_result!(Displacement3, Twist3);
+into_result!(Displacement3, Twist3);
 
 fn disp_input(ds: &[Displacement3]) -> String {
     format!(
@@ -2387,7 +2386,7 @@ fn rigid_uses(g: &mut Gen, c: &mut Ctx) {
         c.result(&r);
         if let Ok(sl) = r {
             if tq.is_finite() {
-                if let Ok(d) = sl.displacement(tq).as_result() {
+                if let Ok(d) = sl.displacement(tq).into_result() {
                     check_disp(
                         c,
                         nm(
@@ -2398,7 +2397,7 @@ fn rigid_uses(g: &mut Gen, c: &mut Ctx) {
                         &|| format!("{} at {tq}", tin()),
                     );
                 }
-                if let Ok(w) = sl.twist(tq, frame).as_result() {
+                if let Ok(w) = sl.twist(tq, frame).into_result() {
                     c.check(
                         nm(
                             "RigidSlerp::twist",
@@ -2417,7 +2416,7 @@ fn rigid_uses(g: &mut Gen, c: &mut Ctx) {
     c.result(&r);
     if let Ok(sp) = r {
         for (i, (&ti, di)) in times.iter().zip(&ds).enumerate() {
-            if let Ok(d) = sp.displacement(ti).as_result() {
+            if let Ok(d) = sp.displacement(ti).into_result() {
                 check_disp(c, "RigidSpline::displacement", d, &|| {
                     format!("keyframe {i} of {}", tin())
                 });
@@ -2433,7 +2432,7 @@ fn rigid_uses(g: &mut Gen, c: &mut Ctx) {
             }
         }
         if tq.is_finite() {
-            if let Ok(d) = sp.displacement(tq).as_result() {
+            if let Ok(d) = sp.displacement(tq).into_result() {
                 check_disp(
                     c,
                     nm(
@@ -2444,7 +2443,7 @@ fn rigid_uses(g: &mut Gen, c: &mut Ctx) {
                     &|| format!("{} at {tq}", tin()),
                 );
             }
-            if let Ok(w) = sp.twist(tq, frame).as_result() {
+            if let Ok(w) = sp.twist(tq, frame).into_result() {
                 c.check(
                     nm(
                         "RigidSpline::twist",
@@ -2454,7 +2453,7 @@ fn rigid_uses(g: &mut Gen, c: &mut Ctx) {
                     || format!("{w:?} at {tq} for {}", tin()),
                 );
             }
-            if let Ok(w) = sp.twist_rate(tq, frame).as_result() {
+            if let Ok(w) = sp.twist_rate(tq, frame).into_result() {
                 c.check(
                     nm(
                         "RigidSpline::twist_rate",
@@ -2501,6 +2500,7 @@ fn rigid_uses(g: &mut Gen, c: &mut Ctx) {
         }
     }
     // Sampling.
+    #[cfg(feature = "rand")]
     {
         use rand::SeedableRng;
         let mut rng = rand::rngs::StdRng::seed_from_u64(g.u64());
