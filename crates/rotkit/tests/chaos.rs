@@ -2079,8 +2079,12 @@ fn spatial_displacements<T: Real>(g: &mut Gen, c: &mut Ctx) {
                         && translation.is_finite()
                         && angle > T::ZERO
                         && angle <= T::PI
+                        // The point is a sum of terms of the size of t (it may be far
+                        // smaller than t): its error is relative to the larger.
                         && pd
-                            <= 8.0 * eps::<T>() * point.cast::<f64>().max_abs()
+                            <= 8.0
+                                * eps::<T>()
+                                * point.cast::<f64>().max_abs().max(t.cast::<f64>().max_abs())
                                 + T::MIN_POSITIVE.to_f64(),
                     || format!("{sc:?} for {}", input()),
                 );
