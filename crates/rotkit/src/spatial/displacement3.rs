@@ -569,7 +569,8 @@ impl<T: Real> Displacement3<T> {
         let half = s.atan2(q.w());
         let w = u * (T::TWO * half / s);
         let theta = T::TWO * half;
-        let c = half * (q.w() / s);
+        // half / s (near 1) first: q_w / s overflows for an |q_v| below 1 / MAX (subnormal in f32).
+        let c = (half / s) * q.w();
         let g = if theta < T::from_f64(2.5) {
             coef_g(theta)
         } else {
@@ -671,24 +672,35 @@ impl<T: Real> Displacement3<T> {
         let angle = T::TWO * s.atan2(q.w());
         // Large translations are scaled by a power of two (exact) to a largest component in
         // [1, 2), so that n x t and (n x t) x n (up to sqrt 2 |t_i|) cannot overflow.
+        // Tiny ones likewise (up), so that the products in n x t are not subnormal (their
+        // absolute rounding, divided by a small angle, would spoil the point).
         let big = t.max_abs() > T::ONE;
-        let sc = if big {
+        let tiny = t != Vector3::ZERO && t.max_abs() < T::MIN_POSITIVE / T::EPSILON;
+        let at = |sc: T| {
+            let ts = t * sc;
+            let nt = n.cross(ts);
+            let perp = nt.cross(n);
+            let h = nt * T::HALF;
+            // cot(angle/2) (n x t) / 2, ordered so that an intermediate overflows only when the
+            // point itself does.
+            let k = if big {
+                h * (q.w() / s)
+            } else {
+                (h / s) * q.w()
+            };
+            ((perp * T::HALF + k) / sc, perp, ts)
+        };
+        let mut sc = if big || tiny {
             t.max_abs().pow2_recip()
         } else {
             T::ONE
         };
-        let ts = t * sc;
-        let nt = n.cross(ts);
-        let perp = nt.cross(n);
-        let h = nt * T::HALF;
-        // cot(angle/2) (n x t) / 2, ordered so that an intermediate overflows only when the
-        // point itself does.
-        let k = if big {
-            h * (q.w() / s)
-        } else {
-            (h / s) * q.w()
-        };
-        let point = (perp * T::HALF + k) / sc;
+        let (mut point, mut perp, mut ts) = at(sc);
+        if tiny && !point.is_finite() {
+            // h / s overflowed for a rotation below 1 / MAX: unscaled, it does not.
+            sc = T::ONE;
+            (point, perp, ts) = at(sc);
+        }
         if !point.is_finite() {
             return Err(Error::PoleOverflow {
                 angle: angle.to_f64(),
@@ -856,8 +868,12 @@ impl<T: Real> Displacement3<T> {
         let (w, v) = (qr.w(), qr.vector());
         if nd > T::ZERO {
             let (dw, dv) = (d[0], Vector3::new(d[1], d[2], d[3]));
-            let cos = (w * dw + v.dot(dv)) / (nd / nr);
-            if !within_tolerance(cos.abs(), tolerance)? {
+            let dot = w * dw + v.dot(dv);
+            let cos = dot / (nd / nr);
+            // A subnormal dual part carries absolute rounding errors of the smallest
+            // subnormal (MIN_POSITIVE eps) per entry, whatever its cosine: 16 of them allowed.
+            let floor = T::from_f64(16.0) * T::MIN_POSITIVE * T::EPSILON;
+            if !within_tolerance(cos.abs(), tolerance)? && dot.abs() > floor {
                 return Err(Error::OutOfRange {
                     what: "q_r . q_d / (|q_r| |q_d|) of the dual quaternion",
                     value: cos.to_f64(),
