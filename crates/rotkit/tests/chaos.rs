@@ -32,18 +32,9 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 /// Functions with a known defect in code this test does not own (issue 10), by name: their
 /// checks are counted and reported but do not fail the test unless `CHAOS_STRICT=1`. Remove an
 /// entry once its fix is merged. Every other function is checked strictly.
-const KNOWN_BAD: &[&str] = &[
-    // Issue 12: the keyframe curves extrapolate beyond their keyframes, and overflow there; they
-    // are being changed to return an error beyond the keyframes (rigid/interpolate.rs).
-    "RigidSlerp::displacement beyond the keyframes",
-    "RigidSlerp::twist beyond the keyframes",
-    "RigidSpline::displacement beyond the keyframes",
-    "RigidSpline::twist beyond the keyframes",
-    "RigidSpline::twist_rate beyond the keyframes",
-    // Found by the 10^7 run (case 8307189): inf for keyframes 2.4e-272 apart (rotation spline,
-    // uses/interpolate.rs, not in the SE(3) work).
-    "RotationSpline::angular_acceleration",
-];
+// Empty: the strict 10^7 run passes (the rotation spline's acceleration at keyframes 2.4e-272
+// apart, case 8307189, and the rigid curves beyond their keyframes were the last entries).
+const KNOWN_BAD: &[&str] = &[];
 
 // ---------------------------------------------------------------------------------------------
 // Inputs
@@ -2377,8 +2368,8 @@ fn rigid_uses(g: &mut Gen, c: &mut Ctx) {
     let tq = if g.bool() { g.mostly() } else { g.num() };
     let sorted = times.windows(2).all(|w| w[0] < w[1]) && times.iter().all(|x| x.is_finite());
     let beyond = !(sorted && tq >= times[0] && tq <= times[n - 1]);
-    // Beyond the keyframes the curves extrapolate (being changed to an error there): their
-    // names carry "beyond", listed in KNOWN_BAD until that lands.
+    // Beyond the keyframes the curves extrapolate, and return an error where the value would
+    // leave the float range: checked under their own names.
     let nm = |inside: &'static str, outside: &'static str| if beyond { outside } else { inside };
     let frame = if g.bool() {
         VelocityFrame::Body

@@ -272,7 +272,9 @@ fn refine<T: Real>(
     // H = sum w ((a.c) I - sym(a c^T)): each step takes Newton's direction H^-1 g (the
     // gradient where H is not positive definite) and the exact best angle along it,
     // t = atan2(n.g, n^T H n). It never lowers the gain and is Newton's step near the optimum.
-    const STEPS: usize = 30;
+    // Newton converges in a few steps; where H is not positive definite the steps are the
+    // gradient's (linear convergence): extreme weight ratios (1e300) took 31 to 45 of them.
+    const STEPS: usize = 100;
     let mut last = T::MAX;
     let mut converged = false;
     // Where H is not positive definite (within the noise of a fit so ill-conditioned that
