@@ -1467,6 +1467,10 @@ const REPORT_TAIL: &str = "
 ## Other reports
 
 - Euler angles, all 24 conventions near and at gimbal lock: [ACCURACY_EULER.md](ACCURACY_EULER.md).
+- Rigid displacements (SE(3) forms, exp/log, Jacobians, screw interpolation, means,
+  registration) and the SE(2) Jacobians: [ACCURACY_SE3.md](ACCURACY_SE3.md).
+- The batch kernels (`rotkit::batch`) on the batch path: `cargo test -p rotkit --all-features
+  --test batch_accuracy -- --nocapture` prints each kernel's worst error (asserted at 4 eps).
 - Exponential-map Jacobians and their coefficients: `cargo test -p rotkit --test calculus --
   --nocapture` prints the worst errors (asserted at 4 eps): coefficients `a`, `b`, `g` 1.55,
   1.11, 1.08 eps; `J_r`, `J_r^-1`, `J_l`, `J_l^-1` 1.63, 1.66, 1.63, 1.66 eps.
