@@ -56,6 +56,7 @@ def cases():
             ("1e5 as_matrix", lambda: A.as_matrix(), 3),
             ("1e5 as_euler", lambda: A.as_euler("xyz"), 3),
             ("1e5 apply", lambda: A.apply(vn), 3),
+            ("1e5 apply, one rotation", lambda: a.apply(vn), 3),
             ("1e5 multiply", lambda: A * B, 3),
             ("1e5 from_matrix", lambda: R.from_matrix(mats), 3),
             ("1e5 as_rotvec", lambda: A.as_rotvec(), 3),

@@ -9,6 +9,7 @@ use std::mem::MaybeUninit;
 use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use rotkit::batch::Isa;
 use rotkit::degrees::radians_to_degrees;
 use rotkit::f64::{
     Displacement3, Matrix3, Mrp, RotationMatrix, RotationSpline as RkSpline, RotationVector,
@@ -20,6 +21,15 @@ use rotkit::{Error, EulerAxes, EulerConvention, Frame, VelocityFrame};
 /// Batches at least this long run with the GIL released (below it, releasing costs more than
 /// the work: about a microsecond against tens of nanoseconds per element).
 const DETACH: usize = 2048;
+
+/// Batches at least this long go through rotkit's batch kernels (`rotkit::batch`, AVX2 where
+/// the CPU has it; bit-for-bit the scalar functions); shorter ones, single rotations among
+/// them, take the scalar loop, which has no chunk buffers to set up.
+const KERNEL: usize = 64;
+
+/// The batch kernels run on chunks of this many records, reordered from scipy's scalar-last
+/// layout into stack buffers that stay in the L1 cache (256 quaternions: 8 KiB).
+const CHUNK: usize = 256;
 
 type Arr<'py> = PyReadonlyArray1<'py, f64>;
 type Out<'py> = Bound<'py, PyArray1<f64>>;
@@ -234,6 +244,44 @@ fn frame_of(name: &str) -> PyResult<VelocityFrame> {
     }
 }
 
+/// A buffer of `3 n` numbers seen as `n` points, without a copy.
+fn points(x: &[f64]) -> &[Vector3] {
+    // SAFETY: `Vector3<f64>` is `#[repr(C)]` with exactly three `f64` fields (x, y, z), so it
+    // has size 24, alignment 8 and no padding: `x.len() / 3` of them occupy the first
+    // `3 * (x.len() / 3)` numbers of `x`, which are initialised, aligned to 8 (a `&[f64]`) and
+    // borrowed for the returned lifetime; any bit pattern is a valid `f64`. Shared borrow in,
+    // shared borrow out, so nothing is written through it.
+    unsafe { std::slice::from_raw_parts(x.as_ptr().cast::<Vector3>(), x.len() / 3) }
+}
+
+/// Loads a chunk of scalar-last quaternions into rotkit's (scalar-first) order, inverted if
+/// `inverse`; returns the filled part of `buf`.
+fn load_quats<'b>(
+    x: &[f64],
+    inverse: bool,
+    buf: &'b mut [UnitQuaternion; CHUNK],
+) -> &'b [UnitQuaternion] {
+    let m = x.len() / 4;
+    for (d, s) in buf.iter_mut().zip(x.chunks_exact(4)) {
+        let q = quat(s);
+        *d = if inverse { q.inverse() } else { q };
+    }
+    &buf[..m]
+}
+
+/// Writes mapped points out, all finite; `Err` (nothing meaningful written) at the first one
+/// that is not (the caller then reruns the checked scalar path for the exact error).
+fn put_points(pts: &[Vector3], o: &mut [MaybeUninit<f64>]) -> Result<(), ()> {
+    for (p, oi) in pts.iter().zip(o.chunks_exact_mut(3)) {
+        let v = v3(*p);
+        if !v.iter().all(|c| c.is_finite()) {
+            return Err(());
+        }
+        put(oi, &v);
+    }
+    Ok(())
+}
+
 fn quats(x: &[f64]) -> Vec<UnitQuaternion> {
     x.chunks_exact(4).map(quat).collect()
 }
@@ -271,7 +319,9 @@ fn canonical<'py>(py: Python<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
     Ok(out(py, v))
 }
 
-/// Rotation matrices, by rows.
+/// Rotation matrices, by rows. A fused scalar loop: the batch kernel `quat_to_matrix` (with
+/// the reorder into rotkit's layout and the transpose of its column-major output) measured
+/// 1.5x slower; the loop's time is mostly the first writes to the fresh output's pages.
 #[pyfunction]
 fn as_matrix<'py>(py: Python<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
     let v = map_ok::<4, 9, _>(py, slice(&q)?, |x| {
@@ -575,7 +625,8 @@ fn as_davenport<'py>(
 
 // ---------------------------------------------------------------- operations
 
-/// `p * q` elementwise (q applied first).
+/// `p * q` elementwise (q applied first). A fused scalar loop: the batch kernel `compose`
+/// (with the reorder and a separate renormalising pass) measured 8% slower.
 #[pyfunction]
 fn multiply<'py>(py: Python<'py>, p: Arr<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
     let o = map2::<4, 4, 4, _>(py, slice(&p)?, slice(&q)?, "quaternion", |a, b| {
@@ -585,10 +636,9 @@ fn multiply<'py>(py: Python<'py>, p: Arr<'py>, q: Arr<'py>) -> PyResult<Out<'py>
     Ok(out(py, o))
 }
 
-/// Rotated vectors (by the inverse rotations if `inverse`).
-#[pyfunction]
-fn apply<'py>(py: Python<'py>, q: Arr<'py>, v: Arr<'py>, inverse: bool) -> PyResult<Out<'py>> {
-    let o = map2::<4, 3, 3, _>(py, slice(&q)?, slice(&v)?, "vector", |a, b| {
+/// Rotated vectors (by the inverse rotations if `inverse`), checked record by record.
+fn apply_checked<'py>(py: Python<'py>, q: &[f64], v: &[f64], inverse: bool) -> PyResult<Out<'py>> {
+    let o = map2::<4, 3, 3, _>(py, q, v, "vector", |a, b| {
         let r = quat(a);
         let r = if inverse { r.inverse() } else { r };
         point_out(r.rotate(point_in(b)?), b)
@@ -596,7 +646,45 @@ fn apply<'py>(py: Python<'py>, q: Arr<'py>, v: Arr<'py>, inverse: bool) -> PyRes
     Ok(out(py, o))
 }
 
-/// All vectors rotated by one rotation (its matrix formed once).
+/// Rotated vectors (by the inverse rotations if `inverse`); long batches through the batch
+/// kernel `rotate_each`. A non-finite image (from a non-finite vector, or one overflowing)
+/// sends the call to the checked path, which names the first bad record: every image
+/// component adds its vector's component (`p + 2 w (u x p) + u x 2 (u x p)`), so a
+/// non-finite vector always gives a non-finite image and the images' check sees it.
+#[pyfunction]
+fn apply<'py>(py: Python<'py>, q: Arr<'py>, v: Arr<'py>, inverse: bool) -> PyResult<Out<'py>> {
+    let (qx, vx) = (slice(&q)?, slice(&v)?);
+    let n = qx.len() / 4;
+    if n < KERNEL || qx.len() % 4 != 0 || vx.len() != 3 * n {
+        return apply_checked(py, qx, vx, inverse);
+    }
+    let pts = points(vx);
+    let r = filled(py, 3 * n, n >= DETACH, |o| {
+        let isa = Isa::best();
+        let mut qb = [UnitQuaternion::IDENTITY; CHUNK];
+        let mut pb = [Vector3::ZERO; CHUNK];
+        for ((qc, pc), oc) in qx
+            .chunks(4 * CHUNK)
+            .zip(pts.chunks(CHUNK))
+            .zip(o.chunks_mut(3 * CHUNK))
+        {
+            let qs = load_quats(qc, inverse, &mut qb);
+            let ps = &mut pb[..qs.len()];
+            isa.rotate_each(qs, pc, ps).map_err(|_| ())?;
+            put_points(ps, oc)?;
+        }
+        Ok(())
+    })?;
+    match r {
+        Ok(a) => Ok(a),
+        Err(()) => apply_checked(py, qx, vx, inverse),
+    }
+}
+
+/// All vectors rotated by one rotation (its matrix formed once); long batches through the
+/// batch kernel `rotate_points_matrix`. A non-finite image sends the call to the checked
+/// path: a non-finite component `p_j` makes every image component non-finite (column `j` of
+/// the matrix is a unit vector, and `0 * inf` is NaN), so the images' check sees it.
 #[pyfunction]
 fn apply_one<'py>(py: Python<'py>, q: Arr<'py>, v: Arr<'py>, inverse: bool) -> PyResult<Out<'py>> {
     let q = slice(&q)?;
@@ -606,10 +694,27 @@ fn apply_one<'py>(py: Python<'py>, q: Arr<'py>, v: Arr<'py>, inverse: bool) -> P
     let r = quat(q);
     let r = if inverse { r.inverse() } else { r };
     let m = r.to_rotation_matrix();
-    let o = map::<3, 3, _>(py, slice(&v)?, "vector", |x| {
-        point_out(m.rotate(point_in(x)?), x)
+    let vx = slice(&v)?;
+    let checked = |py| map::<3, 3, _>(py, vx, "vector", |x| point_out(m.rotate(point_in(x)?), x));
+    let n = vx.len() / 3;
+    if n < KERNEL || vx.len() % 3 != 0 {
+        return Ok(out(py, checked(py)?));
+    }
+    let pts = points(vx);
+    let r = filled(py, 3 * n, n >= DETACH, |o| {
+        let isa = Isa::best();
+        let mut pb = [Vector3::ZERO; CHUNK];
+        for (pc, oc) in pts.chunks(CHUNK).zip(o.chunks_mut(3 * CHUNK)) {
+            let ps = &mut pb[..pc.len()];
+            isa.rotate_points_matrix(m, pc, ps).map_err(|_| ())?;
+            put_points(ps, oc)?;
+        }
+        Ok(())
     })?;
-    Ok(out(py, o))
+    match r {
+        Ok(a) => Ok(a),
+        Err(()) => Ok(out(py, checked(py)?)),
+    }
 }
 
 /// Rotation angles in [0, pi].
