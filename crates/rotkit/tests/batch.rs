@@ -1,6 +1,9 @@
-//! The batch kernels equal the scalar functions bit for bit, on both instruction sets
-//! (`Isa::Portable` forced, and `Isa::best()`, AVX2 + FMA on a CPU that has it), f64 and f32,
-//! at lengths that exercise the chunk tails, on random and adversarial inputs.
+//! The batch kernels against the scalar functions, on both instruction sets, f64 and f32, at
+//! lengths that exercise the chunk tails, on random and adversarial inputs: `Isa::Portable`
+//! bit for bit; `Isa::Avx2Fma` (fused multiply-adds in the point rotations and products,
+//! one rounding where the scalar code rounds twice) within `near`'s bound of the scalar
+//! result, and bit for bit where it keeps the scalar operations (quaternion to matrix, the
+//! transcendental kernels).
 
 use proptest::prelude::*;
 use rand::rngs::StdRng;
@@ -84,7 +87,52 @@ fn bits9<T: Real>(r: RotationMatrix<T>) -> [[u64; 3]; 3] {
     r.to_rows().map(|row| row.map(|x| x.to_f64().to_bits()))
 }
 
-fn check_arithmetic<T: Real>(seed: u64) {
+/// Asserts `got` within `4 eps m + 16 tiny` of `want` per component (`m` the magnitude of the
+/// exact value, `tiny` the smallest subnormal) or bit for bit on the portable path. Why 4 eps:
+/// the scalar functions' rounding error in these kernels (at most two or three roundings of
+/// terms bounded by `m`, each `eps / 2` relative) is below `2 eps m`, and the FMA kernels'
+/// is no larger (fewer roundings), so the two differ by less than `4 eps m`; the 16 tiny
+/// covers products that underflow into the subnormals. Returns the largest difference in
+/// units of `eps m`, for the measured figure.
+fn near<T: Real>(isa: Isa, got: &[T], want: &[T], m: f64, ctx: &str) -> f64 {
+    let eps = T::EPSILON.to_f64();
+    let tiny = T::MIN_POSITIVE.to_f64() * eps;
+    let mut worst = 0.0f64;
+    for (g, w) in got.iter().zip(want) {
+        let (g, w) = (g.to_f64(), w.to_f64());
+        if isa == Isa::Portable {
+            assert_eq!(
+                g.to_bits(),
+                w.to_bits(),
+                "{ctx}: {g:e} vs {w:e}, bits differ"
+            );
+        } else {
+            let d = (g - w).abs();
+            assert!(
+                d <= 4.0 * eps * m + 16.0 * tiny,
+                "{ctx}: {g:e} vs {w:e}: {:.2} eps from the scalar",
+                d / (eps * m)
+            );
+            if m > 0.0 {
+                worst = worst.max(d / (eps * m));
+            }
+        }
+    }
+    worst
+}
+
+fn norm<T: Real>(p: Vector3<T>) -> f64 {
+    // Scaled by the largest component, so that tiny points do not underflow to a zero norm.
+    let c = p.to_array().map(T::to_f64);
+    let s = c.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    if s == 0.0 {
+        return 0.0;
+    }
+    s * c.iter().map(|x| (x / s) * (x / s)).sum::<f64>().sqrt()
+}
+
+fn check_arithmetic<T: Real>(seed: u64) -> f64 {
+    let mut worst = 0.0f64;
     let mut rng = StdRng::seed_from_u64(seed);
     for &n in &LENGTHS {
         let qs = quats::<T>(&mut rng, n);
@@ -97,17 +145,15 @@ fn check_arithmetic<T: Real>(seed: u64) {
             let mut out = vec![Vector3::ZERO; n];
             isa.rotate_points_quat(q, &ps, &mut out).unwrap();
             for (i, (o, p)) in out.iter().zip(&ps).enumerate() {
-                assert_eq!(bits3(*o), bits3(r * *p), "{}", ctx("rotate_points_quat", i));
+                let (g, w) = (o.to_array(), (r * *p).to_array());
+                let d = near(isa, &g, &w, norm(*p), &ctx("rotate_points_quat", i));
+                worst = worst.max(d);
             }
             let mut out = vec![Vector3::ZERO; n];
             isa.rotate_points_matrix(r, &ps, &mut out).unwrap();
             for (i, (o, p)) in out.iter().zip(&ps).enumerate() {
-                assert_eq!(
-                    bits3(*o),
-                    bits3(r.rotate(*p)),
-                    "{}",
-                    ctx("rotate_points", i)
-                );
+                let (g, w) = (o.to_array(), r.rotate(*p).to_array());
+                worst = worst.max(near(isa, &g, &w, norm(*p), &ctx("rotate_points", i)));
             }
             let (x, y, z): (Vec<T>, Vec<T>, Vec<T>) = (
                 ps.iter().map(|p| p.x).collect(),
@@ -119,22 +165,29 @@ fn check_arithmetic<T: Real>(seed: u64) {
                 .unwrap();
             for (i, p) in ps.iter().enumerate() {
                 let o = Vector3::new(a[i], b[i], c[i]);
-                assert_eq!(bits3(o), bits3(r * *p), "{}", ctx("rotate_points_soa", i));
+                let (g, w) = (o.to_array(), (r * *p).to_array());
+                let d = near(isa, &g, &w, norm(*p), &ctx("rotate_points_soa", i));
+                worst = worst.max(d);
             }
             let mut out = vec![Vector3::ZERO; n];
             isa.rotate_each(&qs, &ps, &mut out).unwrap();
             for (i, o) in out.iter().enumerate() {
-                assert_eq!(
-                    bits3(*o),
-                    bits3(qs[i].rotate(ps[i])),
-                    "{}",
-                    ctx("rotate_each", i)
+                // |q|^2 |p|: the stored quaternions are within a few eps of unit length.
+                let w = qs[i].rotate(ps[i]);
+                let d = near(
+                    isa,
+                    &o.to_array(),
+                    &w.to_array(),
+                    norm(ps[i]),
+                    &ctx("rotate_each", i),
                 );
+                worst = worst.max(d);
             }
             let mut out = vec![UnitQuaternion::IDENTITY; n];
             isa.compose(&qs, &qs2, &mut out).unwrap();
             for (i, o) in out.iter().enumerate() {
-                assert_eq!(bits4(*o), bits4(qs[i] * qs2[i]), "{}", ctx("compose", i));
+                let w = (qs[i] * qs2[i]).to_wxyz();
+                worst = worst.max(near(isa, &o.to_wxyz(), &w, 1.0, &ctx("compose", i)));
             }
             let mut out = vec![RotationMatrix::identity(); n];
             isa.quat_to_matrix(&qs, &mut out).unwrap();
@@ -148,16 +201,20 @@ fn check_arithmetic<T: Real>(seed: u64) {
             }
         }
     }
+    worst
+}
+
+// The measured largest difference is printed (`cargo test --test batch -- --nocapture`).
+#[test]
+fn arithmetic_kernels_near_scalar_f64() {
+    let w = check_arithmetic::<f64>(1);
+    println!("f64: FMA kernels within {w:.2} eps (of the magnitude) of the scalar results");
 }
 
 #[test]
-fn arithmetic_kernels_equal_scalar_f64() {
-    check_arithmetic::<f64>(1);
-}
-
-#[test]
-fn arithmetic_kernels_equal_scalar_f32() {
-    check_arithmetic::<f32>(2);
+fn arithmetic_kernels_near_scalar_f32() {
+    let w = check_arithmetic::<f32>(2);
+    println!("f32: FMA kernels within {w:.2} eps (of the magnitude) of the scalar results");
 }
 
 #[test]

@@ -116,6 +116,16 @@ fn measure<T: Real>(seed: u64) -> Worst {
                 point_err(f3(*o), &m.mul_vec(&x), &x, eps),
             );
         }
+        let xyz: [Vec<T>; 3] = [0, 1, 2].map(|j| ps.iter().map(|p| p.to_array()[j]).collect());
+        let mut soa: [Vec<T>; 3] = [(); 3].map(|_| vec![T::ZERO; N]);
+        let [a, b, c] = &mut soa;
+        isa.rotate_points_soa(r, [&xyz[0], &xyz[1], &xyz[2]], [a, b, c])
+            .unwrap();
+        for (i, p) in ps.iter().enumerate() {
+            let x = V3::from_f64(f3(*p));
+            let o = [soa[0][i], soa[1][i], soa[2][i]].map(T::to_f64);
+            w.add("rotate_points_soa", point_err(o, &m.mul_vec(&x), &x, eps));
+        }
     }
     isa.rotate_each(&qs, &ps, &mut out).unwrap();
     for i in 0..N {
@@ -226,6 +236,6 @@ fn batch_kernels_within_the_bound() {
         for (k, e) in &worst.0 {
             assert!(*e <= BOUND, "{name} {k}: {e:.3} eps > {BOUND}");
         }
-        assert_eq!(worst.0.len(), 12, "every kernel measured");
+        assert_eq!(worst.0.len(), 13, "every kernel measured");
     }
 }

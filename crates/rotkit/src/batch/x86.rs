@@ -82,7 +82,30 @@ avx2_kernels! {
         };
     /// Points by one matrix, SoA.
     fn rotate_soa<T>(r: RotationMatrix<T>, src: [&[T]; 3], dst: [&mut [T]; 3])
-        => kernels::rotate_soa(r, src, dst);
+        => if is_f64::<T>() {
+            let [dx, dy, dz] = dst;
+            let r = RotationMatrix::from_cols_unchecked(r.to_cols().map(|c| c.map(T::to_f64)));
+            let s = src.map(|s| reals_f64(s).unwrap_or(&[]));
+            let d = [reals_f64_mut(dx), reals_f64_mut(dy), reals_f64_mut(dz)];
+            if let [Some(dx), Some(dy), Some(dz)] = d {
+                // SAFETY: this function has the features that the kernel needs.
+                unsafe { rotate_soa_simd::<__m256d>(r, s, [dx, dy, dz]) }
+            }
+        } else if is_type::<T, f32>() {
+            let [dx, dy, dz] = dst;
+            // `T` is f32: `to_f64` then `as f32` is the identity.
+            let r = RotationMatrix::from_cols_unchecked(
+                r.to_cols().map(|c| c.map(|x| x.to_f64() as f32)),
+            );
+            let s = src.map(|s| reals_f32(s).unwrap_or(&[]));
+            let d = [reals_f32_mut(dx), reals_f32_mut(dy), reals_f32_mut(dz)];
+            if let [Some(dx), Some(dy), Some(dz)] = d {
+                // SAFETY: this function has the features that the kernel needs.
+                unsafe { rotate_soa_simd::<__m256>(r, s, [dx, dy, dz]) }
+            }
+        } else {
+            kernels::rotate_soa(r, src, dst)
+        };
     /// Each point by its own quaternion.
     fn rotate_each<T>(qs: &[UnitQuaternion<T>], src: &[Vector3<T>], dst: &mut [Vector3<T>])
         => if let (Some(q), Some(s), Some(d)) =
@@ -145,10 +168,12 @@ avx2_kernels! {
 use core::any::TypeId;
 use core::arch::x86_64::{
     __m256, __m256d, _mm256_add_pd, _mm256_add_ps, _mm256_blend_pd, _mm256_blend_ps,
-    _mm256_loadu_pd, _mm256_loadu2_m128, _mm256_loadu2_m128d, _mm256_mul_pd, _mm256_mul_ps,
-    _mm256_permute_ps, _mm256_permute2f128_pd, _mm256_set1_pd, _mm256_set1_ps, _mm256_shuffle_pd,
-    _mm256_shuffle_ps, _mm256_storeu_pd, _mm256_storeu2_m128, _mm256_storeu2_m128d, _mm256_sub_pd,
-    _mm256_sub_ps, _mm256_unpackhi_pd, _mm256_unpackhi_ps, _mm256_unpacklo_pd, _mm256_unpacklo_ps,
+    _mm256_fmadd_pd, _mm256_fmadd_ps, _mm256_fmsub_pd, _mm256_fmsub_ps, _mm256_fnmadd_pd,
+    _mm256_fnmadd_ps, _mm256_loadu_pd, _mm256_loadu_ps, _mm256_loadu2_m128, _mm256_loadu2_m128d,
+    _mm256_mul_pd, _mm256_mul_ps, _mm256_permute_ps, _mm256_permute2f128_pd, _mm256_set1_pd,
+    _mm256_set1_ps, _mm256_shuffle_pd, _mm256_shuffle_ps, _mm256_storeu_pd, _mm256_storeu_ps,
+    _mm256_storeu2_m128, _mm256_storeu2_m128d, _mm256_sub_pd, _mm256_unpackhi_pd,
+    _mm256_unpackhi_ps, _mm256_unpacklo_pd, _mm256_unpacklo_ps,
 };
 
 fn is_type<T: Real, U: 'static>() -> bool {
@@ -190,6 +215,27 @@ cast_to!(f32, quats_f32, quats_f32_mut, UnitQuaternion);
 fn reals_f64<T: Real>(s: &[T]) -> Option<&[f64]> {
     // SAFETY: `T` is `f64` (same TypeId): the same type, so the cast only renames it.
     is_f64::<T>().then(|| unsafe { &*(s as *const [T] as *const [f64]) })
+}
+
+/// The scalars at f64, mutable, if `T` is f64.
+#[inline(always)]
+fn reals_f64_mut<T: Real>(s: &mut [T]) -> Option<&mut [f64]> {
+    // SAFETY: `T` is `f64` (same TypeId): the same type; the unique borrow moves into the result.
+    is_f64::<T>().then(|| unsafe { &mut *(s as *mut [T] as *mut [f64]) })
+}
+
+/// The scalars at f32, if `T` is f32.
+#[inline(always)]
+fn reals_f32<T: Real>(s: &[T]) -> Option<&[f32]> {
+    // SAFETY: `T` is `f32` (same TypeId): the same type, so the cast only renames it.
+    is_type::<T, f32>().then(|| unsafe { &*(s as *const [T] as *const [f32]) })
+}
+
+/// The scalars at f32, mutable, if `T` is f32.
+#[inline(always)]
+fn reals_f32_mut<T: Real>(s: &mut [T]) -> Option<&mut [f32]> {
+    // SAFETY: `T` is `f32` (same TypeId): the same type; the unique borrow moves into the result.
+    is_type::<T, f32>().then(|| unsafe { &mut *(s as *mut [T] as *mut [f32]) })
 }
 
 /// f64 results back at `T` (only called when `T` is f64, where `from_f64` is the identity).
@@ -420,8 +466,17 @@ trait Lanes: Copy {
     const N: usize;
     unsafe fn splat(x: Self::E) -> Self;
     unsafe fn add(a: Self, b: Self) -> Self;
-    unsafe fn sub(a: Self, b: Self) -> Self;
     unsafe fn mul(a: Self, b: Self) -> Self;
+    /// `a b + c`, one rounding.
+    unsafe fn fma(a: Self, b: Self, c: Self) -> Self;
+    /// `c - a b`, one rounding.
+    unsafe fn fnma(a: Self, b: Self, c: Self) -> Self;
+    /// `a b - c`, one rounding.
+    unsafe fn fms(a: Self, b: Self, c: Self) -> Self;
+    /// `N` contiguous scalars at `p + at`.
+    unsafe fn load(p: *const Self::E, at: usize) -> Self;
+    /// `N` contiguous scalars to `p + at`.
+    unsafe fn store(p: *mut Self::E, at: usize, v: Self);
     unsafe fn load_points(p: *const Self::E, at: usize) -> [Self; 3];
     unsafe fn store_points(p: *mut Self::E, at: usize, v: [Self; 3]);
     unsafe fn load_quats(p: *const Self::E, at: usize) -> [Self; 4];
@@ -443,13 +498,35 @@ impl Lanes for __m256d {
     }
     #[inline]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn sub(a: Self, b: Self) -> Self {
-        _mm256_sub_pd(a, b)
+    unsafe fn mul(a: Self, b: Self) -> Self {
+        _mm256_mul_pd(a, b)
     }
     #[inline]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn mul(a: Self, b: Self) -> Self {
-        _mm256_mul_pd(a, b)
+    unsafe fn fma(a: Self, b: Self, c: Self) -> Self {
+        _mm256_fmadd_pd(a, b, c)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn fnma(a: Self, b: Self, c: Self) -> Self {
+        _mm256_fnmadd_pd(a, b, c)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn fms(a: Self, b: Self, c: Self) -> Self {
+        _mm256_fmsub_pd(a, b, c)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn load(p: *const f64, at: usize) -> Self {
+        // SAFETY: the trait's contract (`N` scalars at `p + at`).
+        unsafe { _mm256_loadu_pd(p.add(at)) }
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn store(p: *mut f64, at: usize, v: Self) {
+        // SAFETY: the trait's contract (`N` writable scalars at `p + at`).
+        unsafe { _mm256_storeu_pd(p.add(at), v) }
     }
     #[inline]
     #[target_feature(enable = "avx2,fma")]
@@ -510,13 +587,35 @@ impl Lanes for __m256 {
     }
     #[inline]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn sub(a: Self, b: Self) -> Self {
-        _mm256_sub_ps(a, b)
+    unsafe fn mul(a: Self, b: Self) -> Self {
+        _mm256_mul_ps(a, b)
     }
     #[inline]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn mul(a: Self, b: Self) -> Self {
-        _mm256_mul_ps(a, b)
+    unsafe fn fma(a: Self, b: Self, c: Self) -> Self {
+        _mm256_fmadd_ps(a, b, c)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn fnma(a: Self, b: Self, c: Self) -> Self {
+        _mm256_fnmadd_ps(a, b, c)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn fms(a: Self, b: Self, c: Self) -> Self {
+        _mm256_fmsub_ps(a, b, c)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn load(p: *const f32, at: usize) -> Self {
+        // SAFETY: the trait's contract (`N` scalars at `p + at`).
+        unsafe { _mm256_loadu_ps(p.add(at)) }
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn store(p: *mut f32, at: usize, v: Self) {
+        // SAFETY: the trait's contract (`N` writable scalars at `p + at`).
+        unsafe { _mm256_storeu_ps(p.add(at), v) }
     }
     #[inline]
     #[target_feature(enable = "avx2,fma")]
@@ -580,7 +679,34 @@ impl Lanes for __m256 {
     }
 }
 
-/// Points by one matrix: `(c0 x + c1 y) + c2 z` per coordinate, as `Matrix3 * Vector3`.
+// The kernels below use fused multiply-adds: one rounding per fused step instead of two, so
+// the results differ from the scalar functions' in the last bits (tests/batch.rs bounds the
+// difference, tests/batch_accuracy.rs keeps every kernel within 4 eps of the reference). Each
+// loop does two groups per iteration (fewer loop instructions a group; the groups are
+// independent, so the out-of-order core overlaps their FMA latencies either way).
+
+/// One group of `N` points by the splatted matrix entries `m[j][i]` (column `j`, row `i`):
+/// `fma(c2, z, fma(c1, y, c0 x))` per coordinate.
+///
+/// # Safety
+/// AVX2 and FMA; `3 N` scalars at `sp + at` readable and at `dp + at` writable.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn rotate_points_group<V: Lanes>(
+    m: &[[V; 3]; 3],
+    sp: *const V::E,
+    dp: *mut V::E,
+    at: usize,
+) {
+    // SAFETY: the caller's contract is the `Lanes` loads' and stores'.
+    unsafe {
+        let [x, y, z] = V::load_points(sp, at);
+        let row = |i: usize| V::fma(m[2][i], z, V::fma(m[1][i], y, V::mul(m[0][i], x)));
+        V::store_points(dp, at, [row(0), row(1), row(2)]);
+    }
+}
+
+/// Points by one matrix, `r * p` with fused multiply-adds.
 #[target_feature(enable = "avx2,fma")]
 unsafe fn rotate_points_simd<V: Lanes>(
     r: RotationMatrix<V::E>,
@@ -590,32 +716,99 @@ unsafe fn rotate_points_simd<V: Lanes>(
     let n = src.len().min(dst.len());
     let c = r.to_cols();
     let (sp, dp) = (src.as_ptr().cast::<V::E>(), dst.as_mut_ptr().cast::<V::E>());
-    // SAFETY: AVX2 is enabled here (all the `Lanes` methods need). `Vector3<E>` is `repr(C)` of
-    // three `E` (no padding), so both slices are `3 n` contiguous scalars; group `k < n / N`
-    // covers `3 N k .. 3 N (k + 1) <= 3 n`: the loads and stores are in bounds. `dst` is a
-    // unique borrow, so the stores alias nothing else.
+    let groups = n / V::N;
+    // SAFETY: AVX2 and FMA are enabled here (all the `Lanes` methods need). `Vector3<E>` is
+    // `repr(C)` of three `E` (no padding), so both slices are `3 n` contiguous scalars; group
+    // `k < n / N` covers `3 N k .. 3 N (k + 1) <= 3 n`: the loads and stores are in bounds.
+    // `dst` is a unique borrow, so the stores alias nothing else.
     unsafe {
         let m = [0, 1, 2].map(|j| [0, 1, 2].map(|i| V::splat(c[j][i])));
-        for k in 0..n / V::N {
-            let at = 3 * V::N * k;
-            let [x, y, z] = V::load_points(sp, at);
-            let mut o = [x; 3];
-            for (i, v) in o.iter_mut().enumerate() {
-                *v = V::add(
-                    V::add(V::mul(m[0][i], x), V::mul(m[1][i], y)),
-                    V::mul(m[2][i], z),
-                );
-            }
-            V::store_points(dp, at, o);
+        let mut k = 0;
+        while k + 2 <= groups {
+            rotate_points_group(&m, sp, dp, 3 * V::N * k);
+            rotate_points_group(&m, sp, dp, 3 * V::N * (k + 1));
+            k += 2;
+        }
+        if k < groups {
+            rotate_points_group(&m, sp, dp, 3 * V::N * k);
         }
     }
-    for i in V::N * (n / V::N)..n {
+    for i in V::N * groups..n {
         dst[i] = r * src[i];
     }
 }
 
-/// Each point by its own quaternion: `t = 2 (v x p)`, `p + w t + v x t`, as
-/// `UnitQuaternion::rotate`.
+/// Points by one matrix on x, y, z arrays: whole-register loads and stores, nine FMA-unit
+/// operations a group.
+#[target_feature(enable = "avx2,fma")]
+unsafe fn rotate_soa_simd<V: Lanes>(
+    r: RotationMatrix<V::E>,
+    src: [&[V::E]; 3],
+    dst: [&mut [V::E]; 3],
+) {
+    let n = src
+        .iter()
+        .map(|s| s.len())
+        .chain(dst.iter().map(|d| d.len()))
+        .min();
+    let n = n.unwrap_or(0);
+    let c = r.to_cols();
+    let sp = src.map(|s| s.as_ptr());
+    let [dx, dy, dz] = dst;
+    let dp = [dx.as_mut_ptr(), dy.as_mut_ptr(), dz.as_mut_ptr()];
+    // SAFETY: AVX2 and FMA are enabled here. Each of the six slices holds at least `n`
+    // scalars and `N k + N <= n` for `k < n / N`, so every load and store is in bounds; the
+    // three outputs are unique borrows (distinct from each other and the inputs).
+    unsafe {
+        let m = [0, 1, 2].map(|j| [0, 1, 2].map(|i| V::splat(c[j][i])));
+        for k in 0..n / V::N {
+            let at = V::N * k;
+            let (x, y, z) = (V::load(sp[0], at), V::load(sp[1], at), V::load(sp[2], at));
+            for (i, d) in dp.iter().enumerate() {
+                V::store(
+                    *d,
+                    at,
+                    V::fma(m[2][i], z, V::fma(m[1][i], y, V::mul(m[0][i], x))),
+                );
+            }
+        }
+    }
+    for i in V::N * (n / V::N)..n {
+        let p = r * Vector3::new(src[0][i], src[1][i], src[2][i]);
+        dx[i] = p.x;
+        dy[i] = p.y;
+        dz[i] = p.z;
+    }
+}
+
+/// One group of `N` points each by its own quaternion (see `rotate_each_simd`).
+///
+/// # Safety
+/// AVX2 and FMA; `4 N` scalars at `qp + 4 N k`, `3 N` at `sp + 3 N k` readable and at
+/// `dp + 3 N k` writable.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn rotate_each_group<V: Lanes>(qp: *const V::E, sp: *const V::E, dp: *mut V::E, k: usize) {
+    // SAFETY: the caller's contract is the `Lanes` loads' and stores'.
+    unsafe {
+        let (add, mul, fma, fnma, fms) = (V::add, V::mul, V::fma, V::fnma, V::fms);
+        let [w, qx, qy, qz] = V::load_quats(qp, 4 * V::N * k);
+        let [px, py, pz] = V::load_points(sp, 3 * V::N * k);
+        // t = 2 (v x p), from the doubled vector part (doubling is exact).
+        let (x2, y2, z2) = (add(qx, qx), add(qy, qy), add(qz, qz));
+        let tx = fms(y2, pz, mul(z2, py));
+        let ty = fms(z2, px, mul(x2, pz));
+        let tz = fms(x2, py, mul(y2, px));
+        // p + w t + v x t, accumulated one fused step at a time.
+        let ox = fnma(qz, ty, fma(qy, tz, fma(w, tx, px)));
+        let oy = fnma(qx, tz, fma(qz, tx, fma(w, ty, py)));
+        let oz = fnma(qy, tx, fma(qx, ty, fma(w, tz, pz)));
+        V::store_points(dp, 3 * V::N * k, [ox, oy, oz]);
+    }
+}
+
+/// Each point by its own quaternion: `t = 2 (v x p)`, `p + w t + v x t` (the formula of
+/// `UnitQuaternion::rotate`), with fused multiply-adds: 18 FMA-unit operations a group.
 #[target_feature(enable = "avx2,fma")]
 unsafe fn rotate_each_simd<V: Lanes>(
     qs: &[UnitQuaternion<V::E>],
@@ -625,30 +818,48 @@ unsafe fn rotate_each_simd<V: Lanes>(
     let n = qs.len().min(src.len()).min(dst.len());
     let qp = qs.as_ptr().cast::<V::E>();
     let (sp, dp) = (src.as_ptr().cast::<V::E>(), dst.as_mut_ptr().cast::<V::E>());
-    // SAFETY: AVX2 is enabled here. `UnitQuaternion<E>` is `repr(C)` of four `E`, `Vector3<E>`
-    // of three: group `k < n / N` reads `4 N k .. 4 N (k + 1) <= 4 n` quaternion scalars and
-    // `3 N k .. 3 N (k + 1) <= 3 n` point scalars; `dst` is a unique borrow.
+    let groups = n / V::N;
+    // SAFETY: AVX2 and FMA are enabled here. `UnitQuaternion<E>` is `repr(C)` of four `E`,
+    // `Vector3<E>` of three: group `k < n / N` reads `4 N k .. 4 N (k + 1) <= 4 n` quaternion
+    // scalars and `3 N k .. 3 N (k + 1) <= 3 n` point scalars; `dst` is a unique borrow.
     unsafe {
-        let (add, sub, mul) = (V::add, V::sub, V::mul);
-        for k in 0..n / V::N {
-            let [w, qx, qy, qz] = V::load_quats(qp, 4 * V::N * k);
-            let [px, py, pz] = V::load_points(sp, 3 * V::N * k);
-            let tx = sub(mul(qy, pz), mul(qz, py));
-            let ty = sub(mul(qz, px), mul(qx, pz));
-            let tz = sub(mul(qx, py), mul(qy, px));
-            let (tx, ty, tz) = (add(tx, tx), add(ty, ty), add(tz, tz));
-            let ox = add(add(px, mul(tx, w)), sub(mul(qy, tz), mul(qz, ty)));
-            let oy = add(add(py, mul(ty, w)), sub(mul(qz, tx), mul(qx, tz)));
-            let oz = add(add(pz, mul(tz, w)), sub(mul(qx, ty), mul(qy, tx)));
-            V::store_points(dp, 3 * V::N * k, [ox, oy, oz]);
+        let mut k = 0;
+        while k + 2 <= groups {
+            rotate_each_group::<V>(qp, sp, dp, k);
+            rotate_each_group::<V>(qp, sp, dp, k + 1);
+            k += 2;
+        }
+        if k < groups {
+            rotate_each_group::<V>(qp, sp, dp, k);
         }
     }
-    for i in V::N * (n / V::N)..n {
+    for i in V::N * groups..n {
         dst[i] = qs[i].rotate(src[i]);
     }
 }
 
-/// Elementwise Hamilton products, as `UnitQuaternion::mul_quat`.
+/// One group of `N` Hamilton products (see `compose_simd`).
+///
+/// # Safety
+/// AVX2 and FMA; `4 N` scalars at `ap + at` and `bp + at` readable and at `op + at` writable.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn compose_group<V: Lanes>(ap: *const V::E, bp: *const V::E, op: *mut V::E, at: usize) {
+    // SAFETY: the caller's contract is the `Lanes` loads' and stores'.
+    unsafe {
+        let (mul, fma, fnma) = (V::mul, V::fma, V::fnma);
+        let [qw, qx, qy, qz] = V::load_quats(ap, at);
+        let [rw, rx, ry, rz] = V::load_quats(bp, at);
+        let w = fnma(qz, rz, fnma(qy, ry, fnma(qx, rx, mul(qw, rw))));
+        let x = fnma(qz, ry, fma(qy, rz, fma(qx, rw, mul(qw, rx))));
+        let y = fma(qz, rx, fma(qy, rw, fnma(qx, rz, mul(qw, ry))));
+        let z = fma(qz, rw, fnma(qy, rx, fma(qx, ry, mul(qw, rz))));
+        V::store_quats(op, at, [w, x, y, z]);
+    }
+}
+
+/// Elementwise Hamilton products (the formula of `UnitQuaternion::mul_quat`, its terms in its
+/// order), each component one multiply and three fused steps: the 16 of the FMA count.
 #[target_feature(enable = "avx2,fma")]
 unsafe fn compose_simd<V: Lanes>(
     a: &[UnitQuaternion<V::E>],
@@ -661,22 +872,22 @@ unsafe fn compose_simd<V: Lanes>(
         b.as_ptr().cast::<V::E>(),
         out.as_mut_ptr().cast::<V::E>(),
     );
-    // SAFETY: AVX2 is enabled here. `UnitQuaternion<E>` is `repr(C)` of four `E`: group
-    // `k < n / N` covers `4 N k .. 4 N (k + 1) <= 4 n` in each slice; `out` is a unique borrow.
+    let groups = n / V::N;
+    // SAFETY: AVX2 and FMA are enabled here. `UnitQuaternion<E>` is `repr(C)` of four `E`:
+    // group `k < n / N` covers `4 N k .. 4 N (k + 1) <= 4 n` in each slice; `out` is a unique
+    // borrow.
     unsafe {
-        let (add, sub, mul) = (V::add, V::sub, V::mul);
-        for k in 0..n / V::N {
-            let at = 4 * V::N * k;
-            let [qw, qx, qy, qz] = V::load_quats(ap, at);
-            let [rw, rx, ry, rz] = V::load_quats(bp, at);
-            let w = sub(sub(sub(mul(qw, rw), mul(qx, rx)), mul(qy, ry)), mul(qz, rz));
-            let x = sub(add(add(mul(qw, rx), mul(qx, rw)), mul(qy, rz)), mul(qz, ry));
-            let y = add(add(sub(mul(qw, ry), mul(qx, rz)), mul(qy, rw)), mul(qz, rx));
-            let z = add(sub(add(mul(qw, rz), mul(qx, ry)), mul(qy, rx)), mul(qz, rw));
-            V::store_quats(op, at, [w, x, y, z]);
+        let mut k = 0;
+        while k + 2 <= groups {
+            compose_group::<V>(ap, bp, op, 4 * V::N * k);
+            compose_group::<V>(ap, bp, op, 4 * V::N * (k + 1));
+            k += 2;
+        }
+        if k < groups {
+            compose_group::<V>(ap, bp, op, 4 * V::N * k);
         }
     }
-    for i in V::N * (n / V::N)..n {
+    for i in V::N * groups..n {
         out[i] = a[i].mul_quat(b[i]);
     }
 }
