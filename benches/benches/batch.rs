@@ -6,8 +6,9 @@
 //! Per group (`batch_<kernel>_<n>`): `batch` (`Isa::best()`, AVX2 + FMA here), `portable`
 //! (`Isa::Portable`), `scalar` (rotkit's scalar function in a loop), `glam`, `nalgebra`, and for
 //! the arithmetic kernels `copy` (`copy_from_slice` of as many bytes as the kernel reads and
-//! writes). `fma_peak/lane_fma` times independent 4-wide f64 FMAs: ns per lane-FMA, so that
-//! "FMA-count limit" = FMAs per element x that time.
+//! writes), and `fma_limit`: the element count times the kernel's FMA count (R v 9, q v 15,
+//! q q 16) as independent FMAs, in the group's own passes: the FMA-count limit under the same
+//! load. `fma_peak/lane_fma` times the same chains alone: ns per lane-FMA.
 //!
 //! Run: `cargo bench -p rotkit-benches --bench batch -- --warm-up-time 1 --measurement-time 2`,
 //! then `cargo run -p rotkit-benches --release --bin bench_report` (its batch-kernel section).
@@ -179,7 +180,10 @@ fn kernels(c: &mut Criterion, n: usize) {
             unary("glam", &i.gp, move |p| gm * p),
             unary("nalgebra", &i.np, move |p| nm * p),
             copy_job(2 * v24),
-        ],
+        ]
+        .into_iter()
+        .chain(fma_limit(n, 9, 4))
+        .collect(),
     );
 
     run_passes(
@@ -193,7 +197,10 @@ fn kernels(c: &mut Criterion, n: usize) {
             binary("glam", &i.gq, &i.gp, |q, p| q * p),
             binary("nalgebra", &i.nq, &i.np, |q, p| q * p),
             copy_job(32 * n + 2 * v24),
-        ],
+        ]
+        .into_iter()
+        .chain(fma_limit(n, 15, 4))
+        .collect(),
     );
 
     run_passes(
@@ -207,7 +214,10 @@ fn kernels(c: &mut Criterion, n: usize) {
             binary("glam", &i.gq, &i.gq2, |a, b| a * b),
             binary("nalgebra", &i.nq, &i.nq2, |a, b| a * b),
             copy_job(3 * 32 * n),
-        ],
+        ]
+        .into_iter()
+        .chain(fma_limit(n, 16, 4))
+        .collect(),
     );
 
     let m0 = RotationMatrix::identity();
@@ -407,6 +417,27 @@ unsafe fn fma_chains(x: &mut [[f64; 4]; 8], reps: usize) {
     }
 }
 
+/// The FMA-count limit of `n` elements of `fmas` FMAs each, as a job of the kernel's own
+/// group (timed in the same passes, so under the same load): `n fmas` lane-FMAs of `lanes`
+/// per register (4 for f64, 8 for f32) in the chains of `fma_chains`. None without AVX2 + FMA.
+fn fma_limit<'a>(n: usize, fmas: usize, lanes: usize) -> Option<Job<'a>> {
+    #[cfg(target_arch = "x86_64")]
+    if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+        // One rep of `fma_chains` is 8 registers, so 8 x lanes lane-FMAs.
+        let reps = (n * fmas).div_ceil(8 * lanes);
+        let mut x = [[1.0f64; 4]; 8];
+        return Some((
+            "fma_limit",
+            Box::new(move |b| {
+                // SAFETY: AVX2 and FMA were detected just above.
+                b.iter(|| unsafe { fma_chains(black_box(&mut x), reps) })
+            }),
+        ));
+    }
+    let _ = (n, fmas, lanes);
+    None
+}
+
 fn fma_peak(c: &mut Criterion) {
     #[cfg(target_arch = "x86_64")]
     if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
@@ -497,7 +528,10 @@ fn kernels_f32(c: &mut Criterion, n: usize) {
             unary("glam", &gp, move |x| gm * x),
             unary("nalgebra", &np, move |x| nm * x),
             copy_job(2 * 12 * n),
-        ],
+        ]
+        .into_iter()
+        .chain(fma_limit(n, 9, 8))
+        .collect(),
     );
     run_passes(
         group(c, "rotate_each_f32", n),
@@ -507,7 +541,10 @@ fn kernels_f32(c: &mut Criterion, n: usize) {
             binary("glam", &gq, &gp, |a, x| a * x),
             binary("nalgebra", &nq, &np, |a, x| a * x),
             copy_job(16 * n + 2 * 12 * n),
-        ],
+        ]
+        .into_iter()
+        .chain(fma_limit(n, 15, 8))
+        .collect(),
     );
     let q0 = UnitQuaternion::<f32>::IDENTITY;
     run_passes(
@@ -518,7 +555,10 @@ fn kernels_f32(c: &mut Criterion, n: usize) {
             binary("glam", &gq, &gq2, |a, b| a * b),
             binary("nalgebra", &nq, &nq2, |a, b| a * b),
             copy_job(3 * 16 * n),
-        ],
+        ]
+        .into_iter()
+        .chain(fma_limit(n, 16, 8))
+        .collect(),
     );
 }
 

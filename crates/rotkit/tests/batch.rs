@@ -432,3 +432,41 @@ proptest! {
         }
     }
 }
+
+// Outputs of 2 MiB or more are streamed (non-temporal stores after an aligning lead): long
+// slices, at every offset of the output from its allocation's alignment, against the scalar.
+fn check_streamed<T: Real>(seed: u64) {
+    let mut rng = StdRng::seed_from_u64(seed);
+    let n = 200_003; // past 2 MiB of f32 points (12 bytes each), and a tail
+    let qs = quats::<T>(&mut rng, n);
+    let qs2 = quats::<T>(&mut rng, n);
+    let ps = points::<T>(&mut rng, n);
+    let isa = Isa::best();
+    let r = qs[7].to_rotation_matrix();
+    for off in 0..3 {
+        let ctx = |k: &str, i: usize| format!("{k} streamed, offset {off}, element {i}");
+        let mut buf = vec![Vector3::ZERO; n + off];
+        isa.rotate_points_matrix(r, &ps, &mut buf[off..]).unwrap();
+        for (i, (o, p)) in buf[off..].iter().zip(&ps).enumerate() {
+            let (g, w) = (o.to_array(), (r * *p).to_array());
+            near(isa, &g, &w, norm(*p), &ctx("rotate_points", i));
+        }
+        isa.rotate_each(&qs, &ps, &mut buf[off..]).unwrap();
+        for (i, o) in buf[off..].iter().enumerate() {
+            let w = qs[i].rotate(ps[i]).to_array();
+            near(isa, &o.to_array(), &w, norm(ps[i]), &ctx("rotate_each", i));
+        }
+        let mut qbuf = vec![UnitQuaternion::IDENTITY; n + off];
+        isa.compose(&qs, &qs2, &mut qbuf[off..]).unwrap();
+        for (i, o) in qbuf[off..].iter().enumerate() {
+            let w = (qs[i] * qs2[i]).to_wxyz();
+            near(isa, &o.to_wxyz(), &w, 1.0, &ctx("compose", i));
+        }
+    }
+}
+
+#[test]
+fn streamed_outputs_near_scalar() {
+    check_streamed::<f64>(3);
+    check_streamed::<f32>(4);
+}

@@ -167,13 +167,15 @@ avx2_kernels! {
 
 use core::any::TypeId;
 use core::arch::x86_64::{
-    __m256, __m256d, _mm256_add_pd, _mm256_add_ps, _mm256_blend_pd, _mm256_blend_ps,
-    _mm256_fmadd_pd, _mm256_fmadd_ps, _mm256_fmsub_pd, _mm256_fmsub_ps, _mm256_fnmadd_pd,
-    _mm256_fnmadd_ps, _mm256_loadu_pd, _mm256_loadu_ps, _mm256_loadu2_m128, _mm256_loadu2_m128d,
-    _mm256_mul_pd, _mm256_mul_ps, _mm256_permute_ps, _mm256_permute2f128_pd, _mm256_set1_pd,
-    _mm256_set1_ps, _mm256_shuffle_pd, _mm256_shuffle_ps, _mm256_storeu_pd, _mm256_storeu_ps,
-    _mm256_storeu2_m128, _mm256_storeu2_m128d, _mm256_sub_pd, _mm256_unpackhi_pd,
-    _mm256_unpackhi_ps, _mm256_unpacklo_pd, _mm256_unpacklo_ps,
+    __m256, __m256d, _mm_sfence, _mm_stream_pd, _mm_stream_ps, _mm256_add_pd, _mm256_add_ps,
+    _mm256_blend_pd, _mm256_blend_ps, _mm256_castpd256_pd128, _mm256_castps256_ps128,
+    _mm256_extractf128_pd, _mm256_extractf128_ps, _mm256_fmadd_pd, _mm256_fmadd_ps,
+    _mm256_fmsub_pd, _mm256_fmsub_ps, _mm256_fnmadd_pd, _mm256_fnmadd_ps, _mm256_loadu_pd,
+    _mm256_loadu_ps, _mm256_loadu2_m128, _mm256_loadu2_m128d, _mm256_mul_pd, _mm256_mul_ps,
+    _mm256_permute_ps, _mm256_permute2f128_pd, _mm256_set1_pd, _mm256_set1_ps, _mm256_shuffle_pd,
+    _mm256_shuffle_ps, _mm256_storeu_pd, _mm256_storeu_ps, _mm256_storeu2_m128,
+    _mm256_storeu2_m128d, _mm256_stream_pd, _mm256_sub_pd, _mm256_unpackhi_pd, _mm256_unpackhi_ps,
+    _mm256_unpacklo_pd, _mm256_unpacklo_ps,
 };
 
 fn is_type<T: Real, U: 'static>() -> bool {
@@ -272,15 +274,60 @@ unsafe fn load_points4(p: *const f64, at: usize) -> [__m256d; 3] {
 // stores (three lane-crossing permutes: fewer instructions than six half stores).
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn store_points4(p: *mut f64, at: usize, [x, y, z]: [__m256d; 3]) {
+unsafe fn store_points4<const NT: bool>(p: *mut f64, at: usize, [x, y, z]: [__m256d; 3]) {
     let t0 = _mm256_unpacklo_pd(x, y); // x0 y0 | x2 y2
     let t1 = _mm256_blend_pd::<0b1010>(z, x); // z0 x1 | z2 x3
     let t2 = _mm256_unpackhi_pd(y, z); // y1 z1 | y3 z3
-    // SAFETY: the caller guarantees `p + at .. p + at + 12` is inside one slice it may write.
+    // SAFETY: the caller guarantees `p + at .. p + at + 12` is inside one slice it may write
+    // (and, with `NT`, that `p + at` is 32-byte aligned).
     unsafe {
-        _mm256_storeu_pd(p.add(at), _mm256_permute2f128_pd::<0x20>(t0, t1));
-        _mm256_storeu_pd(p.add(at + 4), _mm256_permute2f128_pd::<0x30>(t2, t0));
-        _mm256_storeu_pd(p.add(at + 8), _mm256_permute2f128_pd::<0x31>(t1, t2));
+        put_pd::<NT>(p.add(at), _mm256_permute2f128_pd::<0x20>(t0, t1));
+        put_pd::<NT>(p.add(at + 4), _mm256_permute2f128_pd::<0x30>(t2, t0));
+        put_pd::<NT>(p.add(at + 8), _mm256_permute2f128_pd::<0x31>(t1, t2));
+    }
+}
+
+// Whole-register and half-register stores, plain or non-temporal (`NT`: streamed past the
+// caches, no read for ownership of the lines; needs 32- or 16-byte alignment, and an
+// `_mm_sfence` before the memory is used again, which every streaming kernel does last).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn put_pd<const NT: bool>(p: *mut f64, v: __m256d) {
+    // SAFETY: the caller guarantees 4 writable doubles at `p` (32-byte aligned with `NT`).
+    unsafe {
+        if NT {
+            _mm256_stream_pd(p, v)
+        } else {
+            _mm256_storeu_pd(p, v)
+        }
+    }
+}
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn put2_pd<const NT: bool>(hi: *mut f64, lo: *mut f64, v: __m256d) {
+    // SAFETY: the caller guarantees 2 writable doubles at `hi` and at `lo` (16-byte aligned
+    // with `NT`).
+    unsafe {
+        if NT {
+            _mm_stream_pd(lo, _mm256_castpd256_pd128(v));
+            _mm_stream_pd(hi, _mm256_extractf128_pd::<1>(v));
+        } else {
+            _mm256_storeu2_m128d(hi, lo, v)
+        }
+    }
+}
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn put2_ps<const NT: bool>(hi: *mut f32, lo: *mut f32, v: __m256) {
+    // SAFETY: the caller guarantees 4 writable floats at `hi` and at `lo` (16-byte aligned
+    // with `NT`).
+    unsafe {
+        if NT {
+            _mm_stream_ps(lo, _mm256_castps256_ps128(v));
+            _mm_stream_ps(hi, _mm256_extractf128_ps::<1>(v));
+        } else {
+            _mm256_storeu2_m128(hi, lo, v)
+        }
     }
 }
 
@@ -309,13 +356,14 @@ unsafe fn load_quats4(p: *const f64, at: usize) -> [__m256d; 4] {
 // The inverse of `load_quats4`.
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn store_quats4(p: *mut f64, at: usize, [w, x, y, z]: [__m256d; 4]) {
-    // SAFETY: the caller guarantees `p + at .. p + at + 16` is inside one slice it may write.
+unsafe fn store_quats4<const NT: bool>(p: *mut f64, at: usize, [w, x, y, z]: [__m256d; 4]) {
+    // SAFETY: the caller guarantees `p + at .. p + at + 16` is inside one slice it may write
+    // (and, with `NT`, that `p + at` is 16-byte aligned: so is every half below).
     unsafe {
-        _mm256_storeu2_m128d(p.add(at + 8), p.add(at), _mm256_unpacklo_pd(w, x));
-        _mm256_storeu2_m128d(p.add(at + 12), p.add(at + 4), _mm256_unpackhi_pd(w, x));
-        _mm256_storeu2_m128d(p.add(at + 10), p.add(at + 2), _mm256_unpacklo_pd(y, z));
-        _mm256_storeu2_m128d(p.add(at + 14), p.add(at + 6), _mm256_unpackhi_pd(y, z));
+        put2_pd::<NT>(p.add(at + 8), p.add(at), _mm256_unpacklo_pd(w, x));
+        put2_pd::<NT>(p.add(at + 12), p.add(at + 4), _mm256_unpackhi_pd(w, x));
+        put2_pd::<NT>(p.add(at + 10), p.add(at + 2), _mm256_unpacklo_pd(y, z));
+        put2_pd::<NT>(p.add(at + 14), p.add(at + 6), _mm256_unpackhi_pd(y, z));
     }
 }
 
@@ -478,14 +526,17 @@ trait Lanes: Copy {
     /// `N` contiguous scalars to `p + at`.
     unsafe fn store(p: *mut Self::E, at: usize, v: Self);
     unsafe fn load_points(p: *const Self::E, at: usize) -> [Self; 3];
-    unsafe fn store_points(p: *mut Self::E, at: usize, v: [Self; 3]);
+    /// Byte alignment of `p + at` that the `NT` stores of a group need (the quaternions' is 16).
+    const POINT_ALIGN: usize;
+    unsafe fn store_points<const NT: bool>(p: *mut Self::E, at: usize, v: [Self; 3]);
     unsafe fn load_quats(p: *const Self::E, at: usize) -> [Self; 4];
-    unsafe fn store_quats(p: *mut Self::E, at: usize, v: [Self; 4]);
+    unsafe fn store_quats<const NT: bool>(p: *mut Self::E, at: usize, v: [Self; 4]);
 }
 
 impl Lanes for __m256d {
     type E = f64;
     const N: usize = 4;
+    const POINT_ALIGN: usize = 32;
     #[inline]
     #[target_feature(enable = "avx2,fma")]
     unsafe fn splat(x: f64) -> Self {
@@ -536,9 +587,9 @@ impl Lanes for __m256d {
     }
     #[inline]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn store_points(p: *mut f64, at: usize, v: [Self; 3]) {
+    unsafe fn store_points<const NT: bool>(p: *mut f64, at: usize, v: [Self; 3]) {
         // SAFETY: the trait's contract.
-        unsafe { store_points4(p, at, v) }
+        unsafe { store_points4::<NT>(p, at, v) }
     }
     #[inline]
     #[target_feature(enable = "avx2,fma")]
@@ -548,9 +599,9 @@ impl Lanes for __m256d {
     }
     #[inline]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn store_quats(p: *mut f64, at: usize, v: [Self; 4]) {
+    unsafe fn store_quats<const NT: bool>(p: *mut f64, at: usize, v: [Self; 4]) {
         // SAFETY: the trait's contract.
-        unsafe { store_quats4(p, at, v) }
+        unsafe { store_quats4::<NT>(p, at, v) }
     }
 }
 
@@ -575,6 +626,7 @@ fn transpose4_ps(r: [__m256; 4]) -> [__m256; 4] {
 impl Lanes for __m256 {
     type E = f32;
     const N: usize = 8;
+    const POINT_ALIGN: usize = 16;
     #[inline]
     #[target_feature(enable = "avx2,fma")]
     unsafe fn splat(x: f32) -> Self {
@@ -639,7 +691,7 @@ impl Lanes for __m256 {
     }
     #[inline]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn store_points(p: *mut f32, at: usize, [x, y, z]: [Self; 3]) {
+    unsafe fn store_points<const NT: bool>(p: *mut f32, at: usize, [x, y, z]: [Self; 3]) {
         // The permutes are involutions: back to a0 c1 b2 a3, b0 a1 c2 b3, c0 b1 a2 c3.
         let (x, y, z) = (
             _mm256_permute_ps::<0x6C>(x),
@@ -649,11 +701,12 @@ impl Lanes for __m256 {
         let a = _mm256_blend_ps::<0x44>(_mm256_blend_ps::<0x22>(x, y), z);
         let b = _mm256_blend_ps::<0x44>(_mm256_blend_ps::<0x22>(y, z), x);
         let c = _mm256_blend_ps::<0x44>(_mm256_blend_ps::<0x22>(z, x), y);
-        // SAFETY: the trait's contract: 24 floats at `p + at` that may be written.
+        // SAFETY: the trait's contract: 24 floats at `p + at` that may be written (16-byte
+        // aligned with `NT`, and so every half).
         unsafe {
-            _mm256_storeu2_m128(p.add(at + 12), p.add(at), a);
-            _mm256_storeu2_m128(p.add(at + 16), p.add(at + 4), b);
-            _mm256_storeu2_m128(p.add(at + 20), p.add(at + 8), c);
+            put2_ps::<NT>(p.add(at + 12), p.add(at), a);
+            put2_ps::<NT>(p.add(at + 16), p.add(at + 4), b);
+            put2_ps::<NT>(p.add(at + 20), p.add(at + 8), c);
         }
     }
     #[inline]
@@ -668,12 +721,13 @@ impl Lanes for __m256 {
     }
     #[inline]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn store_quats(p: *mut f32, at: usize, v: [Self; 4]) {
+    unsafe fn store_quats<const NT: bool>(p: *mut f32, at: usize, v: [Self; 4]) {
         let r = transpose4_ps(v);
-        // SAFETY: the trait's contract: 32 floats at `p + at` that may be written.
+        // SAFETY: the trait's contract: 32 floats at `p + at` that may be written (16-byte
+        // aligned with `NT`, and so every half).
         unsafe {
             for (k, x) in r.into_iter().enumerate() {
-                _mm256_storeu2_m128(p.add(at + 16 + 4 * k), p.add(at + 4 * k), x);
+                put2_ps::<NT>(p.add(at + 16 + 4 * k), p.add(at + 4 * k), x);
             }
         }
     }
@@ -684,15 +738,38 @@ impl Lanes for __m256 {
 // difference, tests/batch_accuracy.rs keeps every kernel within 4 eps of the reference). Each
 // loop does two groups per iteration (fewer loop instructions a group; the groups are
 // independent, so the out-of-order core overlaps their FMA latencies either way).
+//
+// Outputs of `STREAM_BYTES` or more are written with non-temporal stores after a few scalar
+// elements that align the output: past the caches, a plain store first reads the line it
+// writes (read for ownership), a third more traffic than the copy the kernel is measured
+// against; streamed, it does not.
+
+/// Output size from which the kernels stream their stores: the size of a core's L2 (2 MiB on
+/// the machine measured), past which the output would not stay in the near caches anyway.
+const STREAM_BYTES: usize = 2 << 20;
+
+/// How many elements of `size` bytes to write one by one from `p` so that the rest starts
+/// `align`-aligned, if the kernel's output of `n` elements is large enough to stream and
+/// some count below `max` does it (always, for the natural alignment of these types).
+fn stream_lead<E>(p: *const E, n: usize, size: usize, align: usize, max: usize) -> Option<usize> {
+    if n * size < STREAM_BYTES {
+        return None;
+    }
+    let a = p as usize;
+    (0..max)
+        .find(|k| (a + k * size) % align == 0)
+        .filter(|&k| k <= n)
+}
 
 /// One group of `N` points by the splatted matrix entries `m[j][i]` (column `j`, row `i`):
 /// `fma(c2, z, fma(c1, y, c0 x))` per coordinate.
 ///
 /// # Safety
-/// AVX2 and FMA; `3 N` scalars at `sp + at` readable and at `dp + at` writable.
+/// AVX2 and FMA; `3 N` scalars at `sp + at` readable and at `dp + at` writable (with `NT`,
+/// `dp + at` aligned to `V::POINT_ALIGN`).
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn rotate_points_group<V: Lanes>(
+unsafe fn rotate_points_group<V: Lanes, const NT: bool>(
     m: &[[V; 3]; 3],
     sp: *const V::E,
     dp: *mut V::E,
@@ -702,8 +779,39 @@ unsafe fn rotate_points_group<V: Lanes>(
     unsafe {
         let [x, y, z] = V::load_points(sp, at);
         let row = |i: usize| V::fma(m[2][i], z, V::fma(m[1][i], y, V::mul(m[0][i], x)));
-        V::store_points(dp, at, [row(0), row(1), row(2)]);
+        V::store_points::<NT>(dp, at, [row(0), row(1), row(2)]);
     }
+}
+
+/// The whole groups of `src`, two a loop iteration; returns how many elements they were.
+///
+/// # Safety
+/// AVX2 and FMA; with `NT`, `dst` aligned to `V::POINT_ALIGN`.
+#[target_feature(enable = "avx2,fma")]
+unsafe fn rotate_points_run<V: Lanes, const NT: bool>(
+    m: &[[V; 3]; 3],
+    src: &[Vector3<V::E>],
+    dst: &mut [Vector3<V::E>],
+) -> usize {
+    let groups = src.len().min(dst.len()) / V::N;
+    let (sp, dp) = (src.as_ptr().cast::<V::E>(), dst.as_mut_ptr().cast::<V::E>());
+    // SAFETY: `Vector3<E>` is `repr(C)` of three `E` (no padding), so both slices are `3 n`
+    // contiguous scalars; group `k < n / N` covers `3 N k .. 3 N (k + 1) <= 3 n`: the loads
+    // and stores are in bounds. `dst` is a unique borrow, so the stores alias nothing else.
+    // With `NT`, `dp` is aligned (the caller) and each group's `3 N` scalars are a multiple
+    // of the alignment (96 bytes), so is every `dp + at`.
+    unsafe {
+        let mut k = 0;
+        while k + 2 <= groups {
+            rotate_points_group::<V, NT>(m, sp, dp, 3 * V::N * k);
+            rotate_points_group::<V, NT>(m, sp, dp, 3 * V::N * (k + 1));
+            k += 2;
+        }
+        if k < groups {
+            rotate_points_group::<V, NT>(m, sp, dp, 3 * V::N * k);
+        }
+    }
+    V::N * groups
 }
 
 /// Points by one matrix, `r * p` with fused multiply-adds.
@@ -715,27 +823,35 @@ unsafe fn rotate_points_simd<V: Lanes>(
 ) {
     let n = src.len().min(dst.len());
     let c = r.to_cols();
-    let (sp, dp) = (src.as_ptr().cast::<V::E>(), dst.as_mut_ptr().cast::<V::E>());
-    let groups = n / V::N;
-    // SAFETY: AVX2 and FMA are enabled here (all the `Lanes` methods need). `Vector3<E>` is
-    // `repr(C)` of three `E` (no padding), so both slices are `3 n` contiguous scalars; group
-    // `k < n / N` covers `3 N k .. 3 N (k + 1) <= 3 n`: the loads and stores are in bounds.
-    // `dst` is a unique borrow, so the stores alias nothing else.
-    unsafe {
-        let m = [0, 1, 2].map(|j| [0, 1, 2].map(|i| V::splat(c[j][i])));
-        let mut k = 0;
-        while k + 2 <= groups {
-            rotate_points_group(&m, sp, dp, 3 * V::N * k);
-            rotate_points_group(&m, sp, dp, 3 * V::N * (k + 1));
-            k += 2;
+    let m = [0, 1, 2].map(|j| [0, 1, 2].map(|i| _splat::<V>(c[j][i])));
+    let size = core::mem::size_of::<Vector3<V::E>>();
+    let done = match stream_lead(dst.as_ptr(), n, size, V::POINT_ALIGN, V::N) {
+        Some(h) => {
+            for i in 0..h {
+                dst[i] = r * src[i];
+            }
+            // SAFETY: AVX2 and FMA are enabled here; `dst[h..]` starts aligned
+            // (`stream_lead`). The fence orders the streamed stores before any later access.
+            unsafe {
+                let d = rotate_points_run::<V, true>(&m, &src[h..n], &mut dst[h..n]);
+                _mm_sfence();
+                h + d
+            }
         }
-        if k < groups {
-            rotate_points_group(&m, sp, dp, 3 * V::N * k);
-        }
-    }
-    for i in V::N * groups..n {
+        // SAFETY: AVX2 and FMA are enabled here.
+        None => unsafe { rotate_points_run::<V, false>(&m, &src[..n], &mut dst[..n]) },
+    };
+    for i in done..n {
         dst[i] = r * src[i];
     }
+}
+
+/// `V::splat` where AVX2 is enabled.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn _splat<V: Lanes>(x: V::E) -> V {
+    // SAFETY: AVX2 is enabled here, all that `splat` needs.
+    unsafe { V::splat(x) }
 }
 
 /// Points by one matrix on x, y, z arrays: whole-register loads and stores, nine FMA-unit
@@ -785,10 +901,15 @@ unsafe fn rotate_soa_simd<V: Lanes>(
 ///
 /// # Safety
 /// AVX2 and FMA; `4 N` scalars at `qp + 4 N k`, `3 N` at `sp + 3 N k` readable and at
-/// `dp + 3 N k` writable.
+/// `dp + 3 N k` writable (with `NT`, aligned to `V::POINT_ALIGN`).
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn rotate_each_group<V: Lanes>(qp: *const V::E, sp: *const V::E, dp: *mut V::E, k: usize) {
+unsafe fn rotate_each_group<V: Lanes, const NT: bool>(
+    qp: *const V::E,
+    sp: *const V::E,
+    dp: *mut V::E,
+    k: usize,
+) {
     // SAFETY: the caller's contract is the `Lanes` loads' and stores'.
     unsafe {
         let (add, mul, fma, fnma, fms) = (V::add, V::mul, V::fma, V::fnma, V::fms);
@@ -803,8 +924,39 @@ unsafe fn rotate_each_group<V: Lanes>(qp: *const V::E, sp: *const V::E, dp: *mut
         let ox = fnma(qz, ty, fma(qy, tz, fma(w, tx, px)));
         let oy = fnma(qx, tz, fma(qz, tx, fma(w, ty, py)));
         let oz = fnma(qy, tx, fma(qx, ty, fma(w, tz, pz)));
-        V::store_points(dp, 3 * V::N * k, [ox, oy, oz]);
+        V::store_points::<NT>(dp, 3 * V::N * k, [ox, oy, oz]);
     }
+}
+
+/// The whole groups, two a loop iteration; returns how many elements they were.
+///
+/// # Safety
+/// AVX2 and FMA; with `NT`, `dst` aligned to `V::POINT_ALIGN`.
+#[target_feature(enable = "avx2,fma")]
+unsafe fn rotate_each_run<V: Lanes, const NT: bool>(
+    qs: &[UnitQuaternion<V::E>],
+    src: &[Vector3<V::E>],
+    dst: &mut [Vector3<V::E>],
+) -> usize {
+    let groups = qs.len().min(src.len()).min(dst.len()) / V::N;
+    let qp = qs.as_ptr().cast::<V::E>();
+    let (sp, dp) = (src.as_ptr().cast::<V::E>(), dst.as_mut_ptr().cast::<V::E>());
+    // SAFETY: `UnitQuaternion<E>` is `repr(C)` of four `E`, `Vector3<E>` of three: group
+    // `k < n / N` reads `4 N k .. 4 N (k + 1) <= 4 n` quaternion scalars and
+    // `3 N k .. 3 N (k + 1) <= 3 n` point scalars; `dst` is a unique borrow. With `NT`, every
+    // group's output starts aligned (`dp` is, and a group is 96 bytes).
+    unsafe {
+        let mut k = 0;
+        while k + 2 <= groups {
+            rotate_each_group::<V, NT>(qp, sp, dp, k);
+            rotate_each_group::<V, NT>(qp, sp, dp, k + 1);
+            k += 2;
+        }
+        if k < groups {
+            rotate_each_group::<V, NT>(qp, sp, dp, k);
+        }
+    }
+    V::N * groups
 }
 
 /// Each point by its own quaternion: `t = 2 (v x p)`, `p + w t + v x t` (the formula of
@@ -816,24 +968,24 @@ unsafe fn rotate_each_simd<V: Lanes>(
     dst: &mut [Vector3<V::E>],
 ) {
     let n = qs.len().min(src.len()).min(dst.len());
-    let qp = qs.as_ptr().cast::<V::E>();
-    let (sp, dp) = (src.as_ptr().cast::<V::E>(), dst.as_mut_ptr().cast::<V::E>());
-    let groups = n / V::N;
-    // SAFETY: AVX2 and FMA are enabled here. `UnitQuaternion<E>` is `repr(C)` of four `E`,
-    // `Vector3<E>` of three: group `k < n / N` reads `4 N k .. 4 N (k + 1) <= 4 n` quaternion
-    // scalars and `3 N k .. 3 N (k + 1) <= 3 n` point scalars; `dst` is a unique borrow.
-    unsafe {
-        let mut k = 0;
-        while k + 2 <= groups {
-            rotate_each_group::<V>(qp, sp, dp, k);
-            rotate_each_group::<V>(qp, sp, dp, k + 1);
-            k += 2;
+    let size = core::mem::size_of::<Vector3<V::E>>();
+    let done = match stream_lead(dst.as_ptr(), n, size, V::POINT_ALIGN, V::N) {
+        Some(h) => {
+            for i in 0..h {
+                dst[i] = qs[i].rotate(src[i]);
+            }
+            // SAFETY: AVX2 and FMA are enabled here; `dst[h..]` starts aligned
+            // (`stream_lead`). The fence orders the streamed stores before any later access.
+            unsafe {
+                let d = rotate_each_run::<V, true>(&qs[h..n], &src[h..n], &mut dst[h..n]);
+                _mm_sfence();
+                h + d
+            }
         }
-        if k < groups {
-            rotate_each_group::<V>(qp, sp, dp, k);
-        }
-    }
-    for i in V::N * groups..n {
+        // SAFETY: AVX2 and FMA are enabled here.
+        None => unsafe { rotate_each_run::<V, false>(&qs[..n], &src[..n], &mut dst[..n]) },
+    };
+    for i in done..n {
         dst[i] = qs[i].rotate(src[i]);
     }
 }
@@ -841,10 +993,16 @@ unsafe fn rotate_each_simd<V: Lanes>(
 /// One group of `N` Hamilton products (see `compose_simd`).
 ///
 /// # Safety
-/// AVX2 and FMA; `4 N` scalars at `ap + at` and `bp + at` readable and at `op + at` writable.
+/// AVX2 and FMA; `4 N` scalars at `ap + at` and `bp + at` readable and at `op + at` writable
+/// (16-byte aligned with `NT`).
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn compose_group<V: Lanes>(ap: *const V::E, bp: *const V::E, op: *mut V::E, at: usize) {
+unsafe fn compose_group<V: Lanes, const NT: bool>(
+    ap: *const V::E,
+    bp: *const V::E,
+    op: *mut V::E,
+    at: usize,
+) {
     // SAFETY: the caller's contract is the `Lanes` loads' and stores'.
     unsafe {
         let (mul, fma, fnma) = (V::mul, V::fma, V::fnma);
@@ -854,8 +1012,41 @@ unsafe fn compose_group<V: Lanes>(ap: *const V::E, bp: *const V::E, op: *mut V::
         let x = fnma(qz, ry, fma(qy, rz, fma(qx, rw, mul(qw, rx))));
         let y = fma(qz, rx, fma(qy, rw, fnma(qx, rz, mul(qw, ry))));
         let z = fma(qz, rw, fnma(qy, rx, fma(qx, ry, mul(qw, rz))));
-        V::store_quats(op, at, [w, x, y, z]);
+        V::store_quats::<NT>(op, at, [w, x, y, z]);
     }
+}
+
+/// The whole groups, two a loop iteration; returns how many elements they were.
+///
+/// # Safety
+/// AVX2 and FMA; with `NT`, `out` 16-byte aligned.
+#[target_feature(enable = "avx2,fma")]
+unsafe fn compose_run<V: Lanes, const NT: bool>(
+    a: &[UnitQuaternion<V::E>],
+    b: &[UnitQuaternion<V::E>],
+    out: &mut [UnitQuaternion<V::E>],
+) -> usize {
+    let groups = a.len().min(b.len()).min(out.len()) / V::N;
+    let (ap, bp, op) = (
+        a.as_ptr().cast::<V::E>(),
+        b.as_ptr().cast::<V::E>(),
+        out.as_mut_ptr().cast::<V::E>(),
+    );
+    // SAFETY: `UnitQuaternion<E>` is `repr(C)` of four `E`: group `k < n / N` covers
+    // `4 N k .. 4 N (k + 1) <= 4 n` in each slice; `out` is a unique borrow. With `NT`, every
+    // element starts 16-byte aligned (`op` is, and an element is 16 or 32 bytes).
+    unsafe {
+        let mut k = 0;
+        while k + 2 <= groups {
+            compose_group::<V, NT>(ap, bp, op, 4 * V::N * k);
+            compose_group::<V, NT>(ap, bp, op, 4 * V::N * (k + 1));
+            k += 2;
+        }
+        if k < groups {
+            compose_group::<V, NT>(ap, bp, op, 4 * V::N * k);
+        }
+    }
+    V::N * groups
 }
 
 /// Elementwise Hamilton products (the formula of `UnitQuaternion::mul_quat`, its terms in its
@@ -867,27 +1058,20 @@ unsafe fn compose_simd<V: Lanes>(
     out: &mut [UnitQuaternion<V::E>],
 ) {
     let n = a.len().min(b.len()).min(out.len());
-    let (ap, bp, op) = (
-        a.as_ptr().cast::<V::E>(),
-        b.as_ptr().cast::<V::E>(),
-        out.as_mut_ptr().cast::<V::E>(),
-    );
-    let groups = n / V::N;
-    // SAFETY: AVX2 and FMA are enabled here. `UnitQuaternion<E>` is `repr(C)` of four `E`:
-    // group `k < n / N` covers `4 N k .. 4 N (k + 1) <= 4 n` in each slice; `out` is a unique
-    // borrow.
-    unsafe {
-        let mut k = 0;
-        while k + 2 <= groups {
-            compose_group::<V>(ap, bp, op, 4 * V::N * k);
-            compose_group::<V>(ap, bp, op, 4 * V::N * (k + 1));
-            k += 2;
-        }
-        if k < groups {
-            compose_group::<V>(ap, bp, op, 4 * V::N * k);
-        }
-    }
-    for i in V::N * groups..n {
+    let size = core::mem::size_of::<UnitQuaternion<V::E>>();
+    // Elements are 16 or 32 bytes: no lead changes their 16-byte alignment, so `max` is 1.
+    let done = match stream_lead(out.as_ptr(), n, size, 16, 1) {
+        // SAFETY: AVX2 and FMA are enabled here; `out` is 16-byte aligned (`stream_lead`).
+        // The fence orders the streamed stores before any later access.
+        Some(_) => unsafe {
+            let d = compose_run::<V, true>(&a[..n], &b[..n], &mut out[..n]);
+            _mm_sfence();
+            d
+        },
+        // SAFETY: AVX2 and FMA are enabled here.
+        None => unsafe { compose_run::<V, false>(&a[..n], &b[..n], &mut out[..n]) },
+    };
+    for i in done..n {
         out[i] = a[i].mul_quat(b[i]);
     }
 }
