@@ -1,6 +1,6 @@
 //! The batch kernels (`rotkit::batch`) beside the per-element loops of glam, nalgebra and
-//! rotkit's own scalar functions, in one run, on 1024 elements (in cache) and 10^6 (past the
-//! L2, in or near the last-level cache), with a plain copy of the same number of bytes for the
+//! rotkit's own scalar functions, in one run, on 256 elements (in L1), 1024 (in L1 and L2) and
+//! 10^6 (past the L2, in or near the last-level cache), with a plain copy of the same number of bytes for the
 //! memory-bound kernels and a measured FMA peak for the FMA-count limit.
 //!
 //! Per group (`batch_<kernel>_<n>`): `batch` (`Isa::best()`, AVX2 + FMA here), `portable`
@@ -563,6 +563,10 @@ fn kernels_f32(c: &mut Criterion, n: usize) {
 }
 
 fn small(c: &mut Criterion) {
+    // 256: inputs and outputs together in L1 (12 KB of f64 points in and out), where the
+    // FMA-count limit is the bound; 1024: 48 KB of f64 points, L1's size, partly from L2.
+    kernels(c, 256);
+    kernels_f32(c, 256);
     kernels(c, 1024);
     kernels_f32(c, 1024);
 }

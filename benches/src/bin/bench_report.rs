@@ -1511,9 +1511,11 @@ fn batch_kernels_section(doc: &mut String) {
          \"portable\" `Isa::Portable`, \"soa\" the structure-of-arrays variant. \"x peer\" is the\n\
          faster peer's time over the batch kernel's (above 1: faster than both); \"of copy\" is\n\
          a plain copy of the bytes the kernel reads and writes over the kernel's time; \"of FMA\n\
-         limit\" the time of the element's FMA count at the measured FMA peak (`fma_peak`,\n\
-         {} ns per lane-FMA) over the kernel's time (1.00: at the limit). Every kernel gives\n\
-         the scalar function's bits (tests/batch.rs) and stays within 4 eps of the reference\n\
+         limit\" the time of the element's FMA count as independent FMAs, timed in the group's\n\
+         own passes (`fma_limit`; else at the separate peak `fma_peak`, {} ns per lane-FMA),\n\
+         over the kernel's time (1.00: at the limit). The portable kernels give the scalar\n\
+         functions' bits; the AVX2 point rotations and products use FMA, within 2.1 eps of the\n\
+         scalar results (tests/batch.rs); every kernel stays within 4 eps of the reference\n\
          (tests/batch_accuracy.rs).\n\n\
          | kernel | n | batch | soa | portable | scalar | glam | nalgebra | x peer | of copy | of FMA limit |\n\
          |---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
@@ -1521,7 +1523,7 @@ fn batch_kernels_section(doc: &mut String) {
     );
     let cell = |x: Option<f64>| x.map_or("".to_string(), |x| format!("{x:.2}"));
     for (stem, title, fmas) in BATCH_KERNELS {
-        for n in [1024usize, 1_000_000] {
+        for n in [256usize, 1024, 1_000_000] {
             let g = format!("batch_{stem}_{n}");
             let nf = n as f64;
             let Some(b) = per(&g, "batch", nf) else {
@@ -1543,7 +1545,11 @@ fn batch_kernels_section(doc: &mut String) {
                 cell(na),
                 cell(peer.map(|p| p / b)),
                 cell(per(&g, "copy", nf).map(|c| c / b)),
-                cell(fmas.zip(lane_fma_of(stem)).map(|(f, l)| f * l / b)),
+                cell(
+                    per(&g, "fma_limit", nf)
+                        .map(|l| l / b)
+                        .or_else(|| { fmas.zip(lane_fma_of(stem)).map(|(f, l)| f * l / b) })
+                ),
             );
         }
     }

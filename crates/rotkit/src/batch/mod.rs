@@ -20,18 +20,19 @@
 //! | [`slerp`](Isa::slerp) | one pair at many times | scalar loop, the log hoisted | `a.slerp(b, t)` |
 //! | [`outer_product_sum`](Isa::outer_product_sum) | `sum w q q^T` (the chordal mean's matrix) | yes | compensated sum |
 //!
-//! "yes" under SIMD: with AVX2, f64 by hand-written `core::arch` kernels (four elements a
-//! register, transposed in registers), f32 by LLVM's vectorisation of the portable kernels
-//! compiled for AVX2; without it, the portable kernels at the target's baseline.
+//! "yes" under SIMD: with AVX2, f64 and f32 by hand-written `core::arch` kernels (four or
+//! eight elements a register, transposed in registers; fused multiply-adds; outputs of 2 MiB
+//! or more written with non-temporal stores, past the caches), the SoA rotation by whole
+//! registers; without it, the portable kernels at the target's baseline.
 //!
-//! **Accuracy.** The SIMD kernels run the scalar functions' own operations in their order
-//! lane by lane, with separate multiplies and adds (Rust never fuses `a * b + c` into one
-//! rounding, and the hand-written kernels do not use FMA instructions: an FMA rounds once where
-//! the scalar code rounds twice, which changes last bits, and an FMA version of the point
-//! rotation measured no faster, since these kernels are bound by loads, stores and shuffles,
-//! not by the arithmetic), so they are bit-for-bit the scalar results on both paths, and the scalar functions' bounds (4 eps, measured against
-//! the reference in docs/ACCURACY.md) carry over; tests/batch.rs checks the equality and
-//! tests/batch_accuracy.rs the bounds on the batch path. The transcendental kernels (exp, log,
+//! **Accuracy.** The portable kernels run the scalar functions' own operations in their order
+//! lane by lane, with separate multiplies and adds, so they are bit-for-bit the scalar results.
+//! The AVX2 point rotations and products use fused multiply-adds (one rounding where the scalar
+//! code rounds twice): their results differ from the scalar ones in the last bits (within
+//! 2.1 eps of the magnitude, measured), and stay within the scalar functions' bound of 4 eps
+//! of the arbitrary-precision reference (docs/ACCURACY.md); the AVX2 quaternion-to-matrix and
+//! outer-product kernels keep the scalar operations. tests/batch.rs checks the equality and the
+//! difference, and tests/batch_accuracy.rs the bounds on the batch path. The transcendental kernels (exp, log,
 //! Euler, slerp) call the scalar functions per element: no vectorised `sin`/`atan2` (which would
 //! need their own proven bounds) yet. [`slerp`](Isa::slerp) computes the two logarithms of the
 //! pair once and then per time one `exp` and one product, the scalar `slerp`'s own steps. The

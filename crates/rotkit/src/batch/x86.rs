@@ -1,18 +1,18 @@
-//! The AVX2 + FMA path. For f64 the array-of-structures kernels (points by one matrix, each
-//! point by its own quaternion, products, quaternion to matrix, the outer-product sum) are
-//! written with `core::arch` intrinsics: four elements loaded with whole-register loads and
-//! transposed in registers. Everything else (f32, the structure-of-arrays rotation) is the
-//! portable kernels compiled under `#[target_feature(enable = "avx2,fma")]`, so that LLVM
-//! vectorises their lane loops with 256-bit registers. Either way the arithmetic is the
-//! scalar functions' own, operation for operation (Rust does not contract `a * b + c` into an
-//! FMA, and the hand-written kernels use separate multiplies and adds), so the results stay
-//! bit-for-bit those of the scalar functions.
+//! The AVX2 + FMA path. The array-of-structures kernels (points by one matrix, each point by
+//! its own quaternion, products: f64 and f32; quaternion to matrix and the outer-product sum:
+//! f64) and the structure-of-arrays rotation are written with `core::arch` intrinsics: four
+//! (f64) or eight (f32) elements loaded with whole- or half-register loads and transposed in
+//! registers. The point rotations and products use fused multiply-adds (their results are
+//! within a few eps of the scalar ones, not their bits: see the kernels' comment) and stream
+//! outputs of 2 MiB or more past the caches; quaternion to matrix and the outer-product sum
+//! keep the scalar functions' operations, so their bits. Everything else is the portable
+//! kernels compiled under `#[target_feature(enable = "avx2,fma")]`.
 //!
 //! This is the one module of rotkit with `unsafe`, for three things, each with its proof:
 //! calling a `#[target_feature]` function, which is sound only on a CPU that has the features
 //! ([`Avx2`] is a proof token: the one way to make it, [`Avx2::detect`], runs
 //! `is_x86_feature_detected!` for both, so every method of a token runs on a CPU that has
-//! them); the raw-pointer loads and stores of the f64 kernels (in bounds by the layout of the
+//! them); the raw-pointer loads and stores of the kernels (in bounds by the layout of the
 //! `repr(C)` types and the loop bounds, stated at each); and renaming `[X<T>]` as `[X<f64>]`
 //! once `TypeId` has shown that `T` is `f64`.
 #![allow(unsafe_code)]
@@ -154,16 +154,14 @@ avx2_kernels! {
         };
 }
 
-// ---- Hand-written f64 kernels for the array-of-structures layouts ----
+// ---- Hand-written kernels for the array-of-structures layouts ----
 //
 // LLVM does not vectorise the stride-3 and stride-4 gathers of the portable kernels well (it
-// was slower than the plain scalar loop, measured in benches/benches/batch.rs), so for f64 the
-// points and quaternions are loaded four at a time with whole-register loads and transposed
-// in registers. The arithmetic is the scalar functions' own, operation for operation and in
-// their order, with separate multiplies and adds (no FMA: a fused multiply-add rounds once
-// where the scalar code rounds twice, and an FMA point rotation measured no faster: these
-// kernels are bound by loads, stores and shuffles), so the results stay bit-for-bit the scalar
-// ones.
+// was slower than the plain scalar loop, measured in benches/benches/batch.rs), so the points
+// and quaternions are loaded a register's worth at a time and transposed in registers.
+// Quaternion to matrix and the outer-product sum (f64) keep the scalar functions' operations
+// in their order, with separate multiplies and adds, so their bits; the point rotations and
+// products use FMA (see the comment above `rotate_points_group`).
 
 use core::any::TypeId;
 use core::arch::x86_64::{
@@ -757,7 +755,7 @@ fn stream_lead<E>(p: *const E, n: usize, size: usize, align: usize, max: usize) 
     }
     let a = p as usize;
     (0..max)
-        .find(|k| (a + k * size) % align == 0)
+        .find(|k| (a + k * size).is_multiple_of(align))
         .filter(|&k| k <= n)
 }
 
@@ -823,7 +821,7 @@ unsafe fn rotate_points_simd<V: Lanes>(
 ) {
     let n = src.len().min(dst.len());
     let c = r.to_cols();
-    let m = [0, 1, 2].map(|j| [0, 1, 2].map(|i| _splat::<V>(c[j][i])));
+    let m = [0, 1, 2].map(|j| [0, 1, 2].map(|i| splat_of::<V>(c[j][i])));
     let size = core::mem::size_of::<Vector3<V::E>>();
     let done = match stream_lead(dst.as_ptr(), n, size, V::POINT_ALIGN, V::N) {
         Some(h) => {
@@ -849,7 +847,7 @@ unsafe fn rotate_points_simd<V: Lanes>(
 /// `V::splat` where AVX2 is enabled.
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-fn _splat<V: Lanes>(x: V::E) -> V {
+fn splat_of<V: Lanes>(x: V::E) -> V {
     // SAFETY: AVX2 is enabled here, all that `splat` needs.
     unsafe { V::splat(x) }
 }
