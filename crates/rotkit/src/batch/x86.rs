@@ -1,18 +1,18 @@
-//! The AVX2 + FMA path. For f64 the array-of-structures kernels (points by one matrix, each
-//! point by its own quaternion, products, quaternion to matrix, the outer-product sum) are
-//! written with `core::arch` intrinsics: four elements loaded with whole-register loads and
-//! transposed in registers. Everything else (f32, the structure-of-arrays rotation) is the
-//! portable kernels compiled under `#[target_feature(enable = "avx2,fma")]`, so that LLVM
-//! vectorises their lane loops with 256-bit registers. Either way the arithmetic is the
-//! scalar functions' own, operation for operation (Rust does not contract `a * b + c` into an
-//! FMA, and the hand-written kernels use separate multiplies and adds), so the results stay
-//! bit-for-bit those of the scalar functions.
+//! The AVX2 + FMA path. The array-of-structures kernels (points by one matrix, each point by
+//! its own quaternion, products: f64 and f32; quaternion to matrix and the outer-product sum:
+//! f64) and the structure-of-arrays rotation are written with `core::arch` intrinsics: four
+//! (f64) or eight (f32) elements loaded with whole- or half-register loads and transposed in
+//! registers. The point rotations and products use fused multiply-adds (their results are
+//! within a few eps of the scalar ones, not their bits: see the kernels' comment) and stream
+//! outputs of 2 MiB or more past the caches; quaternion to matrix and the outer-product sum
+//! keep the scalar functions' operations, so their bits. Everything else is the portable
+//! kernels compiled under `#[target_feature(enable = "avx2,fma")]`.
 //!
 //! This is the one module of rotkit with `unsafe`, for three things, each with its proof:
 //! calling a `#[target_feature]` function, which is sound only on a CPU that has the features
 //! ([`Avx2`] is a proof token: the one way to make it, [`Avx2::detect`], runs
 //! `is_x86_feature_detected!` for both, so every method of a token runs on a CPU that has
-//! them); the raw-pointer loads and stores of the f64 kernels (in bounds by the layout of the
+//! them); the raw-pointer loads and stores of the kernels (in bounds by the layout of the
 //! `repr(C)` types and the loop bounds, stated at each); and renaming `[X<T>]` as `[X<f64>]`
 //! once `TypeId` has shown that `T` is `f64`.
 #![allow(unsafe_code)]
@@ -82,7 +82,30 @@ avx2_kernels! {
         };
     /// Points by one matrix, SoA.
     fn rotate_soa<T>(r: RotationMatrix<T>, src: [&[T]; 3], dst: [&mut [T]; 3])
-        => kernels::rotate_soa(r, src, dst);
+        => if is_f64::<T>() {
+            let [dx, dy, dz] = dst;
+            let r = RotationMatrix::from_cols_unchecked(r.to_cols().map(|c| c.map(T::to_f64)));
+            let s = src.map(|s| reals_f64(s).unwrap_or(&[]));
+            let d = [reals_f64_mut(dx), reals_f64_mut(dy), reals_f64_mut(dz)];
+            if let [Some(dx), Some(dy), Some(dz)] = d {
+                // SAFETY: this function has the features that the kernel needs.
+                unsafe { rotate_soa_simd::<__m256d>(r, s, [dx, dy, dz]) }
+            }
+        } else if is_type::<T, f32>() {
+            let [dx, dy, dz] = dst;
+            // `T` is f32: `to_f64` then `as f32` is the identity.
+            let r = RotationMatrix::from_cols_unchecked(
+                r.to_cols().map(|c| c.map(|x| x.to_f64() as f32)),
+            );
+            let s = src.map(|s| reals_f32(s).unwrap_or(&[]));
+            let d = [reals_f32_mut(dx), reals_f32_mut(dy), reals_f32_mut(dz)];
+            if let [Some(dx), Some(dy), Some(dz)] = d {
+                // SAFETY: this function has the features that the kernel needs.
+                unsafe { rotate_soa_simd::<__m256>(r, s, [dx, dy, dz]) }
+            }
+        } else {
+            kernels::rotate_soa(r, src, dst)
+        };
     /// Each point by its own quaternion.
     fn rotate_each<T>(qs: &[UnitQuaternion<T>], src: &[Vector3<T>], dst: &mut [Vector3<T>])
         => if let (Some(q), Some(s), Some(d)) =
@@ -131,24 +154,26 @@ avx2_kernels! {
         };
 }
 
-// ---- Hand-written f64 kernels for the array-of-structures layouts ----
+// ---- Hand-written kernels for the array-of-structures layouts ----
 //
 // LLVM does not vectorise the stride-3 and stride-4 gathers of the portable kernels well (it
-// was slower than the plain scalar loop, measured in benches/benches/batch.rs), so for f64 the
-// points and quaternions are loaded four at a time with whole-register loads and transposed
-// in registers. The arithmetic is the scalar functions' own, operation for operation and in
-// their order, with separate multiplies and adds (no FMA: a fused multiply-add rounds once
-// where the scalar code rounds twice, and an FMA point rotation measured no faster: these
-// kernels are bound by loads, stores and shuffles), so the results stay bit-for-bit the scalar
-// ones.
+// was slower than the plain scalar loop, measured in benches/benches/batch.rs), so the points
+// and quaternions are loaded a register's worth at a time and transposed in registers.
+// Quaternion to matrix and the outer-product sum (f64) keep the scalar functions' operations
+// in their order, with separate multiplies and adds, so their bits; the point rotations and
+// products use FMA (see the comment above `rotate_points_group`).
 
 use core::any::TypeId;
 use core::arch::x86_64::{
-    __m256, __m256d, _mm256_add_pd, _mm256_add_ps, _mm256_blend_pd, _mm256_blend_ps,
-    _mm256_loadu_pd, _mm256_loadu2_m128, _mm256_loadu2_m128d, _mm256_mul_pd, _mm256_mul_ps,
+    __m256, __m256d, _mm_sfence, _mm_stream_pd, _mm_stream_ps, _mm256_add_pd, _mm256_add_ps,
+    _mm256_blend_pd, _mm256_blend_ps, _mm256_castpd256_pd128, _mm256_castps256_ps128,
+    _mm256_extractf128_pd, _mm256_extractf128_ps, _mm256_fmadd_pd, _mm256_fmadd_ps,
+    _mm256_fmsub_pd, _mm256_fmsub_ps, _mm256_fnmadd_pd, _mm256_fnmadd_ps, _mm256_loadu_pd,
+    _mm256_loadu_ps, _mm256_loadu2_m128, _mm256_loadu2_m128d, _mm256_mul_pd, _mm256_mul_ps,
     _mm256_permute_ps, _mm256_permute2f128_pd, _mm256_set1_pd, _mm256_set1_ps, _mm256_shuffle_pd,
-    _mm256_shuffle_ps, _mm256_storeu_pd, _mm256_storeu2_m128, _mm256_storeu2_m128d, _mm256_sub_pd,
-    _mm256_sub_ps, _mm256_unpackhi_pd, _mm256_unpackhi_ps, _mm256_unpacklo_pd, _mm256_unpacklo_ps,
+    _mm256_shuffle_ps, _mm256_storeu_pd, _mm256_storeu_ps, _mm256_storeu2_m128,
+    _mm256_storeu2_m128d, _mm256_stream_pd, _mm256_sub_pd, _mm256_unpackhi_pd, _mm256_unpackhi_ps,
+    _mm256_unpacklo_pd, _mm256_unpacklo_ps,
 };
 
 fn is_type<T: Real, U: 'static>() -> bool {
@@ -192,6 +217,27 @@ fn reals_f64<T: Real>(s: &[T]) -> Option<&[f64]> {
     is_f64::<T>().then(|| unsafe { &*(s as *const [T] as *const [f64]) })
 }
 
+/// The scalars at f64, mutable, if `T` is f64.
+#[inline(always)]
+fn reals_f64_mut<T: Real>(s: &mut [T]) -> Option<&mut [f64]> {
+    // SAFETY: `T` is `f64` (same TypeId): the same type; the unique borrow moves into the result.
+    is_f64::<T>().then(|| unsafe { &mut *(s as *mut [T] as *mut [f64]) })
+}
+
+/// The scalars at f32, if `T` is f32.
+#[inline(always)]
+fn reals_f32<T: Real>(s: &[T]) -> Option<&[f32]> {
+    // SAFETY: `T` is `f32` (same TypeId): the same type, so the cast only renames it.
+    is_type::<T, f32>().then(|| unsafe { &*(s as *const [T] as *const [f32]) })
+}
+
+/// The scalars at f32, mutable, if `T` is f32.
+#[inline(always)]
+fn reals_f32_mut<T: Real>(s: &mut [T]) -> Option<&mut [f32]> {
+    // SAFETY: `T` is `f32` (same TypeId): the same type; the unique borrow moves into the result.
+    is_type::<T, f32>().then(|| unsafe { &mut *(s as *mut [T] as *mut [f32]) })
+}
+
 /// f64 results back at `T` (only called when `T` is f64, where `from_f64` is the identity).
 #[inline(always)]
 fn cast_back<T: Real>(x: [f64; 10]) -> [T; 10] {
@@ -226,15 +272,60 @@ unsafe fn load_points4(p: *const f64, at: usize) -> [__m256d; 3] {
 // stores (three lane-crossing permutes: fewer instructions than six half stores).
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn store_points4(p: *mut f64, at: usize, [x, y, z]: [__m256d; 3]) {
+unsafe fn store_points4<const NT: bool>(p: *mut f64, at: usize, [x, y, z]: [__m256d; 3]) {
     let t0 = _mm256_unpacklo_pd(x, y); // x0 y0 | x2 y2
     let t1 = _mm256_blend_pd::<0b1010>(z, x); // z0 x1 | z2 x3
     let t2 = _mm256_unpackhi_pd(y, z); // y1 z1 | y3 z3
-    // SAFETY: the caller guarantees `p + at .. p + at + 12` is inside one slice it may write.
+    // SAFETY: the caller guarantees `p + at .. p + at + 12` is inside one slice it may write
+    // (and, with `NT`, that `p + at` is 32-byte aligned).
     unsafe {
-        _mm256_storeu_pd(p.add(at), _mm256_permute2f128_pd::<0x20>(t0, t1));
-        _mm256_storeu_pd(p.add(at + 4), _mm256_permute2f128_pd::<0x30>(t2, t0));
-        _mm256_storeu_pd(p.add(at + 8), _mm256_permute2f128_pd::<0x31>(t1, t2));
+        put_pd::<NT>(p.add(at), _mm256_permute2f128_pd::<0x20>(t0, t1));
+        put_pd::<NT>(p.add(at + 4), _mm256_permute2f128_pd::<0x30>(t2, t0));
+        put_pd::<NT>(p.add(at + 8), _mm256_permute2f128_pd::<0x31>(t1, t2));
+    }
+}
+
+// Whole-register and half-register stores, plain or non-temporal (`NT`: streamed past the
+// caches, no read for ownership of the lines; needs 32- or 16-byte alignment, and an
+// `_mm_sfence` before the memory is used again, which every streaming kernel does last).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn put_pd<const NT: bool>(p: *mut f64, v: __m256d) {
+    // SAFETY: the caller guarantees 4 writable doubles at `p` (32-byte aligned with `NT`).
+    unsafe {
+        if NT {
+            _mm256_stream_pd(p, v)
+        } else {
+            _mm256_storeu_pd(p, v)
+        }
+    }
+}
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn put2_pd<const NT: bool>(hi: *mut f64, lo: *mut f64, v: __m256d) {
+    // SAFETY: the caller guarantees 2 writable doubles at `hi` and at `lo` (16-byte aligned
+    // with `NT`).
+    unsafe {
+        if NT {
+            _mm_stream_pd(lo, _mm256_castpd256_pd128(v));
+            _mm_stream_pd(hi, _mm256_extractf128_pd::<1>(v));
+        } else {
+            _mm256_storeu2_m128d(hi, lo, v)
+        }
+    }
+}
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn put2_ps<const NT: bool>(hi: *mut f32, lo: *mut f32, v: __m256) {
+    // SAFETY: the caller guarantees 4 writable floats at `hi` and at `lo` (16-byte aligned
+    // with `NT`).
+    unsafe {
+        if NT {
+            _mm_stream_ps(lo, _mm256_castps256_ps128(v));
+            _mm_stream_ps(hi, _mm256_extractf128_ps::<1>(v));
+        } else {
+            _mm256_storeu2_m128(hi, lo, v)
+        }
     }
 }
 
@@ -263,13 +354,14 @@ unsafe fn load_quats4(p: *const f64, at: usize) -> [__m256d; 4] {
 // The inverse of `load_quats4`.
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn store_quats4(p: *mut f64, at: usize, [w, x, y, z]: [__m256d; 4]) {
-    // SAFETY: the caller guarantees `p + at .. p + at + 16` is inside one slice it may write.
+unsafe fn store_quats4<const NT: bool>(p: *mut f64, at: usize, [w, x, y, z]: [__m256d; 4]) {
+    // SAFETY: the caller guarantees `p + at .. p + at + 16` is inside one slice it may write
+    // (and, with `NT`, that `p + at` is 16-byte aligned: so is every half below).
     unsafe {
-        _mm256_storeu2_m128d(p.add(at + 8), p.add(at), _mm256_unpacklo_pd(w, x));
-        _mm256_storeu2_m128d(p.add(at + 12), p.add(at + 4), _mm256_unpackhi_pd(w, x));
-        _mm256_storeu2_m128d(p.add(at + 10), p.add(at + 2), _mm256_unpacklo_pd(y, z));
-        _mm256_storeu2_m128d(p.add(at + 14), p.add(at + 6), _mm256_unpackhi_pd(y, z));
+        put2_pd::<NT>(p.add(at + 8), p.add(at), _mm256_unpacklo_pd(w, x));
+        put2_pd::<NT>(p.add(at + 12), p.add(at + 4), _mm256_unpackhi_pd(w, x));
+        put2_pd::<NT>(p.add(at + 10), p.add(at + 2), _mm256_unpacklo_pd(y, z));
+        put2_pd::<NT>(p.add(at + 14), p.add(at + 6), _mm256_unpackhi_pd(y, z));
     }
 }
 
@@ -420,17 +512,29 @@ trait Lanes: Copy {
     const N: usize;
     unsafe fn splat(x: Self::E) -> Self;
     unsafe fn add(a: Self, b: Self) -> Self;
-    unsafe fn sub(a: Self, b: Self) -> Self;
     unsafe fn mul(a: Self, b: Self) -> Self;
+    /// `a b + c`, one rounding.
+    unsafe fn fma(a: Self, b: Self, c: Self) -> Self;
+    /// `c - a b`, one rounding.
+    unsafe fn fnma(a: Self, b: Self, c: Self) -> Self;
+    /// `a b - c`, one rounding.
+    unsafe fn fms(a: Self, b: Self, c: Self) -> Self;
+    /// `N` contiguous scalars at `p + at`.
+    unsafe fn load(p: *const Self::E, at: usize) -> Self;
+    /// `N` contiguous scalars to `p + at`.
+    unsafe fn store(p: *mut Self::E, at: usize, v: Self);
     unsafe fn load_points(p: *const Self::E, at: usize) -> [Self; 3];
-    unsafe fn store_points(p: *mut Self::E, at: usize, v: [Self; 3]);
+    /// Byte alignment of `p + at` that the `NT` stores of a group need (the quaternions' is 16).
+    const POINT_ALIGN: usize;
+    unsafe fn store_points<const NT: bool>(p: *mut Self::E, at: usize, v: [Self; 3]);
     unsafe fn load_quats(p: *const Self::E, at: usize) -> [Self; 4];
-    unsafe fn store_quats(p: *mut Self::E, at: usize, v: [Self; 4]);
+    unsafe fn store_quats<const NT: bool>(p: *mut Self::E, at: usize, v: [Self; 4]);
 }
 
 impl Lanes for __m256d {
     type E = f64;
     const N: usize = 4;
+    const POINT_ALIGN: usize = 32;
     #[inline]
     #[target_feature(enable = "avx2,fma")]
     unsafe fn splat(x: f64) -> Self {
@@ -443,13 +547,35 @@ impl Lanes for __m256d {
     }
     #[inline]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn sub(a: Self, b: Self) -> Self {
-        _mm256_sub_pd(a, b)
+    unsafe fn mul(a: Self, b: Self) -> Self {
+        _mm256_mul_pd(a, b)
     }
     #[inline]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn mul(a: Self, b: Self) -> Self {
-        _mm256_mul_pd(a, b)
+    unsafe fn fma(a: Self, b: Self, c: Self) -> Self {
+        _mm256_fmadd_pd(a, b, c)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn fnma(a: Self, b: Self, c: Self) -> Self {
+        _mm256_fnmadd_pd(a, b, c)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn fms(a: Self, b: Self, c: Self) -> Self {
+        _mm256_fmsub_pd(a, b, c)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn load(p: *const f64, at: usize) -> Self {
+        // SAFETY: the trait's contract (`N` scalars at `p + at`).
+        unsafe { _mm256_loadu_pd(p.add(at)) }
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn store(p: *mut f64, at: usize, v: Self) {
+        // SAFETY: the trait's contract (`N` writable scalars at `p + at`).
+        unsafe { _mm256_storeu_pd(p.add(at), v) }
     }
     #[inline]
     #[target_feature(enable = "avx2,fma")]
@@ -459,9 +585,9 @@ impl Lanes for __m256d {
     }
     #[inline]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn store_points(p: *mut f64, at: usize, v: [Self; 3]) {
+    unsafe fn store_points<const NT: bool>(p: *mut f64, at: usize, v: [Self; 3]) {
         // SAFETY: the trait's contract.
-        unsafe { store_points4(p, at, v) }
+        unsafe { store_points4::<NT>(p, at, v) }
     }
     #[inline]
     #[target_feature(enable = "avx2,fma")]
@@ -471,9 +597,9 @@ impl Lanes for __m256d {
     }
     #[inline]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn store_quats(p: *mut f64, at: usize, v: [Self; 4]) {
+    unsafe fn store_quats<const NT: bool>(p: *mut f64, at: usize, v: [Self; 4]) {
         // SAFETY: the trait's contract.
-        unsafe { store_quats4(p, at, v) }
+        unsafe { store_quats4::<NT>(p, at, v) }
     }
 }
 
@@ -498,6 +624,7 @@ fn transpose4_ps(r: [__m256; 4]) -> [__m256; 4] {
 impl Lanes for __m256 {
     type E = f32;
     const N: usize = 8;
+    const POINT_ALIGN: usize = 16;
     #[inline]
     #[target_feature(enable = "avx2,fma")]
     unsafe fn splat(x: f32) -> Self {
@@ -510,13 +637,35 @@ impl Lanes for __m256 {
     }
     #[inline]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn sub(a: Self, b: Self) -> Self {
-        _mm256_sub_ps(a, b)
+    unsafe fn mul(a: Self, b: Self) -> Self {
+        _mm256_mul_ps(a, b)
     }
     #[inline]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn mul(a: Self, b: Self) -> Self {
-        _mm256_mul_ps(a, b)
+    unsafe fn fma(a: Self, b: Self, c: Self) -> Self {
+        _mm256_fmadd_ps(a, b, c)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn fnma(a: Self, b: Self, c: Self) -> Self {
+        _mm256_fnmadd_ps(a, b, c)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn fms(a: Self, b: Self, c: Self) -> Self {
+        _mm256_fmsub_ps(a, b, c)
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn load(p: *const f32, at: usize) -> Self {
+        // SAFETY: the trait's contract (`N` scalars at `p + at`).
+        unsafe { _mm256_loadu_ps(p.add(at)) }
+    }
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn store(p: *mut f32, at: usize, v: Self) {
+        // SAFETY: the trait's contract (`N` writable scalars at `p + at`).
+        unsafe { _mm256_storeu_ps(p.add(at), v) }
     }
     #[inline]
     #[target_feature(enable = "avx2,fma")]
@@ -540,7 +689,7 @@ impl Lanes for __m256 {
     }
     #[inline]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn store_points(p: *mut f32, at: usize, [x, y, z]: [Self; 3]) {
+    unsafe fn store_points<const NT: bool>(p: *mut f32, at: usize, [x, y, z]: [Self; 3]) {
         // The permutes are involutions: back to a0 c1 b2 a3, b0 a1 c2 b3, c0 b1 a2 c3.
         let (x, y, z) = (
             _mm256_permute_ps::<0x6C>(x),
@@ -550,11 +699,12 @@ impl Lanes for __m256 {
         let a = _mm256_blend_ps::<0x44>(_mm256_blend_ps::<0x22>(x, y), z);
         let b = _mm256_blend_ps::<0x44>(_mm256_blend_ps::<0x22>(y, z), x);
         let c = _mm256_blend_ps::<0x44>(_mm256_blend_ps::<0x22>(z, x), y);
-        // SAFETY: the trait's contract: 24 floats at `p + at` that may be written.
+        // SAFETY: the trait's contract: 24 floats at `p + at` that may be written (16-byte
+        // aligned with `NT`, and so every half).
         unsafe {
-            _mm256_storeu2_m128(p.add(at + 12), p.add(at), a);
-            _mm256_storeu2_m128(p.add(at + 16), p.add(at + 4), b);
-            _mm256_storeu2_m128(p.add(at + 20), p.add(at + 8), c);
+            put2_ps::<NT>(p.add(at + 12), p.add(at), a);
+            put2_ps::<NT>(p.add(at + 16), p.add(at + 4), b);
+            put2_ps::<NT>(p.add(at + 20), p.add(at + 8), c);
         }
     }
     #[inline]
@@ -569,18 +719,100 @@ impl Lanes for __m256 {
     }
     #[inline]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn store_quats(p: *mut f32, at: usize, v: [Self; 4]) {
+    unsafe fn store_quats<const NT: bool>(p: *mut f32, at: usize, v: [Self; 4]) {
         let r = transpose4_ps(v);
-        // SAFETY: the trait's contract: 32 floats at `p + at` that may be written.
+        // SAFETY: the trait's contract: 32 floats at `p + at` that may be written (16-byte
+        // aligned with `NT`, and so every half).
         unsafe {
             for (k, x) in r.into_iter().enumerate() {
-                _mm256_storeu2_m128(p.add(at + 16 + 4 * k), p.add(at + 4 * k), x);
+                put2_ps::<NT>(p.add(at + 16 + 4 * k), p.add(at + 4 * k), x);
             }
         }
     }
 }
 
-/// Points by one matrix: `(c0 x + c1 y) + c2 z` per coordinate, as `Matrix3 * Vector3`.
+// The kernels below use fused multiply-adds: one rounding per fused step instead of two, so
+// the results differ from the scalar functions' in the last bits (tests/batch.rs bounds the
+// difference, tests/batch_accuracy.rs keeps every kernel within 4 eps of the reference). Each
+// loop does two groups per iteration (fewer loop instructions a group; the groups are
+// independent, so the out-of-order core overlaps their FMA latencies either way).
+//
+// Outputs of `STREAM_BYTES` or more are written with non-temporal stores after a few scalar
+// elements that align the output: past the caches, a plain store first reads the line it
+// writes (read for ownership), a third more traffic than the copy the kernel is measured
+// against; streamed, it does not.
+
+/// Output size from which the kernels stream their stores: the size of a core's L2 (2 MiB on
+/// the machine measured), past which the output would not stay in the near caches anyway.
+const STREAM_BYTES: usize = 2 << 20;
+
+/// How many elements of `size` bytes to write one by one from `p` so that the rest starts
+/// `align`-aligned, if the kernel's output of `n` elements is large enough to stream and
+/// some count below `max` does it (always, for the natural alignment of these types).
+fn stream_lead<E>(p: *const E, n: usize, size: usize, align: usize, max: usize) -> Option<usize> {
+    if n * size < STREAM_BYTES {
+        return None;
+    }
+    let a = p as usize;
+    (0..max)
+        .find(|k| (a + k * size).is_multiple_of(align))
+        .filter(|&k| k <= n)
+}
+
+/// One group of `N` points by the splatted matrix entries `m[j][i]` (column `j`, row `i`):
+/// `fma(c2, z, fma(c1, y, c0 x))` per coordinate.
+///
+/// # Safety
+/// AVX2 and FMA; `3 N` scalars at `sp + at` readable and at `dp + at` writable (with `NT`,
+/// `dp + at` aligned to `V::POINT_ALIGN`).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn rotate_points_group<V: Lanes, const NT: bool>(
+    m: &[[V; 3]; 3],
+    sp: *const V::E,
+    dp: *mut V::E,
+    at: usize,
+) {
+    // SAFETY: the caller's contract is the `Lanes` loads' and stores'.
+    unsafe {
+        let [x, y, z] = V::load_points(sp, at);
+        let row = |i: usize| V::fma(m[2][i], z, V::fma(m[1][i], y, V::mul(m[0][i], x)));
+        V::store_points::<NT>(dp, at, [row(0), row(1), row(2)]);
+    }
+}
+
+/// The whole groups of `src`, two a loop iteration; returns how many elements they were.
+///
+/// # Safety
+/// AVX2 and FMA; with `NT`, `dst` aligned to `V::POINT_ALIGN`.
+#[target_feature(enable = "avx2,fma")]
+unsafe fn rotate_points_run<V: Lanes, const NT: bool>(
+    m: &[[V; 3]; 3],
+    src: &[Vector3<V::E>],
+    dst: &mut [Vector3<V::E>],
+) -> usize {
+    let groups = src.len().min(dst.len()) / V::N;
+    let (sp, dp) = (src.as_ptr().cast::<V::E>(), dst.as_mut_ptr().cast::<V::E>());
+    // SAFETY: `Vector3<E>` is `repr(C)` of three `E` (no padding), so both slices are `3 n`
+    // contiguous scalars; group `k < n / N` covers `3 N k .. 3 N (k + 1) <= 3 n`: the loads
+    // and stores are in bounds. `dst` is a unique borrow, so the stores alias nothing else.
+    // With `NT`, `dp` is aligned (the caller) and each group's `3 N` scalars are a multiple
+    // of the alignment (96 bytes), so is every `dp + at`.
+    unsafe {
+        let mut k = 0;
+        while k + 2 <= groups {
+            rotate_points_group::<V, NT>(m, sp, dp, 3 * V::N * k);
+            rotate_points_group::<V, NT>(m, sp, dp, 3 * V::N * (k + 1));
+            k += 2;
+        }
+        if k < groups {
+            rotate_points_group::<V, NT>(m, sp, dp, 3 * V::N * k);
+        }
+    }
+    V::N * groups
+}
+
+/// Points by one matrix, `r * p` with fused multiply-adds.
 #[target_feature(enable = "avx2,fma")]
 unsafe fn rotate_points_simd<V: Lanes>(
     r: RotationMatrix<V::E>,
@@ -589,33 +821,144 @@ unsafe fn rotate_points_simd<V: Lanes>(
 ) {
     let n = src.len().min(dst.len());
     let c = r.to_cols();
-    let (sp, dp) = (src.as_ptr().cast::<V::E>(), dst.as_mut_ptr().cast::<V::E>());
-    // SAFETY: AVX2 is enabled here (all the `Lanes` methods need). `Vector3<E>` is `repr(C)` of
-    // three `E` (no padding), so both slices are `3 n` contiguous scalars; group `k < n / N`
-    // covers `3 N k .. 3 N (k + 1) <= 3 n`: the loads and stores are in bounds. `dst` is a
-    // unique borrow, so the stores alias nothing else.
-    unsafe {
-        let m = [0, 1, 2].map(|j| [0, 1, 2].map(|i| V::splat(c[j][i])));
-        for k in 0..n / V::N {
-            let at = 3 * V::N * k;
-            let [x, y, z] = V::load_points(sp, at);
-            let mut o = [x; 3];
-            for (i, v) in o.iter_mut().enumerate() {
-                *v = V::add(
-                    V::add(V::mul(m[0][i], x), V::mul(m[1][i], y)),
-                    V::mul(m[2][i], z),
-                );
+    let m = [0, 1, 2].map(|j| [0, 1, 2].map(|i| splat_of::<V>(c[j][i])));
+    let size = core::mem::size_of::<Vector3<V::E>>();
+    let done = match stream_lead(dst.as_ptr(), n, size, V::POINT_ALIGN, V::N) {
+        Some(h) => {
+            for i in 0..h {
+                dst[i] = r * src[i];
             }
-            V::store_points(dp, at, o);
+            // SAFETY: AVX2 and FMA are enabled here; `dst[h..]` starts aligned
+            // (`stream_lead`). The fence orders the streamed stores before any later access.
+            unsafe {
+                let d = rotate_points_run::<V, true>(&m, &src[h..n], &mut dst[h..n]);
+                _mm_sfence();
+                h + d
+            }
         }
-    }
-    for i in V::N * (n / V::N)..n {
+        // SAFETY: AVX2 and FMA are enabled here.
+        None => unsafe { rotate_points_run::<V, false>(&m, &src[..n], &mut dst[..n]) },
+    };
+    for i in done..n {
         dst[i] = r * src[i];
     }
 }
 
-/// Each point by its own quaternion: `t = 2 (v x p)`, `p + w t + v x t`, as
-/// `UnitQuaternion::rotate`.
+/// `V::splat` where AVX2 is enabled.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn splat_of<V: Lanes>(x: V::E) -> V {
+    // SAFETY: AVX2 is enabled here, all that `splat` needs.
+    unsafe { V::splat(x) }
+}
+
+/// Points by one matrix on x, y, z arrays: whole-register loads and stores, nine FMA-unit
+/// operations a group.
+#[target_feature(enable = "avx2,fma")]
+unsafe fn rotate_soa_simd<V: Lanes>(
+    r: RotationMatrix<V::E>,
+    src: [&[V::E]; 3],
+    dst: [&mut [V::E]; 3],
+) {
+    let n = src
+        .iter()
+        .map(|s| s.len())
+        .chain(dst.iter().map(|d| d.len()))
+        .min();
+    let n = n.unwrap_or(0);
+    let c = r.to_cols();
+    let sp = src.map(|s| s.as_ptr());
+    let [dx, dy, dz] = dst;
+    let dp = [dx.as_mut_ptr(), dy.as_mut_ptr(), dz.as_mut_ptr()];
+    // SAFETY: AVX2 and FMA are enabled here. Each of the six slices holds at least `n`
+    // scalars and `N k + N <= n` for `k < n / N`, so every load and store is in bounds; the
+    // three outputs are unique borrows (distinct from each other and the inputs).
+    unsafe {
+        let m = [0, 1, 2].map(|j| [0, 1, 2].map(|i| V::splat(c[j][i])));
+        for k in 0..n / V::N {
+            let at = V::N * k;
+            let (x, y, z) = (V::load(sp[0], at), V::load(sp[1], at), V::load(sp[2], at));
+            for (i, d) in dp.iter().enumerate() {
+                V::store(
+                    *d,
+                    at,
+                    V::fma(m[2][i], z, V::fma(m[1][i], y, V::mul(m[0][i], x))),
+                );
+            }
+        }
+    }
+    for i in V::N * (n / V::N)..n {
+        let p = r * Vector3::new(src[0][i], src[1][i], src[2][i]);
+        dx[i] = p.x;
+        dy[i] = p.y;
+        dz[i] = p.z;
+    }
+}
+
+/// One group of `N` points each by its own quaternion (see `rotate_each_simd`).
+///
+/// # Safety
+/// AVX2 and FMA; `4 N` scalars at `qp + 4 N k`, `3 N` at `sp + 3 N k` readable and at
+/// `dp + 3 N k` writable (with `NT`, aligned to `V::POINT_ALIGN`).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn rotate_each_group<V: Lanes, const NT: bool>(
+    qp: *const V::E,
+    sp: *const V::E,
+    dp: *mut V::E,
+    k: usize,
+) {
+    // SAFETY: the caller's contract is the `Lanes` loads' and stores'.
+    unsafe {
+        let (add, mul, fma, fnma, fms) = (V::add, V::mul, V::fma, V::fnma, V::fms);
+        let [w, qx, qy, qz] = V::load_quats(qp, 4 * V::N * k);
+        let [px, py, pz] = V::load_points(sp, 3 * V::N * k);
+        // t = 2 (v x p), from the doubled vector part (doubling is exact).
+        let (x2, y2, z2) = (add(qx, qx), add(qy, qy), add(qz, qz));
+        let tx = fms(y2, pz, mul(z2, py));
+        let ty = fms(z2, px, mul(x2, pz));
+        let tz = fms(x2, py, mul(y2, px));
+        // p + w t + v x t, accumulated one fused step at a time.
+        let ox = fnma(qz, ty, fma(qy, tz, fma(w, tx, px)));
+        let oy = fnma(qx, tz, fma(qz, tx, fma(w, ty, py)));
+        let oz = fnma(qy, tx, fma(qx, ty, fma(w, tz, pz)));
+        V::store_points::<NT>(dp, 3 * V::N * k, [ox, oy, oz]);
+    }
+}
+
+/// The whole groups, two a loop iteration; returns how many elements they were.
+///
+/// # Safety
+/// AVX2 and FMA; with `NT`, `dst` aligned to `V::POINT_ALIGN`.
+#[target_feature(enable = "avx2,fma")]
+unsafe fn rotate_each_run<V: Lanes, const NT: bool>(
+    qs: &[UnitQuaternion<V::E>],
+    src: &[Vector3<V::E>],
+    dst: &mut [Vector3<V::E>],
+) -> usize {
+    let groups = qs.len().min(src.len()).min(dst.len()) / V::N;
+    let qp = qs.as_ptr().cast::<V::E>();
+    let (sp, dp) = (src.as_ptr().cast::<V::E>(), dst.as_mut_ptr().cast::<V::E>());
+    // SAFETY: `UnitQuaternion<E>` is `repr(C)` of four `E`, `Vector3<E>` of three: group
+    // `k < n / N` reads `4 N k .. 4 N (k + 1) <= 4 n` quaternion scalars and
+    // `3 N k .. 3 N (k + 1) <= 3 n` point scalars; `dst` is a unique borrow. With `NT`, every
+    // group's output starts aligned (`dp` is, and a group is 96 bytes).
+    unsafe {
+        let mut k = 0;
+        while k + 2 <= groups {
+            rotate_each_group::<V, NT>(qp, sp, dp, k);
+            rotate_each_group::<V, NT>(qp, sp, dp, k + 1);
+            k += 2;
+        }
+        if k < groups {
+            rotate_each_group::<V, NT>(qp, sp, dp, k);
+        }
+    }
+    V::N * groups
+}
+
+/// Each point by its own quaternion: `t = 2 (v x p)`, `p + w t + v x t` (the formula of
+/// `UnitQuaternion::rotate`), with fused multiply-adds: 18 FMA-unit operations a group.
 #[target_feature(enable = "avx2,fma")]
 unsafe fn rotate_each_simd<V: Lanes>(
     qs: &[UnitQuaternion<V::E>],
@@ -623,32 +966,89 @@ unsafe fn rotate_each_simd<V: Lanes>(
     dst: &mut [Vector3<V::E>],
 ) {
     let n = qs.len().min(src.len()).min(dst.len());
-    let qp = qs.as_ptr().cast::<V::E>();
-    let (sp, dp) = (src.as_ptr().cast::<V::E>(), dst.as_mut_ptr().cast::<V::E>());
-    // SAFETY: AVX2 is enabled here. `UnitQuaternion<E>` is `repr(C)` of four `E`, `Vector3<E>`
-    // of three: group `k < n / N` reads `4 N k .. 4 N (k + 1) <= 4 n` quaternion scalars and
-    // `3 N k .. 3 N (k + 1) <= 3 n` point scalars; `dst` is a unique borrow.
-    unsafe {
-        let (add, sub, mul) = (V::add, V::sub, V::mul);
-        for k in 0..n / V::N {
-            let [w, qx, qy, qz] = V::load_quats(qp, 4 * V::N * k);
-            let [px, py, pz] = V::load_points(sp, 3 * V::N * k);
-            let tx = sub(mul(qy, pz), mul(qz, py));
-            let ty = sub(mul(qz, px), mul(qx, pz));
-            let tz = sub(mul(qx, py), mul(qy, px));
-            let (tx, ty, tz) = (add(tx, tx), add(ty, ty), add(tz, tz));
-            let ox = add(add(px, mul(tx, w)), sub(mul(qy, tz), mul(qz, ty)));
-            let oy = add(add(py, mul(ty, w)), sub(mul(qz, tx), mul(qx, tz)));
-            let oz = add(add(pz, mul(tz, w)), sub(mul(qx, ty), mul(qy, tx)));
-            V::store_points(dp, 3 * V::N * k, [ox, oy, oz]);
+    let size = core::mem::size_of::<Vector3<V::E>>();
+    let done = match stream_lead(dst.as_ptr(), n, size, V::POINT_ALIGN, V::N) {
+        Some(h) => {
+            for i in 0..h {
+                dst[i] = qs[i].rotate(src[i]);
+            }
+            // SAFETY: AVX2 and FMA are enabled here; `dst[h..]` starts aligned
+            // (`stream_lead`). The fence orders the streamed stores before any later access.
+            unsafe {
+                let d = rotate_each_run::<V, true>(&qs[h..n], &src[h..n], &mut dst[h..n]);
+                _mm_sfence();
+                h + d
+            }
         }
-    }
-    for i in V::N * (n / V::N)..n {
+        // SAFETY: AVX2 and FMA are enabled here.
+        None => unsafe { rotate_each_run::<V, false>(&qs[..n], &src[..n], &mut dst[..n]) },
+    };
+    for i in done..n {
         dst[i] = qs[i].rotate(src[i]);
     }
 }
 
-/// Elementwise Hamilton products, as `UnitQuaternion::mul_quat`.
+/// One group of `N` Hamilton products (see `compose_simd`).
+///
+/// # Safety
+/// AVX2 and FMA; `4 N` scalars at `ap + at` and `bp + at` readable and at `op + at` writable
+/// (16-byte aligned with `NT`).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn compose_group<V: Lanes, const NT: bool>(
+    ap: *const V::E,
+    bp: *const V::E,
+    op: *mut V::E,
+    at: usize,
+) {
+    // SAFETY: the caller's contract is the `Lanes` loads' and stores'.
+    unsafe {
+        let (mul, fma, fnma) = (V::mul, V::fma, V::fnma);
+        let [qw, qx, qy, qz] = V::load_quats(ap, at);
+        let [rw, rx, ry, rz] = V::load_quats(bp, at);
+        let w = fnma(qz, rz, fnma(qy, ry, fnma(qx, rx, mul(qw, rw))));
+        let x = fnma(qz, ry, fma(qy, rz, fma(qx, rw, mul(qw, rx))));
+        let y = fma(qz, rx, fma(qy, rw, fnma(qx, rz, mul(qw, ry))));
+        let z = fma(qz, rw, fnma(qy, rx, fma(qx, ry, mul(qw, rz))));
+        V::store_quats::<NT>(op, at, [w, x, y, z]);
+    }
+}
+
+/// The whole groups, two a loop iteration; returns how many elements they were.
+///
+/// # Safety
+/// AVX2 and FMA; with `NT`, `out` 16-byte aligned.
+#[target_feature(enable = "avx2,fma")]
+unsafe fn compose_run<V: Lanes, const NT: bool>(
+    a: &[UnitQuaternion<V::E>],
+    b: &[UnitQuaternion<V::E>],
+    out: &mut [UnitQuaternion<V::E>],
+) -> usize {
+    let groups = a.len().min(b.len()).min(out.len()) / V::N;
+    let (ap, bp, op) = (
+        a.as_ptr().cast::<V::E>(),
+        b.as_ptr().cast::<V::E>(),
+        out.as_mut_ptr().cast::<V::E>(),
+    );
+    // SAFETY: `UnitQuaternion<E>` is `repr(C)` of four `E`: group `k < n / N` covers
+    // `4 N k .. 4 N (k + 1) <= 4 n` in each slice; `out` is a unique borrow. With `NT`, every
+    // element starts 16-byte aligned (`op` is, and an element is 16 or 32 bytes).
+    unsafe {
+        let mut k = 0;
+        while k + 2 <= groups {
+            compose_group::<V, NT>(ap, bp, op, 4 * V::N * k);
+            compose_group::<V, NT>(ap, bp, op, 4 * V::N * (k + 1));
+            k += 2;
+        }
+        if k < groups {
+            compose_group::<V, NT>(ap, bp, op, 4 * V::N * k);
+        }
+    }
+    V::N * groups
+}
+
+/// Elementwise Hamilton products (the formula of `UnitQuaternion::mul_quat`, its terms in its
+/// order), each component one multiply and three fused steps: the 16 of the FMA count.
 #[target_feature(enable = "avx2,fma")]
 unsafe fn compose_simd<V: Lanes>(
     a: &[UnitQuaternion<V::E>],
@@ -656,27 +1056,20 @@ unsafe fn compose_simd<V: Lanes>(
     out: &mut [UnitQuaternion<V::E>],
 ) {
     let n = a.len().min(b.len()).min(out.len());
-    let (ap, bp, op) = (
-        a.as_ptr().cast::<V::E>(),
-        b.as_ptr().cast::<V::E>(),
-        out.as_mut_ptr().cast::<V::E>(),
-    );
-    // SAFETY: AVX2 is enabled here. `UnitQuaternion<E>` is `repr(C)` of four `E`: group
-    // `k < n / N` covers `4 N k .. 4 N (k + 1) <= 4 n` in each slice; `out` is a unique borrow.
-    unsafe {
-        let (add, sub, mul) = (V::add, V::sub, V::mul);
-        for k in 0..n / V::N {
-            let at = 4 * V::N * k;
-            let [qw, qx, qy, qz] = V::load_quats(ap, at);
-            let [rw, rx, ry, rz] = V::load_quats(bp, at);
-            let w = sub(sub(sub(mul(qw, rw), mul(qx, rx)), mul(qy, ry)), mul(qz, rz));
-            let x = sub(add(add(mul(qw, rx), mul(qx, rw)), mul(qy, rz)), mul(qz, ry));
-            let y = add(add(sub(mul(qw, ry), mul(qx, rz)), mul(qy, rw)), mul(qz, rx));
-            let z = add(sub(add(mul(qw, rz), mul(qx, ry)), mul(qy, rx)), mul(qz, rw));
-            V::store_quats(op, at, [w, x, y, z]);
-        }
-    }
-    for i in V::N * (n / V::N)..n {
+    let size = core::mem::size_of::<UnitQuaternion<V::E>>();
+    // Elements are 16 or 32 bytes: no lead changes their 16-byte alignment, so `max` is 1.
+    let done = match stream_lead(out.as_ptr(), n, size, 16, 1) {
+        // SAFETY: AVX2 and FMA are enabled here; `out` is 16-byte aligned (`stream_lead`).
+        // The fence orders the streamed stores before any later access.
+        Some(_) => unsafe {
+            let d = compose_run::<V, true>(&a[..n], &b[..n], &mut out[..n]);
+            _mm_sfence();
+            d
+        },
+        // SAFETY: AVX2 and FMA are enabled here.
+        None => unsafe { compose_run::<V, false>(&a[..n], &b[..n], &mut out[..n]) },
+    };
+    for i in done..n {
         out[i] = a[i].mul_quat(b[i]);
     }
 }
