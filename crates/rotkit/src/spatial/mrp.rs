@@ -98,19 +98,23 @@ impl<T: Real> Mrp<T> {
     #[must_use]
     #[inline]
     pub fn to_quaternion(self) -> UnitQuaternion<T> {
-        let Some((n2, n2_lo)) = self.0.norm_squared_dd() else {
+        let p = self.0;
+        let n2 = p.norm_squared();
+        // Beyond this (|p| > 2^486 for f64) the squares overflow or `2 / d` leaves the normal
+        // range: there through the shadow, rescaled.
+        if !(n2 < T::MAX * T::EPSILON) {
             return self.quaternion_scaled();
-        };
-        // |p|^2 to twice the working precision, so that 1 - |p|^2 keeps its digits near
-        // |p| = 1, and one rounding per division. For |p| > 1 the shadow's quaternion (w >= 0),
-        // without rounding the shadow: ((|p|^2 - 1), -2p) / (1 + |p|^2).
+        }
+        // ((1 - |p|^2), 2p) / (1 + |p|^2) with |p|^2 rounded: near a half turn (|p| = 1)
+        // `1 - |p|^2` cancels, but its absolute error stays that of |p|^2 (about 1 eps), halved
+        // by `d`, so w is off by under 1 eps in the component measure (docs/ACCURACY.md). For
+        // |p| > 1 the shadow's quaternion (w >= 0), without rounding the shadow.
         let d = T::ONE + n2;
-        let w = ((T::ONE - n2) - n2_lo) / d;
+        let w = (T::ONE - n2) / d;
         // The sign (w >= 0) as a factor, not a branch on the data; the vector part by one
         // reciprocal, 2 s / d, and three products (half an ulp more than three divisions).
         let s = if w < T::ZERO { -T::ONE } else { T::ONE };
         let k = (T::TWO * s) / d;
-        let p = self.0;
         UnitQuaternion::from_wxyz_unchecked([w * s, p.x * k, p.y * k, p.z * k])
     }
 

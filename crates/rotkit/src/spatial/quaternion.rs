@@ -347,11 +347,15 @@ impl<T: Real> UnitQuaternion<T> {
     #[must_use]
     pub fn mul_quat(self, r: Self) -> Self {
         let q = self;
+        // Grouped as `(w v' + w' v) + v x v'` and `w w' - v . v'`: for `r = q.inverse()` (or
+        // the other way round) each pair cancels exactly (`fl(a b) = fl(b a)`), so
+        // `q.inverse() * q` has an exactly zero vector part and `w = |q|^2` rounded once. The
+        // tree is also shallower (two additions deep, not three).
         Self {
-            w: q.w * r.w - q.x * r.x - q.y * r.y - q.z * r.z,
-            x: q.w * r.x + q.x * r.w + q.y * r.z - q.z * r.y,
-            y: q.w * r.y - q.x * r.z + q.y * r.w + q.z * r.x,
-            z: q.w * r.z + q.x * r.y - q.y * r.x + q.z * r.w,
+            w: q.w * r.w - ((q.x * r.x + q.y * r.y) + q.z * r.z),
+            x: (q.w * r.x + r.w * q.x) + (q.y * r.z - q.z * r.y),
+            y: (q.w * r.y + r.w * q.y) + (q.z * r.x - q.x * r.z),
+            z: (q.w * r.z + r.w * q.z) + (q.x * r.y - q.y * r.x),
         }
     }
 
