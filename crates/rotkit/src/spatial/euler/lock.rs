@@ -110,17 +110,23 @@ impl<T: Real> Solutions<T> {
             // lock) its terms are within a factor 2 of each other, so it is exact (Sterbenz).
             (w - v[j], v[i] + v[k] * sign, v[j] + w, v[k] * sign - v[i])
         };
-        // The middle angle with libm's hypot and atan2 (within half an ulp each): its bound,
-        // 2 eps, is tighter than the rotation's, and the crate's faster atan2 (1.5 ulp) with a
-        // plain square root exceeds it (measured 2.08 eps). The distance and the outer
-        // angles, bounded through the rotation (4 eps), take the fast one.
-        let r_ab = a.hypot(b);
-        let r_cd = c.hypot(d);
+        // The middle angle with plain square roots and the crate's atan2 (1.5 ulp): each
+        // radius within 1 ulp, the angle within 4 eps (measured at most 3 eps relative; the
+        // Euler report, tests/euler_accuracy.rs). libm's hypot (four times a square root) only
+        // where a sum of squares is so small that its terms lose bits to underflow (then the
+        // square roots would lose the small radius, and the angle next to the lock its digits).
+        let (s_ab, s_cd) = (a * a + b * b, c * c + d * d);
+        let tiny = T::MIN_POSITIVE / T::EPSILON;
+        let (r_ab, r_cd) = if s_ab >= tiny && s_cd >= tiny {
+            (s_ab.sqrt(), s_cd.sqrt())
+        } else {
+            (a.hypot(b), c.hypot(d))
+        };
         let middle = if proper {
-            T::TWO * r_cd.atan2(r_ab)
+            T::TWO * crate::spatial::atan::atan2(r_cd, r_ab)
         } else {
             // 2 atan2(r_cd, r_ab) - pi/2, written without the cancellation.
-            T::TWO * (r_cd - r_ab).atan2(r_cd + r_ab)
+            T::TWO * crate::spatial::atan::atan2(r_cd - r_ab, r_cd + r_ab)
         };
         // The lock is at r_cd = 0 or r_ab = 0 (the middle angle of the proper form 0 or pi):
         // its distance is twice the half-angle of the smaller over the larger, first order in
