@@ -98,24 +98,46 @@ impl<T: Real> Mrp<T> {
     #[must_use]
     #[inline]
     pub fn to_quaternion(self) -> UnitQuaternion<T> {
-        let p = self.0;
-        let n2 = p.norm_squared();
-        // Beyond this (|p| > 2^486 for f64) the squares overflow or `2 / d` leaves the normal
-        // range: there through the shadow, rescaled.
-        if !(n2 < T::MAX * T::EPSILON) {
-            return self.quaternion_scaled();
-        }
         // ((1 - |p|^2), 2p) / (1 + |p|^2) with |p|^2 rounded: near a half turn (|p| = 1)
         // `1 - |p|^2` cancels, but its absolute error stays that of |p|^2 (about 1 eps), halved
-        // by `d`, so w is off by under 1 eps in the component measure (docs/ACCURACY.md). For
-        // |p| > 1 the shadow's quaternion (w >= 0), without rounding the shadow.
-        let d = T::ONE + n2;
-        let w = (T::ONE - n2) / d;
-        // The sign (w >= 0) as a factor, not a branch on the data; the vector part by one
-        // reciprocal, 2 s / d, and three products (half an ulp more than three divisions).
-        let s = if w < T::ZERO { -T::ONE } else { T::ONE };
-        let k = (T::TWO * s) / d;
-        UnitQuaternion::from_wxyz_unchecked([w * s, p.x * k, p.y * k, p.z * k])
+        // by the denominator, so w is off by under 1 eps in the component measure
+        // (docs/ACCURACY.md). For |p| > 1 the shadow's quaternion (w >= 0),
+        // ((|p|^2 - 1), -2p) / (1 + |p|^2), without rounding the shadow.
+        //
+        // Branch-free, so that a loop over many MRPs vectorises (a branch to a cold path kept
+        // it scalar, 6x the peers' time): beyond `big` (2^400 for f64, 2^40 for f32; below it
+        // |p|^2 and 1 / (1 + |p|^2) stay normal) p is first scaled by `f` (2^-600, 2^-70, exact),
+        // and the formula becomes ((g - |fp|^2), 2 fp f) / (g + |fp|^2) with g = f^2, which is
+        // below rounding against |fp|^2 >= 2^-400 (2^-60) and is taken as 0.
+        let f64_like = T::EPSILON < T::from_f64(1e-10);
+        let (big, small_f) = if f64_like {
+            (
+                T::from_f64(f64::from_bits(((1023 + 400) as u64) << 52)),
+                T::from_f64(f64::from_bits(((1023 - 600) as u64) << 52)),
+            )
+        } else {
+            (
+                T::from_f64(f64::from_bits(((1023 + 40) as u64) << 52)),
+                T::from_f64(f64::from_bits(((1023 - 70) as u64) << 52)),
+            )
+        };
+        // Plain comparisons (the NaN-aware `max` costs three instructions more per lane; an
+        // MRP is finite).
+        let v = self.0;
+        let scaled = (v.x.abs() > big) | (v.y.abs() > big) | (v.z.abs() > big);
+        let f = if scaled { small_f } else { T::ONE };
+        let g = if scaled { T::ZERO } else { T::ONE };
+        let p = self.0 * f;
+        let n2 = p.norm_squared();
+        // One division, then products: half an ulp more per component than four divisions
+        // (w is near 0 where its relative error grows, so absolutely it stays small).
+        let r = T::ONE / (g + n2);
+        let t = g - n2;
+        // The sign (w >= 0) as a factor, not a branch on the data.
+        let s = if t < T::ZERO { -T::ONE } else { T::ONE };
+        let w = t.abs() * r;
+        let k = (T::TWO * s) * r;
+        UnitQuaternion::from_wxyz_unchecked([w, (p.x * k) * f, (p.y * k) * f, (p.z * k) * f])
     }
 
     /// `self * rhs` (apply `rhs` first), without normalising in between: each MRP stands for
@@ -282,5 +304,36 @@ impl<T: Real> TryFrom<Vector3<T>> for Mrp<T> {
     type Error = Error;
     fn try_from(v: Vector3<T>) -> Result<Self> {
         Self::new(v)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Mrp;
+    use crate::Vector3;
+
+    // The rescaled lane of `to_quaternion` (|p| beyond 2^400, or 2^40 for f32): the shadow's
+    // quaternion (1, -2 p / |p|^2), to an ulp, and the unscaled lane just below the switch.
+    #[test]
+    fn huge_mrps_give_the_shadow_quaternion() {
+        let close = |a: f64, b: f64| (a - b).abs() <= 2.0 * f64::EPSILON * b.abs().max(1e-300);
+        for (p, e) in [
+            ([1e300, 0.0, 0.0], [1.0, -2e-300, 0.0, 0.0]),
+            ([3e200, 4e200, 0.0], [1.0, -0.24e-200, -0.32e-200, 0.0]),
+            ([0.0, 0.0, -f64::MAX], [1.0, 0.0, 0.0, 2.0 / f64::MAX]),
+            ([0.0, 1e120, 0.0], [1.0, 0.0, -2e-120, 0.0]),
+        ] {
+            let q = Mrp::new(Vector3::new(p[0], p[1], p[2]))
+                .unwrap()
+                .to_quaternion();
+            let q = q.to_wxyz();
+            assert!((0..4).all(|i| close(q[i], e[i])), "{p:?}: {q:?}");
+        }
+        let q = Mrp::new(Vector3::new(1e30f32, 0.0, 0.0))
+            .unwrap()
+            .to_quaternion();
+        let [w, x, y, z] = q.to_wxyz();
+        assert_eq!((w, y, z), (1.0, 0.0, 0.0));
+        assert!((x + 2e-30).abs() <= 2.0 * f32::EPSILON * 2e-30, "{x}");
     }
 }
