@@ -2,6 +2,7 @@
 //! (Karcher) mean and the robust L1 (Weiszfeld) median, all weighted.
 
 use crate::uses::eigen::try_top_eigenvector4;
+use crate::vector::two_sum;
 use crate::{Error, Matrix3, Real, Result, UnitQuaternion, Vector3};
 use alloc::vec::Vec;
 
@@ -63,55 +64,46 @@ fn weights<T: Real>(n: usize, w: Option<&[T]>) -> Result<(Vec<T>, T)> {
     Ok((w, total))
 }
 
-// A compensated sum (Neumaier's variant of Kahan's, A. Neumaier, ZAMM 54, 1974): the error is
-// 2 eps of the result plus O(n eps^2) of the terms, whatever the number of terms.
-#[derive(Clone, Copy)]
-struct Sum<T> {
-    s: T,
-    c: T,
-}
-
-impl<T: Real> Sum<T> {
-    const ZERO: Self = Sum {
-        s: T::ZERO,
-        c: T::ZERO,
-    };
-    fn add(&mut self, x: T) {
-        let t = self.s + x;
-        if self.s.abs() >= x.abs() {
-            self.c += (self.s - t) + x;
-        } else {
-            self.c += (x - t) + self.s;
-        }
-        self.s = t;
-    }
-    fn value(self) -> T {
-        self.s + self.c
-    }
-}
-
 // The chordal mean of validated weights.
+// The scatter matrix is left unnormalised (sum w q q^T, not divided by the total weight):
+// the eigenvector and the relative gap do not depend on the scale, the weights are in [1, 2)
+// so the sums cannot overflow, and each term is one rounding shorter.
 fn chordal<T: Real>(
     rotations: &[UnitQuaternion<T>],
-    w: &[T],
-    total: T,
+    w: impl Iterator<Item = T>,
 ) -> Result<UnitQuaternion<T>> {
-    let mut sums = [[Sum::ZERO; 4]; 4];
-    for (q, &wi) in rotations.iter().zip(w) {
+    // The ten distinct entries of sum w q q^T as flat arrays, each step the same operations
+    // on all ten (so the compiler packs them into vector registers), compensated by Knuth's
+    // TwoSum: each addition's rounding error, exactly, kept apart in `c`.
+    const PAIRS: [(usize, usize); 10] = [
+        (0, 0),
+        (0, 1),
+        (0, 2),
+        (0, 3),
+        (1, 1),
+        (1, 2),
+        (1, 3),
+        (2, 2),
+        (2, 3),
+        (3, 3),
+    ];
+    let mut s = [T::ZERO; 10];
+    let mut c = [T::ZERO; 10];
+    for (q, wi) in rotations.iter().zip(w) {
         let a = q.to_wxyz();
-        let wn = wi / total;
-        for i in 0..4 {
-            for j in i..4 {
-                sums[i][j].add(wn * a[i] * a[j]);
-            }
+        let wa = [wi * a[0], wi * a[1], wi * a[2], wi * a[3]];
+        for k in 0..10 {
+            let (i, j) = PAIRS[k];
+            let (t, e) = two_sum(s[k], wa[i] * a[j]);
+            s[k] = t;
+            c[k] += e;
         }
     }
     let mut m = [[T::ZERO; 4]; 4];
-    for i in 0..4 {
-        for j in i..4 {
-            m[i][j] = sums[i][j].value();
-            m[j][i] = m[i][j];
-        }
+    for k in 0..10 {
+        let (i, j) = PAIRS[k];
+        m[i][j] = s[k] + c[k];
+        m[j][i] = m[i][j];
     }
     let (v, gap) = try_top_eigenvector4(m)?;
     if gap <= gap_threshold() {
@@ -144,8 +136,12 @@ pub fn chordal_mean<T: Real>(
     rotations: &[UnitQuaternion<T>],
     weights_in: Option<&[T]>,
 ) -> Result<UnitQuaternion<T>> {
-    let (w, total) = weights(rotations.len(), weights_in)?;
-    chordal(rotations, &w, total)
+    // Without weights, all 1: no weight vector to build.
+    if weights_in.is_none() && !rotations.is_empty() {
+        return chordal(rotations, core::iter::repeat(T::ONE));
+    }
+    let (w, _) = weights(rotations.len(), weights_in)?;
+    chordal(rotations, w.iter().copied())
 }
 
 fn renormalize<T: Real>(m: UnitQuaternion<T>) -> Result<UnitQuaternion<T>> {
@@ -396,7 +392,7 @@ pub fn geodesic_mean<T: Real>(
     weights_in: Option<&[T]>,
 ) -> Result<UnitQuaternion<T>> {
     let (w, total) = weights(rotations.len(), weights_in)?;
-    let start = chordal(rotations, &w, total)?;
+    let start = chordal(rotations, w.iter().copied())?;
     karcher(rotations, &w, total, start)
 }
 
@@ -423,6 +419,6 @@ pub fn median<T: Real>(
     weights_in: Option<&[T]>,
 ) -> Result<UnitQuaternion<T>> {
     let (w, total) = weights(rotations.len(), weights_in)?;
-    let start = chordal(rotations, &w, total)?;
+    let start = chordal(rotations, w.iter().copied())?;
     weiszfeld(rotations, &w, total, start)
 }
