@@ -295,6 +295,15 @@ fn refine<T: Real>(
         }
         let t = slope.atan2(curve);
         let floor = floor.unwrap_or(floor_svd);
+        // A correction below a quarter of the rounding of q's components changes none of them
+        // (or by an ulp, below the fit's own rounding): the fit is q, and Newton's system at q
+        // the one in hand. Skipping that last pass saves a third of the time of a
+        // well-conditioned fit (one system of two).
+        if t.abs() <= T::from_f64(0.25) * eps && t <= floor {
+            converged = true;
+            last = t;
+            break;
+        }
         let delta = (e[0] * n_e[0] + e[1] * n_e[1] + e[2] * n_e[2]) * t;
         q = RotationVector::new(delta)?.to_quaternion() * q;
         let next = d.newton(q, &e, false);
@@ -471,12 +480,15 @@ impl<'x, T: Real> Data<'x, T> {
         })
     }
 
+    #[inline]
     fn raw_w(&self, i: usize) -> T {
         self.weights.map_or(T::ONE, |w| w[i])
     }
+    #[inline]
     fn ea(&self, i: usize) -> i32 {
         log2_floor(self.a[i].max_abs())
     }
+    #[inline]
     fn eb(&self, i: usize) -> i32 {
         log2_floor(self.b[i].max_abs())
     }
@@ -484,6 +496,7 @@ impl<'x, T: Real> Data<'x, T> {
     fn order(&self, i: usize) -> i32 {
         log2_floor(self.raw_w(i)) + self.ea(i) + self.eb(i)
     }
+    #[inline]
     fn a(&self, i: usize) -> Vector3<T> {
         if self.plain {
             return self.a[i];
@@ -492,6 +505,7 @@ impl<'x, T: Real> Data<'x, T> {
         let v = self.a[i];
         Vector3::new(ldexp(v.x, k), ldexp(v.y, k), ldexp(v.z, k))
     }
+    #[inline]
     fn b(&self, i: usize) -> Vector3<T> {
         if self.plain {
             return self.b[i];
@@ -501,6 +515,7 @@ impl<'x, T: Real> Data<'x, T> {
         Vector3::new(ldexp(v.x, k), ldexp(v.y, k), ldexp(v.z, k))
     }
     // The pairs of finite non-zero weight (an infinite one is handled apart).
+    #[inline]
     fn used(&self) -> impl Iterator<Item = usize> + '_ {
         (0..self.a.len()).filter(|&i| {
             let w = self.raw_w(i);
@@ -508,6 +523,7 @@ impl<'x, T: Real> Data<'x, T> {
         })
     }
     // The scaled weight, 0 for an infinite one: `w 2^(ea + eb - top)`.
+    #[inline]
     fn w(&self, i: usize) -> T {
         let w = self.raw_w(i);
         if w > T::MAX {
