@@ -135,9 +135,12 @@ const EULER_TO_NOTE: &str = "all three are three `sin_cos` (libm calls) and the 
 
 const EULER_FROM_NOTE: &str = "rotkit's extraction (Bernardes and Viollet) is exact at and next to \
      the lock (no threshold), returns the lock and its distance (one more `atan2`), and folds the \
-     outer angles into (-pi, pi] without a second rounding. The outer angles and the distance use \
-     the crate's own `atan2`; the middle angle keeps libm's `hypot` and `atan2` (half an ulp \
-     each), because its bound is 2 eps and the faster pair measured 2.08.";
+     outer angles into (-pi, pi] without a second rounding: three `atan2` against the peers' \
+     two or three, all the crate's own, and two plain square roots for the middle angle (libm's \
+     `hypot` only where the squares underflow). The middle angle is then within 3 eps \
+     (measured 2.08, tests/euler_accuracy.rs; libm's `hypot` and `atan2` kept it within 2 at \
+     about 1.2x the time). Over 1.0 where it is: the lock distance's `atan2` and the wrap into \
+     (-pi, pi] are the gap.";
 
 const OPS: &[Op] = &[
     Op {
@@ -328,7 +331,12 @@ const OPS: &[Op] = &[
              steps on the loss itself (its gradient from the residuals), which keeps exact fits \
              exact at every weight ratio and scale and ill-conditioned fits as accurate as the \
              data allow; it also returns the residual and scipy's 3x3 sensitivity matrix (the \
-             nalgebra row computes only the rotation, by an unscaled SVD of B).",
+             nalgebra row computes only the rotation, by an unscaled SVD of B). Newton's \
+             systems (two per fit, each a pass over the pairs with six cross products and the \
+             levers' square roots) are most of the time; a correction already below a quarter \
+             eps now ends the refinement without a further system. Measured about 4.3-4.6x: the \
+             refinement is what keeps ill-conditioned fits at 4 eps (tests/align.rs, \
+             tests/register.rs).",
     },
     Op {
         group: "slerp",
@@ -479,10 +487,15 @@ const OPS: &[Op] = &[
             "the same with nalgebra types",
         ],
         candidates: &[],
-        over_note: "rotkit forms `|p|^2` to twice the working precision (Dekker's products), so \
-             that `1 - |p|^2` keeps its digits near `|p| = 1` (half turns), where the textbook \
-             form loses up to 1e16 eps relative in `w`; and it returns the shadow's quaternion \
-             (`w >= 0`) for `|p| > 1`. The exact square sum is the gap.",
+        over_note: "rotkit's form is the textbook one with one division (`1 / (1 + |p|^2)`, then \
+             products), branch-free so that the loop vectorises as the peers' do; the gap is what \
+             the textbook form lacks: the shadow's quaternion (`w >= 0`, canonical) for \
+             `|p| > 1` by a sign factor, and a rescaled lane chosen by selects for `|p|` beyond \
+             2^400, where `|p|^2` overflows and the textbook form returns NaN (about twice the \
+             instructions per element of the peers' loop; measured 2.3x on a loaded machine, \
+             from 5.35 with `|p|^2` in twice the precision and a branch to a cold path). `w` \
+             keeps 1.15 eps with `|p|^2` rounded once (its absolute error, halved by \
+             `1 + |p|^2`, is under 1 eps next to a half turn).",
     },
     Op {
         group: "davenport_to_quat",
@@ -520,10 +533,16 @@ const OPS: &[Op] = &[
             "`Matrix4::symmetric_eigen` of the sum of `q q^T`",
         ],
         candidates: &[],
-        over_note: "rotkit accumulates the 4x4 sum in f64 with per-rotation weights checked, scales it, \
-             and finds the top eigenvector by cyclic Jacobi to rounding level, then checks that \
-             the two largest eigenvalues are apart (an error, not an arbitrary mean, when they \
-             tie); nalgebra's row is its symmetric eigensolver on the same sum, with no check",
+        over_note: "rotkit sums the ten entries of `sum w q q^T` with compensation (Knuth's \
+             branch-free TwoSum per term, the errors summed apart: six flops more per entry and \
+             rotation, about 4x the plain sum's work, which is the gap: 3.0x measured, from \
+             4.43 with Neumaier's data-dependent branch and a division per rotation), so that \
+             the entries are within about 5 eps whatever the number of rotations (a plain sum \
+             of n terms is off by up to n eps, which the eigenvalue-gap check and the 4 eps \
+             bound cannot absorb); then the top eigenvector by cyclic Jacobi to rounding level, \
+             and a check that the two largest eigenvalues are apart (an error, not an arbitrary \
+             mean, when they tie). nalgebra's row is its symmetric eigensolver on a plain sum, \
+             with no check",
     },
     Op {
         group: "spline_eval",
