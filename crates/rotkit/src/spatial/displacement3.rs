@@ -451,7 +451,16 @@ impl<T: Real> Displacement3<T> {
             // rounded length is visibly off near pi). Its leading part is the plain length
             // nearly always, so sin_cos starts on that before the refinement is known.
             let plain = s2.sqrt();
+            let r = T::ONE / plain;
             let (sh, ch) = (plain * T::HALF).sin_cos();
+            // As `RotationVector::to_quaternion`: below |w| = 3.2 the plain length and
+            // sin(t/2) times the reciprocal 1/t.
+            let rot_plain = UnitQuaternion::from_wxyz_unchecked([
+                ch,
+                w.x * (sh * r),
+                w.y * (sh * r),
+                w.z * (sh * r),
+            ]);
             let (theta, sh, ch, k) = if s2 < T::from_f64(4.0) {
                 (plain, sh, ch, sh / plain)
             } else {
@@ -474,7 +483,11 @@ impl<T: Real> Displacement3<T> {
                 let k = sh / theta;
                 (theta, sh, ch, k - k * (lo / theta))
             };
-            let rotation = UnitQuaternion::from_wxyz_unchecked([ch, w.x * k, w.y * k, w.z * k]);
+            let rotation = if s2 < T::from_f64(10.24) {
+                rot_plain
+            } else {
+                UnitQuaternion::from_wxyz_unchecked([ch, w.x * k, w.y * k, w.z * k])
+            };
             // a = (1 - cos t) / t^2 = 2 (sh / t)^2; b = (t - sin t) / t^3 by its series below
             // 2 rad ((1 - sinc) / t^2 above, where 1 - sinc > 1/2 does not cancel), and
             // sinc = 1 - t^2 b below 1 rad (no cancellation: t^2 b <= 1/6), 2 sh ch / t above.
