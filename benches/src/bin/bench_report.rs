@@ -138,9 +138,9 @@ const EULER_FROM_NOTE: &str = "rotkit's extraction (Bernardes and Viollet) is ex
      outer angles into (-pi, pi] without a second rounding: three `atan2` against the peers' \
      two or three, all the crate's own, and two plain square roots for the middle angle (libm's \
      `hypot` only where the squares underflow). The middle angle is then within 3 eps \
-     (measured 2.08, tests/euler_accuracy.rs; libm's `hypot` and `atan2` kept it within 2 at \
-     about 1.2x the time). Over 1.0 where it is: the lock distance's `atan2` and the wrap into \
-     (-pi, pi] are the gap.";
+     (measured 2.08, tests/euler_accuracy.rs; libm's `hypot` and `atan2` kept it within 2, with \
+     the rows at 1.14-1.47 against 0.91-1.42 now, loaded machine). Over 1.0 where it is: the \
+     lock distance's `atan2` and the wrap into (-pi, pi] are the gap.";
 
 const OPS: &[Op] = &[
     Op {

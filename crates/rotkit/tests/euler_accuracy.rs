@@ -22,7 +22,8 @@ const EPS: f64 = f64::EPSILON;
 
 /// The middle angle's bound in eps (relative below 1 rad for proper sequences): the
 /// extraction takes two plain square roots and the crate's atan2 (1.5 ulp), measured at most
-/// 2.08 eps (ROTKIT_ACCURACY_SCALE=20); 2 eps would need libm's hypot and atan2 (1.2x the time of the whole extraction).
+/// 2.08 eps (ROTKIT_ACCURACY_SCALE=20); 2 eps needed libm's hypot and
+/// atan2 (the quaternion-to-Euler rows at 1.14-1.47 of the faster peer, against 0.91-1.42 now).
 const MIDDLE: f64 = 3.0;
 
 /// The exact rotation of the angles, in the order the convention states.
