@@ -1,5 +1,5 @@
 """The long-batch paths of `apply` (rotkit's batch kernels, from 64 records) against the
-short-batch scalar path, to the bit, and their bad input: the first bad record named, as on
+short-batch scalar path, and their bad input: the first bad record named, as on
 the scalar path."""
 
 import numpy as np
@@ -8,6 +8,14 @@ import pytest
 from rotkit import Rotation
 
 N = 1000  # above the kernel threshold (64) and not a multiple of the chunk (256)
+EPS = np.finfo(float).eps
+
+
+def _close(long, short, v):
+    # The AVX2 kernels use fused multiply-adds: each result within 2 eps of the exact one, as
+    # the scalar path's, so within 4 eps of each other (relative to the vector's length).
+    scale = np.linalg.norm(v, axis=-1, keepdims=True)
+    assert np.all(np.abs(long - short) <= 4.0 * EPS * scale)
 
 
 def _data(seed=0):
@@ -20,7 +28,7 @@ def test_apply_each_equals_scalar_path(inverse):
     r, v = _data()
     long = r.apply(v, inverse=inverse)
     short = np.concatenate([r[k : k + 10].apply(v[k : k + 10], inverse=inverse) for k in range(0, N, 10)])
-    assert np.array_equal(long, short)
+    _close(long, short, v)
 
 
 @pytest.mark.parametrize("inverse", [False, True])
@@ -30,7 +38,7 @@ def test_apply_one_equals_scalar_path(inverse):
     long = one.apply(v, inverse=inverse)
     # Short batches (below 64) take the scalar loop over the same matrix.
     short = np.concatenate([one.apply(v[k : k + 10], inverse=inverse) for k in range(0, N, 10)])
-    assert np.array_equal(long, short)
+    _close(long, short, v)
 
 
 @pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
