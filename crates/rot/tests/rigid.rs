@@ -1268,10 +1268,12 @@ fn mean_is_the_librarys_bi_invariant_or_decoupled_mean() {
         .iter()
         .map(|x| x.as_f64().unwrap())
         .collect();
-    bits(
-        &got,
-        &decoupled_mean(&ds, Some(&w)).unwrap().to_pose_wxyz(),
-        "decoupled",
+    // Within rounding of the library's: the records are read back from their printed poses,
+    // whose quaternions `from_pose_wxyz` normalises again (not idempotent to the last bit).
+    let want = decoupled_mean(&ds, Some(&w)).unwrap().to_pose_wxyz();
+    assert!(
+        max_diff(&got, &want) <= 4.0 * f64::EPSILON * 2.0,
+        "decoupled: {got:?} vs {want:?}"
     );
     // Screws in degrees in, screw in degrees out: the mean of two quarter-turn screws about z
     // through (1, 0, 0) with slides 0 and 2 is ... the same screw with slide 1.
