@@ -8,7 +8,7 @@
 //! gives `D(t) = exp(t xi_s) D(0)`; with a constant body twist `D(t) = D(0) exp(t xi_b)`.
 
 use crate::rigid::group::exp_scaled;
-use crate::uses::motion::{first_derivative_weights, scaled_offsets};
+use crate::uses::motion::{Stencil, difference_stencils};
 use crate::{Displacement3, Error, Real, Result, Twist3, VelocityFrame};
 use alloc::vec::Vec;
 
@@ -87,44 +87,15 @@ pub fn twist_from_samples<T: Real>(
     order: usize,
     frame: VelocityFrame,
 ) -> Result<Vec<Twist3<T>>> {
-    let width = match order {
-        2 => 3,
-        4 => 5,
-        _ => {
-            return Err(Error::Unsupported {
-                what: "finite-difference order",
-                value: order as f64,
-                allowed: "2 or 4",
-            });
-        }
-    };
-    let n = displacements.len();
-    crate::uses::check_times(times, n, 0)?;
-    if n < width {
-        return Err(Error::TooFewSamples {
-            what: if order == 2 {
-                "finite differences of order 2"
-            } else {
-                "finite differences of order 4"
-            },
-            needed: width,
-            got: n,
-        });
-    }
-    let mut out = Vec::with_capacity(n);
-    for i in 0..n {
-        let start = i.saturating_sub(width / 2).min(n - width);
-        let idx = start..start + width;
-        // Offsets scaled by a power of two to about 1 (exact), the scale taken out at the end.
-        let (xs, p, factor) = scaled_offsets(&times[idx.clone()], times[i]);
-        let w = first_derivative_weights(T::ZERO, &xs);
-        if w.iter().any(|c| !c.is_finite()) {
-            return Err(Error::TooLarge {
-                what: "finite-difference weight (the sample times are too unevenly spaced)",
-                value: f64::INFINITY,
-                limit: f64::MAX,
-            });
-        }
+    let mut out = Vec::with_capacity(displacements.len());
+    for Stencil {
+        i,
+        window: idx,
+        weights: w,
+        p,
+        factor,
+    } in difference_stencils(times, displacements.len(), order)?
+    {
         let di = displacements[i];
         let dinv = di.inverse();
         let mut body = Twist3::ZERO;

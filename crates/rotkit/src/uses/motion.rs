@@ -129,6 +129,56 @@ pub fn angular_velocity_from_samples<T: Real>(
     order: usize,
     frame: VelocityFrame,
 ) -> Result<Vec<Vector3<T>>> {
+    let mut out = Vec::with_capacity(rotations.len());
+    for Stencil {
+        i,
+        window: idx,
+        weights: w,
+        p,
+        factor,
+    } in difference_stencils(times, rotations.len(), order)?
+    {
+        let qi = rotations[i];
+        let mut body = Vector3::ZERO;
+        for (k, j) in idx.enumerate() {
+            body += (qi.inverse() * rotations[j]).log() * w[k];
+        }
+        let body = body * p / factor;
+        let v = match frame {
+            VelocityFrame::Body => body,
+            VelocityFrame::Space => qi * body,
+        };
+        if !v.is_finite() {
+            return Err(Error::TooLarge {
+                what: "angular velocity (rad per unit time; the samples are too close in time)",
+                value: f64::INFINITY,
+                limit: f64::MAX,
+            });
+        }
+        out.push(v);
+    }
+    Ok(out)
+}
+
+/// One centred finite-difference stencil of [`difference_stencils`]: sample `i`'s window of
+/// samples, their weights on the scaled offsets, and the scale: the derivative at `i` is
+/// `(sum_k weights[k] f(window[k])) p / factor`.
+pub(crate) struct Stencil<T> {
+    pub(crate) i: usize,
+    pub(crate) window: core::ops::Range<usize>,
+    pub(crate) weights: Vec<T>,
+    pub(crate) p: T,
+    pub(crate) factor: T,
+}
+
+/// The stencils of order 2 or 4 (3 or 5 samples, one-sided at the ends) at each of `n` timed
+/// samples, with the checks shared by every derivative from samples: the order, the times, the
+/// count, and weights that stay finite.
+pub(crate) fn difference_stencils<T: Real>(
+    times: &[T],
+    n: usize,
+    order: usize,
+) -> Result<Vec<Stencil<T>>> {
     let width = match order {
         2 => 3,
         4 => 5,
@@ -140,7 +190,6 @@ pub fn angular_velocity_from_samples<T: Real>(
             });
         }
     };
-    let n = rotations.len();
     super::check_times(times, n, 0)?;
     if n < width {
         return Err(Error::TooFewSamples {
@@ -169,24 +218,13 @@ pub fn angular_velocity_from_samples<T: Real>(
                 limit: f64::MAX,
             });
         }
-        let qi = rotations[i];
-        let mut body = Vector3::ZERO;
-        for (k, j) in idx.enumerate() {
-            body += (qi.inverse() * rotations[j]).log() * w[k];
-        }
-        let body = body * p / factor;
-        let v = match frame {
-            VelocityFrame::Body => body,
-            VelocityFrame::Space => qi * body,
-        };
-        if !v.is_finite() {
-            return Err(Error::TooLarge {
-                what: "angular velocity (rad per unit time; the samples are too close in time)",
-                value: f64::INFINITY,
-                limit: f64::MAX,
-            });
-        }
-        out.push(v);
+        out.push(Stencil {
+            i,
+            window: idx,
+            weights: w,
+            p,
+            factor,
+        });
     }
     Ok(out)
 }
