@@ -68,12 +68,12 @@ fn out<'py>(py: Python<'py>, v: impl IntoOut<'py>) -> Out<'py> {
 /// A numpy array of `len` numbers, every one written by `fill` on its buffer (with the GIL
 /// released for long batches). Allocated uninitialised, as `np.empty`: zeroing first would
 /// be a second pass over the output (a third of the time of a 1e5 `as_matrix`).
-fn filled<'py, E: Send>(
+fn filled<'py, R: Send, E: Send>(
     py: Python<'py>,
     len: usize,
     long: bool,
-    fill: impl FnOnce(&mut [MaybeUninit<f64>]) -> Result<(), E> + Send,
-) -> PyResult<Result<Out<'py>, E>> {
+    fill: impl FnOnce(&mut [MaybeUninit<f64>]) -> Result<R, E> + Send,
+) -> PyResult<Result<(Out<'py>, R), E>> {
     // SAFETY: `new` allocates a fresh C-contiguous array of `len` f64s that no other code has
     // seen. It is viewed as `MaybeUninit<f64>` (so nothing uninitialised is ever read through a
     // reference), only written by `fill`, and returned only when `fill` succeeds; every caller
@@ -87,7 +87,72 @@ fn filled<'py, E: Send>(
         unsafe { std::slice::from_raw_parts_mut(arr.data().cast::<MaybeUninit<f64>>(), len) }
     };
     let r = if long { py.detach(|| fill(o)) } else { fill(o) };
-    Ok(r.map(|()| arr))
+    Ok(r.map(|v| (arr, v)))
+}
+
+/// The fewest records a thread takes in a long batch of a function costing tens of
+/// nanoseconds a record (the transcendental ones: exp, log, Euler angles, slerp): a part is
+/// then some 100 us of work, against a thread's start-up of some tens of microseconds.
+const HEAVY: usize = 1 << 12;
+
+/// The same for the functions of a few nanoseconds a record (products, matrices, points),
+/// which are bound by memory and by the page faults of a fresh output: measured on 10^5
+/// points by one rotation, two threads were slower than one; so only batches past 10^6
+/// are split.
+const LIGHT: usize = 1 << 19;
+
+/// How many threads long batches use: `ROTKIT_NUM_THREADS` if set to a positive integer,
+/// else the machine's available parallelism (read once).
+fn threads() -> usize {
+    static N: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    *N.get_or_init(|| {
+        std::env::var("ROTKIT_NUM_THREADS")
+            .ok()
+            .and_then(|v| v.trim().parse::<usize>().ok())
+            .filter(|&k| k > 0)
+            .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |k| k.get()))
+    })
+}
+
+/// As [`filled`] for `n` records of `size` numbers each: `fill(k0, part)` writes records
+/// `k0 ..` into `part` (whole records). Long batches are split into contiguous parts filled on
+/// scoped threads, with the GIL released; each record's numbers are the same whichever part
+/// computes it (the functions are elementwise), so the result does not depend on the thread
+/// count. Returns every part's result in record order (callers take the first error: the
+/// one with the lowest record index, as a serial loop would report).
+fn filled_records<'py, R: Send, E: Send>(
+    py: Python<'py>,
+    n: usize,
+    size: usize,
+    part: usize,
+    fill: impl Fn(usize, &mut [MaybeUninit<f64>]) -> Result<R, E> + Sync,
+) -> PyResult<Result<(Out<'py>, Vec<R>), E>> {
+    let parts = threads().min(n / part).max(1);
+    let r = filled(py, n * size, n >= DETACH, |o| {
+        if parts == 1 {
+            return fill(0, o).map(|r| vec![r]);
+        }
+        let per = n.div_ceil(parts);
+        let fill = &fill;
+        std::thread::scope(|s| {
+            // Parts 1.. on new threads, part 0 on this one (which would otherwise only wait).
+            let mut chunks = o.chunks_mut(per * size);
+            let first = chunks.next().unwrap_or(&mut []);
+            let handles: Vec<_> = chunks
+                .enumerate()
+                .map(|(i, part)| s.spawn(move || fill((i + 1) * per, part)))
+                .collect();
+            let mut results = vec![fill(0, first)];
+            // A part that panicked re-raises here (as the serial loop would have panicked).
+            results.extend(
+                handles
+                    .into_iter()
+                    .map(|h| h.join().unwrap_or_else(|p| std::panic::resume_unwind(p))),
+            );
+            results.into_iter().collect::<Result<Vec<R>, E>>()
+        })
+    })?;
+    Ok(r)
 }
 
 /// Writes a record into uninitialised output.
@@ -115,6 +180,7 @@ fn v3(v: Vector3) -> [f64; 3] {
 /// batches. An error names the record: "`what` k: message".
 fn map<'py, const I: usize, const O: usize, F>(
     py: Python<'py>,
+    part: usize,
     x: &[f64],
     what: &str,
     f: F,
@@ -122,7 +188,7 @@ fn map<'py, const I: usize, const O: usize, F>(
 where
     F: Fn(&[f64]) -> Result<[f64; O], Error> + Sync,
 {
-    map_i::<I, O, _>(py, x, what, |_, r| f(r))
+    map_i::<I, O, _>(py, part, x, what, |_, r| f(r))
 }
 
 /// The number of `size`-number records in a buffer of `len` numbers; an error if it is not a
@@ -140,6 +206,7 @@ fn records(len: usize, size: usize, what: &str) -> PyResult<usize> {
 /// As [`map`], `f` also given the record's index.
 fn map_i<'py, const I: usize, const O: usize, F>(
     py: Python<'py>,
+    part: usize,
     x: &[f64],
     what: &str,
     f: F,
@@ -149,18 +216,21 @@ where
 {
     records(x.len(), I, what)?;
     let n = x.len() / I;
-    let r = filled(py, n * O, n >= DETACH, |o| {
-        for (k, (xi, oi)) in x.chunks_exact(I).zip(o.chunks_exact_mut(O)).enumerate() {
-            put(oi, &f(k, xi).map_err(|e| (k, e))?);
+    let r = filled_records(py, n, O, part, |k0, o| {
+        let xs = x[I * k0..].chunks_exact(I);
+        for (k, (xi, oi)) in xs.zip(o.chunks_exact_mut(O)).enumerate() {
+            put(oi, &f(k0 + k, xi).map_err(|e| (k0 + k, e))?);
         }
         Ok(())
     })?;
-    r.map_err(|(k, e): (usize, Error)| value_error(format!("{what} {k}: {e}")))
+    r.map(|(a, _)| a)
+        .map_err(|(k, e): (usize, Error)| value_error(format!("{what} {k}: {e}")))
 }
 
 /// As [`map`] for a function that cannot fail (the loop then has no early exit).
 fn map_ok<'py, const I: usize, const O: usize, F>(
     py: Python<'py>,
+    part: usize,
     x: &[f64],
     f: F,
 ) -> PyResult<Out<'py>>
@@ -169,18 +239,19 @@ where
 {
     records(x.len(), I, "record")?;
     let n = x.len() / I;
-    let r = filled(py, n * O, n >= DETACH, |o| {
-        for (xi, oi) in x.chunks_exact(I).zip(o.chunks_exact_mut(O)) {
+    let r = filled_records(py, n, O, part, |k0, o| {
+        for (xi, oi) in x[I * k0..].chunks_exact(I).zip(o.chunks_exact_mut(O)) {
             put(oi, &f(xi));
         }
         Ok::<(), ()>(())
     })?;
-    r.map_err(|()| value_error("internal"))
+    r.map(|(a, _)| a).map_err(|()| value_error("internal"))
 }
 
 /// As [`map`] over pairs of records of two equally long batches.
 fn map2<'py, const I: usize, const J: usize, const O: usize, F>(
     py: Python<'py>,
+    part: usize,
     x: &[f64],
     y: &[f64],
     what: &str,
@@ -196,18 +267,19 @@ where
             y.len() / J
         )));
     }
-    let r = filled(py, n * O, n >= DETACH, |o| {
-        for (k, ((xi, yi), oi)) in x
+    let r = filled_records(py, n, O, part, |k0, o| {
+        for (k, ((xi, yi), oi)) in x[I * k0..]
             .chunks_exact(I)
-            .zip(y.chunks_exact(J))
+            .zip(y[J * k0..].chunks_exact(J))
             .zip(o.chunks_exact_mut(O))
             .enumerate()
         {
-            put(oi, &f(xi, yi).map_err(|e| (k, e))?);
+            put(oi, &f(xi, yi).map_err(|e| (k0 + k, e))?);
         }
         Ok(())
     })?;
-    r.map_err(|(k, e): (usize, Error)| value_error(format!("{what} {k}: {e}")))
+    r.map(|(a, _)| a)
+        .map_err(|(k, e): (usize, Error)| value_error(format!("{what} {k}: {e}")))
 }
 
 /// A point given to be mapped: finite, or an error.
@@ -269,17 +341,36 @@ fn load_quats<'b>(
     &buf[..m]
 }
 
-/// Writes mapped points out, all finite; `Err` (nothing meaningful written) at the first one
-/// that is not (the caller then reruns the checked scalar path for the exact error).
+/// Writes mapped points out, all finite; `Err` (nothing meaningful written) if one is not
+/// (the caller then reruns the checked scalar path for the exact error). A plain copy and a
+/// branch-free check of the whole chunk, both of which vectorise: a per-number early exit
+/// cost more than the rotation itself.
 fn put_points(pts: &[Vector3], o: &mut [MaybeUninit<f64>]) -> Result<(), ()> {
-    for (p, oi) in pts.iter().zip(o.chunks_exact_mut(3)) {
-        let v = v3(*p);
-        if !v.iter().all(|c| c.is_finite()) {
-            return Err(());
-        }
-        put(oi, &v);
+    // SAFETY: as in `points`: `Vector3<f64>` is `#[repr(C)]` of three `f64`, no padding, so
+    // `pts` is `3 pts.len()` initialised, aligned numbers, borrowed shared for this call.
+    let flat = unsafe { std::slice::from_raw_parts(pts.as_ptr().cast::<f64>(), 3 * pts.len()) };
+    if !all_finite(flat) {
+        return Err(());
+    }
+    for (d, s) in o.iter_mut().zip(flat) {
+        d.write(*s);
     }
     Ok(())
+}
+
+/// Whether every number is finite: `x * 0` is 0 for a finite `x` and NaN for an infinity or
+/// a NaN, summed in eight independent lanes so that the loop vectorises (a `bool` fold or an
+/// early exit did not, and cost as much as the rotation it checked).
+fn all_finite(xs: &[f64]) -> bool {
+    let mut acc = [0.0f64; 8];
+    let mut it = xs.chunks_exact(8);
+    for c in &mut it {
+        for (a, x) in acc.iter_mut().zip(c) {
+            *a += x * 0.0;
+        }
+    }
+    let rest = it.remainder().iter().fold(0.0, |a, x| a + x * 0.0);
+    acc.iter().sum::<f64>() + rest == 0.0
 }
 
 fn quats(x: &[f64]) -> Vec<UnitQuaternion> {
@@ -299,7 +390,7 @@ fn vecs(x: &[f64]) -> Vec<Vector3> {
 /// Normalised quaternions (x, y, z, w) from raw ones in either order.
 #[pyfunction]
 fn from_quat<'py>(py: Python<'py>, q: Arr<'py>, scalar_first: bool) -> PyResult<Out<'py>> {
-    let v = map::<4, 4, _>(py, slice(&q)?, "quaternion", |x| {
+    let v = map::<4, 4, _>(py, LIGHT, slice(&q)?, "quaternion", |x| {
         let u = if scalar_first {
             UnitQuaternion::from_wxyz([x[0], x[1], x[2], x[3]])
         } else {
@@ -313,7 +404,7 @@ fn from_quat<'py>(py: Python<'py>, q: Arr<'py>, scalar_first: bool) -> PyResult<
 /// The canonical sign (w > 0, or w = 0 and the first non-zero of x, y, z positive).
 #[pyfunction]
 fn canonical<'py>(py: Python<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
-    let v = map::<4, 4, _>(py, slice(&q)?, "quaternion", |x| {
+    let v = map::<4, 4, _>(py, LIGHT, slice(&q)?, "quaternion", |x| {
         Ok(quat(x).canonical().to_xyzw())
     })?;
     Ok(out(py, v))
@@ -324,7 +415,7 @@ fn canonical<'py>(py: Python<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
 /// 1.5x slower; the loop's time is mostly the first writes to the fresh output's pages.
 #[pyfunction]
 fn as_matrix<'py>(py: Python<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
-    let v = map_ok::<4, 9, _>(py, slice(&q)?, |x| {
+    let v = map_ok::<4, 9, _>(py, LIGHT, slice(&q)?, |x| {
         let r = quat(x).to_rotation_matrix().to_rows();
         [
             r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2],
@@ -337,7 +428,7 @@ fn as_matrix<'py>(py: Python<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
 /// unless `assume_valid`.
 #[pyfunction]
 fn from_matrix<'py>(py: Python<'py>, m: Arr<'py>, assume_valid: bool) -> PyResult<Out<'py>> {
-    let v = map::<9, 4, _>(py, slice(&m)?, "rotation matrix", |x| {
+    let v = map::<9, 4, _>(py, LIGHT, slice(&m)?, "rotation matrix", |x| {
         let rows = [[x[0], x[1], x[2]], [x[3], x[4], x[5]], [x[6], x[7], x[8]]];
         if assume_valid {
             if !x.iter().all(|v| v.is_finite()) {
@@ -376,7 +467,7 @@ fn shepperd_sign(q: UnitQuaternion) -> [f64; 4] {
 /// its half-angle sine and cosine reduced exactly, so 90 and 180 give exact components).
 #[pyfunction]
 fn from_rotvec<'py>(py: Python<'py>, v: Arr<'py>, degrees: bool) -> PyResult<Out<'py>> {
-    let o = map::<3, 4, _>(py, slice(&v)?, "rotation vector", |x| {
+    let o = map::<3, 4, _>(py, HEAVY, slice(&v)?, "rotation vector", |x| {
         let r = RotationVector::new(vec3(x))?;
         if !degrees {
             return Ok(r.to_quaternion().to_xyzw());
@@ -393,7 +484,7 @@ fn from_rotvec<'py>(py: Python<'py>, v: Arr<'py>, degrees: bool) -> PyResult<Out
 
 #[pyfunction]
 fn as_rotvec<'py>(py: Python<'py>, q: Arr<'py>, degrees: bool) -> PyResult<Out<'py>> {
-    let o = map::<4, 3, _>(py, slice(&q)?, "quaternion", |x| {
+    let o = map::<4, 3, _>(py, HEAVY, slice(&q)?, "quaternion", |x| {
         let q = quat(x);
         if !degrees {
             return Ok(v3(RotationVector::from_quaternion(q).vector()));
@@ -416,7 +507,7 @@ fn euler_degrees(axes: EulerAxes, x: &[f64]) -> Result<[f64; 4], Error> {
 
 #[pyfunction]
 fn from_mrp<'py>(py: Python<'py>, v: Arr<'py>) -> PyResult<Out<'py>> {
-    let o = map::<3, 4, _>(py, slice(&v)?, "MRP", |x| {
+    let o = map::<3, 4, _>(py, HEAVY, slice(&v)?, "MRP", |x| {
         let p = Mrp::new(vec3(x))?;
         let q = p.to_quaternion();
         // scipy's sign: w = (1 - |p|^2) / (1 + |p|^2), negative beyond |p| = 1 (the shadow).
@@ -433,7 +524,7 @@ fn from_mrp<'py>(py: Python<'py>, v: Arr<'py>) -> PyResult<Out<'py>> {
 
 #[pyfunction]
 fn as_mrp<'py>(py: Python<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
-    let o = map::<4, 3, _>(py, slice(&q)?, "quaternion", |x| {
+    let o = map::<4, 3, _>(py, HEAVY, slice(&q)?, "quaternion", |x| {
         Ok(v3(Mrp::from_quaternion(quat(x)).vector()))
     })?;
     Ok(out(py, o))
@@ -458,9 +549,9 @@ fn from_euler<'py>(
         }
     };
     let o = match axes.len() {
-        1 => map::<1, 4, _>(py, a, "Euler angles", f),
-        2 => map::<2, 4, _>(py, a, "Euler angles", f),
-        _ => map::<3, 4, _>(py, a, "Euler angles", f),
+        1 => map::<1, 4, _>(py, HEAVY, a, "Euler angles", f),
+        2 => map::<2, 4, _>(py, HEAVY, a, "Euler angles", f),
+        _ => map::<3, 4, _>(py, HEAVY, a, "Euler angles", f),
     }?;
     Ok(out(py, o))
 }
@@ -477,10 +568,9 @@ fn as_euler<'py>(
     let c: EulerConvention = seq.parse().map_err(value_error)?;
     let x = slice(&q)?;
     let n = x.len() / 4;
-    let mut near = f64::INFINITY;
-    let nr = &mut near;
-    let o = filled(py, 3 * n, n >= DETACH, |o| {
-        for (r, oi) in x.chunks_exact(4).zip(o.chunks_exact_mut(3)) {
+    let (o, nears) = filled_records(py, n, 3, HEAVY, |k0, o| {
+        let mut near = f64::INFINITY;
+        for (r, oi) in x[4 * k0..].chunks_exact(4).zip(o.chunks_exact_mut(3)) {
             let e = rotkit::EulerAngles::from_quaternion(quat(r), c);
             let a = e.angles();
             put(
@@ -491,11 +581,12 @@ fn as_euler<'py>(
                     a
                 },
             );
-            *nr = nr.min(e.lock_distance());
+            near = near.min(e.lock_distance());
         }
-        Ok::<(), ()>(())
+        Ok::<f64, ()>(near)
     })?
     .map_err(|()| value_error("internal"))?;
+    let near = nears.into_iter().fold(f64::INFINITY, f64::min);
     Ok((o, near))
 }
 
@@ -503,7 +594,7 @@ fn as_euler<'py>(
 #[pyfunction]
 fn lock_distance<'py>(py: Python<'py>, seq: &str, q: Arr<'py>) -> PyResult<Out<'py>> {
     let c: EulerConvention = seq.parse().map_err(value_error)?;
-    let o = map::<4, 1, _>(py, slice(&q)?, "quaternion", |x| {
+    let o = map::<4, 1, _>(py, HEAVY, slice(&q)?, "quaternion", |x| {
         Ok([rotkit::EulerAngles::from_quaternion(quat(x), c).lock_distance()])
     })?;
     Ok(out(py, o))
@@ -559,7 +650,7 @@ fn from_davenport<'py>(
         } else {
             None
         };
-        let o = map_i::<3, 4, _>(py, a, "Davenport angles", |i, x| {
+        let o = map_i::<3, 4, _>(py, HEAVY, a, "Davenport angles", |i, x| {
             finite_angles(x)?;
             let d = match one {
                 Some(d) => d,
@@ -582,9 +673,9 @@ fn from_davenport<'py>(
         Ok(q.to_xyzw())
     };
     let o = if k == 1 {
-        map_i::<1, 4, _>(py, a, "Davenport angles", f)?
+        map_i::<1, 4, _>(py, HEAVY, a, "Davenport angles", f)?
     } else {
-        map_i::<2, 4, _>(py, a, "Davenport angles", f)?
+        map_i::<2, 4, _>(py, HEAVY, a, "Davenport angles", f)?
     };
     Ok(out(py, o))
 }
@@ -611,7 +702,7 @@ fn as_davenport<'py>(
     } else {
         None
     };
-    let o = map_i::<4, 4, _>(py, slice(&q)?, "quaternion", |i, x| {
+    let o = map_i::<4, 4, _>(py, HEAVY, slice(&q)?, "quaternion", |i, x| {
         let d = match one {
             Some(d) => d,
             None => davenport_axes(&ax[9 * i..9 * i + 9], intrinsic)?,
@@ -629,7 +720,7 @@ fn as_davenport<'py>(
 /// (with the reorder and a separate renormalising pass) measured 8% slower.
 #[pyfunction]
 fn multiply<'py>(py: Python<'py>, p: Arr<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
-    let o = map2::<4, 4, 4, _>(py, slice(&p)?, slice(&q)?, "quaternion", |a, b| {
+    let o = map2::<4, 4, 4, _>(py, LIGHT, slice(&p)?, slice(&q)?, "quaternion", |a, b| {
         // Renormalised: the product of unit quaternions drifts by about an eps per step.
         Ok((quat(a) * quat(b)).renormalize().to_xyzw())
     })?;
@@ -638,7 +729,7 @@ fn multiply<'py>(py: Python<'py>, p: Arr<'py>, q: Arr<'py>) -> PyResult<Out<'py>
 
 /// Rotated vectors (by the inverse rotations if `inverse`), checked record by record.
 fn apply_checked<'py>(py: Python<'py>, q: &[f64], v: &[f64], inverse: bool) -> PyResult<Out<'py>> {
-    let o = map2::<4, 3, 3, _>(py, q, v, "vector", |a, b| {
+    let o = map2::<4, 3, 3, _>(py, LIGHT, q, v, "vector", |a, b| {
         let r = quat(a);
         let r = if inverse { r.inverse() } else { r };
         point_out(r.rotate(point_in(b)?), b)
@@ -659,13 +750,13 @@ fn apply<'py>(py: Python<'py>, q: Arr<'py>, v: Arr<'py>, inverse: bool) -> PyRes
         return apply_checked(py, qx, vx, inverse);
     }
     let pts = points(vx);
-    let r = filled(py, 3 * n, n >= DETACH, |o| {
-        let isa = Isa::best();
+    let isa = Isa::best();
+    let r = filled_records(py, n, 3, LIGHT, |k0, o| {
         let mut qb = [UnitQuaternion::IDENTITY; CHUNK];
         let mut pb = [Vector3::ZERO; CHUNK];
-        for ((qc, pc), oc) in qx
+        for ((qc, pc), oc) in qx[4 * k0..]
             .chunks(4 * CHUNK)
-            .zip(pts.chunks(CHUNK))
+            .zip(pts[k0..].chunks(CHUNK))
             .zip(o.chunks_mut(3 * CHUNK))
         {
             let qs = load_quats(qc, inverse, &mut qb);
@@ -676,7 +767,7 @@ fn apply<'py>(py: Python<'py>, q: Arr<'py>, v: Arr<'py>, inverse: bool) -> PyRes
         Ok(())
     })?;
     match r {
-        Ok(a) => Ok(a),
+        Ok((a, _)) => Ok(a),
         Err(()) => apply_checked(py, qx, vx, inverse),
     }
 }
@@ -695,16 +786,20 @@ fn apply_one<'py>(py: Python<'py>, q: Arr<'py>, v: Arr<'py>, inverse: bool) -> P
     let r = if inverse { r.inverse() } else { r };
     let m = r.to_rotation_matrix();
     let vx = slice(&v)?;
-    let checked = |py| map::<3, 3, _>(py, vx, "vector", |x| point_out(m.rotate(point_in(x)?), x));
+    let checked = |py| {
+        map::<3, 3, _>(py, LIGHT, vx, "vector", |x| {
+            point_out(m.rotate(point_in(x)?), x)
+        })
+    };
     let n = vx.len() / 3;
     if n < KERNEL || vx.len() % 3 != 0 {
         return Ok(out(py, checked(py)?));
     }
     let pts = points(vx);
-    let r = filled(py, 3 * n, n >= DETACH, |o| {
-        let isa = Isa::best();
+    let isa = Isa::best();
+    let r = filled_records(py, n, 3, LIGHT, |k0, o| {
         let mut pb = [Vector3::ZERO; CHUNK];
-        for (pc, oc) in pts.chunks(CHUNK).zip(o.chunks_mut(3 * CHUNK)) {
+        for (pc, oc) in pts[k0..].chunks(CHUNK).zip(o.chunks_mut(3 * CHUNK)) {
             let ps = &mut pb[..pc.len()];
             isa.rotate_points_matrix(m, pc, ps).map_err(|_| ())?;
             put_points(ps, oc)?;
@@ -712,7 +807,7 @@ fn apply_one<'py>(py: Python<'py>, q: Arr<'py>, v: Arr<'py>, inverse: bool) -> P
         Ok(())
     })?;
     match r {
-        Ok(a) => Ok(a),
+        Ok((a, _)) => Ok(a),
         Err(()) => Ok(out(py, checked(py)?)),
     }
 }
@@ -720,14 +815,16 @@ fn apply_one<'py>(py: Python<'py>, q: Arr<'py>, v: Arr<'py>, inverse: bool) -> P
 /// Rotation angles in [0, pi].
 #[pyfunction]
 fn magnitude<'py>(py: Python<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
-    let o = map::<4, 1, _>(py, slice(&q)?, "quaternion", |x| Ok([quat(x).angle()]))?;
+    let o = map::<4, 1, _>(py, HEAVY, slice(&q)?, "quaternion", |x| {
+        Ok([quat(x).angle()])
+    })?;
     Ok(out(py, o))
 }
 
 /// Angles between pairs of rotations.
 #[pyfunction]
 fn angle_between<'py>(py: Python<'py>, p: Arr<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
-    let o = map2::<4, 4, 1, _>(py, slice(&p)?, slice(&q)?, "quaternion", |a, b| {
+    let o = map2::<4, 4, 1, _>(py, HEAVY, slice(&p)?, slice(&q)?, "quaternion", |a, b| {
         Ok([quat(a).angle_to(quat(b))])
     })?;
     Ok(out(py, o))
@@ -739,7 +836,7 @@ fn power<'py>(py: Python<'py>, q: Arr<'py>, t: f64) -> PyResult<Out<'py>> {
     if !t.is_finite() {
         return Err(value_error(format!("exponent must be finite, got {t}")));
     }
-    let o = map::<4, 4, _>(py, slice(&q)?, "quaternion", |x| {
+    let o = map::<4, 4, _>(py, HEAVY, slice(&q)?, "quaternion", |x| {
         Ok(quat(x).powf(t).to_xyzw())
     })?;
     Ok(out(py, o))
@@ -826,7 +923,7 @@ impl SlerpCore {
 
     /// Rotations at the times.
     fn rotations<'py>(&self, py: Python<'py>, t: Arr<'py>) -> PyResult<Out<'py>> {
-        let o = map::<1, 4, _>(py, slice(&t)?, "time", |x| {
+        let o = map::<1, 4, _>(py, HEAVY, slice(&t)?, "time", |x| {
             if !x[0].is_finite() {
                 return Err(Error::NotFinite { what: "time" });
             }
@@ -874,13 +971,13 @@ impl SplineCore {
             }
         };
         let o = match order {
-            0 => map::<1, 4, _>(py, ts, "time", |x| {
+            0 => map::<1, 4, _>(py, HEAVY, ts, "time", |x| {
                 Ok(self.0.rotation(finite(x[0])?).to_xyzw())
             })?,
-            1 => map::<1, 3, _>(py, ts, "time", |x| {
+            1 => map::<1, 3, _>(py, HEAVY, ts, "time", |x| {
                 Ok(v3(self.0.angular_velocity(finite(x[0])?, fr)))
             })?,
-            2 => map::<1, 3, _>(py, ts, "time", |x| {
+            2 => map::<1, 3, _>(py, HEAVY, ts, "time", |x| {
                 Ok(v3(self.0.angular_acceleration(finite(x[0])?, fr)))
             })?,
             _ => {
@@ -990,7 +1087,7 @@ fn integrate_magnus<'py>(
     if slice(&q0)?.len() != 4 {
         return Err(value_error("the initial rotation must be one quaternion"));
     }
-    let q0 = map::<4, 4, _>(py, slice(&q0)?, "quaternion", |x| {
+    let q0 = map::<4, 4, _>(py, HEAVY, slice(&q0)?, "quaternion", |x| {
         Ok(UnitQuaternion::from_xyzw([x[0], x[1], x[2], x[3]])?.to_xyzw())
     })?;
     let q0 = quat(q0.readonly().as_slice().map_err(value_error)?);
@@ -1017,7 +1114,7 @@ fn pose(d: Displacement3) -> [f64; 7] {
 /// nearest rotation; each as (quaternion xyzw, translation).
 #[pyfunction]
 fn rt_from_matrix<'py>(py: Python<'py>, m: Arr<'py>) -> PyResult<Out<'py>> {
-    let o = map::<16, 7, _>(py, slice(&m)?, "matrix", |x| {
+    let o = map::<16, 7, _>(py, LIGHT, slice(&m)?, "matrix", |x| {
         let rows: [[f64; 4]; 4] = core::array::from_fn(|i| core::array::from_fn(|j| x[4 * i + j]));
         Ok(pose(Displacement3::from_homogeneous_nearest(rows)?))
     })?;
@@ -1026,7 +1123,7 @@ fn rt_from_matrix<'py>(py: Python<'py>, m: Arr<'py>) -> PyResult<Out<'py>> {
 
 #[pyfunction]
 fn rt_as_matrix<'py>(py: Python<'py>, d: Arr<'py>) -> PyResult<Out<'py>> {
-    let o = map::<7, 16, _>(py, slice(&d)?, "transform", |x| {
+    let o = map::<7, 16, _>(py, LIGHT, slice(&d)?, "transform", |x| {
         let h = disp(x).to_homogeneous();
         Ok(core::array::from_fn(|k| h[k / 4][k % 4]))
     })?;
@@ -1035,7 +1132,7 @@ fn rt_as_matrix<'py>(py: Python<'py>, d: Arr<'py>) -> PyResult<Out<'py>> {
 
 #[pyfunction]
 fn rt_from_exp_coords<'py>(py: Python<'py>, v: Arr<'py>) -> PyResult<Out<'py>> {
-    let o = map::<6, 7, _>(py, slice(&v)?, "exponential coordinates", |x| {
+    let o = map::<6, 7, _>(py, HEAVY, slice(&v)?, "exponential coordinates", |x| {
         if !x.iter().all(|v| v.is_finite()) {
             return Err(Error::NotFinite {
                 what: "exponential coordinates",
@@ -1050,7 +1147,7 @@ fn rt_from_exp_coords<'py>(py: Python<'py>, v: Arr<'py>) -> PyResult<Out<'py>> {
 
 #[pyfunction]
 fn rt_as_exp_coords<'py>(py: Python<'py>, d: Arr<'py>) -> PyResult<Out<'py>> {
-    let o = map::<7, 6, _>(py, slice(&d)?, "transform", |x| {
+    let o = map::<7, 6, _>(py, HEAVY, slice(&d)?, "transform", |x| {
         let xi = disp(x).log();
         let (w, v) = (v3(xi.angular), v3(xi.linear));
         Ok([w[0], w[1], w[2], v[0], v[1], v[2]])
@@ -1061,7 +1158,7 @@ fn rt_as_exp_coords<'py>(py: Python<'py>, d: Arr<'py>) -> PyResult<Out<'py>> {
 /// From unit dual quaternions, scipy's layout: real part then dual part, each (x, y, z, w).
 #[pyfunction]
 fn rt_from_dual_quat<'py>(py: Python<'py>, dq: Arr<'py>) -> PyResult<Out<'py>> {
-    let o = map::<8, 7, _>(py, slice(&dq)?, "dual quaternion", |x| {
+    let o = map::<8, 7, _>(py, LIGHT, slice(&dq)?, "dual quaternion", |x| {
         // rotkit's layout: real (w, x, y, z), dual (w, x, y, z).
         let r = [x[3], x[0], x[1], x[2], x[7], x[4], x[5], x[6]];
         Ok(pose(Displacement3::from_dual_quaternion(r)?))
@@ -1071,7 +1168,7 @@ fn rt_from_dual_quat<'py>(py: Python<'py>, dq: Arr<'py>) -> PyResult<Out<'py>> {
 
 #[pyfunction]
 fn rt_as_dual_quat<'py>(py: Python<'py>, d: Arr<'py>) -> PyResult<Out<'py>> {
-    let o = map::<7, 8, _>(py, slice(&d)?, "transform", |x| {
+    let o = map::<7, 8, _>(py, LIGHT, slice(&d)?, "transform", |x| {
         let r = disp(x).to_dual_quaternion();
         Ok([r[1], r[2], r[3], r[0], r[5], r[6], r[7], r[4]])
     })?;
@@ -1080,7 +1177,7 @@ fn rt_as_dual_quat<'py>(py: Python<'py>, d: Arr<'py>) -> PyResult<Out<'py>> {
 
 #[pyfunction]
 fn rt_multiply<'py>(py: Python<'py>, a: Arr<'py>, b: Arr<'py>) -> PyResult<Out<'py>> {
-    let o = map2::<7, 7, 7, _>(py, slice(&a)?, slice(&b)?, "transform", |x, y| {
+    let o = map2::<7, 7, 7, _>(py, LIGHT, slice(&a)?, slice(&b)?, "transform", |x, y| {
         let d = (disp(x) * disp(y)).renormalize();
         point_out(d.translation(), &x[4..7])?;
         Ok(pose(d))
@@ -1090,7 +1187,7 @@ fn rt_multiply<'py>(py: Python<'py>, a: Arr<'py>, b: Arr<'py>) -> PyResult<Out<'
 
 #[pyfunction]
 fn rt_inverse<'py>(py: Python<'py>, d: Arr<'py>) -> PyResult<Out<'py>> {
-    let o = map::<7, 7, _>(py, slice(&d)?, "transform", |x| {
+    let o = map::<7, 7, _>(py, LIGHT, slice(&d)?, "transform", |x| {
         let d = disp(x).inverse();
         point_out(d.translation(), &x[4..7])?;
         Ok(pose(d))
@@ -1100,7 +1197,7 @@ fn rt_inverse<'py>(py: Python<'py>, d: Arr<'py>) -> PyResult<Out<'py>> {
 
 #[pyfunction]
 fn rt_apply<'py>(py: Python<'py>, d: Arr<'py>, v: Arr<'py>, inverse: bool) -> PyResult<Out<'py>> {
-    let o = map2::<7, 3, 3, _>(py, slice(&d)?, slice(&v)?, "vector", |x, p| {
+    let o = map2::<7, 3, 3, _>(py, LIGHT, slice(&d)?, slice(&v)?, "vector", |x, p| {
         let d = disp(x);
         let q = point_in(p)?;
         let image = if inverse {
