@@ -731,6 +731,9 @@ const BATCHES: &[(&str, &str)] = &[
 enum Acc {
     Row(&'static str),
     Euler(&'static str, [&'static str; 6]),
+    /// The worst of these rows of a generated report's f64 table: the file in docs/, the
+    /// table's heading, the rows.
+    Table(&'static str, &'static str, &'static [&'static str]),
     Note(&'static str),
 }
 
@@ -738,6 +741,14 @@ const TB_INTRINSIC: [&str; 6] = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"];
 const TB_EXTRINSIC: [&str; 6] = ["xyz", "xzy", "yxz", "yzx", "zxy", "zyx"];
 const PROPER_INTRINSIC: [&str; 6] = ["XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"];
 const PROPER_EXTRINSIC: [&str; 6] = ["xyx", "xzx", "yxy", "yzy", "zxz", "zyz"];
+
+const fn se3(rows: &'static [&'static str]) -> Acc {
+    Acc::Table("ACCURACY_SE3.md", "## f64", rows)
+}
+
+const fn planar(rows: &'static [&'static str]) -> Acc {
+    Acc::Table("ACCURACY_PLANAR.md", "## Planar displacements, f64", rows)
+}
 
 /// The accuracy each group keeps (groups not listed show "-").
 const ACCURACY: &[(&str, Acc)] = &[
@@ -820,6 +831,40 @@ const ACCURACY: &[(&str, Acc)] = &[
         "align_vectors",
         Acc::Note("exact fits exact (tests/align.rs)"),
     ),
+    ("rigid_compose", se3(&["compose (disp * other)"])),
+    ("rigid_act_point", se3(&["transform_point"])),
+    (
+        "planar_compose",
+        planar(&["compose: translation", "compose: theta"]),
+    ),
+    ("planar_act_point", planar(&["transform_point"])),
+    ("planar_act_vector", planar(&["transform_vector"])),
+    (
+        "planar_inverse",
+        planar(&["inverse: translation", "inverse: theta"]),
+    ),
+    (
+        "planar_exp",
+        planar(&["exp: theta", "exp: translation", "exp: matrix"]),
+    ),
+    ("planar_log", planar(&["log: omega", "log: v"])),
+    ("rigid_inverse", se3(&["inverse"])),
+    ("rigid_exp", se3(&["exp: rotation", "exp: translation"])),
+    ("rigid_log", se3(&["log: angular", "log: linear"])),
+    (
+        "rigid_register_100",
+        se3(&[
+            "register (exact data): rotation",
+            "register (exact data): translation",
+        ]),
+    ),
+    (
+        "rigid_register_1000",
+        se3(&[
+            "register (exact data): rotation",
+            "register (exact data): translation",
+        ]),
+    ),
 ];
 
 /// The cells of one table row `| label | ... |` of `text` after the heading starting with
@@ -864,6 +909,18 @@ fn accuracy(group: &str) -> String {
                 "-".into()
             } else {
                 format!("{worst:.2} eps")
+            }
+        }
+        Acc::Table(file, heading, labels) => {
+            let text = read(file);
+            let worst = labels
+                .iter()
+                .filter_map(|l| table_row(&text, heading, l)?.get(1)?.parse::<f64>().ok())
+                .fold(f64::NAN, f64::max);
+            if worst.is_nan() {
+                "-".into()
+            } else {
+                format!("{worst:.2} eps (docs/{file})")
             }
         }
         Acc::Note(n) => (*n).to_string(),
