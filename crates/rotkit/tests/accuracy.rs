@@ -1469,6 +1469,8 @@ const REPORT_TAIL: &str = "
 - Euler angles, all 24 conventions near and at gimbal lock: [ACCURACY_EULER.md](ACCURACY_EULER.md).
 - Rigid displacements (SE(3) forms, exp/log, Jacobians, screw interpolation, means,
   registration) and the SE(2) Jacobians: [ACCURACY_SE3.md](ACCURACY_SE3.md).
+- Planar displacements (every form of `Displacement2`, exp/log, the operations):
+  [ACCURACY_PLANAR.md](ACCURACY_PLANAR.md).
 - The batch kernels (`rotkit::batch`) on the batch path: `cargo test -p rotkit --all-features
   --test batch_accuracy -- --nocapture` prints each kernel's worst error (asserted at 4 eps).
 - Exponential-map Jacobians and their coefficients: `cargo test -p rotkit --test calculus --
