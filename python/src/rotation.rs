@@ -98,7 +98,38 @@ pub(crate) fn shepperd_sign(q: UnitQuaternion) -> [f64; 4] {
 /// its half-angle sine and cosine reduced exactly, so 90 and 180 give exact components).
 #[pyfunction]
 pub(crate) fn from_rotvec<'py>(py: Python<'py>, v: Arr<'py>, degrees: bool) -> PyResult<Out<'py>> {
-    let o = map::<3, 4, _>(py, HEAVY, slice(&v)?, "rotation vector", |x| {
+    let x = slice(&v)?;
+    let n = records(x.len(), 3, "rotation vector")?;
+    if !degrees && n >= KERNEL {
+        // The batch kernel `exp` on chunks whose components are all below half the largest
+        // double (so every length is finite, and `exp` is `RotationVector::new(v)?`'s
+        // quaternion bit for bit); any other chunk sends the call to the checked loop below,
+        // which names the first bad record as before.
+        let isa = Isa::best();
+        let pts = points(x);
+        let r = filled_records(py, n, 4, HEAVY, |k0, o| {
+            let mut qb = [UnitQuaternion::IDENTITY; CHUNK];
+            for ((vc, xc), oc) in pts[k0..]
+                .chunks(CHUNK)
+                .zip(x[3 * k0..].chunks(3 * CHUNK))
+                .zip(o.chunks_mut(4 * CHUNK))
+            {
+                if !all_finite_scaled(xc, 2.0) {
+                    return Err(());
+                }
+                let qs = &mut qb[..vc.len()];
+                isa.exp(vc, qs).map_err(|_| ())?;
+                for (q, oi) in qs.iter().zip(oc.chunks_exact_mut(4)) {
+                    put(oi, &q.to_xyzw());
+                }
+            }
+            Ok(())
+        })?;
+        if let Ok((a, _)) = r {
+            return Ok(a);
+        }
+    }
+    let o = map::<3, 4, _>(py, HEAVY, x, "rotation vector", |x| {
         let r = RotationVector::new(vec3(x))?;
         if !degrees {
             return Ok(r.to_quaternion().to_xyzw());
@@ -115,7 +146,27 @@ pub(crate) fn from_rotvec<'py>(py: Python<'py>, v: Arr<'py>, degrees: bool) -> P
 
 #[pyfunction]
 pub(crate) fn as_rotvec<'py>(py: Python<'py>, q: Arr<'py>, degrees: bool) -> PyResult<Out<'py>> {
-    let o = map::<4, 3, _>(py, HEAVY, slice(&q)?, "quaternion", |x| {
+    let x = slice(&q)?;
+    let n = records(x.len(), 4, "quaternion")?;
+    if !degrees && n >= KERNEL {
+        // The batch kernel `log` (AVX2 where the CPU has it): rotkit's rotation vector.
+        let isa = Isa::best();
+        let r = filled_records(py, n, 3, HEAVY, |k0, o| {
+            let mut qb = [UnitQuaternion::IDENTITY; CHUNK];
+            let mut vb = [Vector3::ZERO; CHUNK];
+            for (qc, oc) in x[4 * k0..].chunks(4 * CHUNK).zip(o.chunks_mut(3 * CHUNK)) {
+                let qs = load_quats(qc, false, &mut qb);
+                let vs = &mut vb[..qs.len()];
+                isa.log(qs, vs).map_err(|_| ())?;
+                put_points(vs, oc)?;
+            }
+            Ok(())
+        })?;
+        return r
+            .map(|(a, _)| a)
+            .map_err(|()| value_error("internal: non-finite rotation vector"));
+    }
+    let o = map::<4, 3, _>(py, HEAVY, x, "quaternion", |x| {
         let q = quat(x);
         if !degrees {
             return Ok(v3(RotationVector::from_quaternion(q).vector()));
@@ -198,27 +249,49 @@ pub(crate) fn as_euler<'py>(
 ) -> PyResult<(Out<'py>, f64)> {
     let c: EulerConvention = seq.parse().map_err(value_error)?;
     let x = slice(&q)?;
-    let n = x.len() / 4;
+    let n = records(x.len(), 4, "quaternion")?;
+    let proper = c.sequence.is_proper();
+    let isa = Isa::best();
     let (o, nears) = filled_records(py, n, 3, HEAVY, |k0, o| {
         let mut near = f64::INFINITY;
-        for (r, oi) in x[4 * k0..].chunks_exact(4).zip(o.chunks_exact_mut(3)) {
-            let e = rotkit::EulerAngles::from_quaternion(quat(r), c);
-            let a = e.angles();
-            put(
-                oi,
-                &if degrees {
-                    a.map(radians_to_degrees)
-                } else {
-                    a
-                },
-            );
-            near = near.min(e.lock_distance());
+        let mut qb = [UnitQuaternion::IDENTITY; CHUNK];
+        let mut ab = [[0.0f64; 3]; CHUNK];
+        for (qc, oc) in x[4 * k0..].chunks(4 * CHUNK).zip(o.chunks_mut(3 * CHUNK)) {
+            let qs = load_quats(qc, false, &mut qb);
+            let a = &mut ab[..qs.len()];
+            isa.euler_from_quat(qs, c, a).map_err(|_| ())?;
+            for (ai, oi) in a.iter().zip(oc.chunks_exact_mut(3)) {
+                near = near.min(middle_lock_distance(ai[1], proper));
+                put(
+                    oi,
+                    &if degrees {
+                        ai.map(radians_to_degrees)
+                    } else {
+                        *ai
+                    },
+                );
+            }
         }
         Ok::<f64, ()>(near)
     })?
     .map_err(|()| value_error("internal"))?;
     let near = nears.into_iter().fold(f64::INFINITY, f64::min);
     Ok((o, near))
+}
+
+/// Radians from gimbal lock of a middle angle in its canonical range (`[0, pi]` for proper
+/// sequences, `[-pi/2, pi/2]` for Tait-Bryan), as rotkit's `EulerAngles::lock_distance` forms
+/// it from the angle (within an ulp of the value extraction reports, which only decides
+/// scipy's warning at 1e-7 rad here).
+fn middle_lock_distance(b: f64, proper: bool) -> f64 {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    const PI_LO: f64 = 1.224_646_799_147_353_2e-16;
+    let r = b.abs();
+    if proper {
+        r.min((PI - r) + PI_LO)
+    } else {
+        ((FRAC_PI_2 - r) + PI_LO / 2.0).abs()
+    }
 }
 
 /// Radians from gimbal lock of each quaternion's Euler angles in a three-axis convention.

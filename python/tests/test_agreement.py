@@ -32,7 +32,8 @@ def rot(args, lines):
 
 def inputs():
     rng = np.random.default_rng(15)
-    q = rng.normal(size=(40, 4))
+    # 300 records: past the batch-kernel threshold (64), with a tail off the chunk (256).
+    q = rng.normal(size=(300, 4))
     # Hard cases: tiny angles, angles near pi, axes, gimbal lock.
     q[0] = [1e-17, 0, 0, 1]
     q[1] = [1, 1e-9, 0, 1e-12]
@@ -75,7 +76,7 @@ def test_euler_matches_the_cli_bit_for_bit(seq):
 
 def test_from_rotvec_and_mrp_match_the_cli_bit_for_bit():
     rng = np.random.default_rng(3)
-    v = rng.normal(size=(30, 3)) * 2.0
+    v = rng.normal(size=(300, 3)) * 2.0
     v[0] = [1e-12, 0, 0]
     v[1] = [0, 0, np.pi - 1e-9]
     for rep, make in (("rotvec", rotkit.Rotation.from_rotvec), ("mrp", rotkit.Rotation.from_mrp)):
