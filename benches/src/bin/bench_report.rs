@@ -152,9 +152,7 @@ const OPS: &[Op] = &[
             "`UnitQuaternion * Vector3`",
         ],
         candidates: &[],
-        over_note: "rotkit's and nalgebra's loops are the same instructions (`t = 2 v x p`, then \
-                    `p + w t + v x t`), and glam's formula takes more; a ratio this close to 1 is \
-                    measurement noise.",
+        over_note: QUAT_POINT_NOTE,
     },
     Op {
         group: "mat_mul_vec",
@@ -647,7 +645,7 @@ const OPS: &[Op] = &[
             "`Isometry3::inverse`",
         ],
         candidates: &[],
-        over_note: NOISE,
+        over_note: RIGID_INVERSE_NOTE,
     },
     Op {
         group: "rigid_exp",
@@ -658,9 +656,10 @@ const OPS: &[Op] = &[
             "the textbook formula with nalgebra types",
         ],
         candidates: &[],
-        over_note: "rotkit's rotation is `UnitQuaternion::exp` bit for bit, which takes the \
-             double-length angle from 2 rad on (a rounded length is visibly off near pi); the \
-             textbook formulas do not.",
+        over_note: "rotkit's rotation is `UnitQuaternion::exp` bit for bit, and its `V` takes \
+             the double-length angle from 2 rad on (a rounded length is visibly off near pi, \
+             corrected to first order without a second `sin_cos`); the textbook formulas do \
+             not.",
     },
     Op {
         group: "rigid_log",
@@ -697,10 +696,26 @@ const OPS: &[Op] = &[
     },
 ];
 
-const RIGID_POINT_NOTE: &str = "rotkit and nalgebra rotate by the quaternion (`t = 2 v x p`, \
-     `p + w t + v x t`: 15 multiplies and 18 adds a point), glam's `DAffine3` stores the 3x3 matrix \
-     (9 and 9, though 12 numbers to load instead of 7). For many \
-     points by one displacement, convert once to the matrix (`to_homogeneous`) or rotate a slice.";
+const RIGID_POINT_NOTE: &str = "rotkit rotates by the quaternion as it stands for its \
+     normalisation, `a p + b u + c (u x p)` with `a`, `b`, `c` carrying `1 / |q|^2` (26 multiplies \
+     and 19 adds a point, the translation included); nalgebra takes the quaternion as exactly \
+     unit (`t = 2 v x p`, `p + w t + v x t`: 15 and 18), which carries the stored quaternion's \
+     norm error (a few eps) into the point, and glam's `DAffine3` stores the 3x3 matrix (9 and 9, \
+     though 12 numbers to load instead of 7). For many points by one displacement, convert once \
+     to the matrix (`to_homogeneous`) or rotate a slice.";
+
+const QUAT_POINT_NOTE: &str = "rotkit rotates by the quaternion as it stands for its \
+     normalisation, `a p + b u + c (u x p)` with `a`, `b`, `c` carrying `1 / |q|^2` (26 multiplies \
+     and 16 adds); nalgebra takes the quaternion as exactly unit (`t = 2 v x p`, \
+     `p + w t + v x t`: 15 and 15), and so does glam (with more operations), which carries the \
+     stored quaternion's norm error (a few eps, up to twice it in the point) into every result \
+     and rounds more (8.5 eps worst measured against 3.5, `rotate_deep` in \
+     crates/rotkit/tests/accuracy.rs).";
+
+const RIGID_INVERSE_NOTE: &str = "rotkit's `-R^T t` is `UnitQuaternion::rotate`'s formula (the \
+     quaternion as it stands for its normalisation: 26 multiplies and 16 adds); nalgebra's takes \
+     the quaternion as exactly unit (15 and 15), which carries its norm error into the \
+     translation (`inverse` was 4.28 eps in docs/ACCURACY_SE3.md that way).";
 
 const REGISTER_NOTE: &str = "rotkit centres each set in two compensated passes, scales each pair \
      by powers of two, and fits the rotation as `align_vectors` does (SVD of B, then Newton steps \

@@ -1514,7 +1514,7 @@ const REPORT_TAIL: &str = "
   (`cargo test -p rotkit --no-default-features --features libm --test euler_accuracy`) finds
   a middle angle 2.09 eps off against its 2 eps bar.
 - Points are measured at norms from 1e-300 to 1e300; points within a factor 4 of `f64::MAX`
-  can overflow in the intermediate `2 v x p` of the quaternion rotation.
+  can overflow in the partial sums `a p + b u` of the quaternion rotation.
 ";
 
 /// `Mrp::compose` past pi, at ten times the random samples (it reached 4.14 eps f64 and 4.98
@@ -1537,4 +1537,66 @@ fn mrp_compose_deep() {
     // on random pairs (through two exps and a log, each rounding in working precision).
     let rv = t64.max_of("RotationVector::compose (rotation error)");
     println!("RotationVector::compose: f64 {rv:.2} eps");
+}
+
+/// `UnitQuaternion::rotate` deep: 60000 rotations and points of each kind of quaternion a
+/// program holds (from `from_axis_angle` on a normalised axis, from `new_normalize`, products
+/// of two, and angles within 0.1 of pi), each off unit length by its rounding; beside it the
+/// form that takes `|q| = 1` (`p + 2 w (u x p) + 2 u x (u x p)`), which reaches 6 to 8 eps
+/// there: `cargo test -p rotkit --all-features --release --test accuracy -- --ignored
+/// rotate_deep --nocapture`.
+#[test]
+#[ignore = "deep sampling; run explicitly in release"]
+fn rotate_deep() {
+    fn unit_form<T: Real>(q: UnitQuaternion<T>, p: Vector3<T>) -> Vector3<T> {
+        let (w, u) = (q.w(), q.vector());
+        let t = u.cross(p);
+        let t = t + t;
+        p + t * w + u.cross(t)
+    }
+    fn run<T: Real>() -> (f64, f64) {
+        let eps = eps_of::<T>();
+        let mut rng = Rng(0x407a7e);
+        let (mut worst, mut worst_unit) = (0.0f64, 0.0f64);
+        for kind in 0..4 {
+            let (mut w, mut wu) = (0.0f64, 0.0f64);
+            for _ in 0..60_000 {
+                let mut axis = || {
+                    let d = rng.direction().map(T::from_f64);
+                    Vector3::new(d[0], d[1], d[2]).normalize().unwrap()
+                };
+                let (a, b) = (axis(), axis());
+                let (s, t) = (rng.range(0.0, PI), rng.range(0.0, PI));
+                let q = match kind {
+                    0 => UnitQuaternion::from_axis_angle(a, T::from_f64(s)),
+                    1 => {
+                        let c = [0; 4].map(|_| T::from_f64(rng.range(-1.0, 1.0)));
+                        UnitQuaternion::new_normalize(c[0], c[1], c[2], c[3]).unwrap()
+                    }
+                    2 => {
+                        UnitQuaternion::from_axis_angle(a, T::from_f64(s))
+                            * UnitQuaternion::from_axis_angle(b, T::from_f64(t))
+                    }
+                    _ => UnitQuaternion::from_axis_angle(a, T::from_f64(PI - s / 31.0)),
+                };
+                let d = rng.direction().map(T::from_f64);
+                let p = Vector3::new(d[0], d[1], d[2]);
+                let x = V3::from_f64(f3(p));
+                let exact = Q::from_wxyz_f64(f4(q)).normalized().rotate(&x);
+                w = w.max(point_err(f3(q.rotate(p)), &exact, &x, eps));
+                wu = wu.max(point_err(f3(unit_form(q, p)), &exact, &x, eps));
+            }
+            println!(
+                "{}: kind {kind}: rotate {w:.2} eps, unit-norm form {wu:.2} eps",
+                if eps > 1e-10 { "f32" } else { "f64" }
+            );
+            worst = worst.max(w);
+            worst_unit = worst_unit.max(wu);
+        }
+        (worst, worst_unit)
+    }
+    let (e64, u64) = run::<f64>();
+    let (e32, u32) = run::<f32>();
+    println!("rotate: f64 {e64:.2}, f32 {e32:.2} eps; unit-norm form: f64 {u64:.2}, f32 {u32:.2}");
+    assert!(e64 <= BOUND && e32 <= BOUND, "{e64} {e32}");
 }

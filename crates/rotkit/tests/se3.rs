@@ -451,3 +451,33 @@ fn jacobians_against_central_differences() {
         }
     }
 }
+
+/// Finite in, finite out: `try_log` turns the overflowing linear part of `log` (translations
+/// near the largest number, turned by more than a quarter turn) into `Error::TooLarge`, whose
+/// limit is the largest translation along that direction with a finite logarithm.
+#[test]
+fn try_log_reports_an_overflowing_linear_part() {
+    for angle in [2.0, 3.0, PI] {
+        let q = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), angle);
+        let dir = Vector3::new(1.0, 0.5, 0.25);
+        let d = Displacement3::new(q, dir * f64::MAX);
+        assert!(!d.log().linear.is_finite(), "{angle}");
+        let Err(rotkit::Error::TooLarge { value, limit, .. }) = d.try_log() else {
+            panic!("{angle}: {:?}", d.try_log())
+        };
+        assert_eq!(value, f64::MAX);
+        assert!(limit > 0.0 && limit < f64::MAX, "{angle}: {limit}");
+        // Just below the limit the logarithm is finite (and try_log agrees with log),
+        // just above it is not.
+        let below = Displacement3::new(q, dir * (limit * (1.0 - 1e-12)));
+        assert_eq!(below.try_log().unwrap(), below.log());
+        let above = Displacement3::new(q, dir * (limit * (1.0 + 1e-12)));
+        assert!(above.try_log().is_err(), "{angle}");
+    }
+    // A finite logarithm is returned as it is.
+    let d = Displacement3::new(
+        UnitQuaternion::from_axis_angle(UnitVector3::x_axis(), 1.0),
+        Vector3::new(1e300, -2e300, 3e300),
+    );
+    assert_eq!(d.try_log().unwrap(), d.log());
+}

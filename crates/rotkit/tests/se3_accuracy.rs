@@ -1310,18 +1310,6 @@ fn reference_jacobians_agree() {
     }
 }
 
-/// Why the rows over the bar are there (checked by hand on their worst inputs).
-const EXCEEDANCES: &str = "\nCause: these inputs' quaternions come from \
-`UnitQuaternion::from_axis_angle` on an axis normalised in floating point, and are off unit \
-length by about 1 eps (`|q|^2 - 1` up to 2 eps on the worst inputs); the rotation of a point \
-(`q p q*`, as in `UnitQuaternion::rotate`) takes `q` as exactly unit, so its result carries \
-that norm error (about 2 eps) on top of the rotation's own rounding (up to 2.5 eps in \
-docs/ACCURACY.md). The reference takes the stored quaternion to stand for its normalisation; \
-against `q p q*` of the stored quaternion as given (its norm included), the two worst f64 \
-inputs (`transform_vector`, `inverse`) give 2.92 and 2.48 eps instead of 4.09 and 4.28. \
-The fix belongs to the quaternion (a unit-length correction in `rotate`, or a \
-`from_axis_angle` accurate to unit length), not to the displacement.\n\n";
-
 /// Regenerates docs/ACCURACY_SE3.md (and asserts nothing: the tests above do):
 /// `cargo test -p rotkit --all-features --release --test se3_accuracy -- --ignored write_se3_report`.
 #[test]
@@ -1381,7 +1369,6 @@ fn write_se3_report() {
             let _ = writeln!(doc, "\nNo measurement exceeds {BOUND} eps.\n");
         } else {
             let _ = writeln!(doc, "\nOver {BOUND} eps:\n\n{bad}");
-            doc.push_str(EXCEEDANCES);
         }
     }
     doc.push_str("## Input classes\n\n");

@@ -227,7 +227,8 @@ impl Isa {
         Ok(())
     }
 
-    /// `dst[i] = qs[i] src[i]`: each point by its own rotation (`q.rotate`, 15 multiply-adds).
+    /// `dst[i] = qs[i] src[i]`: each point by its own rotation (`q.rotate`, Rodrigues's arrangement with the
+    /// quaternion's `1 / |q|^2`).
     ///
     /// ```
     /// use rotkit::{batch::Isa, UnitQuaternion, Vector3};

@@ -913,15 +913,22 @@ unsafe fn rotate_each_group<V: Lanes, const NT: bool>(
         let (add, mul, fma, fnma, fms) = (V::add, V::mul, V::fma, V::fnma, V::fms);
         let [w, qx, qy, qz] = V::load_quats(qp, 4 * V::N * k);
         let [px, py, pz] = V::load_points(sp, 3 * V::N * k);
-        // t = 2 (v x p), from the doubled vector part (doubling is exact).
-        let (x2, y2, z2) = (add(qx, qx), add(qy, qy), add(qz, qz));
-        let tx = fms(y2, pz, mul(z2, py));
-        let ty = fms(z2, px, mul(x2, pz));
-        let tz = fms(x2, py, mul(y2, px));
-        // p + w t + v x t, accumulated one fused step at a time.
-        let ox = fnma(qz, ty, fma(qy, tz, fma(w, tx, px)));
-        let oy = fnma(qx, tz, fma(qz, tx, fma(w, ty, py)));
-        let oz = fnma(qy, tx, fma(qx, ty, fma(w, tz, pz)));
+        // `UnitQuaternion::rotate`'s coefficients: k = 2 (2 - |q|^2) (2 - n exact for n near
+        // 1, the doubling exact), a = 1 - k u.u, b = k (u . p), c = k w.
+        let one = V::splat(V::E::ONE);
+        let uu = fma(qz, qz, fma(qy, qy, mul(qx, qx)));
+        let r = fnma(one, fma(w, w, uu), V::splat(V::E::TWO));
+        let kk = add(r, r);
+        let a = fnma(kk, uu, one);
+        let b = mul(kk, fma(qz, pz, fma(qy, py, mul(qx, px))));
+        let c = mul(kk, w);
+        // a p + b u + c (u x p), accumulated one fused step at a time.
+        let cx = fms(qy, pz, mul(qz, py));
+        let cy = fms(qz, px, mul(qx, pz));
+        let cz = fms(qx, py, mul(qy, px));
+        let ox = fma(cx, c, fma(qx, b, mul(px, a)));
+        let oy = fma(cy, c, fma(qy, b, mul(py, a)));
+        let oz = fma(cz, c, fma(qz, b, mul(pz, a)));
         V::store_points::<NT>(dp, 3 * V::N * k, [ox, oy, oz]);
     }
 }
@@ -957,8 +964,9 @@ unsafe fn rotate_each_run<V: Lanes, const NT: bool>(
     V::N * groups
 }
 
-/// Each point by its own quaternion: `t = 2 (v x p)`, `p + w t + v x t` (the formula of
-/// `UnitQuaternion::rotate`), with fused multiply-adds: 18 FMA-unit operations a group.
+/// Each point by its own quaternion: `a p + b u + c (u x p)` with the coefficients of
+/// `UnitQuaternion::rotate` (its `1 / |q|^2` included), with fused multiply-adds: 27 FMA-unit
+/// operations a group.
 #[target_feature(enable = "avx2,fma")]
 unsafe fn rotate_each_simd<V: Lanes>(
     qs: &[UnitQuaternion<V::E>],

@@ -445,49 +445,12 @@ impl<T: Real> Displacement3<T> {
         let s2 = w.norm_squared();
         if s2 >= T::MIN_POSITIVE && s2 < T::from_f64(16.0) {
             // Up to 4 rad (the canonical range and past it), one sin_cos of the half angle
-            // gives both the rotation and V: sin(t) = 2 sh ch, 1 - cos(t) = 2 sh^2.
-            // The rotation is `UnitQuaternion::exp(w)` bit for bit (`RotationVector::
-            // to_quaternion`): the plain length below 3.2 rad (times its reciprocal), the
-            // double-length one above. Its leading part is the plain length
-            // nearly always, so sin_cos starts on that before the refinement is known.
-            let plain = s2.sqrt();
-            let r = T::ONE / plain;
-            let (sh, ch) = (plain * T::HALF).sin_cos();
-            // As `RotationVector::to_quaternion`: below |w| = 3.2 the plain length and
-            // sin(t/2) times the reciprocal 1/t.
-            let rot_plain = UnitQuaternion::from_wxyz_unchecked([
-                ch,
-                w.x * (sh * r),
-                w.y * (sh * r),
-                w.z * (sh * r),
-            ]);
-            let (theta, sh, ch, k) = if s2 < T::from_f64(4.0) {
-                (plain, sh, ch, sh / plain)
-            } else {
-                let (theta, lo) = w.norm_dd();
-                let (sh, ch) = if theta == plain {
-                    (sh, ch)
-                } else {
-                    (theta * T::HALF).sin_cos()
-                };
-                // sin and cos of (theta + lo) / 2 to second order in lo (as
-                // `RotationVector::half_angle_dd`), then sin(t/2) / t with t = theta + lo.
-                let h = lo * T::HALF;
-                let h2 = h * h;
-                let (sh, ch) = if h2 < T::EPSILON {
-                    let g = T::ONE - h2 * T::HALF;
-                    (sh * g + ch * h, ch * g - sh * h)
-                } else {
-                    (sh, ch)
-                };
-                let k = sh / theta;
-                (theta, sh, ch, k - k * (lo / theta))
-            };
-            let rotation = if s2 < T::from_f64(10.24) {
-                rot_plain
-            } else {
-                UnitQuaternion::from_wxyz_unchecked([ch, w.x * k, w.y * k, w.z * k])
-            };
+            // gives both the rotation and V: sin(t) = 2 sh ch, 1 - cos(t) = 2 sh^2. The
+            // rotation and the half angle come from `RotationVector`'s own exponential (the
+            // rotation is `UnitQuaternion::exp(w)` bit for bit); from 2 rad on the half angle
+            // is that of the double-length |w|.
+            let (theta, sh, ch, rotation) =
+                crate::RotationVector::new_unchecked(w).exp_half_angle(s2);
             // a = (1 - cos t) / t^2 = 2 (sh / t)^2; b = (t - sin t) / t^3 by its series below
             // 2 rad ((1 - sinc) / t^2 above, where 1 - sinc > 1/2 does not cancel), and
             // sinc = 1 - t^2 b below 1 rad (no cancellation: t^2 b <= 1/6), 2 sh ch / t above.
@@ -562,7 +525,8 @@ impl<T: Real> Displacement3<T> {
     /// cot(theta/2)`, where `cot(theta/2) = q_w / |q_v|` is read off the quaternion (exact
     /// near pi, where `theta/2` would round away the small cosine); `g` by its series below
     /// 2.5 rad. `|v|` is at most `(pi/2) |t|`, and infinite only where the exact one exceeds the
-    /// largest finite number.
+    /// largest finite number (translations within a factor of about 2 of it, turning by more
+    /// than a quarter turn); [`try_log`](Self::try_log) says so with an error instead.
     ///
     /// ```
     /// use rotkit::{Displacement3, Twist3};
@@ -598,6 +562,40 @@ impl<T: Real> Displacement3<T> {
         // component in [1, 2) (a power of two, exact here) and back.
         let p = t.max_abs().pow2_recip();
         Twist3::new(w, apply(t * p) / p)
+    }
+
+    /// [`log`](Self::log), or [`Error::TooLarge`] where its linear part `V^-1 t` exceeds the
+    /// largest finite number (finite in, finite out): the error gives the translation's
+    /// largest component and the largest it could be along the same direction, with the same
+    /// rotation.
+    ///
+    /// ```
+    /// use rotkit::{Displacement3, UnitQuaternion, UnitVector3, Vector3};
+    /// let turn = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), 3.0);
+    /// let d = Displacement3::new(turn, Vector3::new(1.0, 2.0, 3.0));
+    /// assert_eq!(d.try_log()?, d.log());
+    /// let far = Displacement3::new(turn, Vector3::new(f64::MAX, 0.0, 0.0));
+    /// assert!(!far.log().linear.is_finite()); // |V^-1 t| is about 1.5 |t| here
+    /// let e = far.try_log().unwrap_err().to_string();
+    /// assert!(e.contains("too large"), "{e}");
+    /// # Ok::<(), rotkit::Error>(())
+    /// ```
+    pub fn try_log(self) -> Result<Twist3<T>> {
+        let xi = self.log();
+        if xi.linear.is_finite() {
+            return Ok(xi);
+        }
+        // V^-1 is linear: at the translation scaled to a largest component in [1, 2) (a power
+        // of two, exact) the linear part is finite, and the ratio of the two largest
+        // components gives the limit.
+        let t = self.translation;
+        let p = t.max_abs().pow2_recip();
+        let v = Self::new(self.rotation, t * p).log().linear;
+        Err(Error::TooLarge {
+            what: "largest translation component for the logarithm",
+            value: t.max_abs().to_f64(),
+            limit: T::MAX.to_f64() * ((t * p).max_abs() / v.max_abs()).to_f64(),
+        })
     }
 
     /// `exp(s log D)`: the fraction `s` of this displacement along its constant-twist screw
@@ -1022,14 +1020,17 @@ impl<T: Real> Displacement3<T> {
     #[inline]
     #[must_use]
     pub fn inverse(self) -> Self {
-        // -R^T t by the rotation's formula with the signs folded in (`w (2 u x t) - t -
-        // u x (2 u x t)`, bit for bit `-(q* t q)`): no negations beyond the conjugate's.
+        // -R^T t by `UnitQuaternion::rotate`'s formula for the conjugate (u -> -u:
+        // `a t + b u - c (u x t)`), negated with the signs folded in: bit for bit
+        // `-(q*.rotate(t))` (negation is exact and rounding symmetric), with no negation of
+        // a vector.
         let (w, u, t) = (self.rotation.w(), self.rotation.vector(), self.translation);
-        let s = u.cross(t);
-        let s = s + s;
+        let uu = u.dot(u);
+        let k = (T::TWO - (w * w + uu)) * T::TWO;
+        let (a, b, c) = (T::ONE - k * uu, k * u.dot(t), k * w);
         Self {
             rotation: self.rotation.inverse(),
-            translation: (s * w - t) - u.cross(s),
+            translation: t * (-a) - u * b + u.cross(t) * c,
         }
     }
 

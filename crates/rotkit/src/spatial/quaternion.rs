@@ -423,22 +423,37 @@ impl<T: Real> UnitQuaternion<T> {
     }
 
     #[doc(alias("transform_point", "transform_vector"))]
-    /// Rotates a point (or free vector): `q p q*`, by `t = 2 v x p`, `p + w t + v x t`
-    /// (15 multiply-adds).
+    /// Rotates a point (or free vector) by the rotation this quaternion stands for,
+    /// `q p q* / |q|^2`, in Rodrigues's arrangement: with `q = (w, u)` and `n = |q|^2`,
+    /// `a p + b u + c (u x p)`, `a = (w^2 - u.u) / n = 1 - k u.u`, `b = k (u . p)`, `c = k w`,
+    /// `k = 2 / n`.
+    ///
+    /// A stored unit quaternion is off unit length by a few eps (its components are rounded),
+    /// and the form `p + 2 w (u x p) + 2 u x (u x p)` that takes `n = 1` carries that error
+    /// `(n - 1) |R p - p|` (up to twice `n - 1`) into every point. Here `k = 2 (2 - n)`, which is
+    /// `2 / n` to `(n - 1)^2` (below rounding), so the result is the rotation by `q / |q|`.
+    /// It also rounds less than that cross-product form: 3.5 eps worst against 8.5, on 60000
+    /// points by rotations of each kind a program holds (from `from_axis_angle`,
+    /// `new_normalize`, products, angles near pi; `rotate_deep` in tests/accuracy.rs).
     ///
     /// ```
     /// use rotkit::{UnitQuaternion, UnitVector3, Vector3};
     /// let q = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), std::f64::consts::FRAC_PI_2);
     /// let p = q.rotate(Vector3::X);
     /// assert!((p - Vector3::Y).norm() < 1e-15);
+    /// // A quaternion a little off unit length still rotates without scaling.
+    /// let r = UnitQuaternion::from_wxyz_unchecked([0.6 * (1.0 + 4e-16), 0.0, 0.0, 0.8]);
+    /// assert!((r.rotate(Vector3::X).norm() - 1.0).abs() <= f64::EPSILON);
     /// ```
     #[inline]
     #[must_use]
     pub fn rotate(self, p: Vector3<T>) -> Vector3<T> {
-        let v = self.vector();
-        let t = v.cross(p);
-        let t = t + t;
-        p + t * self.w + v.cross(t)
+        let (w, u) = (self.w, self.vector());
+        let uu = u.dot(u);
+        // 2 - n is exact for n in [1/2, 2] (Sterbenz), and so is the doubling.
+        let k = (T::TWO - (w * w + uu)) * T::TWO;
+        let (a, b, c) = (T::ONE - k * uu, k * u.dot(p), k * w);
+        p * a + u * b + u.cross(p) * c
     }
 
     /// Rotates every point of a slice in place (a batch kernel).

@@ -133,19 +133,58 @@ impl<T: Real> RotationVector<T> {
         // a long length grows with it, the double-length one.
         let s2 = self.0.norm_squared();
         if s2 < T::from_f64(10.24) && s2 >= T::MIN_POSITIVE {
-            let t = s2.sqrt();
-            // 1 / t before the sin_cos call, so that the division runs beside it rather than
-            // after it (one more rounding of the vector part, half an ulp).
-            let r = T::ONE / t;
-            let (s, c) = (t * T::HALF).sin_cos();
-            let v = self.0 * (s * r);
-            return UnitQuaternion::from_wxyz_unchecked([c, v.x, v.y, v.z]);
+            return self.half_angle_plain(s2).3;
+        }
+        if s2.is_finite() && s2 >= T::MIN_POSITIVE {
+            let (plain, sh, ch, _) = self.half_angle_plain(s2);
+            let (t, t_lo, s, c) = Self::refine_half_angle(self.0.norm_dd(), plain, sh, ch);
+            return self.quaternion_dd(t, t_lo, s, c);
         }
         let (t, t_lo, s, c) = self.half_angle_dd();
         if t == T::ZERO {
             return UnitQuaternion::IDENTITY;
         }
-        // sin(t/2) / t, with t = hi + lo.
+        self.quaternion_dd(t, t_lo, s, c)
+    }
+
+    // The exponential's half angle, for `s2 = |v|^2` in `[MIN_POSITIVE, 16)`, shared with
+    // `Displacement3::exp` (one copy, so that its rotation is `to_quaternion` bit for bit):
+    // `(t, sin(t/2), cos(t/2), exp(v))` with `t` the plain length below 2 rad and the
+    // double-length one from 2 rad on (where its rounding shows in `sin t`), the quaternion
+    // from the plain length below 3.2 rad, as `to_quaternion`.
+    #[inline]
+    pub(crate) fn exp_half_angle(self, s2: T) -> (T, T, T, UnitQuaternion<T>) {
+        let (plain, sh, ch, q) = self.half_angle_plain(s2);
+        if s2 < T::from_f64(4.0) {
+            return (plain, sh, ch, q);
+        }
+        let (t, t_lo, sh, ch) = Self::refine_half_angle(self.0.norm_dd(), plain, sh, ch);
+        if s2 < T::from_f64(10.24) {
+            return (t, sh, ch, q);
+        }
+        (t, sh, ch, self.quaternion_dd(t, t_lo, sh, ch))
+    }
+
+    // (plain |v|, sin, cos of half of it, the quaternion), for `s2 = |v|^2` at least
+    // `MIN_POSITIVE` and finite. 1 / t before the sin_cos call, so that the division runs
+    // beside it rather than after it (one more rounding of the vector part, half an ulp).
+    #[inline]
+    fn half_angle_plain(self, s2: T) -> (T, T, T, UnitQuaternion<T>) {
+        let t = s2.sqrt();
+        let r = T::ONE / t;
+        let (s, c) = (t * T::HALF).sin_cos();
+        let v = self.0 * (s * r);
+        (
+            t,
+            s,
+            c,
+            UnitQuaternion::from_wxyz_unchecked([c, v.x, v.y, v.z]),
+        )
+    }
+
+    // (cos(t/2), (sin(t/2) / t) v) with `t = hi + lo`.
+    #[inline]
+    fn quaternion_dd(self, t: T, t_lo: T, s: T, c: T) -> UnitQuaternion<T> {
         let k = s / t;
         let k = k - k * (t_lo / t);
         let v = self.0 * k;
@@ -157,15 +196,29 @@ impl<T: Real> RotationVector<T> {
     // recover it (and stay accurate for |v| beyond pi, where the rotation wraps).
     fn half_angle_dd(self) -> (T, T, T, T) {
         let (t, t_lo) = self.0.norm_dd();
-        let h = t_lo * T::HALF;
         let (s, c) = (t * T::HALF).sin_cos();
-        // Rotate (c, s) by the small angle h, to second order. For astronomically long vectors
-        // lo is no small angle (nor is the input's angle known to it): no correction.
+        Self::refine_half_angle((t, t_lo), t, s, c)
+    }
+
+    // `(hi, lo, sin, cos)` of half the double-length `|v| = hi + lo` (`norm_dd`), from `(s, c)`, the sine
+    // and cosine of `base / 2` for a `base` within a few ulps of `hi`: rotated by the small
+    // angle `h = (hi + lo - base) / 2` to second order (`hi - base` is exact), so that a
+    // plain length's sin_cos serves and no second one is needed. For astronomically long
+    // vectors `h` is no small angle (nor is the input's angle known to it): sin_cos of
+    // `hi / 2`, no correction.
+    #[inline]
+    fn refine_half_angle((t, t_lo): (T, T), base: T, s: T, c: T) -> (T, T, T, T) {
+        let h = ((t - base) + t_lo) * T::HALF;
         let h2 = h * h;
         if h2 < T::EPSILON {
             let g = T::ONE - h2 * T::HALF;
             return (t, t_lo, s * g + c * h, c * g - s * h);
         }
+        let (s, c) = if t == base {
+            (s, c)
+        } else {
+            (t * T::HALF).sin_cos()
+        };
         (t, t_lo, s, c)
     }
 
