@@ -449,14 +449,14 @@ impl<T: Real> Displacement3<T> {
             // rotation and the half angle come from `RotationVector`'s own exponential (the
             // rotation is `UnitQuaternion::exp(w)` bit for bit); from 2 rad on the half angle
             // is that of the double-length |w|.
-            let (theta, sh, ch, rotation) =
+            let (theta, ch, kh, rotation) =
                 crate::RotationVector::new_unchecked(w).exp_half_angle(s2);
-            // a = (1 - cos t) / t^2 = 2 (sh / t)^2; b = (t - sin t) / t^3 by its series below
-            // 2 rad ((1 - sinc) / t^2 above, where 1 - sinc > 1/2 does not cancel), and
-            // sinc = 1 - t^2 b below 1 rad (no cancellation: t^2 b <= 1/6), 2 sh ch / t above.
+            // With kh = sh / t (below 2 rad the rotation's own factor, sh times 1 / t):
+            // a = (1 - cos t) / t^2 = 2 kh^2; b = (t - sin t) / t^3 by its series below 2 rad
+            // ((1 - sinc) / t^2 above, where 1 - sinc > 1/2 does not cancel), and
+            // sinc = 1 - t^2 b below 1 rad (no cancellation: t^2 b <= 1/6), 2 kh ch above.
             // (Both sincs are formed and one selected, without a branch, which random angles
             // would mispredict.)
-            let kh = sh / theta;
             let a = T::TWO * kh * kh;
             let series = exp_b_series(s2.min(T::from_f64(4.0)));
             let sinc_half = T::TWO * kh * ch;

@@ -133,10 +133,10 @@ impl<T: Real> RotationVector<T> {
         // a long length grows with it, the double-length one.
         let s2 = self.0.norm_squared();
         if s2 < T::from_f64(10.24) && s2 >= T::MIN_POSITIVE {
-            return self.half_angle_plain(s2).3;
+            return self.half_angle_plain(s2).4;
         }
         if s2.is_finite() && s2 >= T::MIN_POSITIVE {
-            let (plain, sh, ch, _) = self.half_angle_plain(s2);
+            let (plain, sh, ch, _, _) = self.half_angle_plain(s2);
             let (t, t_lo, s, c) = Self::refine_half_angle(self.0.norm_dd(), plain, sh, ch);
             return self.quaternion_dd(t, t_lo, s, c);
         }
@@ -149,37 +149,35 @@ impl<T: Real> RotationVector<T> {
 
     // The exponential's half angle, for `s2 = |v|^2` in `[MIN_POSITIVE, 16)`, shared with
     // `Displacement3::exp` (one copy, so that its rotation is `to_quaternion` bit for bit):
-    // `(t, sin(t/2), cos(t/2), exp(v))` with `t` the plain length below 2 rad and the
-    // double-length one from 2 rad on (where its rounding shows in `sin t`), the quaternion
-    // from the plain length below 3.2 rad, as `to_quaternion`.
+    // `(t, cos(t/2), sin(t/2) / t, exp(v))` with `t` the plain length below 2 rad
+    // and the double-length one from 2 rad on (where its rounding shows in `sin t`), the
+    // quaternion from the plain length below 3.2 rad, as `to_quaternion`.
     #[inline]
     pub(crate) fn exp_half_angle(self, s2: T) -> (T, T, T, UnitQuaternion<T>) {
-        let (plain, sh, ch, q) = self.half_angle_plain(s2);
+        let (plain, sh, ch, k, q) = self.half_angle_plain(s2);
         if s2 < T::from_f64(4.0) {
-            return (plain, sh, ch, q);
+            return (plain, ch, k, q);
         }
         let (t, t_lo, sh, ch) = Self::refine_half_angle(self.0.norm_dd(), plain, sh, ch);
+        let k = sh / t;
         if s2 < T::from_f64(10.24) {
-            return (t, sh, ch, q);
+            return (t, ch, k, q);
         }
-        (t, sh, ch, self.quaternion_dd(t, t_lo, sh, ch))
+        (t, ch, k, self.quaternion_dd(t, t_lo, sh, ch))
     }
 
-    // (plain |v|, sin, cos of half of it, the quaternion), for `s2 = |v|^2` at least
-    // `MIN_POSITIVE` and finite. 1 / t before the sin_cos call, so that the division runs
-    // beside it rather than after it (one more rounding of the vector part, half an ulp).
+    // (plain |v|, sin, cos of half of it, their sin / |v|, the quaternion), for `s2 = |v|^2`
+    // at least `MIN_POSITIVE` and finite. 1 / t before the sin_cos call, so that the division
+    // runs beside it rather than after it (one more rounding of the vector part, half an ulp).
     #[inline]
-    fn half_angle_plain(self, s2: T) -> (T, T, T, UnitQuaternion<T>) {
+    fn half_angle_plain(self, s2: T) -> (T, T, T, T, UnitQuaternion<T>) {
         let t = s2.sqrt();
         let r = T::ONE / t;
         let (s, c) = (t * T::HALF).sin_cos();
-        let v = self.0 * (s * r);
-        (
-            t,
-            s,
-            c,
-            UnitQuaternion::from_wxyz_unchecked([c, v.x, v.y, v.z]),
-        )
+        let k = s * r;
+        let v = self.0 * k;
+        let q = UnitQuaternion::from_wxyz_unchecked([c, v.x, v.y, v.z]);
+        (t, s, c, k, q)
     }
 
     // (cos(t/2), (sin(t/2) / t) v) with `t = hi + lo`.
