@@ -132,19 +132,39 @@ impl<T: Real> RotationVector<T> {
         // "pi - 1e-k" and "float pi" columns) and twice as fast; beyond, where the rounding of
         // a long length grows with it, the double-length one.
         let s2 = self.0.norm_squared();
-        if s2 < T::from_f64(10.24) && s2 >= T::MIN_POSITIVE {
-            return self.half_angle_plain(s2).4;
-        }
+        // Both paths end in (cos(t/2), sin(t/2) / t), so that they meet in two registers.
+        let (c, k) = if s2 < T::from_f64(10.24) && s2 >= T::MIN_POSITIVE {
+            let (_, _, c, k) = self.half_angle_plain(s2);
+            (c, k)
+        } else {
+            Self::half_angle_long(self.0.x, self.0.y, self.0.z, s2)
+        };
+        self.scaled(c, k)
+    }
+
+    // `to_quaternion`'s `(cos(t/2), sin(t/2) / t)` from 3.2 rad on (and at zero, subnormal and
+    // overflowing lengths): out of line, so that the common path stays small enough to inline
+    // into callers' loops. The components by value (in registers): a vector passed by
+    // reference is stored for the call, and the hot path's reload of it then missed the store
+    // forwarding (integrate_step ran at twice its time).
+    #[inline(never)]
+    fn half_angle_long(x: T, y: T, z: T, s2: T) -> (T, T) {
+        let v = Self(Vector3::new(x, y, z));
+        v.half_angle_long_of(s2)
+    }
+
+    #[inline(always)]
+    fn half_angle_long_of(self, s2: T) -> (T, T) {
         if s2.is_finite() && s2 >= T::MIN_POSITIVE {
-            let (plain, sh, ch, _, _) = self.half_angle_plain(s2);
+            let (plain, sh, ch, _) = self.half_angle_plain(s2);
             let (t, t_lo, s, c) = Self::refine_half_angle(self.0.norm_dd(), plain, sh, ch);
-            return self.quaternion_dd(t, t_lo, s, c);
+            return (c, Self::k_dd(t, t_lo, s));
         }
         let (t, t_lo, s, c) = self.half_angle_dd();
         if t == T::ZERO {
-            return UnitQuaternion::IDENTITY;
+            return (T::ONE, T::ZERO);
         }
-        self.quaternion_dd(t, t_lo, s, c)
+        (c, Self::k_dd(t, t_lo, s))
     }
 
     // The exponential's half angle, for `s2 = |v|^2` in `[MIN_POSITIVE, 16)`, shared with
@@ -154,7 +174,8 @@ impl<T: Real> RotationVector<T> {
     // quaternion from the plain length below 3.2 rad, as `to_quaternion`.
     #[inline]
     pub(crate) fn exp_half_angle(self, s2: T) -> (T, T, T, UnitQuaternion<T>) {
-        let (plain, sh, ch, k, q) = self.half_angle_plain(s2);
+        let (plain, sh, ch, k) = self.half_angle_plain(s2);
+        let q = self.scaled(ch, k);
         if s2 < T::from_f64(4.0) {
             return (plain, ch, k, q);
         }
@@ -163,30 +184,33 @@ impl<T: Real> RotationVector<T> {
         if s2 < T::from_f64(10.24) {
             return (t, ch, k, q);
         }
-        (t, ch, k, self.quaternion_dd(t, t_lo, sh, ch))
+        (t, ch, k, self.scaled(ch, Self::k_dd(t, t_lo, sh)))
     }
 
-    // (plain |v|, sin, cos of half of it, their sin / |v|, the quaternion), for `s2 = |v|^2`
-    // at least `MIN_POSITIVE` and finite. 1 / t before the sin_cos call, so that the division
-    // runs beside it rather than after it (one more rounding of the vector part, half an ulp).
-    #[inline]
-    fn half_angle_plain(self, s2: T) -> (T, T, T, T, UnitQuaternion<T>) {
+    // (plain |v|, sin, cos of half of it, their sin / |v|), for `s2 = |v|^2` at least
+    // `MIN_POSITIVE` and finite; the quaternion is `scaled(cos, sin / |v|)`. 1 / t before the
+    // sin_cos call, so that the division runs beside it rather than after it (one more
+    // rounding of the vector part, half an ulp).
+    #[inline(always)]
+    fn half_angle_plain(self, s2: T) -> (T, T, T, T) {
         let t = s2.sqrt();
         let r = T::ONE / t;
         let (s, c) = (t * T::HALF).sin_cos();
-        let k = s * r;
-        let v = self.0 * k;
-        let q = UnitQuaternion::from_wxyz_unchecked([c, v.x, v.y, v.z]);
-        (t, s, c, k, q)
+        (t, s, c, s * r)
     }
 
-    // (cos(t/2), (sin(t/2) / t) v) with `t = hi + lo`.
-    #[inline]
-    fn quaternion_dd(self, t: T, t_lo: T, s: T, c: T) -> UnitQuaternion<T> {
-        let k = s / t;
-        let k = k - k * (t_lo / t);
+    // The quaternion `(c, k v)`.
+    #[inline(always)]
+    fn scaled(self, c: T, k: T) -> UnitQuaternion<T> {
         let v = self.0 * k;
         UnitQuaternion::from_wxyz_unchecked([c, v.x, v.y, v.z])
+    }
+
+    // sin(t/2) / t with `t = hi + lo`, from `s = sin(t/2)`.
+    #[inline]
+    fn k_dd(t: T, t_lo: T, s: T) -> T {
+        let k = s / t;
+        k - k * (t_lo / t)
     }
 
     // (|v| as hi + lo, sin(|v|/2), cos(|v|/2)). Even a correctly rounded |v| is 1 eps off near
