@@ -442,7 +442,7 @@ impl<T: Real> UnitQuaternion<T> {
     /// let p = q.rotate(Vector3::X);
     /// assert!((p - Vector3::Y).norm() < 1e-15);
     /// // A quaternion a little off unit length still rotates without scaling.
-    /// let r = UnitQuaternion::from_wxyz_unchecked([0.6 * (1.0 + 4e-16), 0.0, 0.0, 0.8]);
+    /// let r: UnitQuaternion = UnitQuaternion::from_wxyz_unchecked([0.6 * (1.0 + 4e-16), 0.0, 0.0, 0.8]);
     /// assert!((r.rotate(Vector3::X).norm() - 1.0).abs() <= f64::EPSILON);
     /// ```
     #[inline]
