@@ -104,6 +104,27 @@ pub(crate) fn align_determined<T: Real>(
         return d.exact_pair(k).map(|f| (f, true));
     }
     let svd = svd3(&bm)?;
+    // Well conditioned: Markley's optimum, one Newton step from the residuals' gradient
+    // with the Hessian from B's singular values (no pass for the Hessian or for the levers
+    // that judge ill-conditioned fits), the careful refinement below only if that step is
+    // not small enough to be the last.
+    if well_conditioned(&svd, T::MIN_POSITIVE) {
+        let q0 = svd_rotation(&svd)?;
+        let mut g = Vector3::ZERO;
+        for i in d.used() {
+            let a = d.a(i);
+            g = g + residual(a, q0 * d.b(i)).cross(a) * d.w(i);
+        }
+        if let Some(q) = fast_newton(q0, &svd, g)? {
+            let rotation = q.canonical();
+            let fit = Alignment {
+                rotation,
+                rssd: d.rssd(rotation)?,
+                sensitivity: sensitivity(&d, None, &svd, false),
+            };
+            return Ok((fit, true));
+        }
+    }
     let q = initial_rotation(&d, &svd, others < eps.sqrt() * heavy)?;
     let Some((q, sys, by_hessian)) = refine(&d, q, &svd)? else {
         // The smallest rotation aligning the heaviest pair.
@@ -119,7 +140,7 @@ pub(crate) fn align_determined<T: Real>(
     let fit = Alignment {
         rotation,
         rssd: d.rssd(rotation)?,
-        sensitivity: sensitivity(&d, &sys, &svd, by_hessian),
+        sensitivity: sensitivity(&d, Some(&sys), &svd, by_hessian),
     };
     Ok((fit, true))
 }
@@ -221,13 +242,7 @@ fn initial_rotation<T: Real>(
     dominant: bool,
 ) -> Result<UnitQuaternion<T>> {
     let e = svd.u;
-    let mut r0 = Matrix3::ZERO;
-    for j in 0..3 {
-        let (u, v) = (svd.u[j], svd.v[j]);
-        r0 = r0 + Matrix3::from_col_vectors(u * v.x, u * v.y, u * v.z);
-    }
-    let q0 = RotationMatrix::from_matrix_unchecked(r0).to_quaternion();
-    let mut q = UnitQuaternion::new_normalize(q0.w(), q0.x(), q0.y(), q0.z())?;
+    let mut q = svd_rotation(svd)?;
     // When one pair outweighs the rest by over 1/sqrt(eps), the rotation about the weakest
     // axis (e0, B's first left singular vector) exactly: the SVD's error there grows with the
     // weight ratio, and the loss along that circle is C cos phi + S sin phi, maximal at
@@ -242,6 +257,65 @@ fn initial_rotation<T: Real>(
         q = UnitQuaternion::from_axis_angle(UnitVector3::from_vector(e[0])?, s.atan2(c)) * q;
     }
     Ok(q)
+}
+
+/// Markley's optimum `U V^T` from B's SVD (whose `s2` carries the sign of `det U V^T`, so
+/// this is `U diag(1, 1, det U V^T) V^T` of the unsigned SVD), as a unit quaternion.
+pub(crate) fn svd_rotation<T: Real>(svd: &Svd3<T>) -> Result<UnitQuaternion<T>> {
+    let mut r0 = Matrix3::ZERO;
+    for j in 0..3 {
+        let (u, v) = (svd.u[j], svd.v[j]);
+        r0 = r0 + Matrix3::from_col_vectors(u * v.x, u * v.y, u * v.z);
+    }
+    let q0 = RotationMatrix::from_matrix_unchecked(r0).to_quaternion();
+    UnitQuaternion::new_normalize(q0.w(), q0.x(), q0.y(), q0.z())
+}
+
+/// The largest condition number `(s0 + s1) / (s1 + s2)` of B for which the fast path (one
+/// Newton step with the Hessian from B's singular values) is taken.
+const FAST_CONDITION: f64 = 1024.0;
+
+/// Whether the fit is well conditioned enough for the fast path, judged from B's (signed)
+/// singular values: `s1 + s2 >= (s0 + s1) / 1024`, and `s1 + s2` at least `floor` (the caller's
+/// margin against underflow of the residuals' squares). Singular values carry an absolute
+/// error of a few `eps s0` (any weights): with `s1 + s2 >= s0 / 1024` the test's own error is
+/// below `1024 eps` relative, so a fit it passes is well conditioned. It implies
+/// [`determined_by_svd`], no dominant pair (one outweighing the rest by `1 / sqrt(eps)` gives
+/// `s1 + s2 <= sqrt(eps) s0`) and no collinear set.
+pub(crate) fn well_conditioned<T: Real>(svd: &Svd3<T>, floor: T) -> bool {
+    let (s0, s1, s2) = (svd.s[0], svd.s[1], svd.s[2]);
+    let weak = s1 + s2;
+    weak.is_finite() && weak >= floor && weak * T::from_f64(FAST_CONDITION) >= s0 + s1
+}
+
+/// One Newton step of the fast path from `q` (Markley's optimum from `svd`), given the gain's
+/// gradient `g = sum w (R b) x a` at `q` formed from residuals (frame A). The Hessian is
+/// taken from B's singular values, `H = U diag(s1 + s2, s0 + s2, s0 + s1) U^T` (its value at
+/// the optimum; the refinement's own comment derives the loss's expansion). `None` when the
+/// step exceeds `sqrt(eps / (16 c))` (`c` = [`FAST_CONDITION`]): Newton's error after a step
+/// `t` is about `c t^2` (the Hessian's variation over its smallest eigenvalue), so below that
+/// bound it is under `eps / 16`, and the step itself carries the gradient's rounding times
+/// `|H^-1|`, the floor of any method. A step below `eps / 4` changes none of `q`'s
+/// components beyond its own rounding and is not taken.
+pub(crate) fn fast_newton<T: Real>(
+    q: UnitQuaternion<T>,
+    svd: &Svd3<T>,
+    g: Vector3<T>,
+) -> Result<Option<UnitQuaternion<T>>> {
+    let (s0, s1, s2) = (svd.s[0], svd.s[1], svd.s[2]);
+    let h = [s1 + s2, s0 + s2, s0 + s1];
+    let e = svd.u;
+    let delta =
+        e[0] * (g.dot(e[0]) / h[0]) + e[1] * (g.dot(e[1]) / h[1]) + e[2] * (g.dot(e[2]) / h[2]);
+    let t = delta.norm();
+    let limit = (T::EPSILON / T::from_f64(16.0 * FAST_CONDITION)).sqrt();
+    if !(t <= limit) {
+        return Ok(None);
+    }
+    if t <= T::from_f64(0.25) * T::EPSILON {
+        return Ok(Some(q));
+    }
+    Ok(Some(RotationVector::new(delta)?.to_quaternion() * q))
 }
 
 /// Whether B's singular values determine the fit: `s1 + s2` above `8 eps` of `s0 + s1`.
@@ -341,7 +415,7 @@ fn refine<T: Real>(
 /// Sensitivity: `mean(w) H^-1` in the data's units, or `None` (see [`Alignment::sensitivity`]).
 fn sensitivity<T: Real>(
     d: &Data<'_, T>,
-    sys: &System<T>,
+    sys: Option<&System<T>>,
     svd: &Svd3<T>,
     by_hessian: bool,
 ) -> Option<Matrix3<T>> {
@@ -363,7 +437,7 @@ fn sensitivity<T: Real>(
     };
     let hinv = if by_svd && s1 + s2 >= eps.sqrt() * (s0 + s1) {
         from_svd()
-    } else if let Some(h) = sys.inverse().filter(|_| by_hessian) {
+    } else if let Some(h) = sys.and_then(System::inverse).filter(|_| by_hessian) {
         Some(h)
     } else if by_svd {
         from_svd()

@@ -9,8 +9,11 @@
 
 use alloc::vec::Vec;
 
-use super::align::{align_determined, ldexp, log2_floor};
-use crate::{Displacement3, Error, Real, Result, UnitQuaternion, Vector3};
+use super::align::{
+    align_determined, fast_newton, ldexp, log2_floor, svd_rotation, well_conditioned,
+};
+use super::svd3::svd3;
+use crate::{Displacement3, Error, Matrix3, Real, Result, UnitQuaternion, Vector3};
 
 /// The result of [`register_rigid`] or [`register_similarity`]: `to_i ~ s R from_i + t`.
 ///
@@ -207,14 +210,21 @@ fn check<T: Real>(
                 weight: w.to_f64(),
             });
         }
-        top = top.max(w);
+        if w > top {
+            top = w; // (not `max`, whose NaN handling chains the iterations)
+        }
     }
     if top == T::ZERO {
         return Err(Error::ZeroTotalWeight);
     }
     let mut ew = log2_floor(top);
     ew += ew & 1;
-    Ok(((0..n).map(|i| ldexp(raw(i), -ew)).collect(), ew))
+    let w = match weights {
+        None => alloc::vec![T::ONE; n],
+        Some(w) if ew == 0 => w.to_vec(),
+        Some(w) => w.iter().map(|x| ldexp(*x, -ew)).collect(),
+    };
+    Ok((w, ew))
 }
 
 /// A compensated sum: the running sum and its accumulated error, each addition's error
@@ -356,6 +366,9 @@ fn register<T: Real>(
     similarity: bool,
 ) -> Result<Registration<T>> {
     let (w, ew) = check(from, to, weights)?;
+    if let Some(fit) = register_fast(from, to, &w, ew, similarity)? {
+        return Ok(fit);
+    }
     let a = Centred::new(from, &w);
     let b = Centred::new(to, &w);
     if similarity && !a.spread {
@@ -409,8 +422,26 @@ fn register<T: Real>(
     } else {
         T::ONE
     };
-    // t = c_to - s R c_from, both terms brought to one exponent first (no intermediate over-
-    // or underflow), the centroids' two parts each.
+    let translation = translation(rotation, s_unit, ra_exp, &a, &b)?;
+    let rssd = rssd(&ra, &b, &w, s_unit, ra_exp, ew)?;
+    Ok(Registration {
+        displacement: Displacement3::new(rotation, translation),
+        scale,
+        rssd,
+        determined,
+    })
+}
+
+/// `t = c_to - s R c_from`, both terms brought to one exponent first (no intermediate over-
+/// or underflow), the centroids' two parts each; `s R a` is in units `2^ra_exp` after the
+/// factor `s_unit` (see [`register`]).
+fn translation<T: Real>(
+    rotation: UnitQuaternion<T>,
+    s_unit: T,
+    ra_exp: i32,
+    a: &Centred<T>,
+    b: &Centred<T>,
+) -> Result<Vector3<T>> {
     let rc_exp = ra_exp - a.exp + a.cexp; // s R c_from = s' R (hi + lo) 2^rc_exp
     let big = b.cexp.max(rc_exp);
     let part = |v: Vector3<T>, k: i32| scale_vec(v, k - big);
@@ -420,19 +451,205 @@ fn register<T: Real>(
     );
     let t = (part(b.hi, b.cexp) - part(rh, rc_exp)) + (part(b.lo, b.cexp) - part(rl, rc_exp));
     let translation = scale_vec(t, big);
-    if !translation.is_finite() {
-        return Err(too_large(
+    if translation.is_finite() {
+        Ok(translation)
+    } else {
+        Err(too_large(
             "translation of the registration",
             translation.max_abs(),
-        ));
+        ))
     }
-    let rssd = rssd(&ra, &b, &w, s_unit, ra_exp, ew)?;
-    Ok(Registration {
+}
+
+/// The componentwise maximum of `m` and `|p|`, for finite `p`.
+#[inline]
+fn larger<T: Real>(m: Vector3<T>, p: Vector3<T>) -> Vector3<T> {
+    let big = |m: T, x: T| if x.abs() > m { x.abs() } else { m };
+    Vector3::new(big(m.x, p.x), big(m.y, p.y), big(m.z, p.z))
+}
+
+/// `2^k` for `|k| <= 100` (normal in f32 and f64).
+fn pow2<T: Real>(k: i32) -> T {
+    T::from_f64(f64::from_bits(((k + 1023) as u64) << 52))
+}
+
+/// The fast path of [`register`], `None` where it does not apply: both sets' largest
+/// coordinates within `2^+-100` and within `2^30` of each other, and the fit well conditioned
+/// ([`well_conditioned`]: `(s0 + s1) / (s1 + s2) <= 1024` from B's singular values). The
+/// centroids are those of [`Centred::new`] (the same compensated sums, in the same order: the
+/// translation is the careful path's), but the passes are fused and nothing is stored:
+/// B comes from the points less the first centroid `hi` in the same pass as the second
+/// centroid `lo` (`B = sum w (d_b - lo_b)(d_a - lo_a)^T = sum w d_b d_a^T - W lo_b lo_a^T`
+/// exactly, since `sum w d = W lo`; `lo` is a few eps of the spread, so the correction is
+/// second order), Markley's optimum from its SVD, then one Newton step from the residuals'
+/// gradient ([`fast_newton`]), which is what makes the fit as accurate as the careful path's
+/// refinement (B's rounding, `eps |B|` times the condition, would otherwise be the error).
+/// The residuals are `sigma R a - b` with `sigma` the scale between the centred sets'
+/// units (exactly `2^(ca - cb)` for the rigid fit), so that they are small for data that fit
+/// and carry no cancellation. The centred points are not rescaled (units `2^ca`, `2^cb`):
+/// `floor` keeps B, the gradient's terms and the squared residuals far from underflow.
+fn register_fast<T: Real>(
+    from: &[Vector3<T>],
+    to: &[Vector3<T>],
+    w: &[T],
+    ew: i32,
+    similarity: bool,
+) -> Result<Option<Registration<T>>> {
+    let n = w.len();
+    // (Componentwise maxima by comparisons: the input is finite, checked, and `max`'s NaN
+    // handling would make each point wait on the last.)
+    let (mut ma, mut mb) = (Vector3::ZERO, Vector3::ZERO);
+    for i in 0..n {
+        if w[i] != T::ZERO {
+            ma = larger(ma, from[i]);
+            mb = larger(mb, to[i]);
+        }
+    }
+    let (ta, tb) = (ma.max_abs(), mb.max_abs());
+    if ta == T::ZERO || tb == T::ZERO {
+        return Ok(None);
+    }
+    let (ca, cb) = (log2_floor(ta), log2_floor(tb));
+    if ca.abs() > 100 || cb.abs() > 100 || (ca - cb).abs() > 30 {
+        return Ok(None);
+    }
+    let (fa, fb) = (pow2::<T>(-ca), pow2::<T>(-cb));
+    let zero = Sum(T::ZERO, T::ZERO);
+    // The first centroids, plain sums: only an anchor (`lo`, compensated, takes off what
+    // they miss, and the centroid is `hi + lo`), so their rounding, `n eps` of the largest
+    // coordinate at worst, only adds `eps` times that to the rounding of the centred points.
+    let (mut pa, mut pb, mut total) = (Vector3::ZERO, Vector3::ZERO, zero);
+    for i in 0..n {
+        let wi = w[i];
+        if wi != T::ZERO {
+            pa = pa + from[i] * (fa * wi);
+            pb = pb + to[i] * (fb * wi);
+            total.add(wi);
+        }
+    }
+    let total = total.value();
+    let (hi_a, hi_b) = (pa / total, pb / total);
+    let mean = |s: [Sum<T>; 3]| Vector3::new(s[0].value(), s[1].value(), s[2].value()) / total;
+    // The second centroids, B about the first and the spread of `from`.
+    let (mut sa, mut sb) = ([zero; 3], [zero; 3]);
+    let mut cols = [Vector3::ZERO; 3];
+    let mut saa = T::ZERO;
+    for i in 0..n {
+        let wi = w[i];
+        if wi != T::ZERO {
+            let (da, db) = (from[i] * fa - hi_a, to[i] * fb - hi_b);
+            sa[0].add(wi * da.x);
+            sa[1].add(wi * da.y);
+            sa[2].add(wi * da.z);
+            sb[0].add(wi * db.x);
+            sb[1].add(wi * db.y);
+            sb[2].add(wi * db.z);
+            let wb = db * wi;
+            cols[0] = cols[0] + wb * da.x;
+            cols[1] = cols[1] + wb * da.y;
+            cols[2] = cols[2] + wb * da.z;
+            saa += wi * da.norm_squared();
+        }
+    }
+    let (lo_a, lo_b) = (mean(sa), mean(sb));
+    let wl = lo_b * total;
+    let bm = Matrix3::from_col_vectors(
+        cols[0] - wl * lo_a.x,
+        cols[1] - wl * lo_a.y,
+        cols[2] - wl * lo_a.z,
+    );
+    let Ok(svd) = svd3(&bm) else {
+        return Ok(None);
+    };
+    let eps2 = T::EPSILON * T::EPSILON;
+    if !well_conditioned(&svd, T::MIN_POSITIVE / (eps2 * eps2)) {
+        return Ok(None);
+    }
+    let sigma = if similarity {
+        (svd.s[0] + svd.s[1] + svd.s[2]) / saa
+    } else {
+        pow2(ca - cb)
+    };
+    if !(sigma > T::ZERO && sigma.is_finite()) {
+        return Ok(None);
+    }
+    let centred = |i: usize| ((from[i] * fa - hi_a) - lo_a, (to[i] * fb - hi_b) - lo_b);
+    let q0 = svd_rotation(&svd)?;
+    let m0 = q0.to_rotation_matrix().matrix().scale(sigma);
+    let mut g = Vector3::ZERO;
+    for i in 0..n {
+        let wi = w[i];
+        if wi != T::ZERO {
+            let (a, b) = centred(i);
+            g = g + (m0 * a - b).cross(b) * wi;
+        }
+    }
+    let Some(q) = fast_newton(q0, &svd, g / sigma)? else {
+        return Ok(None);
+    };
+    let rotation = q.canonical().renormalize();
+    let r = rotation.to_rotation_matrix().matrix();
+    let (a_exp, b_exp) = (ca, cb);
+    let s_unit = if similarity {
+        let (mut num, mut den) = (zero, zero);
+        for i in 0..n {
+            let wi = w[i];
+            if wi != T::ZERO {
+                let (a, b) = centred(i);
+                num.add(wi * (r * a).dot(b));
+                den.add(wi * a.norm_squared());
+            }
+        }
+        let s_unit = num.value() / den.value();
+        let scale = ldexp(s_unit, b_exp - a_exp);
+        if !(scale > T::ZERO && scale <= T::MAX) {
+            return Ok(None); // (the careful path says which error)
+        }
+        s_unit
+    } else {
+        T::ONE
+    };
+    // The residuals in units 2^cb.
+    let k = if similarity { s_unit } else { pow2(ca - cb) };
+    let mk = r.scale(k);
+    let (mut sum, mut big) = (T::ZERO, Vector3::ZERO);
+    for i in 0..n {
+        let wi = w[i];
+        if wi != T::ZERO {
+            let (a, b) = centred(i);
+            let res = mk * a - b;
+            sum += wi * res.norm_squared();
+            big = larger(big, res);
+        }
+    }
+    if big != Vector3::ZERO && !(sum >= T::MIN_POSITIVE / T::EPSILON) {
+        return Ok(None); // squares near underflow: the careful path's scaled sum
+    }
+    let rssd = ldexp(sum.sqrt(), b_exp + ew / 2);
+    if !rssd.is_finite() {
+        return Err(too_large("root sum of squared distances", rssd));
+    }
+    let meta = |hi, lo, c| Centred {
+        points: Vec::new(),
+        exp: c,
+        hi,
+        lo,
+        cexp: c,
+        spread: true,
+    };
+    let (a, b) = (meta(hi_a, lo_a, ca), meta(hi_b, lo_b, cb));
+    let ra_exp = if similarity { b_exp } else { a_exp };
+    let translation = translation(rotation, s_unit, ra_exp, &a, &b)?;
+    Ok(Some(Registration {
         displacement: Displacement3::new(rotation, translation),
-        scale,
+        scale: if similarity {
+            ldexp(s_unit, b_exp - a_exp)
+        } else {
+            T::ONE
+        },
         rssd,
-        determined,
-    })
+        determined: true,
+    }))
 }
 
 /// `sqrt(sum w |s R a_i - b_i|^2)` from the centred residuals (`ra` = `R a_i` in units
