@@ -115,7 +115,7 @@ pub(crate) fn align_determined<T: Real>(
             let a = d.a(i);
             g = g + residual(a, q0 * d.b(i)).cross(a) * d.w(i);
         }
-        if let Some(q) = fast_newton(q0, &svd, g)? {
+        if let Some((q, _)) = fast_newton(q0, &svd, g)? {
             let rotation = q.canonical();
             let fit = Alignment {
                 rotation,
@@ -296,12 +296,13 @@ pub(crate) fn well_conditioned<T: Real>(svd: &Svd3<T>, floor: T) -> bool {
 /// `t` is about `c t^2` (the Hessian's variation over its smallest eigenvalue), so below that
 /// bound it is under `eps / 16`, and the step itself carries the gradient's rounding times
 /// `|H^-1|`, the floor of any method. A step below `eps / 4` changes none of `q`'s
-/// components beyond its own rounding and is not taken.
+/// components beyond its own rounding and is not taken. With the new rotation, the step
+/// taken (zero if none) as a rotation vector in frame A.
 pub(crate) fn fast_newton<T: Real>(
     q: UnitQuaternion<T>,
     svd: &Svd3<T>,
     g: Vector3<T>,
-) -> Result<Option<UnitQuaternion<T>>> {
+) -> Result<Option<(UnitQuaternion<T>, Vector3<T>)>> {
     let (s0, s1, s2) = (svd.s[0], svd.s[1], svd.s[2]);
     let h = [s1 + s2, s0 + s2, s0 + s1];
     let e = svd.u;
@@ -313,9 +314,12 @@ pub(crate) fn fast_newton<T: Real>(
         return Ok(None);
     }
     if t <= T::from_f64(0.25) * T::EPSILON {
-        return Ok(Some(q));
+        return Ok(Some((q, Vector3::ZERO)));
     }
-    Ok(Some(RotationVector::new(delta)?.to_quaternion() * q))
+    Ok(Some((
+        RotationVector::new(delta)?.to_quaternion() * q,
+        delta,
+    )))
 }
 
 /// Whether B's singular values determine the fit: `s1 + s2` above `8 eps` of `s0 + s1`.

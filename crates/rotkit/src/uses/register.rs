@@ -365,10 +365,13 @@ fn register<T: Real>(
     weights: Option<&[T]>,
     similarity: bool,
 ) -> Result<Registration<T>> {
-    let (w, ew) = check(from, to, weights)?;
-    if let Some(fit) = register_fast(from, to, &w, ew, similarity)? {
-        return Ok(fit);
+    let sized = to.len() == from.len() && weights.is_none_or(|w| w.len() == from.len());
+    if sized && from.len() >= 3 {
+        if let Some(fit) = register_fast(from, to, weights, similarity) {
+            return Ok(fit);
+        }
     }
+    let (w, ew) = check(from, to, weights)?;
     let a = Centred::new(from, &w);
     let b = Centred::new(to, &w);
     if similarity && !a.spread {
@@ -468,188 +471,195 @@ fn larger<T: Real>(m: Vector3<T>, p: Vector3<T>) -> Vector3<T> {
     Vector3::new(big(m.x, p.x), big(m.y, p.y), big(m.z, p.z))
 }
 
-/// `2^k` for `|k| <= 100` (normal in f32 and f64).
-fn pow2<T: Real>(k: i32) -> T {
-    T::from_f64(f64::from_bits(((k + 1023) as u64) << 52))
-}
-
-/// The fast path of [`register`], `None` where it does not apply: both sets' largest
-/// coordinates within `2^+-100` and within `2^30` of each other, and the fit well conditioned
-/// ([`well_conditioned`]: `(s0 + s1) / (s1 + s2) <= 1024` from B's singular values). The
-/// centroids are those of [`Centred::new`] (the same compensated sums, in the same order: the
-/// translation is the careful path's), but the passes are fused and nothing is stored:
-/// B comes from the points less the first centroid `hi` in the same pass as the second
-/// centroid `lo` (`B = sum w (d_b - lo_b)(d_a - lo_a)^T = sum w d_b d_a^T - W lo_b lo_a^T`
-/// exactly, since `sum w d = W lo`; `lo` is a few eps of the spread, so the correction is
-/// second order), Markley's optimum from its SVD, then one Newton step from the residuals'
-/// gradient ([`fast_newton`]), which is what makes the fit as accurate as the careful path's
-/// refinement (B's rounding, `eps |B|` times the condition, would otherwise be the error).
-/// The residuals are `sigma R a - b` with `sigma` the scale between the centred sets'
-/// units (exactly `2^(ca - cb)` for the rigid fit), so that they are small for data that fit
-/// and carry no cancellation. The centred points are not rescaled (units `2^ca`, `2^cb`):
-/// `floor` keeps B, the gradient's terms and the squared residuals far from underflow.
+/// The fast path of [`register`], `None` where it does not apply (then the careful path
+/// runs, and reports any error): every coordinate and weight finite, no weight negative, the
+/// fit well conditioned ([`well_conditioned`]: `(s0 + s1) / (s1 + s2) <= 1024` from B's
+/// singular values) with `s1 + s2` at least `MIN_POSITIVE / eps^4` (so the gradient's terms
+/// and the squared residuals, `eps` and `eps^2` of B's, stay normal), and every result
+/// finite. Nothing is scaled: an overflow anywhere gives an infinity or NaN that one of those
+/// tests catches (a NaN fails every comparison, and each test is written to fail then).
+/// Two passes for the rigid fit, nothing stored:
+/// 1. the checks (a non-finite coordinate makes `probe` NaN), plain weighted sums for the
+///    first centroids `hi` (an anchor only: `lo` takes off what they miss, the centroid being
+///    `hi + lo`) and B about the first points `y` (`B = B_y - W (c_b - y_b)(c_a - y_a)^T`
+///    exactly; it needs only enough accuracy to start Newton within its reach, and a start
+///    outside it falls back, so the cancellation of a far first point costs nothing);
+/// 2. the second centroids `lo` of `d = p - hi` by compensated sums (as [`Centred::new`]: the
+///    translation carries their accuracy), and the gain's gradient at Markley's optimum from
+///    the residuals `sigma R d_a - d_b` (`sigma` the similarity's scale estimate, 1 for the
+///    rigid fit, so that they are small for data that fit: no cancellation), corrected
+///    exactly for `lo` (`g = sum w r_d x d_b - W r_lo x lo_b`, since `sum w d = W lo`); one
+///    Newton step ([`fast_newton`]) then makes the fit as accurate as the careful path's
+///    refinement (B's rounding times the condition would otherwise be the error);
+/// 3. for the similarity only, the scale as the careful path forms it, and the residuals at
+///    the fit for the rssd (the rigid fit's rssd comes from the second pass; see below).
 fn register_fast<T: Real>(
     from: &[Vector3<T>],
     to: &[Vector3<T>],
-    w: &[T],
-    ew: i32,
+    weights: Option<&[T]>,
     similarity: bool,
-) -> Result<Option<Registration<T>>> {
-    let n = w.len();
-    // (Componentwise maxima by comparisons: the input is finite, checked, and `max`'s NaN
-    // handling would make each point wait on the last.)
-    let (mut ma, mut mb) = (Vector3::ZERO, Vector3::ZERO);
-    for i in 0..n {
-        if w[i] != T::ZERO {
-            ma = larger(ma, from[i]);
-            mb = larger(mb, to[i]);
-        }
-    }
-    let (ta, tb) = (ma.max_abs(), mb.max_abs());
-    if ta == T::ZERO || tb == T::ZERO {
-        return Ok(None);
-    }
-    let (ca, cb) = (log2_floor(ta), log2_floor(tb));
-    if ca.abs() > 100 || cb.abs() > 100 || (ca - cb).abs() > 30 {
-        return Ok(None);
-    }
-    let (fa, fb) = (pow2::<T>(-ca), pow2::<T>(-cb));
-    let zero = Sum(T::ZERO, T::ZERO);
-    // The first centroids, plain sums: only an anchor (`lo`, compensated, takes off what
-    // they miss, and the centroid is `hi + lo`), so their rounding, `n eps` of the largest
-    // coordinate at worst, only adds `eps` times that to the rounding of the centred points.
-    let (mut pa, mut pb, mut total) = (Vector3::ZERO, Vector3::ZERO, zero);
-    for i in 0..n {
-        let wi = w[i];
-        if wi != T::ZERO {
-            pa = pa + from[i] * (fa * wi);
-            pb = pb + to[i] * (fb * wi);
-            total.add(wi);
-        }
-    }
-    let total = total.value();
-    let (hi_a, hi_b) = (pa / total, pb / total);
-    let mean = |s: [Sum<T>; 3]| Vector3::new(s[0].value(), s[1].value(), s[2].value()) / total;
-    // The second centroids, B about the first and the spread of `from`.
-    let (mut sa, mut sb) = ([zero; 3], [zero; 3]);
+) -> Option<Registration<T>> {
+    let n = from.len();
+    let weight = |i: usize| weights.map_or(T::ONE, |w| w[i]);
+    let (ya, yb) = (from[0], to[0]);
+    let (mut probe, mut wmin, mut total) = (T::ZERO, T::ZERO, T::ZERO);
+    let (mut pa, mut pb) = (Vector3::ZERO, Vector3::ZERO);
     let mut cols = [Vector3::ZERO; 3];
-    let mut saa = T::ZERO;
+    let mut yaa = T::ZERO;
     for i in 0..n {
-        let wi = w[i];
+        let (p, q, wi) = (from[i], to[i], weight(i));
+        // NaN for any non-finite coordinate or weight (or a sum beyond the range, a false
+        // alarm that only costs the careful path).
+        probe += (p.x + p.y + p.z + q.x + q.y + q.z + wi) * T::ZERO;
+        if wi < wmin {
+            wmin = wi;
+        }
         if wi != T::ZERO {
-            let (da, db) = (from[i] * fa - hi_a, to[i] * fb - hi_b);
+            pa = pa + p * wi;
+            pb = pb + q * wi;
+            total += wi;
+            let (da, db) = (p - ya, (q - yb) * wi);
+            cols[0] = cols[0] + db * da.x;
+            cols[1] = cols[1] + db * da.y;
+            cols[2] = cols[2] + db * da.z;
+            if similarity {
+                yaa += wi * da.norm_squared();
+            }
+        }
+    }
+    if !(probe == T::ZERO && wmin >= T::ZERO) {
+        return None;
+    }
+    let (hi_a, hi_b) = (pa / total, pb / total);
+    let (ea, eb) = (hi_a - ya, (hi_b - yb) * total);
+    let bm = Matrix3::from_col_vectors(
+        cols[0] - eb * ea.x,
+        cols[1] - eb * ea.y,
+        cols[2] - eb * ea.z,
+    );
+    let svd = svd3(&bm).ok()?;
+    let eps2 = T::EPSILON * T::EPSILON;
+    if !well_conditioned(&svd, T::MIN_POSITIVE / (eps2 * eps2)) {
+        return None;
+    }
+    let sigma = if similarity {
+        (svd.s[0] + svd.s[1] + svd.s[2]) / (yaa - total * ea.norm_squared())
+    } else {
+        T::ONE
+    };
+    if !(sigma > T::ZERO && sigma.is_finite()) {
+        return None;
+    }
+    let q0 = svd_rotation(&svd).ok()?;
+    let m0 = q0.to_rotation_matrix().matrix().scale(sigma);
+    let zero = Sum(T::ZERO, T::ZERO);
+    let (mut sa, mut sb) = ([zero; 3], [zero; 3]);
+    let (mut g, mut l0, mut big) = (Vector3::ZERO, T::ZERO, Vector3::ZERO);
+    for i in 0..n {
+        let wi = weight(i);
+        if wi != T::ZERO {
+            let (da, db) = (from[i] - hi_a, to[i] - hi_b);
             sa[0].add(wi * da.x);
             sa[1].add(wi * da.y);
             sa[2].add(wi * da.z);
             sb[0].add(wi * db.x);
             sb[1].add(wi * db.y);
             sb[2].add(wi * db.z);
-            let wb = db * wi;
-            cols[0] = cols[0] + wb * da.x;
-            cols[1] = cols[1] + wb * da.y;
-            cols[2] = cols[2] + wb * da.z;
-            saa += wi * da.norm_squared();
+            let r = m0 * da - db;
+            g = g + r.cross(db) * wi;
+            l0 += wi * r.norm_squared();
+            big = larger(big, r);
         }
     }
+    let mean = |s: [Sum<T>; 3]| Vector3::new(s[0].value(), s[1].value(), s[2].value()) / total;
     let (lo_a, lo_b) = (mean(sa), mean(sb));
-    let wl = lo_b * total;
-    let bm = Matrix3::from_col_vectors(
-        cols[0] - wl * lo_a.x,
-        cols[1] - wl * lo_a.y,
-        cols[2] - wl * lo_a.z,
-    );
-    let Ok(svd) = svd3(&bm) else {
-        return Ok(None);
-    };
-    let eps2 = T::EPSILON * T::EPSILON;
-    if !well_conditioned(&svd, T::MIN_POSITIVE / (eps2 * eps2)) {
-        return Ok(None);
-    }
-    let sigma = if similarity {
-        (svd.s[0] + svd.s[1] + svd.s[2]) / saa
-    } else {
-        pow2(ca - cb)
-    };
-    if !(sigma > T::ZERO && sigma.is_finite()) {
-        return Ok(None);
-    }
-    let centred = |i: usize| ((from[i] * fa - hi_a) - lo_a, (to[i] * fb - hi_b) - lo_b);
-    let q0 = svd_rotation(&svd)?;
-    let m0 = q0.to_rotation_matrix().matrix().scale(sigma);
-    let mut g = Vector3::ZERO;
-    for i in 0..n {
-        let wi = w[i];
-        if wi != T::ZERO {
-            let (a, b) = centred(i);
-            g = g + (m0 * a - b).cross(b) * wi;
-        }
-    }
-    let Some(q) = fast_newton(q0, &svd, g / sigma)? else {
-        return Ok(None);
-    };
+    let k = m0 * lo_a - lo_b;
+    let g = (g - k.cross(lo_b) * total) / sigma;
+    let (q, delta) = fast_newton(q0, &svd, g).ok()??;
     let rotation = q.canonical().renormalize();
+    // The rigid fit's rssd without a further pass: the loss at q0 (`sum w |r_d - k|^2 =
+    // sum w |r_d|^2 - W |k|^2`, as `sum w r_d = W k`) less the step's gain, exactly
+    // `2 delta.g - delta^T H delta = delta.g` for Newton's step on the loss's quadratic
+    // expansion (H = U diag(s1 + s2, s0 + s2, s0 + s1) U^T); the rest is `O(|delta|^3 |B|)`,
+    // below `eps^(9/4) |B|` for steps up to `eps^(3/4)`, far under the rounding of the
+    // residuals' squares. (Its cancellation, for exact data whose start is a few eps off,
+    // costs `eps` of the loss at q0, which is itself at the rounding level.)
+    let quarter = T::EPSILON.sqrt() * T::EPSILON.sqrt().sqrt();
+    if !similarity && delta.norm() <= quarter {
+        if big != Vector3::ZERO && !(l0 >= T::MIN_POSITIVE / T::EPSILON) {
+            return None; // squares near underflow: the careful path's scaled sum
+        }
+        let loss = l0 - total * k.norm_squared() - delta.dot(g);
+        if !loss.is_finite() {
+            return None;
+        }
+        let meta = |hi, lo| Centred {
+            points: Vec::new(),
+            exp: 0,
+            hi,
+            lo,
+            cexp: 0,
+            spread: true,
+        };
+        let (a, b) = (meta(hi_a, lo_a), meta(hi_b, lo_b));
+        let translation = translation(rotation, T::ONE, 0, &a, &b).ok()?;
+        return Some(Registration {
+            displacement: Displacement3::new(rotation, translation),
+            scale: T::ONE,
+            rssd: loss.max(T::ZERO).sqrt(),
+            determined: true,
+        });
+    }
     let r = rotation.to_rotation_matrix().matrix();
-    let (a_exp, b_exp) = (ca, cb);
     let s_unit = if similarity {
         let (mut num, mut den) = (zero, zero);
         for i in 0..n {
-            let wi = w[i];
+            let wi = weight(i);
             if wi != T::ZERO {
-                let (a, b) = centred(i);
+                let a = (from[i] - hi_a) - lo_a;
+                let b = (to[i] - hi_b) - lo_b;
                 num.add(wi * (r * a).dot(b));
                 den.add(wi * a.norm_squared());
             }
         }
         let s_unit = num.value() / den.value();
-        let scale = ldexp(s_unit, b_exp - a_exp);
-        if !(scale > T::ZERO && scale <= T::MAX) {
-            return Ok(None); // (the careful path says which error)
+        if !(s_unit > T::ZERO && s_unit <= T::MAX) {
+            return None; // (the careful path says which error)
         }
         s_unit
     } else {
         T::ONE
     };
-    // The residuals in units 2^cb.
-    let k = if similarity { s_unit } else { pow2(ca - cb) };
-    let mk = r.scale(k);
+    let mk = r.scale(s_unit);
+    let shift = mk * lo_a - lo_b;
     let (mut sum, mut big) = (T::ZERO, Vector3::ZERO);
     for i in 0..n {
-        let wi = w[i];
+        let wi = weight(i);
         if wi != T::ZERO {
-            let (a, b) = centred(i);
-            let res = mk * a - b;
+            let res = (mk * (from[i] - hi_a) - (to[i] - hi_b)) - shift;
             sum += wi * res.norm_squared();
             big = larger(big, res);
         }
     }
-    if big != Vector3::ZERO && !(sum >= T::MIN_POSITIVE / T::EPSILON) {
-        return Ok(None); // squares near underflow: the careful path's scaled sum
+    if big != Vector3::ZERO && !(sum >= T::MIN_POSITIVE / T::EPSILON) || !sum.is_finite() {
+        return None; // squares near underflow: the careful path's scaled sum
     }
-    let rssd = ldexp(sum.sqrt(), b_exp + ew / 2);
-    if !rssd.is_finite() {
-        return Err(too_large("root sum of squared distances", rssd));
-    }
-    let meta = |hi, lo, c| Centred {
+    let meta = |hi, lo| Centred {
         points: Vec::new(),
-        exp: c,
+        exp: 0,
         hi,
         lo,
-        cexp: c,
+        cexp: 0,
         spread: true,
     };
-    let (a, b) = (meta(hi_a, lo_a, ca), meta(hi_b, lo_b, cb));
-    let ra_exp = if similarity { b_exp } else { a_exp };
-    let translation = translation(rotation, s_unit, ra_exp, &a, &b)?;
-    Ok(Some(Registration {
+    let (a, b) = (meta(hi_a, lo_a), meta(hi_b, lo_b));
+    let translation = translation(rotation, s_unit, 0, &a, &b).ok()?;
+    Some(Registration {
         displacement: Displacement3::new(rotation, translation),
-        scale: if similarity {
-            ldexp(s_unit, b_exp - a_exp)
-        } else {
-            T::ONE
-        },
-        rssd,
+        scale: s_unit,
+        rssd: sum.sqrt(),
         determined: true,
-    }))
+    })
 }
 
 /// `sqrt(sum w |s R a_i - b_i|^2)` from the centred residuals (`ra` = `R a_i` in units
