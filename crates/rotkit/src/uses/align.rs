@@ -82,6 +82,16 @@ pub(crate) fn align_determined<T: Real>(
     b: &[Vector3<T>],
     weights: Option<&[T]>,
 ) -> Result<(Alignment<T>, bool)> {
+    align_with(a, b, weights, true).map(|(fit, det, _)| (fit, det))
+}
+
+/// [`align_determined`], with the fast path allowed or not, and whether it was taken.
+fn align_with<T: Real>(
+    a: &[Vector3<T>],
+    b: &[Vector3<T>],
+    weights: Option<&[T]>,
+    fast: bool,
+) -> Result<(Alignment<T>, bool, bool)> {
     let infinite = check_input(a, b, weights)?;
     let d = Data::scaled(a, b, weights);
     if let Some(k) = infinite {
@@ -90,7 +100,7 @@ pub(crate) fn align_determined<T: Real>(
                 what: "infinitely weighted vector pair",
             });
         }
-        return d.exact_pair(k).map(|f| (f, true));
+        return d.exact_pair(k).map(|f| (f, true, false));
     }
     let (k, heavy, total, bm) = weight_matrix(&d)?;
     // (Its rounding, eps total, matters only at the switch below, where both ways are good.)
@@ -101,14 +111,14 @@ pub(crate) fn align_determined<T: Real>(
         // moves the optimum by under eps times the misfit of the rest (the others' torque over
         // its stiffness), while the fit about its axis would now carry its rounding times the
         // weight ratio: the rotation about it is fitted to the rest instead.
-        return d.exact_pair(k).map(|f| (f, true));
+        return d.exact_pair(k).map(|f| (f, true, false));
     }
     let svd = svd3(&bm)?;
     // Well conditioned: Markley's optimum, one Newton step from the residuals' gradient
     // with the Hessian from B's singular values (no pass for the Hessian or for the levers
     // that judge ill-conditioned fits), the careful refinement below only if that step is
     // not small enough to be the last.
-    if well_conditioned(&svd, T::MIN_POSITIVE) {
+    if fast && well_conditioned(&svd, T::MIN_POSITIVE) {
         let q0 = svd_rotation(&svd)?;
         let mut g = Vector3::ZERO;
         for i in d.used() {
@@ -122,7 +132,7 @@ pub(crate) fn align_determined<T: Real>(
                 rssd: d.rssd(rotation)?,
                 sensitivity: sensitivity(&d, None, &svd, false),
             };
-            return Ok((fit, true));
+            return Ok((fit, true, true));
         }
     }
     let q = initial_rotation(&d, &svd, others < eps.sqrt() * heavy)?;
@@ -134,7 +144,7 @@ pub(crate) fn align_determined<T: Real>(
             rssd: d.rssd(rotation)?,
             sensitivity: None,
         };
-        return Ok((fit, false));
+        return Ok((fit, false, false));
     };
     let rotation = q.canonical();
     let fit = Alignment {
@@ -142,7 +152,7 @@ pub(crate) fn align_determined<T: Real>(
         rssd: d.rssd(rotation)?,
         sensitivity: sensitivity(&d, Some(&sys), &svd, by_hessian),
     };
-    Ok((fit, true))
+    Ok((fit, true, false))
 }
 
 /// The checks of [`align_vectors`]' input, in its order of errors; the index of the pair with
@@ -798,4 +808,66 @@ fn constrained<T: Real>(d: &Data<'_, T>, k: usize) -> Result<UnitQuaternion<T>> 
         c += w * nrm.cross(ci).dot(nrm.cross(ai));
     }
     Ok((UnitQuaternion::from_axis_angle(axis, s.atan2(c)) * first).canonical())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    struct Lcg(u64);
+    impl Lcg {
+        fn f(&mut self) -> f64 {
+            self.0 = self
+                .0
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        }
+        fn v(&mut self) -> Vector3 {
+            Vector3::new(self.f(), self.f(), self.f())
+        }
+    }
+
+    // Well-conditioned fits take the fast path, and agree with the careful refinement to
+    // within their roundings (rotation, rssd and sensitivity); nearly parallel pairs (a
+    // condition above the fast path's bound) take the careful one.
+    #[test]
+    fn fast_path_agrees_with_the_careful_refinement_and_switches() {
+        let eps = f64::EPSILON;
+        let mut g = Lcg(21);
+        let (mut fast, mut careful) = (0, 0);
+        for case in 0..400 {
+            let n = 2 + case % 30;
+            let q = UnitQuaternion::new_normalize(g.f(), g.f(), g.f(), g.f()).unwrap();
+            let noise = [0.0, 1e-9, 1e-2][case % 3];
+            // Spread about x: 1 (well conditioned) down to 1e-5 (condition 1e10).
+            let thin = 10f64.powf(-5.0 * (case / 3 % 6) as f64 / 5.0);
+            let b: Vec<Vector3> = (0..n)
+                .map(|_| {
+                    let v = g.v();
+                    Vector3::new(1.0 + v.x.abs(), v.y * thin, v.z * thin) * (2.0 + g.f())
+                })
+                .collect();
+            let a: Vec<Vector3> = b.iter().map(|v| q * *v * 1.5 + g.v() * noise).collect();
+            let w: Vec<f64> = (0..n).map(|_| 1.5 + g.f()).collect();
+            let weights = [None, Some(&w[..])][case % 2];
+            let (f, det_f, took) = align_with(&a, &b, weights, true).unwrap();
+            let (c, det_c, _) = align_with(&a, &b, weights, false).unwrap();
+            if !took {
+                careful += 1;
+                continue;
+            }
+            fast += 1;
+            assert!(det_f && det_c, "case {case}");
+            let err = f.rotation.angle_to(c.rotation);
+            assert!(err <= 4.0 * eps, "case {case}: {} eps", err / eps);
+            assert!((f.rssd - c.rssd).abs() <= 1e-12 * c.rssd + 64.0 * eps * n as f64);
+            let (sf, sc) = (f.sensitivity.unwrap(), c.sensitivity.unwrap());
+            assert!((sf - sc).max_abs() <= 1e-10 * sc.max_abs(), "case {case}");
+        }
+        assert!(
+            fast > 100 && careful > 100,
+            "{fast} fast, {careful} careful"
+        );
+    }
 }

@@ -371,6 +371,16 @@ fn register<T: Real>(
             return Ok(fit);
         }
     }
+    register_careful(from, to, weights, similarity)
+}
+
+/// The careful path of [`register`]: every input, checked in the documented order.
+fn register_careful<T: Real>(
+    from: &[Vector3<T>],
+    to: &[Vector3<T>],
+    weights: Option<&[T]>,
+    similarity: bool,
+) -> Result<Registration<T>> {
     let (w, ew) = check(from, to, weights)?;
     let a = Centred::new(from, &w);
     let b = Centred::new(to, &w);
@@ -464,13 +474,6 @@ fn translation<T: Real>(
     }
 }
 
-/// The componentwise maximum of `m` and `|p|`, for finite `p`.
-#[inline]
-fn larger<T: Real>(m: Vector3<T>, p: Vector3<T>) -> Vector3<T> {
-    let big = |m: T, x: T| if x.abs() > m { x.abs() } else { m };
-    Vector3::new(big(m.x, p.x), big(m.y, p.y), big(m.z, p.z))
-}
-
 /// The fast path of [`register`], `None` where it does not apply (then the careful path
 /// runs, and reports any error): every coordinate and weight finite, no weight negative, the
 /// fit well conditioned ([`well_conditioned`]: `(s0 + s1) / (s1 + s2) <= 1024` from B's
@@ -514,17 +517,17 @@ fn register_fast<T: Real>(
         if wi < wmin {
             wmin = wi;
         }
-        if wi != T::ZERO {
-            pa = pa + p * wi;
-            pb = pb + q * wi;
-            total += wi;
-            let (da, db) = (p - ya, (q - yb) * wi);
-            cols[0] = cols[0] + db * da.x;
-            cols[1] = cols[1] + db * da.y;
-            cols[2] = cols[2] + db * da.z;
-            if similarity {
-                yaa += wi * da.norm_squared();
-            }
+        // (No test for a zero weight: its terms are zeros, for finite points, and a
+        // non-finite one is caught.)
+        pa = pa + p * wi;
+        pb = pb + q * wi;
+        total += wi;
+        let (da, db) = (p - ya, (q - yb) * wi);
+        cols[0] = cols[0] + db * da.x;
+        cols[1] = cols[1] + db * da.y;
+        cols[2] = cols[2] + db * da.z;
+        if similarity {
+            yaa += wi * da.norm_squared();
         }
     }
     if !(probe == T::ZERO && wmin >= T::ZERO) {
@@ -554,22 +557,19 @@ fn register_fast<T: Real>(
     let m0 = q0.to_rotation_matrix().matrix().scale(sigma);
     let zero = Sum(T::ZERO, T::ZERO);
     let (mut sa, mut sb) = ([zero; 3], [zero; 3]);
-    let (mut g, mut l0, mut big) = (Vector3::ZERO, T::ZERO, Vector3::ZERO);
+    let (mut g, mut l0) = (Vector3::ZERO, T::ZERO);
     for i in 0..n {
         let wi = weight(i);
-        if wi != T::ZERO {
-            let (da, db) = (from[i] - hi_a, to[i] - hi_b);
-            sa[0].add(wi * da.x);
-            sa[1].add(wi * da.y);
-            sa[2].add(wi * da.z);
-            sb[0].add(wi * db.x);
-            sb[1].add(wi * db.y);
-            sb[2].add(wi * db.z);
-            let r = m0 * da - db;
-            g = g + r.cross(db) * wi;
-            l0 += wi * r.norm_squared();
-            big = larger(big, r);
-        }
+        let (da, db) = (from[i] - hi_a, to[i] - hi_b);
+        sa[0].add(wi * da.x);
+        sa[1].add(wi * da.y);
+        sa[2].add(wi * da.z);
+        sb[0].add(wi * db.x);
+        sb[1].add(wi * db.y);
+        sb[2].add(wi * db.z);
+        let r = m0 * da - db;
+        g = g + r.cross(db) * wi;
+        l0 += wi * r.norm_squared();
     }
     let mean = |s: [Sum<T>; 3]| Vector3::new(s[0].value(), s[1].value(), s[2].value()) / total;
     let (lo_a, lo_b) = (mean(sa), mean(sb));
@@ -586,8 +586,10 @@ fn register_fast<T: Real>(
     // costs `eps` of the loss at q0, which is itself at the rounding level.)
     let quarter = T::EPSILON.sqrt() * T::EPSILON.sqrt().sqrt();
     if !similarity && delta.norm() <= quarter {
-        if big != Vector3::ZERO && !(l0 >= T::MIN_POSITIVE / T::EPSILON) {
-            return None; // squares near underflow: the careful path's scaled sum
+        if !(l0 >= T::MIN_POSITIVE / T::EPSILON) {
+            // Squares near underflow (or all zero: exact data whose residuals vanish, rare):
+            // the careful path's scaled sum.
+            return None;
         }
         let loss = l0 - total * k.norm_squared() - delta.dot(g);
         if !loss.is_finite() {
@@ -615,12 +617,10 @@ fn register_fast<T: Real>(
         let (mut num, mut den) = (zero, zero);
         for i in 0..n {
             let wi = weight(i);
-            if wi != T::ZERO {
-                let a = (from[i] - hi_a) - lo_a;
-                let b = (to[i] - hi_b) - lo_b;
-                num.add(wi * (r * a).dot(b));
-                den.add(wi * a.norm_squared());
-            }
+            let a = (from[i] - hi_a) - lo_a;
+            let b = (to[i] - hi_b) - lo_b;
+            num.add(wi * (r * a).dot(b));
+            den.add(wi * a.norm_squared());
         }
         let s_unit = num.value() / den.value();
         if !(s_unit > T::ZERO && s_unit <= T::MAX) {
@@ -632,17 +632,13 @@ fn register_fast<T: Real>(
     };
     let mk = r.scale(s_unit);
     let shift = mk * lo_a - lo_b;
-    let (mut sum, mut big) = (T::ZERO, Vector3::ZERO);
+    let mut sum = T::ZERO;
     for i in 0..n {
-        let wi = weight(i);
-        if wi != T::ZERO {
-            let res = (mk * (from[i] - hi_a) - (to[i] - hi_b)) - shift;
-            sum += wi * res.norm_squared();
-            big = larger(big, res);
-        }
+        let res = (mk * (from[i] - hi_a) - (to[i] - hi_b)) - shift;
+        sum += weight(i) * res.norm_squared();
     }
-    if big != Vector3::ZERO && !(sum >= T::MIN_POSITIVE / T::EPSILON) || !sum.is_finite() {
-        return None; // squares near underflow: the careful path's scaled sum
+    if !(sum >= T::MIN_POSITIVE / T::EPSILON && sum.is_finite()) {
+        return None; // squares near underflow (or all zero): the careful path's scaled sum
     }
     let meta = |hi, lo| Centred {
         points: Vec::new(),
@@ -693,5 +689,175 @@ fn rssd<T: Real>(
         Ok(rssd)
     } else {
         Err(too_large("root sum of squared distances", rssd))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    struct Lcg(u64);
+    impl Lcg {
+        fn f(&mut self) -> f64 {
+            self.0 = self
+                .0
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        }
+        fn v(&mut self) -> Vector3 {
+            Vector3::new(self.f(), self.f(), self.f())
+        }
+    }
+
+    /// A set of `n` points spread `(1, thin, thin)` about `offset`, and its image under a
+    /// random similarity (scale `s`) plus noise; weights in [0.5, 2].
+    fn set(
+        g: &mut Lcg,
+        n: usize,
+        thin: f64,
+        offset: f64,
+        s: f64,
+        noise: f64,
+    ) -> (Vec<Vector3>, Vec<Vector3>, Vec<f64>, UnitQuaternion) {
+        let q = UnitQuaternion::new_normalize(g.f(), g.f(), g.f(), g.f()).unwrap();
+        let t = g.v() * 3.0;
+        let o = g.v() * offset;
+        let from: Vec<Vector3> = (0..n)
+            .map(|_| {
+                let v = g.v();
+                Vector3::new(v.x, v.y * thin, v.z * thin) + o
+            })
+            .collect();
+        let to = from
+            .iter()
+            .map(|p| q.rotate(*p) * s + t + g.v() * noise)
+            .collect();
+        let w = (0..n).map(|_| 1.25 + 0.75 * g.f()).collect();
+        (from, to, w, q)
+    }
+
+    // The fast path is taken for well-conditioned sets, and agrees with the careful path to
+    // within their roundings: rotation and translation to a few eps, rssd and scale to a
+    // few eps relative (or of the data's rounding for exact data).
+    #[test]
+    fn fast_path_agrees_with_the_careful_path() {
+        let eps = f64::EPSILON;
+        let mut g = Lcg(11);
+        let mut taken = 0;
+        for case in 0..240 {
+            let n = [3, 4, 10, 100, 1000][case % 5];
+            let noise = [0.0, 1e-9, 1e-3, 0.1][case / 5 % 4];
+            let sim = case / 20 % 2 == 1;
+            let offset = [0.0, 1.0, 1e3][case / 40 % 3];
+            let s = if sim { 2.5 } else { 1.0 };
+            let (from, to, w, q) = set(&mut g, n, 0.5, offset, s, noise);
+            let Some(fast) = register_fast(&from, &to, Some(&w), sim) else {
+                continue;
+            };
+            taken += 1;
+            let slow = register_careful(&from, &to, Some(&w), sim).unwrap();
+            assert!(fast.determined && slow.determined);
+            let (rf, rs) = (fast.displacement.rotation(), slow.displacement.rotation());
+            assert!(
+                rf.angle_to(rs) <= 8.0 * eps,
+                "case {case}: {}",
+                rf.angle_to(rs)
+            );
+            // (The data's own rounding, eps of the offset, moves the optimum from q.)
+            assert!(
+                rf.angle_to(q) <= 1e-12 * (1.0 + offset) + 50.0 * noise,
+                "case {case}"
+            );
+            let size = offset * 2.0 + 3.0 * s + 2.0;
+            let dt = (fast.displacement.translation() - slow.displacement.translation()).norm();
+            assert!(dt <= 16.0 * eps * size, "case {case}: {dt}");
+            assert!((fast.scale - slow.scale).abs() <= 8.0 * eps * slow.scale);
+            let floor = 16.0 * eps * s * (n as f64 * 2.0).sqrt();
+            assert!(
+                (fast.rssd - slow.rssd).abs() <= 1e-12 * slow.rssd + floor,
+                "case {case}: {} {}",
+                fast.rssd,
+                slow.rssd
+            );
+        }
+        assert!(taken > 200, "{taken}");
+    }
+
+    // Ill-conditioned sets, exactly fitting ones (zero residuals), non-finite or negative
+    // input and extreme magnitudes leave the fast path to the careful one, which gives the
+    // documented answer.
+    #[test]
+    fn fast_path_declines_what_it_cannot_do_and_the_careful_path_answers() {
+        let mut g = Lcg(12);
+        let mut switched = [0usize; 2];
+        // Across the switch: thinner sets are more ill-conditioned; both sides are fitted to
+        // the careful path's accuracy.
+        for k in 0..60 {
+            let thin = 10f64.powf(-(k as f64) / 6.0);
+            let (from, to, w, q) = set(&mut g, 20, thin, 1.0, 1.0, 0.0);
+            let fast = register_fast(&from, &to, Some(&w), false);
+            switched[usize::from(fast.is_some())] += 1;
+            let fit = register_rigid(&from, &to, Some(&w)).unwrap();
+            let cond = 1.0 / (thin * thin);
+            let err = fit.displacement.rotation().angle_to(q) / f64::EPSILON;
+            assert!(err <= 8.0 + 4.0 * cond, "thin {thin}: {err} eps");
+        }
+        assert!(switched[0] > 10 && switched[1] > 10, "{switched:?}");
+        let (from, to, w, _) = set(&mut g, 10, 1.0, 0.0, 1.0, 0.0);
+        // Collinear: not determined, and said so.
+        let line: Vec<Vector3> = (0..5).map(|i| Vector3::X * f64::from(i)).collect();
+        assert!(register_fast(&line, &line, None, false).is_none());
+        assert!(!register_rigid(&line, &line, None).unwrap().determined);
+        // Zero residuals: the careful path's scaled rssd.
+        let cube: [Vector3; 4] = [Vector3::ZERO, Vector3::X, Vector3::Y, Vector3::Z];
+        assert!(register_fast(&cube, &cube, None, false).is_none());
+        // A non-finite point of zero weight, a NaN or negative weight: errors.
+        let mut bad = from.clone();
+        bad[3] = Vector3::new(f64::INFINITY, 0.0, 0.0);
+        let mut w0 = w.clone();
+        w0[3] = 0.0;
+        assert!(register_fast(&bad, &to, Some(&w0), false).is_none());
+        assert!(matches!(
+            register_rigid(&bad, &to, Some(&w0)),
+            Err(Error::NotFinite { .. })
+        ));
+        for x in [f64::NAN, -1.0, f64::INFINITY] {
+            let mut wb = w.clone();
+            wb[2] = x;
+            assert!(register_fast(&from, &to, Some(&wb), false).is_none());
+            assert!(matches!(
+                register_rigid(&from, &to, Some(&wb)),
+                Err(Error::BadWeight { index: 2, .. })
+            ));
+        }
+        // Squares beyond the range, or below it: scaled by the careful path.
+        for k in [1e200, 1e-200] {
+            let big: Vec<Vector3> = from.iter().map(|p| *p * k).collect();
+            let tb: Vec<Vector3> = to.iter().map(|p| *p * k).collect();
+            assert!(register_fast(&big, &tb, Some(&w), false).is_none());
+            let fit = register_rigid(&big, &tb, Some(&w)).unwrap();
+            let small = register_rigid(&from, &to, Some(&w)).unwrap();
+            let d = fit.displacement.rotation();
+            assert!(d.angle_to(small.displacement.rotation()) < 1e-14);
+        }
+    }
+
+    #[test]
+    fn fast_path_in_f32() {
+        let mut g = Lcg(13);
+        for _ in 0..50 {
+            let (from, to, _, q) = set(&mut g, 50, 0.7, 1.0, 1.0, 0.0);
+            let (from, to): (Vec<Vector3<f32>>, Vec<Vector3<f32>>) = (
+                from.iter().map(|p| p.cast()).collect(),
+                to.iter().map(|p| p.cast()).collect(),
+            );
+            let fit = register_fast(&from, &to, None, false).expect("fast path");
+            let slow = register_careful(&from, &to, None, false).unwrap();
+            let r = fit.displacement.rotation();
+            assert!(r.angle_to(slow.displacement.rotation()) <= 8.0 * f32::EPSILON);
+            // (The data's own rounding to f32 moves the optimum by about eps.)
+            assert!(r.cast::<f64>().angle_to(q) <= 1e-6);
+        }
     }
 }
