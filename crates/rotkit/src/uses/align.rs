@@ -120,10 +120,18 @@ fn align_with<T: Real>(
     // not small enough to be the last.
     if fast && well_conditioned(&svd, T::MIN_POSITIVE) {
         let q0 = svd_rotation(&svd)?;
+        let m0 = q0.to_rotation_matrix().matrix();
         let mut g = Vector3::ZERO;
         for i in d.used() {
-            let a = d.a(i);
-            g = g + residual(a, q0 * d.b(i)).cross(a) * d.w(i);
+            // `residual`, with `|c| / |a|` from one square root.
+            let (a, c) = (d.a(i), m0 * d.b(i));
+            let (na, nc) = (a.norm_squared(), c.norm_squared());
+            let r = if na > T::ZERO {
+                c - a * (nc / na).sqrt()
+            } else {
+                c
+            };
+            g = g + r.cross(a) * d.w(i);
         }
         if let Some((q, _)) = fast_newton(q0, &svd, g)? {
             let rotation = q.canonical();
@@ -228,7 +236,9 @@ fn weight_matrix<T: Real>(d: &Data<'_, T>) -> Result<(usize, T, T, Matrix3<T>)> 
     let mut bm = Matrix3::ZERO;
     for i in d.used() {
         let (ai, bi, w) = (d.a(i), d.b(i), d.w(i));
-        let size = w * ai.norm() * bi.norm();
+        // (One square root: the scaled or plain magnitudes keep the product of squares in
+        // range.)
+        let size = w * (ai.norm_squared() * bi.norm_squared()).sqrt();
         total += size;
         if size > heavy {
             (k, heavy) = (i, size);
@@ -326,10 +336,11 @@ pub(crate) fn fast_newton<T: Real>(
     if t <= T::from_f64(0.25) * T::EPSILON {
         return Ok(Some((q, Vector3::ZERO)));
     }
-    Ok(Some((
-        RotationVector::new(delta)?.to_quaternion() * q,
-        delta,
-    )))
+    // exp(delta) = (cos(t/2), sin(t/2) n) is (1, delta/2) to within t^2/8, below 2^-69 here:
+    // the step is the product with that (whose norm is 1 to within the same).
+    let h = delta * T::HALF;
+    let step = UnitQuaternion::from_wxyz_unchecked([T::ONE, h.x, h.y, h.z]);
+    Ok(Some((step * q, delta)))
 }
 
 /// Whether B's singular values determine the fit: `s1 + s2` above `8 eps` of `s0 + s1`.
@@ -859,8 +870,12 @@ mod tests {
             }
             fast += 1;
             assert!(det_f && det_c, "case {case}");
+            // Two ways of rounding: each within a few eps times the condition of the optimum.
+            let d = Data::scaled(&a, &b, weights);
+            let svd = svd3(&weight_matrix(&d).unwrap().3).unwrap();
+            let cond = (svd.s[0] + svd.s[1]) / (svd.s[1] + svd.s[2]);
             let err = f.rotation.angle_to(c.rotation);
-            assert!(err <= 4.0 * eps, "case {case}: {} eps", err / eps);
+            assert!(err <= (4.0 + cond) * eps, "case {case}: {} eps", err / eps);
             assert!((f.rssd - c.rssd).abs() <= 1e-12 * c.rssd + 64.0 * eps * n as f64);
             let (sf, sc) = (f.sensitivity.unwrap(), c.sensitivity.unwrap());
             assert!((sf - sc).max_abs() <= 1e-10 * sc.max_abs(), "case {case}");
