@@ -41,7 +41,12 @@ pub struct Alignment<T: Real = f64> {
 /// rounding of `B` (whose error, `eps |B|`, would move the rotation about a weakly held axis
 /// by `eps` times the weight ratio). Each pair is scaled by powers of two first (exact), so
 /// any finite magnitudes work, mixed freely. Exact data are fitted exactly (to a few eps) at
-/// any weight ratio and any scale.
+/// any weight ratio and any scale. When B's singular values say the fit is well conditioned
+/// (`(s0 + s1) / (s1 + s2) <= 1024`), one Newton step from the residuals' gradient with the
+/// Hessian from those singular values (`U diag(s1 + s2, s0 + s2, s0 + s1) U^T`) ends the
+/// refinement if it is below `sqrt(eps / 16384)` (Newton's error after it is then under
+/// `eps / 16`); the full iteration, with its Hessian and the levers that judge
+/// ill-conditioned fits, runs otherwise.
 ///
 /// An infinite weight (at most one) aligns its pair exactly and fits the rotation about it to
 /// the other pairs (scipy's rule; "align-constrain"). A pair that outweighs all the others
@@ -131,7 +136,7 @@ fn align_with<T: Real>(
             } else {
                 c
             };
-            g = g + r.cross(a) * d.w(i);
+            g += r.cross(a) * d.w(i);
         }
         if let Some((q, _)) = fast_newton(q0, &svd, g)? {
             let rotation = q.canonical();
@@ -330,6 +335,8 @@ pub(crate) fn fast_newton<T: Real>(
         e[0] * (g.dot(e[0]) / h[0]) + e[1] * (g.dot(e[1]) / h[1]) + e[2] * (g.dot(e[2]) / h[2]);
     let t = delta.norm();
     let limit = (T::EPSILON / T::from_f64(16.0 * FAST_CONDITION)).sqrt();
+    // (Written to be false for NaN too.)
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     if !(t <= limit) {
         return Ok(None);
     }

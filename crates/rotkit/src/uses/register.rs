@@ -2,10 +2,12 @@
 //! maps one weighted point set onto another.
 //!
 //! Both centre the sets on their weighted centroids and fit the rotation of the centred sets
-//! with Wahba's solver ([`crate::uses::align`]: per-pair power-of-two scaling, SVD, Newton
-//! refinement on the loss), so reflections (`det <= 0`) give the best proper rotation and
-//! ill-conditioned sets are fitted to the accuracy of their data. Each set is scaled by a
-//! power of two first (exact), so coordinates anywhere in the finite range work.
+//! with Wahba's solver ([`crate::uses::align`]: SVD, Newton refinement on the loss), so
+//! reflections (`det <= 0`) give the best proper rotation and ill-conditioned sets are fitted
+//! to the accuracy of their data. Well-conditioned sets take a fast path of two passes over
+//! the points (three for the similarity); the rest, and any input the fast path's checks
+//! decline, the careful one, where each set is scaled by a power of two first (exact), so
+//! coordinates anywhere in the finite range work.
 
 use alloc::vec::Vec;
 
@@ -99,12 +101,17 @@ impl<T: Real> Registration<T> {
 /// The rigid displacement that best maps `from` onto `to` (`to_i ~ R from_i + t`, least
 /// squares, weighted; Kabsch's problem), with `R` a proper rotation.
 ///
-/// Method: weighted centroids by compensated sums in two passes (the second recentres the
-/// centred points on their own mean, so each centred point carries only its own rounding);
-/// `R` from Wahba's problem on the centred sets ([`crate::uses::align::align_vectors`],
-/// Markley's SVD with the `det` correction, then Newton refinement on the loss);
-/// `t = c_to - R c_from`. Exact data come back exact to a few eps at any scale and weight
-/// ratio.
+/// Method: weighted centroids in two passes, the second by compensated sums of the points
+/// less the first (so each centred point carries only its own rounding, and the centroid is
+/// a double-word `hi + lo`); `R` from Wahba's problem on the centred sets (Markley's SVD of
+/// `B = sum w (to_i - c_to)(from_i - c_from)^T` with the `det` correction, then Newton
+/// refinement on the loss from the residuals); `t = c_to - R c_from`. When B's singular values
+/// say the fit is well conditioned (`(s0 + s1) / (s1 + s2) <= 1024`) and the magnitudes are
+/// moderate, B comes from the first pass (about the first points) and a single Newton step,
+/// with the Hessian from B's singular values, from the second: two passes in all, the rssd
+/// from the second by the step's quadratic model. Otherwise the careful path scales the sets
+/// and runs [`crate::uses::align::align_vectors`]' refinement. Exact data come back exact to a
+/// few eps at any scale and weight ratio on either path.
 ///
 /// Errors: unequal lengths ([`Error::WrongLength`]), fewer than 3 points
 /// ([`Error::TooFewSamples`]), a non-finite coordinate ([`Error::NotFinite`]), a negative,
@@ -519,13 +526,13 @@ fn register_fast<T: Real>(
         }
         // (No test for a zero weight: its terms are zeros, for finite points, and a
         // non-finite one is caught.)
-        pa = pa + p * wi;
-        pb = pb + q * wi;
+        pa += p * wi;
+        pb += q * wi;
         total += wi;
         let (da, db) = (p - ya, (q - yb) * wi);
-        cols[0] = cols[0] + db * da.x;
-        cols[1] = cols[1] + db * da.y;
-        cols[2] = cols[2] + db * da.z;
+        cols[0] += db * da.x;
+        cols[1] += db * da.y;
+        cols[2] += db * da.z;
         if similarity {
             yaa += wi * da.norm_squared();
         }
@@ -568,7 +575,7 @@ fn register_fast<T: Real>(
         sb[1].add(wi * db.y);
         sb[2].add(wi * db.z);
         let r = m0 * da - db;
-        g = g + r.cross(db) * wi;
+        g += r.cross(db) * wi;
         l0 += wi * r.norm_squared();
     }
     let mean = |s: [Sum<T>; 3]| Vector3::new(s[0].value(), s[1].value(), s[2].value()) / total;
@@ -586,6 +593,8 @@ fn register_fast<T: Real>(
     // costs `eps` of the loss at q0, which is itself at the rounding level.)
     let quarter = T::EPSILON.sqrt() * T::EPSILON.sqrt().sqrt();
     if !similarity && delta.norm() <= quarter {
+        // (Written to be true for NaN too.)
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
         if !(l0 >= T::MIN_POSITIVE / T::EPSILON) {
             // Squares near underflow (or all zero: exact data whose residuals vanish, rare):
             // the careful path's scaled sum.

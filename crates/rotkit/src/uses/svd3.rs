@@ -46,15 +46,25 @@ pub(crate) fn svd3<T: Real>(m: &Matrix3<T>) -> Result<Svd3<T>> {
             let alpha = x[p].norm_squared();
             let beta = x[q].norm_squared();
             let gamma = x[p].dot(x[q]);
-            // The cosine, divided in turn so that tiny columns do not underflow it.
-            let (na, nb) = (alpha.sqrt(), beta.sqrt());
-            if gamma == T::ZERO || na == T::ZERO || nb == T::ZERO {
+            if gamma == T::ZERO || alpha == T::ZERO || beta == T::ZERO {
                 continue;
             }
-            let cosine = (gamma.abs() / na) / nb;
-            if cosine <= tol {
-                continue;
-            }
+            // The cosine test as `gamma^2 <= tol^2 alpha beta` (no square root or division on
+            // the path of every rotation) where the product is normal; else the cosine
+            // divided in turn, so that tiny columns do not underflow it.
+            let ab = alpha * beta;
+            let cosine = if ab >= T::MIN_POSITIVE / (tol * tol) {
+                if gamma * gamma <= tol * tol * ab {
+                    continue;
+                }
+                gamma.abs() / ab.sqrt()
+            } else {
+                let cosine = (gamma.abs() / alpha.sqrt()) / beta.sqrt();
+                if cosine <= tol {
+                    continue;
+                }
+                cosine
+            };
             // The rotation that zeroes the off-diagonal entry of the 2x2 Gram matrix
             // (Golub and Van Loan, Matrix Computations, sec. 8.5.2), with the small angle.
             let zeta = (beta - alpha) / (T::TWO * gamma);
