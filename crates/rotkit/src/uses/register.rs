@@ -489,7 +489,7 @@ fn translation<T: Real>(
 /// finite. Nothing is scaled: an overflow anywhere gives an infinity or NaN that one of those
 /// tests catches (a NaN fails every comparison, and each test is written to fail then).
 /// Two passes for the rigid fit, nothing stored:
-/// 1. the checks (a non-finite coordinate makes `probe` NaN), plain weighted sums for the
+/// 1. the checks (a non-finite coordinate makes a sum NaN), plain weighted sums for the
 ///    first centroids `hi` (an anchor only: `lo` takes off what they miss, the centroid being
 ///    `hi + lo`) and B about the first points `y` (`B = B_y - W (c_b - y_b)(c_a - y_a)^T`
 ///    exactly; it needs only enough accuracy to start Newton within its reach, and a start
@@ -512,20 +512,19 @@ fn register_fast<T: Real>(
     let n = from.len();
     let weight = |i: usize| weights.map_or(T::ONE, |w| w[i]);
     let (ya, yb) = (from[0], to[0]);
-    let (mut probe, mut wmin, mut total) = (T::ZERO, T::ZERO, T::ZERO);
+    let (mut wmin, mut total) = (T::ZERO, T::ZERO);
     let (mut pa, mut pb) = (Vector3::ZERO, Vector3::ZERO);
     let mut cols = [Vector3::ZERO; 3];
     let mut yaa = T::ZERO;
     for i in 0..n {
         let (p, q, wi) = (from[i], to[i], weight(i));
-        // NaN for any non-finite coordinate or weight (or a sum beyond the range, a false
-        // alarm that only costs the careful path).
-        probe += (p.x + p.y + p.z + q.x + q.y + q.z + wi) * T::ZERO;
         if wi < wmin {
             wmin = wi;
         }
-        // (No test for a zero weight: its terms are zeros, for finite points, and a
-        // non-finite one is caught.)
+        // (No test for a zero weight: its terms are zeros for finite points. A non-finite
+        // coordinate or weight makes `pa` or `pb` infinite or NaN, even at weight zero, as
+        // `0 inf` is NaN: that is the check of the input's finiteness; a sum beyond the
+        // range is a false alarm that only costs the careful path.)
         pa += p * wi;
         pb += q * wi;
         total += wi;
@@ -537,7 +536,7 @@ fn register_fast<T: Real>(
             yaa += wi * da.norm_squared();
         }
     }
-    if !(probe == T::ZERO && wmin >= T::ZERO) {
+    if !(pa.is_finite() && pb.is_finite() && total.is_finite() && wmin >= T::ZERO) {
         return None;
     }
     let (hi_a, hi_b) = (pa / total, pb / total);
