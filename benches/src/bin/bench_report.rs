@@ -327,16 +327,16 @@ const OPS: &[Op] = &[
             "Kabsch with `Matrix3::svd`",
         ],
         candidates: &[],
-        over_note: "rotkit scales each pair, takes the SVD of B (Markley 1988) and refines by Newton \
-             steps on the loss itself (its gradient from the residuals), which keeps exact fits \
-             exact at every weight ratio and scale and ill-conditioned fits as accurate as the \
-             data allow; it also returns the residual and scipy's 3x3 sensitivity matrix (the \
-             nalgebra row computes only the rotation, by an unscaled SVD of B). Newton's \
-             systems (two per fit, each a pass over the pairs with six cross products and the \
-             levers' square roots) are most of the time; a correction already below a quarter \
-             eps now ends the refinement without a further system. Measured about 4.3-4.6x: the \
-             refinement is what keeps ill-conditioned fits at 4 eps (tests/align.rs, \
-             tests/register.rs).",
+        over_note: "rotkit scales each pair, takes the SVD of B (Markley 1988) and, when B's \
+             singular values say the fit is well conditioned ((s0 + s1) / (s1 + s2) <= 1024), \
+             takes one Newton step from the residuals' gradient with the Hessian from those \
+             singular values; otherwise it runs the full refinement (Newton's systems with the \
+             levers that judge ill-conditioned fits). That residual pass is what keeps exact \
+             fits exact at every weight ratio and scale (an unrefined SVD is off by eps times \
+             the condition, and more for weighted data); rotkit also returns the residual and \
+             scipy's 3x3 sensitivity matrix (the nalgebra row computes only the rotation, by an \
+             unscaled SVD of B). The rest is fixed cost: the input checks and per-pair scaling \
+             test, the Jacobi SVD, the residual and rssd passes. Measured about 2.4-2.5x.",
     },
     Op {
         group: "slerp",
@@ -702,12 +702,17 @@ const RIGID_POINT_NOTE: &str = "rotkit and nalgebra rotate by the quaternion (`t
      (9 and 9, though 12 numbers to load instead of 7). For many \
      points by one displacement, convert once to the matrix (`to_homogeneous`) or rotate a slice.";
 
-const REGISTER_NOTE: &str = "rotkit centres each set in two compensated passes, scales each pair \
-     by powers of two, and fits the rotation as `align_vectors` does (SVD of B, then Newton steps \
-     on the loss from the residuals), which keeps exact data exact at every scale and weight \
-     ratio and ill-conditioned sets as accurate as their data allow; it also returns the rssd \
-     from the residuals and whether the rotation is determined. The nalgebra row is the plain \
-     Kabsch: one pass of centroids and covariance, an unscaled SVD, no refinement.";
+const REGISTER_NOTE: &str = "rotkit's fast path (well-conditioned sets of moderate magnitude) \
+     makes two passes: the input checks, plain sums for a first centroid and B about the first \
+     points; then compensated sums for the second centroid (the translation's accuracy, 4 eps \
+     against the 192-bit reference) and the residuals' gradient at Markley's optimum, for one \
+     Newton step with the Hessian from B's singular values (the rssd from the same pass). The \
+     compensated sums and the residual pass are what the plain Kabsch lacks: without them \
+     the rotation is off by eps times the condition and the translation by up to n eps. \
+     Other sets (ill-conditioned, collinear, extreme scales or weights) take the careful \
+     path: per-set scaling, two compensated passes, align_vectors' refinement. The nalgebra \
+     row is the plain Kabsch: one pass of centroids and covariance, an unscaled SVD, no \
+     refinement. Measured about 1.6x (100 points) and 2.3x (1000 points).";
 
 /// The batch groups: (group, title).
 const BATCHES: &[(&str, &str)] = &[
