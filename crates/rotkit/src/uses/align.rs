@@ -588,15 +588,15 @@ impl<'x, T: Real> Data<'x, T> {
         })
     }
 
-    #[inline]
+    #[inline(always)]
     fn raw_w(&self, i: usize) -> T {
         self.weights.map_or(T::ONE, |w| w[i])
     }
-    #[inline]
+    #[inline(always)]
     fn ea(&self, i: usize) -> i32 {
         log2_floor(self.a[i].max_abs())
     }
-    #[inline]
+    #[inline(always)]
     fn eb(&self, i: usize) -> i32 {
         log2_floor(self.b[i].max_abs())
     }
@@ -604,7 +604,7 @@ impl<'x, T: Real> Data<'x, T> {
     fn order(&self, i: usize) -> i32 {
         log2_floor(self.raw_w(i)) + self.ea(i) + self.eb(i)
     }
-    #[inline]
+    #[inline(always)]
     fn a(&self, i: usize) -> Vector3<T> {
         if self.plain {
             return self.a[i];
@@ -613,7 +613,7 @@ impl<'x, T: Real> Data<'x, T> {
         let v = self.a[i];
         Vector3::new(ldexp(v.x, k), ldexp(v.y, k), ldexp(v.z, k))
     }
-    #[inline]
+    #[inline(always)]
     fn b(&self, i: usize) -> Vector3<T> {
         if self.plain {
             return self.b[i];
@@ -623,7 +623,7 @@ impl<'x, T: Real> Data<'x, T> {
         Vector3::new(ldexp(v.x, k), ldexp(v.y, k), ldexp(v.z, k))
     }
     // The pairs of finite non-zero weight (an infinite one is handled apart).
-    #[inline]
+    #[inline(always)]
     fn used(&self) -> impl Iterator<Item = usize> + '_ {
         (0..self.a.len()).filter(|&i| {
             let w = self.raw_w(i);
@@ -631,7 +631,7 @@ impl<'x, T: Real> Data<'x, T> {
         })
     }
     // The scaled weight, 0 for an infinite one: `w 2^(ea + eb - top)`.
-    #[inline]
+    #[inline(always)]
     fn w(&self, i: usize) -> T {
         let w = self.raw_w(i);
         if w > T::MAX {
