@@ -336,7 +336,7 @@ const OPS: &[Op] = &[
              the condition, and more for weighted data); rotkit also returns the residual and \
              scipy's 3x3 sensitivity matrix (the nalgebra row computes only the rotation, by an \
              unscaled SVD of B). The rest is fixed cost: the input checks and per-pair scaling \
-             test, the Jacobi SVD, the residual and rssd passes. Measured about 2.4-2.5x.",
+             test, the Jacobi SVD (a third of the time), the residual and rssd passes. Measured about 1.5x.",
     },
     Op {
         group: "slerp",
