@@ -41,7 +41,12 @@ pub struct Alignment<T: Real = f64> {
 /// rounding of `B` (whose error, `eps |B|`, would move the rotation about a weakly held axis
 /// by `eps` times the weight ratio). Each pair is scaled by powers of two first (exact), so
 /// any finite magnitudes work, mixed freely. Exact data are fitted exactly (to a few eps) at
-/// any weight ratio and any scale.
+/// any weight ratio and any scale. When B's singular values say the fit is well conditioned
+/// (`(s0 + s1) / (s1 + s2) <= 1024`), one Newton step from the residuals' gradient with the
+/// Hessian from those singular values (`U diag(s1 + s2, s0 + s2, s0 + s1) U^T`) ends the
+/// refinement if it is below `sqrt(eps / 16384)` (Newton's error after it is then under
+/// `eps / 16`); the full iteration, with its Hessian and the levers that judge
+/// ill-conditioned fits, runs otherwise.
 ///
 /// An infinite weight (at most one) aligns its pair exactly and fits the rotation about it to
 /// the other pairs (scipy's rule; "align-constrain"). A pair that outweighs all the others
@@ -82,6 +87,16 @@ pub(crate) fn align_determined<T: Real>(
     b: &[Vector3<T>],
     weights: Option<&[T]>,
 ) -> Result<(Alignment<T>, bool)> {
+    align_with(a, b, weights, true).map(|(fit, det, _)| (fit, det))
+}
+
+/// [`align_determined`], with the fast path allowed or not, and whether it was taken.
+fn align_with<T: Real>(
+    a: &[Vector3<T>],
+    b: &[Vector3<T>],
+    weights: Option<&[T]>,
+    fast: bool,
+) -> Result<(Alignment<T>, bool, bool)> {
     let infinite = check_input(a, b, weights)?;
     let d = Data::scaled(a, b, weights);
     if let Some(k) = infinite {
@@ -90,7 +105,7 @@ pub(crate) fn align_determined<T: Real>(
                 what: "infinitely weighted vector pair",
             });
         }
-        return d.exact_pair(k).map(|f| (f, true));
+        return d.exact_pair(k).map(|f| (f, true, false));
     }
     let (k, heavy, total, bm) = weight_matrix(&d)?;
     // (Its rounding, eps total, matters only at the switch below, where both ways are good.)
@@ -101,9 +116,38 @@ pub(crate) fn align_determined<T: Real>(
         // moves the optimum by under eps times the misfit of the rest (the others' torque over
         // its stiffness), while the fit about its axis would now carry its rounding times the
         // weight ratio: the rotation about it is fitted to the rest instead.
-        return d.exact_pair(k).map(|f| (f, true));
+        return d.exact_pair(k).map(|f| (f, true, false));
     }
     let svd = svd3(&bm)?;
+    // Well conditioned: Markley's optimum, one Newton step from the residuals' gradient
+    // with the Hessian from B's singular values (no pass for the Hessian or for the levers
+    // that judge ill-conditioned fits), the careful refinement below only if that step is
+    // not small enough to be the last.
+    if fast && well_conditioned(&svd, T::MIN_POSITIVE) {
+        let q0 = svd_rotation(&svd)?;
+        let m0 = q0.to_rotation_matrix().matrix();
+        let mut g = Vector3::ZERO;
+        for i in d.used() {
+            // `residual`, with `|c| / |a|` from one square root.
+            let (a, c) = (d.a(i), m0 * d.b(i));
+            let (na, nc) = (a.norm_squared(), c.norm_squared());
+            let r = if na > T::ZERO {
+                c - a * (nc / na).sqrt()
+            } else {
+                c
+            };
+            g += r.cross(a) * d.w(i);
+        }
+        if let Some((q, _)) = fast_newton(q0, &svd, g)? {
+            let rotation = q.canonical();
+            let fit = Alignment {
+                rotation,
+                rssd: d.rssd(rotation)?,
+                sensitivity: sensitivity(&d, None, &svd, false),
+            };
+            return Ok((fit, true, true));
+        }
+    }
     let q = initial_rotation(&d, &svd, others < eps.sqrt() * heavy)?;
     let Some((q, sys, by_hessian)) = refine(&d, q, &svd)? else {
         // The smallest rotation aligning the heaviest pair.
@@ -113,15 +157,15 @@ pub(crate) fn align_determined<T: Real>(
             rssd: d.rssd(rotation)?,
             sensitivity: None,
         };
-        return Ok((fit, false));
+        return Ok((fit, false, false));
     };
     let rotation = q.canonical();
     let fit = Alignment {
         rotation,
         rssd: d.rssd(rotation)?,
-        sensitivity: sensitivity(&d, &sys, &svd, by_hessian),
+        sensitivity: sensitivity(&d, Some(&sys), &svd, by_hessian),
     };
-    Ok((fit, true))
+    Ok((fit, true, false))
 }
 
 /// The checks of [`align_vectors`]' input, in its order of errors; the index of the pair with
@@ -197,7 +241,9 @@ fn weight_matrix<T: Real>(d: &Data<'_, T>) -> Result<(usize, T, T, Matrix3<T>)> 
     let mut bm = Matrix3::ZERO;
     for i in d.used() {
         let (ai, bi, w) = (d.a(i), d.b(i), d.w(i));
-        let size = w * ai.norm() * bi.norm();
+        // (One square root: the scaled or plain magnitudes keep the product of squares in
+        // range.)
+        let size = w * (ai.norm_squared() * bi.norm_squared()).sqrt();
         total += size;
         if size > heavy {
             (k, heavy) = (i, size);
@@ -221,13 +267,7 @@ fn initial_rotation<T: Real>(
     dominant: bool,
 ) -> Result<UnitQuaternion<T>> {
     let e = svd.u;
-    let mut r0 = Matrix3::ZERO;
-    for j in 0..3 {
-        let (u, v) = (svd.u[j], svd.v[j]);
-        r0 = r0 + Matrix3::from_col_vectors(u * v.x, u * v.y, u * v.z);
-    }
-    let q0 = RotationMatrix::from_matrix_unchecked(r0).to_quaternion();
-    let mut q = UnitQuaternion::new_normalize(q0.w(), q0.x(), q0.y(), q0.z())?;
+    let mut q = svd_rotation(svd)?;
     // When one pair outweighs the rest by over 1/sqrt(eps), the rotation about the weakest
     // axis (e0, B's first left singular vector) exactly: the SVD's error there grows with the
     // weight ratio, and the loss along that circle is C cos phi + S sin phi, maximal at
@@ -242,6 +282,72 @@ fn initial_rotation<T: Real>(
         q = UnitQuaternion::from_axis_angle(UnitVector3::from_vector(e[0])?, s.atan2(c)) * q;
     }
     Ok(q)
+}
+
+/// Markley's optimum `U V^T` from B's SVD (whose `s2` carries the sign of `det U V^T`, so
+/// this is `U diag(1, 1, det U V^T) V^T` of the unsigned SVD), as a unit quaternion.
+pub(crate) fn svd_rotation<T: Real>(svd: &Svd3<T>) -> Result<UnitQuaternion<T>> {
+    let mut r0 = Matrix3::ZERO;
+    for j in 0..3 {
+        let (u, v) = (svd.u[j], svd.v[j]);
+        r0 = r0 + Matrix3::from_col_vectors(u * v.x, u * v.y, u * v.z);
+    }
+    let q0 = RotationMatrix::from_matrix_unchecked(r0).to_quaternion();
+    UnitQuaternion::new_normalize(q0.w(), q0.x(), q0.y(), q0.z())
+}
+
+/// The largest condition number `(s0 + s1) / (s1 + s2)` of B for which the fast path (one
+/// Newton step with the Hessian from B's singular values) is taken.
+const FAST_CONDITION: f64 = 1024.0;
+
+/// Whether the fit is well conditioned enough for the fast path, judged from B's (signed)
+/// singular values: `s1 + s2 >= (s0 + s1) / 1024`, and `s1 + s2` at least `floor` (the caller's
+/// margin against underflow of the residuals' squares). Singular values carry an absolute
+/// error of a few `eps s0` (any weights): with `s1 + s2 >= s0 / 1024` the test's own error is
+/// below `1024 eps` relative, so a fit it passes is well conditioned. It implies
+/// [`determined_by_svd`], no dominant pair (one outweighing the rest by `1 / sqrt(eps)` gives
+/// `s1 + s2 <= sqrt(eps) s0`) and no collinear set.
+pub(crate) fn well_conditioned<T: Real>(svd: &Svd3<T>, floor: T) -> bool {
+    let (s0, s1, s2) = (svd.s[0], svd.s[1], svd.s[2]);
+    let weak = s1 + s2;
+    weak.is_finite() && weak >= floor && weak * T::from_f64(FAST_CONDITION) >= s0 + s1
+}
+
+/// One Newton step of the fast path from `q` (Markley's optimum from `svd`), given the gain's
+/// gradient `g = sum w (R b) x a` at `q` formed from residuals (frame A). The Hessian is
+/// taken from B's singular values, `H = U diag(s1 + s2, s0 + s2, s0 + s1) U^T` (its value at
+/// the optimum; the refinement's own comment derives the loss's expansion). `None` when the
+/// step exceeds `sqrt(eps / (16 c))` (`c` = [`FAST_CONDITION`]): Newton's error after a step
+/// `t` is about `c t^2` (the Hessian's variation over its smallest eigenvalue), so below that
+/// bound it is under `eps / 16`, and the step itself carries the gradient's rounding times
+/// `|H^-1|`, the floor of any method. A step below `eps / 4` changes none of `q`'s
+/// components beyond its own rounding and is not taken. With the new rotation, the step
+/// taken (zero if none) as a rotation vector in frame A.
+pub(crate) fn fast_newton<T: Real>(
+    q: UnitQuaternion<T>,
+    svd: &Svd3<T>,
+    g: Vector3<T>,
+) -> Result<Option<(UnitQuaternion<T>, Vector3<T>)>> {
+    let (s0, s1, s2) = (svd.s[0], svd.s[1], svd.s[2]);
+    let h = [s1 + s2, s0 + s2, s0 + s1];
+    let e = svd.u;
+    let delta =
+        e[0] * (g.dot(e[0]) / h[0]) + e[1] * (g.dot(e[1]) / h[1]) + e[2] * (g.dot(e[2]) / h[2]);
+    let t = delta.norm();
+    let limit = (T::EPSILON / T::from_f64(16.0 * FAST_CONDITION)).sqrt();
+    // (Written to be false for NaN too.)
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+    if !(t <= limit) {
+        return Ok(None);
+    }
+    if t <= T::from_f64(0.25) * T::EPSILON {
+        return Ok(Some((q, Vector3::ZERO)));
+    }
+    // exp(delta) = (cos(t/2), sin(t/2) n) is (1, delta/2) to within t^2/8, below 2^-69 here:
+    // the step is the product with that (whose norm is 1 to within the same).
+    let h = delta * T::HALF;
+    let step = UnitQuaternion::from_wxyz_unchecked([T::ONE, h.x, h.y, h.z]);
+    Ok(Some((step * q, delta)))
 }
 
 /// Whether B's singular values determine the fit: `s1 + s2` above `8 eps` of `s0 + s1`.
@@ -341,7 +447,7 @@ fn refine<T: Real>(
 /// Sensitivity: `mean(w) H^-1` in the data's units, or `None` (see [`Alignment::sensitivity`]).
 fn sensitivity<T: Real>(
     d: &Data<'_, T>,
-    sys: &System<T>,
+    sys: Option<&System<T>>,
     svd: &Svd3<T>,
     by_hessian: bool,
 ) -> Option<Matrix3<T>> {
@@ -363,7 +469,7 @@ fn sensitivity<T: Real>(
     };
     let hinv = if by_svd && s1 + s2 >= eps.sqrt() * (s0 + s1) {
         from_svd()
-    } else if let Some(h) = sys.inverse().filter(|_| by_hessian) {
+    } else if let Some(h) = sys.and_then(System::inverse).filter(|_| by_hessian) {
         Some(h)
     } else if by_svd {
         from_svd()
@@ -482,15 +588,15 @@ impl<'x, T: Real> Data<'x, T> {
         })
     }
 
-    #[inline]
+    #[inline(always)]
     fn raw_w(&self, i: usize) -> T {
         self.weights.map_or(T::ONE, |w| w[i])
     }
-    #[inline]
+    #[inline(always)]
     fn ea(&self, i: usize) -> i32 {
         log2_floor(self.a[i].max_abs())
     }
-    #[inline]
+    #[inline(always)]
     fn eb(&self, i: usize) -> i32 {
         log2_floor(self.b[i].max_abs())
     }
@@ -498,7 +604,7 @@ impl<'x, T: Real> Data<'x, T> {
     fn order(&self, i: usize) -> i32 {
         log2_floor(self.raw_w(i)) + self.ea(i) + self.eb(i)
     }
-    #[inline]
+    #[inline(always)]
     fn a(&self, i: usize) -> Vector3<T> {
         if self.plain {
             return self.a[i];
@@ -507,7 +613,7 @@ impl<'x, T: Real> Data<'x, T> {
         let v = self.a[i];
         Vector3::new(ldexp(v.x, k), ldexp(v.y, k), ldexp(v.z, k))
     }
-    #[inline]
+    #[inline(always)]
     fn b(&self, i: usize) -> Vector3<T> {
         if self.plain {
             return self.b[i];
@@ -517,7 +623,7 @@ impl<'x, T: Real> Data<'x, T> {
         Vector3::new(ldexp(v.x, k), ldexp(v.y, k), ldexp(v.z, k))
     }
     // The pairs of finite non-zero weight (an infinite one is handled apart).
-    #[inline]
+    #[inline(always)]
     fn used(&self) -> impl Iterator<Item = usize> + '_ {
         (0..self.a.len()).filter(|&i| {
             let w = self.raw_w(i);
@@ -525,7 +631,7 @@ impl<'x, T: Real> Data<'x, T> {
         })
     }
     // The scaled weight, 0 for an infinite one: `w 2^(ea + eb - top)`.
-    #[inline]
+    #[inline(always)]
     fn w(&self, i: usize) -> T {
         let w = self.raw_w(i);
         if w > T::MAX {
@@ -720,4 +826,70 @@ fn constrained<T: Real>(d: &Data<'_, T>, k: usize) -> Result<UnitQuaternion<T>> 
         c += w * nrm.cross(ci).dot(nrm.cross(ai));
     }
     Ok((UnitQuaternion::from_axis_angle(axis, s.atan2(c)) * first).canonical())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    struct Lcg(u64);
+    impl Lcg {
+        fn f(&mut self) -> f64 {
+            self.0 = self
+                .0
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        }
+        fn v(&mut self) -> Vector3 {
+            Vector3::new(self.f(), self.f(), self.f())
+        }
+    }
+
+    // Well-conditioned fits take the fast path, and agree with the careful refinement to
+    // within their roundings (rotation, rssd and sensitivity); nearly parallel pairs (a
+    // condition above the fast path's bound) take the careful one.
+    #[test]
+    fn fast_path_agrees_with_the_careful_refinement_and_switches() {
+        let eps = f64::EPSILON;
+        let mut g = Lcg(21);
+        let (mut fast, mut careful) = (0, 0);
+        for case in 0..400 {
+            let n = 2 + case % 30;
+            let q = UnitQuaternion::new_normalize(g.f(), g.f(), g.f(), g.f()).unwrap();
+            let noise = [0.0, 1e-9, 1e-2][case % 3];
+            // Spread about x: 1 (well conditioned) down to 1e-5 (condition 1e10).
+            let thin = 10f64.powf(-5.0 * (case / 3 % 6) as f64 / 5.0);
+            let b: Vec<Vector3> = (0..n)
+                .map(|_| {
+                    let v = g.v();
+                    Vector3::new(1.0 + v.x.abs(), v.y * thin, v.z * thin) * (2.0 + g.f())
+                })
+                .collect();
+            let a: Vec<Vector3> = b.iter().map(|v| q * *v * 1.5 + g.v() * noise).collect();
+            let w: Vec<f64> = (0..n).map(|_| 1.5 + g.f()).collect();
+            let weights = [None, Some(&w[..])][case % 2];
+            let (f, det_f, took) = align_with(&a, &b, weights, true).unwrap();
+            let (c, det_c, _) = align_with(&a, &b, weights, false).unwrap();
+            if !took {
+                careful += 1;
+                continue;
+            }
+            fast += 1;
+            assert!(det_f && det_c, "case {case}");
+            // Two ways of rounding: each within a few eps times the condition of the optimum.
+            let d = Data::scaled(&a, &b, weights);
+            let svd = svd3(&weight_matrix(&d).unwrap().3).unwrap();
+            let cond = (svd.s[0] + svd.s[1]) / (svd.s[1] + svd.s[2]);
+            let err = f.rotation.angle_to(c.rotation);
+            assert!(err <= (4.0 + cond) * eps, "case {case}: {} eps", err / eps);
+            assert!((f.rssd - c.rssd).abs() <= 1e-12 * c.rssd + 64.0 * eps * n as f64);
+            let (sf, sc) = (f.sensitivity.unwrap(), c.sensitivity.unwrap());
+            assert!((sf - sc).max_abs() <= 1e-10 * sc.max_abs(), "case {case}");
+        }
+        assert!(
+            fast > 100 && careful > 100,
+            "{fast} fast, {careful} careful"
+        );
+    }
 }
