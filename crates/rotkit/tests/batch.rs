@@ -2,8 +2,9 @@
 //! lengths that exercise the chunk tails, on random and adversarial inputs: `Isa::Portable`
 //! bit for bit; `Isa::Avx2Fma` (fused multiply-adds in the point rotations and products,
 //! one rounding where the scalar code rounds twice) within `near`'s bound of the scalar
-//! result, and bit for bit where it keeps the scalar operations (quaternion to matrix, the
-//! transcendental kernels).
+//! result, and bit for bit where it keeps the scalar operations (quaternion to matrix, Euler
+//! extraction, f64 log; exp and Euler to quaternion, whose vectorised `sin_cos` is not libm's,
+//! and f32 log, computed in f64, are near).
 
 use proptest::prelude::*;
 use rand::rngs::StdRng;
@@ -229,10 +230,40 @@ fn the_simd_path_is_exercised_where_the_cpu_has_it() {
 }
 
 fn conventions() -> Vec<EulerConvention> {
-    // Tait-Bryan and proper, intrinsic and extrinsic.
-    ["ZYX", "xyz", "ZYZ", "xzx", "YXZ", "zxz"]
-        .iter()
-        .map(|s| s.parse().unwrap())
+    // All 24: Tait-Bryan and proper, intrinsic and extrinsic.
+    let mut v = Vec::new();
+    for s in [
+        "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ",
+    ] {
+        v.push(s.parse().unwrap());
+        v.push(s.to_lowercase().parse().unwrap());
+    }
+    v
+}
+
+// Euler inputs that take each lane path: random triples, exact and near locks for every
+// convention (middle angles 0, pi, +-pi/2 and within 1e-k of them: the scalar's hypot and
+// lock treatment, which the AVX2 kernel's mask must hand back), and angles beyond the
+// vectorised sin_cos's range (2^21 and more) or of many turns.
+fn euler_inputs<T: Real>(rng: &mut StdRng, n: usize, c: EulerConvention) -> Vec<[T; 3]> {
+    let proper = c.sequence.is_proper();
+    (0..n)
+        .map(|i| {
+            let mut a = [(); 3].map(|_| rng.random_range(-3.2..3.2));
+            match i % 6 {
+                1 => {
+                    let lock = if proper {
+                        [0.0, std::f64::consts::PI][i % 2]
+                    } else {
+                        [-1.0, 1.0][i % 2] * std::f64::consts::FRAC_PI_2
+                    };
+                    a[1] = lock + [0.0, 1e-9, -1e-17, 1e-160, -1e-300][(i / 2) % 5];
+                }
+                3 => a[i % 3] *= [1e7, 3e6, 1e300, 1e-300][(i / 3) % 4],
+                _ => {}
+            }
+            a.map(t::<T>)
+        })
         .collect()
 }
 
@@ -241,35 +272,100 @@ fn check_transcendental<T: Real>(seed: u64) {
     for &n in &LENGTHS {
         let qs = quats::<T>(&mut rng, n);
         let ps = points::<T>(&mut rng, n);
+        // Rotation vectors of every length class: the logs (|v| <= pi), longer ones (the
+        // scalar's double-length path), tiny and huge ones.
+        let vs: Vec<Vector3<T>> = qs
+            .iter()
+            .zip(&ps)
+            .enumerate()
+            .map(|(i, (q, p))| match i % 3 {
+                0 => q.log(),
+                1 => q.log() * t::<T>(1.0 + (i % 7) as f64 * 0.5),
+                _ => *p,
+            })
+            .collect();
         let rs: Vec<_> = qs.iter().map(|q| q.to_rotation_matrix()).collect();
         for isa in isas() {
+            let ctx = format!("{isa:?} n = {n}");
             let mut out = vec![UnitQuaternion::IDENTITY; n];
             isa.matrix_to_quat(&rs, &mut out).unwrap();
             for (o, r) in out.iter().zip(&rs) {
                 assert_eq!(bits4(*o), bits4(r.to_quaternion()));
             }
+            // exp: the AVX2 kernel's sin_cos is not libm's, so near (4 eps, unit components).
             let mut out = vec![UnitQuaternion::IDENTITY; n];
-            isa.exp(&ps, &mut out).unwrap();
-            for (o, v) in out.iter().zip(&ps) {
-                assert_eq!(bits4(*o), bits4(UnitQuaternion::exp(*v)));
+            isa.exp(&vs, &mut out).unwrap();
+            for (o, v) in out.iter().zip(&vs) {
+                let e = UnitQuaternion::exp(*v);
+                near(
+                    isa,
+                    &o.to_wxyz(),
+                    &e.to_wxyz(),
+                    1.0,
+                    &format!("exp {ctx} {v:?}"),
+                );
             }
+            // log: bit for bit at f64 (its atan2 is the scalar's); f32 is computed in f64 and
+            // rounded once, so near (4 eps of |v|).
             let mut out = vec![Vector3::ZERO; n];
             isa.log(&qs, &mut out).unwrap();
             for (o, q) in out.iter().zip(&qs) {
-                assert_eq!(bits3(*o), bits3(q.log()));
+                let e = q.log();
+                if isa == Isa::Portable || T::EPSILON.to_f64() == f64::EPSILON {
+                    assert_eq!(bits3(*o), bits3(e), "log {ctx} {q:?}");
+                } else {
+                    let m = norm(e);
+                    near(
+                        isa,
+                        &o.to_array(),
+                        &e.to_array(),
+                        m,
+                        &format!("log {ctx} {q:?}"),
+                    );
+                }
             }
             for c in conventions() {
+                // Extraction: bit for bit on every instruction set (the AVX2 kernel is the
+                // scalar's operations; its special lanes are the scalar function).
                 let mut angles = vec![[T::ZERO; 3]; n];
                 isa.euler_from_quat(&qs, c, &mut angles).unwrap();
-                let mut back = vec![UnitQuaternion::IDENTITY; n];
-                isa.euler_to_quat(&angles, c, &mut back).unwrap();
                 for i in 0..n {
                     let e = EulerAngles::from_quaternion(qs[i], c);
                     assert_eq!(
                         angles[i].map(|x| x.to_f64().to_bits()),
-                        e.angles().map(|x| x.to_f64().to_bits())
+                        e.angles().map(|x| x.to_f64().to_bits()),
+                        "euler_from_quat {c} {ctx} {:?}",
+                        qs[i]
                     );
-                    assert_eq!(bits4(back[i]), bits4(e.to_quaternion()));
+                }
+                let ins = euler_inputs::<T>(&mut rng, n, c);
+                let locked: Vec<_> = ins
+                    .iter()
+                    .map(|a| EulerAngles::new(*a, c).to_quaternion())
+                    .collect();
+                isa.euler_from_quat(&locked, c, &mut angles).unwrap();
+                for i in 0..n {
+                    let e = EulerAngles::from_quaternion(locked[i], c);
+                    assert_eq!(
+                        angles[i].map(|x| x.to_f64().to_bits()),
+                        e.angles().map(|x| x.to_f64().to_bits()),
+                        "euler_from_quat {c} {ctx} {:?} (from {:?})",
+                        locked[i],
+                        ins[i]
+                    );
+                }
+                // Angles to quaternions: near (the AVX2 sin_cos), unit components.
+                let mut back = vec![UnitQuaternion::IDENTITY; n];
+                isa.euler_to_quat(&ins, c, &mut back).unwrap();
+                for i in 0..n {
+                    let e = EulerAngles::new(ins[i], c).to_quaternion();
+                    near(
+                        isa,
+                        &back[i].to_wxyz(),
+                        &e.to_wxyz(),
+                        1.0,
+                        &format!("euler_to_quat {c} {ctx} {:?}", ins[i]),
+                    );
                 }
             }
         }
@@ -277,7 +373,7 @@ fn check_transcendental<T: Real>(seed: u64) {
 }
 
 #[test]
-fn transcendental_kernels_equal_scalar() {
+fn transcendental_kernels_agree_with_scalar() {
     check_transcendental::<f64>(3);
     check_transcendental::<f32>(4);
 }

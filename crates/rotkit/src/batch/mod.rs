@@ -343,6 +343,11 @@ impl Isa {
     /// ```
     pub fn exp<T: Real>(self, vs: &[Vector3<T>], out: &mut [UnitQuaternion<T>]) -> Result<()> {
         check_len(vs.len(), out.len())?;
+        #[cfg(all(feature = "std", target_arch = "x86_64"))]
+        if let Some(t) = self.avx2() {
+            t.exp(vs, out);
+            return Ok(());
+        }
         for (o, v) in out.iter_mut().zip(vs) {
             *o = UnitQuaternion::exp(*v);
         }
@@ -360,6 +365,11 @@ impl Isa {
     /// ```
     pub fn log<T: Real>(self, qs: &[UnitQuaternion<T>], out: &mut [Vector3<T>]) -> Result<()> {
         check_len(qs.len(), out.len())?;
+        #[cfg(all(feature = "std", target_arch = "x86_64"))]
+        if let Some(t) = self.avx2() {
+            t.log(qs, out);
+            return Ok(());
+        }
         for (o, q) in out.iter_mut().zip(qs) {
             *o = q.log();
         }
@@ -385,6 +395,11 @@ impl Isa {
         out: &mut [[T; 3]],
     ) -> Result<()> {
         check_len(qs.len(), out.len())?;
+        #[cfg(all(feature = "std", target_arch = "x86_64"))]
+        if let Some(t) = self.avx2() {
+            t.euler_from_quat(qs, convention, out);
+            return Ok(());
+        }
         for (o, q) in out.iter_mut().zip(qs) {
             *o = EulerAngles::from_quaternion(*q, convention).angles();
         }
@@ -410,6 +425,11 @@ impl Isa {
         out: &mut [UnitQuaternion<T>],
     ) -> Result<()> {
         check_len(angles.len(), out.len())?;
+        #[cfg(all(feature = "std", target_arch = "x86_64"))]
+        if let Some(t) = self.avx2() {
+            t.euler_to_quat(angles, convention, out);
+            return Ok(());
+        }
         for (o, a) in out.iter_mut().zip(angles) {
             *o = EulerAngles::new(*a, convention).to_quaternion();
         }

@@ -20,6 +20,10 @@
 use super::kernels;
 use crate::{Real, RotationMatrix, UnitQuaternion, Vector3};
 
+// The transcendental kernels (Euler angles, exp, log) and their vectorised atan2 and sin_cos.
+#[path = "x86_trig.rs"]
+mod trig;
+
 /// Proof that the running CPU has AVX2 and FMA (see the module docs).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Avx2(());

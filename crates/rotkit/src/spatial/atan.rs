@@ -10,7 +10,7 @@ use core::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 // atan(r) = atan(1/2) + atan((2r - 1) / (2 + r)) on [7/16, 11/16) and
 // pi/4 + atan((r - 1) / (r + 1)) on [11/16, 1]. fdlibm's coefficients, in the shortest
 // digits that round to the same doubles.
-const AT: [f64; 11] = [
+pub(crate) const AT: [f64; 11] = [
     0.3333333333333293,
     -0.19999999999876483,
     0.14285714272503466,
@@ -27,7 +27,7 @@ const AT: [f64; 11] = [
 // The base angles in two parts (hi the nearest double, lo the rest; from mpmath at 200 bits),
 // indexed by the reduction: [t = n/d, the atan(1/2) one, the pi/4 one], then the same three
 // above the diagonal (pi/2 minus each); the second row for x < 0 (pi minus each).
-const BASE: [[(f64, f64); 6]; 2] = [
+pub(crate) const BASE: [[(f64, f64); 6]; 2] = [
     [
         (0.0, 0.0),
         (0.463_647_609_000_806_1, 2.269_877_745_296_168_7e-17),

@@ -1,0 +1,1066 @@
+//! The AVX2 transcendental kernels: quaternion to Euler angles (any of the 24 conventions), log,
+//! exp and Euler angles to quaternion, four f64 lanes a register (f32 widened exactly to f64,
+//! computed there and rounded once), over a vectorised `atan2` and `sin_cos`.
+//!
+//! - [`atan2_pd`] is the scalar `spatial::atan::atan2` (fdlibm's polynomial and reductions,
+//!   the base angle in two parts) lane by lane: the same operations in the same order with
+//!   separate multiplies and adds, the table read by a gather instead of an index, the
+//!   branches as blends, so its bits; hence within the scalar's 1.5 ulp (tested against it
+//!   and libm below).
+//! - [`sin_cos_pd`] is fdlibm's `__kernel_sin` / `__kernel_cos` (FreeBSD msun k_sin.c,
+//!   k_cos.c: polynomials within 2^-58 of sin and cos on `|r| <= pi/4`) after a Cody-Waite
+//!   reduction `r = x - n pi/2` with `pi/2` in three parts and fused multiply-adds: the first
+//!   step `x - n P1` is exact (its value is a multiple of `2^-52` (`2^-53` below 1) smaller
+//!   than 1), the next two round once each, so `r` is within `2^-52 |r|` plus `n 2^-160` of
+//!   `x - n pi/2`. With `r cot r <= 1` that moves `sin` and `cos` by at most `2^-52` relative,
+//!   and the kernels add at most one ulp: within 2 ulp of the exact values for `|x| <= 2^20`
+//!   (tested against libm below; beyond, the callers take the scalar path).
+//!
+//! Lanes that need a special path keep exactly the scalar's treatment: they are found with a
+//! mask and recomputed by the scalar function (Euler: a pair radius `|(a, b)|^2` or
+//! `|(c, d)|^2` below `MIN_POSITIVE / eps` (the exact locks, where only the sum or difference
+//! is determined, and where the scalar takes `hypot`) or above `2^1000`, or a non-finite
+//! component; log: `w = 0` (the half turn's canonical sign), `|v|^2` not a normal finite
+//! number, `|w|` not finite; exp: `|v|^2` outside `[MIN_POSITIVE, 10.24)` (the scalar's
+//! double-length path); Euler to quaternion: a half angle beyond `2^20` or not finite).
+//!
+//! Bits: Euler extraction and log (f64), and Euler extraction (f32, which the scalar also
+//! computes in f64) are the scalar results bit for bit; exp, Euler to quaternion (their
+//! `sin_cos` is not libm's) and f32 log, exp and Euler to quaternion (rounded once from f64)
+//! are within a few eps of them and within 4 eps of the reference (tests/batch.rs,
+//! tests/batch_accuracy.rs).
+#![allow(unsafe_code)]
+
+use super::*;
+use crate::spatial::atan::{AT, BASE};
+use crate::{EulerAngles, EulerConvention, Frame};
+use core::arch::x86_64::*;
+
+type V = __m256d;
+
+// ---- Lane helpers (every one needs only AVX2 and FMA, which its callers have) ----
+
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn splat(x: f64) -> V {
+    _mm256_set1_pd(x)
+}
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn div(a: V, b: V) -> V {
+    _mm256_div_pd(a, b)
+}
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn fma(a: V, b: V, c: V) -> V {
+    _mm256_fmadd_pd(a, b, c)
+}
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn fnma(a: V, b: V, c: V) -> V {
+    _mm256_fnmadd_pd(a, b, c)
+}
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn and(a: V, b: V) -> V {
+    _mm256_and_pd(a, b)
+}
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn or(a: V, b: V) -> V {
+    _mm256_or_pd(a, b)
+}
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn xor(a: V, b: V) -> V {
+    _mm256_xor_pd(a, b)
+}
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn abs(x: V) -> V {
+    _mm256_andnot_pd(splat(-0.0), x)
+}
+/// `-x` (the sign bit flipped: what scalar negation does).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn neg(x: V) -> V {
+    xor(x, splat(-0.0))
+}
+/// `if m { a } else { b }` per lane (`m` a comparison mask).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn sel(m: V, a: V, b: V) -> V {
+    _mm256_blendv_pd(b, a, m)
+}
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn gt(a: V, b: V) -> V {
+    _mm256_cmp_pd::<_CMP_GT_OQ>(a, b)
+}
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn ge(a: V, b: V) -> V {
+    _mm256_cmp_pd::<_CMP_GE_OQ>(a, b)
+}
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn lt(a: V, b: V) -> V {
+    _mm256_cmp_pd::<_CMP_LT_OQ>(a, b)
+}
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn le(a: V, b: V) -> V {
+    _mm256_cmp_pd::<_CMP_LE_OQ>(a, b)
+}
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn eq(a: V, b: V) -> V {
+    _mm256_cmp_pd::<_CMP_EQ_OQ>(a, b)
+}
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn ne(a: V, b: V) -> V {
+    _mm256_cmp_pd::<_CMP_NEQ_OQ>(a, b)
+}
+/// The lanes whose mask is false, as bits.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn failed(ok: V) -> u32 {
+    (!_mm256_movemask_pd(ok) & 0xf) as u32
+}
+
+// The base angles flattened for the gather: index `6 [x < 0] + 3 [above the diagonal] + j`.
+static BASE_HI: [f64; 12] = flat_base(false);
+static BASE_LO: [f64; 12] = flat_base(true);
+
+const fn flat_base(lo: bool) -> [f64; 12] {
+    let mut t = [0.0; 12];
+    let mut k = 0;
+    while k < 12 {
+        let (h, l) = BASE[k / 6][k % 6];
+        t[k] = if lo { l } else { h };
+        k += 1;
+    }
+    t
+}
+
+/// `atan2(y, x)` per lane for finite arguments: the scalar `atan2` (spatial/atan.rs) step for
+/// step, so its bits (within 1.5 ulp; 0.75 eps absolute in the first quadrant). Non-finite
+/// lanes give some value (the scalar calls libm there): callers mask them out.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+pub(super) fn atan2_pd(y: V, x: V) -> V {
+    let zero = _mm256_setzero_pd();
+    let sign = splat(-0.0);
+    let (ay, ax) = (abs(y), abs(x));
+    let swap = gt(ay, ax);
+    let (n, d) = (sel(swap, ax, ay), sel(swap, ay, ax));
+    let d = sel(eq(d, zero), splat(1.0), d);
+    let k = sel(gt(d, splat(1e300)), splat(0.003_906_25), splat(1.0));
+    let (n, d) = (mul(n, k), mul(d, k));
+    let hi = ge(n, mul(splat(0.6875), d));
+    let mid = ge(n, mul(splat(0.4375), d));
+    let num = sel(mid, sel(hi, sub(n, d), sub(add(n, n), d)), n);
+    let den = sel(mid, sel(hi, add(n, d), add(add(d, d), n)), d);
+    // The table index j + 3 swap + 6 [x < 0] from the all-ones masks.
+    let bits = |m: V, v: i64| _mm256_and_si256(_mm256_castpd_si256(m), _mm256_set1_epi64x(v));
+    let xneg = _mm256_cmpgt_epi64(_mm256_setzero_si256(), _mm256_castpd_si256(x));
+    let idx = _mm256_add_epi64(
+        _mm256_add_epi64(bits(hi, 1), bits(mid, 1)),
+        _mm256_add_epi64(bits(swap, 3), _mm256_and_si256(xneg, _mm256_set1_epi64x(6))),
+    );
+    // SAFETY: every lane of `idx` is a sum of 0 or 1, 0 or 1, 0 or 3 and 0 or 6: at most 11,
+    // inside the 12-entry tables; the gathers read nothing else.
+    let (c_hi, c_lo) = unsafe {
+        (
+            _mm256_i64gather_pd::<8>(BASE_HI.as_ptr(), idx),
+            _mm256_i64gather_pd::<8>(BASE_LO.as_ptr(), idx),
+        )
+    };
+    // The scalar's sign factors as sign-bit flips (multiplying by -1 flips the sign bit, also
+    // of a zero).
+    let ysgn = and(y, sign);
+    let flip = xor(xor(and(swap, sign), and(x, sign)), ysgn);
+    let num = xor(num, flip);
+    let (c_hi, c_lo) = (xor(c_hi, ysgn), xor(c_lo, ysgn));
+    let t = div(num, den);
+    let z = mul(t, t);
+    let w = mul(z, z);
+    let c = |i: usize| splat(AT[i]);
+    let s1 = mul(
+        z,
+        add(
+            c(0),
+            mul(
+                w,
+                add(
+                    c(2),
+                    mul(
+                        w,
+                        add(c(4), mul(w, add(c(6), mul(w, add(c(8), mul(w, c(10))))))),
+                    ),
+                ),
+            ),
+        ),
+    );
+    let s2 = mul(
+        w,
+        add(
+            c(1),
+            mul(
+                w,
+                add(c(3), mul(w, add(c(5), mul(w, add(c(7), mul(w, c(9))))))),
+            ),
+        ),
+    );
+    sub(c_hi, sub(sub(mul(t, add(s1, s2)), c_lo), t))
+}
+
+/// Largest `|x|` that [`sin_cos_pd`] takes (see the module docs).
+pub(super) const SIN_COS_BOUND: f64 = 1_048_576.0;
+
+/// `(sin x, cos x)` per lane for `|x| <= SIN_COS_BOUND`, within 2 ulp (module docs).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+pub(super) fn sin_cos_pd(x: V) -> (V, V) {
+    // pi/2 = P1 + P2 + P3 (+ 5.6e-50), from a 120-digit pi.
+    const P1: f64 = core::f64::consts::FRAC_PI_2;
+    const P2: f64 = 6.123_233_995_736_766e-17;
+    const P3: f64 = -1.497_384_904_859_169_8e-33;
+    // 1.5 2^52: adding it rounds to an integer (to nearest, even) below 2^51, left in the low
+    // bits of the sum, whose two lowest are n mod 4 (1.5 2^52 is a multiple of 4).
+    const MAGIC: f64 = 6_755_399_441_055_744.0;
+    let t = add(mul(x, splat(core::f64::consts::FRAC_2_PI)), splat(MAGIC));
+    let n = sub(t, splat(MAGIC));
+    let r = fnma(n, splat(P1), x);
+    let r = fnma(n, splat(P2), r);
+    let r = fnma(n, splat(P3), r);
+    // fdlibm's kernels with the tail y = 0 (FreeBSD msun k_sin.c, k_cos.c), Horner steps fused.
+    let z = mul(r, r);
+    let w = mul(z, z);
+    let sr = fma(
+        mul(z, w),
+        fma(
+            z,
+            splat(1.589_690_995_211_55e-10),
+            splat(-2.505_076_025_340_686_3e-8),
+        ),
+        fma(
+            z,
+            fma(
+                z,
+                splat(2.755_731_370_707_006_8e-6),
+                splat(-1.984_126_982_985_795e-4),
+            ),
+            splat(8.333_333_333_322_49e-3),
+        ),
+    );
+    let v = mul(z, r);
+    let sin_r = fma(v, fma(z, sr, splat(-1.666_666_666_666_663_2e-1)), r);
+    let cr = fma(
+        z,
+        fma(
+            z,
+            fma(
+                z,
+                splat(2.480_158_728_947_673e-5),
+                splat(-1.388_888_888_887_411e-3),
+            ),
+            splat(4.166_666_666_666_66e-2),
+        ),
+        mul(
+            mul(w, w),
+            fma(
+                z,
+                fma(
+                    z,
+                    splat(-1.135_964_755_778_819_5e-11),
+                    splat(2.087_572_321_298_175e-9),
+                ),
+                splat(-2.755_731_435_139_066_3e-7),
+            ),
+        ),
+    );
+    let hz = mul(splat(0.5), z);
+    let one = splat(1.0);
+    let wc = sub(one, hz);
+    // w + (((1 - w) - hz) + z r): the rounding of 1 - hz recovered (k_cos.c).
+    let cos_r = add(wc, fma(z, cr, sub(sub(one, wc), hz)));
+    // Quadrant n mod 4: odd swaps sin and cos; sin is negated for 2, 3; cos for 1, 2.
+    let ti = _mm256_castpd_si256(t);
+    let odd = _mm256_castsi256_pd(_mm256_slli_epi64::<63>(ti));
+    let s_neg = and(
+        _mm256_castsi256_pd(_mm256_slli_epi64::<62>(ti)),
+        splat(-0.0),
+    );
+    let c_neg = and(
+        _mm256_castsi256_pd(_mm256_slli_epi64::<62>(_mm256_add_epi64(
+            ti,
+            _mm256_set1_epi64x(1),
+        ))),
+        splat(-0.0),
+    );
+    let s = _mm256_blendv_pd(sin_r, cos_r, odd);
+    let c = _mm256_blendv_pd(cos_r, sin_r, odd);
+    // sin(+-0) = +-0 (the reduction's last step and r + v p turn -0 into +0).
+    let s = sel(eq(x, _mm256_setzero_pd()), x, xor(s, s_neg));
+    (s, xor(c, c_neg))
+}
+
+/// `angle` folded into `(-PI, PI]` as the scalar `wrap_angle` (spatial/euler/mod.rs).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn wrap_pd(angle: V) -> V {
+    let pi = splat(core::f64::consts::PI);
+    let (hi, lo) = (
+        splat(2.0 * core::f64::consts::PI),
+        splat(2.0 * <f64 as Real>::PI_LO),
+    );
+    let r = sel(
+        gt(angle, pi),
+        sub(sub(angle, hi), lo),
+        sel(le(angle, neg(pi)), add(add(angle, hi), lo), angle),
+    );
+    sel(or(gt(r, pi), le(r, neg(pi))), pi, r)
+}
+
+/// The f32 `wrap_angle`.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn wrap_ps(angle: __m256) -> __m256 {
+    let pi = _mm256_set1_ps(core::f32::consts::PI);
+    let npi = _mm256_set1_ps(-core::f32::consts::PI);
+    let hi = _mm256_set1_ps(2.0 * core::f32::consts::PI);
+    let lo = _mm256_set1_ps(2.0 * <f32 as Real>::PI_LO);
+    let up = _mm256_sub_ps(_mm256_sub_ps(angle, hi), lo);
+    let down = _mm256_add_ps(_mm256_add_ps(angle, hi), lo);
+    let r = _mm256_blendv_ps(
+        _mm256_blendv_ps(angle, down, _mm256_cmp_ps::<_CMP_LE_OQ>(angle, npi)),
+        up,
+        _mm256_cmp_ps::<_CMP_GT_OQ>(angle, pi),
+    );
+    let out = _mm256_or_ps(
+        _mm256_cmp_ps::<_CMP_GT_OQ>(r, pi),
+        _mm256_cmp_ps::<_CMP_LE_OQ>(r, npi),
+    );
+    _mm256_blendv_ps(r, pi, out)
+}
+
+/// `pow2_recip` of positive normal values below `2^1023`: `2^-e` for `x` in `[2^e, 2^(e+1))`,
+/// from the exponent bits (the scalar's, whose clamp does not act there).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn pow2_recip_pd(x: V) -> V {
+    let e = _mm256_srli_epi64::<52>(_mm256_castpd_si256(x));
+    let b = _mm256_sub_epi64(_mm256_set1_epi64x(2046), e);
+    _mm256_castsi256_pd(_mm256_slli_epi64::<52>(b))
+}
+
+// ---- Quaternion to Euler angles ----
+
+/// A convention as the scalar extraction (`Solutions::of_quaternion`) uses it.
+#[derive(Clone, Copy)]
+struct FromCfg {
+    i: usize,
+    j: usize,
+    k: usize,
+    proper: bool,
+    sign: f64,
+    negate_third: bool,
+    intrinsic: bool,
+}
+
+impl FromCfg {
+    fn new(c: EulerConvention) -> Self {
+        let [i, j, k0] = c.extrinsic_axes();
+        let proper = i == k0;
+        let sign = if (i + 1) % 3 == j { 1.0 } else { -1.0 };
+        FromCfg {
+            i,
+            j,
+            k: if proper { 3 - i - j } else { k0 },
+            proper,
+            sign,
+            negate_third: !proper && sign < 0.0,
+            intrinsic: c.frame == Frame::Intrinsic,
+        }
+    }
+}
+
+/// The canonical angles of four quaternions (`[w, x, y, z]` lanes) with the default lock
+/// policy, as `Solutions::of_quaternion` and `outer_angles` compute them away from a lock, and
+/// the lanes that need the scalar function (module docs).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn euler_core(q: [V; 4], c: FromCfg) -> ([V; 3], u32) {
+    let [w, x, y, z] = q;
+    let v = [x, y, z];
+    let vk = mul(v[c.k], splat(c.sign));
+    let (a, b, cc, d) = if c.proper {
+        (w, v[c.i], v[c.j], vk)
+    } else {
+        (
+            sub(w, v[c.j]),
+            add(v[c.i], vk),
+            add(v[c.j], w),
+            sub(vk, v[c.i]),
+        )
+    };
+    let s_ab = add(mul(a, a), mul(b, b));
+    let s_cd = add(mul(cc, cc), mul(d, d));
+    let (tiny, huge) = (
+        splat(f64::MIN_POSITIVE / f64::EPSILON),
+        splat(f64::from_bits(2023 << 52)),
+    );
+    let ok = and(
+        and(ge(s_ab, tiny), le(s_ab, huge)),
+        and(ge(s_cd, tiny), le(s_cd, huge)),
+    );
+    let (r_ab, r_cd) = (_mm256_sqrt_pd(s_ab), _mm256_sqrt_pd(s_cd));
+    let two = splat(2.0);
+    let middle = if c.proper {
+        mul(two, atan2_pd(r_cd, r_ab))
+    } else {
+        mul(two, atan2_pd(sub(r_cd, r_ab), add(r_cd, r_ab)))
+    };
+    // outer_angles away from the lock: each pair scaled by a power of two to a largest
+    // component in [1, 2), then one atan2 of each product phasor.
+    let p_ab = pow2_recip_pd(_mm256_max_pd(abs(a), abs(b)));
+    let p_cd = pow2_recip_pd(_mm256_max_pd(abs(cc), abs(d)));
+    let (a, b, cc, d) = (mul(a, p_ab), mul(b, p_ab), mul(cc, p_cd), mul(d, p_cd));
+    let first = atan2_pd(sub(mul(b, cc), mul(a, d)), add(mul(a, cc), mul(b, d)));
+    let third = atan2_pd(add(mul(b, cc), mul(a, d)), sub(mul(a, cc), mul(b, d)));
+    let third = if c.negate_third { neg(third) } else { third };
+    let (first, third) = if c.intrinsic {
+        (third, first)
+    } else {
+        (first, third)
+    };
+    ([wrap_pd(first), middle, wrap_pd(third)], failed(ok))
+}
+
+/// f64: four quaternions a group, angles stored as four `[f64; 3]` (the points' layout).
+#[target_feature(enable = "avx2,fma")]
+fn euler_from_quat_f64(qs: &[UnitQuaternion<f64>], conv: EulerConvention, out: &mut [[f64; 3]]) {
+    let n = qs.len().min(out.len());
+    let c = FromCfg::new(conv);
+    let (qp, op) = (qs.as_ptr().cast::<f64>(), out.as_mut_ptr().cast::<f64>());
+    for g in 0..n / 4 {
+        // SAFETY: `UnitQuaternion<f64>` is `repr(C)` of four f64 and `[f64; 3]` three
+        // contiguous f64: group `g < n / 4` reads `16 g .. 16 g + 16 <= 4 n` and writes
+        // `12 g .. 12 g + 12 <= 3 n` (and element `4 g + l`, `l < 4`, its three at
+        // `12 g + 3 l`); `out` is a unique borrow, written only through `op` here.
+        unsafe {
+            let (angles, special) = euler_core(load_quats4(qp, 16 * g), c);
+            store_points4::<false>(op, 12 * g, angles);
+            for l in 0..4 {
+                if special >> l & 1 != 0 {
+                    let e = EulerAngles::from_quaternion(qs[4 * g + l], conv).angles();
+                    op.add(12 * g + 3 * l).cast::<[f64; 3]>().write_unaligned(e);
+                }
+            }
+        }
+    }
+    for i in 4 * (n / 4)..n {
+        out[i] = EulerAngles::from_quaternion(qs[i], conv).angles();
+    }
+}
+
+/// The two f64 halves (elements 0-3, 4-7) of eight f32 lanes, exactly.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn widen(x: __m256) -> [V; 2] {
+    [
+        _mm256_cvtps_pd(_mm256_castps256_ps128(x)),
+        _mm256_cvtps_pd(_mm256_extractf128_ps::<1>(x)),
+    ]
+}
+
+/// Eight f64 lanes (two halves) rounded to f32 once each, in order.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn narrow(lo: V, hi: V) -> __m256 {
+    _mm256_set_m128(_mm256_cvtpd_ps(hi), _mm256_cvtpd_ps(lo))
+}
+
+/// f32: eight quaternions a group, each half computed in f64 as the scalar f32 extraction
+/// does (then rounded once and wrapped: its `narrowed`), so its bits.
+#[target_feature(enable = "avx2,fma")]
+fn euler_from_quat_f32(qs: &[UnitQuaternion<f32>], conv: EulerConvention, out: &mut [[f32; 3]]) {
+    let n = qs.len().min(out.len());
+    let c = FromCfg::new(conv);
+    let (qp, op) = (qs.as_ptr().cast::<f32>(), out.as_mut_ptr().cast::<f32>());
+    for g in 0..n / 8 {
+        // SAFETY: as in the f64 kernel with eight elements a group: reads `32 g .. 32 g + 32
+        // <= 4 n` floats, writes `24 g .. 24 g + 24 <= 3 n`; `out` is written only via `op`.
+        unsafe {
+            let q = <__m256 as Lanes>::load_quats(qp, 32 * g);
+            let h = q.map(|v| widen(v));
+            let (a0, s0) = euler_core([h[0][0], h[1][0], h[2][0], h[3][0]], c);
+            let (a1, s1) = euler_core([h[0][1], h[1][1], h[2][1], h[3][1]], c);
+            let m = narrow(a0[1], a1[1]);
+            let angles = [
+                wrap_ps(narrow(a0[0], a1[0])),
+                if c.proper { m } else { wrap_ps(m) },
+                wrap_ps(narrow(a0[2], a1[2])),
+            ];
+            <__m256 as Lanes>::store_points::<false>(op, 24 * g, angles);
+            let special = s0 | s1 << 4;
+            for l in 0..8 {
+                if special >> l & 1 != 0 {
+                    let e = EulerAngles::from_quaternion(qs[8 * g + l], conv).angles();
+                    op.add(24 * g + 3 * l).cast::<[f32; 3]>().write_unaligned(e);
+                }
+            }
+        }
+    }
+    for i in 8 * (n / 8)..n {
+        out[i] = EulerAngles::from_quaternion(qs[i], conv).angles();
+    }
+}
+
+// ---- Log ----
+
+/// `RotationVector::from_quaternion` on four lanes away from its special cases (module docs).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn log_core([w, x, y, z]: [V; 4]) -> ([V; 3], u32) {
+    let zero = _mm256_setzero_pd();
+    let s = add(add(mul(x, x), mul(y, y)), mul(z, z));
+    let aw = abs(w);
+    let big = splat(f64::MAX);
+    let ok = and(
+        and(ne(w, zero), le(aw, big)),
+        and(ge(s, splat(f64::MIN_POSITIVE)), le(s, big)),
+    );
+    let n = _mm256_sqrt_pd(s);
+    let k = div(mul(splat(2.0), atan2_pd(n, aw)), n);
+    let k = mul(k, sel(lt(w, zero), splat(-1.0), splat(1.0)));
+    // `+ 0` turns -0 into +0, as the scalar.
+    (
+        [
+            add(mul(x, k), zero),
+            add(mul(y, k), zero),
+            add(mul(z, k), zero),
+        ],
+        failed(ok),
+    )
+}
+
+#[target_feature(enable = "avx2,fma")]
+fn log_f64(qs: &[UnitQuaternion<f64>], out: &mut [Vector3<f64>]) {
+    let n = qs.len().min(out.len());
+    let (qp, op) = (qs.as_ptr().cast::<f64>(), out.as_mut_ptr().cast::<f64>());
+    for g in 0..n / 4 {
+        // SAFETY: `UnitQuaternion<f64>` and `Vector3<f64>` are `repr(C)` of four and three
+        // f64: group `g < n / 4` reads `16 g .. + 16 <= 4 n`, writes `12 g .. + 12 <= 3 n`;
+        // `out` is written only through `op` here.
+        unsafe {
+            let (v, special) = log_core(load_quats4(qp, 16 * g));
+            store_points4::<false>(op, 12 * g, v);
+            for l in 0..4 {
+                if special >> l & 1 != 0 {
+                    let v = qs[4 * g + l].log();
+                    op.add(12 * g + 3 * l)
+                        .cast::<Vector3<f64>>()
+                        .write_unaligned(v);
+                }
+            }
+        }
+    }
+    for i in 4 * (n / 4)..n {
+        out[i] = qs[i].log();
+    }
+}
+
+#[target_feature(enable = "avx2,fma")]
+fn log_f32(qs: &[UnitQuaternion<f32>], out: &mut [Vector3<f32>]) {
+    let n = qs.len().min(out.len());
+    let (qp, op) = (qs.as_ptr().cast::<f32>(), out.as_mut_ptr().cast::<f32>());
+    for g in 0..n / 8 {
+        // SAFETY: as in `log_f64`, eight elements a group: reads `32 g .. + 32 <= 4 n`
+        // floats, writes `24 g .. + 24 <= 3 n`.
+        unsafe {
+            let h = <__m256 as Lanes>::load_quats(qp, 32 * g).map(|v| widen(v));
+            let (v0, s0) = log_core([h[0][0], h[1][0], h[2][0], h[3][0]]);
+            let (v1, s1) = log_core([h[0][1], h[1][1], h[2][1], h[3][1]]);
+            let v = [0, 1, 2].map(|k| narrow(v0[k], v1[k]));
+            <__m256 as Lanes>::store_points::<false>(op, 24 * g, v);
+            let special = s0 | s1 << 4;
+            for l in 0..8 {
+                if special >> l & 1 != 0 {
+                    let v = qs[8 * g + l].log();
+                    op.add(24 * g + 3 * l)
+                        .cast::<Vector3<f32>>()
+                        .write_unaligned(v);
+                }
+            }
+        }
+    }
+    for i in 8 * (n / 8)..n {
+        out[i] = qs[i].log();
+    }
+}
+
+// ---- Exp ----
+
+/// `RotationVector::to_quaternion`'s short path (`|v|^2 < 10.24`) on four lanes.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn exp_core([x, y, z]: [V; 3]) -> ([V; 4], u32) {
+    let s2 = add(add(mul(x, x), mul(y, y)), mul(z, z));
+    let ok = and(lt(s2, splat(10.24)), ge(s2, splat(f64::MIN_POSITIVE)));
+    let t = _mm256_sqrt_pd(s2);
+    let r = div(splat(1.0), t);
+    let (s, c) = sin_cos_pd(mul(t, splat(0.5)));
+    let k = mul(s, r);
+    ([c, mul(x, k), mul(y, k), mul(z, k)], failed(ok))
+}
+
+#[target_feature(enable = "avx2,fma")]
+fn exp_f64(vs: &[Vector3<f64>], out: &mut [UnitQuaternion<f64>]) {
+    let n = vs.len().min(out.len());
+    let (vp, op) = (vs.as_ptr().cast::<f64>(), out.as_mut_ptr().cast::<f64>());
+    for g in 0..n / 4 {
+        // SAFETY: `Vector3<f64>` and `UnitQuaternion<f64>` are `repr(C)` of three and four
+        // f64: group `g < n / 4` reads `12 g .. + 12 <= 3 n`, writes `16 g .. + 16 <= 4 n`;
+        // `out` is written only through `op` here.
+        unsafe {
+            let (q, special) = exp_core(load_points4(vp, 12 * g));
+            store_quats4::<false>(op, 16 * g, q);
+            for l in 0..4 {
+                if special >> l & 1 != 0 {
+                    let q = UnitQuaternion::exp(vs[4 * g + l]);
+                    op.add(16 * g + 4 * l)
+                        .cast::<UnitQuaternion<f64>>()
+                        .write_unaligned(q);
+                }
+            }
+        }
+    }
+    for i in 4 * (n / 4)..n {
+        out[i] = UnitQuaternion::exp(vs[i]);
+    }
+}
+
+#[target_feature(enable = "avx2,fma")]
+fn exp_f32(vs: &[Vector3<f32>], out: &mut [UnitQuaternion<f32>]) {
+    let n = vs.len().min(out.len());
+    let (vp, op) = (vs.as_ptr().cast::<f32>(), out.as_mut_ptr().cast::<f32>());
+    for g in 0..n / 8 {
+        // SAFETY: as in `exp_f64`, eight elements a group: reads `24 g .. + 24 <= 3 n`
+        // floats, writes `32 g .. + 32 <= 4 n`.
+        unsafe {
+            let h = <__m256 as Lanes>::load_points(vp, 24 * g).map(|v| widen(v));
+            let (q0, s0) = exp_core([h[0][0], h[1][0], h[2][0]]);
+            let (q1, s1) = exp_core([h[0][1], h[1][1], h[2][1]]);
+            let q = [0, 1, 2, 3].map(|k| narrow(q0[k], q1[k]));
+            <__m256 as Lanes>::store_quats::<false>(op, 32 * g, q);
+            let special = s0 | s1 << 4;
+            for l in 0..8 {
+                if special >> l & 1 != 0 {
+                    let q = UnitQuaternion::exp(vs[8 * g + l]);
+                    op.add(32 * g + 4 * l)
+                        .cast::<UnitQuaternion<f32>>()
+                        .write_unaligned(q);
+                }
+            }
+        }
+    }
+    for i in 8 * (n / 8)..n {
+        out[i] = UnitQuaternion::exp(vs[i]);
+    }
+}
+
+// ---- Euler angles to quaternion ----
+
+/// A convention as `EulerAngles::to_quaternion` uses it: the intrinsic product
+/// `e_i(a) e_j(b) e_k(c)` of the angles `order`.
+#[derive(Clone, Copy)]
+struct ToCfg {
+    i: usize,
+    j: usize,
+    proper: bool,
+    order: [usize; 3],
+    sign: f64,
+}
+
+impl ToCfg {
+    fn new(c: EulerConvention) -> Self {
+        let ax = c.sequence.axes().map(|a| a.index());
+        let (i, j, k, order) = match c.frame {
+            Frame::Intrinsic => (ax[0], ax[1], ax[2], [0, 1, 2]),
+            Frame::Extrinsic => (ax[2], ax[1], ax[0], [2, 1, 0]),
+        };
+        ToCfg {
+            i,
+            j,
+            proper: i == k,
+            order,
+            sign: if (i + 1) % 3 == j { 1.0 } else { -1.0 },
+        }
+    }
+}
+
+/// `EulerAngles::to_quaternion` on four lanes of angle triples.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn to_quat_core(angles: [V; 3], c: ToCfg) -> ([V; 4], u32) {
+    let bound = splat(2.0 * SIN_COS_BOUND);
+    let ok = and(
+        le(abs(angles[0]), bound),
+        and(le(abs(angles[1]), bound), le(abs(angles[2]), bound)),
+    );
+    let half = |t: V| sin_cos_pd(mul(t, splat(0.5)));
+    let [a, b, cc] = c.order.map(|k| angles[k]);
+    let ((sa, ca), (sb, cb), (sc, ccos)) = (half(a), half(b), half(cc));
+    let s = splat(c.sign);
+    let (w, x, y, z) = if c.proper {
+        let (cp, sp) = (
+            sub(mul(ca, ccos), mul(sa, sc)),
+            add(mul(ca, sc), mul(sa, ccos)),
+        );
+        let (cm, sm) = (
+            add(mul(ca, ccos), mul(sa, sc)),
+            sub(mul(sa, ccos), mul(ca, sc)),
+        );
+        (mul(cb, cp), mul(cb, sp), mul(sb, cm), mul(sb, sm))
+    } else {
+        let sc = mul(sc, s);
+        let (cacb, sasb, sacb, casb) = (mul(ca, cb), mul(sa, sb), mul(sa, cb), mul(ca, sb));
+        (
+            sub(mul(cacb, ccos), mul(sasb, sc)),
+            add(mul(sacb, ccos), mul(casb, sc)),
+            sub(mul(casb, ccos), mul(sacb, sc)),
+            add(mul(cacb, sc), mul(sasb, ccos)),
+        )
+    };
+    let mut v = [x; 3];
+    v[c.i] = x;
+    v[c.j] = y;
+    v[3 - c.i - c.j] = mul(z, s);
+    ([w, v[0], v[1], v[2]], failed(ok))
+}
+
+#[target_feature(enable = "avx2,fma")]
+fn euler_to_quat_f64(angles: &[[f64; 3]], conv: EulerConvention, out: &mut [UnitQuaternion<f64>]) {
+    let n = angles.len().min(out.len());
+    let c = ToCfg::new(conv);
+    let (ap, op) = (
+        angles.as_ptr().cast::<f64>(),
+        out.as_mut_ptr().cast::<f64>(),
+    );
+    for g in 0..n / 4 {
+        // SAFETY: `[f64; 3]` is three contiguous f64, `UnitQuaternion<f64>` `repr(C)` of four:
+        // group `g < n / 4` reads `12 g .. + 12 <= 3 n`, writes `16 g .. + 16 <= 4 n`; `out`
+        // is written only through `op` here.
+        unsafe {
+            let (q, special) = to_quat_core(load_points4(ap, 12 * g), c);
+            store_quats4::<false>(op, 16 * g, q);
+            for l in 0..4 {
+                if special >> l & 1 != 0 {
+                    let q = EulerAngles::new(angles[4 * g + l], conv).to_quaternion();
+                    op.add(16 * g + 4 * l)
+                        .cast::<UnitQuaternion<f64>>()
+                        .write_unaligned(q);
+                }
+            }
+        }
+    }
+    for i in 4 * (n / 4)..n {
+        out[i] = EulerAngles::new(angles[i], conv).to_quaternion();
+    }
+}
+
+#[target_feature(enable = "avx2,fma")]
+fn euler_to_quat_f32(angles: &[[f32; 3]], conv: EulerConvention, out: &mut [UnitQuaternion<f32>]) {
+    let n = angles.len().min(out.len());
+    let c = ToCfg::new(conv);
+    let (ap, op) = (
+        angles.as_ptr().cast::<f32>(),
+        out.as_mut_ptr().cast::<f32>(),
+    );
+    for g in 0..n / 8 {
+        // SAFETY: as in `euler_to_quat_f64`, eight elements a group: reads `24 g .. + 24 <=
+        // 3 n` floats, writes `32 g .. + 32 <= 4 n`.
+        unsafe {
+            let h = <__m256 as Lanes>::load_points(ap, 24 * g).map(|v| widen(v));
+            let (q0, s0) = to_quat_core([h[0][0], h[1][0], h[2][0]], c);
+            let (q1, s1) = to_quat_core([h[0][1], h[1][1], h[2][1]], c);
+            let q = [0, 1, 2, 3].map(|k| narrow(q0[k], q1[k]));
+            <__m256 as Lanes>::store_quats::<false>(op, 32 * g, q);
+            let special = s0 | s1 << 4;
+            for l in 0..8 {
+                if special >> l & 1 != 0 {
+                    let q = EulerAngles::new(angles[8 * g + l], conv).to_quaternion();
+                    op.add(32 * g + 4 * l)
+                        .cast::<UnitQuaternion<f32>>()
+                        .write_unaligned(q);
+                }
+            }
+        }
+    }
+    for i in 8 * (n / 8)..n {
+        out[i] = EulerAngles::new(angles[i], conv).to_quaternion();
+    }
+}
+
+// ---- Entry points ----
+
+/// `[[T; 3]]` at a concrete type, if `T` is it.
+macro_rules! cast_arrays {
+    ($f:ident, $name:ident, $name_mut:ident) => {
+        #[inline(always)]
+        fn $name<T: Real>(s: &[[T; 3]]) -> Option<&[[$f; 3]]> {
+            // SAFETY: `T` is `$f` (same TypeId): the same type, so the cast only renames it.
+            is_type::<T, $f>().then(|| unsafe { &*(s as *const [[T; 3]] as *const [[$f; 3]]) })
+        }
+        #[inline(always)]
+        fn $name_mut<T: Real>(s: &mut [[T; 3]]) -> Option<&mut [[$f; 3]]> {
+            // SAFETY: as above; the unique borrow is moved into the result.
+            is_type::<T, $f>().then(|| unsafe { &mut *(s as *mut [[T; 3]] as *mut [[$f; 3]]) })
+        }
+    };
+}
+cast_arrays!(f64, arrays_f64, arrays_f64_mut);
+cast_arrays!(f32, arrays_f32, arrays_f32_mut);
+
+impl Avx2 {
+    /// Quaternions to Euler angles.
+    pub(crate) fn euler_from_quat<T: Real>(
+        self,
+        qs: &[UnitQuaternion<T>],
+        c: EulerConvention,
+        out: &mut [[T; 3]],
+    ) {
+        // SAFETY (each call): `self` exists only if `Avx2::detect` found AVX2 and FMA on this
+        // CPU, all that the `#[target_feature]` kernels require.
+        if let (Some(q), Some(o)) = (quats_f64(qs), arrays_f64_mut(&mut *out)) {
+            unsafe { euler_from_quat_f64(q, c, o) }
+        } else if let (Some(q), Some(o)) = (quats_f32(qs), arrays_f32_mut(&mut *out)) {
+            unsafe { euler_from_quat_f32(q, c, o) }
+        } else {
+            for (o, q) in out.iter_mut().zip(qs) {
+                *o = EulerAngles::from_quaternion(*q, c).angles();
+            }
+        }
+    }
+
+    /// Euler angles to quaternions.
+    pub(crate) fn euler_to_quat<T: Real>(
+        self,
+        angles: &[[T; 3]],
+        c: EulerConvention,
+        out: &mut [UnitQuaternion<T>],
+    ) {
+        // SAFETY (each call): as in `euler_from_quat`.
+        if let (Some(a), Some(o)) = (arrays_f64(angles), quats_f64_mut(&mut *out)) {
+            unsafe { euler_to_quat_f64(a, c, o) }
+        } else if let (Some(a), Some(o)) = (arrays_f32(angles), quats_f32_mut(&mut *out)) {
+            unsafe { euler_to_quat_f32(a, c, o) }
+        } else {
+            for (o, a) in out.iter_mut().zip(angles) {
+                *o = EulerAngles::new(*a, c).to_quaternion();
+            }
+        }
+    }
+
+    /// Quaternions to rotation vectors.
+    pub(crate) fn log<T: Real>(self, qs: &[UnitQuaternion<T>], out: &mut [Vector3<T>]) {
+        // SAFETY (each call): as in `euler_from_quat`.
+        if let (Some(q), Some(o)) = (quats_f64(qs), vecs_f64_mut(&mut *out)) {
+            unsafe { log_f64(q, o) }
+        } else if let (Some(q), Some(o)) = (quats_f32(qs), vecs_f32_mut(&mut *out)) {
+            unsafe { log_f32(q, o) }
+        } else {
+            for (o, q) in out.iter_mut().zip(qs) {
+                *o = q.log();
+            }
+        }
+    }
+
+    /// Rotation vectors to quaternions.
+    pub(crate) fn exp<T: Real>(self, vs: &[Vector3<T>], out: &mut [UnitQuaternion<T>]) {
+        // SAFETY (each call): as in `euler_from_quat`.
+        if let (Some(v), Some(o)) = (vecs_f64(vs), quats_f64_mut(&mut *out)) {
+            unsafe { exp_f64(v, o) }
+        } else if let (Some(v), Some(o)) = (vecs_f32(vs), quats_f32_mut(&mut *out)) {
+            unsafe { exp_f32(v, o) }
+        } else {
+            for (o, v) in out.iter_mut().zip(vs) {
+                *o = UnitQuaternion::exp(*v);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn lanes(v: V) -> [f64; 4] {
+        let mut o = [0.0; 4];
+        // SAFETY: `o` holds four doubles.
+        unsafe { _mm256_storeu_pd(o.as_mut_ptr(), v) };
+        o
+    }
+
+    #[target_feature(enable = "avx2,fma")]
+    fn atan2_lanes(y: [f64; 4], x: [f64; 4]) -> [f64; 4] {
+        // SAFETY: four doubles each.
+        let (y, x) = unsafe { (_mm256_loadu_pd(y.as_ptr()), _mm256_loadu_pd(x.as_ptr())) };
+        lanes(atan2_pd(y, x))
+    }
+
+    #[target_feature(enable = "avx2,fma")]
+    fn sin_cos_lanes(x: [f64; 4]) -> ([f64; 4], [f64; 4]) {
+        // SAFETY: four doubles.
+        let (s, c) = sin_cos_pd(unsafe { _mm256_loadu_pd(x.as_ptr()) });
+        (lanes(s), lanes(c))
+    }
+
+    fn xorshift(seed: u64) -> impl FnMut() -> f64 {
+        let mut s = seed;
+        move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    /// Error in ulps of the reference `b` (libm's, within half an ulp of the exact value).
+    fn ulps(a: f64, b: f64) -> f64 {
+        let ulp = if b == 0.0 {
+            f64::MIN_POSITIVE * f64::EPSILON
+        } else {
+            let e = b.abs().log2().floor();
+            2f64.powf(e - 52.0).max(f64::MIN_POSITIVE * f64::EPSILON)
+        };
+        (a - b).abs() / ulp
+    }
+
+    #[test]
+    fn atan2_is_the_scalar_bit_for_bit_and_within_its_bound_of_libm() {
+        let Some(_) = Avx2::detect() else { return };
+        let m = f64::MAX;
+        let tiny = f64::MIN_POSITIVE * f64::EPSILON;
+        let mut args: Vec<(f64, f64)> = vec![
+            (0.0, 0.0),
+            (-0.0, 0.0),
+            (0.0, -0.0),
+            (-0.0, -0.0),
+            (1.0, -0.0),
+            (-1.0, 0.0),
+            (0.0, -1.0),
+            (-0.0, -1.0),
+            (-0.0, 1.0),
+            (m, m),
+            (-m, 0.5 * m),
+            (0.7 * m, -m),
+            (1e-310, 3e-310),
+            (tiny, 1.0),
+            (1.0, tiny),
+            (-tiny, -tiny),
+            (1e-300, 1e300),
+            (1e300, -1e-300),
+        ];
+        let mut next = xorshift(0x5eed_a7a2);
+        for k in 0..400_000 {
+            let (mut y, mut x) = (next(), next());
+            match k % 6 {
+                // The reduction boundaries 7/16, 11/16 and the diagonal, both sides.
+                0 => y = x * [0.4375, 0.6875, 1.0][k % 3] * (1.0 + (next() - 0.5) * 1e-14),
+                1 => x = y * [0.4375, 0.6875, 1.0][k % 3] * (1.0 + (next() - 0.5) * 1e-14),
+                2 => y *= 1e-9,
+                3 => x *= 1e-300,
+                4 => (y, x) = (y * 1e-310, x * 1e-310),
+                _ => {}
+            }
+            if k & 8 != 0 {
+                y = -y;
+            }
+            if k & 16 != 0 {
+                x = -x;
+            }
+            args.push((y, x));
+        }
+        let mut worst = 0.0f64;
+        for c in args.chunks(4) {
+            let mut y = [0.0; 4];
+            let mut x = [0.0; 4];
+            for (l, &(a, b)) in c.iter().enumerate() {
+                (y[l], x[l]) = (a, b);
+            }
+            // SAFETY: `detect` found AVX2 and FMA.
+            let got = unsafe { atan2_lanes(y, x) };
+            for l in 0..c.len() {
+                let scalar = crate::spatial::atan::atan2(y[l], x[l]);
+                assert_eq!(
+                    got[l].to_bits(),
+                    scalar.to_bits(),
+                    "atan2({}, {})",
+                    y[l],
+                    x[l]
+                );
+                let u = ulps(got[l], Real::atan2(y[l], x[l]));
+                worst = worst.max(u);
+                // The scalar's 1.5 ulp from the exact value and libm's 0.5.
+                assert!(u <= 2.0, "atan2({}, {}) = {}: {u} ulp", y[l], x[l], got[l]);
+            }
+        }
+        assert!(worst > 0.0);
+    }
+
+    #[test]
+    fn sin_cos_within_two_ulp_of_libm() {
+        let Some(_) = Avx2::detect() else { return };
+        let h = core::f64::consts::FRAC_PI_2;
+        let mut args: Vec<f64> = vec![
+            0.0,
+            -0.0,
+            5e-324,
+            -1e-310,
+            1e-20,
+            0.5,
+            h,
+            -h,
+            2.0 * h,
+            3.0 * h,
+            4.0 * h,
+            core::f64::consts::FRAC_PI_4,
+            SIN_COS_BOUND,
+            -SIN_COS_BOUND,
+        ];
+        let mut next = xorshift(0x51c0_5eed);
+        for k in 0..400_000 {
+            let x = match k % 5 {
+                // Near multiples of pi/2 (the reduction's cancellation) and pi/4 (its
+                // boundaries).
+                0 => (next() * 2000.0).round() * h * (1.0 + (next() - 0.5) * 1e-15),
+                1 => ((next() * 200.0).round() + 0.5) * h * (1.0 + (next() - 0.5) * 1e-12),
+                2 => next() * 4.0,
+                3 => next() * SIN_COS_BOUND,
+                _ => next() * 1e-8,
+            };
+            args.push(if k & 8 != 0 { -x } else { x });
+        }
+        let (mut ws, mut wc) = (0.0f64, 0.0f64);
+        for c in args.chunks(4) {
+            let mut x = [0.0; 4];
+            x[..c.len()].copy_from_slice(c);
+            // SAFETY: `detect` found AVX2 and FMA.
+            let (s, co) = unsafe { sin_cos_lanes(x) };
+            for l in 0..c.len() {
+                let (es, ec) = x[l].sin_cos();
+                let (us, uc) = (ulps(s[l], es), ulps(co[l], ec));
+                ws = ws.max(us);
+                wc = wc.max(uc);
+                assert!(us <= 2.0 && uc <= 2.0, "sin_cos({}): {us} {uc} ulp", x[l]);
+                assert_eq!(s[l].is_sign_negative(), es.is_sign_negative(), "{}", x[l]);
+            }
+        }
+        assert!(ws > 0.0 && wc > 0.0);
+        std::println!("sin_cos_pd: worst {ws:.3} ulp (sin), {wc:.3} ulp (cos) from libm");
+    }
+}
