@@ -315,6 +315,25 @@ fn kernels(c: &mut Criterion, n: usize) {
         ],
     );
 
+    let e_zyz: Vec<[f64; 3]> =
+        i.q.iter()
+            .map(|q| rotkit::EulerAngles::from_quaternion(*q, zyz).angles())
+            .collect();
+    run_passes(
+        group(c, "euler_to_quat_zyz", n),
+        vec![
+            job("batch", n, q0, |o| {
+                best.euler_to_quat(&e_zyz, zyz, o).unwrap()
+            }),
+            unary("scalar", &e_zyz, move |e| {
+                rotkit::EulerAngles::new(e, zyz).to_quaternion()
+            }),
+            unary("glam", &e_zyz, |e| {
+                DQuat::from_euler(EulerRot::ZYZ, e[0], e[1], e[2])
+            }),
+        ],
+    );
+
     let (a, b) = (i.q[0], i.q2[0]);
     let (ga, gb) = (i.gq[0], i.gq2[0]);
     let (na_a, na_b) = (i.nq[0], i.nq2[0]);
@@ -559,6 +578,63 @@ fn kernels_f32(c: &mut Criterion, n: usize) {
         .into_iter()
         .chain(fma_limit(n, 16, 8))
         .collect(),
+    );
+
+    // The transcendental kernels at f32 (computed in f64 lanes, rounded once) beside glam's and
+    // nalgebra's f32 loops.
+    let v: Vec<Vector3<f32>> = q.iter().map(|q| q.log()).collect();
+    let gv: Vec<glam::Vec3> = v.iter().map(|v| glam::Vec3::new(v.x, v.y, v.z)).collect();
+    let nv: Vec<na::Vector3<f32>> = v.iter().map(|v| na::Vector3::new(v.x, v.y, v.z)).collect();
+    run_passes(
+        group(c, "exp_f32", n),
+        vec![
+            job("batch", n, q0, |o| best.exp(&v, o).unwrap()),
+            unary("scalar", &v, UnitQuaternion::exp),
+            unary("glam", &gv, glam::Quat::from_scaled_axis),
+            unary("nalgebra", &nv, na::UnitQuaternion::from_scaled_axis),
+        ],
+    );
+    run_passes(
+        group(c, "log_f32", n),
+        vec![
+            job("batch", n, p0, |o| best.log(&q, o).unwrap()),
+            unary("scalar", &q, |q| q.log()),
+            unary("glam", &gq, |q| q.to_scaled_axis()),
+            unary("nalgebra", &nq, |q| q.scaled_axis()),
+        ],
+    );
+    let zyx: EulerConvention = "ZYX".parse().unwrap();
+    let e: Vec<[f32; 3]> = q
+        .iter()
+        .map(|q| rotkit::EulerAngles::from_quaternion(*q, zyx).angles())
+        .collect();
+    run_passes(
+        group(c, "euler_from_quat_zyx_f32", n),
+        vec![
+            job("batch", n, [0.0f32; 3], |o| {
+                best.euler_from_quat(&q, zyx, o).unwrap();
+            }),
+            unary("scalar", &q, move |q| {
+                rotkit::EulerAngles::from_quaternion(q, zyx).angles()
+            }),
+            unary("glam", &gq, |q| q.to_euler(EulerRot::ZYX)),
+            unary("nalgebra", &nq, |q| q.euler_angles()),
+        ],
+    );
+    run_passes(
+        group(c, "euler_to_quat_zyx_f32", n),
+        vec![
+            job("batch", n, q0, |o| best.euler_to_quat(&e, zyx, o).unwrap()),
+            unary("scalar", &e, move |e| {
+                rotkit::EulerAngles::new(e, zyx).to_quaternion()
+            }),
+            unary("glam", &e, |e| {
+                glam::Quat::from_euler(EulerRot::ZYX, e[0], e[1], e[2])
+            }),
+            unary("nalgebra", &e, |e| {
+                na::UnitQuaternion::from_euler_angles(e[2], e[1], e[0])
+            }),
+        ],
     );
 }
 

@@ -167,18 +167,56 @@ fn measure<T: Real>(seed: u64) -> Worst {
         let e = rel_err(o, &eq[i].log(), eps).min(rel_err(o, &eq[i].log_other_sign(), eps));
         w.add("log", e);
     }
-    for c in ["ZYX", "xyz", "ZYZ", "zxz"] {
-        let c: EulerConvention = c.parse().unwrap();
-        let mut angles = vec![[T::ZERO; 3]; N];
-        isa.euler_from_quat(&qs, c, &mut angles).unwrap();
-        for i in 0..N {
-            let back = exact_rotation(angles[i].map(T::to_f64), c);
-            w.add("euler_from_quat", f(&back.angle_between(&eq[i])) / eps);
-        }
-        isa.euler_to_quat(&angles, c, &mut oq).unwrap();
-        for i in 0..N {
-            let e = exact_rotation(angles[i].map(T::to_f64), c);
-            w.add("euler_to_quat", quat_err(f4(oq[i]), &e, eps));
+    // All 24 conventions, on the random and hard rotations and on rotations next to and at
+    // each convention's lock (middle angles within 1e-k of 0, pi or +-pi/2: the AVX2 kernel's
+    // masked lanes); angles to quaternions also on angles of many turns (the vectorised
+    // sin_cos's reduction).
+    for s in [
+        "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ",
+    ] {
+        for c in [s.to_string(), s.to_lowercase()] {
+            let c: EulerConvention = c.parse().unwrap();
+            let lock = if c.sequence.is_proper() {
+                [0.0, std::f64::consts::PI]
+            } else {
+                [-std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2]
+            };
+            let near: Vec<UnitQuaternion<T>> = (0..N)
+                .map(|i| {
+                    let mut a = [(); 3].map(|_| rng.random_range(-3.0..3.0));
+                    a[1] = lock[i % 2] + [0.0, 1e-3, -1e-8, 1e-15, -1e-30][(i / 2) % 5];
+                    UnitQuaternion::from_wxyz_unchecked(
+                        exact_rotation(a, c)
+                            .normalized()
+                            .to_wxyz_f64()
+                            .map(T::from_f64),
+                    )
+                })
+                .collect();
+            for input in [&qs, &near] {
+                let mut angles = vec![[T::ZERO; 3]; N];
+                isa.euler_from_quat(input, c, &mut angles).unwrap();
+                for i in 0..N {
+                    let back = exact_rotation(angles[i].map(T::to_f64), c);
+                    let e = f(&back.angle_between(&exact_q(input[i]))) / eps;
+                    w.add("euler_from_quat", e);
+                }
+                let turns: Vec<[T; 3]> = angles
+                    .iter()
+                    .enumerate()
+                    .map(|(i, a)| {
+                        let k = [0.0, 1.0, -3.0, 1000.0][i % 4] * 2.0 * std::f64::consts::TAU;
+                        a.map(|x| T::from_f64(x.to_f64() + k))
+                    })
+                    .collect();
+                for a in [&angles, &turns] {
+                    isa.euler_to_quat(a, c, &mut oq).unwrap();
+                    for i in 0..N {
+                        let e = exact_rotation(a[i].map(T::to_f64), c);
+                        w.add("euler_to_quat", quat_err(f4(oq[i]), &e, eps));
+                    }
+                }
+            }
         }
     }
     let ts: Vec<T> = (0..N)

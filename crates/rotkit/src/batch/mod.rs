@@ -15,8 +15,8 @@
 //! | [`compose`](Isa::compose) | elementwise products | yes | `a * b` |
 //! | [`quat_to_matrix`](Isa::quat_to_matrix) | quaternions to matrices | yes | `q.to_rotation_matrix()` |
 //! | [`matrix_to_quat`](Isa::matrix_to_quat) | matrices to quaternions | scalar loop | `r.to_quaternion()` |
-//! | [`exp`](Isa::exp), [`log`](Isa::log) | rotation vectors to and from quaternions | scalar loop | `UnitQuaternion::exp`, `log` |
-//! | [`euler_from_quat`](Isa::euler_from_quat), [`euler_to_quat`](Isa::euler_to_quat) | Euler angles, any of the 24 conventions | scalar loop | `EulerAngles` |
+//! | [`exp`](Isa::exp), [`log`](Isa::log) | rotation vectors to and from quaternions | yes | `UnitQuaternion::exp`, `log` |
+//! | [`euler_from_quat`](Isa::euler_from_quat), [`euler_to_quat`](Isa::euler_to_quat) | Euler angles, any of the 24 conventions | yes | `EulerAngles` |
 //! | [`slerp`](Isa::slerp) | one pair at many times | scalar loop, the log hoisted | `a.slerp(b, t)` |
 //! | [`outer_product_sum`](Isa::outer_product_sum) | `sum w q q^T` (the chordal mean's matrix) | yes | compensated sum |
 //!
@@ -32,9 +32,17 @@
 //! 2.1 eps of the magnitude, measured), and stay within the scalar functions' bound of 4 eps
 //! of the arbitrary-precision reference (docs/ACCURACY.md); the AVX2 quaternion-to-matrix and
 //! outer-product kernels keep the scalar operations. tests/batch.rs checks the equality and the
-//! difference, and tests/batch_accuracy.rs the bounds on the batch path. The transcendental kernels (exp, log,
-//! Euler, slerp) call the scalar functions per element: no vectorised `sin`/`atan2` (which would
-//! need their own proven bounds) yet. [`slerp`](Isa::slerp) computes the two logarithms of the
+//! difference, and tests/batch_accuracy.rs the bounds on the batch path. The AVX2
+//! transcendental kernels (f64 lanes; f32 widened, computed in f64 and rounded once) run on a
+//! vectorised `atan2` that is the scalar one's operations (so its bits) and a vectorised
+//! `sin_cos` (fdlibm's kernels after a three-part Cody-Waite reduction, within 2 ulp, measured
+//! 1 ulp from libm): Euler extraction (f64 and f32) and the f64 log give the scalar results
+//! bit for bit; exp, Euler to quaternion and the f32 log are within a few eps of them (their
+//! `sin_cos` is not libm's, or their f32 arithmetic is f64 here), all within the scalar bound
+//! of 4 eps of the reference. Lanes that need the scalar functions' special treatment (at or
+//! next to a gimbal lock where a pair radius is below `MIN_POSITIVE / eps`, `w = 0` in the log,
+//! `|v|^2 >= 10.24` in exp, angles beyond `2^21`, non-finite input) are found by a mask and
+//! recomputed by the scalar function. [`slerp`](Isa::slerp) computes the two logarithms of the
 //! pair once and then per time one `exp` and one product, the scalar `slerp`'s own steps. The
 //! outer-product sum is compensated (TwoSum per lane, then across the lanes): within 2 eps
 //! of the exact sum of the rounded terms plus `O(n eps^2)` of the terms' magnitudes, as the
@@ -331,14 +339,16 @@ impl Isa {
         Ok(())
     }
 
-    /// `out[i] = UnitQuaternion::exp(vs[i])`: rotation vectors to quaternions (a scalar loop).
+    /// `out[i] = UnitQuaternion::exp(vs[i])`: rotation vectors to quaternions (with AVX2 a
+    /// vectorised `sin_cos`: within a few eps of the scalar results, see the module docs).
     ///
     /// ```
     /// use rotkit::{batch::Isa, UnitQuaternion, Vector3};
     /// let v = Vector3::new(0.0, 0.0, 0.5);
-    /// let mut out = [UnitQuaternion::IDENTITY; 1];
-    /// Isa::best().exp(&[v], &mut out)?;
-    /// assert_eq!(out[0].to_wxyz(), UnitQuaternion::exp(v).to_wxyz());
+    /// let mut out = [UnitQuaternion::IDENTITY; 5];
+    /// Isa::best().exp(&[v; 5], &mut out)?;
+    /// let q = UnitQuaternion::exp(v).to_wxyz();
+    /// assert!(out.iter().all(|o| o.to_wxyz().iter().zip(q).all(|(a, b)| (a - b).abs() < 1e-15)));
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     pub fn exp<T: Real>(self, vs: &[Vector3<T>], out: &mut [UnitQuaternion<T>]) -> Result<()> {
@@ -354,7 +364,8 @@ impl Isa {
         Ok(())
     }
 
-    /// `out[i] = qs[i].log()`: quaternions to rotation vectors, `|v| <= pi` (a scalar loop).
+    /// `out[i] = qs[i].log()`: quaternions to rotation vectors, `|v| <= pi` (f64: the scalar
+    /// results' bits on every instruction set; f32 with AVX2 within a few eps of them).
     ///
     /// ```
     /// use rotkit::{batch::Isa, UnitQuaternion, Vector3};
@@ -377,7 +388,9 @@ impl Isa {
     }
 
     /// The Euler angles of each quaternion in `convention` (any of the 24, Tait-Bryan or
-    /// proper, intrinsic or extrinsic), as `EulerAngles::from_quaternion` (a scalar loop).
+    /// proper, intrinsic or extrinsic), as `EulerAngles::from_quaternion`: its bits on every
+    /// instruction set (the AVX2 kernel is its operations, four lanes at a time, and hands the
+    /// lanes at or next to a lock back to it).
     ///
     /// ```
     /// use rotkit::{batch::Isa, EulerAngles, UnitQuaternion};
@@ -407,15 +420,15 @@ impl Isa {
     }
 
     /// The quaternion of each angle triple in `convention`, as `EulerAngles::to_quaternion`
-    /// (a scalar loop).
+    /// (with AVX2 a vectorised `sin_cos`: within a few eps of the scalar results).
     ///
     /// ```
     /// use rotkit::{batch::Isa, EulerAngles, UnitQuaternion};
     /// let zyz = "ZYZ".parse()?;
-    /// let mut out = [UnitQuaternion::IDENTITY; 1];
-    /// Isa::best().euler_to_quat(&[[0.1, 0.2, 0.3]], zyz, &mut out)?;
+    /// let mut out = [UnitQuaternion::IDENTITY; 5];
+    /// Isa::best().euler_to_quat(&[[0.1, 0.2, 0.3]; 5], zyz, &mut out)?;
     /// let q = EulerAngles::new([0.1, 0.2, 0.3], zyz).to_quaternion();
-    /// assert_eq!(out[0].to_wxyz(), q.to_wxyz());
+    /// assert!(out[4].angle_to(q) < 1e-15);
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     pub fn euler_to_quat<T: Real>(

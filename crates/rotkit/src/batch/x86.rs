@@ -5,8 +5,9 @@
 //! registers. The point rotations and products use fused multiply-adds (their results are
 //! within a few eps of the scalar ones, not their bits: see the kernels' comment) and stream
 //! outputs of 2 MiB or more past the caches; quaternion to matrix and the outer-product sum
-//! keep the scalar functions' operations, so their bits. Everything else is the portable
-//! kernels compiled under `#[target_feature(enable = "avx2,fma")]`.
+//! keep the scalar functions' operations, so their bits. The transcendental kernels (Euler
+//! angles both ways, exp, log) and their vectorised `atan2` and `sin_cos` are in x86_trig.rs.
+//! Everything else is the portable kernels compiled under `#[target_feature(enable = "avx2,fma")]`.
 //!
 //! This is the one module of rotkit with `unsafe`, for three things, each with its proof:
 //! calling a `#[target_feature]` function, which is sound only on a CPU that has the features

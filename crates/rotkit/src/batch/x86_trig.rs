@@ -147,213 +147,242 @@ const fn flat_base(lo: bool) -> [f64; 12] {
 /// `atan2(y, x)` per lane for finite arguments: the scalar `atan2` (spatial/atan.rs) step for
 /// step, so its bits (within 1.5 ulp; 0.75 eps absolute in the first quadrant). Non-finite
 /// lanes give some value (the scalar calls libm there): callers mask them out.
-#[inline]
-#[target_feature(enable = "avx2,fma")]
-pub(super) fn atan2_pd(y: V, x: V) -> V {
-    let zero = _mm256_setzero_pd();
-    let sign = splat(-0.0);
-    let (ay, ax) = (abs(y), abs(x));
-    let swap = gt(ay, ax);
-    let (n, d) = (sel(swap, ax, ay), sel(swap, ay, ax));
-    let d = sel(eq(d, zero), splat(1.0), d);
-    let k = sel(gt(d, splat(1e300)), splat(0.003_906_25), splat(1.0));
-    let (n, d) = (mul(n, k), mul(d, k));
-    let hi = ge(n, mul(splat(0.6875), d));
-    let mid = ge(n, mul(splat(0.4375), d));
-    let num = sel(mid, sel(hi, sub(n, d), sub(add(n, n), d)), n);
-    let den = sel(mid, sel(hi, add(n, d), add(add(d, d), n)), d);
-    // The table index j + 3 swap + 6 [x < 0] from the all-ones masks.
-    let bits = |m: V, v: i64| _mm256_and_si256(_mm256_castpd_si256(m), _mm256_set1_epi64x(v));
-    let xneg = _mm256_cmpgt_epi64(_mm256_setzero_si256(), _mm256_castpd_si256(x));
-    let idx = _mm256_add_epi64(
-        _mm256_add_epi64(bits(hi, 1), bits(mid, 1)),
-        _mm256_add_epi64(bits(swap, 3), _mm256_and_si256(xneg, _mm256_set1_epi64x(6))),
-    );
-    // SAFETY: every lane of `idx` is a sum of 0 or 1, 0 or 1, 0 or 3 and 0 or 6: at most 11,
-    // inside the 12-entry tables; the gathers read nothing else.
-    let (c_hi, c_lo) = unsafe {
-        (
+///
+/// # Safety
+/// The CPU has AVX2 and FMA (the callers are `#[target_feature]` kernels or hold an
+/// [`Avx2`] token). Inlined always, so that the kernels get it whole.
+#[inline(always)]
+pub(super) unsafe fn atan2_pd(y: V, x: V) -> V {
+    // SAFETY: the contract: AVX2 and FMA are all that these operations need, but for the
+    // gathers' reads, in bounds (below).
+    unsafe {
+        let zero = _mm256_setzero_pd();
+        let sign = splat(-0.0);
+        let (ay, ax) = (abs(y), abs(x));
+        let swap = gt(ay, ax);
+        let (n, d) = (sel(swap, ax, ay), sel(swap, ay, ax));
+        let d = sel(eq(d, zero), splat(1.0), d);
+        let k = sel(gt(d, splat(1e300)), splat(0.003_906_25), splat(1.0));
+        let (n, d) = (mul(n, k), mul(d, k));
+        let hi = ge(n, mul(splat(0.6875), d));
+        let mid = ge(n, mul(splat(0.4375), d));
+        let num = sel(mid, sel(hi, sub(n, d), sub(add(n, n), d)), n);
+        let den = sel(mid, sel(hi, add(n, d), add(add(d, d), n)), d);
+        // The table index j + 3 swap + 6 [x < 0] from the all-ones masks.
+        let bits = |m: V, v: i64| _mm256_and_si256(_mm256_castpd_si256(m), _mm256_set1_epi64x(v));
+        let xneg = _mm256_cmpgt_epi64(_mm256_setzero_si256(), _mm256_castpd_si256(x));
+        let idx = _mm256_add_epi64(
+            _mm256_add_epi64(bits(hi, 1), bits(mid, 1)),
+            _mm256_add_epi64(bits(swap, 3), _mm256_and_si256(xneg, _mm256_set1_epi64x(6))),
+        );
+        // The gathers are in bounds: every lane of `idx` is a sum of 0 or 1, 0 or 1, 0 or 3 and
+        // 0 or 6, at most 11, inside the 12-entry tables; they read nothing else.
+        let (c_hi, c_lo) = (
             _mm256_i64gather_pd::<8>(BASE_HI.as_ptr(), idx),
             _mm256_i64gather_pd::<8>(BASE_LO.as_ptr(), idx),
-        )
-    };
-    // The scalar's sign factors as sign-bit flips (multiplying by -1 flips the sign bit, also
-    // of a zero).
-    let ysgn = and(y, sign);
-    let flip = xor(xor(and(swap, sign), and(x, sign)), ysgn);
-    let num = xor(num, flip);
-    let (c_hi, c_lo) = (xor(c_hi, ysgn), xor(c_lo, ysgn));
-    let t = div(num, den);
-    let z = mul(t, t);
-    let w = mul(z, z);
-    let c = |i: usize| splat(AT[i]);
-    let s1 = mul(
-        z,
-        add(
-            c(0),
-            mul(
-                w,
-                add(
-                    c(2),
-                    mul(
-                        w,
-                        add(c(4), mul(w, add(c(6), mul(w, add(c(8), mul(w, c(10))))))),
+        );
+        // The scalar's sign factors as sign-bit flips (multiplying by -1 flips the sign bit, also
+        // of a zero).
+        let ysgn = and(y, sign);
+        let flip = xor(xor(and(swap, sign), and(x, sign)), ysgn);
+        let num = xor(num, flip);
+        let (c_hi, c_lo) = (xor(c_hi, ysgn), xor(c_lo, ysgn));
+        let t = div(num, den);
+        let z = mul(t, t);
+        let w = mul(z, z);
+        let c = |i: usize| splat(AT[i]);
+        let s1 = mul(
+            z,
+            add(
+                c(0),
+                mul(
+                    w,
+                    add(
+                        c(2),
+                        mul(
+                            w,
+                            add(c(4), mul(w, add(c(6), mul(w, add(c(8), mul(w, c(10))))))),
+                        ),
                     ),
                 ),
             ),
-        ),
-    );
-    let s2 = mul(
-        w,
-        add(
-            c(1),
-            mul(
-                w,
-                add(c(3), mul(w, add(c(5), mul(w, add(c(7), mul(w, c(9))))))),
+        );
+        let s2 = mul(
+            w,
+            add(
+                c(1),
+                mul(
+                    w,
+                    add(c(3), mul(w, add(c(5), mul(w, add(c(7), mul(w, c(9))))))),
+                ),
             ),
-        ),
-    );
-    sub(c_hi, sub(sub(mul(t, add(s1, s2)), c_lo), t))
+        );
+        sub(c_hi, sub(sub(mul(t, add(s1, s2)), c_lo), t))
+    }
 }
 
 /// Largest `|x|` that [`sin_cos_pd`] takes (see the module docs).
 pub(super) const SIN_COS_BOUND: f64 = 1_048_576.0;
 
 /// `(sin x, cos x)` per lane for `|x| <= SIN_COS_BOUND`, within 2 ulp (module docs).
-#[inline]
-#[target_feature(enable = "avx2,fma")]
-pub(super) fn sin_cos_pd(x: V) -> (V, V) {
-    // pi/2 = P1 + P2 + P3 (+ 5.6e-50), from a 120-digit pi.
-    const P1: f64 = core::f64::consts::FRAC_PI_2;
-    const P2: f64 = 6.123_233_995_736_766e-17;
-    const P3: f64 = -1.497_384_904_859_169_8e-33;
-    // 1.5 2^52: adding it rounds to an integer (to nearest, even) below 2^51, left in the low
-    // bits of the sum, whose two lowest are n mod 4 (1.5 2^52 is a multiple of 4).
-    const MAGIC: f64 = 6_755_399_441_055_744.0;
-    let t = add(mul(x, splat(core::f64::consts::FRAC_2_PI)), splat(MAGIC));
-    let n = sub(t, splat(MAGIC));
-    let r = fnma(n, splat(P1), x);
-    let r = fnma(n, splat(P2), r);
-    let r = fnma(n, splat(P3), r);
-    // fdlibm's kernels with the tail y = 0 (FreeBSD msun k_sin.c, k_cos.c), Horner steps fused.
-    let z = mul(r, r);
-    let w = mul(z, z);
-    let sr = fma(
-        mul(z, w),
-        fma(
-            z,
-            splat(1.589_690_995_211_55e-10),
-            splat(-2.505_076_025_340_686_3e-8),
-        ),
-        fma(
-            z,
+///
+/// # Safety
+/// The CPU has AVX2 and FMA (the callers are `#[target_feature]` kernels or hold an
+/// [`Avx2`] token). Inlined always, so that the kernels get it whole.
+#[inline(always)]
+pub(super) unsafe fn sin_cos_pd(x: V) -> (V, V) {
+    // SAFETY: the contract: AVX2 and FMA are all that these operations need.
+    unsafe {
+        // pi/2 = P1 + P2 + P3 (+ 5.6e-50), from a 120-digit pi.
+        const P1: f64 = core::f64::consts::FRAC_PI_2;
+        const P2: f64 = 6.123_233_995_736_766e-17;
+        const P3: f64 = -1.497_384_904_859_169_8e-33;
+        // 1.5 2^52: adding it rounds to an integer (to nearest, even) below 2^51, left in the low
+        // bits of the sum, whose two lowest are n mod 4 (1.5 2^52 is a multiple of 4).
+        const MAGIC: f64 = 6_755_399_441_055_744.0;
+        let t = add(mul(x, splat(core::f64::consts::FRAC_2_PI)), splat(MAGIC));
+        let n = sub(t, splat(MAGIC));
+        let r = fnma(n, splat(P1), x);
+        let r = fnma(n, splat(P2), r);
+        let r = fnma(n, splat(P3), r);
+        // fdlibm's kernels with the tail y = 0 (FreeBSD msun k_sin.c, k_cos.c), Horner steps fused.
+        let z = mul(r, r);
+        let w = mul(z, z);
+        let sr = fma(
+            mul(z, w),
             fma(
                 z,
-                splat(2.755_731_370_707_006_8e-6),
-                splat(-1.984_126_982_985_795e-4),
+                splat(1.589_690_995_211_55e-10),
+                splat(-2.505_076_025_340_686_3e-8),
             ),
-            splat(8.333_333_333_322_49e-3),
-        ),
-    );
-    let v = mul(z, r);
-    let sin_r = fma(v, fma(z, sr, splat(-1.666_666_666_666_663_2e-1)), r);
-    let cr = fma(
-        z,
-        fma(
-            z,
-            fma(
-                z,
-                splat(2.480_158_728_947_673e-5),
-                splat(-1.388_888_888_887_411e-3),
-            ),
-            splat(4.166_666_666_666_66e-2),
-        ),
-        mul(
-            mul(w, w),
             fma(
                 z,
                 fma(
                     z,
-                    splat(-1.135_964_755_778_819_5e-11),
-                    splat(2.087_572_321_298_175e-9),
+                    splat(2.755_731_370_707_006_8e-6),
+                    splat(-1.984_126_982_985_795e-4),
                 ),
-                splat(-2.755_731_435_139_066_3e-7),
+                splat(8.333_333_333_322_49e-3),
             ),
-        ),
-    );
-    let hz = mul(splat(0.5), z);
-    let one = splat(1.0);
-    let wc = sub(one, hz);
-    // w + (((1 - w) - hz) + z r): the rounding of 1 - hz recovered (k_cos.c).
-    let cos_r = add(wc, fma(z, cr, sub(sub(one, wc), hz)));
-    // Quadrant n mod 4: odd swaps sin and cos; sin is negated for 2, 3; cos for 1, 2.
-    let ti = _mm256_castpd_si256(t);
-    let odd = _mm256_castsi256_pd(_mm256_slli_epi64::<63>(ti));
-    let s_neg = and(
-        _mm256_castsi256_pd(_mm256_slli_epi64::<62>(ti)),
-        splat(-0.0),
-    );
-    let c_neg = and(
-        _mm256_castsi256_pd(_mm256_slli_epi64::<62>(_mm256_add_epi64(
-            ti,
-            _mm256_set1_epi64x(1),
-        ))),
-        splat(-0.0),
-    );
-    let s = _mm256_blendv_pd(sin_r, cos_r, odd);
-    let c = _mm256_blendv_pd(cos_r, sin_r, odd);
-    // sin(+-0) = +-0 (the reduction's last step and r + v p turn -0 into +0).
-    let s = sel(eq(x, _mm256_setzero_pd()), x, xor(s, s_neg));
-    (s, xor(c, c_neg))
+        );
+        let v = mul(z, r);
+        let sin_r = fma(v, fma(z, sr, splat(-1.666_666_666_666_663_2e-1)), r);
+        let cr = fma(
+            z,
+            fma(
+                z,
+                fma(
+                    z,
+                    splat(2.480_158_728_947_673e-5),
+                    splat(-1.388_888_888_887_411e-3),
+                ),
+                splat(4.166_666_666_666_66e-2),
+            ),
+            mul(
+                mul(w, w),
+                fma(
+                    z,
+                    fma(
+                        z,
+                        splat(-1.135_964_755_778_819_5e-11),
+                        splat(2.087_572_321_298_175e-9),
+                    ),
+                    splat(-2.755_731_435_139_066_3e-7),
+                ),
+            ),
+        );
+        let hz = mul(splat(0.5), z);
+        let one = splat(1.0);
+        let wc = sub(one, hz);
+        // w + (((1 - w) - hz) + z r): the rounding of 1 - hz recovered (k_cos.c).
+        let cos_r = add(wc, fma(z, cr, sub(sub(one, wc), hz)));
+        // Quadrant n mod 4: odd swaps sin and cos; sin is negated for 2, 3; cos for 1, 2.
+        let ti = _mm256_castpd_si256(t);
+        let odd = _mm256_castsi256_pd(_mm256_slli_epi64::<63>(ti));
+        let s_neg = and(
+            _mm256_castsi256_pd(_mm256_slli_epi64::<62>(ti)),
+            splat(-0.0),
+        );
+        let c_neg = and(
+            _mm256_castsi256_pd(_mm256_slli_epi64::<62>(_mm256_add_epi64(
+                ti,
+                _mm256_set1_epi64x(1),
+            ))),
+            splat(-0.0),
+        );
+        let s = _mm256_blendv_pd(sin_r, cos_r, odd);
+        let c = _mm256_blendv_pd(cos_r, sin_r, odd);
+        // sin(+-0) = +-0 (the reduction's last step and r + v p turn -0 into +0).
+        let s = sel(eq(x, _mm256_setzero_pd()), x, xor(s, s_neg));
+        (s, xor(c, c_neg))
+    }
 }
 
 /// `angle` folded into `(-PI, PI]` as the scalar `wrap_angle` (spatial/euler/mod.rs).
-#[inline]
-#[target_feature(enable = "avx2,fma")]
-fn wrap_pd(angle: V) -> V {
-    let pi = splat(core::f64::consts::PI);
-    let (hi, lo) = (
-        splat(2.0 * core::f64::consts::PI),
-        splat(2.0 * <f64 as Real>::PI_LO),
-    );
-    let r = sel(
-        gt(angle, pi),
-        sub(sub(angle, hi), lo),
-        sel(le(angle, neg(pi)), add(add(angle, hi), lo), angle),
-    );
-    sel(or(gt(r, pi), le(r, neg(pi))), pi, r)
+///
+/// # Safety
+/// The CPU has AVX2 and FMA (the callers are `#[target_feature]` kernels or hold an
+/// [`Avx2`] token). Inlined always, so that the kernels get it whole.
+#[inline(always)]
+unsafe fn wrap_pd(angle: V) -> V {
+    // SAFETY: the contract: AVX2 and FMA are all that these operations need.
+    unsafe {
+        let pi = splat(core::f64::consts::PI);
+        let (hi, lo) = (
+            splat(2.0 * core::f64::consts::PI),
+            splat(2.0 * <f64 as Real>::PI_LO),
+        );
+        let r = sel(
+            gt(angle, pi),
+            sub(sub(angle, hi), lo),
+            sel(le(angle, neg(pi)), add(add(angle, hi), lo), angle),
+        );
+        sel(or(gt(r, pi), le(r, neg(pi))), pi, r)
+    }
 }
 
 /// The f32 `wrap_angle`.
-#[inline]
-#[target_feature(enable = "avx2,fma")]
-fn wrap_ps(angle: __m256) -> __m256 {
-    let pi = _mm256_set1_ps(core::f32::consts::PI);
-    let npi = _mm256_set1_ps(-core::f32::consts::PI);
-    let hi = _mm256_set1_ps(2.0 * core::f32::consts::PI);
-    let lo = _mm256_set1_ps(2.0 * <f32 as Real>::PI_LO);
-    let up = _mm256_sub_ps(_mm256_sub_ps(angle, hi), lo);
-    let down = _mm256_add_ps(_mm256_add_ps(angle, hi), lo);
-    let r = _mm256_blendv_ps(
-        _mm256_blendv_ps(angle, down, _mm256_cmp_ps::<_CMP_LE_OQ>(angle, npi)),
-        up,
-        _mm256_cmp_ps::<_CMP_GT_OQ>(angle, pi),
-    );
-    let out = _mm256_or_ps(
-        _mm256_cmp_ps::<_CMP_GT_OQ>(r, pi),
-        _mm256_cmp_ps::<_CMP_LE_OQ>(r, npi),
-    );
-    _mm256_blendv_ps(r, pi, out)
+///
+/// # Safety
+/// The CPU has AVX2 and FMA (the callers are `#[target_feature]` kernels or hold an
+/// [`Avx2`] token). Inlined always, so that the kernels get it whole.
+#[inline(always)]
+unsafe fn wrap_ps(angle: __m256) -> __m256 {
+    // SAFETY: the contract: AVX2 and FMA are all that these operations need.
+    unsafe {
+        let pi = _mm256_set1_ps(core::f32::consts::PI);
+        let npi = _mm256_set1_ps(-core::f32::consts::PI);
+        let hi = _mm256_set1_ps(2.0 * core::f32::consts::PI);
+        let lo = _mm256_set1_ps(2.0 * <f32 as Real>::PI_LO);
+        let up = _mm256_sub_ps(_mm256_sub_ps(angle, hi), lo);
+        let down = _mm256_add_ps(_mm256_add_ps(angle, hi), lo);
+        let r = _mm256_blendv_ps(
+            _mm256_blendv_ps(angle, down, _mm256_cmp_ps::<_CMP_LE_OQ>(angle, npi)),
+            up,
+            _mm256_cmp_ps::<_CMP_GT_OQ>(angle, pi),
+        );
+        let out = _mm256_or_ps(
+            _mm256_cmp_ps::<_CMP_GT_OQ>(r, pi),
+            _mm256_cmp_ps::<_CMP_LE_OQ>(r, npi),
+        );
+        _mm256_blendv_ps(r, pi, out)
+    }
 }
 
 /// `pow2_recip` of positive normal values below `2^1023`: `2^-e` for `x` in `[2^e, 2^(e+1))`,
 /// from the exponent bits (the scalar's, whose clamp does not act there).
-#[inline]
-#[target_feature(enable = "avx2,fma")]
-fn pow2_recip_pd(x: V) -> V {
-    let e = _mm256_srli_epi64::<52>(_mm256_castpd_si256(x));
-    let b = _mm256_sub_epi64(_mm256_set1_epi64x(2046), e);
-    _mm256_castsi256_pd(_mm256_slli_epi64::<52>(b))
+///
+/// # Safety
+/// The CPU has AVX2 and FMA (the callers are `#[target_feature]` kernels or hold an
+/// [`Avx2`] token). Inlined always, so that the kernels get it whole.
+#[inline(always)]
+unsafe fn pow2_recip_pd(x: V) -> V {
+    // SAFETY: the contract: AVX2 and FMA are all that these operations need.
+    unsafe {
+        let e = _mm256_srli_epi64::<52>(_mm256_castpd_si256(x));
+        let b = _mm256_sub_epi64(_mm256_set1_epi64x(2046), e);
+        _mm256_castsi256_pd(_mm256_slli_epi64::<52>(b))
+    }
 }
 
 // ---- Quaternion to Euler angles ----
@@ -390,285 +419,140 @@ impl FromCfg {
 /// The canonical angles of four quaternions (`[w, x, y, z]` lanes) with the default lock
 /// policy, as `Solutions::of_quaternion` and `outer_angles` compute them away from a lock, and
 /// the lanes that need the scalar function (module docs).
-#[inline]
-#[target_feature(enable = "avx2,fma")]
-fn euler_core(q: [V; 4], c: FromCfg) -> ([V; 3], u32) {
-    let [w, x, y, z] = q;
-    let v = [x, y, z];
-    let vk = mul(v[c.k], splat(c.sign));
-    let (a, b, cc, d) = if c.proper {
-        (w, v[c.i], v[c.j], vk)
-    } else {
-        (
-            sub(w, v[c.j]),
-            add(v[c.i], vk),
-            add(v[c.j], w),
-            sub(vk, v[c.i]),
-        )
-    };
-    let s_ab = add(mul(a, a), mul(b, b));
-    let s_cd = add(mul(cc, cc), mul(d, d));
-    let (tiny, huge) = (
-        splat(f64::MIN_POSITIVE / f64::EPSILON),
-        splat(f64::from_bits(2023 << 52)),
-    );
-    let ok = and(
-        and(ge(s_ab, tiny), le(s_ab, huge)),
-        and(ge(s_cd, tiny), le(s_cd, huge)),
-    );
-    let (r_ab, r_cd) = (_mm256_sqrt_pd(s_ab), _mm256_sqrt_pd(s_cd));
-    let two = splat(2.0);
-    let middle = if c.proper {
-        mul(two, atan2_pd(r_cd, r_ab))
-    } else {
-        mul(two, atan2_pd(sub(r_cd, r_ab), add(r_cd, r_ab)))
-    };
-    // outer_angles away from the lock: each pair scaled by a power of two to a largest
-    // component in [1, 2), then one atan2 of each product phasor.
-    let p_ab = pow2_recip_pd(_mm256_max_pd(abs(a), abs(b)));
-    let p_cd = pow2_recip_pd(_mm256_max_pd(abs(cc), abs(d)));
-    let (a, b, cc, d) = (mul(a, p_ab), mul(b, p_ab), mul(cc, p_cd), mul(d, p_cd));
-    let first = atan2_pd(sub(mul(b, cc), mul(a, d)), add(mul(a, cc), mul(b, d)));
-    let third = atan2_pd(add(mul(b, cc), mul(a, d)), sub(mul(a, cc), mul(b, d)));
-    let third = if c.negate_third { neg(third) } else { third };
-    let (first, third) = if c.intrinsic {
-        (third, first)
-    } else {
-        (first, third)
-    };
-    ([wrap_pd(first), middle, wrap_pd(third)], failed(ok))
-}
-
-/// f64: four quaternions a group, angles stored as four `[f64; 3]` (the points' layout).
-#[target_feature(enable = "avx2,fma")]
-fn euler_from_quat_f64(qs: &[UnitQuaternion<f64>], conv: EulerConvention, out: &mut [[f64; 3]]) {
-    let n = qs.len().min(out.len());
-    let c = FromCfg::new(conv);
-    let (qp, op) = (qs.as_ptr().cast::<f64>(), out.as_mut_ptr().cast::<f64>());
-    for g in 0..n / 4 {
-        // SAFETY: `UnitQuaternion<f64>` is `repr(C)` of four f64 and `[f64; 3]` three
-        // contiguous f64: group `g < n / 4` reads `16 g .. 16 g + 16 <= 4 n` and writes
-        // `12 g .. 12 g + 12 <= 3 n` (and element `4 g + l`, `l < 4`, its three at
-        // `12 g + 3 l`); `out` is a unique borrow, written only through `op` here.
-        unsafe {
-            let (angles, special) = euler_core(load_quats4(qp, 16 * g), c);
-            store_points4::<false>(op, 12 * g, angles);
-            for l in 0..4 {
-                if special >> l & 1 != 0 {
-                    let e = EulerAngles::from_quaternion(qs[4 * g + l], conv).angles();
-                    op.add(12 * g + 3 * l).cast::<[f64; 3]>().write_unaligned(e);
-                }
-            }
-        }
-    }
-    for i in 4 * (n / 4)..n {
-        out[i] = EulerAngles::from_quaternion(qs[i], conv).angles();
+///
+/// # Safety
+/// The CPU has AVX2 and FMA (the callers are `#[target_feature]` kernels or hold an
+/// [`Avx2`] token). Inlined always, so that the kernels get it whole.
+#[inline(always)]
+unsafe fn euler_core(q: [V; 4], c: FromCfg) -> ([V; 3], u32) {
+    // SAFETY: the contract: AVX2 and FMA are all that these operations need.
+    unsafe {
+        let [w, x, y, z] = q;
+        let v = [x, y, z];
+        let vk = mul(v[c.k], splat(c.sign));
+        let (a, b, cc, d) = if c.proper {
+            (w, v[c.i], v[c.j], vk)
+        } else {
+            (
+                sub(w, v[c.j]),
+                add(v[c.i], vk),
+                add(v[c.j], w),
+                sub(vk, v[c.i]),
+            )
+        };
+        let s_ab = add(mul(a, a), mul(b, b));
+        let s_cd = add(mul(cc, cc), mul(d, d));
+        let (tiny, huge) = (
+            splat(f64::MIN_POSITIVE / f64::EPSILON),
+            splat(f64::from_bits(2023 << 52)),
+        );
+        let ok = and(
+            and(ge(s_ab, tiny), le(s_ab, huge)),
+            and(ge(s_cd, tiny), le(s_cd, huge)),
+        );
+        let (r_ab, r_cd) = (_mm256_sqrt_pd(s_ab), _mm256_sqrt_pd(s_cd));
+        let two = splat(2.0);
+        let middle = if c.proper {
+            mul(two, atan2_pd(r_cd, r_ab))
+        } else {
+            mul(two, atan2_pd(sub(r_cd, r_ab), add(r_cd, r_ab)))
+        };
+        // outer_angles away from the lock: each pair scaled by a power of two to a largest
+        // component in [1, 2), then one atan2 of each product phasor.
+        let p_ab = pow2_recip_pd(_mm256_max_pd(abs(a), abs(b)));
+        let p_cd = pow2_recip_pd(_mm256_max_pd(abs(cc), abs(d)));
+        let (a, b, cc, d) = (mul(a, p_ab), mul(b, p_ab), mul(cc, p_cd), mul(d, p_cd));
+        let first = atan2_pd(sub(mul(b, cc), mul(a, d)), add(mul(a, cc), mul(b, d)));
+        let third = atan2_pd(add(mul(b, cc), mul(a, d)), sub(mul(a, cc), mul(b, d)));
+        let third = if c.negate_third { neg(third) } else { third };
+        let (first, third) = if c.intrinsic {
+            (third, first)
+        } else {
+            (first, third)
+        };
+        ([wrap_pd(first), middle, wrap_pd(third)], failed(ok))
     }
 }
 
 /// The two f64 halves (elements 0-3, 4-7) of eight f32 lanes, exactly.
-#[inline]
-#[target_feature(enable = "avx2,fma")]
-fn widen(x: __m256) -> [V; 2] {
-    [
-        _mm256_cvtps_pd(_mm256_castps256_ps128(x)),
-        _mm256_cvtps_pd(_mm256_extractf128_ps::<1>(x)),
-    ]
+///
+/// # Safety
+/// The CPU has AVX2 and FMA (the callers are `#[target_feature]` kernels or hold an
+/// [`Avx2`] token). Inlined always, so that the kernels get it whole.
+#[inline(always)]
+unsafe fn widen(x: __m256) -> [V; 2] {
+    // SAFETY: the contract: AVX2 and FMA are all that these operations need.
+    unsafe {
+        [
+            _mm256_cvtps_pd(_mm256_castps256_ps128(x)),
+            _mm256_cvtps_pd(_mm256_extractf128_ps::<1>(x)),
+        ]
+    }
 }
 
 /// Eight f64 lanes (two halves) rounded to f32 once each, in order.
-#[inline]
-#[target_feature(enable = "avx2,fma")]
-fn narrow(lo: V, hi: V) -> __m256 {
-    _mm256_set_m128(_mm256_cvtpd_ps(hi), _mm256_cvtpd_ps(lo))
-}
-
-/// f32: eight quaternions a group, each half computed in f64 as the scalar f32 extraction
-/// does (then rounded once and wrapped: its `narrowed`), so its bits.
-#[target_feature(enable = "avx2,fma")]
-fn euler_from_quat_f32(qs: &[UnitQuaternion<f32>], conv: EulerConvention, out: &mut [[f32; 3]]) {
-    let n = qs.len().min(out.len());
-    let c = FromCfg::new(conv);
-    let (qp, op) = (qs.as_ptr().cast::<f32>(), out.as_mut_ptr().cast::<f32>());
-    for g in 0..n / 8 {
-        // SAFETY: as in the f64 kernel with eight elements a group: reads `32 g .. 32 g + 32
-        // <= 4 n` floats, writes `24 g .. 24 g + 24 <= 3 n`; `out` is written only via `op`.
-        unsafe {
-            let q = <__m256 as Lanes>::load_quats(qp, 32 * g);
-            let h = q.map(|v| widen(v));
-            let (a0, s0) = euler_core([h[0][0], h[1][0], h[2][0], h[3][0]], c);
-            let (a1, s1) = euler_core([h[0][1], h[1][1], h[2][1], h[3][1]], c);
-            let m = narrow(a0[1], a1[1]);
-            let angles = [
-                wrap_ps(narrow(a0[0], a1[0])),
-                if c.proper { m } else { wrap_ps(m) },
-                wrap_ps(narrow(a0[2], a1[2])),
-            ];
-            <__m256 as Lanes>::store_points::<false>(op, 24 * g, angles);
-            let special = s0 | s1 << 4;
-            for l in 0..8 {
-                if special >> l & 1 != 0 {
-                    let e = EulerAngles::from_quaternion(qs[8 * g + l], conv).angles();
-                    op.add(24 * g + 3 * l).cast::<[f32; 3]>().write_unaligned(e);
-                }
-            }
-        }
-    }
-    for i in 8 * (n / 8)..n {
-        out[i] = EulerAngles::from_quaternion(qs[i], conv).angles();
-    }
+///
+/// # Safety
+/// The CPU has AVX2 and FMA (the callers are `#[target_feature]` kernels or hold an
+/// [`Avx2`] token). Inlined always, so that the kernels get it whole.
+#[inline(always)]
+unsafe fn narrow(lo: V, hi: V) -> __m256 {
+    // SAFETY: the contract: AVX2 and FMA are all that these operations need.
+    unsafe { _mm256_set_m128(_mm256_cvtpd_ps(hi), _mm256_cvtpd_ps(lo)) }
 }
 
 // ---- Log ----
 
 /// `RotationVector::from_quaternion` on four lanes away from its special cases (module docs).
-#[inline]
-#[target_feature(enable = "avx2,fma")]
-fn log_core([w, x, y, z]: [V; 4]) -> ([V; 3], u32) {
-    let zero = _mm256_setzero_pd();
-    let s = add(add(mul(x, x), mul(y, y)), mul(z, z));
-    let aw = abs(w);
-    let big = splat(f64::MAX);
-    let ok = and(
-        and(ne(w, zero), le(aw, big)),
-        and(ge(s, splat(f64::MIN_POSITIVE)), le(s, big)),
-    );
-    let n = _mm256_sqrt_pd(s);
-    let k = div(mul(splat(2.0), atan2_pd(n, aw)), n);
-    let k = mul(k, sel(lt(w, zero), splat(-1.0), splat(1.0)));
-    // `+ 0` turns -0 into +0, as the scalar.
-    (
-        [
-            add(mul(x, k), zero),
-            add(mul(y, k), zero),
-            add(mul(z, k), zero),
-        ],
-        failed(ok),
-    )
-}
-
-#[target_feature(enable = "avx2,fma")]
-fn log_f64(qs: &[UnitQuaternion<f64>], out: &mut [Vector3<f64>]) {
-    let n = qs.len().min(out.len());
-    let (qp, op) = (qs.as_ptr().cast::<f64>(), out.as_mut_ptr().cast::<f64>());
-    for g in 0..n / 4 {
-        // SAFETY: `UnitQuaternion<f64>` and `Vector3<f64>` are `repr(C)` of four and three
-        // f64: group `g < n / 4` reads `16 g .. + 16 <= 4 n`, writes `12 g .. + 12 <= 3 n`;
-        // `out` is written only through `op` here.
-        unsafe {
-            let (v, special) = log_core(load_quats4(qp, 16 * g));
-            store_points4::<false>(op, 12 * g, v);
-            for l in 0..4 {
-                if special >> l & 1 != 0 {
-                    let v = qs[4 * g + l].log();
-                    op.add(12 * g + 3 * l)
-                        .cast::<Vector3<f64>>()
-                        .write_unaligned(v);
-                }
-            }
-        }
-    }
-    for i in 4 * (n / 4)..n {
-        out[i] = qs[i].log();
-    }
-}
-
-#[target_feature(enable = "avx2,fma")]
-fn log_f32(qs: &[UnitQuaternion<f32>], out: &mut [Vector3<f32>]) {
-    let n = qs.len().min(out.len());
-    let (qp, op) = (qs.as_ptr().cast::<f32>(), out.as_mut_ptr().cast::<f32>());
-    for g in 0..n / 8 {
-        // SAFETY: as in `log_f64`, eight elements a group: reads `32 g .. + 32 <= 4 n`
-        // floats, writes `24 g .. + 24 <= 3 n`.
-        unsafe {
-            let h = <__m256 as Lanes>::load_quats(qp, 32 * g).map(|v| widen(v));
-            let (v0, s0) = log_core([h[0][0], h[1][0], h[2][0], h[3][0]]);
-            let (v1, s1) = log_core([h[0][1], h[1][1], h[2][1], h[3][1]]);
-            let v = [0, 1, 2].map(|k| narrow(v0[k], v1[k]));
-            <__m256 as Lanes>::store_points::<false>(op, 24 * g, v);
-            let special = s0 | s1 << 4;
-            for l in 0..8 {
-                if special >> l & 1 != 0 {
-                    let v = qs[8 * g + l].log();
-                    op.add(24 * g + 3 * l)
-                        .cast::<Vector3<f32>>()
-                        .write_unaligned(v);
-                }
-            }
-        }
-    }
-    for i in 8 * (n / 8)..n {
-        out[i] = qs[i].log();
+///
+/// # Safety
+/// The CPU has AVX2 and FMA (the callers are `#[target_feature]` kernels or hold an
+/// [`Avx2`] token). Inlined always, so that the kernels get it whole.
+#[inline(always)]
+unsafe fn log_core([w, x, y, z]: [V; 4]) -> ([V; 3], u32) {
+    // SAFETY: the contract: AVX2 and FMA are all that these operations need.
+    unsafe {
+        let zero = _mm256_setzero_pd();
+        let s = add(add(mul(x, x), mul(y, y)), mul(z, z));
+        let aw = abs(w);
+        let big = splat(f64::MAX);
+        let ok = and(
+            and(ne(w, zero), le(aw, big)),
+            and(ge(s, splat(f64::MIN_POSITIVE)), le(s, big)),
+        );
+        let n = _mm256_sqrt_pd(s);
+        let k = div(mul(splat(2.0), atan2_pd(n, aw)), n);
+        let k = mul(k, sel(lt(w, zero), splat(-1.0), splat(1.0)));
+        // `+ 0` turns -0 into +0, as the scalar.
+        (
+            [
+                add(mul(x, k), zero),
+                add(mul(y, k), zero),
+                add(mul(z, k), zero),
+            ],
+            failed(ok),
+        )
     }
 }
 
 // ---- Exp ----
 
 /// `RotationVector::to_quaternion`'s short path (`|v|^2 < 10.24`) on four lanes.
-#[inline]
-#[target_feature(enable = "avx2,fma")]
-fn exp_core([x, y, z]: [V; 3]) -> ([V; 4], u32) {
-    let s2 = add(add(mul(x, x), mul(y, y)), mul(z, z));
-    let ok = and(lt(s2, splat(10.24)), ge(s2, splat(f64::MIN_POSITIVE)));
-    let t = _mm256_sqrt_pd(s2);
-    let r = div(splat(1.0), t);
-    let (s, c) = sin_cos_pd(mul(t, splat(0.5)));
-    let k = mul(s, r);
-    ([c, mul(x, k), mul(y, k), mul(z, k)], failed(ok))
-}
-
-#[target_feature(enable = "avx2,fma")]
-fn exp_f64(vs: &[Vector3<f64>], out: &mut [UnitQuaternion<f64>]) {
-    let n = vs.len().min(out.len());
-    let (vp, op) = (vs.as_ptr().cast::<f64>(), out.as_mut_ptr().cast::<f64>());
-    for g in 0..n / 4 {
-        // SAFETY: `Vector3<f64>` and `UnitQuaternion<f64>` are `repr(C)` of three and four
-        // f64: group `g < n / 4` reads `12 g .. + 12 <= 3 n`, writes `16 g .. + 16 <= 4 n`;
-        // `out` is written only through `op` here.
-        unsafe {
-            let (q, special) = exp_core(load_points4(vp, 12 * g));
-            store_quats4::<false>(op, 16 * g, q);
-            for l in 0..4 {
-                if special >> l & 1 != 0 {
-                    let q = UnitQuaternion::exp(vs[4 * g + l]);
-                    op.add(16 * g + 4 * l)
-                        .cast::<UnitQuaternion<f64>>()
-                        .write_unaligned(q);
-                }
-            }
-        }
-    }
-    for i in 4 * (n / 4)..n {
-        out[i] = UnitQuaternion::exp(vs[i]);
-    }
-}
-
-#[target_feature(enable = "avx2,fma")]
-fn exp_f32(vs: &[Vector3<f32>], out: &mut [UnitQuaternion<f32>]) {
-    let n = vs.len().min(out.len());
-    let (vp, op) = (vs.as_ptr().cast::<f32>(), out.as_mut_ptr().cast::<f32>());
-    for g in 0..n / 8 {
-        // SAFETY: as in `exp_f64`, eight elements a group: reads `24 g .. + 24 <= 3 n`
-        // floats, writes `32 g .. + 32 <= 4 n`.
-        unsafe {
-            let h = <__m256 as Lanes>::load_points(vp, 24 * g).map(|v| widen(v));
-            let (q0, s0) = exp_core([h[0][0], h[1][0], h[2][0]]);
-            let (q1, s1) = exp_core([h[0][1], h[1][1], h[2][1]]);
-            let q = [0, 1, 2, 3].map(|k| narrow(q0[k], q1[k]));
-            <__m256 as Lanes>::store_quats::<false>(op, 32 * g, q);
-            let special = s0 | s1 << 4;
-            for l in 0..8 {
-                if special >> l & 1 != 0 {
-                    let q = UnitQuaternion::exp(vs[8 * g + l]);
-                    op.add(32 * g + 4 * l)
-                        .cast::<UnitQuaternion<f32>>()
-                        .write_unaligned(q);
-                }
-            }
-        }
-    }
-    for i in 8 * (n / 8)..n {
-        out[i] = UnitQuaternion::exp(vs[i]);
+///
+/// # Safety
+/// The CPU has AVX2 and FMA (the callers are `#[target_feature]` kernels or hold an
+/// [`Avx2`] token). Inlined always, so that the kernels get it whole.
+#[inline(always)]
+unsafe fn exp_core([x, y, z]: [V; 3]) -> ([V; 4], u32) {
+    // SAFETY: the contract: AVX2 and FMA are all that these operations need.
+    unsafe {
+        let s2 = add(add(mul(x, x), mul(y, y)), mul(z, z));
+        let ok = and(lt(s2, splat(10.24)), ge(s2, splat(f64::MIN_POSITIVE)));
+        let t = _mm256_sqrt_pd(s2);
+        let r = div(splat(1.0), t);
+        let (s, c) = sin_cos_pd(mul(t, splat(0.5)));
+        let k = mul(s, r);
+        ([c, mul(x, k), mul(y, k), mul(z, k)], failed(ok))
     }
 }
 
@@ -703,105 +587,337 @@ impl ToCfg {
 }
 
 /// `EulerAngles::to_quaternion` on four lanes of angle triples.
-#[inline]
-#[target_feature(enable = "avx2,fma")]
-fn to_quat_core(angles: [V; 3], c: ToCfg) -> ([V; 4], u32) {
-    let bound = splat(2.0 * SIN_COS_BOUND);
-    let ok = and(
-        le(abs(angles[0]), bound),
-        and(le(abs(angles[1]), bound), le(abs(angles[2]), bound)),
-    );
-    let half = |t: V| sin_cos_pd(mul(t, splat(0.5)));
-    let [a, b, cc] = c.order.map(|k| angles[k]);
-    let ((sa, ca), (sb, cb), (sc, ccos)) = (half(a), half(b), half(cc));
-    let s = splat(c.sign);
-    let (w, x, y, z) = if c.proper {
-        let (cp, sp) = (
-            sub(mul(ca, ccos), mul(sa, sc)),
-            add(mul(ca, sc), mul(sa, ccos)),
+///
+/// # Safety
+/// The CPU has AVX2 and FMA (the callers are `#[target_feature]` kernels or hold an
+/// [`Avx2`] token). Inlined always, so that the kernels get it whole.
+#[inline(always)]
+unsafe fn to_quat_core(angles: [V; 3], c: ToCfg) -> ([V; 4], u32) {
+    // SAFETY: the contract: AVX2 and FMA are all that these operations need.
+    unsafe {
+        let bound = splat(2.0 * SIN_COS_BOUND);
+        let ok = and(
+            le(abs(angles[0]), bound),
+            and(le(abs(angles[1]), bound), le(abs(angles[2]), bound)),
         );
-        let (cm, sm) = (
-            add(mul(ca, ccos), mul(sa, sc)),
-            sub(mul(sa, ccos), mul(ca, sc)),
-        );
-        (mul(cb, cp), mul(cb, sp), mul(sb, cm), mul(sb, sm))
-    } else {
-        let sc = mul(sc, s);
-        let (cacb, sasb, sacb, casb) = (mul(ca, cb), mul(sa, sb), mul(sa, cb), mul(ca, sb));
-        (
-            sub(mul(cacb, ccos), mul(sasb, sc)),
-            add(mul(sacb, ccos), mul(casb, sc)),
-            sub(mul(casb, ccos), mul(sacb, sc)),
-            add(mul(cacb, sc), mul(sasb, ccos)),
-        )
-    };
-    let mut v = [x; 3];
-    v[c.i] = x;
-    v[c.j] = y;
-    v[3 - c.i - c.j] = mul(z, s);
-    ([w, v[0], v[1], v[2]], failed(ok))
+        let half = |t: V| sin_cos_pd(mul(t, splat(0.5)));
+        let [a, b, cc] = c.order.map(|k| angles[k]);
+        let ((sa, ca), (sb, cb), (sc, ccos)) = (half(a), half(b), half(cc));
+        let s = splat(c.sign);
+        let (w, x, y, z) = if c.proper {
+            let (cp, sp) = (
+                sub(mul(ca, ccos), mul(sa, sc)),
+                add(mul(ca, sc), mul(sa, ccos)),
+            );
+            let (cm, sm) = (
+                add(mul(ca, ccos), mul(sa, sc)),
+                sub(mul(sa, ccos), mul(ca, sc)),
+            );
+            (mul(cb, cp), mul(cb, sp), mul(sb, cm), mul(sb, sm))
+        } else {
+            let sc = mul(sc, s);
+            let (cacb, sasb, sacb, casb) = (mul(ca, cb), mul(sa, sb), mul(sa, cb), mul(ca, sb));
+            (
+                sub(mul(cacb, ccos), mul(sasb, sc)),
+                add(mul(sacb, ccos), mul(casb, sc)),
+                sub(mul(casb, ccos), mul(sacb, sc)),
+                add(mul(cacb, sc), mul(sasb, ccos)),
+            )
+        };
+        let mut v = [x; 3];
+        v[c.i] = x;
+        v[c.j] = y;
+        v[3 - c.i - c.j] = mul(z, s);
+        ([w, v[0], v[1], v[2]], failed(ok))
+    }
 }
 
+// ---- The kernels: whole groups of four (f64) or eight (f32) elements, two groups an
+// iteration (each group is one long dependent chain of square roots, divisions and
+// polynomials: two side by side keep the units busy), the special lanes recomputed by the
+// scalar function out of line, the tail by the scalar function. ----
+
+/// Runs the block `group` with `k` bound to each of `groups` group indices (it computes and
+/// stores group `k` of `per` elements and gives its special lanes as bits), two an iteration,
+/// and `fix` with `at` and `s` bound to a first element and lanes where some lane is special;
+/// gives the number of elements done. A macro, so that the group's code is inlined into the
+/// kernel (a closure was not, and re-broadcast its constants at every call).
+macro_rules! run_groups {
+    ($groups:expr, $per:expr, |$k:ident| $group:block, |$at:ident, $s:ident| $fix:expr) => {{
+        let (groups, per): (usize, usize) = ($groups, $per);
+        let mut g = 0;
+        while g + 2 <= groups {
+            let s0: u32 = {
+                let $k = g;
+                $group
+            };
+            let s1: u32 = {
+                let $k = g + 1;
+                $group
+            };
+            if s0 | s1 != 0 {
+                let ($at, $s) = (per * g, s0 | s1 << per);
+                $fix;
+            }
+            g += 2;
+        }
+        if g < groups {
+            let s: u32 = {
+                let $k = g;
+                $group
+            };
+            if s != 0 {
+                let ($at, $s) = (per * g, s);
+                $fix;
+            }
+        }
+        per * groups
+    }};
+}
+
+/// `dst[at + l] = f(src[at + l])` for each bit `l` set in `special` (the scalar function for
+/// the lanes that need it).
+///
+/// # Safety
+/// Those elements are in `src`, and `dst` points to at least as many writable `O`s.
+#[cold]
+#[inline(never)]
+unsafe fn fix<I: Copy, O>(src: &[I], dst: *mut O, at: usize, special: u32, f: impl Fn(I) -> O) {
+    for l in 0..32 {
+        if special >> l & 1 != 0 {
+            // SAFETY: the contract.
+            unsafe { dst.add(at + l).write_unaligned(f(src[at + l])) }
+        }
+    }
+}
+
+// In each kernel below, the element types are `repr(C)` (or arrays) of 3 or 4 scalars, so
+// group `k < n / N` of `N` elements reads and writes scalars `3 N k .. 3 N (k + 1) <= 3 n` or
+// `4 N k .. 4 N (k + 1) <= 4 n` of slices of `n` elements; `fix` writes elements below
+// `N (k + 2) <= n` of the output (a unique borrow, written only through its pointer until
+// the tail). That is the proof of every raw load and store in them.
+
+/// f64: angles stored as four `[f64; 3]` (the points' layout).
+#[target_feature(enable = "avx2,fma")]
+fn euler_from_quat_f64(qs: &[UnitQuaternion<f64>], conv: EulerConvention, out: &mut [[f64; 3]]) {
+    let n = qs.len().min(out.len());
+    let c = FromCfg::new(conv);
+    let (qp, o) = (qs.as_ptr().cast::<f64>(), out.as_mut_ptr());
+    let op = o.cast::<f64>();
+    let scalar = |q| EulerAngles::from_quaternion(q, conv).angles();
+    let done = run_groups!(
+        n / 4,
+        4,
+        |k| {
+            // SAFETY: in bounds (above); this function has AVX2 and FMA.
+            unsafe {
+                let (angles, special) = euler_core(load_quats4(qp, 16 * k), c);
+                store_points4::<false>(op, 12 * k, angles);
+                special
+            }
+        },
+        // SAFETY: in bounds (above).
+        |at, s| unsafe { fix(qs, o, at, s, scalar) }
+    );
+    for i in done..n {
+        out[i] = scalar(qs[i]);
+    }
+}
+
+/// f32: each half of eight computed in f64 as the scalar f32 extraction does (then rounded
+/// once and wrapped: its `narrowed`), so its bits.
+#[target_feature(enable = "avx2,fma")]
+fn euler_from_quat_f32(qs: &[UnitQuaternion<f32>], conv: EulerConvention, out: &mut [[f32; 3]]) {
+    let n = qs.len().min(out.len());
+    let c = FromCfg::new(conv);
+    let (qp, o) = (qs.as_ptr().cast::<f32>(), out.as_mut_ptr());
+    let op = o.cast::<f32>();
+    let scalar = |q| EulerAngles::from_quaternion(q, conv).angles();
+    let done = run_groups!(
+        n / 8,
+        8,
+        |k| {
+            // SAFETY: in bounds (above); this function has AVX2 and FMA.
+            unsafe {
+                let h = <__m256 as Lanes>::load_quats(qp, 32 * k).map(|v| widen(v));
+                let (a0, s0) = euler_core([h[0][0], h[1][0], h[2][0], h[3][0]], c);
+                let (a1, s1) = euler_core([h[0][1], h[1][1], h[2][1], h[3][1]], c);
+                let m = narrow(a0[1], a1[1]);
+                let angles = [
+                    wrap_ps(narrow(a0[0], a1[0])),
+                    if c.proper { m } else { wrap_ps(m) },
+                    wrap_ps(narrow(a0[2], a1[2])),
+                ];
+                <__m256 as Lanes>::store_points::<false>(op, 24 * k, angles);
+                s0 | s1 << 4
+            }
+        },
+        // SAFETY: in bounds (above).
+        |at, s| unsafe { fix(qs, o, at, s, scalar) }
+    );
+    for i in done..n {
+        out[i] = scalar(qs[i]);
+    }
+}
+
+#[target_feature(enable = "avx2,fma")]
+fn log_f64(qs: &[UnitQuaternion<f64>], out: &mut [Vector3<f64>]) {
+    let n = qs.len().min(out.len());
+    let (qp, o) = (qs.as_ptr().cast::<f64>(), out.as_mut_ptr());
+    let op = o.cast::<f64>();
+    let done = run_groups!(
+        n / 4,
+        4,
+        |k| {
+            // SAFETY: in bounds (above); this function has AVX2 and FMA.
+            unsafe {
+                let (v, special) = log_core(load_quats4(qp, 16 * k));
+                store_points4::<false>(op, 12 * k, v);
+                special
+            }
+        },
+        // SAFETY: in bounds (above).
+        |at, s| unsafe { fix(qs, o, at, s, |q| q.log()) }
+    );
+    for i in done..n {
+        out[i] = qs[i].log();
+    }
+}
+
+/// f32: computed in f64 and rounded once.
+#[target_feature(enable = "avx2,fma")]
+fn log_f32(qs: &[UnitQuaternion<f32>], out: &mut [Vector3<f32>]) {
+    let n = qs.len().min(out.len());
+    let (qp, o) = (qs.as_ptr().cast::<f32>(), out.as_mut_ptr());
+    let op = o.cast::<f32>();
+    let done = run_groups!(
+        n / 8,
+        8,
+        |k| {
+            // SAFETY: in bounds (above); this function has AVX2 and FMA.
+            unsafe {
+                let h = <__m256 as Lanes>::load_quats(qp, 32 * k).map(|v| widen(v));
+                let (v0, s0) = log_core([h[0][0], h[1][0], h[2][0], h[3][0]]);
+                let (v1, s1) = log_core([h[0][1], h[1][1], h[2][1], h[3][1]]);
+                let v = [0, 1, 2].map(|j| narrow(v0[j], v1[j]));
+                <__m256 as Lanes>::store_points::<false>(op, 24 * k, v);
+                s0 | s1 << 4
+            }
+        },
+        // SAFETY: in bounds (above).
+        |at, s| unsafe { fix(qs, o, at, s, |q| q.log()) }
+    );
+    for i in done..n {
+        out[i] = qs[i].log();
+    }
+}
+
+#[target_feature(enable = "avx2,fma")]
+fn exp_f64(vs: &[Vector3<f64>], out: &mut [UnitQuaternion<f64>]) {
+    let n = vs.len().min(out.len());
+    let (vp, o) = (vs.as_ptr().cast::<f64>(), out.as_mut_ptr());
+    let op = o.cast::<f64>();
+    let done = run_groups!(
+        n / 4,
+        4,
+        |k| {
+            // SAFETY: in bounds (above); this function has AVX2 and FMA.
+            unsafe {
+                let (q, special) = exp_core(load_points4(vp, 12 * k));
+                store_quats4::<false>(op, 16 * k, q);
+                special
+            }
+        },
+        // SAFETY: in bounds (above).
+        |at, s| unsafe { fix(vs, o, at, s, UnitQuaternion::exp) }
+    );
+    for i in done..n {
+        out[i] = UnitQuaternion::exp(vs[i]);
+    }
+}
+
+/// f32: computed in f64 and rounded once.
+#[target_feature(enable = "avx2,fma")]
+fn exp_f32(vs: &[Vector3<f32>], out: &mut [UnitQuaternion<f32>]) {
+    let n = vs.len().min(out.len());
+    let (vp, o) = (vs.as_ptr().cast::<f32>(), out.as_mut_ptr());
+    let op = o.cast::<f32>();
+    let done = run_groups!(
+        n / 8,
+        8,
+        |k| {
+            // SAFETY: in bounds (above); this function has AVX2 and FMA.
+            unsafe {
+                let h = <__m256 as Lanes>::load_points(vp, 24 * k).map(|v| widen(v));
+                let (q0, s0) = exp_core([h[0][0], h[1][0], h[2][0]]);
+                let (q1, s1) = exp_core([h[0][1], h[1][1], h[2][1]]);
+                let q = [0, 1, 2, 3].map(|j| narrow(q0[j], q1[j]));
+                <__m256 as Lanes>::store_quats::<false>(op, 32 * k, q);
+                s0 | s1 << 4
+            }
+        },
+        // SAFETY: in bounds (above).
+        |at, s| unsafe { fix(vs, o, at, s, UnitQuaternion::exp) }
+    );
+    for i in done..n {
+        out[i] = UnitQuaternion::exp(vs[i]);
+    }
+}
+
+/// f64: angle triples read as four points.
 #[target_feature(enable = "avx2,fma")]
 fn euler_to_quat_f64(angles: &[[f64; 3]], conv: EulerConvention, out: &mut [UnitQuaternion<f64>]) {
     let n = angles.len().min(out.len());
     let c = ToCfg::new(conv);
-    let (ap, op) = (
-        angles.as_ptr().cast::<f64>(),
-        out.as_mut_ptr().cast::<f64>(),
-    );
-    for g in 0..n / 4 {
-        // SAFETY: `[f64; 3]` is three contiguous f64, `UnitQuaternion<f64>` `repr(C)` of four:
-        // group `g < n / 4` reads `12 g .. + 12 <= 3 n`, writes `16 g .. + 16 <= 4 n`; `out`
-        // is written only through `op` here.
-        unsafe {
-            let (q, special) = to_quat_core(load_points4(ap, 12 * g), c);
-            store_quats4::<false>(op, 16 * g, q);
-            for l in 0..4 {
-                if special >> l & 1 != 0 {
-                    let q = EulerAngles::new(angles[4 * g + l], conv).to_quaternion();
-                    op.add(16 * g + 4 * l)
-                        .cast::<UnitQuaternion<f64>>()
-                        .write_unaligned(q);
-                }
+    let (ap, o) = (angles.as_ptr().cast::<f64>(), out.as_mut_ptr());
+    let op = o.cast::<f64>();
+    let scalar = |a| EulerAngles::new(a, conv).to_quaternion();
+    let done = run_groups!(
+        n / 4,
+        4,
+        |k| {
+            // SAFETY: in bounds (above); this function has AVX2 and FMA.
+            unsafe {
+                let (q, special) = to_quat_core(load_points4(ap, 12 * k), c);
+                store_quats4::<false>(op, 16 * k, q);
+                special
             }
-        }
-    }
-    for i in 4 * (n / 4)..n {
-        out[i] = EulerAngles::new(angles[i], conv).to_quaternion();
+        },
+        // SAFETY: in bounds (above).
+        |at, s| unsafe { fix(angles, o, at, s, scalar) }
+    );
+    for i in done..n {
+        out[i] = scalar(angles[i]);
     }
 }
 
+/// f32: computed in f64 and rounded once.
 #[target_feature(enable = "avx2,fma")]
 fn euler_to_quat_f32(angles: &[[f32; 3]], conv: EulerConvention, out: &mut [UnitQuaternion<f32>]) {
     let n = angles.len().min(out.len());
     let c = ToCfg::new(conv);
-    let (ap, op) = (
-        angles.as_ptr().cast::<f32>(),
-        out.as_mut_ptr().cast::<f32>(),
-    );
-    for g in 0..n / 8 {
-        // SAFETY: as in `euler_to_quat_f64`, eight elements a group: reads `24 g .. + 24 <=
-        // 3 n` floats, writes `32 g .. + 32 <= 4 n`.
-        unsafe {
-            let h = <__m256 as Lanes>::load_points(ap, 24 * g).map(|v| widen(v));
-            let (q0, s0) = to_quat_core([h[0][0], h[1][0], h[2][0]], c);
-            let (q1, s1) = to_quat_core([h[0][1], h[1][1], h[2][1]], c);
-            let q = [0, 1, 2, 3].map(|k| narrow(q0[k], q1[k]));
-            <__m256 as Lanes>::store_quats::<false>(op, 32 * g, q);
-            let special = s0 | s1 << 4;
-            for l in 0..8 {
-                if special >> l & 1 != 0 {
-                    let q = EulerAngles::new(angles[8 * g + l], conv).to_quaternion();
-                    op.add(32 * g + 4 * l)
-                        .cast::<UnitQuaternion<f32>>()
-                        .write_unaligned(q);
-                }
+    let (ap, o) = (angles.as_ptr().cast::<f32>(), out.as_mut_ptr());
+    let op = o.cast::<f32>();
+    let scalar = |a| EulerAngles::new(a, conv).to_quaternion();
+    let done = run_groups!(
+        n / 8,
+        8,
+        |k| {
+            // SAFETY: in bounds (above); this function has AVX2 and FMA.
+            unsafe {
+                let h = <__m256 as Lanes>::load_points(ap, 24 * k).map(|v| widen(v));
+                let (q0, s0) = to_quat_core([h[0][0], h[1][0], h[2][0]], c);
+                let (q1, s1) = to_quat_core([h[0][1], h[1][1], h[2][1]], c);
+                let q = [0, 1, 2, 3].map(|j| narrow(q0[j], q1[j]));
+                <__m256 as Lanes>::store_quats::<false>(op, 32 * k, q);
+                s0 | s1 << 4
             }
-        }
-    }
-    for i in 8 * (n / 8)..n {
-        out[i] = EulerAngles::new(angles[i], conv).to_quaternion();
+        },
+        // SAFETY: in bounds (above).
+        |at, s| unsafe { fix(angles, o, at, s, scalar) }
+    );
+    for i in done..n {
+        out[i] = scalar(angles[i]);
     }
 }
 
@@ -909,13 +1025,14 @@ mod tests {
     fn atan2_lanes(y: [f64; 4], x: [f64; 4]) -> [f64; 4] {
         // SAFETY: four doubles each.
         let (y, x) = unsafe { (_mm256_loadu_pd(y.as_ptr()), _mm256_loadu_pd(x.as_ptr())) };
-        lanes(atan2_pd(y, x))
+        // SAFETY: this function has AVX2 and FMA.
+        lanes(unsafe { atan2_pd(y, x) })
     }
 
     #[target_feature(enable = "avx2,fma")]
     fn sin_cos_lanes(x: [f64; 4]) -> ([f64; 4], [f64; 4]) {
         // SAFETY: four doubles.
-        let (s, c) = sin_cos_pd(unsafe { _mm256_loadu_pd(x.as_ptr()) });
+        let (s, c) = unsafe { sin_cos_pd(_mm256_loadu_pd(x.as_ptr())) };
         (lanes(s), lanes(c))
     }
 
