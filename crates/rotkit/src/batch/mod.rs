@@ -344,11 +344,10 @@ impl Isa {
     ///
     /// ```
     /// use rotkit::{batch::Isa, UnitQuaternion, Vector3};
-    /// let v = Vector3::new(0.0, 0.0, 0.5);
+    /// let v = Vector3::new(0.0, 0.0, 0.5_f64);
     /// let mut out = [UnitQuaternion::IDENTITY; 5];
     /// Isa::best().exp(&[v; 5], &mut out)?;
-    /// let q = UnitQuaternion::exp(v).to_wxyz();
-    /// assert!(out.iter().all(|o| o.to_wxyz().iter().zip(q).all(|(a, b)| (a - b).abs() < 1e-15)));
+    /// assert!(out.iter().all(|o| o.angle_to(UnitQuaternion::exp(v)) < 1e-15));
     /// # Ok::<(), rotkit::Error>(())
     /// ```
     pub fn exp<T: Real>(self, vs: &[Vector3<T>], out: &mut [UnitQuaternion<T>]) -> Result<()> {
