@@ -221,6 +221,56 @@ pub(super) unsafe fn atan2_pd(y: V, x: V) -> V {
     }
 }
 
+/// `(sin r, cos r)` for `|r| <= pi/4` to about `2^-33` relative: fdlibm's float kernels,
+/// evaluated in f64 as they are there (FreeBSD msun k_sinf.c, `|sin(x)/x - s(x)| < 2^-37.5`, and
+/// k_cosf.c, `|cos(x) - c(x)| < 2^-34.1`), for results that are rounded to f32 (0.002 ulp of f32
+/// on top of the one rounding).
+///
+/// # Safety
+/// The CPU has AVX2 and FMA.
+#[inline(always)]
+unsafe fn kernels_for_f32(r: V) -> (V, V) {
+    // SAFETY: the contract: AVX2 and FMA are all that these operations need.
+    unsafe {
+        let z = mul(r, r);
+        let w = mul(z, z);
+        let s = mul(z, r);
+        let sr = fma(
+            z,
+            splat(2.718_311_493_989_822e-6),
+            splat(-1.983_933_483_609_663_2e-4),
+        );
+        let sin_r = fma(
+            mul(s, w),
+            sr,
+            fma(
+                s,
+                fma(
+                    z,
+                    splat(8.333_329_385_889_463e-3),
+                    splat(-1.666_666_664_162_652_4e-1),
+                ),
+                r,
+            ),
+        );
+        let cr = fma(
+            z,
+            splat(2.439_044_879_627_741e-5),
+            splat(-1.388_676_377_460_993e-3),
+        );
+        let cos_r = fma(
+            mul(w, z),
+            cr,
+            fma(
+                w,
+                splat(4.166_662_332_373_906e-2),
+                fma(z, splat(-4.999_999_972_510_31e-1), splat(1.0)),
+            ),
+        );
+        (sin_r, cos_r)
+    }
+}
+
 /// Largest `|x|` that [`sin_cos_pd`] takes (see the module docs).
 pub(super) const SIN_COS_BOUND: f64 = 1_048_576.0;
 
@@ -230,7 +280,7 @@ pub(super) const SIN_COS_BOUND: f64 = 1_048_576.0;
 /// The CPU has AVX2 and FMA (the callers are `#[target_feature]` kernels or hold an
 /// [`Avx2`] token). Inlined always, so that the kernels get it whole.
 #[inline(always)]
-pub(super) unsafe fn sin_cos_pd(x: V) -> (V, V) {
+pub(super) unsafe fn sin_cos_pd<const FOR_F32: bool>(x: V) -> (V, V) {
     // SAFETY: the contract: AVX2 and FMA are all that these operations need.
     unsafe {
         // pi/2 = P1 + P2 + P3 (+ 5.6e-50), from a 120-digit pi.
@@ -244,58 +294,64 @@ pub(super) unsafe fn sin_cos_pd(x: V) -> (V, V) {
         let n = sub(t, splat(MAGIC));
         let r = fnma(n, splat(P1), x);
         let r = fnma(n, splat(P2), r);
-        let r = fnma(n, splat(P3), r);
-        // fdlibm's kernels with the tail y = 0 (FreeBSD msun k_sin.c, k_cos.c), Horner steps fused.
-        let z = mul(r, r);
-        let w = mul(z, z);
-        let sr = fma(
-            mul(z, w),
-            fma(
-                z,
-                splat(1.589_690_995_211_55e-10),
-                splat(-2.505_076_025_340_686_3e-8),
-            ),
-            fma(
-                z,
+        // For f32 results the third part is below the need (as the shorter kernels' error).
+        let r = if FOR_F32 { r } else { fnma(n, splat(P3), r) };
+        let (sin_r, cos_r) = if FOR_F32 {
+            kernels_for_f32(r)
+        } else {
+            // fdlibm's kernels with the tail y = 0 (FreeBSD msun k_sin.c, k_cos.c), Horner steps fused.
+            let z = mul(r, r);
+            let w = mul(z, z);
+            let sr = fma(
+                mul(z, w),
                 fma(
                     z,
-                    splat(2.755_731_370_707_006_8e-6),
-                    splat(-1.984_126_982_985_795e-4),
+                    splat(1.589_690_995_211_55e-10),
+                    splat(-2.505_076_025_340_686_3e-8),
                 ),
-                splat(8.333_333_333_322_49e-3),
-            ),
-        );
-        let v = mul(z, r);
-        let sin_r = fma(v, fma(z, sr, splat(-1.666_666_666_666_663_2e-1)), r);
-        let cr = fma(
-            z,
-            fma(
-                z,
-                fma(
-                    z,
-                    splat(2.480_158_728_947_673e-5),
-                    splat(-1.388_888_888_887_411e-3),
-                ),
-                splat(4.166_666_666_666_66e-2),
-            ),
-            mul(
-                mul(w, w),
                 fma(
                     z,
                     fma(
                         z,
-                        splat(-1.135_964_755_778_819_5e-11),
-                        splat(2.087_572_321_298_175e-9),
+                        splat(2.755_731_370_707_006_8e-6),
+                        splat(-1.984_126_982_985_795e-4),
                     ),
-                    splat(-2.755_731_435_139_066_3e-7),
+                    splat(8.333_333_333_322_49e-3),
                 ),
-            ),
-        );
-        let hz = mul(splat(0.5), z);
-        let one = splat(1.0);
-        let wc = sub(one, hz);
-        // w + (((1 - w) - hz) + z r): the rounding of 1 - hz recovered (k_cos.c).
-        let cos_r = add(wc, fma(z, cr, sub(sub(one, wc), hz)));
+            );
+            let v = mul(z, r);
+            let sin_r = fma(v, fma(z, sr, splat(-1.666_666_666_666_663_2e-1)), r);
+            let cr = fma(
+                z,
+                fma(
+                    z,
+                    fma(
+                        z,
+                        splat(2.480_158_728_947_673e-5),
+                        splat(-1.388_888_888_887_411e-3),
+                    ),
+                    splat(4.166_666_666_666_66e-2),
+                ),
+                mul(
+                    mul(w, w),
+                    fma(
+                        z,
+                        fma(
+                            z,
+                            splat(-1.135_964_755_778_819_5e-11),
+                            splat(2.087_572_321_298_175e-9),
+                        ),
+                        splat(-2.755_731_435_139_066_3e-7),
+                    ),
+                ),
+            );
+            let hz = mul(splat(0.5), z);
+            let one = splat(1.0);
+            let wc = sub(one, hz);
+            // w + (((1 - w) - hz) + z r): the rounding of 1 - hz recovered (k_cos.c).
+            let cos_r = add(wc, fma(z, cr, sub(sub(one, wc), hz)));
+            (sin_r, cos_r)
+        };
         // Quadrant n mod 4: odd swaps sin and cos; sin is negated for 2, 3; cos for 1, 2.
         let ti = _mm256_castpd_si256(t);
         let odd = _mm256_castsi256_pd(_mm256_slli_epi64::<63>(ti));
@@ -543,14 +599,14 @@ unsafe fn log_core([w, x, y, z]: [V; 4]) -> ([V; 3], u32) {
 /// The CPU has AVX2 and FMA (the callers are `#[target_feature]` kernels or hold an
 /// [`Avx2`] token). Inlined always, so that the kernels get it whole.
 #[inline(always)]
-unsafe fn exp_core([x, y, z]: [V; 3]) -> ([V; 4], u32) {
+unsafe fn exp_core<const FOR_F32: bool>([x, y, z]: [V; 3]) -> ([V; 4], u32) {
     // SAFETY: the contract: AVX2 and FMA are all that these operations need.
     unsafe {
         let s2 = add(add(mul(x, x), mul(y, y)), mul(z, z));
         let ok = and(lt(s2, splat(10.24)), ge(s2, splat(f64::MIN_POSITIVE)));
         let t = _mm256_sqrt_pd(s2);
         let r = div(splat(1.0), t);
-        let (s, c) = sin_cos_pd(mul(t, splat(0.5)));
+        let (s, c) = sin_cos_pd::<FOR_F32>(mul(t, splat(0.5)));
         let k = mul(s, r);
         ([c, mul(x, k), mul(y, k), mul(z, k)], failed(ok))
     }
@@ -592,7 +648,7 @@ impl ToCfg {
 /// The CPU has AVX2 and FMA (the callers are `#[target_feature]` kernels or hold an
 /// [`Avx2`] token). Inlined always, so that the kernels get it whole.
 #[inline(always)]
-unsafe fn to_quat_core(angles: [V; 3], c: ToCfg) -> ([V; 4], u32) {
+unsafe fn to_quat_core<const FOR_F32: bool>(angles: [V; 3], c: ToCfg) -> ([V; 4], u32) {
     // SAFETY: the contract: AVX2 and FMA are all that these operations need.
     unsafe {
         let bound = splat(2.0 * SIN_COS_BOUND);
@@ -600,7 +656,7 @@ unsafe fn to_quat_core(angles: [V; 3], c: ToCfg) -> ([V; 4], u32) {
             le(abs(angles[0]), bound),
             and(le(abs(angles[1]), bound), le(abs(angles[2]), bound)),
         );
-        let half = |t: V| sin_cos_pd(mul(t, splat(0.5)));
+        let half = |t: V| sin_cos_pd::<FOR_F32>(mul(t, splat(0.5)));
         let [a, b, cc] = c.order.map(|k| angles[k]);
         let ((sa, ca), (sb, cb), (sc, ccos)) = (half(a), half(b), half(cc));
         let s = splat(c.sign);
@@ -823,7 +879,7 @@ fn exp_f64(vs: &[Vector3<f64>], out: &mut [UnitQuaternion<f64>]) {
         |k| {
             // SAFETY: in bounds (above); this function has AVX2 and FMA.
             unsafe {
-                let (q, special) = exp_core(load_points4(vp, 12 * k));
+                let (q, special) = exp_core::<false>(load_points4(vp, 12 * k));
                 store_quats4::<false>(op, 16 * k, q);
                 special
             }
@@ -849,8 +905,8 @@ fn exp_f32(vs: &[Vector3<f32>], out: &mut [UnitQuaternion<f32>]) {
             // SAFETY: in bounds (above); this function has AVX2 and FMA.
             unsafe {
                 let h = <__m256 as Lanes>::load_points(vp, 24 * k).map(|v| widen(v));
-                let (q0, s0) = exp_core([h[0][0], h[1][0], h[2][0]]);
-                let (q1, s1) = exp_core([h[0][1], h[1][1], h[2][1]]);
+                let (q0, s0) = exp_core::<true>([h[0][0], h[1][0], h[2][0]]);
+                let (q1, s1) = exp_core::<true>([h[0][1], h[1][1], h[2][1]]);
                 let q = [0, 1, 2, 3].map(|j| narrow(q0[j], q1[j]));
                 <__m256 as Lanes>::store_quats::<false>(op, 32 * k, q);
                 s0 | s1 << 4
@@ -878,7 +934,7 @@ fn euler_to_quat_f64(angles: &[[f64; 3]], conv: EulerConvention, out: &mut [Unit
         |k| {
             // SAFETY: in bounds (above); this function has AVX2 and FMA.
             unsafe {
-                let (q, special) = to_quat_core(load_points4(ap, 12 * k), c);
+                let (q, special) = to_quat_core::<false>(load_points4(ap, 12 * k), c);
                 store_quats4::<false>(op, 16 * k, q);
                 special
             }
@@ -906,8 +962,8 @@ fn euler_to_quat_f32(angles: &[[f32; 3]], conv: EulerConvention, out: &mut [Unit
             // SAFETY: in bounds (above); this function has AVX2 and FMA.
             unsafe {
                 let h = <__m256 as Lanes>::load_points(ap, 24 * k).map(|v| widen(v));
-                let (q0, s0) = to_quat_core([h[0][0], h[1][0], h[2][0]], c);
-                let (q1, s1) = to_quat_core([h[0][1], h[1][1], h[2][1]], c);
+                let (q0, s0) = to_quat_core::<true>([h[0][0], h[1][0], h[2][0]], c);
+                let (q1, s1) = to_quat_core::<true>([h[0][1], h[1][1], h[2][1]], c);
                 let q = [0, 1, 2, 3].map(|j| narrow(q0[j], q1[j]));
                 <__m256 as Lanes>::store_quats::<false>(op, 32 * k, q);
                 s0 | s1 << 4
@@ -1030,9 +1086,45 @@ mod tests {
     }
 
     #[target_feature(enable = "avx2,fma")]
+    fn sin_cos_f32_lanes(x: [f64; 4]) -> ([f64; 4], [f64; 4]) {
+        // SAFETY: four doubles.
+        let (s, c) = unsafe { sin_cos_pd::<true>(_mm256_loadu_pd(x.as_ptr())) };
+        (lanes(s), lanes(c))
+    }
+
+    #[test]
+    fn sin_cos_for_f32_within_2_to_the_minus_33() {
+        let Some(_) = Avx2::detect() else { return };
+        let mut next = xorshift(0xf32f_5eed);
+        let mut worst = 0.0f64;
+        for k in 0..400_000 {
+            // f32 arguments (as the f32 kernels pass them, halved exactly), near multiples of
+            // pi/2 too.
+            let x = match k % 3 {
+                0 => (next() * 2000.0).round() * core::f64::consts::FRAC_PI_2,
+                1 => next() * 8.0,
+                _ => next() * SIN_COS_BOUND,
+            };
+            let x = f64::from((if k & 8 != 0 { -x } else { x }) as f32) * 0.5;
+            // SAFETY: `detect` found AVX2 and FMA.
+            let (s, c) = unsafe { sin_cos_f32_lanes([x; 4]) };
+            let (es, ec) = x.sin_cos();
+            for (g, e) in [(s[0], es), (c[0], ec)] {
+                let rel = (g - e).abs() / e.abs().max(f64::MIN_POSITIVE);
+                worst = worst.max(rel);
+                assert!(
+                    rel <= 2f64.powi(-33),
+                    "sin_cos({x}) for f32: {rel:e} relative"
+                );
+            }
+        }
+        assert!(worst > 0.0);
+    }
+
+    #[target_feature(enable = "avx2,fma")]
     fn sin_cos_lanes(x: [f64; 4]) -> ([f64; 4], [f64; 4]) {
         // SAFETY: four doubles.
-        let (s, c) = unsafe { sin_cos_pd(_mm256_loadu_pd(x.as_ptr())) };
+        let (s, c) = unsafe { sin_cos_pd::<false>(_mm256_loadu_pd(x.as_ptr())) };
         (lanes(s), lanes(c))
     }
 
