@@ -36,7 +36,7 @@
 //! transcendental kernels (f64 lanes; f32 widened, computed in f64 and rounded once) run on a
 //! vectorised `atan2` that is the scalar one's operations (so its bits) and a vectorised
 //! `sin_cos` (fdlibm's kernels after a three-part Cody-Waite reduction, within 2 ulp, measured
-//! 1 ulp from libm): Euler extraction (f64 and f32) and the f64 log give the scalar results
+//! 1 ulp from libm; for f32 outputs fdlibm's float kernels in f64, within `2^-33`): Euler extraction (f64 and f32) and the f64 log give the scalar results
 //! bit for bit; exp, Euler to quaternion and the f32 log are within a few eps of them (their
 //! `sin_cos` is not libm's, or their f32 arithmetic is f64 here), all within the scalar bound
 //! of 4 eps of the reference. Lanes that need the scalar functions' special treatment (at or

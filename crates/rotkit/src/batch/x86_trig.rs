@@ -14,7 +14,10 @@
 //!   than 1), the next two round once each, so `r` is within `2^-52 |r|` plus `n 2^-160` of
 //!   `x - n pi/2`. With `r cot r <= 1` that moves `sin` and `cos` by at most `2^-52` relative,
 //!   and the kernels add at most one ulp: within 2 ulp of the exact values for `|x| <= 2^20`
-//!   (tested against libm below; beyond, the callers take the scalar path).
+//!   (tested against libm below; beyond, the callers take the scalar path). For results that
+//!   are rounded to f32 it takes fdlibm's float kernels instead (k_sinf.c, k_cosf.c, evaluated
+//!   in f64 as there: within `2^-37.5` and `2^-34.1`) and the first two parts of `pi/2`:
+//!   within `2^-33` relative (tested), a few thousandths of an f32 ulp before the rounding.
 //!
 //! Lanes that need a special path keep exactly the scalar's treatment: they are found with a
 //! mask and recomputed by the scalar function (Euler: a pair radius `|(a, b)|^2` or
