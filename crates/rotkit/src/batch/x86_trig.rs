@@ -125,6 +125,12 @@ fn eq(a: V, b: V) -> V {
 fn ne(a: V, b: V) -> V {
     _mm256_cmp_pd::<_CMP_NEQ_OQ>(a, b)
 }
+/// `v` where the mask `m` is set, else 0, as 64-bit integers.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn mask_bits(m: V, v: i64) -> __m256i {
+    _mm256_and_si256(_mm256_castpd_si256(m), _mm256_set1_epi64x(v))
+}
 /// The lanes whose mask is false, as bits.
 #[inline]
 #[target_feature(enable = "avx2,fma")]
@@ -145,6 +151,105 @@ const fn flat_base(lo: bool) -> [f64; 12] {
         k += 1;
     }
     t
+}
+
+/// `c + atan(num / den)`: the scalar `atan2`'s division, polynomial and sum (fdlibm's).
+///
+/// # Safety
+/// The CPU has AVX2 and FMA.
+#[inline(always)]
+unsafe fn atan_tail(num: V, den: V, c_hi: V, c_lo: V) -> V {
+    // SAFETY: the contract: AVX2 and FMA are all that these operations need.
+    unsafe {
+        let t = div(num, den);
+        let z = mul(t, t);
+        let w = mul(z, z);
+        // No closures in these always-inlined functions: a closure lacks the target features,
+        // so its intrinsics would stay calls.
+        let c: [V; 11] = [
+            splat(AT[0]),
+            splat(AT[1]),
+            splat(AT[2]),
+            splat(AT[3]),
+            splat(AT[4]),
+            splat(AT[5]),
+            splat(AT[6]),
+            splat(AT[7]),
+            splat(AT[8]),
+            splat(AT[9]),
+            splat(AT[10]),
+        ];
+        let s1 = mul(
+            z,
+            add(
+                c[0],
+                mul(
+                    w,
+                    add(
+                        c[2],
+                        mul(
+                            w,
+                            add(c[4], mul(w, add(c[6], mul(w, add(c[8], mul(w, c[10])))))),
+                        ),
+                    ),
+                ),
+            ),
+        );
+        let s2 = mul(
+            w,
+            add(
+                c[1],
+                mul(
+                    w,
+                    add(c[3], mul(w, add(c[5], mul(w, add(c[7], mul(w, c[9])))))),
+                ),
+            ),
+        );
+        sub(c_hi, sub(sub(mul(t, add(s1, s2)), c_lo), t))
+    }
+}
+
+/// [`atan2_pd`] for arguments with a clear sign bit (`+0` or positive, finite), as the log's
+/// and the proper middle angle's: the same operations where the signs are known (its bits),
+/// the base angle chosen by blends from the six first-quadrant entries (no gather).
+///
+/// # Safety
+/// The CPU has AVX2 and FMA.
+#[inline(always)]
+pub(super) unsafe fn atan2_q1_pd(y: V, x: V) -> V {
+    // SAFETY: the contract: AVX2 and FMA are all that these operations need.
+    unsafe {
+        let zero = _mm256_setzero_pd();
+        let swap = gt(y, x);
+        let (n, d) = (sel(swap, x, y), sel(swap, y, x));
+        let d = sel(eq(d, zero), splat(1.0), d);
+        let k = sel(gt(d, splat(1e300)), splat(0.003_906_25), splat(1.0));
+        let (n, d) = (mul(n, k), mul(d, k));
+        let hi = ge(n, mul(splat(0.6875), d));
+        let mid = ge(n, mul(splat(0.4375), d));
+        let num = sel(mid, sel(hi, sub(n, d), sub(add(n, n), d)), n);
+        let den = sel(mid, sel(hi, add(n, d), add(add(d, d), n)), d);
+        // Row 0 of the table (x >= 0), entry j + 3 swap; y >= 0 flips no base.
+        let b = BASE[0];
+        let (t0, t1, t2) = (
+            (splat(b[0].0), splat(b[0].1)),
+            (splat(b[1].0), splat(b[1].1)),
+            (splat(b[2].0), splat(b[2].1)),
+        );
+        let (u0, u1, u2) = (
+            (splat(b[3].0), splat(b[3].1)),
+            (splat(b[4].0), splat(b[4].1)),
+            (splat(b[5].0), splat(b[5].1)),
+        );
+        let b0 = (sel(swap, u0.0, t0.0), sel(swap, u0.1, t0.1));
+        let b1 = (sel(swap, u1.0, t1.0), sel(swap, u1.1, t1.1));
+        let b2 = (sel(swap, u2.0, t2.0), sel(swap, u2.1, t2.1));
+        let c_hi = sel(mid, sel(hi, b2.0, b1.0), b0.0);
+        let c_lo = sel(mid, sel(hi, b2.1, b1.1), b0.1);
+        // Above the diagonal t's sign flips (pi/2 - a); x and y flip nothing.
+        let num = xor(num, and(swap, splat(-0.0)));
+        atan_tail(num, den, c_hi, c_lo)
+    }
 }
 
 /// `atan2(y, x)` per lane for finite arguments: the scalar `atan2` (spatial/atan.rs) step for
@@ -172,11 +277,14 @@ pub(super) unsafe fn atan2_pd(y: V, x: V) -> V {
         let num = sel(mid, sel(hi, sub(n, d), sub(add(n, n), d)), n);
         let den = sel(mid, sel(hi, add(n, d), add(add(d, d), n)), d);
         // The table index j + 3 swap + 6 [x < 0] from the all-ones masks.
-        let bits = |m: V, v: i64| _mm256_and_si256(_mm256_castpd_si256(m), _mm256_set1_epi64x(v));
+
         let xneg = _mm256_cmpgt_epi64(_mm256_setzero_si256(), _mm256_castpd_si256(x));
         let idx = _mm256_add_epi64(
-            _mm256_add_epi64(bits(hi, 1), bits(mid, 1)),
-            _mm256_add_epi64(bits(swap, 3), _mm256_and_si256(xneg, _mm256_set1_epi64x(6))),
+            _mm256_add_epi64(mask_bits(hi, 1), mask_bits(mid, 1)),
+            _mm256_add_epi64(
+                mask_bits(swap, 3),
+                _mm256_and_si256(xneg, _mm256_set1_epi64x(6)),
+            ),
         );
         // The gathers are in bounds: every lane of `idx` is a sum of 0 or 1, 0 or 1, 0 or 3 and
         // 0 or 6, at most 11, inside the 12-entry tables; they read nothing else.
@@ -190,37 +298,7 @@ pub(super) unsafe fn atan2_pd(y: V, x: V) -> V {
         let flip = xor(xor(and(swap, sign), and(x, sign)), ysgn);
         let num = xor(num, flip);
         let (c_hi, c_lo) = (xor(c_hi, ysgn), xor(c_lo, ysgn));
-        let t = div(num, den);
-        let z = mul(t, t);
-        let w = mul(z, z);
-        let c = |i: usize| splat(AT[i]);
-        let s1 = mul(
-            z,
-            add(
-                c(0),
-                mul(
-                    w,
-                    add(
-                        c(2),
-                        mul(
-                            w,
-                            add(c(4), mul(w, add(c(6), mul(w, add(c(8), mul(w, c(10))))))),
-                        ),
-                    ),
-                ),
-            ),
-        );
-        let s2 = mul(
-            w,
-            add(
-                c(1),
-                mul(
-                    w,
-                    add(c(3), mul(w, add(c(5), mul(w, add(c(7), mul(w, c(9))))))),
-                ),
-            ),
-        );
-        sub(c_hi, sub(sub(mul(t, add(s1, s2)), c_lo), t))
+        atan_tail(num, den, c_hi, c_lo)
     }
 }
 
@@ -512,7 +590,7 @@ unsafe fn euler_core(q: [V; 4], c: FromCfg) -> ([V; 3], u32) {
         let (r_ab, r_cd) = (_mm256_sqrt_pd(s_ab), _mm256_sqrt_pd(s_cd));
         let two = splat(2.0);
         let middle = if c.proper {
-            mul(two, atan2_pd(r_cd, r_ab))
+            mul(two, atan2_q1_pd(r_cd, r_ab))
         } else {
             mul(two, atan2_pd(sub(r_cd, r_ab), add(r_cd, r_ab)))
         };
@@ -580,7 +658,7 @@ unsafe fn log_core([w, x, y, z]: [V; 4]) -> ([V; 3], u32) {
             and(ge(s, splat(f64::MIN_POSITIVE)), le(s, big)),
         );
         let n = _mm256_sqrt_pd(s);
-        let k = div(mul(splat(2.0), atan2_pd(n, aw)), n);
+        let k = div(mul(splat(2.0), atan2_q1_pd(n, aw)), n);
         let k = mul(k, sel(lt(w, zero), splat(-1.0), splat(1.0)));
         // `+ 0` turns -0 into +0, as the scalar.
         (
@@ -659,9 +737,11 @@ unsafe fn to_quat_core<const FOR_F32: bool>(angles: [V; 3], c: ToCfg) -> ([V; 4]
             le(abs(angles[0]), bound),
             and(le(abs(angles[1]), bound), le(abs(angles[2]), bound)),
         );
-        let half = |t: V| sin_cos_pd::<FOR_F32>(mul(t, splat(0.5)));
-        let [a, b, cc] = c.order.map(|k| angles[k]);
-        let ((sa, ca), (sb, cb), (sc, ccos)) = (half(a), half(b), half(cc));
+        let [a, b, cc] = [angles[c.order[0]], angles[c.order[1]], angles[c.order[2]]];
+        let h = splat(0.5);
+        let (sa, ca) = sin_cos_pd::<FOR_F32>(mul(a, h));
+        let (sb, cb) = sin_cos_pd::<FOR_F32>(mul(b, h));
+        let (sc, ccos) = sin_cos_pd::<FOR_F32>(mul(cc, h));
         let s = splat(c.sign);
         let (w, x, y, z) = if c.proper {
             let (cp, sp) = (
@@ -1089,6 +1169,17 @@ mod tests {
     }
 
     #[target_feature(enable = "avx2,fma")]
+    fn atan2_q1_lanes(y: [f64; 4], x: [f64; 4]) -> [f64; 4] {
+        // SAFETY: four doubles each; this function has AVX2 and FMA.
+        unsafe {
+            lanes(atan2_q1_pd(
+                _mm256_loadu_pd(y.as_ptr()),
+                _mm256_loadu_pd(x.as_ptr()),
+            ))
+        }
+    }
+
+    #[target_feature(enable = "avx2,fma")]
     fn sin_cos_f32_lanes(x: [f64; 4]) -> ([f64; 4], [f64; 4]) {
         // SAFETY: four doubles.
         let (s, c) = unsafe { sin_cos_pd::<true>(_mm256_loadu_pd(x.as_ptr())) };
@@ -1206,8 +1297,19 @@ mod tests {
             }
             // SAFETY: `detect` found AVX2 and FMA.
             let got = unsafe { atan2_lanes(y, x) };
+            let (ay, ax) = (y.map(f64::abs), x.map(f64::abs));
+            // SAFETY: as above.
+            let got_q1 = unsafe { atan2_q1_lanes(ay, ax) };
             for l in 0..c.len() {
                 let scalar = crate::spatial::atan::atan2(y[l], x[l]);
+                let q1 = crate::spatial::atan::atan2(ay[l], ax[l]);
+                assert_eq!(
+                    got_q1[l].to_bits(),
+                    q1.to_bits(),
+                    "atan2({}, {})",
+                    ay[l],
+                    ax[l]
+                );
                 assert_eq!(
                     got[l].to_bits(),
                     scalar.to_bits(),
