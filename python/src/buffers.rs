@@ -353,19 +353,14 @@ pub(crate) fn put_points(pts: &[Vector3], o: &mut [MaybeUninit<f64>]) -> Result<
 /// a NaN, summed in eight independent lanes so that the loop vectorises (a `bool` fold or an
 /// early exit did not, and cost as much as the rotation it checked).
 pub(crate) fn all_finite(xs: &[f64]) -> bool {
-    all_finite_scaled(xs, 1.0)
-}
-
-/// Whether every `k x` is finite (for `k = 2`: every `|x|` at most half the largest double).
-pub(crate) fn all_finite_scaled(xs: &[f64], k: f64) -> bool {
     let mut acc = [0.0f64; 8];
     let mut it = xs.chunks_exact(8);
     for c in &mut it {
         for (a, x) in acc.iter_mut().zip(c) {
-            *a += (k * x) * 0.0;
+            *a += x * 0.0;
         }
     }
-    let rest = it.remainder().iter().fold(0.0, |a, x| a + (k * x) * 0.0);
+    let rest = it.remainder().iter().fold(0.0, |a, x| a + x * 0.0);
     acc.iter().sum::<f64>() + rest == 0.0
 }
 

@@ -98,37 +98,9 @@ pub(crate) fn shepperd_sign(q: UnitQuaternion) -> [f64; 4] {
 /// its half-angle sine and cosine reduced exactly, so 90 and 180 give exact components).
 #[pyfunction]
 pub(crate) fn from_rotvec<'py>(py: Python<'py>, v: Arr<'py>, degrees: bool) -> PyResult<Out<'py>> {
+    // The scalar loop, not the batch kernel `exp`: on AVX2 that is within 4 eps of the
+    // reference but not the scalar's bits, and this package returns the library's bits.
     let x = slice(&v)?;
-    let n = records(x.len(), 3, "rotation vector")?;
-    if !degrees && n >= KERNEL {
-        // The batch kernel `exp` on chunks whose components are all below half the largest
-        // double (so every length is finite, and `exp` is `RotationVector::new(v)?`'s
-        // quaternion bit for bit); any other chunk sends the call to the checked loop below,
-        // which names the first bad record as before.
-        let isa = Isa::best();
-        let pts = points(x);
-        let r = filled_records(py, n, 4, HEAVY, |k0, o| {
-            let mut qb = [UnitQuaternion::IDENTITY; CHUNK];
-            for ((vc, xc), oc) in pts[k0..]
-                .chunks(CHUNK)
-                .zip(x[3 * k0..].chunks(3 * CHUNK))
-                .zip(o.chunks_mut(4 * CHUNK))
-            {
-                if !all_finite_scaled(xc, 2.0) {
-                    return Err(());
-                }
-                let qs = &mut qb[..vc.len()];
-                isa.exp(vc, qs).map_err(|_| ())?;
-                for (q, oi) in qs.iter().zip(oc.chunks_exact_mut(4)) {
-                    put(oi, &q.to_xyzw());
-                }
-            }
-            Ok(())
-        })?;
-        if let Ok((a, _)) = r {
-            return Ok(a);
-        }
-    }
     let o = map::<3, 4, _>(py, HEAVY, x, "rotation vector", |x| {
         let r = RotationVector::new(vec3(x))?;
         if !degrees {
