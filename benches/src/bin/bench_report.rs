@@ -1553,23 +1553,12 @@ const BATCH_KERNELS: &[(&str, &str, Option<f64>)] = &[
         None,
     ),
     ("matrix_to_quat", "matrix to quaternion (scalar loop)", None),
-    ("exp", "rotation vector to quaternion (scalar loop)", None),
-    ("log", "quaternion to rotation vector (scalar loop)", None),
-    (
-        "euler_from_quat_zyx",
-        "quaternion to Euler ZYX (scalar loop)",
-        None,
-    ),
-    (
-        "euler_from_quat_zyz",
-        "quaternion to Euler ZYZ (scalar loop)",
-        None,
-    ),
-    (
-        "euler_to_quat_zyx",
-        "Euler ZYX to quaternion (scalar loop)",
-        None,
-    ),
+    ("exp", "rotation vector to quaternion", None),
+    ("log", "quaternion to rotation vector", None),
+    ("euler_from_quat_zyx", "quaternion to Euler ZYX", None),
+    ("euler_from_quat_zyz", "quaternion to Euler ZYZ", None),
+    ("euler_to_quat_zyx", "Euler ZYX to quaternion", None),
+    ("euler_to_quat_zyz", "Euler ZYZ to quaternion", None),
     (
         "slerp",
         "slerp of one pair at many times (logs hoisted)",
@@ -1589,6 +1578,18 @@ const BATCH_KERNELS: &[(&str, &str, Option<f64>)] = &[
         "compose_f32",
         "f32: elementwise quaternion products",
         Some(16.0),
+    ),
+    ("exp_f32", "f32: rotation vector to quaternion", None),
+    ("log_f32", "f32: quaternion to rotation vector", None),
+    (
+        "euler_from_quat_zyx_f32",
+        "f32: quaternion to Euler ZYX",
+        None,
+    ),
+    (
+        "euler_to_quat_zyx_f32",
+        "f32: Euler ZYX to quaternion",
+        None,
     ),
 ];
 
