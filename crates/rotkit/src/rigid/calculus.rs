@@ -8,8 +8,10 @@
 //! gives `D(t) = exp(t xi_s) D(0)`; with a constant body twist `D(t) = D(0) exp(t xi_b)`.
 
 use crate::rigid::group::exp_scaled;
-use crate::uses::motion::{Stencil, difference_stencils};
-use crate::{Displacement3, Error, Real, Result, Twist3, VelocityFrame};
+use crate::uses::motion::{
+    Stencil, difference_stencils, nearest_turns, turns_angle, unwrapped_window,
+};
+use crate::{Displacement3, Error, Real, Result, Twist3, Vector3, VelocityFrame};
 use alloc::vec::Vec;
 
 /// The constant twist that carries `from` to `to` in time `dt`: `log(to from^-1) / dt` (space)
@@ -63,13 +65,21 @@ pub fn differentiate<T: Real>(
 /// at sample `i` the neighbours are mapped to the tangent space, `u_j = log(D_i^-1 D_j)` (a
 /// curve through 0 whose derivative is the body twist), and differentiated with Fornberg's
 /// weights on the actual (possibly uneven) times; the space twist is `Ad_{D_i}` of it. `order`
-/// 2 uses 3 samples, `order` 4 uses 5 (one-sided at the ends). Consecutive samples must turn
-/// by less than pi (closer is better: the sampling must resolve the motion). Exact (to
-/// rounding) for motion at a constant twist, at either order.
+/// 2 uses 3 samples, `order` 4 uses 5 (one-sided at the ends).
+///
+/// The window may turn by more than pi: the logs are unwrapped along it, walking outwards
+/// from `i`, each `u_j` the twist of `D_i^-1 D_j` whose angular part (angle `theta + 2 pi k`,
+/// any integer `k`) is nearest its neighbour's towards `i`, with the linear part
+/// `V(omega')^-1 t` for that angle. The one condition: consecutive samples
+/// turn by less than pi relative to each other (closer is better: the sampling must resolve
+/// the motion). Then motion at a constant twist gives it exactly (to rounding, which grows
+/// as `1 / |2 pi m - theta'|` where a window sample is within a small angle of `m` whole
+/// turns from sample `i`: the twist of a full turn is not determined by the displacement).
 ///
 /// Errors: [`Error::Unsupported`] (order), [`Error::TooFewSamples`], the time checks
 /// ([`Error::WrongLength`], [`Error::NotFinite`], [`Error::UnsortedKeyframes`]), and
-/// [`Error::TooLarge`] for a twist beyond the largest number or unusable weights.
+/// [`Error::TooLarge`] for a twist beyond the largest number, unusable weights, or a window
+/// sample exactly whole turns (not 0) from sample `i`.
 ///
 /// ```
 /// use rotkit::{rigid::calculus::twist_from_samples, Displacement3, Twist3, VelocityFrame};
@@ -98,9 +108,19 @@ pub fn twist_from_samples<T: Real>(
     {
         let di = displacements[i];
         let dinv = di.inverse();
+        let u = unwrapped_window(i, idx.clone(), Twist3::ZERO, |j, prev: Twist3<T>| {
+            let d = dinv * displacements[j];
+            let k = nearest_turns(d.log().angular, prev.angular);
+            log_branch(d, k).ok_or(Error::TooLarge {
+                what: "twist of a window sample (whole turns from sample i: a full turn's \
+                       twist is not determined by the displacement)",
+                value: f64::INFINITY,
+                limit: f64::MAX,
+            })
+        })?;
         let mut body = Twist3::ZERO;
-        for (k, j) in idx.enumerate() {
-            body = body + (dinv * displacements[j]).log() * w[k];
+        for (k, u) in u.iter().enumerate() {
+            body = body + *u * w[k];
         }
         let body = body * p;
         let body = Twist3::new(body.angular / factor, body.linear / factor);
@@ -118,6 +138,39 @@ pub fn twist_from_samples<T: Real>(
         out.push(v);
     }
     Ok(out)
+}
+
+/// The twist of `d` whose rotation angle is `theta + 2 pi k` (`theta` in `[0, pi]` the
+/// principal angle, `k` any integer, a negative angle being the flipped axis): `k = 0` is
+/// [`Displacement3::log`]; otherwise, with `n` the axis and `theta' = theta + 2 pi k`,
+/// `omega' = theta' n` and `v' = V(omega')^-1 t`, where (Barfoot and Furgale, "Associating
+/// uncertainty with three-dimensional poses", IEEE T-RO 30, 2014, eq. 102; Sola et al., "A
+/// micro Lie theory", 2018, eq. 174) `V^-1 = I - [omega']x / 2 + (1 - c) / theta'^2
+/// [omega']x^2`, `c = (theta' / 2) cot(theta' / 2)`. Written on the axis (`[n]x^2 = n n^T - I`)
+/// it is `v' = n (n . t) + c (t - n (n . t)) - (theta' / 2) n x t`: the part along the axis
+/// exact, no `1 - c` to cancel; and `cot(theta' / 2) = cot(theta / 2) = q_w / |q_v|` (period
+/// pi), so no angle near a multiple of 2 pi is ever formed. `None` where `theta' / 2` is a
+/// multiple of pi (the rotation is the identity, `k != 0`) or the twist is not finite.
+/// `None` is never returned for `k = 0`.
+#[must_use]
+pub(crate) fn log_branch<T: Real>(d: Displacement3<T>, k: i64) -> Option<Twist3<T>> {
+    if k == 0 {
+        return Some(d.log());
+    }
+    let q = d.rotation().canonical();
+    let qv = q.vector();
+    let s = qv.norm();
+    if s == T::ZERO {
+        return None;
+    }
+    let n: Vector3<T> = qv / s;
+    let half = s.atan2(q.w()) + turns_angle::<T>(k) * T::HALF;
+    let c = half * (q.w() / s);
+    let t = d.translation();
+    let along = n * n.dot(t);
+    let v = along + (t - along) * c - n.cross(t) * half;
+    let xi = Twist3::new(n * (half * T::TWO), v);
+    xi.is_finite().then_some(xi)
 }
 
 /// The displacement reached from `start` by moving with the constant twist `xi` for

@@ -111,8 +111,15 @@ pub(crate) fn first_derivative_weights<T: Real>(x0: T, xs: &[T]) -> Vec<T> {
 /// differences on the group: at sample `i` the neighbours are mapped to the tangent space,
 /// `u_j = log(q_i^-1 q_j)` (a curve through 0 whose derivative is the body angular velocity),
 /// and differentiated with Fornberg's weights on the actual (possibly uneven) times. `order` 2
-/// uses 3 samples, `order` 4 uses 5 (one-sided at the ends). Consecutive samples must be less
-/// than pi apart (closer is better: the sampling must resolve the motion).
+/// uses 3 samples, `order` 4 uses 5 (one-sided at the ends).
+///
+/// The window may turn by more than pi (a fast motion, or the one-sided window at an end):
+/// the logs are unwrapped along it, walking outwards from `i`, each `u_j` taken as the
+/// rotation vector of `q_i^-1 q_j` (angle `theta + 2 pi k`, any integer `k`, a negative angle
+/// being the flipped axis) nearest its neighbour towards `i`. The one condition: consecutive
+/// samples less than pi apart (`angle_to(q_j, q_{j+1}) < pi`; closer is better, the sampling
+/// must resolve the motion). Then motion at a constant angular velocity gives it exactly (to
+/// rounding), whatever the window's span.
 ///
 /// ```
 /// use rotkit::{uses::motion::angular_velocity_from_samples, UnitQuaternion, Vector3, VelocityFrame};
@@ -139,9 +146,13 @@ pub fn angular_velocity_from_samples<T: Real>(
     } in difference_stencils(times, rotations.len(), order)?
     {
         let qi = rotations[i];
+        let inv = qi.inverse();
+        let u = unwrapped_window(i, idx.clone(), Vector3::ZERO, |j, prev| {
+            Ok(unwrap_log((inv * rotations[j]).log(), prev))
+        })?;
         let mut body = Vector3::ZERO;
-        for (k, j) in idx.enumerate() {
-            body += (qi.inverse() * rotations[j]).log() * w[k];
+        for (k, u) in u.iter().enumerate() {
+            body += *u * w[k];
         }
         let body = body * p / factor;
         let v = match frame {
@@ -158,6 +169,83 @@ pub fn angular_velocity_from_samples<T: Real>(
         out.push(v);
     }
     Ok(out)
+}
+
+/// The tangent vectors `u_j` of a window, walked outwards from its sample `i` (`u_i` from the
+/// neighbour `zero`): `at(j, prev)` gives `u_j` on the branch nearest `prev`, the `u` of the
+/// neighbour nearer `i`.
+pub(crate) fn unwrapped_window<V: Copy>(
+    i: usize,
+    window: core::ops::Range<usize>,
+    zero: V,
+    mut at: impl FnMut(usize, V) -> Result<V>,
+) -> Result<Vec<V>> {
+    let start = window.start;
+    let mut u = alloc::vec![zero; window.len()];
+    let mut prev = zero;
+    for j in i..window.end {
+        prev = at(j, prev)?;
+        u[j - start] = prev;
+    }
+    prev = u[i - start];
+    for j in (start..i).rev() {
+        prev = at(j, prev)?;
+        u[j - start] = prev;
+    }
+    Ok(u)
+}
+
+/// Of the rotation vectors `(theta + 2 pi k) n` of one rotation (`u = theta n` its principal
+/// log, `theta` in `[0, pi]`), the turn count `k` of the one nearest `prev`, ties to the
+/// smaller `|k|` (so `prev = 0` keeps the principal log, also at `theta = pi`). The axis is
+/// `prev`'s where `u = 0`. With `s = n . prev` the distance is minimal at the integer nearest
+/// `(s - theta) / (2 pi)`; the candidates around it are compared exactly.
+pub(crate) fn nearest_turns<T: Real>(u: Vector3<T>, prev: Vector3<T>) -> i64 {
+    let theta = u.norm();
+    let s = if theta > T::ZERO {
+        (u / theta).dot(prev)
+    } else {
+        prev.norm()
+    };
+    let x = ((s - theta) / (T::TWO * T::PI)).to_f64();
+    if !x.is_finite() {
+        return 0;
+    }
+    // Truncation toward zero (`as` saturates); the true nearest is within one of it.
+    let k0 = x as i64;
+    let dist = |k: i64| (theta + turns_angle::<T>(k) - s).abs();
+    let mut best: i64 = 0;
+    let mut best_d = dist(0);
+    for k in [k0.saturating_sub(1), k0, k0.saturating_add(1)] {
+        let d = dist(k);
+        if d < best_d || (d == best_d && k.unsigned_abs() < best.unsigned_abs()) {
+            best = k;
+            best_d = d;
+        }
+    }
+    best
+}
+
+/// `2 pi k`, with the low part of pi (the error of `2 k PI` alone is about `k` ulps of pi).
+pub(crate) fn turns_angle<T: Real>(k: i64) -> T {
+    let k2 = T::from_f64(2.0 * k as f64);
+    k2 * T::PI + k2 * T::PI_LO
+}
+
+/// The rotation vector of `exp(u)` (`u` a principal log) nearest `prev`
+/// ([`nearest_turns`]): `(theta + 2 pi k) u / theta`.
+pub(crate) fn unwrap_log<T: Real>(u: Vector3<T>, prev: Vector3<T>) -> Vector3<T> {
+    let k = nearest_turns(u, prev);
+    if k == 0 {
+        return u;
+    }
+    let theta = u.norm();
+    let n = if theta > T::ZERO {
+        u / theta
+    } else {
+        prev / prev.norm()
+    };
+    n * (theta + turns_angle::<T>(k))
 }
 
 /// One centred finite-difference stencil of [`difference_stencils`]: sample `i`'s window of
