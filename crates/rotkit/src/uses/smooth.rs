@@ -5,7 +5,10 @@ use alloc::vec::Vec;
 
 /// Smooths a timed sequence of rotations with a local polynomial filter on the tangent space:
 /// at each sample `q_i`, the samples within `half_window` places are mapped to
-/// `u_j = log(q_i^-1 q_j)`, a polynomial of `degree` in `t_j - t_i` is fitted to them by least
+/// `u_j = log(q_i^-1 q_j)` (unwrapped outwards from `i`: each the rotation vector of
+/// `q_i^-1 q_j`, of angle `theta + 2 pi k`, nearest its neighbour's towards `i`, so that a
+/// window may turn by more than pi as long as consecutive samples are less than pi apart), a
+/// polynomial of `degree` in `t_j - t_i` is fitted to them by least
 /// squares, and its value at `t_i` moves the estimate, `q_i exp(p(0))`; a second pass re-centres
 /// the fit at the estimate. This is Savitzky and Golay's filter (Anal. Chem. 36, 1964) carried to
 /// the rotation group through its exponential map, on the actual (uneven) times.
@@ -177,9 +180,13 @@ fn smooth_each<T: Real>(
         let mut per_time = T::ONE;
         for _pass in 0..2 {
             let inv = centre.inverse();
-            let u: Vec<Vector3<T>> = (start..start + width)
-                .map(|j| (inv * rotations[j]).log())
-                .collect();
+            // Unwrapped outwards from sample i (a window may turn by more than pi).
+            let u = super::motion::unwrapped_window(
+                i,
+                start..start + width,
+                Vector3::ZERO,
+                |j, prev| Ok(super::motion::unwrap_log((inv * rotations[j]).log(), prev)),
+            )?;
             // The value at 0 does not depend on the time unit: offsets scaled to about 1, so
             // that none overflows (times near both ends of the range); the scale is kept for
             // the derivatives, x = (t - t_i) p / factor.
