@@ -147,29 +147,52 @@ pub fn twist_from_samples<T: Real>(
 /// uncertainty with three-dimensional poses", IEEE T-RO 30, 2014, eq. 102; Sola et al., "A
 /// micro Lie theory", 2018, eq. 174) `V^-1 = I - [omega']x / 2 + (1 - c) / theta'^2
 /// [omega']x^2`, `c = (theta' / 2) cot(theta' / 2)`. Written on the axis (`[n]x^2 = n n^T - I`)
-/// it is `v' = n (n . t) + c (t - n (n . t)) - (theta' / 2) n x t`: the part along the axis
-/// exact, no `1 - c` to cancel; and `cot(theta' / 2) = cot(theta / 2) = q_w / |q_v|` (period
-/// pi), so no angle near a multiple of 2 pi is ever formed. `None` where `theta' / 2` is a
-/// multiple of pi (the rotation is the identity, `k != 0`) or the twist is not finite.
-/// `None` is never returned for `k = 0`.
+/// it is `v' = t_par + c t_perp - (theta' / 2) n x t`: the part along the axis exact, no
+/// `1 - c` to cancel, and `cot(theta' / 2) = cot(theta / 2) = q_w / |q_v|` (period pi), so no
+/// angle near a multiple of 2 pi is ever formed. `c` is large near whole turns (`2 pi / theta`
+/// for small `theta`), so `t_perp` and `n x t` are formed from the quaternion's own `q_v`, not
+/// the rounded axis, by products accurate to twice the precision (Dot2): `q_v x t` and
+/// `t_perp = -q_v x (q_v x t) / |q_v|^2` (a rounded axis would cost `c eps |t|`). `None` where
+/// `theta' / 2` is a multiple of pi (the rotation is the identity, `k != 0`) or the twist is
+/// not finite; never for `k = 0`.
 #[must_use]
 pub(crate) fn log_branch<T: Real>(d: Displacement3<T>, k: i64) -> Option<Twist3<T>> {
+    use crate::vector::dot2;
     if k == 0 {
         return Some(d.log());
     }
     let q = d.rotation().canonical();
-    let qv = q.vector();
-    let s = qv.norm();
+    let a = q.vector();
+    let s = a.norm();
     if s == T::ZERO {
         return None;
     }
-    let n: Vector3<T> = qv / s;
     let half = s.atan2(q.w()) + turns_angle::<T>(k) * T::HALF;
     let c = half * (q.w() / s);
+    // V^-1 is linear: t scaled to a largest component near 1 (a power of two, exact), so that
+    // the split products neither overflow nor underflow.
     let t = d.translation();
-    let along = n * n.dot(t);
-    let v = along + (t - along) * c - n.cross(t) * half;
-    let xi = Twist3::new(n * (half * T::TWO), v);
+    let p = t.max_abs().pow2_recip();
+    if !p.is_finite() {
+        // t = 0 (or not finite): the twist's linear part is 0 (or not finite, refused below).
+        let xi = Twist3::new(a * (half * T::TWO / s), t);
+        return xi.is_finite().then_some(xi);
+    }
+    let t = t * p;
+    let cross = |u: Vector3<T>, v: Vector3<T>| {
+        let e = |x: (T, T)| x.0 + x.1;
+        Vector3::new(
+            e(dot2([u.y, -u.z], [v.z, v.y])),
+            e(dot2([u.z, -u.x], [v.x, v.z])),
+            e(dot2([u.x, -u.y], [v.y, v.x])),
+        )
+    };
+    let s2 = s * s;
+    let at = cross(a, t); // |q_v| (n x t)
+    let perp = -cross(a, at) / s2;
+    let along = a * (a.dot(t) / s2);
+    let v = (along + perp * c - at * (half / s)) / p;
+    let xi = Twist3::new(a * (half * T::TWO / s), v);
     xi.is_finite().then_some(xi)
 }
 
@@ -245,4 +268,119 @@ pub fn integrate_steps<T: Real>(
     frame: VelocityFrame,
 ) -> Result<Displacement3<T>> {
     crate::group::integrate_steps(start, steps, frame)
+}
+
+// The 192-bit reference of the accuracy tests (tests/reference), for `log_branch` (crate-private).
+#[cfg(all(test, feature = "std"))]
+#[allow(dead_code, clippy::needless_range_loop, missing_docs)]
+#[path = "../../tests/reference/mod.rs"]
+mod reference;
+
+#[cfg(all(test, feature = "std"))]
+mod tests {
+    use super::reference::{R, V3};
+    use super::*;
+    use crate::UnitQuaternion;
+
+    fn v3(v: Vector3<f64>) -> V3 {
+        V3::from_f64(v.to_array())
+    }
+
+    // The other branches' twist against the reference: angle `theta + 2 pi k` about the exact
+    // axis of the quaternion's bits, `V(omega')^-1 t` at 192 bits (the formula of
+    // tests/reference/se3.rs `log_linear`). Relative errors in eps, and `|c|`, the factor
+    // `(theta'/2) cot(theta/2)` that a rounded axis would meet (2.4 eps |c| before Dot2).
+    fn branch_errors(q: UnitQuaternion<f64>, t: Vector3<f64>, k: i64) -> (f64, f64, f64) {
+        let eps = f64::EPSILON;
+        let d = Displacement3::new(q, t);
+        let xi = log_branch(d, k).expect("a finite branch");
+        let q = q.canonical();
+        let qv = v3(q.vector());
+        let s = qv.norm();
+        let n = qv.scale(&(R::one() / &s));
+        let theta = s.atan2(&R::from_f64(q.w())) * 2.0 + R::pi() * (2.0 * k as f64);
+        let w = n.scale(&theta);
+        let h = &theta * 0.5;
+        let c = &h * h.cos() / h.sin();
+        let g = (R::one() - &c) / theta.sq();
+        let tr = v3(t);
+        let v = tr
+            .scale(&c)
+            .sub(&w.cross(&tr).scale(&R::from_f64(0.5)))
+            .add(&w.scale(&(g * w.dot(&tr))));
+        let ea = (v3(xi.angular).sub(&w).norm() / w.norm()).to_f64() / eps;
+        let el = (v3(xi.linear).sub(&v).norm() / v.norm()).to_f64() / eps;
+        (ea, el, c.abs().to_f64())
+    }
+
+    #[test]
+    fn log_branch_is_accurate_and_inverts_exp() {
+        let axes = [
+            Vector3::new(0.0, 0.0, 1.0),
+            Vector3::new(0.3, -0.5, 0.8),
+            Vector3::new(1.0, 1e-9, 0.0),
+        ];
+        let angles = [
+            1e-15,
+            1e-8,
+            1e-3,
+            0.1,
+            0.5,
+            1.0,
+            2.0,
+            3.0,
+            3.14159,
+            core::f64::consts::PI - 1e-9,
+        ];
+        let (mut worst_a, mut worst_l, mut worst_l_over_c) = (0.0f64, 0.0f64, 0.0f64);
+        for a in axes {
+            let n = a / a.norm();
+            let perp = n.cross(Vector3::new(0.6, 0.0, -0.8));
+            for theta in angles {
+                let q = UnitQuaternion::exp(n * theta);
+                for scale in [1e-100, 1.0, 1e100] {
+                    for t in [n, perp, n + perp * 0.3, Vector3::new(1.0, 2.0, -3.0)] {
+                        for k in [-2, -1, 1, 2] {
+                            let (ea, el, c) = branch_errors(q, t * scale, k);
+                            worst_a = worst_a.max(ea);
+                            worst_l = worst_l.max(el);
+                            worst_l_over_c = worst_l_over_c.max(el / c.max(1.0));
+                            // The twist is a log: exp gives the displacement back.
+                            let d = Displacement3::new(q, t * scale);
+                            let back = Displacement3::exp(log_branch(d, k).unwrap());
+                            let dq = (back.rotation().inverse() * q).angle();
+                            let dt = (back.translation() - t * scale).norm() / (t * scale).norm();
+                            // exp rounds the angle theta' (up to 4 pi + pi here) first: an ulp of it.
+                            let big = theta + 2.0 * core::f64::consts::PI * k.abs() as f64;
+                            assert!(
+                                dq < 4.0 * f64::EPSILON * big
+                                    && dt < 1e-15 * (1.0 + 4.0 * c / theta.max(1.0)),
+                                "{theta} {k} {t:?}: {dq} {dt}"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+        std::eprintln!(
+            "log_branch: angular {worst_a:.2} eps, linear {worst_l:.2} eps, linear / max(1, |c|) {worst_l_over_c:.2} eps"
+        );
+        assert!(worst_a <= 4.0, "{worst_a}");
+        assert!(
+            worst_l <= 4.0,
+            "{worst_l} (over max(1, |c|): {worst_l_over_c})"
+        );
+    }
+
+    #[test]
+    fn log_branch_keeps_the_principal_log_and_refuses_a_whole_turn() {
+        let d = Displacement3::new(
+            UnitQuaternion::exp(Vector3::new(0.0, 3.0, 0.0)),
+            Vector3::new(1.0, 2.0, 3.0),
+        );
+        assert_eq!(log_branch(d, 0), Some(d.log()));
+        let whole = Displacement3::new(UnitQuaternion::identity(), Vector3::new(1.0, 2.0, 3.0));
+        assert_eq!(log_branch(whole, 1), None);
+        assert_eq!(log_branch(whole, 0), Some(whole.log()));
+    }
 }
