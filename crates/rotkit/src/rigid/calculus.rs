@@ -272,7 +272,7 @@ pub fn integrate_steps<T: Real>(
 
 // The 192-bit reference of the accuracy tests (tests/reference), for `log_branch` (crate-private).
 #[cfg(all(test, feature = "std"))]
-#[allow(dead_code, clippy::needless_range_loop, missing_docs)]
+#[allow(clippy::needless_range_loop, missing_docs)]
 #[path = "../../tests/reference/mod.rs"]
 mod reference;
 
@@ -329,7 +329,7 @@ mod tests {
             1.0,
             2.0,
             3.0,
-            3.14159,
+            3.1,
             core::f64::consts::PI - 1e-9,
         ];
         let (mut worst_a, mut worst_l, mut worst_l_over_c) = (0.0f64, 0.0f64, 0.0f64);
