@@ -67,6 +67,18 @@ def test_angular_velocity_from_samples_and_magnus_integration_invert_each_other(
     assert np.max((back * r.inv()).magnitude()) < 1e-13
 
 
+def test_angular_velocity_from_samples_over_windows_spanning_more_than_pi():
+    # 9 rad/s, uneven steps up to 2.25 rad: the order-4 windows span up to 6.5 rad (the logs are
+    # unwrapped along each window; consecutive samples stay less than pi apart).
+    w = np.array([0.0, 9.0, 0.0])
+    t = np.cumsum([0.0, 0.25, 0.1, 0.2, 0.15, 0.25, 0.05, 0.2, 0.1])
+    r = Rotation.from_rotvec(t[:, None] * w)
+    for order in (2, 4):
+        for frame in ("body", "space"):
+            rates = extras.angular_velocity_from_samples(t, r, order=order, frame=frame)
+            assert np.max(np.abs(rates - w)) < 1e-12
+
+
 def test_gimbal_lock_distance_is_relative_accurate_near_the_lock():
     r = Rotation.from_euler("ZYX", [0.3, np.pi / 2 - 1e-10, 0.2])
     d = extras.gimbal_lock_distance(r, "ZYX")
