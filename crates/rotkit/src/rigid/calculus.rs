@@ -72,9 +72,10 @@ pub fn differentiate<T: Real>(
 /// any integer `k`) is nearest its neighbour's towards `i`, with the linear part
 /// `V(omega')^-1 t` for that angle. The one condition: consecutive samples
 /// turn by less than pi relative to each other (closer is better: the sampling must resolve
-/// the motion). Then motion at a constant twist gives it exactly (to rounding, which grows
-/// as `1 / |2 pi m - theta'|` where a window sample is within a small angle of `m` whole
-/// turns from sample `i`: the twist of a full turn is not determined by the displacement).
+/// the motion). Then motion at a constant twist gives it exactly, to rounding; that rounding
+/// grows as `eps / d^2` where a window sample is a small angle `d` from `m >= 1` whole turns
+/// from sample `i` (the axis of `D_i^-1 D_j` is known to `eps / d`, and `V^-1` there has size
+/// `2 pi m / d`: the twist of a whole turn is not determined by the displacement).
 ///
 /// Errors: [`Error::Unsupported`] (order), [`Error::TooFewSamples`], the time checks
 /// ([`Error::WrongLength`], [`Error::NotFinite`], [`Error::UnsortedKeyframes`]), and

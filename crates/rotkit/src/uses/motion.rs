@@ -119,7 +119,9 @@ pub(crate) fn first_derivative_weights<T: Real>(x0: T, xs: &[T]) -> Vec<T> {
 /// being the flipped axis) nearest its neighbour towards `i`. The one condition: consecutive
 /// samples less than pi apart (`angle_to(q_j, q_{j+1}) < pi`; closer is better, the sampling
 /// must resolve the motion). Then motion at a constant angular velocity gives it exactly (to
-/// rounding), whatever the window's span.
+/// rounding), whatever the window's span; where a window sample is a small angle `d` from
+/// whole turns (not 0) from sample `i`, its axis, and so that sample's term, is known only to
+/// about `eps / d`.
 ///
 /// ```
 /// use rotkit::{uses::motion::angular_velocity_from_samples, UnitQuaternion, Vector3, VelocityFrame};
