@@ -102,7 +102,11 @@ def smooth(times, rotations, half_window, degree=2, *, rates=False, frame="body"
 
 def angular_velocity_from_samples(times, rotations, order=4, frame="body"):
     """Angular velocity (N, 3) at every sample, by finite differences on the group with
-    Fornberg's weights on the actual times (order 2 or 4)."""
+    Fornberg's weights on the actual times (order 2 or 4).
+
+    Consecutive samples must be less than pi apart (the sampling must resolve the motion);
+    a difference window may span more (its logs are unwrapped along it), so a constant rate
+    comes back exact whatever the window's span."""
     t = _times(times)
     return _rk.angular_velocity_from_samples(t, _quats(rotations), int(order), frame).reshape(-1, 3)
 
