@@ -515,7 +515,7 @@ fn register_fast<T: Real>(
     let (mut wmin, mut total) = (T::ZERO, T::ZERO);
     let (mut pa, mut pb) = (Vector3::ZERO, Vector3::ZERO);
     let mut cols = [Vector3::ZERO; 3];
-    let mut yaa = T::ZERO;
+    let (mut yaa, mut ybb) = (T::ZERO, T::ZERO);
     for i in 0..n {
         let (p, q, wi) = (from[i], to[i], weight(i));
         if wi < wmin {
@@ -528,13 +528,14 @@ fn register_fast<T: Real>(
         pa += p * wi;
         pb += q * wi;
         total += wi;
-        let (da, db) = (p - ya, (q - yb) * wi);
+        let (da, dq) = (p - ya, q - yb);
+        let db = dq * wi;
         cols[0] += db * da.x;
         cols[1] += db * da.y;
         cols[2] += db * da.z;
-        if similarity {
-            yaa += wi * da.norm_squared();
-        }
+        // (The sizes of the terms about `y`, for the test of B's rounding below.)
+        yaa += wi * da.norm_squared();
+        ybb += db.dot(dq);
     }
     if !(pa.is_finite() && pb.is_finite() && total.is_finite() && wmin >= T::ZERO) {
         return None;
@@ -549,6 +550,16 @@ fn register_fast<T: Real>(
     let svd = svd3(&bm).ok()?;
     let eps2 = T::EPSILON * T::EPSILON;
     if !well_conditioned(&svd, T::MIN_POSITIVE / (eps2 * eps2)) {
+        return None;
+    }
+    // B about `y` carries the rounding of its terms, eps sqrt(yaa ybb) (Cauchy-Schwarz),
+    // which is a few s0 when `y` is among the points but can swamp B when `y` is far from
+    // them and (nearly) weightless: then the SVD, its Hessian and the conditioning test are
+    // noise, and a noise Hessian far above the true one makes Newton's step look small.
+    // Within 64 (s0 + s1) that rounding is under 2^16 eps of s1 + s2 (with the test above).
+    // (Written to be true for NaN too.)
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+    if !(yaa.sqrt() * ybb.sqrt() <= T::from_f64(64.0) * (svd.s[0] + svd.s[1])) {
         return None;
     }
     let sigma = if similarity {
