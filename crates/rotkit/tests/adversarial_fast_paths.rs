@@ -795,3 +795,68 @@ fn one_outlier_off_the_axes_converges() {
         assert!(r.is_ok(), "case {case}: {r:?}");
     }
 }
+
+// Data exactly at the switch: the octahedron's vertices with weights (c, c, 1, 1, 1, 1) give
+// B = 2 R diag(c, 1, 1) (times 625), so `(s0 + s1) / (s1 + s2) = (c + 1) / 2` is 1024 at
+// c = 2047; just below, at and above it (a few ulps, and the rounding of the SVD decides
+// the side), with an exact rotation and translation, both paths give them to 4 eps.
+#[test]
+fn at_the_conditioning_threshold_exactly() {
+    let (rq, m) = rational();
+    let octa = [
+        [1.0, 0.0, 0.0],
+        [-1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, -1.0, 0.0],
+        [0.0, 0.0, 1.0],
+        [0.0, 0.0, -1.0],
+    ];
+    let t = Vector3::new(3.0, -4.0, 12.0);
+    let from: Vec<Vector3> = octa.iter().map(|v| Vector3::from(*v) * 25.0).collect();
+    let to: Vec<Vector3> = octa.iter().map(|v| apply(&m, *v) + t).collect();
+    for k in -8..=8 {
+        for c0 in [2047.0, 1023.0 * 2.0 + 1.0, 4095.0] {
+            let c = c0 * (1.0 + f64::from(k) * EPS);
+            let w = [c, c, 1.0, 1.0, 1.0, 1.0];
+            for sim in [false, true] {
+                for f in [
+                    fit(&from, &to, Some(&w), sim),
+                    careful(&from, &to, Some(&w), sim),
+                ] {
+                    let e = f.displacement.rotation().angle_to(rq) / EPS;
+                    let et = (f.displacement.translation() - t).norm() / (EPS * 13.0);
+                    assert!(e <= 4.0 && et <= 4.0, "c {c} sim {sim}: {e} {et} eps");
+                    assert!(f.rssd <= 1e-12, "c {c}: {}", f.rssd);
+                }
+            }
+        }
+    }
+}
+
+// Displacement3::inverse with quaternions off unit (as `rotate`): `R^T (x - t)` to 4 eps of
+// `|x - t|`.
+#[test]
+fn displacement_inverse_off_unit() {
+    let mut g = Rng(11);
+    for case in 0..2000 {
+        let base = g.uniform_quaternion().to_wxyz();
+        let off = [0.0, 4e-16, -4e-16, 1e-12, 1e-9][case % 5] * g.next();
+        let qw = base.map(|x| x * (1.0 + off));
+        let q = UnitQuaternion::from_wxyz_unchecked(qw);
+        let t = g.vector() * 10f64.powi(g.range(-5.0, 5.0) as i32);
+        let x = g.vector() * 10f64.powi(g.range(-5.0, 5.0) as i32);
+        let inv = Displacement3::new(q, t).inverse();
+        let got = inv.transform_point(x);
+        // R^T (x - t) = rotation by the conjugate.
+        let y = V3::from_f64([x.x, x.y, x.z]).sub(&V3::from_f64([t.x, t.y, t.z]));
+        let m = Q::from_wxyz_f64(qw).normalized().to_matrix().transpose();
+        let r = m.mul_vec(&y);
+        let d = V3::from_f64([got.x, got.y, got.z]).sub(&r).norm().to_f64();
+        let scale = y.norm().to_f64().max(x.norm()).max(t.norm());
+        assert!(
+            d <= 4.0 * EPS * scale,
+            "case {case}: {} eps",
+            d / (EPS * scale)
+        );
+    }
+}

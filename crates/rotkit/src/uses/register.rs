@@ -515,7 +515,7 @@ fn register_fast<T: Real>(
     let (mut wmin, mut total) = (T::ZERO, T::ZERO);
     let (mut pa, mut pb) = (Vector3::ZERO, Vector3::ZERO);
     let mut cols = [Vector3::ZERO; 3];
-    let (mut yaa, mut ybb) = (T::ZERO, T::ZERO);
+    let mut yaa = T::ZERO;
     for i in 0..n {
         let (p, q, wi) = (from[i], to[i], weight(i));
         if wi < wmin {
@@ -528,14 +528,12 @@ fn register_fast<T: Real>(
         pa += p * wi;
         pb += q * wi;
         total += wi;
-        let (da, dq) = (p - ya, q - yb);
-        let db = dq * wi;
+        let (da, db) = (p - ya, (q - yb) * wi);
         cols[0] += db * da.x;
         cols[1] += db * da.y;
         cols[2] += db * da.z;
-        // (The sizes of the terms about `y`, for the test of B's rounding below.)
+        // (For the similarity's scale, and for the test of B's rounding after pass 2.)
         yaa += wi * da.norm_squared();
-        ybb += db.dot(dq);
     }
     if !(pa.is_finite() && pb.is_finite() && total.is_finite() && wmin >= T::ZERO) {
         return None;
@@ -550,16 +548,6 @@ fn register_fast<T: Real>(
     let svd = svd3(&bm).ok()?;
     let eps2 = T::EPSILON * T::EPSILON;
     if !well_conditioned(&svd, T::MIN_POSITIVE / (eps2 * eps2)) {
-        return None;
-    }
-    // B about `y` carries the rounding of its terms, eps sqrt(yaa ybb) (Cauchy-Schwarz),
-    // which is a few s0 when `y` is among the points but can swamp B when `y` is far from
-    // them and (nearly) weightless: then the SVD, its Hessian and the conditioning test are
-    // noise, and a noise Hessian far above the true one makes Newton's step look small.
-    // Within 64 (s0 + s1) that rounding is under 2^16 eps of s1 + s2 (with the test above).
-    // (Written to be true for NaN too.)
-    #[allow(clippy::neg_cmp_op_on_partial_ord)]
-    if !(yaa.sqrt() * ybb.sqrt() <= T::from_f64(64.0) * (svd.s[0] + svd.s[1])) {
         return None;
     }
     let sigma = if similarity {
@@ -587,6 +575,23 @@ fn register_fast<T: Real>(
         let r = m0 * da - db;
         g += r.cross(db) * wi;
         l0 += wi * r.norm_squared();
+    }
+    // B about `y` carries the rounding of its terms, eps sum w |p - y_a| |q - y_b|, below
+    // eps sqrt(yaa ybb) (Cauchy-Schwarz; ybb = sum w |q - y_b|^2). That is a few s0 when `y`
+    // is among the points, but swamps B when `y` is far from them and (nearly) weightless:
+    // then the SVD, its Hessian and the conditioning test are noise, and a noise Hessian far
+    // above the true one makes Newton's step look small (rotations 1-3 rad off on exact
+    // data). ybb without a sum of its own: `sum w |q - hi_b|^2` is at most
+    // `(sqrt(l0) + sigma sqrt(yaa))^2` (q - hi_b = m0 (p - hi_a) - r, and `hi_a` is nearer
+    // the centroid than `y_a`), plus `W |hi_b - y_b|^2`. Within 64 (s0 + s1) that rounding
+    // is under 2^16 eps of s1 + s2 (with the conditioning test).
+    let (ra, ma) = (yaa.sqrt(), sigma * yaa.sqrt());
+    let hb = hi_b - yb;
+    let ybb = (l0.sqrt() + ma) * (l0.sqrt() + ma) + total * hb.norm_squared();
+    // (Written to be true for NaN too.)
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+    if !(ra * ybb.sqrt() <= T::from_f64(64.0) * (svd.s[0] + svd.s[1])) {
+        return None;
     }
     let mean = |s: [Sum<T>; 3]| Vector3::new(s[0].value(), s[1].value(), s[2].value()) / total;
     let (lo_a, lo_b) = (mean(sa), mean(sb));
