@@ -485,7 +485,8 @@ fn translation<T: Real>(
 /// runs, and reports any error): every coordinate and weight finite, no weight negative, the
 /// fit well conditioned ([`well_conditioned`]: `(s0 + s1) / (s1 + s2) <= 1024` from B's
 /// singular values) with `s1 + s2` at least `MIN_POSITIVE / eps^4` (so the gradient's terms
-/// and the squared residuals, `eps` and `eps^2` of B's, stay normal), and every result
+/// and the squared residuals, `eps` and `eps^2` of B's, stay normal), B's rounding about
+/// the first points within `64 eps (s0 + s1)` (see the test after pass 2), and every result
 /// finite. Nothing is scaled: an overflow anywhere gives an infinity or NaN that one of those
 /// tests catches (a NaN fails every comparison, and each test is written to fail then).
 /// Two passes for the rigid fit, nothing stored:
