@@ -860,3 +860,37 @@ fn displacement_inverse_off_unit() {
         );
     }
 }
+
+// The far weightless first point in f32 (the fast path is generic): the rotation of exact
+// data to the data's own rounding.
+#[test]
+fn a_far_weightless_point_in_f32() {
+    let mut g = Rng(12);
+    for case in 0..40 {
+        let q = g.uniform_quaternion();
+        let far = [1e4, 1e5, 1e6, 1e7, 1e8, 1e10, 1e15, 1e20][case % 8];
+        let (from, to) = set(&mut g, 20, [1.0; 3], Vector3::ZERO, q, 0.0);
+        let mut from: Vec<Vector3<f32>> = from.iter().map(|p| p.cast()).collect();
+        let qf: UnitQuaternion<f32> = q.cast();
+        let mut to: Vec<Vector3<f32>> = from
+            .iter()
+            .map(|p| qf.rotate(*p) + Vector3::new(1.0, 2.0, 3.0))
+            .collect();
+        let f = far as f32;
+        from[0] = Vector3::new(f, -f, 0.5 * f);
+        to[0] = Vector3::new(-f, 0.3 * f, f);
+        let mut w = vec![1.0f32; 20];
+        w[0] = [0.0, 1e-30][case / 8 % 2];
+        let fit = if case % 3 == 0 {
+            register_similarity(&from, &to, Some(&w))
+        } else {
+            register_rigid(&from, &to, Some(&w))
+        }
+        .unwrap();
+        let e = fit.displacement.rotation().angle_to(qf) / f32::EPSILON;
+        assert!(
+            e <= 16.0 || w[0] * f * f > 1e-12,
+            "case {case}: far {far:e}: {e} eps"
+        );
+    }
+}
