@@ -869,7 +869,7 @@ fn a_far_weightless_point_in_f32() {
     for case in 0..40 {
         let q = g.uniform_quaternion();
         let far = [1e4, 1e5, 1e6, 1e7, 1e8, 1e10, 1e15, 1e20][case % 8];
-        let (from, to) = set(&mut g, 20, [1.0; 3], Vector3::ZERO, q, 0.0);
+        let (from, _) = set(&mut g, 20, [1.0; 3], Vector3::ZERO, q, 0.0);
         let mut from: Vec<Vector3<f32>> = from.iter().map(|p| p.cast()).collect();
         let qf: UnitQuaternion<f32> = q.cast();
         let mut to: Vec<Vector3<f32>> = from
