@@ -485,7 +485,8 @@ fn translation<T: Real>(
 /// runs, and reports any error): every coordinate and weight finite, no weight negative, the
 /// fit well conditioned ([`well_conditioned`]: `(s0 + s1) / (s1 + s2) <= 1024` from B's
 /// singular values) with `s1 + s2` at least `MIN_POSITIVE / eps^4` (so the gradient's terms
-/// and the squared residuals, `eps` and `eps^2` of B's, stay normal), and every result
+/// and the squared residuals, `eps` and `eps^2` of B's, stay normal), B's rounding about
+/// the first points within `64 eps (s0 + s1)` (see the test after pass 2), and every result
 /// finite. Nothing is scaled: an overflow anywhere gives an infinity or NaN that one of those
 /// tests catches (a NaN fails every comparison, and each test is written to fail then).
 /// Two passes for the rigid fit, nothing stored:
@@ -532,9 +533,8 @@ fn register_fast<T: Real>(
         cols[0] += db * da.x;
         cols[1] += db * da.y;
         cols[2] += db * da.z;
-        if similarity {
-            yaa += wi * da.norm_squared();
-        }
+        // (For the similarity's scale, and for the test of B's rounding after pass 2.)
+        yaa += wi * da.norm_squared();
     }
     if !(pa.is_finite() && pb.is_finite() && total.is_finite() && wmin >= T::ZERO) {
         return None;
@@ -576,6 +576,23 @@ fn register_fast<T: Real>(
         let r = m0 * da - db;
         g += r.cross(db) * wi;
         l0 += wi * r.norm_squared();
+    }
+    // B about `y` carries the rounding of its terms, eps sum w |p - y_a| |q - y_b|, below
+    // eps sqrt(yaa ybb) (Cauchy-Schwarz; ybb = sum w |q - y_b|^2). That is a few s0 when `y`
+    // is among the points, but swamps B when `y` is far from them and (nearly) weightless:
+    // then the SVD, its Hessian and the conditioning test are noise, and a noise Hessian far
+    // above the true one makes Newton's step look small (rotations 1-3 rad off on exact
+    // data). ybb without a sum of its own: `sum w |q - hi_b|^2` is at most
+    // `(sqrt(l0) + sigma sqrt(yaa))^2` (q - hi_b = m0 (p - hi_a) - r, and `hi_a` is nearer
+    // the centroid than `y_a`), plus `W |hi_b - y_b|^2`. Within 64 (s0 + s1) that rounding
+    // is under 2^16 eps of s1 + s2 (with the conditioning test).
+    let (ra, ma) = (yaa.sqrt(), sigma * yaa.sqrt());
+    let hb = hi_b - yb;
+    let ybb = (l0.sqrt() + ma) * (l0.sqrt() + ma) + total * hb.norm_squared();
+    // (Written to be true for NaN too.)
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+    if !(ra * ybb.sqrt() <= T::from_f64(64.0) * (svd.s[0] + svd.s[1])) {
+        return None;
     }
     let mean = |s: [Sum<T>; 3]| Vector3::new(s[0].value(), s[1].value(), s[2].value()) / total;
     let (lo_a, lo_b) = (mean(sa), mean(sb));
