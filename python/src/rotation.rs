@@ -126,7 +126,8 @@ pub(crate) fn as_rotvec<'py>(py: Python<'py>, q: Arr<'py>, degrees: bool) -> PyR
         let r = filled_records(py, n, 3, HEAVY, |k0, o| {
             let mut qb = [UnitQuaternion::IDENTITY; CHUNK];
             let mut vb = [Vector3::ZERO; CHUNK];
-            for (qc, oc) in x[4 * k0..].chunks(4 * CHUNK).zip(o.chunks_mut(3 * CHUNK)) {
+            let part = &x[4 * k0..4 * (k0 + o.len() / 3)];
+            for (qc, oc) in part.chunks(4 * CHUNK).zip(o.chunks_mut(3 * CHUNK)) {
                 let qs = load_quats(qc, false, &mut qb);
                 let vs = &mut vb[..qs.len()];
                 isa.log(qs, vs).map_err(|_| ())?;
@@ -228,7 +229,8 @@ pub(crate) fn as_euler<'py>(
         let mut near = f64::INFINITY;
         let mut qb = [UnitQuaternion::IDENTITY; CHUNK];
         let mut ab = [[0.0f64; 3]; CHUNK];
-        for (qc, oc) in x[4 * k0..].chunks(4 * CHUNK).zip(o.chunks_mut(3 * CHUNK)) {
+        let part = &x[4 * k0..4 * (k0 + o.len() / 3)];
+        for (qc, oc) in part.chunks(4 * CHUNK).zip(o.chunks_mut(3 * CHUNK)) {
             let qs = load_quats(qc, false, &mut qb);
             let a = &mut ab[..qs.len()];
             isa.euler_from_quat(qs, c, a).map_err(|_| ())?;
@@ -443,9 +445,10 @@ pub(crate) fn apply<'py>(
     let r = filled_records(py, n, 3, LIGHT, |k0, o| {
         let mut qb = [UnitQuaternion::IDENTITY; CHUNK];
         let mut pb = [Vector3::ZERO; CHUNK];
-        for ((qc, pc), oc) in qx[4 * k0..]
+        let m = o.len() / 3;
+        for ((qc, pc), oc) in qx[4 * k0..4 * (k0 + m)]
             .chunks(4 * CHUNK)
-            .zip(pts[k0..].chunks(CHUNK))
+            .zip(pts[k0..k0 + m].chunks(CHUNK))
             .zip(o.chunks_mut(3 * CHUNK))
         {
             let qs = load_quats(qc, inverse, &mut qb);
@@ -493,7 +496,11 @@ pub(crate) fn apply_one<'py>(
     let isa = Isa::best();
     let r = filled_records(py, n, 3, LIGHT, |k0, o| {
         let mut pb = [Vector3::ZERO; CHUNK];
-        for (pc, oc) in pts[k0..].chunks(CHUNK).zip(o.chunks_mut(3 * CHUNK)) {
+        let count = o.len() / 3;
+        for (pc, oc) in pts[k0..k0 + count]
+            .chunks(CHUNK)
+            .zip(o.chunks_mut(3 * CHUNK))
+        {
             let ps = &mut pb[..pc.len()];
             isa.rotate_points_matrix(m, pc, ps).map_err(|_| ())?;
             put_points(ps, oc)?;
