@@ -436,6 +436,11 @@ impl<T: Real> UnitQuaternion<T> {
     /// points by rotations of each kind a program holds (from `from_axis_angle`,
     /// `new_normalize`, products, angles near pi; `rotate_deep` in tests/accuracy.rs).
     ///
+    /// Range: the terms `b u` and `a p` reach twice `|p|` before they cancel (near a half
+    /// turn), so a point with a component beyond `MAX / 2` (about 9e307) can come back
+    /// infinite; scale such a point by a power of two first (exact). Every point up to that
+    /// size gives a finite result.
+    ///
     /// ```
     /// use rotkit::{UnitQuaternion, UnitVector3, Vector3};
     /// let q = UnitQuaternion::from_axis_angle(UnitVector3::z_axis(), std::f64::consts::FRAC_PI_2);
