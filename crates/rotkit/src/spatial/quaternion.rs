@@ -437,9 +437,9 @@ impl<T: Real> UnitQuaternion<T> {
     /// `new_normalize`, products, angles near pi; `rotate_deep` in tests/accuracy.rs).
     ///
     /// Range: the terms `b u` and `a p` reach twice `|p|` before they cancel (near a half
-    /// turn), so a point with a component beyond `MAX / 2` (about 9e307) can come back
-    /// infinite; scale such a point by a power of two first (exact). Every point up to that
-    /// size gives a finite result.
+    /// turn), and all three together at most `4 |p|`, so every point of length up to `MAX / 4`
+    /// (about 4.5e307) gives a finite result; a longer one can come back infinite. Scale such
+    /// a point by a power of two first (exact).
     ///
     /// ```
     /// use rotkit::{UnitQuaternion, UnitVector3, Vector3};
