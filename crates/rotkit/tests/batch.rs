@@ -566,3 +566,121 @@ fn streamed_outputs_near_scalar() {
     check_streamed::<f64>(3);
     check_streamed::<f32>(4);
 }
+
+// Matrices for Shepperd's branch: the 24 rotations of the cube (exact half and third turns,
+// every tie of the trace and the diagonal), the same with their zeros negated (-0 entries),
+// half turns and near-half turns about random axes, ties of two diagonal entries, random
+// rotations, and lanes the scalar treats specially or that are not finite (NaN, inf, entries
+// whose squared norm overflows).
+fn hard_matrices<T: Real>(rng: &mut StdRng) -> Vec<RotationMatrix<T>> {
+    let mut v: Vec<[[f64; 3]; 3]> = Vec::new();
+    for p in [
+        [0, 1, 2],
+        [1, 2, 0],
+        [2, 0, 1],
+        [0, 2, 1],
+        [2, 1, 0],
+        [1, 0, 2],
+    ] {
+        let odd = p != [0, 1, 2] && p != [1, 2, 0] && p != [2, 0, 1];
+        for s in 0..8 {
+            let sg = [0, 1, 2].map(|i| if s & (1 << i) != 0 { -1.0 } else { 1.0 });
+            if (sg[0] * sg[1] * sg[2] < 0.0) != odd {
+                continue; // a reflection
+            }
+            let mut m = [[0.0; 3]; 3];
+            let mut mz = [[-0.0; 3]; 3];
+            for i in 0..3 {
+                m[i][p[i]] = sg[i];
+                mz[i][p[i]] = sg[i];
+            }
+            v.push(m);
+            v.push(mz);
+        }
+    }
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    for w in [0.0, 1e-17, -1e-17, 1e-9, 1e-300, 0.3] {
+        for _ in 0..4 {
+            let mut c = [w, 0.0, 0.0, 0.0];
+            for x in &mut c[1..] {
+                *x = rng.random_range(-1.0..1.0);
+            }
+            let s = c[1..].iter().map(|x| x * x).sum::<f64>().sqrt();
+            let c = [c[0], c[1] / s, c[2] / s, c[3] / s];
+            v.push(
+                UnitQuaternion::from_wxyz_unchecked(c)
+                    .to_rotation_matrix()
+                    .to_rows(),
+            );
+        }
+    }
+    // m00 = m11 (a half turn about (1, 1, 0) / sqrt 2), m11 = m22, and a quarter turn.
+    v.push([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]]);
+    v.push([[-1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 1.0, 0.0]]);
+    v.push([[1.0, 0.0, 0.0], [0.0, 0.0, -h], [0.0, h, 0.0]]);
+    let bad = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e200];
+    for (k, b) in bad.into_iter().enumerate() {
+        for e in [0, 4, 5, 8] {
+            let mut m = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+            m[e / 3][e % 3] = b;
+            if k == 3 {
+                m[(e + 1) % 3][(e + 2) % 3] = -b;
+            }
+            v.push(m);
+        }
+    }
+    let hard = v.len();
+    (0..1025 + hard)
+        .map(|i| {
+            let m = if i < hard {
+                v[i]
+            } else {
+                let mut c = [0.0f64; 4];
+                for x in &mut c {
+                    *x = rng.random_range(-1.0..1.0);
+                }
+                let s = c.iter().map(|x| x * x).sum::<f64>().sqrt();
+                UnitQuaternion::from_wxyz_unchecked(c.map(|x| x / s))
+                    .to_rotation_matrix()
+                    .to_rows()
+            };
+            RotationMatrix::from_rows_unchecked(m.map(|r| r.map(t::<T>)))
+        })
+        .collect()
+}
+
+fn check_matrix_to_quat<T: Real>(seed: u64) {
+    let mut rng = StdRng::seed_from_u64(seed);
+    let mut rs = hard_matrices::<T>(&mut rng);
+    // Every hard matrix in every lane position and in the tail.
+    let k = rs.len() - 1025;
+    rs.rotate_left(k / 2);
+    let want: Vec<_> = rs.iter().map(|r| bits4(r.to_quaternion())).collect();
+    for isa in isas() {
+        for start in 0..4 {
+            for n in (0..=1025).filter(|n| start == 0 || n % 64 < 9) {
+                let src = &rs[start..start + n];
+                let mut out = vec![UnitQuaternion::IDENTITY; n];
+                isa.matrix_to_quat(src, &mut out).unwrap();
+                for (i, o) in out.iter().enumerate() {
+                    assert_eq!(
+                        bits4(*o),
+                        want[start + i],
+                        "{isa:?} n = {n} start = {start} i = {i} {:?}",
+                        src[i].to_rows()
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn matrix_to_quat_equals_scalar_f64() {
+    check_matrix_to_quat::<f64>(11);
+}
+
+#[test]
+fn matrix_to_quat_equals_scalar_f32() {
+    check_matrix_to_quat::<f32>(12);
+}

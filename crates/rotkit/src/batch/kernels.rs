@@ -218,6 +218,13 @@ pub(crate) const IJ: [(usize, usize); 10] = [
     (3, 3),
 ];
 
+/// Matrices to quaternions: the scalar function per element (its four-way branch).
+pub(crate) fn matrix_to_quat<T: Real>(rs: &[RotationMatrix<T>], out: &mut [UnitQuaternion<T>]) {
+    for (o, r) in out.iter_mut().zip(rs) {
+        *o = r.to_quaternion();
+    }
+}
+
 /// The weighted sum of outer products `sum w_i q_i q_i^T` (upper triangle, row-major order
 /// `ww, wx, wy, wz, xx, xy, xz, yy, yz, zz`), compensated per lane: element `i` of the full
 /// chunks goes to lane `i mod L`.

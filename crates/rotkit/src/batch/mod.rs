@@ -334,9 +334,12 @@ impl Isa {
         out: &mut [UnitQuaternion<T>],
     ) -> Result<()> {
         check_len(rs.len(), out.len())?;
-        for (o, r) in out.iter_mut().zip(rs) {
-            *o = r.to_quaternion();
+        #[cfg(all(feature = "std", target_arch = "x86_64"))]
+        if let Some(t) = self.avx2() {
+            t.matrix_to_quat(rs, out);
+            return Ok(());
         }
+        kernels::matrix_to_quat(rs, out);
         Ok(())
     }
 

@@ -149,6 +149,14 @@ avx2_kernels! {
         } else {
             kernels::quat_to_matrix(qs, out)
         };
+    /// Matrices to quaternions.
+    fn matrix_to_quat<T>(rs: &[RotationMatrix<T>], out: &mut [UnitQuaternion<T>])
+        => if let (Some(r), Some(o)) = (mats_f64(rs), quats_f64_mut(&mut *out)) {
+            // SAFETY: this function has the features that the f64 kernel needs.
+            unsafe { matrix_to_quat_f64(r, o) }
+        } else {
+            kernels::matrix_to_quat(rs, out)
+        };
     /// The outer-product sum.
     fn outer_sum<T>(qs: &[UnitQuaternion<T>], w: Option<&[T]>) -> [T; 10]
         => match (quats_f64(qs), w.map(reals_f64)) {
@@ -170,15 +178,17 @@ avx2_kernels! {
 
 use core::any::TypeId;
 use core::arch::x86_64::{
-    __m256, __m256d, _mm_sfence, _mm_stream_pd, _mm_stream_ps, _mm256_add_pd, _mm256_add_ps,
-    _mm256_blend_pd, _mm256_blend_ps, _mm256_castpd256_pd128, _mm256_castps256_ps128,
+    __m256, __m256d, _CMP_EQ_OQ, _CMP_GE_OQ, _CMP_LT_OQ, _CMP_NLT_UQ, _mm_sfence, _mm_stream_pd,
+    _mm_stream_ps, _mm256_add_pd, _mm256_add_ps, _mm256_and_pd, _mm256_blend_pd, _mm256_blend_ps,
+    _mm256_blendv_pd, _mm256_castpd256_pd128, _mm256_castps256_ps128, _mm256_cmp_pd, _mm256_div_pd,
     _mm256_extractf128_pd, _mm256_extractf128_ps, _mm256_fmadd_pd, _mm256_fmadd_ps,
     _mm256_fmsub_pd, _mm256_fmsub_ps, _mm256_fnmadd_pd, _mm256_fnmadd_ps, _mm256_loadu_pd,
-    _mm256_loadu_ps, _mm256_loadu2_m128, _mm256_loadu2_m128d, _mm256_mul_pd, _mm256_mul_ps,
-    _mm256_permute_ps, _mm256_permute2f128_pd, _mm256_set1_pd, _mm256_set1_ps, _mm256_shuffle_pd,
-    _mm256_shuffle_ps, _mm256_storeu_pd, _mm256_storeu_ps, _mm256_storeu2_m128,
-    _mm256_storeu2_m128d, _mm256_stream_pd, _mm256_sub_pd, _mm256_unpackhi_pd, _mm256_unpackhi_ps,
-    _mm256_unpacklo_pd, _mm256_unpacklo_ps,
+    _mm256_loadu_ps, _mm256_loadu2_m128, _mm256_loadu2_m128d, _mm256_movemask_pd, _mm256_mul_pd,
+    _mm256_mul_ps, _mm256_or_pd, _mm256_permute_ps, _mm256_permute2f128_pd, _mm256_set_pd,
+    _mm256_set1_pd, _mm256_set1_ps, _mm256_setzero_pd, _mm256_shuffle_pd, _mm256_shuffle_ps,
+    _mm256_sqrt_pd, _mm256_storeu_pd, _mm256_storeu_ps, _mm256_storeu2_m128, _mm256_storeu2_m128d,
+    _mm256_stream_pd, _mm256_sub_pd, _mm256_unpackhi_pd, _mm256_unpackhi_ps, _mm256_unpacklo_pd,
+    _mm256_unpacklo_ps,
 };
 
 fn is_type<T: Real, U: 'static>() -> bool {
@@ -249,7 +259,7 @@ fn cast_back<T: Real>(x: [f64; 10]) -> [T; 10] {
     x.map(T::from_f64)
 }
 cast_f64!(quats_f64, quats_f64_mut, UnitQuaternion);
-cast_f64!(_mats_f64, mats_f64_mut, RotationMatrix);
+cast_f64!(mats_f64, mats_f64_mut, RotationMatrix);
 
 // Four points (12 doubles x0 y0 z0 x1 y1 z1 x2 y2 z2 x3 y3 z3 at `p + at`) as x, y, z lanes.
 // Each register is loaded from two 16-byte halves (`vinsertf128` from memory: no lane-crossing
@@ -390,6 +400,30 @@ unsafe fn store_entries4(p: *mut f64, at: usize, off: usize, e: [__m256d; 4]) {
     }
 }
 
+// The inverse of `store_entries4`: entries `off .. off + 4` (column-major) of the four
+// matrices at `p + at`, one register per entry.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn load_entries4(p: *const f64, at: usize, off: usize) -> [__m256d; 4] {
+    let q = at + off;
+    // SAFETY: the caller guarantees `p + at .. p + at + 36` is inside one slice and
+    // `off + 4 <= 9`, so every 2-double load (at `q + 9 i + {0, 2}`, `i < 4`) is inside.
+    let (a, b, c, d) = unsafe {
+        (
+            _mm256_loadu2_m128d(p.add(q + 18), p.add(q)), // e0 e1 of matrices 0 | 2
+            _mm256_loadu2_m128d(p.add(q + 20), p.add(q + 2)), // e2 e3 of matrices 0 | 2
+            _mm256_loadu2_m128d(p.add(q + 27), p.add(q + 9)), // e0 e1 of matrices 1 | 3
+            _mm256_loadu2_m128d(p.add(q + 29), p.add(q + 11)), // e2 e3 of matrices 1 | 3
+        )
+    };
+    [
+        _mm256_unpacklo_pd(a, c),
+        _mm256_unpackhi_pd(a, c),
+        _mm256_unpacklo_pd(b, d),
+        _mm256_unpackhi_pd(b, d),
+    ]
+}
+
 #[inline]
 #[target_feature(enable = "avx2,fma")]
 fn add(a: __m256d, b: __m256d) -> __m256d {
@@ -446,6 +480,103 @@ pub(super) unsafe fn quat_to_matrix_f64(
     }
     for i in 4 * (n / 4)..n {
         out[i] = qs[i].to_rotation_matrix();
+    }
+}
+
+// `a >= b` lane by lane, false for NaN (as the scalar's `>=`).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn ge(a: __m256d, b: __m256d) -> __m256d {
+    _mm256_cmp_pd::<_CMP_GE_OQ>(a, b)
+}
+
+// The scalar Shepperd's if-else chain on the masks `c` (trace, then m00, then m11 largest):
+// `a[0]` where `c[0]`, else `a[1]` where `c[1]`, else `a[2]` where `c[2]`, else `a[3]`.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn pick(c: [__m256d; 3], a: [__m256d; 4]) -> __m256d {
+    let v = _mm256_blendv_pd(a[3], a[2], c[2]);
+    _mm256_blendv_pd(_mm256_blendv_pd(v, a[1], c[1]), a[0], c[0])
+}
+
+/// Matrices to quaternions, f64, as `UnitQuaternion::from_rotation_matrix` without its branch:
+/// all four of Shepperd's candidate vectors are formed and the one the scalar's comparisons
+/// pick (the same comparisons, so the same pick for ties and NaN) taken by blends; then the
+/// scalar's norm, signed reciprocal and `+ 0`, with separate multiplies and adds, so its bits.
+/// Lanes with `a_w = 0` (the scalar's canonical-sign branch) or a norm that is not finite
+/// (non-finite or huge input) are recomputed by the scalar function.
+#[target_feature(enable = "avx2,fma")]
+pub(super) unsafe fn matrix_to_quat_f64(
+    rs: &[RotationMatrix<f64>],
+    out: &mut [UnitQuaternion<f64>],
+) {
+    let n = rs.len().min(out.len());
+    let (mp, qp) = (rs.as_ptr().cast::<f64>(), out.as_mut_ptr().cast::<f64>());
+    let (one, zero) = (_mm256_set1_pd(1.0), _mm256_setzero_pd());
+    let inf = _mm256_set1_pd(f64::INFINITY);
+    for k in 0..n / 4 {
+        let (am, aq) = (36 * k, 16 * k);
+        // SAFETY: `RotationMatrix<f64>` is `repr(transparent)` over `Matrix3<f64>`, `repr(C)`
+        // of three `Vector3<f64>` columns: nine contiguous f64, column-major; the loads read
+        // `am .. am + 36 <= 9 n` (the ninth entries at `am + 9 i + 8`, `i < 4`).
+        // `UnitQuaternion<f64>` is `repr(C)` of four f64: the store writes
+        // `aq .. aq + 16 <= 4 n` of `out`, a unique borrow.
+        let (q, special) = unsafe {
+            // Column-major: m00 m10 m20 m01 | m11 m21 m02 m12 | m22.
+            let [m00, m10, m20, m01] = load_entries4(mp, am, 0);
+            let [m11, m21, m02, m12] = load_entries4(mp, am, 4);
+            let e8 = mp.add(am + 8);
+            let m22 = _mm256_set_pd(*e8.add(27), *e8.add(18), *e8.add(9), *e8);
+            let tr = add(add(m00, m11), m22);
+            let c0 = _mm256_and_pd(_mm256_and_pd(ge(tr, m00), ge(tr, m11)), ge(tr, m22));
+            let c1 = _mm256_and_pd(ge(m00, m11), ge(m00, m22));
+            let c2 = ge(m11, m22);
+            let (dx, dy, dz) = (sub(m21, m12), sub(m02, m20), sub(m10, m01));
+            let (sxy, sxz, syz) = (add(m01, m10), add(m02, m20), add(m12, m21));
+            let p0 = add(one, m00);
+            let n0 = sub(one, m00);
+            let d0 = add(add(p0, m11), m22);
+            let d1 = sub(sub(p0, m11), m22);
+            let d2 = sub(add(n0, m11), m22);
+            let d3 = add(sub(n0, m11), m22);
+            let c = [c0, c1, c2];
+            let a = [
+                pick(c, [d0, dx, dy, dz]),
+                pick(c, [dx, d1, sxy, sxz]),
+                pick(c, [dy, sxy, d2, syz]),
+                pick(c, [dz, sxz, syz, d3]),
+            ];
+            let s = add(
+                add(add(mul(a[0], a[0]), mul(a[1], a[1])), mul(a[2], a[2])),
+                mul(a[3], a[3]),
+            );
+            let nrm = _mm256_sqrt_pd(s);
+            let neg = _mm256_cmp_pd::<_CMP_LT_OQ>(a[0], zero);
+            let kk = _mm256_div_pd(_mm256_blendv_pd(one, _mm256_set1_pd(-1.0), neg), nrm);
+            let special = _mm256_or_pd(
+                _mm256_cmp_pd::<_CMP_EQ_OQ>(a[0], zero),
+                _mm256_cmp_pd::<_CMP_NLT_UQ>(nrm, inf),
+            );
+            let q = [
+                add(mul(a[0], kk), zero),
+                add(mul(a[1], kk), zero),
+                add(mul(a[2], kk), zero),
+                add(mul(a[3], kk), zero),
+            ];
+            (q, _mm256_movemask_pd(special))
+        };
+        // SAFETY: as above.
+        unsafe { store_quats4::<false>(qp, aq, q) };
+        if special != 0 {
+            for i in 0..4 {
+                if special & (1 << i) != 0 {
+                    out[4 * k + i] = rs[4 * k + i].to_quaternion();
+                }
+            }
+        }
+    }
+    for i in 4 * (n / 4)..n {
+        out[i] = rs[i].to_quaternion();
     }
 }
 
