@@ -531,21 +531,42 @@ pub(super) unsafe fn matrix_to_quat_f64(
             let c0 = _mm256_and_pd(_mm256_and_pd(ge(tr, m00), ge(tr, m11)), ge(tr, m22));
             let c1 = _mm256_and_pd(ge(m00, m11), ge(m00, m22));
             let c2 = ge(m11, m22);
-            let (dx, dy, dz) = (sub(m21, m12), sub(m02, m20), sub(m10, m01));
-            let (sxy, sxz, syz) = (add(m01, m10), add(m02, m20), add(m12, m21));
-            let p0 = add(one, m00);
-            let n0 = sub(one, m00);
-            let d0 = add(add(p0, m11), m22);
-            let d1 = sub(sub(p0, m11), m22);
-            let d2 = sub(add(n0, m11), m22);
-            let d3 = add(sub(n0, m11), m22);
-            let c = [c0, c1, c2];
-            let a = [
-                pick(c, [d0, dx, dy, dz]),
-                pick(c, [dx, d1, sxy, sxz]),
-                pick(c, [dy, sxy, d2, syz]),
-                pick(c, [dz, sxz, syz, d3]),
-            ];
+            // Where all four lanes take one branch (smooth sequences, rotations near the
+            // identity) only its candidate is formed; otherwise all four and the blends.
+            let (b0, b1, b2) = (
+                _mm256_movemask_pd(c0),
+                _mm256_movemask_pd(c1),
+                _mm256_movemask_pd(c2),
+            );
+            let a = if b0 == 15 {
+                let d0 = add(add(add(one, m00), m11), m22);
+                [d0, sub(m21, m12), sub(m02, m20), sub(m10, m01)]
+            } else if b0 == 0 && b1 == 15 {
+                let d1 = sub(sub(add(one, m00), m11), m22);
+                [sub(m21, m12), d1, add(m01, m10), add(m02, m20)]
+            } else if (b0 | b1) == 0 && b2 == 15 {
+                let d2 = sub(add(sub(one, m00), m11), m22);
+                [sub(m02, m20), add(m01, m10), d2, add(m12, m21)]
+            } else if (b0 | b1 | b2) == 0 {
+                let d3 = add(sub(sub(one, m00), m11), m22);
+                [sub(m10, m01), add(m02, m20), add(m12, m21), d3]
+            } else {
+                let (dx, dy, dz) = (sub(m21, m12), sub(m02, m20), sub(m10, m01));
+                let (sxy, sxz, syz) = (add(m01, m10), add(m02, m20), add(m12, m21));
+                let p0 = add(one, m00);
+                let n0 = sub(one, m00);
+                let d0 = add(add(p0, m11), m22);
+                let d1 = sub(sub(p0, m11), m22);
+                let d2 = sub(add(n0, m11), m22);
+                let d3 = add(sub(n0, m11), m22);
+                let c = [c0, c1, c2];
+                [
+                    pick(c, [d0, dx, dy, dz]),
+                    pick(c, [dx, d1, sxy, sxz]),
+                    pick(c, [dy, sxy, d2, syz]),
+                    pick(c, [dz, sxz, syz, d3]),
+                ]
+            };
             let s = add(
                 add(add(mul(a[0], a[0]), mul(a[1], a[1])), mul(a[2], a[2])),
                 mul(a[3], a[3]),
