@@ -614,6 +614,19 @@ fn hard_matrices<T: Real>(rng: &mut StdRng) -> Vec<RotationMatrix<T>> {
             );
         }
     }
+    // Runs of twelve in one branch each (the kernel's path for four lanes that agree).
+    for k in 0..4 {
+        for _ in 0..12 {
+            let mut c = [(); 4].map(|_| rng.random_range(-0.3..0.3));
+            c[k] = rng.random_range(0.8..1.0) * [1.0, -1.0][rng.random_range(0..2)];
+            let s = c.iter().map(|x| x * x).sum::<f64>().sqrt();
+            v.push(
+                UnitQuaternion::from_wxyz_unchecked(c.map(|x| x / s))
+                    .to_rotation_matrix()
+                    .to_rows(),
+            );
+        }
+    }
     // m00 = m11 (a half turn about (1, 1, 0) / sqrt 2), m11 = m22, and a quarter turn.
     v.push([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]]);
     v.push([[-1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 1.0, 0.0]]);

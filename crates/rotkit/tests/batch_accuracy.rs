@@ -5,7 +5,8 @@
 //! `|x' - x'_ref| / |x|`; rotation vectors, `|v - v_ref| / |v_ref|`; Euler angles extracted
 //! from a quaternion, the angle between the rotation of the printed angles (exactly) and the
 //! input; the outer-product sum, `|M - M_ref|` per entry over the sum of the terms' magnitudes.
-//! Inputs: random rotations and the hard ones (angles near 0 and near pi, w = 0).
+//! Inputs: random rotations and the hard ones (angles near 0 and near pi, w = 0; for matrix to
+//! quaternion also the cube's rotations with signed zeros, diagonal ties and one-branch runs).
 //!
 //! The worst errors are printed (`cargo test -p rotkit --all-features --test batch_accuracy --
 //! --nocapture`).
@@ -58,6 +59,61 @@ fn points<T: Real>(rng: &mut StdRng) -> Vec<Vector3<T>> {
             let c = [(); 3].map(|_| T::from_f64(rng.random_range(-2.0..2.0)));
             Vector3::new(c[0], c[1], c[2])
         })
+        .collect()
+}
+
+fn hard_matrices<T: Real>(rng: &mut StdRng) -> Vec<RotationMatrix<T>> {
+    let mut v: Vec<[[f64; 3]; 3]> = Vec::new();
+    for p in [
+        [0, 1, 2],
+        [1, 2, 0],
+        [2, 0, 1],
+        [0, 2, 1],
+        [2, 1, 0],
+        [1, 0, 2],
+    ] {
+        let odd = p != [0, 1, 2] && p != [1, 2, 0] && p != [2, 0, 1];
+        for s in 0..8 {
+            let sg = [0, 1, 2].map(|i| if s & (1 << i) != 0 { -1.0 } else { 1.0 });
+            if (sg[0] * sg[1] * sg[2] < 0.0) != odd {
+                continue; // a reflection
+            }
+            let (mut m, mut mz) = ([[0.0; 3]; 3], [[-0.0; 3]; 3]);
+            for i in 0..3 {
+                m[i][p[i]] = sg[i];
+                mz[i][p[i]] = sg[i];
+            }
+            v.push(m);
+            v.push(mz);
+        }
+    }
+    let quat = |c: [f64; 4]| {
+        let s = c.iter().map(|x| x * x).sum::<f64>().sqrt();
+        UnitQuaternion::from_wxyz_unchecked(c.map(|x| x / s))
+            .to_rotation_matrix()
+            .to_rows()
+    };
+    for w in [0.0, 1e-17, -1e-17, 1e-9, 1e-300] {
+        for _ in 0..4 {
+            let c = [(); 3].map(|_| rng.random_range(-1.0..1.0));
+            v.push(quat([w, c[0], c[1], c[2]]));
+        }
+    }
+    // Ties of two diagonal entries (half turns about (1, 1, 0) and (0, 1, 1), and near them).
+    for e in [0.0, 1e-9, 1e-17] {
+        v.push(quat([e, 1.0, 1.0, 0.0]));
+        v.push(quat([e, 0.0, 1.0, 1.0]));
+        v.push(quat([e, 1.0, 0.0, 1.0]));
+    }
+    for k in 0..4 {
+        for _ in 0..12 {
+            let mut c = [(); 4].map(|_| rng.random_range(-0.3..0.3));
+            c[k] = rng.random_range(0.8..1.0);
+            v.push(quat(c));
+        }
+    }
+    v.into_iter()
+        .map(|m| RotationMatrix::from_rows_unchecked(m.map(|r| r.map(T::from_f64))))
         .collect()
 }
 
@@ -153,6 +209,19 @@ fn measure<T: Real>(seed: u64) -> Worst {
         w.add(
             "matrix_to_quat",
             quat_err(f4(oq[i]), &Q::from_matrix_nearest(&m), eps),
+        );
+    }
+    // Shepperd's hard cases on the batch path: the 24 rotations of the cube (half and third
+    // turns, ties of the trace and the diagonal) with +0 and -0 zeros, half turns and near half
+    // turns about random axes, two-entry ties, and runs of four or more in one branch.
+    let hard = hard_matrices::<T>(&mut rng);
+    let mut oh = vec![UnitQuaternion::IDENTITY; hard.len()];
+    isa.matrix_to_quat(&hard, &mut oh).unwrap();
+    for (o, r) in oh.iter().zip(&hard) {
+        let m = M3::from_rows_f64(r.to_rows().map(|row| row.map(T::to_f64)));
+        w.add(
+            "matrix_to_quat (hard)",
+            quat_err(f4(*o), &Q::from_matrix_nearest(&m), eps),
         );
     }
     let vs: Vec<Vector3<T>> = qs.iter().map(|q| q.log()).collect();
@@ -274,6 +343,6 @@ fn batch_kernels_within_the_bound() {
         for (k, e) in &worst.0 {
             assert!(*e <= BOUND, "{name} {k}: {e:.3} eps > {BOUND}");
         }
-        assert_eq!(worst.0.len(), 13, "every kernel measured");
+        assert_eq!(worst.0.len(), 14, "every kernel measured");
     }
 }
