@@ -14,7 +14,7 @@
 //! | [`rotate_each`](Isa::rotate_each) | each point by its own quaternion | yes | `q.rotate(p)` |
 //! | [`compose`](Isa::compose) | elementwise products | yes | `a * b` |
 //! | [`quat_to_matrix`](Isa::quat_to_matrix) | quaternions to matrices | yes | `q.to_rotation_matrix()` |
-//! | [`matrix_to_quat`](Isa::matrix_to_quat) | matrices to quaternions | scalar loop | `r.to_quaternion()` |
+//! | [`matrix_to_quat`](Isa::matrix_to_quat) | matrices to quaternions | yes (f64) | `r.to_quaternion()` |
 //! | [`exp`](Isa::exp), [`log`](Isa::log) | rotation vectors to and from quaternions | yes | `UnitQuaternion::exp`, `log` |
 //! | [`euler_from_quat`](Isa::euler_from_quat), [`euler_to_quat`](Isa::euler_to_quat) | Euler angles, any of the 24 conventions | yes | `EulerAngles` |
 //! | [`slerp`](Isa::slerp) | one pair at many times | scalar loop, the log hoisted | `a.slerp(b, t)` |
@@ -30,8 +30,9 @@
 //! The AVX2 point rotations and products use fused multiply-adds (one rounding where the scalar
 //! code rounds twice): their results differ from the scalar ones in the last bits (within
 //! 2.1 eps of the magnitude, measured), and stay within the scalar functions' bound of 4 eps
-//! of the arbitrary-precision reference (docs/ACCURACY.md); the AVX2 quaternion-to-matrix and
-//! outer-product kernels keep the scalar operations. tests/batch.rs checks the equality and the
+//! of the arbitrary-precision reference (docs/ACCURACY.md); the AVX2 quaternion-to-matrix, matrix-to-quaternion
+//! (f64: Shepperd's four candidates blended by the scalar's own comparisons) and outer-product
+//! kernels keep the scalar operations. tests/batch.rs checks the equality and the
 //! difference, and tests/batch_accuracy.rs the bounds on the batch path. The AVX2
 //! transcendental kernels (f64 lanes; f32 widened, computed in f64 and rounded once) run on a
 //! vectorised `atan2` that is the scalar one's operations (so its bits) and a vectorised
@@ -317,8 +318,11 @@ impl Isa {
         Ok(())
     }
 
-    /// `out[i] = rs[i].to_quaternion()` (Shepperd's method, canonical): a scalar loop (its
-    /// four-way branch does not vectorise without a blend of all four candidates).
+    /// `out[i] = rs[i].to_quaternion()` (Shepperd's method, canonical), bit for bit. With AVX2
+    /// (f64) four matrices at a time without a branch: the four candidates blended by the
+    /// scalar's comparisons (ties and NaN pick as it does), only one formed where the four
+    /// lanes agree; lanes with `w = 0` exactly or a norm that is not finite go to the scalar
+    /// function. f32 is the scalar loop.
     ///
     /// ```
     /// use rotkit::{batch::Isa, RotationMatrix, UnitQuaternion};

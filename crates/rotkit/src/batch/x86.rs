@@ -1,11 +1,11 @@
 //! The AVX2 + FMA path. The array-of-structures kernels (points by one matrix, each point by
-//! its own quaternion, products: f64 and f32; quaternion to matrix and the outer-product sum:
-//! f64) and the structure-of-arrays rotation are written with `core::arch` intrinsics: four
+//! its own quaternion, products: f64 and f32; quaternion to matrix, matrix to quaternion and
+//! the outer-product sum: f64) and the structure-of-arrays rotation are written with `core::arch` intrinsics: four
 //! (f64) or eight (f32) elements loaded with whole- or half-register loads and transposed in
 //! registers. The point rotations and products use fused multiply-adds (their results are
 //! within a few eps of the scalar ones, not their bits: see the kernels' comment) and stream
-//! outputs of 2 MiB or more past the caches; quaternion to matrix and the outer-product sum
-//! keep the scalar functions' operations, so their bits. The transcendental kernels (Euler
+//! outputs of 2 MiB or more past the caches; quaternion to matrix, matrix to quaternion and the
+//! outer-product sum keep the scalar functions' operations, so their bits. The transcendental kernels (Euler
 //! angles both ways, exp, log) and their vectorised `atan2` and `sin_cos` are in x86_trig.rs.
 //! Everything else is the portable kernels compiled under `#[target_feature(enable = "avx2,fma")]`.
 //!
