@@ -2,7 +2,7 @@
 //! lengths that exercise the chunk tails, on random and adversarial inputs: `Isa::Portable`
 //! bit for bit; `Isa::Avx2Fma` (fused multiply-adds in the point rotations and products,
 //! one rounding where the scalar code rounds twice) within `near`'s bound of the scalar
-//! result, and bit for bit where it keeps the scalar operations (quaternion to matrix, Euler
+//! result, and bit for bit where it keeps the scalar operations (quaternion to matrix and back, Euler
 //! extraction, f64 log; exp and Euler to quaternion, whose vectorised `sin_cos` is not libm's,
 //! and f32 log, computed in f64, are near).
 
