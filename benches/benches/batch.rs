@@ -652,5 +652,25 @@ fn large(c: &mut Criterion) {
     kernels_f32(c, 1_000_000);
 }
 
-criterion_group!(benches, fma_peak, small, large);
+/// Matrix to quaternion on 65536 random matrices, in cache: Shepperd's branch is data
+/// dependent, and a branch predictor learns the outcomes of a 1024-long sequence repeated
+/// every iteration (the rows above), which flatters the branchy per-element loops; a
+/// sequence this long it cannot learn.
+fn unlearnable(c: &mut Criterion) {
+    let n = 65536;
+    let i = inputs(n);
+    let best = Isa::best();
+    let q0 = UnitQuaternion::IDENTITY;
+    run_passes(
+        group(c, "matrix_to_quat", n),
+        vec![
+            job("batch", n, q0, |o| best.matrix_to_quat(&i.m, o).unwrap()),
+            unary("scalar", &i.m, |m| m.to_quaternion()),
+            unary("glam", &i.gm, |m| DQuat::from_mat3(&m)),
+            unary("nalgebra", &i.nm, |m| NaQuat::from_rotation_matrix(&m)),
+        ],
+    );
+}
+
+criterion_group!(benches, fma_peak, small, unlearnable, large);
 criterion_main!(benches);

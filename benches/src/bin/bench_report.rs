@@ -1552,7 +1552,7 @@ const BATCH_KERNELS: &[(&str, &str, Option<f64>)] = &[
         "sum q q^T (chordal mean), compensated (the peers: plain sums)",
         None,
     ),
-    ("matrix_to_quat", "matrix to quaternion (scalar loop)", None),
+    ("matrix_to_quat", "matrix to quaternion", None),
     ("exp", "rotation vector to quaternion", None),
     ("log", "quaternion to rotation vector", None),
     ("euler_from_quat_zyx", "quaternion to Euler ZYX", None),
@@ -1620,7 +1620,7 @@ fn batch_kernels_section(doc: &mut String) {
     );
     let cell = |x: Option<f64>| x.map_or("".to_string(), |x| format!("{x:.2}"));
     for (stem, title, fmas) in BATCH_KERNELS {
-        for n in [256usize, 1024, 1_000_000] {
+        for n in [256usize, 1024, 65536, 1_000_000] {
             let g = format!("batch_{stem}_{n}");
             let nf = n as f64;
             let Some(b) = per(&g, "batch", nf) else {
