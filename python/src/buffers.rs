@@ -123,7 +123,11 @@ pub(crate) fn filled_records<'py, R: Send, E: Send>(
         if parts == 1 {
             return fill(0, o).map(|r| vec![r]);
         }
-        let per = n.div_ceil(parts);
+        // Parts of whole chunks: the kernels start their groups (of 4 or 8) at each chunk and
+        // finish a chunk's leftover records with the scalar function, so a part boundary
+        // inside a chunk would change which records a kernel computes with fused
+        // multiply-adds, and so their bits.
+        let per = n.div_ceil(parts).next_multiple_of(CHUNK);
         let fill = &fill;
         std::thread::scope(|s| {
             // Parts 1.. on new threads, part 0 on this one (which would otherwise only wait).

@@ -13,7 +13,8 @@ SCRIPT = r"""
 import sys, numpy as np
 from rotkit import Rotation, Slerp
 rng = np.random.default_rng(7)
-n = 1_100_000
+# Halves of 550001 records: a boundary off every group of 4 or 8 unless the split rounds it.
+n = 1_100_002
 q = rng.normal(size=(n, 4))
 v = rng.normal(size=(n, 3))
 r = Rotation.from_quat(q)
@@ -62,4 +63,4 @@ def test_thread_count_changes_no_bit(tmp_path):
         assert et == e1
     # The first bad record is the one named, in every part.
     names = [line.split(":")[0].split()[-1] for line in e1.splitlines()]
-    assert names == ["3", "3", "600001", "600001", "1099999", "1099999", "3", "3", "600001", "600001"], e1
+    assert names == ["3", "3", "600001", "600001", "1100001", "1100001", "3", "3", "600001", "600001"], e1
