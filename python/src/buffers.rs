@@ -14,8 +14,9 @@ use rotkit::{Error, VelocityFrame};
 pub(crate) const DETACH: usize = 2048;
 
 /// Batches at least this long go through rotkit's batch kernels (`rotkit::batch`, AVX2 where
-/// the CPU has it; bit-for-bit the scalar functions); shorter ones, single rotations among
-/// them, take the scalar loop, which has no chunk buffers to set up.
+/// the CPU has it; the scalar functions' bits, but for the point rotations' fused
+/// multiply-adds, within 4 eps of them); shorter ones, single rotations among them, take the
+/// scalar loop, which has no chunk buffers to set up.
 pub(crate) const KERNEL: usize = 64;
 
 /// The batch kernels run on chunks of this many records, reordered from scipy's scalar-last

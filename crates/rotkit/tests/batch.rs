@@ -378,7 +378,7 @@ fn transcendental_kernels_agree_with_scalar() {
     check_transcendental::<f32>(4);
 }
 
-// The batch slerp hoists the logarithms; it follows the scalar slerp's steps, so it agrees with
+// The batch slerp hoists the pair's terms; it follows the scalar slerp's steps, so it agrees with
 // it to the last bits (asserted within 2 eps per component, so that a rewrite of the scalar
 // formula with a different rounding still passes while a wrong one fails), and exactly at the
 // ends.

@@ -17,7 +17,7 @@
 //! | [`matrix_to_quat`](Isa::matrix_to_quat) | matrices to quaternions | yes (f64) | `r.to_quaternion()` |
 //! | [`exp`](Isa::exp), [`log`](Isa::log) | rotation vectors to and from quaternions | yes | `UnitQuaternion::exp`, `log` |
 //! | [`euler_from_quat`](Isa::euler_from_quat), [`euler_to_quat`](Isa::euler_to_quat) | Euler angles, any of the 24 conventions | yes | `EulerAngles` |
-//! | [`slerp`](Isa::slerp) | one pair at many times | scalar loop, the log hoisted | `a.slerp(b, t)` |
+//! | [`slerp`](Isa::slerp) | one pair at many times | scalar loop, the pair's terms hoisted | `a.slerp(b, t)` |
 //! | [`outer_product_sum`](Isa::outer_product_sum) | `sum w q q^T` (the chordal mean's matrix) | yes | compensated sum |
 //!
 //! "yes" under SIMD: with AVX2, f64 and f32 by hand-written `core::arch` kernels (four or
@@ -28,26 +28,29 @@
 //! **Accuracy.** The portable kernels run the scalar functions' own operations in their order
 //! lane by lane, with separate multiplies and adds, so they are bit-for-bit the scalar results.
 //! The AVX2 point rotations and products use fused multiply-adds (one rounding where the scalar
-//! code rounds twice): their results differ from the scalar ones in the last bits (within
-//! 2.1 eps of the magnitude, measured), and stay within the scalar functions' bound of 4 eps
-//! of the arbitrary-precision reference (docs/ACCURACY.md); the AVX2 quaternion-to-matrix, matrix-to-quaternion
-//! (f64: Shepperd's four candidates blended by the scalar's own comparisons) and outer-product
-//! kernels keep the scalar operations. tests/batch.rs checks the equality and the
-//! difference, and tests/batch_accuracy.rs the bounds on the batch path. The AVX2
-//! transcendental kernels (f64 lanes; f32 widened, computed in f64 and rounded once) run on a
-//! vectorised `atan2` that is the scalar one's operations (so its bits) and a vectorised
+//! code rounds twice): their results differ from the scalar ones in the last bits (within 2.1
+//! eps of the magnitude, measured), and stay within the scalar functions' bound of 4 eps of the
+//! arbitrary-precision reference (docs/ACCURACY.md); the AVX2 quaternion-to-matrix,
+//! matrix-to-quaternion (f64: Shepperd's four candidates blended by the scalar's own
+//! comparisons) and outer-product kernels keep the scalar operations. tests/batch.rs checks the
+//! equality and the difference, and tests/batch_accuracy.rs the bounds on the batch path. The
+//! AVX2 transcendental kernels (f64 lanes; f32 widened, computed in f64 and rounded once) run
+//! on a vectorised `atan2` that is the scalar one's operations (so its bits) and a vectorised
 //! `sin_cos` (fdlibm's kernels after a three-part Cody-Waite reduction, within 2 ulp, measured
-//! 1 ulp from libm; for f32 outputs fdlibm's float kernels in f64, within `2^-33`): Euler extraction (f64 and f32) and the f64 log give the scalar results
-//! bit for bit; exp, Euler to quaternion and the f32 log are within a few eps of them (their
-//! `sin_cos` is not libm's, or their f32 arithmetic is f64 here), all within the scalar bound
-//! of 4 eps of the reference. Lanes that need the scalar functions' special treatment (at or
-//! next to a gimbal lock where a pair radius is below `MIN_POSITIVE / eps`, `w = 0` in the log,
-//! `|v|^2 >= 10.24` in exp, angles beyond `2^21`, non-finite input) are found by a mask and
-//! recomputed by the scalar function. [`slerp`](Isa::slerp) computes the two logarithms of the
-//! pair once and then per time one `exp` and one product, the scalar `slerp`'s own steps. The
-//! outer-product sum is compensated (TwoSum per lane, then across the lanes): within 2 eps
-//! of the exact sum of the rounded terms plus `O(n eps^2)` of the terms' magnitudes, as the
-//! scalar chordal mean's Neumaier sum; it differs from that sum in the last bits only.
+//! 1 ulp from libm; for f32 outputs fdlibm's float kernels in f64, within `2^-33`): Euler
+//! extraction (f64 and f32) and the f64 log give the scalar results bit for bit; exp, Euler to
+//! quaternion and the f32 log are within a few eps of them (their `sin_cos` is not libm's, or
+//! their f32 arithmetic is f64 here), all within the scalar bound of 4 eps of the reference.
+//! Lanes that need the scalar functions' special treatment (at or next to a gimbal lock where a
+//! pair radius is below `MIN_POSITIVE / eps`, `w = 0` in the log, `|v|^2` outside
+//! `[MIN_POSITIVE, 10.24)` in exp, angles beyond `2^21`, non-finite input; the full list in
+//! x86_trig.rs) are found by a mask and recomputed by the scalar function.
+//! [`slerp`](Isa::slerp) computes what depends only on the pair (the short-way sign, the half
+//! angle between them, its sine) once and then per time one `sin_cos` and the scalar `slerp`'s
+//! own multiply-adds, so its bits. The outer-product sum is compensated (TwoSum per lane, then
+//! across the lanes): within 2 eps of the exact sum of the rounded terms plus `O(n eps^2)` of
+//! the terms' magnitudes, as the scalar chordal mean's Neumaier sum; it differs from that sum
+//! in the last bits only.
 //!
 //! **Lengths.** Inputs and outputs must have equal lengths; otherwise nothing is written and
 //! the error ([`Error::WrongLength`]) says both lengths.

@@ -2,7 +2,9 @@
 //! vectors"): angular velocity from sampled rotations, quaternion rates, and integration of
 //! angular velocity by the exact exponential or a fourth-order Magnus method. The Jacobians of
 //! the exponential map these rest on are in [`calculus`](super::calculus); smoothed rates in
-//! [`smooth`](super::smooth::smooth_with_rates).
+//! [`smooth`](super::smooth::smooth_with_rates). Rates from samples unwrap the logs along each
+//! finite-difference window, so a window may turn by more than pi as long as consecutive
+//! samples are less than pi apart.
 //!
 //! Angular velocities here are plain [`Vector3`]s, radians per unit time, in the frame a
 //! [`VelocityFrame`] names: they add, scale and feed the exponential as vectors, as in nalgebra
