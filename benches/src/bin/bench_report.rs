@@ -1238,8 +1238,9 @@ fn batch_section(doc: &mut String) {
          switches to non-temporal stores (`vmovntdq`, seen in a profile of this benchmark) for\n\
          large copies, and those skip that read. So the rotation moves at least 3 bytes for every\n\
          2 that the copy moves, and it runs at about half the copy's speed, the same in all three\n\
-         libraries. Closing the gap would take streaming stores (`_mm_stream_pd`), which need\n\
-         `unsafe`, and rotkit forbids `unsafe`.\n"
+         libraries (this table times the scalar `rotate_into` / `rotate_slice`). The batch\n\
+         kernels (`rotkit::batch`, below) stream outputs of 2 MiB and more with non-temporal\n\
+         stores, which skip that read: their \"of copy\" column past the caches.\n"
     );
 }
 
