@@ -832,19 +832,7 @@ fn constrained<T: Real>(d: &Data<'_, T>, k: usize) -> Result<UnitQuaternion<T>> 
 mod tests {
     use super::*;
 
-    struct Lcg(u64);
-    impl Lcg {
-        fn f(&mut self) -> f64 {
-            self.0 = self
-                .0
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-        }
-        fn v(&mut self) -> Vector3 {
-            Vector3::new(self.f(), self.f(), self.f())
-        }
-    }
+    use crate::uses::test_lcg::Lcg;
 
     // Well-conditioned fits take the fast path, and agree with the careful refinement to
     // within their roundings (rotation, rssd and sensitivity); nearly parallel pairs (a

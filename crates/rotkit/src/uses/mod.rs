@@ -34,6 +34,30 @@ pub mod sample;
 pub mod smooth;
 pub(crate) mod svd3;
 
+/// A seeded generator for the unit tests of the fitting modules (align, register).
+#[cfg(test)]
+pub(crate) mod test_lcg {
+    use crate::Vector3;
+
+    /// Knuth's MMIX linear congruential generator.
+    pub(crate) struct Lcg(pub(crate) u64);
+
+    impl Lcg {
+        /// Uniform in [-1, 1).
+        pub(crate) fn f(&mut self) -> f64 {
+            self.0 = self
+                .0
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        }
+
+        pub(crate) fn v(&mut self) -> Vector3 {
+            Vector3::new(self.f(), self.f(), self.f())
+        }
+    }
+}
+
 use crate::{Error, Real, Result};
 
 /// Checks a series of sample times: `n` of them (as many as the samples), at least `min`,

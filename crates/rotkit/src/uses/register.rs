@@ -620,22 +620,12 @@ fn register_fast<T: Real>(
         if !loss.is_finite() {
             return None;
         }
-        let meta = |hi, lo| Centred {
-            points: Vec::new(),
-            exp: 0,
-            hi,
-            lo,
-            cexp: 0,
-            spread: true,
-        };
-        let (a, b) = (meta(hi_a, lo_a), meta(hi_b, lo_b));
-        let translation = translation(rotation, T::ONE, 0, &a, &b).ok()?;
-        return Some(Registration {
-            displacement: Displacement3::new(rotation, translation),
-            scale: T::ONE,
-            rssd: loss.max(T::ZERO).sqrt(),
-            determined: true,
-        });
+        return fast_fit(
+            rotation,
+            T::ONE,
+            loss.max(T::ZERO).sqrt(),
+            [hi_a, lo_a, hi_b, lo_b],
+        );
     }
     let r = rotation.to_rotation_matrix().matrix();
     let s_unit = if similarity {
@@ -665,7 +655,18 @@ fn register_fast<T: Real>(
     if !(sum >= T::MIN_POSITIVE / T::EPSILON && sum.is_finite()) {
         return None; // squares near underflow (or all zero): the careful path's scaled sum
     }
-    let meta = |hi, lo| Centred {
+    fast_fit(rotation, s_unit, sum.sqrt(), [hi_a, lo_a, hi_b, lo_b])
+}
+
+/// The fast path's result: the translation from the two-part centroids `[hi_a, lo_a, hi_b,
+/// lo_b]` (unscaled sets: exponents 0) for the fitted rotation and scale.
+fn fast_fit<T: Real>(
+    rotation: UnitQuaternion<T>,
+    scale: T,
+    rssd: T,
+    [hi_a, lo_a, hi_b, lo_b]: [Vector3<T>; 4],
+) -> Option<Registration<T>> {
+    let centroid = |hi, lo| Centred {
         points: Vec::new(),
         exp: 0,
         hi,
@@ -673,12 +674,12 @@ fn register_fast<T: Real>(
         cexp: 0,
         spread: true,
     };
-    let (a, b) = (meta(hi_a, lo_a), meta(hi_b, lo_b));
-    let translation = translation(rotation, s_unit, 0, &a, &b).ok()?;
+    let (a, b) = (centroid(hi_a, lo_a), centroid(hi_b, lo_b));
+    let translation = translation(rotation, scale, 0, &a, &b).ok()?;
     Some(Registration {
         displacement: Displacement3::new(rotation, translation),
-        scale: s_unit,
-        rssd: sum.sqrt(),
+        scale,
+        rssd,
         determined: true,
     })
 }
@@ -721,19 +722,7 @@ fn rssd<T: Real>(
 mod tests {
     use super::*;
 
-    struct Lcg(u64);
-    impl Lcg {
-        fn f(&mut self) -> f64 {
-            self.0 = self
-                .0
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-        }
-        fn v(&mut self) -> Vector3 {
-            Vector3::new(self.f(), self.f(), self.f())
-        }
-    }
+    use crate::uses::test_lcg::Lcg;
 
     /// A set of `n` points spread `(1, thin, thin)` about `offset`, and its image under a
     /// random similarity (scale `s`) plus noise; weights in [0.5, 2].
