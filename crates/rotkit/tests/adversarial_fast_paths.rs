@@ -653,32 +653,8 @@ fn align_reference(a: &[Vector3], b: &[Vector3], w: &[f64], start: UnitQuaternio
         let (ai, bi, wi) = (v3(a[i]), v3(b[i]), R::from_f64(w[i]));
         bm = bm.add(&M3::from_fn(|r, c| &(&ai.0[r] * &bi.0[c]) * &wi));
     }
-    let mut q = Q::from_wxyz_f64(start.to_wxyz()).normalized();
-    let tol = R::from_f64(2f64.powi(-120));
-    for it in 0.. {
-        assert!(it < 80, "reference fit did not converge");
-        let s = bm.mul(&q.to_matrix().transpose());
-        let g = V3([
-            s.get(2, 1) - s.get(1, 2),
-            s.get(0, 2) - s.get(2, 0),
-            s.get(1, 0) - s.get(0, 1),
-        ]);
-        let tr = s.get(0, 0) + s.get(1, 1) + s.get(2, 2);
-        let h = M3::from_fn(|r, c| {
-            let sym = (s.get(r, c) + s.get(c, r)) * 0.5;
-            if r == c { &tr - &sym } else { -sym }
-        });
-        let det = h.det();
-        assert!(det.is_positive(), "reference Hessian not positive definite");
-        let inv = h.cofactor().transpose().scale(&(R::one() / &det));
-        let d = inv.mul_vec(&g);
-        q = Q::from_rotation_vector(&d).mul(&q).normalized();
-        if d.norm() < tol {
-            let cond = (h.frobenius2() * inv.frobenius2()).sqrt().to_f64();
-            return (q, cond);
-        }
-    }
-    unreachable!()
+    let q = Q::from_wxyz_f64(start.to_wxyz()).normalized();
+    reference::wahba_newton(&bm, q, 80).expect("reference fit did not converge")
 }
 
 /// `|x' - x'_ref| / |x|` in eps for the rotation by `q / |q|` (192 bits).

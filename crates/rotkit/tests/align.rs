@@ -30,32 +30,8 @@ fn reference_fit<T: rotkit::Real>(
         bm = bm.add(&M3::from_fn(|r, c| &(&ai.0[r] * &bi.0[c]) * &wi));
     }
     let s0 = start.to_wxyz();
-    let mut q = Q::from_wxyz_f64(s0.map(|x| x.to_f64())).normalized();
-    let tol = R::from_f64(2f64.powi(-120));
-    for it in 0.. {
-        assert!(it < 60, "reference fit did not converge");
-        let s = bm.mul(&q.to_matrix().transpose());
-        let g = V3([
-            s.get(2, 1) - s.get(1, 2),
-            s.get(0, 2) - s.get(2, 0),
-            s.get(1, 0) - s.get(0, 1),
-        ]);
-        let tr = s.get(0, 0) + s.get(1, 1) + s.get(2, 2);
-        let h = M3::from_fn(|r, c| {
-            let sym = (s.get(r, c) + s.get(c, r)) * 0.5;
-            if r == c { &tr - &sym } else { -sym }
-        });
-        let det = h.det();
-        assert!(det.is_positive(), "reference Hessian not positive definite");
-        let inv = h.cofactor().transpose().scale(&(R::one() / &det));
-        let d = inv.mul_vec(&g);
-        q = Q::from_rotation_vector(&d).mul(&q).normalized();
-        if d.norm() < tol {
-            let cond = (h.frobenius2() * inv.frobenius2()).sqrt().to_f64();
-            return (q, cond);
-        }
-    }
-    unreachable!()
+    let q = Q::from_wxyz_f64(s0.map(|x| x.to_f64())).normalized();
+    reference::wahba_newton(&bm, q, 60).expect("reference fit did not converge")
 }
 
 /// The angle between a computed rotation and the reference, in units of eps.

@@ -775,3 +775,34 @@ pub fn scalar_rel_err(out: f64, r: &R, eps: f64) -> f64 {
     }
     f(&(d / r.abs())) / eps
 }
+
+/// Newton's iteration on Wahba's loss at full precision from the attitude profile matrix
+/// `bm` (the weighted sum of outer products, in the caller's convention), from `start`: the
+/// optimum and the Hessian's condition number, or `None` if it has not converged within
+/// `max_iter` steps. The reference of the align, register and SE(3) accuracy tests.
+pub fn wahba_newton(bm: &M3, start: Q, max_iter: usize) -> Option<(Q, f64)> {
+    let mut q = start;
+    let tol = R::from_f64(2f64.powi(-120));
+    for _ in 0..max_iter {
+        let s = bm.mul(&q.to_matrix().transpose());
+        let g = V3([
+            s.get(2, 1) - s.get(1, 2),
+            s.get(0, 2) - s.get(2, 0),
+            s.get(1, 0) - s.get(0, 1),
+        ]);
+        let tr = s.get(0, 0) + s.get(1, 1) + s.get(2, 2);
+        let h = M3::from_fn(|r, c| {
+            let sym = (s.get(r, c) + s.get(c, r)) * 0.5;
+            if r == c { &tr - &sym } else { -sym }
+        });
+        let det = h.det();
+        assert!(det.is_positive(), "reference Hessian not positive definite");
+        let inv = h.cofactor().transpose().scale(&(R::one() / &det));
+        let d = inv.mul_vec(&g);
+        q = Q::from_rotation_vector(&d).mul(&q).normalized();
+        if d.norm() < tol {
+            return Some((q, (h.frobenius2() * inv.frobenius2()).sqrt().to_f64()));
+        }
+    }
+    None
+}

@@ -502,32 +502,8 @@ pub fn register_optimum(
     for i in 0..a.len() {
         bm = bm.add(&M3::from_fn(|r, c| &(&b[i].0[r] * &a[i].0[c]) * &wr[i]));
     }
-    let mut q = Q::from_wxyz_f64(start).normalized();
-    let tol = R::from_f64(2f64.powi(-120));
-    let mut cond = f64::INFINITY;
-    for _ in 0..60 {
-        let s = bm.mul(&q.to_matrix().transpose());
-        let g = V3([
-            s.get(2, 1) - s.get(1, 2),
-            s.get(0, 2) - s.get(2, 0),
-            s.get(1, 0) - s.get(0, 1),
-        ]);
-        let tr = s.get(0, 0) + s.get(1, 1) + s.get(2, 2);
-        let h = M3::from_fn(|r, c| {
-            let sym = (s.get(r, c) + s.get(c, r)) * 0.5;
-            if r == c { &tr - &sym } else { -sym }
-        });
-        let det = h.det();
-        assert!(det.is_positive(), "reference Hessian not positive definite");
-        let inv = h.cofactor().transpose().scale(&(R::one() / &det));
-        let d = inv.mul_vec(&g);
-        q = Q::from_rotation_vector(&d).mul(&q).normalized();
-        if d.norm() < tol {
-            cond = (h.frobenius2() * inv.frobenius2()).sqrt().to_f64();
-            break;
-        }
-    }
-    assert!(cond.is_finite(), "reference fit did not converge");
+    let (q, cond) = crate::reference::wahba_newton(&bm, Q::from_wxyz_f64(start).normalized(), 60)
+        .expect("reference fit did not converge");
     let m = q.to_matrix();
     let scale = if sim {
         let (mut num, mut den) = (R::zero(), R::zero());
